@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.20)
+project(phong VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PHONG_WERROR "Treat warnings as errors" OFF)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(PHONG_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# The built-in demo scene is compiled in from scenes/demo.json.
+set(PHONG_DEMO_JSON ${CMAKE_SOURCE_DIR}/scenes/demo.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PHONG_DEMO_JSON})
+file(READ ${PHONG_DEMO_JSON} PHONG_DEMO_JSON_TEXT)
+configure_file(src/io/demo_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp @ONLY)
+
+file(GLOB_RECURSE PHONG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(phong_lib STATIC ${PHONG_SOURCES} ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp)
+set_target_properties(phong_lib PROPERTIES OUTPUT_NAME phong)
+target_include_directories(phong_lib PUBLIC include PRIVATE src)
+target_link_libraries(phong_lib PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json assimp::assimp PkgConfig::STB)
+target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
+                                            GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+
+add_executable(phong apps/phong/main.cpp)
+target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

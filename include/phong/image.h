@@ -1,0 +1,35 @@
+// phong/image.h — 8-bit RGB images and PNG output.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace phong {
+
+// Row 0 is the top row; 3 bytes per pixel, rows packed without padding.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;
+
+  void resize(int w, int h) {
+    width = w;
+    height = h;
+    rgb.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3, 0);
+  }
+  std::uint8_t* pixel(int x, int y) { return &rgb[(static_cast<std::size_t>(y) * width + x) * 3]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
+  }
+};
+
+// Writes `image` as an RGB8 PNG, atomically: the PNG goes to a temporary file in the same folder, which is
+// renamed over `path` only once complete, so a failure never leaves a partial file nor destroys an existing
+// one. Throws phong::Error(ErrorCode::Output) naming `path`.
+void writePng(const std::string& path, const Image& image);
+
+// Reads an 8-bit PNG (any channel count, converted to RGB). Throws phong::Error. Used by tests and tools.
+Image readPng(const std::string& path);
+
+}  // namespace phong

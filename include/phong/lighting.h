@@ -1,0 +1,236 @@
+// phong/lighting.h — the reflection models, written once.
+//
+// This is the single source of truth for the lighting equation. Flat shading evaluates it once per
+// triangle, Gouraud once per vertex, Phong once per pixel; the reference uses double, the renderers float,
+// and the fast renderer a SIMD batch type: all of them instantiate the templates below.
+//
+// The equation, in the symbols of the project's source text and with OpenGL's parameter names
+// (OpenGL 2.1 specification, section 2.14.1, "Lighting"):
+//
+//   I = Me + Ga·Ma + Σ_i att_i · spot_i · ( La_i·Ma + Ld_i·Md·max(N·L_i, 0) + Ls_i·Ms·f_i )
+//
+//   phong:        f = max(R·E, 0)^Msh,  R = 2N(N·L) − L
+//   blinn-phong:  f = max(N·H, 0)^Msh,  H = normalize(L + E)
+//   lambert:      f = 0
+//   f = 0 wherever N·L <= 0 (as OpenGL); Msh = 0 gives f = 1 where N·L > 0 (0^0 = 1).
+//   att = 1 / (kc + kl·|LV| + kq·|LV|²) for point and spot lights, 1 for directional lights.
+//   spot = 1 unless the light is a spot with spotCutoff != 180; then 0 outside the cone
+//          (−L·D < cos spotCutoff), else max(−L·D, 0)^spotExponent, D = normalize(spotDirection).
+//
+// Everything is in world space. N, E must be unit vectors. The sum is returned unclamped, term by term;
+// clamping to [0,1] and quantising are the caller's (see clampColor/quantize).
+//
+// The number type T needs +, −, ×, /, comparisons returning a mask type, and these functions found by
+// unqualified lookup (std:: for float and double; a SIMD type provides them in its own namespace):
+// sqrt(T), pow(T, T), max(T, T), and select(mask, T, T) (defined below for scalars).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "phong/scene.h"
+
+namespace phong::lighting {
+
+// ---- a minimal 3-vector over any number type ---------------------------------------------------------
+
+template <class T>
+struct Vec3 {
+  T x, y, z;
+
+  Vec3() = default;
+  constexpr Vec3(T x_, T y_, T z_) : x(x_), y(y_), z(z_) {}
+  // Broadcast a float vector (a light's or material's parameter) into T.
+  static Vec3 from(const glm::vec3& v) { return Vec3(T(v.x), T(v.y), T(v.z)); }
+
+  friend Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  friend Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  friend Vec3 operator*(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+  friend Vec3 operator*(const Vec3& a, T s) { return {a.x * s, a.y * s, a.z * s}; }
+  friend Vec3 operator*(T s, const Vec3& a) { return {a.x * s, a.y * s, a.z * s}; }
+  friend Vec3 operator/(const Vec3& a, T s) { return {a.x / s, a.y / s, a.z / s}; }
+  friend Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
+  Vec3& operator+=(const Vec3& b) {
+    x = x + b.x;
+    y = y + b.y;
+    z = z + b.z;
+    return *this;
+  }
+};
+
+template <class T>
+T dot(const Vec3<T>& a, const Vec3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+template <class T>
+T length(const Vec3<T>& a) {
+  using std::sqrt;
+  return sqrt(dot(a, a));
+}
+
+template <class T>
+Vec3<T> normalize(const Vec3<T>& a) {
+  return a / length(a);
+}
+
+// select for scalars (SIMD types bring their own blend).
+inline float select(bool mask, float a, float b) { return mask ? a : b; }
+inline double select(bool mask, double a, double b) { return mask ? a : b; }
+
+// ---- the parameters, prepared once per frame ---------------------------------------------------------
+
+// A light with its world-space quantities derived once (normalised directions, the cone's cosine).
+struct LightSource {
+  LightType type = LightType::Point;
+  glm::vec3 position{0.0f};       // world, point and spot
+  glm::vec3 towardLight{0.0f};    // world, unit, directional only: L = −normalize(direction)
+  glm::vec3 spotDirection{0.0f};  // world, unit: D
+  bool hasCone = false;           // a spot light with spotCutoff != 180
+  float spotCosCutoff = -1.0f;
+  float spotExponent = 0.0f;
+  glm::vec3 La{0.0f}, Ld{1.0f}, Ls{1.0f};
+  float kc = 1.0f, kl = 0.0f, kq = 0.0f;
+};
+
+LightSource prepareLight(const Light& light);
+
+// The material in the text's symbols.
+struct SurfaceMaterial {
+  glm::vec3 Ma{0.2f}, Md{0.8f}, Ms{0.0f}, Me{0.0f};
+  float Msh = 0.0f;
+};
+
+SurfaceMaterial prepareMaterial(const Material& material);
+
+// ---- one light ---------------------------------------------------------------------------------------
+
+// Every intermediate quantity of one light's contribution, for the renderers and for explaining a pixel.
+template <class T>
+struct LightTerms {
+  Vec3<T> L;        // unit, from the point toward the light
+  T LV;             // |LV|, the distance from the light to the point (0 for directional lights)
+  T att;            // attenuation
+  T spot;           // spotlight factor
+  T NdotL;          // N·L, unclamped
+  Vec3<T> R;        // phong: the reflection of L about N; blinn-phong: H; lambert: zero
+  T RdotE;          // phong: R·E; blinn-phong: N·H; lambert: 0 (unclamped)
+  T f;              // the specular factor actually used: max(R·E, 0)^Msh, 0 where N·L <= 0
+  Vec3<T> ambient;  // att·spot·La·Ma      (the text's I_la, attenuated)
+  Vec3<T> diffuse;  // att·spot·Ld·Md·max(N·L, 0)
+  Vec3<T> specular; // att·spot·Ls·Ms·f
+};
+
+template <class T>
+LightTerms<T> evaluateLight(LightingModel model, const LightSource& light, const SurfaceMaterial& m,
+                            const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
+  using std::max;
+  using std::pow;
+  const T zero(0.0f), one(1.0f);
+  LightTerms<T> t;
+
+  // L, |LV| and att.
+  if (light.type == LightType::Directional) {
+    t.L = Vec3<T>::from(light.towardLight);
+    t.LV = zero;
+    t.att = one;
+  } else {
+    const Vec3<T> toLight = Vec3<T>::from(light.position) - P;
+    t.LV = length(toLight);
+    t.L = toLight / t.LV;
+    t.att = one / (T(light.kc) + T(light.kl) * t.LV + T(light.kq) * t.LV * t.LV);
+  }
+
+  // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
+  t.spot = one;
+  if (light.hasCone) {
+    const T cosAngle = -dot(t.L, Vec3<T>::from(light.spotDirection));
+    t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), T(light.spotExponent)), zero);
+  }
+
+  // N·L, and the specular base: R·E (Phong) or N·H (Blinn).
+  t.NdotL = dot(N, t.L);
+  switch (model) {
+    case LightingModel::Phong:
+      t.R = N * (T(2.0f) * t.NdotL) - t.L;  // R = 2N(N·L) − L
+      t.RdotE = dot(t.R, E);
+      break;
+    case LightingModel::BlinnPhong:
+      t.R = normalize(t.L + E);  // H
+      t.RdotE = dot(N, t.R);     // N·H
+      break;
+    case LightingModel::Lambert:
+      t.R = Vec3<T>(zero, zero, zero);
+      t.RdotE = zero;
+      break;
+  }
+  const T lit = max(t.NdotL, zero);
+  t.f = model == LightingModel::Lambert
+            ? zero
+            : select(t.NdotL > zero, pow(max(t.RdotE, zero), T(m.Msh)), zero);
+
+  const T scale = t.att * t.spot;
+  t.ambient = Vec3<T>::from(light.La * m.Ma) * scale;
+  t.diffuse = Vec3<T>::from(light.Ld * m.Md) * (scale * lit);
+  t.specular = Vec3<T>::from(light.Ls * m.Ms) * (scale * t.f);
+  return t;
+}
+
+// ---- all lights --------------------------------------------------------------------------------------
+
+// The equation's terms summed over the lights, before clamping.
+template <class T>
+struct Reflection {
+  Vec3<T> emission;       // Me
+  Vec3<T> globalAmbient;  // Ga·Ma (the text's I_ga)
+  Vec3<T> ambient;        // Σ att·spot·La·Ma
+  Vec3<T> diffuse;        // Σ att·spot·Ld·Md·max(N·L,0)
+  Vec3<T> specular;       // Σ att·spot·Ls·Ms·f
+
+  Vec3<T> total() const { return emission + globalAmbient + ambient + diffuse + specular; }
+};
+
+// I at the world-space point P with unit normal N and unit eye direction E.
+template <class T>
+Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights, const SurfaceMaterial& m,
+                       const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
+  const T zero(0.0f);
+  Reflection<T> r;
+  r.emission = Vec3<T>::from(m.Me);
+  r.globalAmbient = Vec3<T>::from(Ga * m.Ma);
+  r.ambient = r.diffuse = r.specular = Vec3<T>(zero, zero, zero);
+  for (const LightSource& light : lights) {
+    const LightTerms<T> t = evaluateLight(model, light, m, P, N, E);
+    r.ambient += t.ambient;
+    r.diffuse += t.diffuse;
+    r.specular += t.specular;
+  }
+  return r;
+}
+
+// ---- from the sum to the pixel -----------------------------------------------------------------------
+
+// The sum over all lights is clamped to [0,1] once (OpenGL 2.1 section 2.14.1, "clamped to [0,1]").
+template <class T>
+Vec3<T> clampColor(const Vec3<T>& c) {
+  using std::max;
+  using std::min;
+  const T zero(0.0f), one(1.0f);
+  return {min(max(c.x, zero), one), min(max(c.y, zero), one), min(max(c.z, zero), one)};
+}
+
+// round(255·c) of a clamped channel; no gamma (linear, as OpenGL without sRGB framebuffers).
+// Values outside [0,1] are clamped here too, and NaN gives 0, so no input can produce an out-of-range byte.
+inline std::uint8_t quantize(float c) {
+  c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+  return static_cast<std::uint8_t>(std::lround(c * 255.0f));
+}
+inline std::uint8_t quantize(double c) {
+  c = c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+  return static_cast<std::uint8_t>(std::lround(c * 255.0));
+}
+
+}  // namespace phong::lighting

@@ -1,0 +1,49 @@
+// phong/mesh.h — triangle meshes, the primitives, and vertex-normal generation.
+//
+// A Mesh is an indexed triangle list in its own object space. Normals, when present, are one per position
+// and of unit length. Meshes are immutable once loaded and shared between objects (std::shared_ptr).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace phong {
+
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;  // object space
+  std::vector<glm::vec3> normals;    // object space, unit; empty, or positions.size() entries
+  std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise front faces
+  int materialIndex = -1;            // into MeshFile::materials; -1 = the file gave none
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  bool hasNormals() const { return !normals.empty() && normals.size() == positions.size(); }
+};
+
+// How vertex normals are generated from face normals. All three treat vertices at the same position as one
+// vertex, so a seam in the file's vertex layout (a UV or normal split) does not split the average.
+enum class NormalWeighting {
+  Average,  // the unweighted mean of the unit normals of the faces around a vertex (Gouraud 1971)
+  Area,     // faces weighted by their area (the sum of unnormalised cross products)
+  Angle,    // faces weighted by the corner angle at the vertex (Thürmer and Wüthrich 1998)
+};
+
+// One unit normal per position of `mesh`, generated from its faces. A vertex whose weighted sum vanishes
+// (no faces, or faces that cancel) gets the normal of the first face that uses it, or +Z if none does.
+std::vector<glm::vec3> generateVertexNormals(const Mesh& mesh, NormalWeighting weighting);
+
+// Drops triangles that have a repeated index or zero (or non-finite) area. Returns how many were dropped.
+std::size_t dropDegenerateTriangles(Mesh& mesh);
+
+// The primitives, each with exact analytic normals and counter-clockwise front faces seen from outside.
+// Arguments are validated by the scene parser; these functions assume positive sizes and counts >= 3
+// (segments), >= 2 (rings), >= 1 (subdivisions).
+Mesh makeSphere(float radius, int segments, int rings);   // centred at the origin, poles on ±Y
+Mesh makeCube(float size);                                // axis-aligned, centred, 24 vertices (flat faces)
+Mesh makePlane(float size, int subdivisions);             // in XZ at y = 0, facing +Y
+Mesh makeTorus(float R, float r, int segments, int rings);  // around the Y axis; R major, r minor radius
+
+}  // namespace phong

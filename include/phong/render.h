@@ -1,0 +1,85 @@
+// phong/render.h — turning a Scene into an Image.
+//
+// A Renderer prepares a scene once (vertex normals per object's normal mode, materials, lights, camera)
+// and then renders frames into an image it owns, reusing every buffer: rendering a frame allocates nothing
+// once the first frame has sized the buffers.
+//
+// The pipeline (docs/architecture.md): vertex stage (src/pipeline/vertex_stage) → homogeneous clipping
+// (src/pipeline/clip) → viewport and culling (src/pipeline/viewport) → rasterization
+// (src/raster/scanline) → shading (src/render/shading) → the RGB8 image.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "phong/image.h"
+#include "phong/lighting.h"
+#include "phong/scene.h"
+
+namespace phong {
+
+// The camera as matrices, after defaults and framing are resolved.
+struct CameraMatrices {
+  glm::mat4 viewFromWorld{1.0f};
+  glm::mat4 clipFromView{1.0f};
+  glm::mat4 clipFromWorld{1.0f};
+  glm::vec3 eyeWorld{0.0f};       // the camera position
+  glm::vec3 backwardWorld{0.0f};  // unit, from the target toward the eye: E for `viewer: infinite`
+  float near = 0.1f, far = 100.0f;
+};
+
+// The world-space bounding box of every object's every vertex (min > max when the scene is empty).
+struct Bounds {
+  glm::vec3 min{1e30f}, max{-1e30f};
+  bool empty() const { return min.x > max.x; }
+};
+Bounds sceneBounds(const Scene& scene);
+
+// The camera of `scene` for an image of the scene's size: the scene's own camera when specified, else one
+// that frames the bounding box from +Z (fovy 45, the whole bounding sphere in view).
+CameraMatrices resolveCamera(const Scene& scene);
+
+// The scene's lights, or one white point light at the eye when it has none.
+std::vector<Light> resolveLights(const Scene& scene, const CameraMatrices& camera);
+
+struct RenderStats {
+  std::uint64_t trianglesIn = 0;        // triangles submitted (all objects, all parts)
+  std::uint64_t trianglesCulled = 0;    // removed by back/front-face culling
+  std::uint64_t trianglesClippedAway = 0;  // entirely outside the view volume
+  std::uint64_t trianglesClipped = 0;   // partly outside: cut by a clip plane
+  std::uint64_t trianglesDegenerate = 0;  // zero area after snapping to the sub-pixel grid
+  std::uint64_t trianglesRasterized = 0;  // triangles handed to the rasterizer (after clipping)
+  std::uint64_t fragments = 0;          // pixels covered (before the depth test)
+  std::uint64_t pixelsShaded = 0;       // fragments that passed the depth test and were written
+};
+
+class Renderer {
+ public:
+  // Prepares `scene`, which must outlive the Renderer only for the duration of this call: all it needs is
+  // copied. Throws phong::Error for an object whose normal mode cannot be honoured (`file` on a mesh
+  // without normals).
+  explicit Renderer(const Scene& scene);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders one frame. The returned image stays valid until the next call or the Renderer's end.
+  const Image& render();
+
+  const RenderStats& stats() const;  // of the last frame
+  const CameraMatrices& camera() const;
+  std::size_t triangleCount() const;  // triangles submitted per frame
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One call: prepare and render.
+Image renderScene(const Scene& scene, RenderStats* stats = nullptr);
+
+}  // namespace phong

@@ -1,0 +1,121 @@
+// phong/scene.h — the in-memory scene: image, camera, render settings, lights, materials, objects.
+//
+// This mirrors the scene file format (version 1, docs/scene-format.md) one to one; every default here is
+// the format's default. A Scene is plain data: the parser fills it, the CLI may override render settings,
+// and a Renderer reads it. Colours are linear RGB; angles are in degrees; positions are in world space.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "phong/mesh.h"
+
+namespace phong {
+
+enum class Shading { Flat, Gouraud, Phong };               // where the reflection model is evaluated
+enum class LightingModel { Phong, BlinnPhong, Lambert };   // which reflection model
+enum class Interpolation { Perspective, Screen };          // attribute/w and 1/w, or linear in screen space
+enum class Viewer { Local, Infinite };                     // E toward the eye, or the camera's backward axis
+enum class CullMode { Back, Front, None };
+enum class NormalMode { Auto, File, Average, Area, Angle };
+enum class Projection { Perspective, Orthographic };
+enum class LightType { Point, Directional, Spot };
+
+struct ImageSettings {
+  int width = 640;
+  int height = 480;
+  glm::vec3 background{0.0f};
+};
+
+struct CameraSettings {
+  bool specified = false;  // false: the renderer frames the scene's bounding box from +Z
+  glm::vec3 position{0.0f, 0.0f, 5.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  Projection projection = Projection::Perspective;
+  float fovy = 45.0f;    // degrees, vertical, perspective only
+  float height = 2.0f;   // world units visible vertically, orthographic only
+  float near = 0.1f;
+  float far = 100.0f;
+};
+
+struct RenderSettings {
+  Shading shading = Shading::Phong;
+  LightingModel lighting = LightingModel::Phong;
+  Interpolation interpolation = Interpolation::Perspective;
+  Viewer viewer = Viewer::Local;
+  CullMode cull = CullMode::Back;
+  NormalMode normals = NormalMode::Auto;
+};
+
+// OpenGL's glLight parameters (OpenGL 2.1 section 2.14.1), with its defaults except that diffuse and
+// specular default to white for every light (GL does so only for GL_LIGHT0).
+struct Light {
+  LightType type = LightType::Point;
+  glm::vec3 position{0.0f};                    // point and spot
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};      // directional: the way the light travels
+  glm::vec3 spotDirection{0.0f, 0.0f, -1.0f};  // spot
+  float spotCutoff = 180.0f;                   // half-angle, [0,90] or 180 (no cone)
+  float spotExponent = 0.0f;                   // [0,128]
+  glm::vec3 ambient{0.0f};                     // La
+  glm::vec3 diffuse{1.0f};                     // Ld
+  glm::vec3 specular{1.0f};                    // Ls
+  float constantAttenuation = 1.0f;            // kc
+  float linearAttenuation = 0.0f;              // kl
+  float quadraticAttenuation = 0.0f;           // kq
+};
+
+// glMaterial's parameters with OpenGL's defaults.
+struct Material {
+  std::string name;
+  glm::vec3 ambient{0.2f};   // Ma
+  glm::vec3 diffuse{0.8f};   // Md
+  glm::vec3 specular{0.0f};  // Ms
+  glm::vec3 emission{0.0f};  // Me
+  float shininess = 0.0f;    // Msh, [0,128] in OpenGL; any value >= 0 here
+};
+
+// scale, then rotate about X, then Y, then Z (degrees), then translate.
+struct Transform {
+  glm::vec3 scale{1.0f};
+  glm::vec3 rotateDegrees{0.0f};
+  glm::vec3 translate{0.0f};
+
+  glm::mat4 worldFromObject() const;
+};
+
+// One mesh of an object with the material it is drawn with (an index into Scene::materials).
+struct MeshPart {
+  std::shared_ptr<const Mesh> mesh;
+  int material = 0;
+};
+
+struct Object {
+  std::string name;              // for messages: the mesh path or the primitive's name
+  std::vector<MeshPart> parts;   // a file may hold several meshes, each with its own material
+  Transform transform;
+  std::optional<Shading> shading;         // per-object overrides of the render settings
+  std::optional<LightingModel> lighting;
+  std::optional<NormalMode> normals;
+};
+
+struct Scene {
+  std::string sourcePath;  // the file it came from ("" when built in code)
+  ImageSettings image;
+  CameraSettings camera;
+  RenderSettings render;
+  glm::vec3 globalAmbient{0.2f};  // Ga
+  std::vector<Light> lights;      // empty: one white point light at the camera
+  std::vector<Material> materials;  // never empty after loading: index 0 is the default material
+  std::vector<Object> objects;
+};
+
+// The material an object gets when neither the scene nor the mesh file gives one (OpenGL's defaults).
+Material defaultMaterial();
+
+}  // namespace phong

@@ -1,0 +1,29 @@
+// phong/scene_io.h — scene files (format version 1, docs/scene-format.md) and the built-in scenes.
+#pragma once
+
+#include <string>
+
+#include "phong/scene.h"
+
+namespace phong {
+
+// Parses a scene from JSON text. `path` names the file in errors and is the base for relative mesh paths.
+// Every key is optional; an unknown key, a wrong type or an illegal value throws phong::Error with the
+// JSON path of the offending value (e.g. "lights[1].diffuse"); a syntax error gives line and column.
+Scene parseScene(const std::string& jsonText, const std::string& path);
+
+// Reads and parses a scene file. Throws phong::Error.
+Scene loadSceneFile(const std::string& path);
+
+// A scene for a bare mesh file: the camera frames its bounding box from the front (+Z), a three-point
+// light rig (key, fill, back) scaled to its size, and the file's materials or else a default grey plastic.
+Scene sceneForMeshFile(const std::string& path);
+
+// Loads `path` as a scene when it ends in .json, otherwise as a bare mesh.
+Scene loadSceneOrMesh(const std::string& path);
+
+// The built-in demo scene (scenes/demo.json, compiled in): it needs no file at all.
+Scene demoScene();
+const char* demoSceneJson();
+
+}  // namespace phong

@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+
+file(GLOB PHONG_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(phong_tests ${PHONG_UNIT_TESTS})
+target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(phong_tests PRIVATE phong_lib GTest::gtest_main)
+target_compile_definitions(phong_tests PRIVATE
+  PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PHONG_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  PHONG_ASSIMP_MODELS="/usr/share/assimp/models"
+  PHONG_CLI="$<TARGET_FILE:phong>")
+add_dependencies(phong_tests phong)
+
+include(GoogleTest)
+gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
