@@ -34,7 +34,7 @@ set_target_properties(phong_lib PROPERTIES OUTPUT_NAME phong)
 target_include_directories(phong_lib PUBLIC include PRIVATE src)
 target_link_libraries(phong_lib PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json assimp::assimp PkgConfig::STB)
 target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
-                                            GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+                                            GLM_ENABLE_EXPERIMENTAL)
 
 add_executable(phong apps/phong/main.cpp)
 target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)

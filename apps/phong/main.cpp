@@ -1,0 +1,198 @@
+// phong: the command-line program. A thin client of the library: parse the command line, load, override,
+// render, write. Exit codes: 0 success, 1 bad input (a scene, a mesh, an output path), 2 usage errors.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "phong/error.h"
+#include "phong/image.h"
+#include "phong/render.h"
+#include "phong/scene_io.h"
+
+namespace {
+
+template <class E>
+std::map<std::string, E> names(std::initializer_list<std::pair<const std::string, E>> list) {
+  return std::map<std::string, E>(list);
+}
+
+const auto kShading = names<phong::Shading>(
+    {{"flat", phong::Shading::Flat}, {"gouraud", phong::Shading::Gouraud}, {"phong", phong::Shading::Phong}});
+const auto kLighting = names<phong::LightingModel>({{"phong", phong::LightingModel::Phong},
+                                                    {"blinn-phong", phong::LightingModel::BlinnPhong},
+                                                    {"lambert", phong::LightingModel::Lambert}});
+const auto kInterpolation = names<phong::Interpolation>(
+    {{"perspective", phong::Interpolation::Perspective}, {"screen", phong::Interpolation::Screen}});
+const auto kViewer = names<phong::Viewer>({{"local", phong::Viewer::Local}, {"infinite", phong::Viewer::Infinite}});
+const auto kCull = names<phong::CullMode>(
+    {{"back", phong::CullMode::Back}, {"front", phong::CullMode::Front}, {"none", phong::CullMode::None}});
+const auto kNormals = names<phong::NormalMode>({{"auto", phong::NormalMode::Auto},
+                                                {"file", phong::NormalMode::File},
+                                                {"average", phong::NormalMode::Average},
+                                                {"area", phong::NormalMode::Area},
+                                                {"angle", phong::NormalMode::Angle}});
+
+// Command-line values that override the scene's `image` and `render` keys.
+struct Overrides {
+  std::optional<int> width, height;
+  std::optional<phong::Shading> shading;
+  std::optional<phong::LightingModel> lighting;
+  std::optional<phong::Interpolation> interpolation;
+  std::optional<phong::Viewer> viewer;
+  std::optional<phong::CullMode> cull;
+  std::optional<phong::NormalMode> normals;
+};
+
+void addOverrideOptions(CLI::App& cmd, Overrides& o) {
+  cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")->check(CLI::Range(1, 16384));
+  cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")->check(CLI::Range(1, 16384));
+  cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
+      ->transform(CLI::CheckedTransformer(kShading));
+  cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
+      ->transform(CLI::CheckedTransformer(kLighting));
+  cmd.add_option("--interpolation", o.interpolation, "perspective | screen: how attributes are interpolated")
+      ->transform(CLI::CheckedTransformer(kInterpolation));
+  cmd.add_option("--viewer", o.viewer, "local | infinite: E toward the eye or along the view axis")
+      ->transform(CLI::CheckedTransformer(kViewer));
+  cmd.add_option("--cull", o.cull, "back | front | none: which faces are culled")
+      ->transform(CLI::CheckedTransformer(kCull));
+  cmd.add_option("--normals", o.normals, "auto | file | average | area | angle: vertex normals")
+      ->transform(CLI::CheckedTransformer(kNormals));
+}
+
+// A command-line value wins over the scene's render key and over the objects' own overrides of it.
+void applyOverrides(const Overrides& o, phong::Scene& scene) {
+  if (o.width) scene.image.width = *o.width;
+  if (o.height) scene.image.height = *o.height;
+  if (o.interpolation) scene.render.interpolation = *o.interpolation;
+  if (o.viewer) scene.render.viewer = *o.viewer;
+  if (o.cull) scene.render.cull = *o.cull;
+  if (o.shading) scene.render.shading = *o.shading;
+  if (o.lighting) scene.render.lighting = *o.lighting;
+  if (o.normals) scene.render.normals = *o.normals;
+  for (phong::Object& object : scene.objects) {
+    if (o.shading) object.shading.reset();
+    if (o.lighting) object.lighting.reset();
+    if (o.normals) object.normals.reset();
+  }
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Renders `scene` to `output` (when not empty), or times `frames` frames and prints one JSON line.
+int renderAndWrite(const phong::Scene& scene, const std::string& output, int frames) {
+  phong::Renderer renderer(scene);
+  const phong::Image* image = nullptr;
+  if (frames > 0) {
+    std::vector<double> ms;
+    ms.reserve(frames);
+    for (int i = 0; i < frames; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      image = &renderer.render();
+      const auto t1 = std::chrono::steady_clock::now();
+      ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"max_ms\":%.3f,\"triangles\":%zu,"
+                "\"width\":%d,\"height\":%d}\n",
+                frames, median(ms), *std::min_element(ms.begin(), ms.end()),
+                *std::max_element(ms.begin(), ms.end()), renderer.triangleCount(), scene.image.width,
+                scene.image.height);
+  } else {
+    image = &renderer.render();
+  }
+  if (!output.empty()) {
+    phong::writePng(output, *image);
+    if (frames == 0) std::printf("%s\n", output.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"phong " PHONG_VERSION
+               " - an exact CPU renderer of the Phong reflection model and Phong shading.\n"
+               "Renders a scene file (JSON, docs/scene-format.md) or a bare mesh (OBJ, PLY, STL, glTF, GLB)\n"
+               "to a PNG with flat, Gouraud or Phong shading and the Phong, Blinn-Phong or Lambert model.",
+               "phong"};
+  app.set_version_flag("--version", std::string("phong ") + PHONG_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  phong demo -o out/demo.png\n"
+      "  phong render scene.json -o out.png\n"
+      "  phong render bunny.obj -o bunny.png --shading gouraud --width 1024 --height 768\n"
+      "  phong render scene.json -o out.png --lighting blinn-phong --viewer infinite\n"
+      "  phong render scene.json --benchmark 20\n"
+      "Exit codes: 0 success, 1 bad input (the message names the file and the place), 2 usage error.");
+
+  std::string input, output;
+  int frames = 0;
+  Overrides overrides;
+
+  CLI::App* render = app.add_subcommand("render", "Render a scene file or a mesh file to a PNG");
+  render->add_option("input", input, "A scene (.json) or a mesh file (.obj .ply .stl .gltf .glb ...)")
+      ->required();
+  render->add_option("-o,--output", output, "The PNG to write (written atomically; required unless --benchmark)");
+  render->add_option("--benchmark", frames, "Render N frames after loading and print timings as one JSON line")
+      ->check(CLI::Range(1, 1000000));
+  addOverrideOptions(*render, overrides);
+  render->footer(
+      "A mesh file gets a camera framing its bounding box from +Z, a three-point light rig and the file's own\n"
+      "materials (else a grey plastic). Options override the scene's image and render keys, and also the\n"
+      "objects' own shading/lighting/normals keys.\n"
+      "Examples:\n"
+      "  phong render scene.json -o out.png\n"
+      "  phong render scene.json -o flat.png --shading flat\n"
+      "  phong render model.glb -o model.png --width 1920 --height 1080 --cull none\n"
+      "  phong render scene.json --benchmark 50    # prints {\"frames\":50,\"median_ms\":...}");
+
+  CLI::App* demo = app.add_subcommand("demo", "Render the built-in demo scene (needs no file)");
+  std::string demoOutput = "out/demo.png";
+  demo->add_option("-o,--output", demoOutput, "The PNG to write")->capture_default_str();
+  Overrides demoOverrides;
+  addOverrideOptions(*demo, demoOverrides);
+  demo->footer("Example:\n  phong demo -o out/demo.png --shading gouraud");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*render) {
+      if (output.empty() && frames == 0) {
+        std::fprintf(stderr, "phong render: -o OUT.png is required (or --benchmark N)\n");
+        return 2;
+      }
+      phong::Scene scene = phong::loadSceneOrMesh(input);
+      applyOverrides(overrides, scene);
+      return renderAndWrite(scene, output, frames);
+    }
+    if (*demo) {
+      phong::Scene scene = phong::demoScene();
+      applyOverrides(demoOverrides, scene);
+      return renderAndWrite(scene, demoOutput, 0);
+    }
+  } catch (const phong::Error& e) {
+    std::fprintf(stderr, "phong: error: %s\n", e.what());
+    return e.code() == phong::ErrorCode::Usage ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "phong: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,105 @@
+// PNG output and input through stb_image_write / stb_image (include/phong/image.h).
+//
+// Output is atomic: encode to memory, write a temporary file in the destination's folder, flush it to the
+// disk, then rename it over the destination (rename(2) is atomic within a file system). Whatever fails,
+// the destination is either the complete new image or untouched.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include "phong/error.h"
+#include "phong/image.h"
+
+namespace phong {
+
+namespace {
+
+void appendBytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<unsigned char>*>(context);
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  out->insert(out->end(), bytes, bytes + size);
+}
+
+std::string errnoText() { return std::strerror(errno); }
+
+}  // namespace
+
+void writePng(const std::string& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
+    throw Error(ErrorCode::Output, path, "", "internal: image has no pixels or a wrong buffer size");
+
+  std::vector<unsigned char> png;
+  if (!stbi_write_png_to_func(appendBytes, &png, image.width, image.height, 3, image.rgb.data(),
+                              image.width * 3))
+    throw Error(ErrorCode::Output, path, "", "PNG encoding failed");
+
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) throw Error(ErrorCode::Output, path, "", "is a directory");
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(folder, ec))
+    throw Error(ErrorCode::Output, path, "", "the folder " + folder.string() + " does not exist");
+
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp-XXXXXX";
+  std::string tmpl = (folder / name).string();
+  const int fd = mkstemp(tmpl.data());
+  if (fd < 0) throw Error(ErrorCode::Output, path, "", "cannot create a temporary file: " + errnoText());
+
+  auto fail = [&](const std::string& what) {
+    const std::string reason = what + ": " + errnoText();
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    throw Error(ErrorCode::Output, path, "", reason);
+  };
+  std::size_t written = 0;
+  while (written < png.size()) {
+    const ssize_t n = ::write(fd, png.data() + written, png.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail("write failed");
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  // The default mkstemp mode is 0600; an image is an ordinary file (0666 minus the umask).
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  if (::fchmod(fd, 0666 & ~mask) != 0) fail("chmod failed");
+  if (::fsync(fd) != 0) fail("fsync failed");
+  if (::close(fd) != 0) {
+    ::unlink(tmpl.c_str());
+    throw Error(ErrorCode::Output, path, "", "close failed: " + errnoText());
+  }
+  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+    const std::string reason = errnoText();
+    ::unlink(tmpl.c_str());
+    throw Error(ErrorCode::Output, path, "", "cannot rename the temporary file into place: " + reason);
+  }
+}
+
+Image readPng(const std::string& path) {
+  int w = 0, h = 0, channels = 0;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
+  if (!data) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error(ErrorCode::FileNotFound, path, "", "no such file");
+    throw Error(ErrorCode::FileUnreadable, path, "", std::string("not a readable image: ") + stbi_failure_reason());
+  }
+  Image image;
+  image.resize(w, h);
+  std::memcpy(image.rgb.data(), data, image.rgb.size());
+  stbi_image_free(data);
+  return image;
+}
+
+}  // namespace phong

@@ -1,0 +1,69 @@
+// The perspective divide and the viewport transform: clip space to raster space, snapped to the
+// sub-pixel grid that coverage is decided on.
+//
+// Raster space: x to the right, y DOWN (row 0 is the top row of the image), pixel (x, y) covers
+// [x, x+1) × [y, y+1) and its centre is (x + 0.5, y + 0.5). Window depth is OpenGL's: NDC z in [−1, 1]
+// mapped to [0, 1]. Positions are snapped to 1/256 pixel (8 sub-pixel bits, as Mesa llvmpipe), and coverage
+// and facing are decided on the snapped integers only, so they are exact and identical wherever they are
+// computed.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "pipeline/vertex_stage.h"
+
+namespace phong::pipeline {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixelScale = 1 << kSubpixelBits;  // 256 steps per pixel
+inline constexpr std::int64_t kHalfPixel = kSubpixelScale / 2;
+
+// The guard band (clip.h) for an image of this size: window coordinates stay within ±2^20 pixels, so
+// differences of snapped coordinates fit 30 bits and their products (edge functions) 61 bits of an int64.
+inline float guardBandFor(int width, int height) {
+  const int larger = width > height ? width : height;
+  return static_cast<float>((1 << 20) / (larger > 0 ? larger : 1));
+}
+
+struct ScreenVertex {
+  std::int64_t X, Y;  // raster space, fixed point: units of 1/256 pixel
+  float x, y;         // raster space, pixels (X/256, Y/256: the snapped position as floats)
+  float z;            // window depth in [0, 1]
+  float invW;         // 1/w_clip, for perspective-correct interpolation
+  Varyings v;
+};
+
+inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
+  ScreenVertex s;
+  s.invW = 1.0f / c.pClip.w;
+  const float xNdc = c.pClip.x * s.invW, yNdc = c.pClip.y * s.invW, zNdc = c.pClip.z * s.invW;
+  const double xRaster = (static_cast<double>(xNdc) + 1.0) * 0.5 * width;
+  const double yRaster = (1.0 - static_cast<double>(yNdc)) * 0.5 * height;  // flip: row 0 is the top
+  s.X = std::llround(xRaster * kSubpixelScale);
+  s.Y = std::llround(yRaster * kSubpixelScale);
+  s.x = static_cast<float>(static_cast<double>(s.X) / kSubpixelScale);
+  s.y = static_cast<float>(static_cast<double>(s.Y) / kSubpixelScale);
+  s.z = zNdc * 0.5f + 0.5f;
+  s.v = c.v;
+  return s;
+}
+
+// Twice the signed area of the snapped triangle in raster space (y down): negative for triangles that are
+// counter-clockwise in OpenGL's window space (y up), i.e. front faces under glFrontFace(GL_CCW).
+inline std::int64_t signedArea2(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
+  return (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
+}
+
+// The facing of a whole triangle from its clip-space vertices, before clipping: the sign of
+// det[x y w] (Olano and Greer 1997, "Triangle scan conversion using 2D homogeneous coordinates"), which is
+// the sign of its window-space area wherever it is visible. +1 front (counter-clockwise), −1 back, 0 when
+// degenerate.
+inline int clipSpaceFacing(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
+  const double det = static_cast<double>(a.x) * (static_cast<double>(b.y) * c.w - static_cast<double>(c.y) * b.w) -
+                     static_cast<double>(b.x) * (static_cast<double>(a.y) * c.w - static_cast<double>(c.y) * a.w) +
+                     static_cast<double>(c.x) * (static_cast<double>(a.y) * b.w - static_cast<double>(b.y) * a.w);
+  return det > 0.0 ? 1 : (det < 0.0 ? -1 : 0);
+}
+
+}  // namespace phong::pipeline

@@ -1,0 +1,46 @@
+// Where the reflection model is evaluated: the one function the three shading modes call.
+//
+// flat:    once per triangle, at its centroid, with its geometric normal;
+// gouraud: once per vertex, with the vertex normal; the clamped colours are interpolated;
+// phong:   once per pixel, with the interpolated normal renormalised and the interpolated position.
+// All three call shadePoint, which calls lighting::evaluate: the model itself is written only once.
+#pragma once
+
+#include <span>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "phong/lighting.h"
+#include "phong/scene.h"
+
+namespace phong::render {
+
+struct ShadeContext {
+  std::span<const lighting::LightSource> lights;
+  lighting::SurfaceMaterial material;
+  glm::vec3 Ga{0.2f};
+  LightingModel model = LightingModel::Phong;
+  Viewer viewer = Viewer::Local;
+  glm::vec3 eyeWorld{0.0f};
+  glm::vec3 backwardWorld{0.0f, 0.0f, 1.0f};
+};
+
+inline lighting::Vec3<float> toLighting(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+// E: toward the eye (local viewer), or the camera's backward axis (infinite viewer, OpenGL's (0,0,1) in
+// eye coordinates).
+inline glm::vec3 eyeDirection(const ShadeContext& c, const glm::vec3& pWorld) {
+  return c.viewer == Viewer::Local ? glm::normalize(c.eyeWorld - pWorld) : c.backwardWorld;
+}
+
+// The clamped colour at world point P with unit world normal N.
+inline glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld) {
+  const glm::vec3 E = eyeDirection(c, pWorld);
+  const lighting::Reflection<float> r = lighting::evaluate<float>(
+      c.model, c.lights, c.material, c.Ga, toLighting(pWorld), toLighting(nWorld), toLighting(E));
+  const lighting::Vec3<float> I = lighting::clampColor(r.total());
+  return {I.x, I.y, I.z};
+}
+
+}  // namespace phong::render

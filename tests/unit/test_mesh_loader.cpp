@@ -1,0 +1,678 @@
+// Tests of loadMeshFile (src/io/mesh_loader.cpp) on Debian's assimp-testmodels, on tiny OBJ files written
+// into a temporary directory, and on the team's third-party data in ../shared/data (skipped when absent).
+// Expected triangle counts come from small parsers in this file that read the files independently of
+// Assimp, or from /work/shared/data/README.md where a comment says so.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "phong/error.h"
+#include "phong/mesh_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using phong::ErrorCode;
+using phong::MeshFile;
+
+const std::string kModels = PHONG_ASSIMP_MODELS;
+const std::string kShared = PHONG_SHARED_DATA;
+
+// ---- independent readers -------------------------------------------------------------------------------
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Sum of n-2 over `f` records with n >= 3 corners (fan triangulation, as the data README counts).
+std::size_t objTriangles(const std::string& path) {
+  std::istringstream in(readAll(path));
+  std::string line;
+  std::size_t tris = 0;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag, corner;
+    if (!(ls >> tag) || tag != "f") continue;
+    std::size_t n = 0;
+    while (ls >> corner) ++n;
+    if (n >= 3) tris += n - 2;
+  }
+  return tris;
+}
+
+// Kd per material name in a .mtl file.
+std::map<std::string, glm::vec3> mtlDiffuse(const std::string& path) {
+  std::istringstream in(readAll(path));
+  std::string line, current;
+  std::map<std::string, glm::vec3> kd;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    if (!(ls >> tag)) continue;
+    if (tag == "newmtl") ls >> current;
+    if (tag == "Kd") {
+      glm::vec3 c;
+      ls >> c.x >> c.y >> c.z;
+      kd[current] = c;
+    }
+  }
+  return kd;
+}
+
+struct PlyHeader {
+  bool binary = false;
+  std::size_t vertices = 0, faces = 0, vertexBytes = 0;
+  std::size_t dataStart = 0;
+};
+
+// Only the subset the test files use: float vertex properties, then `list uchar int` faces.
+PlyHeader plyHeader(const std::string& data) {
+  PlyHeader h;
+  const std::size_t end = data.find("end_header");
+  std::istringstream in(data.substr(0, end));
+  std::string line, element;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "format") {
+      std::string f;
+      ls >> f;
+      h.binary = f != "ascii";
+    } else if (tag == "element") {
+      std::size_t n;
+      ls >> element >> n;
+      (element == "vertex" ? h.vertices : h.faces) = n;
+    } else if (tag == "property" && element == "vertex") {
+      h.vertexBytes += 4;
+    }
+  }
+  h.dataStart = data.find('\n', end) + 1;
+  return h;
+}
+
+std::size_t plyTriangles(const std::string& path) {
+  const std::string data = readAll(path);
+  const PlyHeader h = plyHeader(data);
+  std::size_t tris = 0;
+  if (!h.binary) {
+    std::istringstream in(data.substr(h.dataStart));
+    std::string line;
+    for (std::size_t v = 0; v < h.vertices; ++v) std::getline(in, line);
+    for (std::size_t f = 0; f < h.faces; ++f) {
+      std::size_t n = 0;
+      in >> n;
+      std::getline(in, line);
+      if (n >= 3) tris += n - 2;
+    }
+    return tris;
+  }
+  std::size_t at = h.dataStart + h.vertices * h.vertexBytes;
+  for (std::size_t f = 0; f < h.faces; ++f) {
+    const auto n = static_cast<unsigned char>(data.at(at));
+    at += 1 + 4 * std::size_t{n};
+    if (n >= 3) tris += n - 2;
+  }
+  return tris;
+}
+
+std::size_t stlTriangles(const std::string& path) {
+  const std::string data = readAll(path);
+  std::size_t facets = 0;
+  if (data.rfind("solid", 0) == 0 && data.find("facet") != std::string::npos) {
+    for (std::size_t at = data.find("facet normal"); at != std::string::npos; at = data.find("facet normal", at + 1))
+      ++facets;
+    return facets;
+  }
+  std::uint32_t n;
+  std::memcpy(&n, data.data() + 80, 4);  // binary STL: 80-byte header, then the little-endian count
+  return n;
+}
+
+// Triangles of every mesh instance reachable from the default scene's nodes.
+std::size_t gltfTriangles(const nlohmann::json& g) {
+  std::size_t tris = 0;
+  auto visit = [&](auto&& self, int node) -> void {
+    const auto& n = g["nodes"][node];
+    if (n.contains("mesh"))
+      for (const auto& prim : g["meshes"][n["mesh"].get<int>()]["primitives"]) {
+        const int mode = prim.value("mode", 4);
+        const int acc = prim.contains("indices") ? prim["indices"].get<int>() : prim["attributes"]["POSITION"].get<int>();
+        const std::size_t count = g["accessors"][acc]["count"].get<std::size_t>();
+        if (mode == 4) tris += count / 3;
+        if ((mode == 5 || mode == 6) && count >= 3) tris += count - 2;
+      }
+    if (n.contains("children"))
+      for (const auto& c : n["children"]) self(self, c.get<int>());
+  };
+  for (const auto& root : g["scenes"][g.value("scene", 0)]["nodes"]) visit(visit, root.get<int>());
+  return tris;
+}
+
+nlohmann::json gltfJson(const std::string& path) {
+  const std::string data = readAll(path);
+  if (data.rfind("glTF", 0) != 0) return nlohmann::json::parse(data);
+  // GLB: 12-byte header, then the JSON chunk (length, type "JSON", bytes).
+  std::uint32_t length;
+  std::memcpy(&length, data.data() + 12, 4);
+  return nlohmann::json::parse(data.substr(20, length));
+}
+
+std::vector<unsigned char> base64Decode(const std::string& s) {
+  std::vector<unsigned char> out;
+  unsigned bits = 0;
+  int have = 0;
+  for (char c : s) {
+    int v;
+    if (c >= 'A' && c <= 'Z') v = c - 'A';
+    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9') v = c - '0' + 52;
+    else if (c == '+') v = 62;
+    else if (c == '/') v = 63;
+    else continue;
+    bits = (bits << 6) | static_cast<unsigned>(v);
+    have += 6;
+    if (have >= 8) {
+      have -= 8;
+      out.push_back(static_cast<unsigned char>((bits >> have) & 0xFF));
+    }
+  }
+  return out;
+}
+
+// ---- helpers ---------------------------------------------------------------------------------------------
+
+std::size_t triangles(const MeshFile& f) {
+  std::size_t n = 0;
+  for (const auto& m : f.meshes) n += m.triangleCount();
+  return n;
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("phong_mesh_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string write(const std::string& name, const std::string& content) const {
+    const std::string p = (path_ / name).string();
+    std::ofstream(p, std::ios::binary) << content;
+    return p;
+  }
+  std::string path() const { return path_.string(); }
+
+ private:
+  fs::path path_;
+};
+
+bool exists(const std::string& p) { return fs::exists(p); }
+
+#define REQUIRE_FILE(p)                                                    \
+  do {                                                                     \
+    if (!exists(p)) GTEST_SKIP() << "test data not present: " << (p);      \
+  } while (0)
+
+// Expects loadMeshFile(path) to throw phong::Error with `code`, naming the path in what().
+void expectError(const std::string& path, ErrorCode code, const std::string& messagePart = "") {
+  try {
+    phong::loadMeshFile(path);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const phong::Error& e) {
+    EXPECT_EQ(e.code(), code) << e.what();
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    if (!messagePart.empty()) EXPECT_NE(std::string(e.what()).find(messagePart), std::string::npos) << e.what();
+  }
+}
+
+void expectUnitNormals(const MeshFile& f) {
+  for (const auto& m : f.meshes) {
+    ASSERT_TRUE(m.hasNormals());
+    for (const auto& n : m.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+  }
+}
+
+void expectValidIndices(const MeshFile& f) {
+  for (const auto& m : f.meshes) {
+    ASSERT_EQ(m.indices.size() % 3, 0u);
+    for (auto i : m.indices) ASSERT_LT(i, m.positions.size());
+    EXPECT_TRUE(m.materialIndex >= -1 && m.materialIndex < static_cast<int>(f.materials.size()));
+  }
+}
+
+// ---- Assimp's test models ---------------------------------------------------------------------------------
+
+TEST(MeshLoader, AssimpObjBox) {
+  const std::string p = kModels + "/OBJ/box.obj";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(objTriangles(p), 12u);  // 6 quads
+  EXPECT_EQ(triangles(f), objTriangles(p));
+  EXPECT_EQ(f.stats.trianglesLoaded, 12u);
+  EXPECT_EQ(f.stats.degenerateDropped, 0u);
+  expectValidIndices(f);
+  for (const auto& m : f.meshes) EXPECT_FALSE(m.hasNormals());
+}
+
+TEST(MeshLoader, AssimpPlyAscii) {
+  const std::string p = kModels + "/PLY/cube.ply";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), plyTriangles(p));
+  EXPECT_EQ(f.stats.trianglesLoaded, 12u);
+  expectValidIndices(f);
+}
+
+TEST(MeshLoader, AssimpPlyBinary) {
+  const std::string p = kModels + "/PLY/cube_binary.ply";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(plyTriangles(p), 12u);
+  EXPECT_EQ(triangles(f), 12u);
+  expectValidIndices(f);
+}
+
+TEST(MeshLoader, AssimpStlAscii) {
+  const std::string p = kModels + "/STL/triangle.stl";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(stlTriangles(p), 1u);
+  EXPECT_EQ(triangles(f), 1u);
+}
+
+TEST(MeshLoader, AssimpStlBinaryWithDegenerates) {
+  const std::string p = kModels + "/STL/Spider_binary.stl";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  // Every facet is either loaded or dropped as degenerate (the README lists 56 zero-normal facets).
+  EXPECT_EQ(stlTriangles(p), 1368u);
+  EXPECT_EQ(f.stats.trianglesLoaded + f.stats.degenerateDropped, 1368u);
+  EXPECT_EQ(f.stats.trianglesLoaded, triangles(f));
+  EXPECT_GT(f.stats.degenerateDropped, 0u);
+  EXPECT_LE(f.stats.degenerateDropped, 56u);
+  expectValidIndices(f);
+}
+
+TEST(MeshLoader, AssimpGltfSeparateBin) {
+  const std::string p = kModels + "/glTF2/BoxTextured-glTF/BoxTextured.gltf";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(gltfTriangles(gltfJson(p)), 12u);
+  EXPECT_EQ(triangles(f), 12u);
+  expectUnitNormals(f);
+  expectValidIndices(f);
+}
+
+TEST(MeshLoader, AssimpGlb) {
+  const std::string p = kModels + "/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(gltfTriangles(gltfJson(p)), 12u);
+  EXPECT_EQ(triangles(f), 12u);
+  expectUnitNormals(f);
+}
+
+TEST(MeshLoader, AssimpGlbNodeHierarchy) {
+  const std::string p = kModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  // Every triangle of every node instance is either loaded or dropped (the README: 10 413 with repeated
+  // indices and 6 zero-area ones in this CAD export).
+  const std::size_t expected = gltfTriangles(gltfJson(p));
+  EXPECT_EQ(expected, 75730u);
+  EXPECT_EQ(f.stats.trianglesLoaded + f.stats.degenerateDropped, expected);
+  EXPECT_EQ(f.stats.trianglesLoaded, triangles(f));
+  EXPECT_EQ(f.stats.degenerateDropped, 10413u + 6u);
+  EXPECT_EQ(f.stats.nonTriangleSkipped, 0u);
+  EXPECT_GT(f.meshes.size(), 1u);
+  expectValidIndices(f);
+}
+
+TEST(MeshLoader, AssimpObjPointsAndLinesSkipped) {
+  const std::string p = kModels + "/OBJ/testmixed.obj";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 12u);  // 6 `f` quads
+  // 6 `p` records of 4 points each, and 6 `l` polylines of 4 points (3 segments each).
+  EXPECT_EQ(f.stats.nonTriangleSkipped, 6u * 4u + 6u * 3u);
+}
+
+TEST(MeshLoader, AssimpObjWithMtl) {
+  const std::string p = kModels + "/OBJ/spider.obj";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(f.stats.trianglesLoaded + f.stats.degenerateDropped, objTriangles(p));
+  const auto kd = mtlDiffuse(kModels + "/OBJ/spider.mtl");
+  ASSERT_EQ(kd.size(), 5u);
+  std::size_t matched = 0;
+  for (const auto& m : f.materials) {
+    auto it = kd.find(m.name);
+    if (it == kd.end()) continue;
+    ++matched;
+    EXPECT_FLOAT_EQ(m.diffuse.x, it->second.x) << m.name;
+    EXPECT_FLOAT_EQ(m.diffuse.y, it->second.y) << m.name;
+    EXPECT_FLOAT_EQ(m.diffuse.z, it->second.z) << m.name;
+    EXPECT_FLOAT_EQ(m.ambient.x, 0.2f) << m.name;  // every material of spider.mtl has Ka 0.2
+  }
+  EXPECT_EQ(matched, 5u);
+  for (const auto& m : f.meshes) EXPECT_GE(m.materialIndex, 0);
+  expectValidIndices(f);
+  expectUnitNormals(f);
+}
+
+// ---- tiny OBJ files ----------------------------------------------------------------------------------------
+
+TEST(MeshLoader, ObjQuadsAndNgonsTriangulated) {
+  TempDir dir;
+  const std::string p = dir.write("ngons.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"      // a square
+                                  "v 3 0 0\nv 4 0 0\nv 4.5 1 0\nv 3.5 2 0\nv 2.5 1 0\n"  // a convex pentagon
+                                  "v 6 0 0\nv 7 0 0\nv 7.5 1 0\nv 7 2 0\nv 6 2 0\nv 5.5 1 0\n"  // a hexagon
+                                  "f 1 2 3 4\nf 5 6 7 8 9\nf 10 11 12 13 14 15\n");
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 2u + 3u + 4u);
+  EXPECT_EQ(f.stats.degenerateDropped, 0u);
+  // Triangulation keeps the winding: every triangle faces +Z like its polygon.
+  for (const auto& m : f.meshes)
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+      const auto& P = m.positions;
+      const auto* i = &m.indices[3 * t];
+      EXPECT_GT(glm::cross(P[i[1]] - P[i[0]], P[i[2]] - P[i[0]]).z, 0.0f);
+    }
+}
+
+TEST(MeshLoader, ObjNegativeIndicesAndCrlf) {
+  TempDir dir;
+  const std::string p = dir.write("neg.obj",
+                                  "# relative indices\r\n"
+                                  "v 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0\r\n"
+                                  "f -4 -3 -2 -1\r\n"
+                                  "v 0 0 1\r\nv 1 0 1\r\nv 1 1 1\r\n"
+                                  "f -3 -2 -1\r\n");
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 3u);
+  std::set<float> zs;
+  for (const auto& m : f.meshes)
+    for (auto i : m.indices) zs.insert(m.positions[i].z);
+  EXPECT_EQ(zs, (std::set<float>{0.0f, 1.0f}));  // the second face uses the second block of vertices
+}
+
+TEST(MeshLoader, ObjDegenerateTriangleDroppedAndCounted) {
+  TempDir dir;
+  const std::string p = dir.write("degenerate.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\n"
+                                  "f 1 2 3\n"   // fine
+                                  "f 1 2 4\n"   // collinear: zero area
+                                  "f 1 1 3\n");  // repeated index
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 1u);
+  EXPECT_EQ(f.stats.trianglesLoaded, 1u);
+  EXPECT_EQ(f.stats.degenerateDropped, 2u);
+  // The vertex only the dropped triangle used is gone too.
+  for (const auto& m : f.meshes) EXPECT_EQ(m.positions.size(), 3u);
+}
+
+TEST(MeshLoader, ObjNormalsMissing) {
+  TempDir dir;
+  const std::string p = dir.write("plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const MeshFile f = phong::loadMeshFile(p);
+  ASSERT_EQ(f.meshes.size(), 1u);
+  EXPECT_FALSE(f.meshes[0].hasNormals());
+  EXPECT_TRUE(f.meshes[0].normals.empty());
+}
+
+TEST(MeshLoader, ObjNormalsKeptAndUnit) {
+  TempDir dir;
+  // Deliberately not the face's normal and not unit length: the file's direction is kept, renormalised.
+  const std::string p = dir.write("normals.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                  "vn 0 0 2\nvn 0 3 4\nvn 1 0 0\n"
+                                  "f 1//1 2//2 3//3\n");
+  const MeshFile f = phong::loadMeshFile(p);
+  ASSERT_EQ(f.meshes.size(), 1u);
+  const auto& m = f.meshes[0];
+  ASSERT_TRUE(m.hasNormals());
+  std::map<std::tuple<float, float, float>, glm::vec3> byPosition;
+  for (std::size_t v = 0; v < m.positions.size(); ++v)
+    byPosition[{m.positions[v].x, m.positions[v].y, m.positions[v].z}] = m.normals[v];
+  auto near = [](glm::vec3 a, glm::vec3 b) { return glm::distance(a, b) < 1e-6f; };
+  EXPECT_TRUE(near(byPosition.at({0, 0, 0}), {0, 0, 1}));
+  EXPECT_TRUE(near(byPosition.at({1, 0, 0}), {0, 0.6f, 0.8f}));
+  EXPECT_TRUE(near(byPosition.at({0, 1, 0}), {1, 0, 0}));
+}
+
+TEST(MeshLoader, ObjMaterialsExact) {
+  TempDir dir;
+  dir.write("m.mtl",
+            "newmtl first\nKa 0.1 0.2 0.3\nKd 0.4 0.5 0.6\nKs 0.7 0.8 0.9\nNs 42\nKe 1 2 3\n"
+            "newmtl second\nKa 0 0 0\nKd 0.25 0.5 0.75\nKs 0 0 0\nNs 7\n");
+  const std::string p = dir.write("m.obj",
+                                  "mtllib m.mtl\n"
+                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                  "usemtl second\nf 1 2 3\n"
+                                  "usemtl first\nf 2 4 3\n");
+  const MeshFile f = phong::loadMeshFile(p);
+  std::map<std::string, const phong::Material*> byName;
+  for (const auto& m : f.materials) byName[m.name] = &m;
+  ASSERT_TRUE(byName.count("first"));
+  ASSERT_TRUE(byName.count("second"));
+  const phong::Material& a = *byName["first"];
+  EXPECT_EQ(a.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_EQ(a.diffuse, glm::vec3(0.4f, 0.5f, 0.6f));
+  EXPECT_EQ(a.specular, glm::vec3(0.7f, 0.8f, 0.9f));
+  EXPECT_EQ(a.emission, glm::vec3(1.0f, 2.0f, 3.0f));
+  EXPECT_EQ(a.shininess, 42.0f);
+  EXPECT_EQ(byName["second"]->diffuse, glm::vec3(0.25f, 0.5f, 0.75f));
+  EXPECT_EQ(byName["second"]->shininess, 7.0f);
+  // Each mesh's materialIndex points at the material its `usemtl` named.
+  ASSERT_EQ(f.meshes.size(), 2u);
+  for (const auto& m : f.meshes) {
+    ASSERT_GE(m.materialIndex, 0);
+    const auto& mat = f.materials[static_cast<std::size_t>(m.materialIndex)];
+    // Only triangle (2,4,3) has the vertex (1,1,0).
+    bool hasCorner = false;
+    for (const auto& p : m.positions) hasCorner |= p == glm::vec3(1, 1, 0);
+    EXPECT_EQ(mat.name, hasCorner ? "first" : "second");
+  }
+}
+
+// ---- errors --------------------------------------------------------------------------------------------------
+
+TEST(MeshLoader, ErrorMissingFile) {
+  TempDir dir;
+  expectError(dir.path() + "/does_not_exist.obj", ErrorCode::FileNotFound);
+}
+
+TEST(MeshLoader, ErrorDirectory) {
+  TempDir dir;
+  fs::create_directories(dir.path() + "/sub.obj");
+  expectError(dir.path() + "/sub.obj", ErrorCode::FileUnreadable);
+}
+
+TEST(MeshLoader, ErrorUnreadable) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root: file permissions do not stop reads";
+  TempDir dir;
+  const std::string p = dir.write("locked.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  fs::permissions(p, fs::perms::none);
+  expectError(p, ErrorCode::FileUnreadable);
+}
+
+TEST(MeshLoader, ErrorEmptyFile) {
+  TempDir dir;
+  expectError(dir.write("empty.obj", ""), ErrorCode::MeshLoad, "empty file");
+  expectError(dir.write("empty.ply", ""), ErrorCode::MeshLoad, "empty file");
+}
+
+TEST(MeshLoader, ErrorGarbage) {
+  TempDir dir;
+  expectError(dir.write("garbage.obj", "this is not a mesh file at all\nnor is this line\n"), ErrorCode::MeshLoad);
+  expectError(dir.write("garbage.xyzzy", "\x01\x02\x03 binary junk \xff\xfe"), ErrorCode::MeshLoad);
+  expectError(dir.write("garbage.stl", "solid x\nendsolid x\n"), ErrorCode::MeshLoad);
+}
+
+TEST(MeshLoader, ErrorNoTriangles) {
+  TempDir dir;
+  expectError(dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\nl 1 2\n"), ErrorCode::MeshLoad);
+  expectError(dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"), ErrorCode::MeshLoad, "no triangles");
+}
+
+TEST(MeshLoader, ErrorGzip) {
+  TempDir dir;
+  expectError(dir.write("mesh.ply.gz", std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00", 8)), ErrorCode::MeshLoad, "gzip");
+  // Recognised by content as well as by name.
+  expectError(dir.write("disguised.ply", std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00", 8)), ErrorCode::MeshLoad, "gzip");
+}
+
+TEST(MeshLoader, ErrorAssimpMessage) {
+  const std::string p = kShared + "/meshes/06_nasty/obj/assimp_malformed_out_of_range.obj";
+  REQUIRE_FILE(p);
+  expectError(p, ErrorCode::MeshLoad, "Invalid face index");  // Assimp's own words (the data README)
+}
+
+// ---- the team's shared data ------------------------------------------------------------------------------
+
+TEST(MeshLoader, SharedBoxGltfRootRotation) {
+  const std::string p = kShared + "/meshes/01_tiny/Box.gltf";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 12u);
+  ASSERT_EQ(f.meshes.size(), 1u);
+  const auto& m = f.meshes[0];
+  expectUnitNormals(f);
+
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  for (const auto& q : m.positions) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  EXPECT_EQ(lo, glm::vec3(-0.5f));
+  EXPECT_EQ(hi, glm::vec3(0.5f));
+
+  // A cube's box is the same after any quarter turn, so check the rotation per vertex against the raw
+  // buffer: the root matrix maps (x, y, z) to (x, z, -y), for positions and normals alike.
+  const nlohmann::json g = gltfJson(p);
+  const std::string uri = g["buffers"][0]["uri"].get<std::string>();
+  const auto bytes = base64Decode(uri.substr(uri.find(',') + 1));
+  auto attribute = [&](int accessor) {
+    const auto& a = g["accessors"][accessor];
+    const auto& view = g["bufferViews"][a["bufferView"].get<int>()];
+    const std::size_t stride = view.value("byteStride", 12);
+    const std::size_t base = view.value("byteOffset", 0) + a.value("byteOffset", 0);
+    std::vector<glm::vec3> out(a["count"].get<std::size_t>());
+    for (std::size_t i = 0; i < out.size(); ++i) std::memcpy(&out[i], bytes.data() + base + i * stride, 12);
+    return out;
+  };
+  const auto& attrs = g["meshes"][0]["primitives"][0]["attributes"];
+  const auto rawP = attribute(attrs["POSITION"].get<int>());
+  const auto rawN = attribute(attrs["NORMAL"].get<int>());
+  auto rotate = [](glm::vec3 v) { return glm::vec3(v.x, v.z, -v.y); };
+  std::set<std::tuple<float, float, float, float, float, float>> want, got;
+  for (std::size_t i = 0; i < rawP.size(); ++i) {
+    const glm::vec3 q = rotate(rawP[i]), n = rotate(rawN[i]);
+    want.insert({q.x + 0.0f, q.y + 0.0f, q.z + 0.0f, std::round(n.x), std::round(n.y), std::round(n.z)});
+  }
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const glm::vec3 q = m.positions[i], n = m.normals[i];
+    got.insert({q.x + 0.0f, q.y + 0.0f, q.z + 0.0f, std::round(n.x), std::round(n.y), std::round(n.z)});
+    EXPECT_NEAR(glm::dot(q, n), 0.5f, 1e-5f);  // every normal points out of its own face
+  }
+  EXPECT_EQ(got, want);
+
+  // glTF material: base colour as diffuse, OpenGL's ambient, no specular.
+  ASSERT_GE(m.materialIndex, 0);
+  const auto& mat = f.materials[static_cast<std::size_t>(m.materialIndex)];
+  EXPECT_NEAR(mat.diffuse.x, 0.8f, 1e-6f);
+  EXPECT_EQ(mat.diffuse.y, 0.0f);
+  EXPECT_EQ(mat.diffuse.z, 0.0f);
+  EXPECT_EQ(mat.ambient, glm::vec3(0.2f));
+  EXPECT_EQ(mat.specular, glm::vec3(0.0f));
+}
+
+TEST(MeshLoader, SharedTinyObjCubeMaterials) {
+  const std::string p = kShared + "/meshes/01_tiny/cube_tinyobj/cube.obj";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 12u);
+  EXPECT_EQ(objTriangles(p), 12u);
+  std::map<std::string, std::size_t> trianglesPerMaterial;
+  for (const auto& m : f.meshes) {
+    ASSERT_GE(m.materialIndex, 0);
+    const auto& mat = f.materials[static_cast<std::size_t>(m.materialIndex)];
+    trianglesPerMaterial[mat.name] += m.triangleCount();
+    if (mat.name == "white") EXPECT_EQ(mat.diffuse, glm::vec3(1, 1, 1));
+    if (mat.name == "red") EXPECT_EQ(mat.diffuse, glm::vec3(1, 0, 0));
+    if (mat.name == "green") EXPECT_EQ(mat.diffuse, glm::vec3(0, 1, 0));
+  }
+  // 4 white faces (the "back" face inherits white), 1 red, 1 green.
+  EXPECT_EQ(trianglesPerMaterial, (std::map<std::string, std::size_t>{{"white", 8}, {"red", 2}, {"green", 2}}));
+}
+
+TEST(MeshLoader, SharedStanfordBunny) {
+  const std::string p = kShared + "/meshes/03_medium/stanford-bunny.obj";
+  REQUIRE_FILE(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const MeshFile f = phong::loadMeshFile(p);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "[ timing   ] loadMeshFile(stanford-bunny.obj): " << ms << " ms\n";
+  EXPECT_EQ(triangles(f), 69451u);  // the data README's count; objTriangles agrees
+  EXPECT_EQ(objTriangles(p), 69451u);
+  EXPECT_EQ(f.stats.degenerateDropped, 0u);
+  for (const auto& m : f.meshes) EXPECT_FALSE(m.hasNormals());
+  expectValidIndices(f);
+}
+
+TEST(MeshLoader, SharedSuzanne) {
+  const std::string p = kShared + "/meshes/02_small/suzanne.obj";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 968u);  // 468 quads + 32 triangles (README); objTriangles agrees
+  EXPECT_EQ(objTriangles(p), 968u);
+  expectUnitNormals(f);
+}
+
+TEST(MeshLoader, SharedCornellBoxCrlfNegativeIndices) {
+  const std::string p = kShared + "/meshes/05_scenes/CornellBox_McGuire/CornellBox-Original.obj";
+  REQUIRE_FILE(p);
+  ASSERT_NE(readAll(p).find("\r\n"), std::string::npos);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), 36u);  // 18 quads (README)
+  EXPECT_EQ(objTriangles(p), 36u);
+  expectValidIndices(f);
+  std::map<std::string, const phong::Material*> byName;
+  for (const auto& m : f.materials) byName[m.name] = &m;
+  ASSERT_TRUE(byName.count("light"));
+  EXPECT_EQ(byName["light"]->emission, glm::vec3(17, 12, 4));
+  ASSERT_TRUE(byName.count("leftWall"));
+  EXPECT_EQ(byName["leftWall"]->diffuse, glm::vec3(1.0f, 0.065f, 0.05f));
+  // The scene is 2 units across (McGuire's boxes are about [-1,1] wide, 0..2 high).
+  glm::vec3 lo(1e9f), hi(-1e9f);
+  for (const auto& m : f.meshes)
+    for (const auto& q : m.positions) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  EXPECT_NEAR(hi.y - lo.y, 2.0f, 0.1f);
+}
+
+}  // namespace
