@@ -248,7 +248,9 @@ void expectError(const std::string& path, ErrorCode code, const std::string& mes
     EXPECT_EQ(e.code(), code) << e.what();
     EXPECT_EQ(e.file(), path);
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    if (!messagePart.empty()) EXPECT_NE(std::string(e.what()).find(messagePart), std::string::npos) << e.what();
+    if (!messagePart.empty()) {
+      EXPECT_NE(std::string(e.what()).find(messagePart), std::string::npos) << e.what();
+    }
   }
 }
 
@@ -623,9 +625,15 @@ TEST(MeshLoader, SharedTinyObjCubeMaterials) {
     ASSERT_GE(m.materialIndex, 0);
     const auto& mat = f.materials[static_cast<std::size_t>(m.materialIndex)];
     trianglesPerMaterial[mat.name] += m.triangleCount();
-    if (mat.name == "white") EXPECT_EQ(mat.diffuse, glm::vec3(1, 1, 1));
-    if (mat.name == "red") EXPECT_EQ(mat.diffuse, glm::vec3(1, 0, 0));
-    if (mat.name == "green") EXPECT_EQ(mat.diffuse, glm::vec3(0, 1, 0));
+    if (mat.name == "white") {
+      EXPECT_EQ(mat.diffuse, glm::vec3(1, 1, 1));
+    }
+    if (mat.name == "red") {
+      EXPECT_EQ(mat.diffuse, glm::vec3(1, 0, 0));
+    }
+    if (mat.name == "green") {
+      EXPECT_EQ(mat.diffuse, glm::vec3(0, 1, 0));
+    }
   }
   // 4 white faces (the "back" face inherits white), 1 red, 1 green.
   EXPECT_EQ(trianglesPerMaterial, (std::map<std::string, std::size_t>{{"white", 8}, {"red", 2}, {"green", 2}}));

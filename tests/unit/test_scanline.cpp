@@ -202,7 +202,7 @@ TEST(Scanline, WatertightFan) {
 TEST(Scanline, HugeTriangleStaysInsideTheImage) {
   const int w = 16, h = 9;
   CoverageSink sink(w, h);
-  raster::rasterizeScanline(at(-1e5, -1e5), at(1e5, -1e5), at(-1e5, 1e5), Interpolation::Perspective, w, h, sink);
+  raster::rasterizeScanline(at(-1e5, -1e5), at(3e5, -1e5), at(-1e5, 3e5), Interpolation::Perspective, w, h, sink);
   for (int c : sink.count) EXPECT_EQ(c, 1);
 }
 
