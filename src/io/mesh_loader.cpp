@@ -187,19 +187,17 @@ struct Walker {
       const aiVector3D& p = am.mVertices[v];
       mesh.positions[v] = glm::vec3(world * glm::vec4(p.x, p.y, p.z, 1.0f));
     }
+    std::vector<std::uint32_t> badNormals;
     if (am.HasNormals()) {
       mesh.normals.resize(am.mNumVertices);
       for (unsigned v = 0; v < am.mNumVertices; ++v) {
         const aiVector3D& n = am.mNormals[v];
         const glm::vec3 t = normalMatrix * glm::vec3(n.x, n.y, n.z);
         const float len = glm::length(t);
-        // A zero or non-finite normal has no direction to keep; the file's normals are then unusable as a
-        // set and the mesh goes without, so the renderer generates all of them consistently.
-        if (!(len > 0.0f) || !std::isfinite(len)) {
-          mesh.normals.clear();
-          break;
-        }
-        mesh.normals[v] = t / len;
+        if (len > 0.0f && std::isfinite(len))
+          mesh.normals[v] = t / len;
+        else
+          badNormals.push_back(v);
       }
     }
     // A mirroring transform turns counter-clockwise into clockwise; swap two corners to keep front faces.
@@ -208,6 +206,12 @@ struct Walker {
 
     out.stats.degenerateDropped += dropDegenerateTriangles(mesh);
     if (mesh.indices.empty()) return;
+    if (!badNormals.empty()) {
+      // A zero or non-finite normal in the file has no direction to keep: only those few get a generated
+      // normal (after the degenerate faces are gone, so they cannot vote), the file's others stay.
+      const std::vector<glm::vec3> generated = generateVertexNormals(mesh, NormalWeighting::Angle);
+      for (std::uint32_t v : badNormals) mesh.normals[v] = generated[v];
+    }
     compactVertices(mesh);
     out.stats.trianglesLoaded += mesh.triangleCount();
     out.meshes.push_back(std::move(mesh));

@@ -2,6 +2,7 @@
 // into a temporary directory, and on the team's third-party data in ../shared/data (skipped when absent).
 // Expected triangle counts come from small parsers in this file that read the files independently of
 // Assimp, or from /work/shared/data/README.md where a comment says so.
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -149,19 +150,29 @@ std::size_t stlTriangles(const std::string& path) {
   return n;
 }
 
-// Triangles of every mesh instance reachable from the default scene's nodes.
-std::size_t gltfTriangles(const nlohmann::json& g) {
+std::size_t gltfMeshTriangles(const nlohmann::json& g, int mesh) {
   std::size_t tris = 0;
+  for (const auto& prim : g["meshes"][mesh]["primitives"]) {
+    const int mode = prim.value("mode", 4);
+    const int acc = prim.contains("indices") ? prim["indices"].get<int>() : prim["attributes"]["POSITION"].get<int>();
+    const std::size_t count = g["accessors"][acc]["count"].get<std::size_t>();
+    if (mode == 4) tris += count / 3;
+    if ((mode == 5 || mode == 6) && count >= 3) tris += count - 2;
+  }
+  return tris;
+}
+
+// Triangles of every mesh instance reachable from the default scene's nodes, or (perInstance false) of
+// every mesh once.
+std::size_t gltfTriangles(const nlohmann::json& g, bool perInstance = true) {
+  std::size_t tris = 0;
+  if (!perInstance) {
+    for (std::size_t m = 0; m < g["meshes"].size(); ++m) tris += gltfMeshTriangles(g, static_cast<int>(m));
+    return tris;
+  }
   auto visit = [&](auto&& self, int node) -> void {
     const auto& n = g["nodes"][node];
-    if (n.contains("mesh"))
-      for (const auto& prim : g["meshes"][n["mesh"].get<int>()]["primitives"]) {
-        const int mode = prim.value("mode", 4);
-        const int acc = prim.contains("indices") ? prim["indices"].get<int>() : prim["attributes"]["POSITION"].get<int>();
-        const std::size_t count = g["accessors"][acc]["count"].get<std::size_t>();
-        if (mode == 4) tris += count / 3;
-        if ((mode == 5 || mode == 6) && count >= 3) tris += count - 2;
-      }
+    if (n.contains("mesh")) tris += gltfMeshTriangles(g, n["mesh"].get<int>());
     if (n.contains("children"))
       for (const auto& c : n["children"]) self(self, c.get<int>());
   };
@@ -345,13 +356,17 @@ TEST(MeshLoader, AssimpGlbNodeHierarchy) {
   const std::string p = kModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
   REQUIRE_FILE(p);
   const MeshFile f = phong::loadMeshFile(p);
-  // Every triangle of every node instance is either loaded or dropped (the README: 10 413 with repeated
-  // indices and 6 zero-area ones in this CAD export).
-  const std::size_t expected = gltfTriangles(gltfJson(p));
-  EXPECT_EQ(expected, 75730u);
+  // The data README counts each primitive once: 75 730 triangles, 10 413 with repeated indices and 6 with
+  // zero area. Several meshes are instanced by more than one node, and every instance is loaded.
+  const nlohmann::json g = gltfJson(p);
+  EXPECT_EQ(gltfTriangles(g, false), 75730u);
+  const std::size_t expected = gltfTriangles(g);
+  EXPECT_EQ(expected, 121496u);
   EXPECT_EQ(f.stats.trianglesLoaded + f.stats.degenerateDropped, expected);
   EXPECT_EQ(f.stats.trianglesLoaded, triangles(f));
-  EXPECT_EQ(f.stats.degenerateDropped, 10413u + 6u);
+  // Per instance, counted by a separate script over the decoded buffer: 11 154 repeated-index triangles
+  // and 6 zero-area ones.
+  EXPECT_EQ(f.stats.degenerateDropped, 11154u + 6u);
   EXPECT_EQ(f.stats.nonTriangleSkipped, 0u);
   EXPECT_GT(f.meshes.size(), 1u);
   expectValidIndices(f);
@@ -470,6 +485,32 @@ TEST(MeshLoader, ObjNormalsKeptAndUnit) {
   EXPECT_TRUE(near(byPosition.at({0, 1, 0}), {1, 0, 0}));
 }
 
+TEST(MeshLoader, ObjZeroNormalRepaired) {
+  TempDir dir;
+  // The file's zero normal has no direction: it gets the generated one (the face's +Z), the others stay.
+  const std::string p = dir.write("zero.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                  "vn 0 0 0\nvn 0 1 0\nvn 1 0 0\n"
+                                  "f 1//1 2//2 3//3\n");
+  const MeshFile f = phong::loadMeshFile(p);
+  ASSERT_EQ(f.meshes.size(), 1u);
+  const auto& m = f.meshes[0];
+  ASSERT_TRUE(m.hasNormals());
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec3 q = m.positions[v];
+    const glm::vec3 want = q == glm::vec3(0, 0, 0) ? glm::vec3(0, 0, 1) : q == glm::vec3(1, 0, 0) ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    EXPECT_LT(glm::distance(m.normals[v], want), 1e-6f) << v;
+  }
+}
+
+TEST(MeshLoader, AssimpGlbBadNormalsRenormalised) {
+  const std::string p = kModels + "/glTF2/BoxBadNormals-glTF-Binary/BoxBadNormals.glb";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  EXPECT_EQ(triangles(f), gltfTriangles(gltfJson(p)));
+  expectUnitNormals(f);
+}
+
 TEST(MeshLoader, ObjMaterialsExact) {
   TempDir dir;
   dir.write("m.mtl",
@@ -524,6 +565,13 @@ TEST(MeshLoader, ErrorUnreadable) {
   const std::string p = dir.write("locked.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   fs::permissions(p, fs::perms::none);
   expectError(p, ErrorCode::FileUnreadable);
+}
+
+TEST(MeshLoader, ErrorNotARegularFile) {
+  TempDir dir;
+  const std::string p = dir.path() + "/pipe.obj";
+  ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+  expectError(p, ErrorCode::FileUnreadable);  // and must not block waiting for a writer
 }
 
 TEST(MeshLoader, ErrorEmptyFile) {
