@@ -47,13 +47,12 @@ TEST(Shading, FlatIsConstantPerTriangle) {
   m.specular = {0.5f, 0.5f, 0.5f};
   m.shininess = 10;
   Light l;
-  l.position = {1.0f, 2.0f, 3.0f};
+  l.position = {0.5f, 0.5f, 10.0f};  // near the eye: every face the camera sees is lit, each differently
   l.linearAttenuation = 0.3f;
   Scene s = sphereScene(Shading::Flat, 4, 2, m, l);  // a 4×2 UV sphere is an octahedron
   s.objects[0].transform.rotateDegrees = {20, 30, 0};
   EXPECT_LE(colours(renderScene(s)).size(), 8u + 1u);
-  // The faces turned toward both the camera and the light differ (unlit ones are all black).
-  EXPECT_GE(colours(renderScene(s)).size(), 3u + 1u);
+  EXPECT_GE(colours(renderScene(s)).size(), 4u + 1u);  // at least four faces face the camera
   s.render.shading = Shading::Phong;
   EXPECT_GT(colours(renderScene(s)).size(), 100u);
 }
