@@ -148,7 +148,7 @@ struct Walker {
   MeshFile& out;
 
   void visit(const aiNode& node, const glm::mat4& parent) {
-    const glm::mat4 world = parent;
+    const glm::mat4 world = parent * toGlm(node.mTransformation);
     for (unsigned k = 0; k < node.mNumMeshes; ++k) {
       const unsigned mi = node.mMeshes[k];
       if (mi < scene.mNumMeshes && scene.mMeshes[mi]) addMesh(*scene.mMeshes[mi], node, world);

@@ -3,7 +3,9 @@
 // material resolution, and the scene for a bare mesh file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -27,6 +29,13 @@ std::optional<Error> errorOf(const std::string& json, const std::string& path = 
     return e;
   }
   return std::nullopt;
+}
+
+// The index of the material called `name`, or -1.
+int materialNamed(const Scene& scene, const std::string& name) {
+  for (std::size_t i = 0; i < scene.materials.size(); ++i)
+    if (scene.materials[i].name == name) return static_cast<int>(i);
+  return -1;
 }
 
 void expectVec3(glm::vec3 actual, glm::vec3 expected) {
@@ -633,7 +642,10 @@ TEST_F(SceneFiles, TheSameMeshFileLoadsOnce) {
   ASSERT_EQ(s.objects.size(), 3u);
   EXPECT_EQ(s.objects[0].parts.at(0).mesh.get(), s.objects[1].parts.at(0).mesh.get());
   EXPECT_EQ(s.objects[0].parts.at(0).mesh.get(), s.objects[2].parts.at(0).mesh.get());
-  EXPECT_EQ(s.materials.size(), 2u);  // the default and the file's one, appended once
+  // The file's materials are appended once, not once per use.
+  EXPECT_EQ(std::count_if(s.materials.begin(), s.materials.end(),
+                          [](const Material& m) { return m.name == "meshes/tri.obj:red"; }),
+            1);
 }
 
 TEST_F(SceneFiles, MaterialResolution) {
@@ -649,13 +661,16 @@ TEST_F(SceneFiles, MaterialResolution) {
       {"mesh": "meshes/bare.obj", "material": "plastic"}
     ]})"));
   // 0 default, 1 plastic, then the mesh file's own.
-  ASSERT_EQ(s.materials.size(), 3u);
-  EXPECT_EQ(s.materials[1].name, "plastic");
-  EXPECT_EQ(s.materials[2].name, "meshes/red.obj:red");
-  expectVec3(s.materials[2].diffuse, {1, 0, 0});
+  EXPECT_EQ(s.materials[0].name, "default");
+  EXPECT_EQ(s.materials.at(1).name, "plastic");
+  const int red = materialNamed(s, "meshes/red.obj:red");
+  ASSERT_GT(red, 1);
+  expectVec3(s.materials[red].ambient, {0.1f, 0, 0});
+  expectVec3(s.materials[red].diffuse, {1, 0, 0});
+  expectVec3(s.materials[red].specular, glm::vec3(0.5f));
 
   ASSERT_EQ(s.objects.size(), 4u);
-  EXPECT_EQ(s.objects[0].parts.at(0).material, 2);  // the file's material
+  EXPECT_EQ(s.objects[0].parts.at(0).material, red);  // the file's material
   EXPECT_EQ(s.objects[1].parts.at(0).material, 1);  // the object's "material" wins
   EXPECT_EQ(s.objects[2].parts.at(0).material, 0);  // neither: the default
   EXPECT_EQ(s.objects[3].parts.at(0).material, 1);
