@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 file(GLOB PHONG_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
 target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(phong_tests PRIVATE phong_lib GTest::gtest_main)
+target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PHONG_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"

@@ -44,7 +44,7 @@ class Error : public std::runtime_error {
   std::string file_, where_, message_;
 };
 
-// "file: where: message" on one line (parts that are empty are left out); this is what()'s text too.
+// "file: where: message" ("file:12:5: message" for a line and column) on one line (parts that are empty are left out); this is what()'s text too.
 std::string formatError(const std::string& file, const std::string& where, const std::string& message);
 
 }  // namespace phong

@@ -20,8 +20,11 @@ const char* errorCodeName(ErrorCode code) {
 }
 
 std::string formatError(const std::string& file, const std::string& where, const std::string& message) {
+  // "scene.json:3:14: ..." for a line and column (the compilers' form), "scene.json: camera.fovy: ..." for
+  // a JSON path.
+  const bool lineColumn = !where.empty() && where[0] >= '0' && where[0] <= '9';
   std::string s;
-  if (!file.empty()) s += file + ": ";
+  if (!file.empty()) s += file + (lineColumn && !where.empty() ? ":" : ": ");
   if (!where.empty()) s += where + ": ";
   s += message;
   // One line, always: a message that quotes user input must not break the line.

@@ -48,7 +48,7 @@ constexpr std::size_t kMaxDepth = 64;  // nesting levels; a scene needs 5
 constexpr int kMaxImageSide = 16384;
 // A hostile file must not be able to exhaust memory with one line: a quad costs about 50 bytes once
 // built (two triangles, one vertex with its normal), so these cap primitives at roughly 0.8 and 1.6 GB.
-constexpr double kMaxPrimitiveQuads = 16'000'000;  // segments × rings, or subdivisions²
+constexpr double kMaxPrimitiveQuads = 16'000'000;          // segments × rings, or subdivisions²
 constexpr double kMaxSceneQuads = 2 * kMaxPrimitiveQuads;  // all distinct primitives together
 
 // ---- text helpers -------------------------------------------------------------------------------------
@@ -63,9 +63,8 @@ std::string num(double v) {
 std::string inQuotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 bool isIdentifier(std::string_view key) {
-  return !key.empty() && std::all_of(key.begin(), key.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-';
-  });
+  return !key.empty() && std::all_of(key.begin(), key.end(),
+                                     [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
 }
 
 // "camera" + "fovy" → "camera.fovy"; a key that is not identifier-like is bracketed: materials["a b"].
@@ -142,11 +141,11 @@ enum class PrimitiveKind { Sphere, Cube, Plane, Torus };
 template <class E>
 struct EnumInfo;
 
-#define PHONG_ENUM_INFO(Type, kindName, ...)                                        \
-  template <>                                                                       \
-  struct EnumInfo<Type> {                                                           \
-    static constexpr std::string_view kind = kindName;                              \
-    static constexpr std::pair<std::string_view, Type> names[] = {__VA_ARGS__};     \
+#define PHONG_ENUM_INFO(Type, kindName, ...)                                    \
+  template <>                                                                   \
+  struct EnumInfo<Type> {                                                       \
+    static constexpr std::string_view kind = kindName;                          \
+    static constexpr std::pair<std::string_view, Type> names[] = {__VA_ARGS__}; \
   }
 
 PHONG_ENUM_INFO(Shading, "shading", {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud},
@@ -241,9 +240,12 @@ std::size_t offsetBeyondDepth(const std::string& text, std::size_t maxDepth) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        inString = false;
     } else if (c == '"') {
       inString = true;
     } else if (c == '{' || c == '[') {
@@ -255,13 +257,15 @@ std::size_t offsetBeyondDepth(const std::string& text, std::size_t maxDepth) {
   return text.size();
 }
 
-// nlohmann's message without its "[json.exception...] parse error at line L, column C: " preamble (we give
-// our own position) and with bytes that are not printable ASCII replaced, since "last read" may quote
-// garbage from a binary file.
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line L, column C: "
+// preamble (we give our own position), and with bytes that are not printable ASCII replaced, since its
+// "last read" may quote garbage from a binary file.
 std::string syntaxMessage(const char* what) {
   std::string s = what;
-  if (const auto column = s.find(", column "); column != std::string::npos)
-    if (const auto colon = s.find(": ", column); colon != std::string::npos) s.erase(0, colon + 2);
+  if (s.rfind("[json.exception.", 0) == 0)
+    if (const auto end = s.find("] "); end != std::string::npos) s.erase(0, end + 2);
+  if (s.rfind("parse error", 0) == 0)
+    if (const auto colon = s.find(": "); colon != std::string::npos) s.erase(0, colon + 2);
   for (char& c : s)
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '?';
   return s;
@@ -269,7 +273,8 @@ std::string syntaxMessage(const char* what) {
 
 Json parseJson(const std::string& text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw Error(ErrorCode::JsonSyntax, file, lineColumn(text, text.size()), "empty file (expected a JSON object)");
+    throw Error(ErrorCode::JsonSyntax, file, lineColumn(text, text.size()),
+                "empty file (expected a JSON object)");
   ParseGuard guard;
   try {
     return Json::parse(text, std::ref(guard));
@@ -290,7 +295,7 @@ Json parseJson(const std::string& text, const std::string& file) {
     if (open != std::string::npos && close > open)
       if (const auto at = text.find(message.substr(open + 1, close - open - 1)); at != std::string::npos)
         where = lineColumn(text, at);
-    throw Error(ErrorCode::JsonSyntax, file, where, "number out of range: " + syntaxMessage(e.what()));
+    throw Error(ErrorCode::JsonSyntax, file, where, syntaxMessage(e.what()));
   } catch (const Json::exception& e) {
     throw Error(ErrorCode::JsonSyntax, file, "", syntaxMessage(e.what()));
   }
@@ -337,13 +342,14 @@ class Reader {
   void read(const Json& j, const std::string& path, glm::vec3& out) const {
     expect(j.is_array(), j, path, "an array of 3 numbers");
     if (j.size() != 3)
-      fail(ErrorCode::JsonType, path, "expected an array of 3 numbers, got " + std::to_string(j.size()) +
-                                          (j.size() == 1 ? " element" : " elements"));
+      fail(ErrorCode::JsonType, path,
+           "expected an array of 3 numbers, got " + std::to_string(j.size()) +
+               (j.size() == 1 ? " element" : " elements"));
     for (std::size_t i = 0; i < 3; ++i) read(j[i], indexPath(path, i), out[static_cast<int>(i)]);
   }
 
   template <class E>
-    requires std::is_enum_v<E>
+  requires std::is_enum_v<E>
   void read(const Json& j, const std::string& path, E& out) const {
     std::string name;
     read(j, path, name);
@@ -356,7 +362,8 @@ class Reader {
       allowed.push_back(n);
     }
     fail(ErrorCode::InvalidValue, path,
-         "unknown " + std::string(EnumInfo<E>::kind) + " " + inQuotes(name) + " (expected " + alternatives(allowed) + ")");
+         "unknown " + std::string(EnumInfo<E>::kind) + " " + inQuotes(name) + " (expected " +
+             alternatives(allowed) + ")");
   }
 
   template <class T>
@@ -413,7 +420,8 @@ class Fields {
 
 // Moves `file`'s meshes into parts and appends its materials to `scene` as "<label>:<name>"; a part whose
 // mesh names no file material gets `fallbackMaterial`.
-std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Scene& scene, int fallbackMaterial) {
+std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Scene& scene,
+                                    int fallbackMaterial) {
   const int base = static_cast<int>(scene.materials.size());
   for (std::size_t i = 0; i < file.materials.size(); ++i) {
     Material m = std::move(file.materials[i]);
@@ -422,7 +430,8 @@ std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Sce
   }
   std::vector<MeshPart> parts;
   for (Mesh& mesh : file.meshes) {
-    const bool hasOwn = mesh.materialIndex >= 0 && mesh.materialIndex < static_cast<int>(file.materials.size());
+    const bool hasOwn =
+        mesh.materialIndex >= 0 && mesh.materialIndex < static_cast<int>(file.materials.size());
     const int material = hasOwn ? base + mesh.materialIndex : fallbackMaterial;
     parts.push_back(MeshPart{std::make_shared<const Mesh>(std::move(mesh)), material});
   }
@@ -431,12 +440,12 @@ std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Sce
 
 // An object as validated in the first pass: everything but its mesh parts.
 struct ObjectSpec {
-  std::string where;                  // "objects[3]"
-  Object object;                      // name, transform and overrides
-  std::string meshPath;               // as written in the file; empty for a primitive
-  std::string primitiveKey;           // equal for equal primitives, which then share one mesh
+  std::string where;         // "objects[3]"
+  Object object;             // name, transform and overrides
+  std::string meshPath;      // as written in the file; empty for a primitive
+  std::string primitiveKey;  // equal for equal primitives, which then share one mesh
   std::function<Mesh()> makePrimitive;
-  std::optional<int> material;        // the object's "material", an index into Scene::materials
+  std::optional<int> material;  // the object's "material", an index into Scene::materials
 };
 
 class SceneParser : public Reader {
@@ -489,7 +498,8 @@ class SceneParser : public Reader {
     f.read("up", c.up);
     f.read("projection", c.projection);
     if (f.read("fovy", c.fovy) && !(c.fovy > 0 && c.fovy < 180))
-      fail(ErrorCode::InvalidValue, f.path("fovy"), "must be between 0 and 180 degrees (exclusive), got " + num(c.fovy));
+      fail(ErrorCode::InvalidValue, f.path("fovy"),
+           "must be between 0 and 180 degrees (exclusive), got " + num(c.fovy));
     if (f.read("height", c.height) && !(c.height > 0))
       fail(ErrorCode::InvalidValue, f.path("height"), "must be positive, got " + num(c.height));
     if (f.read("near", c.near) && !(c.near > 0))
@@ -535,7 +545,8 @@ class SceneParser : public Reader {
     const bool positional = l.type != LightType::Directional;
     std::vector<std::string_view> keys = {"type", "ambient", "diffuse", "specular"};
     if (positional)
-      keys.insert(keys.end(), {"position", "constantAttenuation", "linearAttenuation", "quadraticAttenuation"});
+      keys.insert(keys.end(),
+                  {"position", "constantAttenuation", "linearAttenuation", "quadraticAttenuation"});
     if (l.type == LightType::Directional) keys.push_back("direction");
     if (l.type == LightType::Spot) keys.insert(keys.end(), {"spotDirection", "spotCutoff", "spotExponent"});
     for (std::string_view other : {"position", "direction", "spotDirection", "spotCutoff", "spotExponent",
@@ -553,15 +564,18 @@ class SceneParser : public Reader {
       fail(ErrorCode::InvalidValue, f.path("direction"), "must not be the zero vector");
     if (f.read("spotDirection", l.spotDirection) && !(glm::length(l.spotDirection) > 0))
       fail(ErrorCode::InvalidValue, f.path("spotDirection"), "must not be the zero vector");
-    if (f.read("spotCutoff", l.spotCutoff) && !((l.spotCutoff >= 0 && l.spotCutoff <= 90) || l.spotCutoff == 180))
+    if (f.read("spotCutoff", l.spotCutoff) &&
+        !((l.spotCutoff >= 0 && l.spotCutoff <= 90) || l.spotCutoff == 180))
       fail(ErrorCode::InvalidValue, f.path("spotCutoff"),
            "must be between 0 and 90 degrees, or 180 (no cone), got " + num(l.spotCutoff));
     if (f.read("spotExponent", l.spotExponent) && !(l.spotExponent >= 0 && l.spotExponent <= 128))
-      fail(ErrorCode::InvalidValue, f.path("spotExponent"), "must be between 0 and 128, got " + num(l.spotExponent));
+      fail(ErrorCode::InvalidValue, f.path("spotExponent"),
+           "must be between 0 and 128, got " + num(l.spotExponent));
     for (auto [key, k] : {std::pair{"constantAttenuation", &l.constantAttenuation},
                           std::pair{"linearAttenuation", &l.linearAttenuation},
                           std::pair{"quadraticAttenuation", &l.quadraticAttenuation}})
-      if (f.read(key, *k) && *k < 0) fail(ErrorCode::InvalidValue, f.path(key), "must not be negative, got " + num(*k));
+      if (f.read(key, *k) && *k < 0)
+        fail(ErrorCode::InvalidValue, f.path(key), "must not be negative, got " + num(*k));
     if (positional && l.constantAttenuation == 0 && l.linearAttenuation == 0 && l.quadraticAttenuation == 0)
       fail(ErrorCode::InvalidValue, f.path("constantAttenuation"),
            "constant, linear and quadratic attenuation are all zero (the light would be infinitely bright)");
@@ -597,7 +611,8 @@ class SceneParser : public Reader {
     Fields f(*this, j, path, {"mesh", "material", "transform", "shading", "lighting", "normals"});
     ObjectSpec spec;
     spec.where = path;
-    if (!f.has("mesh")) fail(ErrorCode::InvalidValue, path, "an object needs a \"mesh\" (a file path or a primitive)");
+    if (!f.has("mesh"))
+      fail(ErrorCode::InvalidValue, path, "an object needs a \"mesh\" (a file path or a primitive)");
     const Json& mesh = f.at("mesh");
     if (mesh.is_string()) {
       spec.meshPath = mesh.get<std::string>();
@@ -612,7 +627,8 @@ class SceneParser : public Reader {
     std::string material;
     if (f.read("material", material)) {
       const auto it = materialIndex_.find(material);
-      if (it == materialIndex_.end()) fail(ErrorCode::UnknownMaterial, f.path("material"), unknownMaterial(material));
+      if (it == materialIndex_.end())
+        fail(ErrorCode::UnknownMaterial, f.path("material"), unknownMaterial(material));
       spec.material = it->second;
     }
     if (f.has("transform")) spec.object.transform = readTransform(f.at("transform"), f.path("transform"));
@@ -623,7 +639,8 @@ class SceneParser : public Reader {
   }
 
   std::string unknownMaterial(const std::string& name) const {
-    if (materialIndex_.empty()) return "unknown material " + inQuotes(name) + " (the scene defines no materials)";
+    if (materialIndex_.empty())
+      return "unknown material " + inQuotes(name) + " (the scene defines no materials)";
     std::vector<std::string_view> names;
     for (const auto& entry : materialIndex_) names.push_back(entry.first);
     return "unknown material " + inQuotes(name) + " (the scene defines " + alternatives(names) + ")";
@@ -652,7 +669,8 @@ class SceneParser : public Reader {
 
   void readPrimitive(const Json& j, const std::string& path, ObjectSpec& spec) {
     if (!j.contains("primitive"))
-      fail(ErrorCode::InvalidValue, path, "a primitive needs a \"primitive\" key (sphere, cube, plane or torus)");
+      fail(ErrorCode::InvalidValue, path,
+           "a primitive needs a \"primitive\" key (sphere, cube, plane or torus)");
     PrimitiveKind kind{};
     read(j.at("primitive"), childPath(path, "primitive"), kind);
     spec.object.name = std::string(enumName(kind));
@@ -709,7 +727,8 @@ class SceneParser : public Reader {
     }
     if (quads > kMaxPrimitiveQuads)
       fail(ErrorCode::InvalidValue, path,
-           "too finely divided: " + num(quads) + " quads, at most " + num(kMaxPrimitiveQuads) + " are allowed");
+           "too finely divided: " + num(quads) + " quads, at most " + num(kMaxPrimitiveQuads) +
+               " are allowed");
     spec.primitiveKey = key.str();
     if (primitiveKeys_.insert(spec.primitiveKey).second && (primitiveQuads_ += quads) > kMaxSceneQuads)
       fail(ErrorCode::InvalidValue, path,
@@ -741,8 +760,10 @@ class SceneParser : public Reader {
       } else {
         const std::string resolved = resolveMeshPath(spec.meshPath);
         auto it = files.find(resolved);
-        if (it == files.end())
-          it = files.emplace(resolved, adoptMeshFile(loadMesh(resolved, spec), spec.meshPath, scene, 0)).first;
+        if (it == files.end()) {
+          std::vector<MeshPart> parts = adoptMeshFile(loadMesh(resolved, spec), spec.meshPath, scene, 0);
+          it = files.emplace(resolved, std::move(parts)).first;
+        }
         object.parts = it->second;
       }
       if (spec.material)
@@ -802,7 +823,10 @@ std::vector<Light> threePointRig(const std::vector<MeshPart>& parts) {
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
   for (const MeshPart& part : parts)
     for (const glm::vec3& p : part.mesh->positions)
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) lo = glm::min(lo, p), hi = glm::max(hi, p);
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
   glm::vec3 c(0.0f);
   float R = 1.0f;
   if (lo.x <= hi.x) {
@@ -830,12 +854,15 @@ Scene parseScene(const std::string& jsonText, const std::string& path) {
 Scene loadSceneFile(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) throw Error(ErrorCode::FileNotFound, path, "", "no such file");
+  if (status.type() == fs::file_type::not_found)
+    throw Error(ErrorCode::FileNotFound, path, "", "no such file");
   if (ec) throw Error(ErrorCode::FileUnreadable, path, "", "cannot read: " + ec.message());
-  if (fs::is_directory(status)) throw Error(ErrorCode::FileUnreadable, path, "", "is a directory, not a scene file");
+  if (fs::is_directory(status))
+    throw Error(ErrorCode::FileUnreadable, path, "", "is a directory, not a scene file");
 
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorCode::FileUnreadable, path, "", std::string("cannot open: ") + std::strerror(errno));
+  if (!in)
+    throw Error(ErrorCode::FileUnreadable, path, "", std::string("cannot open: ") + std::strerror(errno));
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw Error(ErrorCode::FileUnreadable, path, "", "read error");
   return parseScene(text, path);

@@ -511,6 +511,31 @@ TEST(MeshLoader, AssimpGlbBadNormalsRenormalised) {
   expectUnitNormals(f);
 }
 
+TEST(MeshLoader, GltfMirroringNodeKeepsFrontFaces) {
+  TempDir dir;
+  // One counter-clockwise triangle (0,0,0), (1,0,0), (0,1,0) facing +Z, under a node that mirrors X.
+  // The mirror image still faces +Z, which needs two corners swapped once the transform is applied.
+  const std::string p = dir.write("mirror.gltf", R"({
+    "asset": {"version": "2.0"},
+    "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0, "scale": [-1, 1, 1]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"byteLength": 36,
+                 "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]
+  })");
+  const MeshFile f = phong::loadMeshFile(p);
+  ASSERT_EQ(triangles(f), 1u);
+  const auto& m = f.meshes[0];
+  const auto& P = m.positions;
+  float minX = 0.0f;
+  for (const auto& q : P) minX = std::min(minX, q.x);
+  EXPECT_EQ(minX, -1.0f);  // the mirror was applied
+  EXPECT_GT(glm::cross(P[m.indices[1]] - P[m.indices[0]], P[m.indices[2]] - P[m.indices[0]]).z, 0.0f);
+}
+
 TEST(MeshLoader, ObjMaterialsExact) {
   TempDir dir;
   dir.write("m.mtl",
@@ -622,35 +647,36 @@ TEST(MeshLoader, SharedBoxGltfRootRotation) {
   EXPECT_EQ(lo, glm::vec3(-0.5f));
   EXPECT_EQ(hi, glm::vec3(0.5f));
 
-  // A cube's box is the same after any quarter turn, so check the rotation per vertex against the raw
-  // buffer: the root matrix maps (x, y, z) to (x, z, -y), for positions and normals alike.
+  // A cube's box, and even its set of (position, normal) pairs, is the same after any quarter turn, so
+  // check corner by corner against the raw buffer (Assimp keeps the triangle order): the root matrix maps
+  // (x, y, z) to (x, z, -y), for positions and normals alike.
   const nlohmann::json g = gltfJson(p);
   const std::string uri = g["buffers"][0]["uri"].get<std::string>();
   const auto bytes = base64Decode(uri.substr(uri.find(',') + 1));
-  auto attribute = [&](int accessor) {
+  auto where = [&](int accessor) {
     const auto& a = g["accessors"][accessor];
     const auto& view = g["bufferViews"][a["bufferView"].get<int>()];
-    const std::size_t stride = view.value("byteStride", 12);
-    const std::size_t base = view.value("byteOffset", 0) + a.value("byteOffset", 0);
-    std::vector<glm::vec3> out(a["count"].get<std::size_t>());
-    for (std::size_t i = 0; i < out.size(); ++i) std::memcpy(&out[i], bytes.data() + base + i * stride, 12);
+    return view.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0});
+  };
+  auto vec3s = [&](int accessor) {  // tightly packed float VEC3 (the file has no byteStride)
+    std::vector<glm::vec3> out(g["accessors"][accessor]["count"].get<std::size_t>());
+    std::memcpy(out.data(), bytes.data() + where(accessor), 12 * out.size());
     return out;
   };
-  const auto& attrs = g["meshes"][0]["primitives"][0]["attributes"];
-  const auto rawP = attribute(attrs["POSITION"].get<int>());
-  const auto rawN = attribute(attrs["NORMAL"].get<int>());
+  const auto& prim = g["meshes"][0]["primitives"][0];
+  ASSERT_EQ(g["accessors"][prim["indices"].get<int>()]["componentType"].get<int>(), 5123);  // uint16
+  std::vector<std::uint16_t> rawIndices(g["accessors"][prim["indices"].get<int>()]["count"].get<std::size_t>());
+  std::memcpy(rawIndices.data(), bytes.data() + where(prim["indices"].get<int>()), 2 * rawIndices.size());
+  const auto rawP = vec3s(prim["attributes"]["POSITION"].get<int>());
+  const auto rawN = vec3s(prim["attributes"]["NORMAL"].get<int>());
   auto rotate = [](glm::vec3 v) { return glm::vec3(v.x, v.z, -v.y); };
-  std::set<std::tuple<float, float, float, float, float, float>> want, got;
-  for (std::size_t i = 0; i < rawP.size(); ++i) {
-    const glm::vec3 q = rotate(rawP[i]), n = rotate(rawN[i]);
-    want.insert({q.x + 0.0f, q.y + 0.0f, q.z + 0.0f, std::round(n.x), std::round(n.y), std::round(n.z)});
-  }
-  for (std::size_t i = 0; i < m.positions.size(); ++i) {
-    const glm::vec3 q = m.positions[i], n = m.normals[i];
-    got.insert({q.x + 0.0f, q.y + 0.0f, q.z + 0.0f, std::round(n.x), std::round(n.y), std::round(n.z)});
+  ASSERT_EQ(m.indices.size(), rawIndices.size());
+  for (std::size_t c = 0; c < rawIndices.size(); ++c) {
+    const glm::vec3 q = m.positions[m.indices[c]], n = m.normals[m.indices[c]];
+    EXPECT_LT(glm::distance(q, rotate(rawP[rawIndices[c]])), 1e-6f) << "corner " << c;
+    EXPECT_LT(glm::distance(n, rotate(rawN[rawIndices[c]])), 1e-6f) << "corner " << c;
     EXPECT_NEAR(glm::dot(q, n), 0.5f, 1e-5f);  // every normal points out of its own face
   }
-  EXPECT_EQ(got, want);
 
   // glTF material: base colour as diffuse, OpenGL's ambient, no specular.
   ASSERT_GE(m.materialIndex, 0);

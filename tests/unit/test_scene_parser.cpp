@@ -337,8 +337,8 @@ TEST(SceneParserErrors, WrongTypes) {
       {R"({"objects": {}})", ErrorCode::JsonType, "objects"},
       {R"({"objects": [{"mesh": 5}]})", ErrorCode::JsonType, "objects[0].mesh"},
       {R"({"objects": [{"mesh": "a.obj", "material": 1}]})", ErrorCode::JsonType, "objects[0].material"},
-      {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": "big"}}]})", ErrorCode::JsonType,
-       "objects[0].transform.scale"},
+      {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": "big"}}]})",
+       ErrorCode::JsonType, "objects[0].transform.scale"},
       {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"translate": [0, 0]}}]})",
        ErrorCode::JsonType, "objects[0].transform.translate"},
       {R"({"version": "1"})", ErrorCode::JsonType, "version"},
@@ -369,9 +369,11 @@ TEST(SceneParserErrors, Camera) {
       {R"({"camera": {"near": 10, "far": 5}})", ErrorCode::InvalidValue, "camera.near"},
       {R"({"camera": {"near": 5, "far": 5}})", ErrorCode::InvalidValue, "camera.near"},
       {R"({"camera": {"far": 0.05}})", ErrorCode::InvalidValue, "camera.far"},
-      {R"({"camera": {"projection": "orthographic", "height": 0}})", ErrorCode::InvalidValue, "camera.height"},
+      {R"({"camera": {"projection": "orthographic", "height": 0}})", ErrorCode::InvalidValue,
+       "camera.height"},
       {R"({"camera": {"projection": "fisheye"}})", ErrorCode::InvalidValue, "camera.projection"},
-      {R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})", ErrorCode::InvalidValue, "camera.target"},
+      {R"({"camera": {"position": [1, 1, 1], "target": [1, 1, 1]}})", ErrorCode::InvalidValue,
+       "camera.target"},
       {R"({"camera": {"position": [0, 0, 0]}})", ErrorCode::InvalidValue, "camera.position"},
       {R"({"camera": {"up": [0, 0, 2]}})", ErrorCode::InvalidValue, "camera.up"},
       {R"({"camera": {"up": [0, 0, 0]}})", ErrorCode::InvalidValue, "camera.up"},
@@ -389,7 +391,8 @@ TEST(SceneParserErrors, EnumValuesListTheAllowedOnes) {
       {R"({"render": {"normals": "smooth"}})", ErrorCode::InvalidValue, "render.normals"},
       {R"({"render": {"shading": "Phong"}})", ErrorCode::InvalidValue, "render.shading"},
       {R"({"lights": [{"type": "area"}]})", ErrorCode::InvalidValue, "lights[0].type"},
-      {R"({"objects": [{"mesh": {"primitive": "cone"}}]})", ErrorCode::InvalidValue, "objects[0].mesh.primitive"},
+      {R"({"objects": [{"mesh": {"primitive": "cone"}}]})", ErrorCode::InvalidValue,
+       "objects[0].mesh.primitive"},
       {R"({"objects": [{"mesh": {"primitive": "cube"}, "shading": "none"}]})", ErrorCode::InvalidValue,
        "objects[0].shading"},
   });
@@ -401,18 +404,27 @@ TEST(SceneParserErrors, EnumValuesListTheAllowedOnes) {
 
 TEST(SceneParserErrors, Lights) {
   expectErrors({
-      {R"({"lights": [{"constantAttenuation": 0}]})", ErrorCode::InvalidValue, "lights[0].constantAttenuation"},
+      {R"({"lights": [{"constantAttenuation": 0}]})", ErrorCode::InvalidValue,
+       "lights[0].constantAttenuation"},
       {R"({"lights": [{"type": "spot", "constantAttenuation": 0, "linearAttenuation": 0,
                        "quadraticAttenuation": 0}]})",
        ErrorCode::InvalidValue, "lights[0].constantAttenuation"},
-      {R"({"lights": [{"constantAttenuation": -1}]})", ErrorCode::InvalidValue, "lights[0].constantAttenuation"},
-      {R"({"lights": [{"linearAttenuation": -0.1}]})", ErrorCode::InvalidValue, "lights[0].linearAttenuation"},
-      {R"({"lights": [{"quadraticAttenuation": -2}]})", ErrorCode::InvalidValue, "lights[0].quadraticAttenuation"},
-      {R"({"lights": [{"type": "spot", "spotCutoff": 90.5}]})", ErrorCode::InvalidValue, "lights[0].spotCutoff"},
-      {R"({"lights": [{"type": "spot", "spotCutoff": -1}]})", ErrorCode::InvalidValue, "lights[0].spotCutoff"},
-      {R"({"lights": [{"type": "spot", "spotCutoff": 179}]})", ErrorCode::InvalidValue, "lights[0].spotCutoff"},
-      {R"({"lights": [{"type": "spot", "spotExponent": 129}]})", ErrorCode::InvalidValue, "lights[0].spotExponent"},
-      {R"({"lights": [{"type": "spot", "spotExponent": -1}]})", ErrorCode::InvalidValue, "lights[0].spotExponent"},
+      {R"({"lights": [{"constantAttenuation": -1}]})", ErrorCode::InvalidValue,
+       "lights[0].constantAttenuation"},
+      {R"({"lights": [{"linearAttenuation": -0.1}]})", ErrorCode::InvalidValue,
+       "lights[0].linearAttenuation"},
+      {R"({"lights": [{"quadraticAttenuation": -2}]})", ErrorCode::InvalidValue,
+       "lights[0].quadraticAttenuation"},
+      {R"({"lights": [{"type": "spot", "spotCutoff": 90.5}]})", ErrorCode::InvalidValue,
+       "lights[0].spotCutoff"},
+      {R"({"lights": [{"type": "spot", "spotCutoff": -1}]})", ErrorCode::InvalidValue,
+       "lights[0].spotCutoff"},
+      {R"({"lights": [{"type": "spot", "spotCutoff": 179}]})", ErrorCode::InvalidValue,
+       "lights[0].spotCutoff"},
+      {R"({"lights": [{"type": "spot", "spotExponent": 129}]})", ErrorCode::InvalidValue,
+       "lights[0].spotExponent"},
+      {R"({"lights": [{"type": "spot", "spotExponent": -1}]})", ErrorCode::InvalidValue,
+       "lights[0].spotExponent"},
       {R"({"lights": [{"type": "spot", "spotDirection": [0, 0, 0]}]})", ErrorCode::InvalidValue,
        "lights[0].spotDirection"},
       {R"({"lights": [{}, {"type": "directional", "direction": [0, 0, 0]}]})", ErrorCode::InvalidValue,
@@ -432,12 +444,12 @@ TEST(SceneParserErrors, MaterialsAndObjects) {
       {R"({"objects": [{}]})", ErrorCode::InvalidValue, "objects[0]"},
       {R"({"objects": [{"mesh": ""}]})", ErrorCode::InvalidValue, "objects[0].mesh"},
       {R"({"objects": [{"mesh": {"radius": 1}}]})", ErrorCode::InvalidValue, "objects[0].mesh"},
-      {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": 0}}]})", ErrorCode::InvalidValue,
-       "objects[0].transform.scale"},
+      {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": 0}}]})",
+       ErrorCode::InvalidValue, "objects[0].transform.scale"},
       {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": [1, 0, 1]}}]})",
        ErrorCode::InvalidValue, "objects[0].transform.scale"},
-      {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": 1e40}}]})", ErrorCode::InvalidValue,
-       "objects[0].transform.scale"},
+      {R"({"objects": [{"mesh": {"primitive": "cube"}, "transform": {"scale": 1e40}}]})",
+       ErrorCode::InvalidValue, "objects[0].transform.scale"},
       {R"({"version": 2})", ErrorCode::InvalidValue, "version"},
   });
 }
@@ -458,7 +470,8 @@ TEST(SceneParserErrors, PrimitiveSizesAndCounts) {
        "objects[0].mesh.size"},
       {R"({"objects": [{"mesh": {"primitive": "plane", "subdivisions": 0}}]})", ErrorCode::InvalidValue,
        "objects[0].mesh.subdivisions"},
-      {R"({"objects": [{"mesh": {"primitive": "torus", "R": 0}}]})", ErrorCode::InvalidValue, "objects[0].mesh.R"},
+      {R"({"objects": [{"mesh": {"primitive": "torus", "R": 0}}]})", ErrorCode::InvalidValue,
+       "objects[0].mesh.R"},
       {R"({"objects": [{"mesh": {"primitive": "torus", "r": -0.1}}]})", ErrorCode::InvalidValue,
        "objects[0].mesh.r"},
       {R"({"objects": [{"mesh": {"primitive": "torus", "segments": 2}}]})", ErrorCode::InvalidValue,
@@ -502,7 +515,8 @@ TEST(SceneParserErrors, SyntaxErrorsGiveLineAndColumn) {
 }
 
 TEST(SceneParserErrors, EmptyAndGarbageInput) {
-  for (const char* text : {"", "   \n\t", "\xFF\xFE\x00\x01", "{\"a\xFF\": 1}", "PK\x03\x04", "{\"a\":\"\xC3\"}"}) {
+  for (const char* text :
+       {"", "   \n\t", "\xFF\xFE\x00\x01", "{\"a\xFF\": 1}", "PK\x03\x04", "{\"a\":\"\xC3\"}"}) {
     SCOPED_TRACE(text);
     const std::optional<Error> e = errorOf(text);
     ASSERT_TRUE(e.has_value());
@@ -519,7 +533,8 @@ TEST(SceneParserErrors, DeepNestingIsRefused) {
   EXPECT_EQ(e->code(), ErrorCode::JsonSyntax);
   EXPECT_EQ(e->where(), "1:65");  // the 65th bracket is one level too deep
 
-  const std::string nested = "{\"objects\": [{\"mesh\": " + std::string(70, '[') + std::string(70, ']') + "}]}";
+  const std::string nested =
+      "{\"objects\": [{\"mesh\": " + std::string(70, '[') + std::string(70, ']') + "}]}";
   const std::optional<Error> e2 = errorOf(nested);
   ASSERT_TRUE(e2.has_value());
   EXPECT_EQ(e2->code(), ErrorCode::JsonSyntax);
@@ -631,7 +646,8 @@ TEST_F(SceneFiles, MeshPathsAreRelativeToTheSceneFile) {
   // parseScene resolves against its `path` argument in the same way; absolute paths stay as they are.
   EXPECT_EQ(parseScene(R"({"objects": [{"mesh": "meshes/tri.obj"}]})", scene).objects.size(), 1u);
   const std::string absolute = (dir_ / "meshes" / "tri.obj").string();
-  EXPECT_EQ(parseScene(R"({"objects": [{"mesh": ")" + absolute + R"("}]})", "elsewhere/s.json").objects.size(), 1u);
+  EXPECT_EQ(
+      parseScene(R"({"objects": [{"mesh": ")" + absolute + R"("}]})", "elsewhere/s.json").objects.size(), 1u);
 }
 
 TEST_F(SceneFiles, TheSameMeshFileLoadsOnce) {
@@ -671,8 +687,8 @@ TEST_F(SceneFiles, MaterialResolution) {
 
   ASSERT_EQ(s.objects.size(), 4u);
   EXPECT_EQ(s.objects[0].parts.at(0).material, red);  // the file's material
-  EXPECT_EQ(s.objects[1].parts.at(0).material, 1);  // the object's "material" wins
-  EXPECT_EQ(s.objects[2].parts.at(0).material, 0);  // neither: the default
+  EXPECT_EQ(s.objects[1].parts.at(0).material, 1);    // the object's "material" wins
+  EXPECT_EQ(s.objects[2].parts.at(0).material, 0);    // neither: the default
   EXPECT_EQ(s.objects[3].parts.at(0).material, 1);
 }
 
@@ -764,7 +780,7 @@ TEST_F(SceneFiles, BareMeshGetsGreyPlasticAndAThreePointRig) {
   EXPECT_GT(key.position.y, centre.y);
   EXPECT_GT(key.position.z, centre.z);
   EXPECT_GT(key.diffuse.r, key.diffuse.b);  // warm
-  EXPECT_GT(fill.position.x, centre.x);  // fill: front-right, dimmer than the key
+  EXPECT_GT(fill.position.x, centre.x);     // fill: front-right, dimmer than the key
   EXPECT_GT(fill.position.z, centre.z);
   EXPECT_LT(glm::length(fill.diffuse), glm::length(key.diffuse));
   EXPECT_LT(back.position.z, centre.z);  // back: behind, above
@@ -773,8 +789,8 @@ TEST_F(SceneFiles, BareMeshGetsGreyPlasticAndAThreePointRig) {
   // The rig scales with the mesh.
   const Scene small = sceneForMeshFile(write("small.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   const glm::vec3 smallCentre(0.5f, 0.5f, 0);
-  EXPECT_NEAR(glm::length(s.lights[0].position - centre), 10 * glm::length(small.lights[0].position - smallCentre),
-              1e-3f);
+  EXPECT_NEAR(glm::length(s.lights[0].position - centre),
+              10 * glm::length(small.lights[0].position - smallCentre), 1e-3f);
 }
 
 TEST_F(SceneFiles, BareMeshKeepsItsOwnMaterials) {

@@ -1,0 +1,220 @@
+// The command-line program, run as a user runs it: exit codes, one-line errors naming the file and the
+// place, no output file on failure, an existing output file left untouched, overrides, --benchmark.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "phong/image.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int exitCode;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+class Cli : public testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("phong-cli-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+           std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+  CliRun run(const std::string& args) {
+    const fs::path outFile = dir / "stdout.txt", errFile = dir / "stderr.txt";
+    const std::string cmd = std::string("'") + PHONG_CLI + "' " + args + " >'" + outFile.string() + "' 2>'" +
+                            errFile.string() + "'";
+    const int status = std::system(cmd.c_str());
+    CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(outFile), slurp(errFile)};
+    fs::remove(outFile);
+    fs::remove(errFile);
+    return r;
+  }
+
+  // Only the files the test made itself: no output, no temporary file left behind.
+  int filesInDir() const {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file();
+    return n;
+  }
+
+  // A bad scene: exit 1, one line on stderr naming the file and containing `expect`, and no output file.
+  void expectBadScene(const std::string& json, const std::string& expect) {
+    SCOPED_TRACE(json);
+    const fs::path scene = write("bad.json", json);
+    const int before = filesInDir();
+    const CliRun r = run("render '" + scene.string() + "' -o '" + (dir / "out.png").string() + "'");
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find(scene.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+    EXPECT_EQ(filesInDir(), before);
+  }
+};
+
+const char* kGoodScene = R"({"image": {"width": 64, "height": 48},
+  "objects": [{"mesh": {"primitive": "sphere"}}]})";
+
+}  // namespace
+
+TEST_F(Cli, RendersASceneFile) {
+  const fs::path scene = write("s.json", kGoodScene);
+  const CliRun r = run("render '" + scene.string() + "' -o '" + (dir / "out.png").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const phong::Image image = phong::readPng((dir / "out.png").string());
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 48);
+  // The sphere is framed in the middle and lit: the centre pixel is not the black background.
+  const std::uint8_t* centre = image.pixel(32, 24);
+  EXPECT_GT(centre[0] + centre[1] + centre[2], 30);
+}
+
+TEST_F(Cli, RendersABareMeshFile) {
+  const fs::path mesh = write("tri.obj", "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n");
+  const CliRun r = run("render '" + mesh.string() + "' -o '" + (dir / "out.png").string() + "' --width 80 --height 60");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const phong::Image image = phong::readPng((dir / "out.png").string());
+  EXPECT_EQ(image.width, 80);
+  EXPECT_EQ(image.height, 60);
+  const std::uint8_t* centre = image.pixel(40, 30);
+  EXPECT_GT(centre[0] + centre[1] + centre[2], 30);
+}
+
+TEST_F(Cli, OverridesChangeTheImage) {
+  const fs::path scene = write("s.json", kGoodScene);
+  ASSERT_EQ(run("render '" + scene.string() + "' -o '" + (dir / "a.png").string() + "' --shading phong").exitCode, 0);
+  ASSERT_EQ(run("render '" + scene.string() + "' -o '" + (dir / "b.png").string() +
+                "' --shading flat --lighting blinn-phong --interpolation screen --viewer infinite --cull none "
+                "--normals average --width 32 --height 24")
+                .exitCode,
+            0);
+  const phong::Image b = phong::readPng((dir / "b.png").string());
+  EXPECT_EQ(b.width, 32);
+  EXPECT_EQ(b.height, 24);
+}
+
+TEST_F(Cli, Benchmark) {
+  const fs::path scene = write("s.json", kGoodScene);
+  const CliRun r = run("render '" + scene.string() + "' --benchmark 3");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frames"], 3);
+  EXPECT_EQ(j["width"], 64);
+  EXPECT_EQ(j["height"], 48);
+  EXPECT_GT(j["triangles"].get<int>(), 100);
+  EXPECT_LE(j["min_ms"].get<double>(), j["median_ms"].get<double>());
+  EXPECT_LE(j["median_ms"].get<double>(), j["max_ms"].get<double>());
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+}
+
+TEST_F(Cli, VersionAndHelp) {
+  CliRun r = run("--version");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("phong " PHONG_VERSION), std::string::npos) << r.out;
+  r = run("--help");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("Examples"), std::string::npos);
+  EXPECT_NE(r.out.find("render"), std::string::npos);
+  r = run("render --help");
+  EXPECT_EQ(r.exitCode, 0);
+  for (const char* option : {"--width", "--height", "--shading", "--lighting", "--interpolation", "--viewer", "--cull",
+                             "--normals", "--benchmark", "Examples"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST_F(Cli, UsageErrorsExit2) {
+  const fs::path scene = write("s.json", kGoodScene);
+  EXPECT_EQ(run("").exitCode, 2);
+  EXPECT_EQ(run("frobnicate").exitCode, 2);
+  EXPECT_EQ(run("render '" + scene.string() + "' -o x.png --shading glossy").exitCode, 2);
+  EXPECT_EQ(run("render '" + scene.string() + "' -o x.png --width 0").exitCode, 2);
+  EXPECT_EQ(run("render '" + scene.string() + "' -o x.png --no-such-option").exitCode, 2);
+  EXPECT_EQ(run("render '" + scene.string() + "'").exitCode, 2);  // neither -o nor --benchmark
+  EXPECT_FALSE(fs::exists("x.png"));
+}
+
+TEST_F(Cli, MissingSceneFile) {
+  const std::string missing = (dir / "nope.json").string();
+  const CliRun r = run("render '" + missing + "' -o '" + (dir / "out.png").string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(missing), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST_F(Cli, BadScenes) {
+  expectBadScene("{\n  \"image\": {\"width\": 64,,}\n}", ":2:");  // syntax: names the line
+  expectBadScene(R"({"image": {"width": "wide"}})", "image.width");
+  expectBadScene(R"({"camera": {"fov": 45}})", "camera.fov");
+  expectBadScene(R"({"lights": [{"difuse": [1, 1, 1]}]})", "lights[0].difuse");
+  expectBadScene(R"({"objects": [{"mesh": {"primitive": "sphere"}, "material": "nope"}]})", "objects[0].material");
+  expectBadScene(R"({"image": {"width": 0}})", "image.width");
+  expectBadScene(R"({"image": {"height": -5}})", "image.height");
+  expectBadScene(R"({"camera": {"fovy": 180}})", "camera.fovy");
+  expectBadScene(R"({"camera": {"fovy": 0}})", "camera.fovy");
+  expectBadScene(R"({"camera": {"near": 0}})", "camera.near");
+  expectBadScene(R"({"camera": {"near": 10, "far": 5}})", "camera");
+  expectBadScene(R"({"lights": [{"linearAttenuation": -1}]})", "lights[0].linearAttenuation");
+  expectBadScene(R"({"lights": [{"constantAttenuation": 0}]})", "lights[0]");
+  expectBadScene(R"({"render": {"shading": "glossy"}})", "render.shading");
+  expectBadScene(R"({"objects": [{"mesh": "missing.obj"}]})", "missing.obj");
+  expectBadScene(R"([1, 2, 3])", "object");
+}
+
+TEST_F(Cli, MeshAssimpRejects) {
+  const fs::path mesh = write("garbage.obj", "this is not a mesh\n\x01\x02\x03");
+  const CliRun r = run("render '" + mesh.string() + "' -o '" + (dir / "out.png").string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(mesh.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+// A failed render leaves an existing output file byte for byte as it was.
+TEST_F(Cli, ExistingOutputSurvivesAFailure) {
+  const fs::path out = write("keep.png", "precious bytes, not even a PNG");
+  const fs::path scene = write("bad.json", R"({"camera": {"fovy": -3}})");
+  const CliRun r = run("render '" + scene.string() + "' -o '" + out.string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(slurp(out), "precious bytes, not even a PNG");
+  // An unwritable destination (a missing folder): exit 1, named, nothing created.
+  const fs::path good = write("s.json", kGoodScene);
+  const CliRun r2 = run("render '" + good.string() + "' -o '" + (dir / "no" / "such" / "dir.png").string() + "'");
+  EXPECT_EQ(r2.exitCode, 1);
+  EXPECT_NE(r2.err.find("dir.png"), std::string::npos) << r2.err;
+  EXPECT_EQ(filesInDir(), 3);
+}
+
+TEST_F(Cli, Demo) {
+  const CliRun r = run("demo -o '" + (dir / "demo.png").string() + "' --width 192 --height 108");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("demo.png"), std::string::npos);
+  const phong::Image image = phong::readPng((dir / "demo.png").string());
+  EXPECT_EQ(image.width, 192);
+}
