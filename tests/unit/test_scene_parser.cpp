@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 
@@ -802,6 +803,24 @@ TEST_F(SceneFiles, BareMeshKeepsItsOwnMaterials) {
   EXPECT_EQ(m.name, mesh + ":red");
   expectVec3(m.diffuse, {1, 0, 0});
   for (const Material& other : s.materials) EXPECT_NE(other.name, "grey-plastic");  // nobody needs it
+}
+
+TEST_F(SceneFiles, TheDocumentedExampleParses) {
+  std::ifstream doc(PHONG_SOURCE_DIR "/docs/scene-format.md");
+  ASSERT_TRUE(doc) << "docs/scene-format.md is missing";
+  const std::string text{std::istreambuf_iterator<char>(doc), std::istreambuf_iterator<char>()};
+  const std::size_t section = text.find("## A complete example");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t begin = text.find("```json\n", section);
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = text.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+
+  writeTriangle("meshes/bunny.obj");  // the example's mesh file
+  const Scene s = loadSceneFile(write("example.json", text.substr(begin + 8, end - begin - 8)));
+  EXPECT_TRUE(s.camera.specified);
+  EXPECT_EQ(s.lights.size(), 3u);
+  EXPECT_EQ(s.objects.size(), 4u);
 }
 
 TEST_F(SceneFiles, LoadSceneOrMeshDispatchesOnTheExtension) {
