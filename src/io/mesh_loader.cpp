@@ -161,6 +161,10 @@ struct Walker {
     Mesh mesh;
     mesh.name = am.mName.length > 0 ? am.mName.C_Str() : node.mName.C_Str();
     mesh.materialIndex = am.mMaterialIndex < out.materials.size() ? static_cast<int>(am.mMaterialIndex) : -1;
+    // Assimp's OBJ reader invents a material named AI_DEFAULT_MATERIAL_NAME for faces without `usemtl`;
+    // the file gave none, so the scene's rules for "no material" apply.
+    if (mesh.materialIndex >= 0 && out.materials[mesh.materialIndex].name == AI_DEFAULT_MATERIAL_NAME)
+      mesh.materialIndex = -1;
 
     std::size_t nonTriangles = 0;
     mesh.indices.reserve(3 * static_cast<std::size_t>(am.mNumFaces));
