@@ -217,3 +217,27 @@ TEST(PipelineRender, CullModes) {
   renderScene(s, &stats);
   EXPECT_GT(stats.pixelsShaded, 0u);
 }
+
+// Watertightness through the whole pipeline: a finely subdivided plane, tilted in perspective and reaching
+// past every side of the image, covers every pixel exactly once: no background pixel shows through, and
+// the pixels covered over all triangles (before the depth test) add up to exactly the image.
+TEST(PipelineRender, WatertightThroughThePipeline) {
+  for (const float tilt : {0.0f, 30.0f, 55.0f}) {
+    Scene s = floorScene();
+    s.image.width = 173;
+    s.image.height = 111;
+    s.camera.position = {0.1f, 0.2f, 3};
+    s.camera.target = {0, 0, 0};
+    s.camera.far = 100;
+    s.objects[0].parts = {{std::make_shared<Mesh>(makePlane(60.0f, 97)), 0}};
+    s.objects[0].transform.rotateDegrees = {90.0f - tilt, 17.0f, 0.0f};
+    RenderStats stats;
+    const Image image = renderScene(s, &stats);
+    SCOPED_TRACE(tilt);
+    int background = 0;
+    for (int i = 0; i < image.width * image.height; ++i) background += image.rgb[i * 3 + 2] == 255;
+    EXPECT_EQ(background, 0);
+    EXPECT_EQ(stats.fragments, static_cast<std::uint64_t>(image.width * image.height));
+    EXPECT_EQ(stats.pixelsShaded, stats.fragments);
+  }
+}
