@@ -228,8 +228,8 @@ TEST(PipelineRender, WatertightThroughThePipeline) {
     s.image.height = 111;
     s.camera.position = {0.1f, 0.2f, 3};
     s.camera.target = {0, 0, 0};
-    s.camera.far = 100;
-    s.objects[0].parts = {{std::make_shared<Mesh>(makePlane(60.0f, 97)), 0}};
+    s.camera.far = 5000;
+    s.objects[0].parts = {{std::make_shared<Mesh>(makePlane(2000.0f, 397)), 0}};
     s.objects[0].transform.rotateDegrees = {90.0f - tilt, 17.0f, 0.0f};
     RenderStats stats;
     const Image image = renderScene(s, &stats);
