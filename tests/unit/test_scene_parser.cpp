@@ -513,6 +513,9 @@ TEST(SceneParserErrors, SyntaxErrorsGiveLineAndColumn) {
       {"{\"image\": {", ErrorCode::JsonSyntax, "1:12"},
       {"{\"a\": 1e999}", ErrorCode::JsonSyntax, "1:7"},
   });
+  const std::optional<Error> e = errorOf("{\"a\": tru}");
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(std::string(e->what()).rfind("test.json:1:10: ", 0), 0u) << e->what();
 }
 
 TEST(SceneParserErrors, EmptyAndGarbageInput) {
