@@ -92,6 +92,7 @@ double median(std::vector<double> v) {
 
 // Renders `scene` to `output` (when not empty), or times `frames` frames and prints one JSON line.
 int renderAndWrite(const phong::Scene& scene, const std::string& output, int frames) {
+  for (const std::string& warning : scene.warnings) std::fprintf(stderr, "phong: warning: %s\n", warning.c_str());
   phong::Renderer renderer(scene);
   const phong::Image* image = nullptr;
   if (frames > 0) {

@@ -97,6 +97,7 @@ struct MeshPart {
 
 struct Object {
   std::string name;              // for messages: the mesh path or the primitive's name
+  std::string where;             // its JSON path in the scene file ("objects[3]"), "" when built in code
   std::vector<MeshPart> parts;   // a file may hold several meshes, each with its own material
   Transform transform;
   std::optional<Shading> shading;         // per-object overrides of the render settings
@@ -113,6 +114,9 @@ struct Scene {
   std::vector<Light> lights;      // empty: one white point light at the camera
   std::vector<Material> materials;  // never empty after loading: index 0 is the default material
   std::vector<Object> objects;
+  // What loading dropped or repaired without failing (degenerate triangles, point and line primitives),
+  // one line each, naming the file. Clients show them; the library never prints.
+  std::vector<std::string> warnings;
 };
 
 // The material an object gets when neither the scene nor the mesh file gives one (OpenGL's defaults).

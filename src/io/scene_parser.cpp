@@ -423,6 +423,12 @@ class Fields {
 std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Scene& scene,
                                     int fallbackMaterial) {
   const int base = static_cast<int>(scene.materials.size());
+  if (file.stats.degenerateDropped > 0)
+    scene.warnings.push_back(label + ": " + std::to_string(file.stats.degenerateDropped) +
+                             " degenerate triangles dropped (repeated index or zero area)");
+  if (file.stats.nonTriangleSkipped > 0)
+    scene.warnings.push_back(label + ": " + std::to_string(file.stats.nonTriangleSkipped) +
+                             " point and line primitives skipped");
   for (std::size_t i = 0; i < file.materials.size(); ++i) {
     Material m = std::move(file.materials[i]);
     m.name = label + ":" + (m.name.empty() ? "material" + std::to_string(i) : m.name);
@@ -753,6 +759,7 @@ class SceneParser : public Reader {
     std::map<std::string, std::shared_ptr<const Mesh>> primitives;
     for (ObjectSpec& spec : specs) {
       Object object = std::move(spec.object);
+      object.where = spec.where;
       if (spec.meshPath.empty()) {
         std::shared_ptr<const Mesh>& mesh = primitives[spec.primitiveKey];
         if (!mesh) mesh = std::make_shared<const Mesh>(spec.makePrimitive());

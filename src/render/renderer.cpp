@@ -48,7 +48,8 @@ std::vector<glm::vec3> chooseNormals(const Mesh& mesh, NormalMode mode, const st
     case NormalMode::File:
       if (!mesh.hasNormals())
         throw Error(ErrorCode::InvalidValue, sceneFile, objectName,
-                    "normals \"file\" requested but the mesh has no normals (use auto, average, area or angle)");
+                    "normals \"file\" requested but the mesh " + mesh.name +
+                        " has no normals (use auto, average, area or angle)");
       return mesh.normals;
     case NormalMode::Average: return generateVertexNormals(mesh, NormalWeighting::Average);
     case NormalMode::Area: return generateVertexNormals(mesh, NormalWeighting::Area);
@@ -133,7 +134,9 @@ Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
       PreparedPart part;
       part.mesh = meshPart.mesh;
       part.worldFromObject = object.transform.worldFromObject();
-      const std::string where = "objects[" + std::to_string(o) + "] (" + object.name + ")";
+      // Blame the key that asked for the normals: the object's own, or render.normals.
+      const std::string objectPath = object.where.empty() ? "objects[" + std::to_string(o) + "]" : object.where;
+      const std::string where = object.normals ? objectPath + ".normals" : "render.normals (" + objectPath + ")";
       part.normalsObject =
           chooseNormals(*meshPart.mesh, object.normals.value_or(scene.render.normals), where, scene.sourcePath);
       const int m = meshPart.material;
