@@ -39,16 +39,16 @@ struct PreparedPart {
   LightingModel lighting = LightingModel::Phong;
 };
 
-std::vector<glm::vec3> chooseNormals(const Mesh& mesh, NormalMode mode, const std::string& objectName,
-                                     const std::string& sceneFile) {
+std::vector<glm::vec3> chooseNormals(const Mesh& mesh, NormalMode mode, const std::string& where,
+                                     const std::string& sceneFile, const std::string& objectName) {
   switch (mode) {
     case NormalMode::Auto:
       if (mesh.hasNormals()) return mesh.normals;
       return generateVertexNormals(mesh, NormalWeighting::Average);
     case NormalMode::File:
       if (!mesh.hasNormals())
-        throw Error(ErrorCode::InvalidValue, sceneFile, objectName,
-                    "normals \"file\" requested but the mesh " + mesh.name +
+        throw Error(ErrorCode::InvalidValue, sceneFile, where,
+                    "normals \"file\" requested but " + objectName +
                         " has no normals (use auto, average, area or angle)");
       return mesh.normals;
     case NormalMode::Average: return generateVertexNormals(mesh, NormalWeighting::Average);
@@ -138,7 +138,8 @@ Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
       const std::string objectPath = object.where.empty() ? "objects[" + std::to_string(o) + "]" : object.where;
       const std::string where = object.normals ? objectPath + ".normals" : "render.normals (" + objectPath + ")";
       part.normalsObject =
-          chooseNormals(*meshPart.mesh, object.normals.value_or(scene.render.normals), where, scene.sourcePath);
+          chooseNormals(*meshPart.mesh, object.normals.value_or(scene.render.normals), where,
+                        scene.sourcePath, object.name);
       const int m = meshPart.material;
       part.material = lighting::prepareMaterial(
           m >= 0 && m < static_cast<int>(scene.materials.size()) ? scene.materials[m] : defaultMaterial());
