@@ -51,6 +51,9 @@ struct RenderSettings {
   Viewer viewer = Viewer::Local;
   CullMode cull = CullMode::Back;
   NormalMode normals = NormalMode::Auto;
+  // OpenGL's GL_LIGHT_MODEL_TWO_SIDE: back faces are lit with the negated normal and the object's back
+  // material. Off: every face is lit with its normal as it is (one-sided, OpenGL's default).
+  bool twoSided = false;
 };
 
 // OpenGL's glLight parameters (OpenGL 2.1 section 2.14.1), with its defaults except that diffuse and
@@ -103,6 +106,7 @@ struct Object {
   std::optional<Shading> shading;         // per-object overrides of the render settings
   std::optional<LightingModel> lighting;
   std::optional<NormalMode> normals;
+  std::optional<int> backMaterial;  // into Scene::materials, for back faces with twoSided; default: the front one
 };
 
 struct Scene {

@@ -334,6 +334,11 @@ class Reader {
     out = static_cast<int>(d);
   }
 
+  void read(const Json& j, const std::string& path, bool& out) const {
+    expect(j.is_boolean(), j, path, "true or false");
+    out = j.get<bool>();
+  }
+
   void read(const Json& j, const std::string& path, std::string& out) const {
     expect(j.is_string(), j, path, "a string");
     out = j.get<std::string>();
@@ -527,13 +532,15 @@ class SceneParser : public Reader {
   }
 
   void readRender(const Json& j, RenderSettings& r) const {
-    Fields f(*this, j, "render", {"shading", "lighting", "interpolation", "viewer", "cull", "normals"});
+    Fields f(*this, j, "render",
+             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided"});
     f.read("shading", r.shading);
     f.read("lighting", r.lighting);
     f.read("interpolation", r.interpolation);
     f.read("viewer", r.viewer);
     f.read("cull", r.cull);
     f.read("normals", r.normals);
+    f.read("twoSided", r.twoSided);
   }
 
   void readLights(const Json& j, std::vector<Light>& lights) const {
@@ -614,7 +621,8 @@ class SceneParser : public Reader {
   }
 
   ObjectSpec readObject(const Json& j, const std::string& path) {
-    Fields f(*this, j, path, {"mesh", "material", "transform", "shading", "lighting", "normals"});
+    Fields f(*this, j, path,
+             {"mesh", "material", "backMaterial", "transform", "shading", "lighting", "normals"});
     ObjectSpec spec;
     spec.where = path;
     if (!f.has("mesh"))
@@ -636,6 +644,12 @@ class SceneParser : public Reader {
       if (it == materialIndex_.end())
         fail(ErrorCode::UnknownMaterial, f.path("material"), unknownMaterial(material));
       spec.material = it->second;
+    }
+    if (f.read("backMaterial", material)) {
+      const auto it = materialIndex_.find(material);
+      if (it == materialIndex_.end())
+        fail(ErrorCode::UnknownMaterial, f.path("backMaterial"), unknownMaterial(material));
+      spec.object.backMaterial = it->second;
     }
     if (f.has("transform")) spec.object.transform = readTransform(f.at("transform"), f.path("transform"));
     f.read("shading", spec.object.shading);

@@ -35,6 +35,7 @@ struct PreparedPart {
   std::vector<glm::vec3> normalsObject;
   glm::mat4 worldFromObject{1.0f};
   lighting::SurfaceMaterial material;
+  lighting::SurfaceMaterial backMaterial;  // two-sided lighting's back faces
   Shading shading = Shading::Phong;
   LightingModel lighting = LightingModel::Phong;
 };
@@ -69,9 +70,10 @@ struct PixelSink {
   Image& image;
   std::vector<float>& depth;
   RenderStats& stats;
-  const render::ShadeContext& shade;
+  const render::ShadeContext* shade;  // the front or, for two-sided back faces, the back material
   Shading shading;
   TriangleConstants tri;
+  float normalSign = 1.0f;  // −1 for back faces under two-sided lighting: they are lit with −N
 
   bool test(int x, int y, float z) {
     ++stats.fragments;
@@ -89,7 +91,7 @@ struct PixelSink {
         // N_X renormalised: the interpolated normal is shorter than unit between differing vertex normals.
         const float len = glm::length(v.nWorld);
         const glm::vec3 nWorld = len > 0.0f && std::isfinite(len) ? v.nWorld / len : tri.nGeometric;
-        color = render::shadePoint(shade, v.pWorld, nWorld);
+        color = render::shadePoint(*shade, v.pWorld, normalSign * nWorld);
         break;
       }
     }
@@ -115,6 +117,7 @@ struct Renderer::Impl {
   Image image;
   std::vector<float> depth;
   std::vector<ClipVertex> clipVertices;
+  std::vector<glm::vec3> backColors;  // Gouraud with two-sided lighting: each vertex's back-face colour
   RenderStats stats;
 
   void drawPart(const PreparedPart& part);
@@ -141,8 +144,12 @@ Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
           chooseNormals(*meshPart.mesh, object.normals.value_or(scene.render.normals), where,
                         scene.sourcePath, object.name);
       const int m = meshPart.material;
-      part.material = lighting::prepareMaterial(
-          m >= 0 && m < static_cast<int>(scene.materials.size()) ? scene.materials[m] : defaultMaterial());
+      const int materialCount = static_cast<int>(scene.materials.size());
+      part.material =
+          lighting::prepareMaterial(m >= 0 && m < materialCount ? scene.materials[m] : defaultMaterial());
+      const int back = object.backMaterial.value_or(-1);
+      part.backMaterial = back >= 0 && back < materialCount ? lighting::prepareMaterial(scene.materials[back])
+                                                            : part.material;
       part.shading = object.shading.value_or(scene.render.shading);
       part.lighting = object.lighting.value_or(scene.render.lighting);
       r.triangles += meshPart.mesh->triangleCount();
@@ -193,11 +200,21 @@ void Renderer::Impl::drawPart(const PreparedPart& part) {
   pipeline::transformVertices(mesh.positions, part.normalsObject, part.worldFromObject, camera.clipFromWorld,
                               clipVertices);
 
-  // 2. Gouraud: the model at every vertex, clamped.
-  if (part.shading == Shading::Gouraud)
-    for (ClipVertex& v : clipVertices) v.v.color = render::shadePoint(shade, v.v.pWorld, v.v.nWorld);
+  render::ShadeContext shadeBack = shade;
+  shadeBack.material = part.backMaterial;
 
-  PixelSink sink{image, depth, stats, shade, part.shading, {}};
+  // 2. Gouraud: the model at every vertex, clamped (and with two-sided lighting also for the back side, as
+  //    OpenGL computes both colours per vertex and lets the facing choose).
+  if (part.shading == Shading::Gouraud) {
+    for (ClipVertex& v : clipVertices) v.v.color = render::shadePoint(shade, v.v.pWorld, v.v.nWorld);
+    if (settings.twoSided) {
+      backColors.resize(clipVertices.size());
+      for (std::size_t i = 0; i < clipVertices.size(); ++i)
+        backColors[i] = render::shadePoint(shadeBack, clipVertices[i].v.pWorld, -clipVertices[i].v.nWorld);
+    }
+  }
+
+  PixelSink sink{image, depth, stats, &shade, part.shading, {}};
   pipeline::ClippedPolygon polygon;
   const std::size_t vertexCount = clipVertices.size();
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -207,7 +224,7 @@ void Renderer::Impl::drawPart(const PreparedPart& part) {
       ++stats.trianglesDegenerate;
       continue;
     }
-    const ClipVertex &a = clipVertices[i0], &b = clipVertices[i1], &c = clipVertices[i2];
+    ClipVertex a = clipVertices[i0], b = clipVertices[i1], c = clipVertices[i2];
 
     // 3. Facing and culling, decided once for the whole triangle.
     const int facing = pipeline::clipSpaceFacing(a.pClip, b.pClip, c.pClip);
@@ -219,12 +236,21 @@ void Renderer::Impl::drawPart(const PreparedPart& part) {
       ++stats.trianglesCulled;
       continue;
     }
+    // Two-sided lighting: a back face is lit from its other side, with the back material.
+    const bool litFromBehind = settings.twoSided && facing < 0;
+    sink.shade = litFromBehind ? &shadeBack : &shade;
+    sink.normalSign = litFromBehind ? -1.0f : 1.0f;
+    if (litFromBehind && part.shading == Shading::Gouraud) {
+      a.v.color = backColors[i0];
+      b.v.color = backColors[i1];
+      c.v.color = backColors[i2];
+    }
     const glm::vec3 n = glm::cross(b.v.pWorld - a.v.pWorld, c.v.pWorld - a.v.pWorld);
     const float nLen = glm::length(n);
     sink.tri.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
     if (part.shading == Shading::Flat) {
       const glm::vec3 centroid = (a.v.pWorld + b.v.pWorld + c.v.pWorld) / 3.0f;
-      sink.tri.flatColor = render::shadePoint(shade, centroid, sink.tri.nGeometric);
+      sink.tri.flatColor = render::shadePoint(*sink.shade, centroid, sink.normalSign * sink.tri.nGeometric);
     }
 
     // 4. Clipping.

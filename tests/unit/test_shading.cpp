@@ -112,3 +112,49 @@ TEST(Shading, PerObjectOverrides) {
   EXPECT_LE(flat, 9u);
   EXPECT_GT(phong, 50u);
 }
+
+// Two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE): a plane seen from behind is lit with its negated normal and
+// its back material, so it looks exactly like the same plane turned toward the camera with that material.
+// Without two-sided lighting its back is lit with the normal that points away: ambient terms only.
+TEST(Shading, TwoSidedLighting) {
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+    SCOPED_TRACE(static_cast<int>(shading));
+    Material front;  // never seen from the front in the flipped render
+    front.diffuse = {0, 1, 0};
+    Material back;
+    back.ambient = {0.1f, 0.1f, 0.1f};
+    back.diffuse = {0.8f, 0.3f, 0.1f};
+    back.specular = {0.6f, 0.6f, 0.6f};
+    back.shininess = 30;
+    Light l;
+    l.position = {0.3f, 0.4f, 3.0f};
+    l.quadraticAttenuation = 0.05f;
+
+    Scene facing = sphereScene(shading, 4, 2, back, l);
+    facing.render.cull = CullMode::None;
+    facing.objects[0].parts = {{std::make_shared<Mesh>(makePlane(2.0f, 8)), 0}};
+    facing.objects[0].transform.rotateDegrees = {90, 0, 0};  // +Y turned to +Z: toward the camera
+
+    // The same triangles with the other winding and negated normals: its back now faces the camera.
+    auto reversed = std::make_shared<Mesh>(makePlane(2.0f, 8));
+    for (std::size_t t = 0; t < reversed->indices.size(); t += 3)
+      std::swap(reversed->indices[t + 1], reversed->indices[t + 2]);
+    for (glm::vec3& n : reversed->normals) n = -n;
+    Scene flipped = facing;
+    flipped.materials = {front, back};
+    flipped.objects[0].parts = {{reversed, 0}};
+    flipped.objects[0].backMaterial = 1;
+    flipped.render.twoSided = true;
+
+    const Image a = renderScene(facing), b = renderScene(flipped);
+    int maxDiff = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) maxDiff = std::max(maxDiff, std::abs(a.rgb[i] - b.rgb[i]));
+    EXPECT_LE(maxDiff, 1);
+    EXPECT_GT(maxChannel(a), 150);
+
+    flipped.render.twoSided = false;  // one-sided: the back is unlit but for Ga·Ma with the front material
+    const Image c = renderScene(flipped);
+    EXPECT_EQ(c.pixel(100, 100)[1], lighting::quantize(0.0f * 0.2f + 0.0f));  // Ga is 0 here, La is 0
+    EXPECT_EQ(maxChannel(c), 0);
+  }
+}
