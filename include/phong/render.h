@@ -46,6 +46,11 @@ CameraMatrices resolveCamera(const Scene& scene);
 // The scene's lights, or one white point light at the eye when it has none.
 std::vector<Light> resolveLights(const Scene& scene, const CameraMatrices& camera);
 
+// The object-space vertex normals a mesh is drawn with under `mode`: the file's (`file`; `auto` when it has
+// them) or generated (`average`, `area`, `angle`; `auto` when it has none). Returns an empty vector when
+// `file` is asked of a mesh without normals (the Renderer reports that as an error).
+std::vector<glm::vec3> resolveVertexNormals(const Mesh& mesh, NormalMode mode);
+
 struct RenderStats {
   std::uint64_t trianglesIn = 0;        // triangles submitted (all objects, all parts)
   std::uint64_t trianglesCulled = 0;    // removed by back/front-face culling

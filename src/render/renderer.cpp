@@ -42,21 +42,10 @@ struct PreparedPart {
 
 std::vector<glm::vec3> chooseNormals(const Mesh& mesh, NormalMode mode, const std::string& where,
                                      const std::string& sceneFile, const std::string& objectName) {
-  switch (mode) {
-    case NormalMode::Auto:
-      if (mesh.hasNormals()) return mesh.normals;
-      return generateVertexNormals(mesh, NormalWeighting::Average);
-    case NormalMode::File:
-      if (!mesh.hasNormals())
-        throw Error(ErrorCode::InvalidValue, sceneFile, where,
-                    "normals \"file\" requested but " + objectName +
-                        " has no normals (use auto, average, area or angle)");
-      return mesh.normals;
-    case NormalMode::Average: return generateVertexNormals(mesh, NormalWeighting::Average);
-    case NormalMode::Area: return generateVertexNormals(mesh, NormalWeighting::Area);
-    case NormalMode::Angle: return generateVertexNormals(mesh, NormalWeighting::Angle);
-  }
-  return mesh.normals;
+  if (mode == NormalMode::File && !mesh.hasNormals())
+    throw Error(ErrorCode::InvalidValue, sceneFile, where,
+                "normals \"file\" requested but " + objectName + " has no normals (use auto, average, area or angle)");
+  return resolveVertexNormals(mesh, mode);
 }
 
 // What a pixel needs from its triangle, besides the interpolated varyings.
@@ -103,6 +92,18 @@ struct PixelSink {
 };
 
 }  // namespace
+
+std::vector<glm::vec3> resolveVertexNormals(const Mesh& mesh, NormalMode mode) {
+  switch (mode) {
+    case NormalMode::Auto:
+      return mesh.hasNormals() ? mesh.normals : generateVertexNormals(mesh, NormalWeighting::Average);
+    case NormalMode::File: return mesh.hasNormals() ? mesh.normals : std::vector<glm::vec3>{};
+    case NormalMode::Average: return generateVertexNormals(mesh, NormalWeighting::Average);
+    case NormalMode::Area: return generateVertexNormals(mesh, NormalWeighting::Area);
+    case NormalMode::Angle: return generateVertexNormals(mesh, NormalWeighting::Angle);
+  }
+  return {};
+}
 
 struct Renderer::Impl {
   ImageSettings imageSettings;
