@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(PHONG_WERROR "Treat warnings as errors" OFF)
+# The tiled renderer's SIMD width follows the target: AVX-512 (16 lanes), AVX2 (8), SSE2 (4). Built for the
+# host by default; -DPHONG_NATIVE=OFF gives a portable x86-64 build of the same source.
+option(PHONG_NATIVE "Optimise for the building machine (-march=native)" ON)
+if(PHONG_NATIVE)
+  add_compile_options(-march=native)
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(PHONG_WERROR)
   add_compile_options(-Werror)
@@ -32,7 +38,8 @@ file(GLOB_RECURSE PHONG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(phong_lib STATIC ${PHONG_SOURCES} ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp)
 set_target_properties(phong_lib PROPERTIES OUTPUT_NAME phong)
 target_include_directories(phong_lib PUBLIC include PRIVATE src)
-target_link_libraries(phong_lib PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json assimp::assimp PkgConfig::STB)
+find_package(Threads REQUIRED)
+target_link_libraries(phong_lib PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json assimp::assimp PkgConfig::STB)
 target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
                                             GLM_ENABLE_EXPERIMENTAL)
 

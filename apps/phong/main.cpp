@@ -48,6 +48,7 @@ struct Overrides {
   std::optional<phong::Viewer> viewer;
   std::optional<phong::CullMode> cull;
   std::optional<phong::NormalMode> normals;
+  phong::RenderOptions options;
 };
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o) {
@@ -65,6 +66,12 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
       ->transform(CLI::CheckedTransformer(kCull));
   cmd.add_option("--normals", o.normals, "auto | file | average | area | angle: vertex normals")
       ->transform(CLI::CheckedTransformer(kNormals));
+  cmd.add_option("--rasterizer", o.options.rasterizer,
+                 "tiled (default: binned, SIMD, all cores) | scanline (the single-threaded reference)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, phong::Rasterizer>{
+          {"tiled", phong::Rasterizer::Tiled}, {"scanline", phong::Rasterizer::Scanline}}));
+  cmd.add_option("--threads", o.options.threads, "Threads for the tiled rasterizer (default: one per core)")
+      ->check(CLI::Range(1, 256));
 }
 
 // A command-line value wins over the scene's render key and over the objects' own overrides of it.
@@ -91,9 +98,10 @@ double median(std::vector<double> v) {
 }
 
 // Renders `scene` to `output` (when not empty), or times `frames` frames and prints one JSON line.
-int renderAndWrite(const phong::Scene& scene, const std::string& output, int frames) {
+int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& options, const std::string& output,
+                   int frames) {
   for (const std::string& warning : scene.warnings) std::fprintf(stderr, "phong: warning: %s\n", warning.c_str());
-  phong::Renderer renderer(scene);
+  phong::Renderer renderer(scene, options);
   const phong::Image* image = nullptr;
   if (frames > 0) {
     std::vector<double> ms;
@@ -181,12 +189,12 @@ int main(int argc, char** argv) {
       }
       phong::Scene scene = phong::loadSceneOrMesh(input);
       applyOverrides(overrides, scene);
-      return renderAndWrite(scene, output, frames);
+      return renderAndWrite(scene, overrides.options, output, frames);
     }
     if (*demo) {
       phong::Scene scene = phong::demoScene();
       applyOverrides(demoOverrides, scene);
-      return renderAndWrite(scene, demoOutput, 0);
+      return renderAndWrite(scene, demoOverrides.options, demoOutput, 0);
     }
   } catch (const phong::Error& e) {
     std::fprintf(stderr, "phong: error: %s\n", e.what());

@@ -14,6 +14,8 @@ struct MeshFileStats {
   std::size_t trianglesLoaded = 0;      // after triangulation, degenerate triangles excluded
   std::size_t degenerateDropped = 0;    // repeated index or zero/non-finite area
   std::size_t nonTriangleSkipped = 0;   // point and line primitives
+  std::size_t duplicateTriangles = 0;   // the same corners in the same order as an earlier one; kept
+  std::size_t normalsRepaired = 0;      // zero or non-finite normals in the file, replaced by generated ones
 };
 
 struct MeshFile {

@@ -62,12 +62,22 @@ struct RenderStats {
   std::uint64_t pixelsShaded = 0;       // fragments that passed the depth test and were written
 };
 
+enum class Rasterizer {
+  Scanline,  // the reference: the source text's scanline algorithm, single-threaded (src/raster/scanline)
+  Tiled,     // the fast one: binned 64×64 tiles, SIMD, all cores; the same coverage (src/raster/tiled)
+};
+
+struct RenderOptions {
+  Rasterizer rasterizer = Rasterizer::Tiled;
+  int threads = 0;  // tiled: worker threads including the caller; 0 = one per core
+};
+
 class Renderer {
  public:
   // Prepares `scene`, which must outlive the Renderer only for the duration of this call: all it needs is
   // copied. Throws phong::Error for an object whose normal mode cannot be honoured (`file` on a mesh
-  // without normals).
-  explicit Renderer(const Scene& scene);
+  // without normals). A tiled Renderer starts its worker threads here; they live as long as it does.
+  explicit Renderer(const Scene& scene, const RenderOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -85,6 +95,6 @@ class Renderer {
 };
 
 // One call: prepare and render.
-Image renderScene(const Scene& scene, RenderStats* stats = nullptr);
+Image renderScene(const Scene& scene, RenderStats* stats = nullptr, const RenderOptions& options = {});
 
 }  // namespace phong

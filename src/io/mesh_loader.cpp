@@ -1,21 +1,42 @@
-// Reading mesh files through Assimp (include/phong/mesh_io.h): the file checks before Assimp sees a file,
-// the node-hierarchy walk that bakes transforms into positions and normals, the mapping of Assimp's
-// materials to glMaterial parameters, and the dropping and counting of degenerate triangles.
+// Loading mesh files (include/phong/mesh_io.h): the checks before any reader sees a file, the dispatch to
+// phong's own readers (OBJ+MTL, PLY, STL: src/io/obj_reader.cpp, ply_reader.cpp, stl_reader.cpp) or to
+// Assimp (glTF, GLB and every other format), the finishing steps every mesh goes through (finishMesh), and
+// Assimp's isolation in a child process.
+//
+// Why two paths: Debian's Assimp 5.2.5 segfaults on a fuzzed PLY header (../shared/data/meshes/06_nasty/
+// ply/assimp_fuzz_crash.ply), loads 1 triangle of a triangle-strip PLY (igea.ply, 268 686 triangles), and
+// allocates whatever a header claims. The simple formats are read by our own bounded readers, which are
+// also faster (tests/fuzz/README.md has the measurements). Assimp stays for glTF/GLB and the formats
+// nobody here reads, but its importers have known crash bugs we cannot validate away for 40 formats, so it
+// runs in a forked child: a crash (signal) or a hang (kAssimpTimeoutSeconds) of the importer becomes a
+// MeshLoad error instead of taking the process down. Cheap checks come first (glTF must be JSON, GLB's
+// header must match the file size) so that the common mistakes get a precise message.
 //
 // Assimp post-processing is limited to triangulation, vertex joining, primitive-type sorting and validation.
 // Normals are never generated here (the renderer generates its own when asked), and
 // aiProcess_FindDegenerates is not used because it turns zero-area triangles into lines and points;
 // dropDegenerateTriangles removes and counts them instead.
-//
-// Debian's Assimp 5.2.5 can crash on some hostile (fuzzed) files, PLY in particular; isolating Assimp
-// from such input is handled separately, not in this file.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -29,6 +50,9 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
+#include <nlohmann/json.hpp>
+
+#include "io/mesh_readers.h"
 #include "phong/error.h"
 #include "phong/mesh.h"
 #include "phong/mesh_io.h"
@@ -196,10 +220,9 @@ struct Walker {
       mesh.normals.resize(am.mNumVertices);
       for (unsigned v = 0; v < am.mNumVertices; ++v) {
         const aiVector3D& n = am.mNormals[v];
-        const glm::vec3 t = normalMatrix * glm::vec3(n.x, n.y, n.z);
-        const float len = glm::length(t);
-        if (len > 0.0f && std::isfinite(len))
-          mesh.normals[v] = t / len;
+        glm::vec3 t = normalMatrix * glm::vec3(n.x, n.y, n.z);
+        if (io::normaliseInPlace(t.x, t.y, t.z))
+          mesh.normals[v] = t;
         else
           badNormals.push_back(v);
       }
@@ -207,26 +230,13 @@ struct Walker {
     // A mirroring transform turns counter-clockwise into clockwise; swap two corners to keep front faces.
     if (glm::determinant(linear) < 0.0f)
       for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
-
-    out.stats.degenerateDropped += dropDegenerateTriangles(mesh);
-    if (mesh.indices.empty()) return;
-    if (!badNormals.empty()) {
-      // A zero or non-finite normal in the file has no direction to keep: only those few get a generated
-      // normal (after the degenerate faces are gone, so they cannot vote), the file's others stay.
-      const std::vector<glm::vec3> generated = generateVertexNormals(mesh, NormalWeighting::Angle);
-      for (std::uint32_t v : badNormals) mesh.normals[v] = generated[v];
-    }
-    compactVertices(mesh);
-    out.stats.trianglesLoaded += mesh.triangleCount();
-    out.meshes.push_back(std::move(mesh));
+    io::finishMesh(std::move(mesh), std::move(badNormals), out);
   }
 };
 
 }  // namespace
 
-MeshFile loadMeshFile(const std::string& path) {
-  checkFile(path);
-
+static MeshFile loadWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
                          aiProcess_ValidateDataStructure;
@@ -253,6 +263,404 @@ MeshFile loadMeshFile(const std::string& path) {
     aiNode none;
     for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi)
       if (scene->mMeshes[mi]) walker.addMesh(*scene->mMeshes[mi], none, glm::mat4(1.0f));
+  }
+  return out;
+}
+
+// ---- the finishing steps every mesh goes through ---------------------------------------------------------
+
+namespace io {
+
+bool normaliseInPlace(float& x, float& y, float& z) {
+  // In double: a float normal near the top of float's range would overflow its own squared length.
+  const double len = std::sqrt(double(x) * x + double(y) * y + double(z) * z);
+  if (!(len > 0.0) || !std::isfinite(len)) return false;
+  x = static_cast<float>(x / len);
+  y = static_cast<float>(y / len);
+  z = static_cast<float>(z / len);
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+}
+
+namespace {
+
+// Triangles with the same corners in the same cyclic order as an earlier one. They stay (under the depth
+// test LESS the second copy changes no pixel; a copy with the opposite winding is a two-sided face, not a
+// duplicate), but a file with many is suspect, so they are counted. Open addressing over triangle numbers:
+// linear in the triangle count.
+std::size_t countDuplicateTriangles(const Mesh& mesh) {
+  const std::size_t n = mesh.indices.size() / 3;
+  if (n < 2) return 0;
+  auto canonical = [&](std::size_t t) {
+    const std::uint32_t* i = &mesh.indices[3 * t];
+    const int k = i[0] <= i[1] && i[0] <= i[2] ? 0 : (i[1] <= i[2] ? 1 : 2);
+    return std::array<std::uint32_t, 3>{i[k], i[(k + 1) % 3], i[(k + 2) % 3]};
+  };
+  std::size_t size = 16;
+  while (size < 2 * n) size *= 2;
+  constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> table(size, kEmpty);
+  std::size_t duplicates = 0;
+  for (std::size_t t = 0; t < n; ++t) {
+    const auto c = canonical(t);
+    std::uint64_t h = (std::uint64_t{c[0]} * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t{c[1]} * 0xC2B2AE3D27D4EB4Full) ^
+                      (std::uint64_t{c[2]} * 0x165667B19E3779F9ull);
+    h ^= h >> 29;
+    for (std::size_t s = static_cast<std::size_t>(h) & (size - 1);; s = (s + 1) & (size - 1)) {
+      if (table[s] == kEmpty) {
+        table[s] = static_cast<std::uint32_t>(t);
+        break;
+      }
+      if (canonical(table[s]) == c) {
+        ++duplicates;
+        break;
+      }
+    }
+  }
+  return duplicates;
+}
+
+}  // namespace
+
+void finishMesh(Mesh mesh, std::vector<std::uint32_t> badNormals, MeshFile& out) {
+  // Indices out of range would be a reader's bug, not the file's: the readers check them. Drop them anyway
+  // (dropDegenerateTriangles does) rather than index out of bounds later.
+  out.stats.degenerateDropped += dropDegenerateTriangles(mesh);
+  if (mesh.indices.empty()) return;
+  out.stats.duplicateTriangles += countDuplicateTriangles(mesh);
+  if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) {
+    mesh.normals.clear();  // a reader's inconsistency: let the renderer generate them all
+    badNormals.clear();
+  }
+  if (!badNormals.empty() && mesh.hasNormals()) {
+    // A zero, non-finite or missing normal has no direction to keep: only those get a generated normal
+    // (after the degenerate faces are gone, so they cannot vote); the file's others stay.
+    std::vector<bool> used(mesh.positions.size(), false);
+    for (std::uint32_t i : mesh.indices) used[i] = true;
+    const std::vector<glm::vec3> generated = generateVertexNormals(mesh, NormalWeighting::Angle);
+    for (std::uint32_t v : badNormals) {
+      if (v >= mesh.positions.size()) continue;
+      mesh.normals[v] = generated[v];
+      out.stats.normalsRepaired += used[v] ? 1 : 0;
+    }
+  }
+  compactVertices(mesh);
+  out.stats.trianglesLoaded += mesh.triangleCount();
+  out.meshes.push_back(std::move(mesh));
+}
+
+}  // namespace io
+
+namespace {
+
+// ---- reading files --------------------------------------------------------------------------------------
+
+// A read-only view of a whole file, mapped rather than copied: a 100 MB mesh costs no heap for its bytes.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd_ < 0) fail(ErrorCode::FileUnreadable, path, std::string("cannot open the file: ") + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) fail(ErrorCode::FileUnreadable, path, "not a regular file");
+    size_ = static_cast<std::size_t>(st.st_size);
+    if (size_ == 0) fail(ErrorCode::MeshLoad, path, "empty file");
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+    if (p == MAP_FAILED) fail(ErrorCode::FileUnreadable, path, std::string("cannot read the file: ") + std::strerror(errno));
+    data_ = static_cast<const char*>(p);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+// An OBJ's MTL library, resolved against the OBJ's folder; nullopt when it is missing or not a file.
+std::optional<std::string> readSibling(const std::string& objPath, const std::string& name) {
+  const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : fs::path(objPath).parent_path() / name;
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return std::nullopt;
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) return std::nullopt;
+  return bytes;
+}
+
+// ---- Assimp in a child process ----------------------------------------------------------------------------
+
+constexpr int kAssimpTimeoutSeconds = 120;
+
+// The child's answer, written to a pipe: a MeshFile, or an Error's code and message.
+class Wire {
+ public:
+  std::string bytes;
+  void u64(std::uint64_t v) { bytes.append(reinterpret_cast<const char*>(&v), 8); }
+  void str(const std::string& s) {
+    u64(s.size());
+    bytes += s;
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    u64(v.size());
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void f3(const glm::vec3& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); }
+};
+
+class Unwire {
+ public:
+  explicit Unwire(std::string_view b) : b_(b) {}
+  std::uint64_t u64() {
+    need(8);
+    std::uint64_t v;
+    std::memcpy(&v, b_.data() + at_, 8);
+    at_ += 8;
+    return v;
+  }
+  std::string str() {
+    const std::uint64_t n = u64();
+    need(n);
+    std::string s(b_.substr(at_, n));
+    at_ += n;
+    return s;
+  }
+  template <class T>
+  std::vector<T> vec() {
+    const std::uint64_t n = u64();
+    if (n > (b_.size() - at_) / sizeof(T)) throw std::runtime_error("truncated");
+    std::vector<T> v(n);
+    std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+    return v;
+  }
+  glm::vec3 f3() {
+    need(sizeof(glm::vec3));
+    glm::vec3 v;
+    std::memcpy(&v, b_.data() + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
+
+ private:
+  void need(std::uint64_t n) const {
+    if (n > b_.size() - at_) throw std::runtime_error("truncated");
+  }
+  std::string_view b_;
+  std::size_t at_ = 0;
+};
+
+std::string encode(const MeshFile& f) {
+  Wire w;
+  w.u64(0);
+  w.u64(f.materials.size());
+  for (const Material& m : f.materials) {
+    w.str(m.name);
+    w.f3(m.ambient);
+    w.f3(m.diffuse);
+    w.f3(m.specular);
+    w.f3(m.emission);
+    w.f3(glm::vec3(m.shininess, 0, 0));
+  }
+  for (std::size_t s : {f.stats.trianglesLoaded, f.stats.degenerateDropped, f.stats.nonTriangleSkipped,
+                        f.stats.duplicateTriangles, f.stats.normalsRepaired})
+    w.u64(s);
+  w.u64(f.meshes.size());
+  for (const Mesh& m : f.meshes) {
+    w.str(m.name);
+    w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(m.materialIndex)));
+    w.vec(m.positions);
+    w.vec(m.normals);
+    w.vec(m.indices);
+  }
+  return std::move(w.bytes);
+}
+
+std::string encodeError(ErrorCode code, const std::string& message) {
+  Wire w;
+  w.u64(1);
+  w.u64(static_cast<std::uint64_t>(code));
+  w.str(message);
+  return std::move(w.bytes);
+}
+
+void writeAll(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// Runs loadWithAssimp in a forked child and reads its answer. The child shares nothing with us but the
+// pipe: whatever Assimp does to its memory, the worst outcome here is an error message.
+MeshFile loadWithAssimpIsolated(const std::string& path) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) fail(ErrorCode::MeshLoad, path, "cannot start the importer: pipe failed");
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    fail(ErrorCode::MeshLoad, path, "cannot start the importer: fork failed");
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#if defined(__has_feature)
+#if !__has_feature(address_sanitizer) && !__has_feature(thread_sanitizer) && !__has_feature(memory_sanitizer)
+#define PHONG_LIMIT_CHILD_MEMORY 1
+#endif
+#else
+#define PHONG_LIMIT_CHILD_MEMORY 1
+#endif
+#endif
+#ifdef PHONG_LIMIT_CHILD_MEMORY
+    // A header claiming billions of elements makes Assimp allocate accordingly: cap the child's address
+    // space (the sanitizers reserve terabytes of shadow memory, so not under them).
+    const rlimit cap{std::uint64_t{16} << 30, std::uint64_t{16} << 30};
+    ::setrlimit(RLIMIT_AS, &cap);
+#endif
+    std::string answer;
+    try {
+      answer = encode(loadWithAssimp(path));
+    } catch (const Error& e) {
+      answer = encodeError(e.code(), e.message());
+    } catch (const std::bad_alloc&) {
+      answer = encodeError(ErrorCode::MeshLoad, "out of memory while importing");
+    } catch (const std::exception& e) {
+      answer = encodeError(ErrorCode::MeshLoad, std::string("the importer failed: ") + e.what());
+    } catch (...) {
+      answer = encodeError(ErrorCode::MeshLoad, "the importer failed");
+    }
+    writeAll(fds[1], answer);
+    ::_exit(0);  // no atexit handlers, no flushing of the parent's stdio buffers
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kAssimpTimeoutSeconds);
+  bool timedOut = false;
+  char buf[1 << 16];
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timedOut = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) continue;
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n <= 0) break;
+    bytes.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timedOut) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timedOut)
+    fail(ErrorCode::MeshLoad, path, "the importer (Assimp) did not finish within " +
+                                        std::to_string(kAssimpTimeoutSeconds) + " s");
+  if (WIFSIGNALED(status))
+    fail(ErrorCode::MeshLoad, path,
+         std::string("the importer (Assimp) crashed on this file (") + strsignal(WTERMSIG(status)) + ")");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
+    fail(ErrorCode::MeshLoad, path, "the importer (Assimp) failed without an answer");
+  try {
+    Unwire r(bytes);
+    if (r.u64() != 0) {
+      const auto code = static_cast<ErrorCode>(r.u64());
+      const std::string message = r.str();
+      throw Error(code, path, "", message);
+    }
+    MeshFile f;
+    const std::uint64_t materials = r.u64();
+    for (std::uint64_t i = 0; i < materials; ++i) {
+      Material m;
+      m.name = r.str();
+      m.ambient = r.f3();
+      m.diffuse = r.f3();
+      m.specular = r.f3();
+      m.emission = r.f3();
+      m.shininess = r.f3().x;
+      f.materials.push_back(std::move(m));
+    }
+    f.stats.trianglesLoaded = r.u64();
+    f.stats.degenerateDropped = r.u64();
+    f.stats.nonTriangleSkipped = r.u64();
+    f.stats.duplicateTriangles = r.u64();
+    f.stats.normalsRepaired = r.u64();
+    const std::uint64_t meshes = r.u64();
+    for (std::uint64_t i = 0; i < meshes; ++i) {
+      Mesh m;
+      m.name = r.str();
+      m.materialIndex = static_cast<int>(static_cast<std::int64_t>(r.u64()));
+      m.positions = r.vec<glm::vec3>();
+      m.normals = r.vec<glm::vec3>();
+      m.indices = r.vec<std::uint32_t>();
+      f.meshes.push_back(std::move(m));
+    }
+    return f;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception&) {
+    fail(ErrorCode::MeshLoad, path, "the importer (Assimp) gave a malformed answer");
+  }
+}
+
+// What is cheap to check before Assimp sees a glTF file: that a .gltf is JSON at all (nlohmann's accept()
+// is iterative, so deep nesting cannot overflow the stack), and that a GLB's header is a GLB 2 header whose
+// length matches the file.
+void checkGltf(std::string_view bytes, const std::string& path, bool binary) {
+  if (binary) {
+    if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF")
+      fail(ErrorCode::MeshLoad, path, "not a GLB file (no 'glTF' magic)");
+    std::uint32_t version, length;
+    std::memcpy(&version, bytes.data() + 4, 4);
+    std::memcpy(&length, bytes.data() + 8, 4);
+    if (version != 2) fail(ErrorCode::MeshLoad, path, "GLB version " + std::to_string(version) + " (only glTF 2.0 is read)");
+    if (length != bytes.size())
+      fail(ErrorCode::MeshLoad, path,
+           "the GLB header says " + std::to_string(length) + " bytes, the file has " + std::to_string(bytes.size()) +
+               " (truncated?)");
+    return;
+  }
+  if (!nlohmann::json::accept(bytes)) fail(ErrorCode::MeshLoad, path, "not a glTF file: not valid JSON");
+}
+
+}  // namespace
+
+MeshFile loadMeshFile(const std::string& path) {
+  checkFile(path);
+  const std::string ext = lowercase(fs::path(path).extension().string());
+  MeshFile out;
+  {
+    const MappedFile file(path);
+    const std::string_view bytes = file.bytes();
+    if (io::looksLikePly(bytes) || ext == ".ply") {
+      out = io::readPly(bytes, path);
+    } else if (ext == ".obj") {
+      out = io::readObj(bytes, path, [&](const std::string& name) { return readSibling(path, name); });
+    } else if (ext == ".stl") {
+      out = io::readStl(bytes, path);
+    } else {
+      if (ext == ".gltf" || ext == ".glb" || bytes.substr(0, 4) == "glTF")
+        checkGltf(bytes, path, bytes.substr(0, 4) == "glTF" || ext == ".glb");
+      out = loadWithAssimpIsolated(path);
+    }
   }
   if (out.meshes.empty()) fail(ErrorCode::MeshLoad, path, "no triangles");
   return out;

@@ -15,8 +15,14 @@ glm::mat3 normalWorldFromObject(const glm::mat4& worldFromObject) {
 void transformVertices(std::span<const glm::vec3> positionsObject, std::span<const glm::vec3> normalsObject,
                        const glm::mat4& worldFromObject, const glm::mat4& clipFromWorld,
                        std::vector<ClipVertex>& out) {
-  const glm::mat3 nWorldFromObject = normalWorldFromObject(worldFromObject);
   out.resize(positionsObject.size());
+  transformVertices(positionsObject, normalsObject, worldFromObject, clipFromWorld, std::span<ClipVertex>(out));
+}
+
+void transformVertices(std::span<const glm::vec3> positionsObject, std::span<const glm::vec3> normalsObject,
+                       const glm::mat4& worldFromObject, const glm::mat4& clipFromWorld,
+                       std::span<ClipVertex> out) {
+  const glm::mat3 nWorldFromObject = normalWorldFromObject(worldFromObject);
   for (std::size_t i = 0; i < positionsObject.size(); ++i) {
     const glm::vec4 pWorld = worldFromObject * glm::vec4(positionsObject[i], 1.0f);
     glm::vec3 nWorld = nWorldFromObject * normalsObject[i];

@@ -39,6 +39,11 @@ void transformVertices(std::span<const glm::vec3> positionsObject, std::span<con
                        const glm::mat4& worldFromObject, const glm::mat4& clipFromWorld,
                        std::vector<ClipVertex>& out);
 
+// The same into `out`, which has one element per position (for transforming a range in parallel).
+void transformVertices(std::span<const glm::vec3> positionsObject, std::span<const glm::vec3> normalsObject,
+                       const glm::mat4& worldFromObject, const glm::mat4& clipFromWorld,
+                       std::span<ClipVertex> out);
+
 }  // namespace phong::pipeline
 
 namespace phong::pipeline {

@@ -1,0 +1,411 @@
+// src/io/obj_reader.cpp — phong's own Wavefront OBJ (+MTL) reader (src/io/mesh_readers.h).
+//
+// Reads v, vn, f (v, v/vt, v//vn, v/vt/vn corners; negative = relative; quads and n-gons fan-triangulated,
+// which keeps their winding), p and l (counted and skipped), o and g (mesh names), usemtl and mtllib (MTL:
+// newmtl, Ka, Kd, Ks, Ke, Ns), comments, CRLF and a UTF-8 byte-order mark. Everything else (vt, s, free-form
+// curves, texture maps) is ignored. One mesh per material used, in the order of first use: splitting per
+// `o`/`g` as well would let a file with a `g` before every face make a million meshes.
+//
+// Bounded: nothing is allocated beyond what the lines present need, every index is checked against the
+// vertices read so far (OBJ indices refer backwards), and no step is worse than linear in the file size (the
+// corner → vertex map is a hash table, so one position with a million different normals stays linear).
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "io/mesh_readers.h"
+
+namespace phong::io {
+namespace {
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// Walks the whitespace-separated tokens of one line; a '#' starts a comment that ends the line.
+class Tokens {
+ public:
+  explicit Tokens(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
+
+  bool next(std::string_view& token) {
+    while (p_ < end_ && isSpace(*p_)) ++p_;
+    if (p_ == end_ || *p_ == '#') return false;
+    const char* start = p_;
+    while (p_ < end_ && !isSpace(*p_)) ++p_;
+    token = std::string_view(start, static_cast<std::size_t>(p_ - start));
+    return true;
+  }
+
+  // The rest of the line, trimmed (names may contain spaces: `usemtl my material`).
+  std::string_view rest() {
+    while (p_ < end_ && isSpace(*p_)) ++p_;
+    const char* e = end_;
+    while (e > p_ && isSpace(e[-1])) --e;
+    return std::string_view(p_, static_cast<std::size_t>(e - p_));
+  }
+
+ private:
+  const char* p_;
+  const char* end_;
+};
+
+// A float as OBJ writers print them: anything std::from_chars reads ("nan", "inf", "1e-7"), a leading '+',
+// and MSVC's "1.#IND" / "1.#INF" / "1.#QNAN". Values beyond float's range become ±inf or 0 (data, which
+// the degenerate-triangle check drops), never undefined behaviour.
+bool parseFloat(std::string_view t, float& out) {
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
+  double d = 0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), d);
+  const char* end = t.data() + t.size();
+  if (ec == std::errc::result_out_of_range) {
+    // from_chars leaves d alone; decide between overflow and underflow by the exponent's sign.
+    const auto e = t.find_first_of("eE");
+    const bool underflow = e != std::string_view::npos && e + 1 < t.size() && t[e + 1] == '-';
+    const bool negative = !t.empty() && t[0] == '-';
+    out = underflow ? 0.0f : (negative ? -1.0f : 1.0f) * std::numeric_limits<float>::infinity();
+    return ptr == end;
+  }
+  if (ec != std::errc()) return false;
+  if (ptr != end) {
+    const std::string_view tail(ptr, static_cast<std::size_t>(end - ptr));
+    if (tail == "#IND" || tail == "#QNAN" || tail == "#SNAN" || tail == "#IND00" || tail == "#QNAN0")
+      d = std::numeric_limits<double>::quiet_NaN();
+    else if (tail == "#INF" || tail == "#INF00")
+      d = d < 0 ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    else
+      return false;
+  }
+  if (std::isfinite(d) && std::fabs(d) > std::numeric_limits<float>::max())
+    out = (d < 0 ? -1.0f : 1.0f) * std::numeric_limits<float>::infinity();
+  else
+    out = static_cast<float>(d);
+  return true;
+}
+
+std::string quoted(std::string_view t) {
+  std::string s(t.substr(0, 40));
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) c = '?';
+  return "'" + s + (t.size() > 40 ? "...'" : "'");
+}
+
+// An open-addressing map from a corner's (position, normal) pair to the mesh's vertex: linear probing in a
+// power-of-two table sized for the corners it will see, so each lookup is O(1) whatever the file does.
+class CornerMap {
+ public:
+  explicit CornerMap(std::size_t corners) {
+    std::size_t size = 16;
+    while (size < 2 * corners) size *= 2;
+    keys_.assign(size, kEmpty);
+    values_.resize(size);
+    mask_ = size - 1;
+  }
+  // The value stored for `key`, inserting `fresh` when absent; sets `inserted`.
+  std::uint32_t find(std::uint64_t key, std::uint32_t fresh, bool& inserted) {
+    std::uint64_t h = key * 0x9E3779B97F4A7C15ull;
+    std::size_t i = static_cast<std::size_t>(h >> 20) & mask_;
+    while (true) {
+      if (keys_[i] == key) {
+        inserted = false;
+        return values_[i];
+      }
+      if (keys_[i] == kEmpty) {
+        keys_[i] = key;
+        values_[i] = fresh;
+        inserted = true;
+        return fresh;
+      }
+      i = (i + 1) & mask_;
+    }
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // (kNone, kNone) is never a real corner
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> values_;
+  std::size_t mask_ = 0;
+};
+
+// The faces of one `usemtl` name, as triples of (position index, normal index or kNone).
+struct Group {
+  std::string material;  // as `usemtl` named it; "" before any usemtl
+  std::string name;      // the `o`/`g` in force at its first face
+  std::vector<std::uint32_t> v, n;  // 3 per triangle
+  bool anyNormal = false;
+};
+
+void readMtl(std::string_view bytes, const std::string& path, std::vector<Material>& materials) {
+  if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) bytes.remove_prefix(3);
+  Material* current = nullptr;
+  std::size_t lineNo = 0;
+  while (!bytes.empty()) {
+    const std::size_t nl = bytes.find('\n');
+    const std::string_view line = bytes.substr(0, nl);
+    bytes.remove_prefix(nl == std::string_view::npos ? bytes.size() : nl + 1);
+    ++lineNo;
+    Tokens tokens(line);
+    std::string_view tag;
+    if (!tokens.next(tag)) continue;
+    if (tag == "newmtl") {
+      materials.emplace_back();
+      current = &materials.back();
+      current->name = std::string(tokens.rest());
+      continue;
+    }
+    if (!current) continue;
+    glm::vec3* colour = tag == "Ka" ? &current->ambient
+                        : tag == "Kd" ? &current->diffuse
+                        : tag == "Ks" ? &current->specular
+                        : tag == "Ke" ? &current->emission
+                                      : nullptr;
+    if (colour) {
+      float c[3];
+      int n = 0;
+      std::string_view t;
+      while (n < 3 && tokens.next(t)) {
+        if (!parseFloat(t, c[n])) {
+          // "Kd spectral file.rfl" and "Kd xyz ..." are legal MTL that phong does not model: keep the default.
+          if (n == 0 && (t == "spectral" || t == "xyz")) break;
+          failAt(path, lineNo, "expected a number in " + std::string(tag) + ", got " + quoted(t));
+        }
+        ++n;
+      }
+      if (n == 1) c[1] = c[2] = c[0];  // one value is a grey
+      if (n == 1 || n == 3)
+        for (int k = 0; k < 3; ++k)
+          if (std::isfinite(c[k])) (*colour)[k] = c[k];
+      if (n == 2) failAt(path, lineNo, std::string(tag) + " needs 1 or 3 numbers");
+    } else if (tag == "Ns") {
+      std::string_view t;
+      float ns = 0;
+      if (!tokens.next(t) || !parseFloat(t, ns)) failAt(path, lineNo, "expected a number after Ns");
+      if (std::isfinite(ns)) current->shininess = std::max(ns, 0.0f);
+    }
+  }
+}
+
+class ObjReader {
+ public:
+  ObjReader(const std::string& path, const SiblingReader& siblings) : path_(path), siblings_(siblings) {}
+
+  MeshFile read(std::string_view bytes) {
+    if (bytes.size() >= 2 && ((bytes[0] == '\xFE' && bytes[1] == '\xFF') || (bytes[0] == '\xFF' && bytes[1] == '\xFE')))
+      failAt(path_, 0, "UTF-16 text is not supported; save the OBJ file as UTF-8");
+    if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) bytes.remove_prefix(3);
+    while (!bytes.empty()) {
+      const std::size_t nl = bytes.find('\n');
+      line(bytes.substr(0, nl));
+      bytes.remove_prefix(nl == std::string_view::npos ? bytes.size() : nl + 1);
+    }
+    return build();
+  }
+
+ private:
+  void line(std::string_view text) {
+    ++lineNo_;
+    Tokens tokens(text);
+    std::string_view tag;
+    if (!tokens.next(tag)) return;
+    switch (tag[0]) {
+      case 'v':
+        if (tag.size() == 1) return vertex(tokens, positions_, "v");
+        if (tag == "vn") return vertex(tokens, normals_, "vn");
+        return;  // vt, vp: not used
+      case 'f':
+        if (tag.size() == 1 || tag == "fo") return face(tokens);
+        return;
+      case 'p':
+      case 'l':
+        if (tag.size() == 1) {
+          // Points and polylines have nothing to shade: counted (per point, per segment) and skipped.
+          std::size_t n = 0;
+          std::string_view t;
+          while (tokens.next(t)) ++n;
+          stats_.nonTriangleSkipped += tag[0] == 'p' ? n : (n > 0 ? n - 1 : 0);
+        }
+        return;
+      case 'o':
+      case 'g':
+        if (tag.size() == 1) objectName_ = std::string(tokens.rest());
+        return;
+      case 'u':
+        if (tag == "usemtl") useMaterial(std::string(tokens.rest()));
+        return;
+      case 'm':
+        if (tag == "mtllib") materialLibrary(tokens.rest());
+        return;
+      default: return;
+    }
+  }
+
+  void vertex(Tokens& tokens, std::vector<glm::vec3>& out, const char* what) {
+    float c[3];
+    for (float& x : c) {
+      std::string_view t;
+      if (!tokens.next(t)) failAt(path_, lineNo_, std::string(what) + " needs 3 numbers");
+      if (!parseFloat(t, x)) failAt(path_, lineNo_, "expected a number in " + std::string(what) + ", got " + quoted(t));
+    }
+    if (out.size() >= kMaxElements) failAt(path_, lineNo_, "too many vertices");
+    out.emplace_back(c[0], c[1], c[2]);  // a 4th number (w) or vertex colours are ignored
+  }
+
+  // A 1-based index, or negative relative to the `count` read so far, as a 0-based index.
+  std::uint32_t resolve(std::string_view t, std::size_t count, const char* what) {
+    long long i = 0;
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), i);
+    if (ec != std::errc() || ptr != t.data() + t.size())
+      failAt(path_, lineNo_, std::string("bad ") + what + " index " + quoted(t));
+    const long long n = static_cast<long long>(count);
+    const std::string plural = std::string(what) == "vertex" ? (n == 1 ? "vertex" : "vertices") : (n == 1 ? "normal" : "normals");
+    if (i == 0) failAt(path_, lineNo_, std::string(what) + " index 0 is invalid (OBJ indices start at 1)");
+    const long long r = i > 0 ? i - 1 : n + i;
+    if (r < 0 || r >= n)
+      failAt(path_, lineNo_,
+             std::string(what) + " index " + std::to_string(i) + " out of range (" + std::to_string(n) + " " +
+                 plural + " so far)");
+    return static_cast<std::uint32_t>(r);
+  }
+
+  void face(Tokens& tokens) {
+    corners_.clear();
+    std::string_view t;
+    while (tokens.next(t)) {
+      // v, v/vt, v//vn or v/vt/vn
+      const std::size_t s1 = t.find('/');
+      const std::string_view v = t.substr(0, s1);
+      std::string_view vn;
+      if (s1 != std::string_view::npos) {
+        const std::size_t s2 = t.find('/', s1 + 1);
+        if (s2 != std::string_view::npos) vn = t.substr(s2 + 1);
+      }
+      Corner c{resolve(v, positions_.size(), "vertex"), kNone};
+      if (!vn.empty()) c.n = resolve(vn, normals_.size(), "normal");
+      corners_.push_back(c);
+    }
+    if (corners_.size() < 3) {
+      ++stats_.nonTriangleSkipped;  // a point, a line, or an empty `f`
+      return;
+    }
+    Group& g = currentGroup();
+    for (std::size_t k = 1; k + 1 < corners_.size(); ++k)
+      for (const Corner& c : {corners_[0], corners_[k], corners_[k + 1]}) {
+        g.v.push_back(c.v);
+        g.n.push_back(c.n);
+        g.anyNormal |= c.n != kNone;
+      }
+  }
+
+  Group& currentGroup() {
+    if (current_ == kNone) {
+      const auto [it, inserted] = groupOf_.try_emplace(material_, static_cast<std::uint32_t>(groups_.size()));
+      if (inserted) {
+        groups_.emplace_back();
+        groups_.back().material = material_;
+        groups_.back().name = objectName_;
+      }
+      current_ = it->second;
+    }
+    return groups_[current_];
+  }
+
+  void useMaterial(std::string name) {
+    material_ = std::move(name);
+    current_ = kNone;
+  }
+
+  void materialLibrary(std::string_view names) {
+    // `mtllib a.mtl b.mtl` names several files, but a single name may contain spaces: try it whole first.
+    if (names.empty()) return;
+    if (loadLibrary(std::string(names))) return;
+    Tokens tokens(names);
+    std::string_view t;
+    while (tokens.next(t)) loadLibrary(std::string(t));
+  }
+
+  bool loadLibrary(std::string name) {
+    std::replace(name.begin(), name.end(), '\\', '/');  // Windows exporters write .\dir\file.mtl
+    if (!siblings_) return false;
+    const std::optional<std::string> bytes = siblings_(name);
+    if (!bytes) return false;  // a missing MTL leaves its materials undefined, as in every OBJ reader
+    readMtl(*bytes, (std::filesystem::path(path_).parent_path() / name).string(), materials_);
+    return true;
+  }
+
+  MeshFile build() {
+    MeshFile out;
+    out.stats = stats_;
+    out.materials = materials_;
+    std::map<std::string, int> byName;
+    for (std::size_t m = 0; m < materials_.size(); ++m) byName.try_emplace(materials_[m].name, static_cast<int>(m));
+
+    // Normals normalised once, so each vertex that uses one just copies it.
+    std::vector<bool> normalOk(normals_.size());
+    for (std::size_t i = 0; i < normals_.size(); ++i) {
+      glm::vec3& n = normals_[i];
+      normalOk[i] = normaliseInPlace(n.x, n.y, n.z);
+    }
+
+    for (Group& g : groups_) {
+      Mesh mesh;
+      mesh.name = g.name;
+      const auto it = byName.find(g.material);
+      mesh.materialIndex = it == byName.end() ? -1 : it->second;
+      CornerMap map(g.v.size());
+      std::vector<std::uint32_t> badNormals;
+      mesh.indices.reserve(g.v.size());
+      for (std::size_t c = 0; c < g.v.size(); ++c) {
+        const std::uint64_t key = (std::uint64_t{g.v[c]} << 32) | g.n[c];
+        bool inserted = false;
+        const auto fresh = static_cast<std::uint32_t>(mesh.positions.size());
+        const std::uint32_t vertex = map.find(key, fresh, inserted);
+        if (inserted) {
+          mesh.positions.push_back(positions_[g.v[c]]);
+          if (g.anyNormal) {
+            const bool ok = g.n[c] != kNone && normalOk[g.n[c]];
+            mesh.normals.push_back(ok ? normals_[g.n[c]] : glm::vec3(0.0f));
+            if (!ok) badNormals.push_back(vertex);  // zero, non-finite or missing in a mesh that has normals
+          }
+        }
+        mesh.indices.push_back(vertex);
+      }
+      std::vector<std::uint32_t>().swap(g.v);
+      std::vector<std::uint32_t>().swap(g.n);
+      finishMesh(std::move(mesh), std::move(badNormals), out);
+    }
+    return out;
+  }
+
+  struct Corner {
+    std::uint32_t v, n;
+  };
+
+  const std::string& path_;
+  const SiblingReader& siblings_;
+  std::size_t lineNo_ = 0;
+  std::vector<glm::vec3> positions_, normals_;
+  std::vector<Corner> corners_;
+  std::vector<Group> groups_;
+  std::map<std::string, std::uint32_t> groupOf_;
+  std::uint32_t current_ = kNone;
+  std::string material_, objectName_;
+  std::vector<Material> materials_;
+  MeshFileStats stats_;
+};
+
+}  // namespace
+
+MeshFile readObj(std::string_view bytes, const std::string& path, const SiblingReader& siblings) {
+  return ObjReader(path, siblings).read(bytes);
+}
+
+}  // namespace phong::io

@@ -1,0 +1,157 @@
+// The tiled rasterizer's coverage and depth: half-space (edge-function) rasterization of one triangle into
+// one 64×64 tile, hierarchically: the tile, then 8×8 blocks (trivially rejected, trivially accepted, or
+// tested per pixel), after Pineda 1988 and the two-level scheme of Mesa llvmpipe (lp_rast_tri.c).
+//
+// Coverage is decided on exactly the same integers as the scanline reference (pipeline/viewport.h: 1/256
+// pixel, pixel centres at +128) with the same top-left rule, so both rasterizers draw exactly the same
+// pixels; tests/unit/test_tiled.cpp holds that on random triangles. Edge functions are evaluated in int64:
+// with window coordinates bounded by the guard band (|X|, |Y| < 2^28) their products stay below 2^58.
+//
+// The tile keeps a visibility buffer: per pixel the nearest depth so far and the id of the triangle that
+// wrote it. Shading happens afterwards, once per visible pixel (render/tiled_frame.cpp).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+
+#include "pipeline/viewport.h"
+
+namespace phong::raster::tiled {
+
+inline constexpr int kTileSize = 64;
+inline constexpr int kBlockSize = 8;
+inline constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+
+struct TileBuffers {
+  float depth[kTileSize * kTileSize];
+  std::uint32_t id[kTileSize * kTileSize];
+
+  void clear() {
+    std::fill(std::begin(depth), std::end(depth), 1.0f);  // the far plane: glClearDepth(1)
+    std::fill(std::begin(id), std::end(id), kNoTriangle);
+  }
+};
+
+struct RasterTriangle {
+  std::int64_t X[3], Y[3];          // raster space, 1/256 pixel, ordered so that twice the area is > 0
+  int minX, minY, maxX, maxY;       // the pixels whose centres can be covered, clamped to the image
+  float xRef, yRef;                 // pixels: the depth plane's origin
+  float z, dzdx, dzdy;              // window depth at (xRef, yRef) and its gradient per pixel
+};
+
+// Sets up triangle (a, b, c) of any winding. Returns false when no pixel centre of the image can be
+// covered (zero area, or a bounding box between pixel centres or outside the image).
+inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
+                                const pipeline::ScreenVertex& c, int width, int height, RasterTriangle& t) {
+  using pipeline::kHalfPixel;
+  using pipeline::kSubpixelScale;
+  const pipeline::ScreenVertex* v[3] = {&a, &b, &c};
+  const std::int64_t area2 = (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
+  if (area2 == 0) return false;
+  if (area2 < 0) std::swap(v[1], v[2]);  // the interior is on the positive side of every edge
+  for (int i = 0; i < 3; ++i) {
+    t.X[i] = v[i]->X;
+    t.Y[i] = v[i]->Y;
+  }
+  // Pixel x has its centre at 256x + 128: the first centre at or right of X is ceil((X − 128)/256).
+  auto firstCentre = [](std::int64_t X) {
+    const std::int64_t n = X - kHalfPixel;
+    return n >= 0 ? (n + kSubpixelScale - 1) / kSubpixelScale : -((-n) / kSubpixelScale);
+  };
+  auto lastCentre = [](std::int64_t X) {
+    const std::int64_t n = X - kHalfPixel;
+    return n >= 0 ? n / kSubpixelScale : -((-n + kSubpixelScale - 1) / kSubpixelScale);
+  };
+  const std::int64_t minX = firstCentre(std::min({t.X[0], t.X[1], t.X[2]}));
+  const std::int64_t maxX = lastCentre(std::max({t.X[0], t.X[1], t.X[2]}));
+  const std::int64_t minY = firstCentre(std::min({t.Y[0], t.Y[1], t.Y[2]}));
+  const std::int64_t maxY = lastCentre(std::max({t.Y[0], t.Y[1], t.Y[2]}));
+  t.minX = static_cast<int>(std::max<std::int64_t>(minX, 0));
+  t.minY = static_cast<int>(std::max<std::int64_t>(minY, 0));
+  t.maxX = static_cast<int>(std::min<std::int64_t>(maxX, width - 1));
+  t.maxY = static_cast<int>(std::min<std::int64_t>(maxY, height - 1));
+  if (t.minX > t.maxX || t.minY > t.maxY) return false;
+
+  // The depth plane through the three snapped vertices (window depth is affine in screen space).
+  const double x0 = v[0]->x, y0 = v[0]->y, x1 = v[1]->x, y1 = v[1]->y, x2 = v[2]->x, y2 = v[2]->y;
+  const double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+  const double dz1 = static_cast<double>(v[1]->z) - v[0]->z, dz2 = static_cast<double>(v[2]->z) - v[0]->z;
+  t.xRef = v[0]->x;
+  t.yRef = v[0]->y;
+  t.z = v[0]->z;
+  t.dzdx = static_cast<float>((dz1 * (y2 - y0) - dz2 * (y1 - y0)) / det);
+  t.dzdy = static_cast<float>((dz2 * (x1 - x0) - dz1 * (x2 - x0)) / det);
+  return true;
+}
+
+// Rasterizes `t` into the tile whose top-left pixel is (tx, ty): for each covered pixel, the depth test
+// LESS against the tile's depth, then depth and `id` are written. Returns the number of covered pixels.
+inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, int tx, int ty,
+                                     TileBuffers& tile) {
+  using pipeline::kHalfPixel;
+  using pipeline::kSubpixelScale;
+  const int x0 = std::max(t.minX, tx), x1 = std::min(t.maxX, tx + kTileSize - 1);
+  const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
+  if (x0 > x1 || y0 > y1) return 0;
+
+  // Edge i runs from vertex i to vertex i+1; E > bias inside. E(p) = dX·(Py − Yi) − dY·(Px − Xi) is 0 on
+  // the edge; a centre exactly on it is inside only for a top or left edge (the top-left rule, in raster
+  // space with y down: dY < 0, or dY = 0 with dX > 0).
+  std::int64_t stepX[3], stepY[3], eOrigin[3], bias[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const std::int64_t dX = t.X[j] - t.X[i], dY = t.Y[j] - t.Y[i];
+    stepX[i] = -dY * kSubpixelScale;
+    stepY[i] = dX * kSubpixelScale;
+    const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel;
+    const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel;
+    eOrigin[i] = dX * (py - t.Y[i]) - dY * (px - t.X[i]);  // at the centre of pixel (x0, y0)
+    bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+  }
+
+  std::uint32_t covered = 0;
+  for (int by = y0 - ((y0 - ty) % kBlockSize); by <= y1; by += kBlockSize) {
+    const int ry0 = std::max(by, y0), ry1 = std::min(by + kBlockSize - 1, y1);
+    for (int bx = x0 - ((x0 - tx) % kBlockSize); bx <= x1; bx += kBlockSize) {
+      const int rx0 = std::max(bx, x0), rx1 = std::min(bx + kBlockSize - 1, x1);
+      // The block's corner pixel centres bound each edge function over the block (it is affine).
+      bool reject = false, accept = true;
+      std::int64_t eCorner[3];
+      for (int i = 0; i < 3 && !reject; ++i) {
+        eCorner[i] = eOrigin[i] + (rx0 - x0) * stepX[i] + (ry0 - y0) * stepY[i];
+        const std::int64_t ex = (rx1 - rx0) * stepX[i], ey = (ry1 - ry0) * stepY[i];
+        const std::int64_t lo = eCorner[i] + std::min<std::int64_t>(ex, 0) + std::min<std::int64_t>(ey, 0);
+        const std::int64_t hi = eCorner[i] + std::max<std::int64_t>(ex, 0) + std::max<std::int64_t>(ey, 0);
+        reject = hi <= bias[i];
+        accept = accept && lo > bias[i];
+      }
+      if (reject) continue;
+
+      for (int y = ry0; y <= ry1; ++y) {
+        const float cy = static_cast<float>(y) + 0.5f - t.yRef;
+        const std::int64_t rowE0 = eCorner[0] + (y - ry0) * stepY[0];
+        const std::int64_t rowE1 = eCorner[1] + (y - ry0) * stepY[1];
+        const std::int64_t rowE2 = eCorner[2] + (y - ry0) * stepY[2];
+        float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
+        std::uint32_t* idRow = &tile.id[(y - ty) * kTileSize + (rx0 - tx)];
+        const float zRow = t.z + t.dzdy * cy;
+        const int n = rx1 - rx0 + 1;
+        for (int k = 0; k < n; ++k) {
+          const bool inside = accept || ((rowE0 + k * stepX[0] > bias[0]) & (rowE1 + k * stepX[1] > bias[1]) &
+                                         (rowE2 + k * stepX[2] > bias[2]));
+          if (!inside) continue;
+          ++covered;
+          const float z = zRow + t.dzdx * (static_cast<float>(rx0 + k) + 0.5f - t.xRef);
+          if (z < depthRow[k]) {  // GL_LESS
+            depthRow[k] = z;
+            idRow[k] = id;
+          }
+        }
+      }
+    }
+  }
+  return covered;
+}
+
+}  // namespace phong::raster::tiled

@@ -1,0 +1,23 @@
+// The two ways to draw a prepared scene into an image: the scanline reference and the tiled renderer.
+// They share everything but rasterization (render/triangle_setup.h, render/shading.h).
+#pragma once
+
+#include <memory>
+
+#include "phong/image.h"
+#include "phong/render.h"
+#include "render/prepared_scene.h"
+
+namespace phong::render {
+
+class FrameRenderer {
+ public:
+  virtual ~FrameRenderer() = default;
+  // Draws one frame into `image` (already sized to the scene's image) and fills `stats`.
+  virtual void render(const PreparedScene& scene, Image& image, RenderStats& stats) = 0;
+};
+
+std::unique_ptr<FrameRenderer> makeScanlineRenderer();
+std::unique_ptr<FrameRenderer> makeTiledRenderer(int threads);
+
+}  // namespace phong::render

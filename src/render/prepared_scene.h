@@ -1,0 +1,55 @@
+// A scene prepared for drawing, shared by both rasterizers: normals chosen per object's normal mode,
+// materials and lights in the equation's symbols, the camera resolved. Built once per Renderer.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "phong/lighting.h"
+#include "phong/render.h"
+#include "phong/scene.h"
+#include "render/shading.h"
+
+namespace phong::render {
+
+// A mesh part ready to draw: its normals chosen by the object's normal mode, its settings resolved.
+struct PreparedPart {
+  std::shared_ptr<const Mesh> mesh;
+  std::vector<glm::vec3> normalsObject;
+  glm::mat4 worldFromObject{1.0f};
+  lighting::SurfaceMaterial material;
+  lighting::SurfaceMaterial backMaterial;  // two-sided lighting's back faces
+  Shading shading = Shading::Phong;
+  LightingModel lighting = LightingModel::Phong;
+};
+
+struct PreparedScene {
+  ImageSettings image;
+  RenderSettings settings;
+  CameraMatrices camera;
+  glm::vec3 Ga{0.2f};
+  std::vector<lighting::LightSource> lights;
+  std::vector<PreparedPart> parts;
+  std::size_t triangles = 0;
+
+  // The shading contexts of a part: its front material and its back material (two-sided lighting).
+  ShadeContext shadeContext(const PreparedPart& part, bool back) const {
+    ShadeContext c;
+    c.lights = lights;
+    c.material = back ? part.backMaterial : part.material;
+    c.Ga = Ga;
+    c.model = part.lighting;
+    c.viewer = settings.viewer;
+    c.eyeWorld = camera.eyeWorld;
+    c.backwardWorld = camera.backwardWorld;
+    return c;
+  }
+};
+
+// Throws phong::Error for an object whose normal mode cannot be honoured.
+PreparedScene prepareScene(const Scene& scene);
+
+}  // namespace phong::render

@@ -1,0 +1,392 @@
+// The fast frame: sort-middle tiled rendering on a persistent thread pool, with deferred SIMD shading.
+//
+//   1. vertex stage      parallel over blocks of vertices                        (render/triangle_setup.h)
+//   2. setup + binning   parallel over fixed chunks of triangles, in submission order: the shared triangle
+//                        setup (culling, flat colour, clipping, snapping), then a raster record, a shading
+//                        record (attribute planes) and one bin entry per 64×64 tile the bounding box touches
+//   3. per tile          parallel over tiles: every binned triangle, chunk by chunk in submission order,
+//                        into the tile's visibility buffer (depth + triangle id; raster/tiled/tile_raster.h);
+//                        then each visible pixel is shaded exactly once, 16 (or 8, 4) pixels per SIMD batch
+//                        grouped by material, whatever the overdraw and however small the triangles
+//
+// Every result depends only on the submission order, never on which thread did what, so the image is
+// identical for any number of threads. All buffers are kept across frames: after the first frame nothing
+// is allocated.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/thread_pool.h"
+#include "raster/tiled/tile_raster.h"
+#include "render/frame.h"
+#include "render/simd_float.h"
+#include "render/triangle_setup.h"
+
+namespace phong::render {
+
+namespace {
+
+using raster::tiled::kNoTriangle;
+using raster::tiled::kTileSize;
+using raster::tiled::RasterTriangle;
+using raster::tiled::TileBuffers;
+using simd::Float;
+using V3 = lighting::Vec3<Float>;
+
+// A triangle's shading data: screen-space planes value + d/dx·(x − xRef) + d/dy·(y − yRef) of 1/w and of
+// each attribute divided by w (perspective), or of 1 and the attributes themselves (screen interpolation),
+// so that a pixel's attribute is plane(attribute)/plane(1/w) at its centre (Heckbert and Moreton 1991).
+enum RecordField : int {
+  kXRef = 0,
+  kYRef = 1,
+  kW = 2,            // 3 floats: the plane of 1/w
+  kAttr = 5,         // 6 planes of 3 floats: Phong: pWorld xyz, nWorld xyz; Gouraud and flat: colour rgb
+  kNGeometric = 23,  // 3 floats
+  kNormalSign = 26,
+  kRecordFloats = 27,
+};
+
+struct ShadeRecord {
+  float f[kRecordFloats];
+  std::uint32_t group;  // 2·part + back: pixels are shaded in batches of one material
+};
+
+// Triangle ids in the visibility buffer: the chunk in the high bits, the triangle within the chunk below.
+constexpr int kLocalBits = 20;
+constexpr std::uint32_t kLocalMask = (1u << kLocalBits) - 1;
+constexpr std::size_t kMaxPiecesPerTriangle = pipeline::kMaxClipVertices - 2;
+
+struct Chunk {
+  std::size_t begin = 0, end = 0;  // the frame's triangles [begin, end)
+  std::vector<RasterTriangle> tris;
+  std::vector<ShadeRecord> records;          // one per entry of tris
+  std::vector<std::uint64_t> bins;           // (tile << 32 | triangle), in submission order
+  std::vector<std::uint32_t> binOffsets;     // per tile, into binTriangles
+  std::vector<std::uint32_t> binTriangles;   // triangles sorted by tile, stable
+  SetupStats stats;
+};
+
+struct WorkerScratch {
+  TileBuffers tile;
+  std::vector<std::uint32_t> groupCount;     // per material group
+  std::vector<std::uint32_t> groupsTouched;
+  std::vector<std::uint16_t> order;          // the tile's visible pixels grouped by material
+  std::uint64_t fragments = 0, shaded = 0;
+};
+
+// The plane through (x_i, y_i, f_i) of the three snapped vertices, in double, around vertex 0.
+void plane(const ScreenVertex* v[3], float f0, float f1, float f2, float* out) {
+  const double x0 = v[0]->x, y0 = v[0]->y;
+  const double ax = v[1]->x - x0, ay = v[1]->y - y0, bx = v[2]->x - x0, by = v[2]->y - y0;
+  const double det = ax * by - bx * ay;
+  const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
+  out[0] = f0;
+  out[1] = static_cast<float>((d1 * by - d2 * ay) / det);
+  out[2] = static_cast<float>((d2 * ax - d1 * bx) / det);
+}
+
+class TiledFrame final : public FrameRenderer {
+ public:
+  explicit TiledFrame(int threads) : pool_(threads), scratch_(pool_.size()) {}
+
+  void render(const PreparedScene& scene, Image& image, RenderStats& stats) override {
+    width_ = scene.image.width;
+    height_ = scene.image.height;
+    tilesX_ = (width_ + kTileSize - 1) / kTileSize;
+    tilesY_ = (height_ + kTileSize - 1) / kTileSize;
+    const std::size_t tiles = static_cast<std::size_t>(tilesX_) * tilesY_;
+    for (int i = 0; i < 3; ++i) background_[i] = lighting::quantize(scene.image.background[i]);
+
+    prepareParts(scene);
+    runVertexStage(scene);
+    runSetup(scene, tiles);
+    for (WorkerScratch& s : scratch_) {
+      s.fragments = s.shaded = 0;
+      s.groupCount.assign(2 * scene.parts.size(), 0);
+      s.order.resize(kTileSize * kTileSize);
+    }
+    pool_.run(tiles, [&](std::size_t tile, int worker) { drawTile(scene, image, tile, scratch_[worker]); });
+
+    for (std::size_t c = 0; c < chunkCount_; ++c) addSetupStats(chunks_[c].stats, stats);
+    for (const WorkerScratch& s : scratch_) {
+      stats.fragments += s.fragments;
+      stats.pixelsShaded += s.shaded;
+    }
+  }
+
+ private:
+  // ---- 1. vertices ------------------------------------------------------------------------------------
+
+  void prepareParts(const PreparedScene& scene) {
+    const std::size_t n = scene.parts.size();
+    vertices_.resize(n);
+    backColors_.resize(n);
+    fronts_.clear();
+    backs_.clear();
+    partStart_.assign(n + 1, 0);
+    for (std::size_t p = 0; p < n; ++p) {
+      const PreparedPart& part = scene.parts[p];
+      const std::size_t vertexCount = part.mesh->positions.size();
+      vertices_[p].resize(vertexCount);
+      backColors_[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
+      fronts_.push_back(scene.shadeContext(part, false));
+      backs_.push_back(scene.shadeContext(part, true));
+      partStart_[p + 1] = partStart_[p] + part.mesh->triangleCount();
+    }
+  }
+
+  void runVertexStage(const PreparedScene& scene) {
+    constexpr std::size_t kBlock = 8192;
+    vertexTasks_.clear();
+    for (std::size_t p = 0; p < scene.parts.size(); ++p)
+      for (std::size_t b = 0; b < vertices_[p].size(); b += kBlock)
+        vertexTasks_.push_back({p, b, std::min(b + kBlock, vertices_[p].size())});
+    pool_.run(vertexTasks_.size(), [&](std::size_t task, int) {
+      const VertexTask& t = vertexTasks_[task];
+      processVertices(scene, scene.parts[t.part], t.begin, t.end, vertices_[t.part], backColors_[t.part]);
+    });
+  }
+
+  // ---- 2. setup and binning ---------------------------------------------------------------------------
+
+  void runSetup(const PreparedScene& scene, std::size_t tiles) {
+    const std::size_t total = partStart_.back();
+    // Chunks are a fixed size for a given scene (not per thread count); each holds at most 2^20 pieces.
+    const std::size_t chunkSize =
+        std::clamp<std::size_t>(total / 64 + 1, 1024, (std::size_t{1} << kLocalBits) / kMaxPiecesPerTriangle);
+    chunkCount_ = (total + chunkSize - 1) / chunkSize;
+    if (chunks_.size() < chunkCount_) chunks_.resize(chunkCount_);
+    pool_.run(chunkCount_, [&](std::size_t c, int) {
+      Chunk& chunk = chunks_[c];
+      chunk.begin = c * chunkSize;
+      chunk.end = std::min(total, chunk.begin + chunkSize);
+      setupChunk(scene, chunk, tiles);
+    });
+  }
+
+  void setupChunk(const PreparedScene& scene, Chunk& chunk, std::size_t tiles) {
+    chunk.tris.clear();
+    chunk.records.clear();
+    chunk.bins.clear();
+    chunk.stats = SetupStats{};
+    const float guardBand = pipeline::guardBandFor(width_, height_);
+    const bool perspective = scene.settings.interpolation == Interpolation::Perspective;
+    std::size_t p = std::upper_bound(partStart_.begin(), partStart_.end(), chunk.begin) - partStart_.begin() - 1;
+    for (std::size_t t = chunk.begin; t < chunk.end; ++t) {
+      while (t >= partStart_[p + 1]) ++p;
+      const PreparedPart& part = scene.parts[p];
+      setupTriangle(scene, part, fronts_[p], backs_[p], vertices_[p], backColors_[p], t - partStart_[p], guardBand,
+                    chunk.stats,
+                    [&](const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
+                        const TriangleConstants& k) {
+                      RasterTriangle rt;
+                      if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) return;
+                      const auto local = static_cast<std::uint32_t>(chunk.tris.size());
+                      chunk.tris.push_back(rt);
+                      chunk.records.push_back(makeRecord(part, p, s0, s1, s2, k, perspective));
+                      for (int ty = rt.minY / kTileSize; ty <= rt.maxY / kTileSize; ++ty)
+                        for (int tx = rt.minX / kTileSize; tx <= rt.maxX / kTileSize; ++tx)
+                          chunk.bins.push_back(static_cast<std::uint64_t>(ty * tilesX_ + tx) << 32 | local);
+                    });
+    }
+    // A stable counting sort of the bin entries by tile: each tile then walks its triangles in order.
+    chunk.binOffsets.assign(tiles + 1, 0);
+    for (std::uint64_t b : chunk.bins) ++chunk.binOffsets[(b >> 32) + 1];
+    for (std::size_t i = 0; i < tiles; ++i) chunk.binOffsets[i + 1] += chunk.binOffsets[i];
+    chunk.binTriangles.resize(chunk.bins.size());
+    // binOffsets[tile] is used as the insertion cursor, then restored from the next tile's start.
+    for (std::uint64_t b : chunk.bins)
+      chunk.binTriangles[chunk.binOffsets[b >> 32]++] = static_cast<std::uint32_t>(b & 0xFFFFFFFFu);
+    for (std::size_t i = tiles; i > 0; --i) chunk.binOffsets[i] = chunk.binOffsets[i - 1];
+    chunk.binOffsets[0] = 0;
+  }
+
+  static ShadeRecord makeRecord(const PreparedPart& part, std::size_t partIndex, const ScreenVertex& s0,
+                                const ScreenVertex& s1, const ScreenVertex& s2, const TriangleConstants& k,
+                                bool perspective) {
+    ShadeRecord r;
+    const ScreenVertex* v[3] = {&s0, &s1, &s2};
+    r.f[kXRef] = s0.x;
+    r.f[kYRef] = s0.y;
+    const float w0 = perspective ? s0.invW : 1.0f, w1 = perspective ? s1.invW : 1.0f,
+                w2 = perspective ? s2.invW : 1.0f;
+    plane(v, w0, w1, w2, &r.f[kW]);
+    auto attributePlane = [&](int slot, float a0, float a1, float a2) {
+      plane(v, a0 * w0, a1 * w1, a2 * w2, &r.f[kAttr + 3 * slot]);
+    };
+    switch (part.shading) {
+      case Shading::Phong:
+        for (int i = 0; i < 3; ++i) {
+          attributePlane(i, s0.v.pWorld[i], s1.v.pWorld[i], s2.v.pWorld[i]);
+          attributePlane(3 + i, s0.v.nWorld[i], s1.v.nWorld[i], s2.v.nWorld[i]);
+        }
+        break;
+      case Shading::Gouraud:
+        for (int i = 0; i < 3; ++i) attributePlane(i, s0.v.color[i], s1.v.color[i], s2.v.color[i]);
+        break;
+      case Shading::Flat:
+        // A constant: value 1·colour, no gradient, over a constant 1/w of 1, exactly the flat colour.
+        r.f[kW] = 1.0f;
+        r.f[kW + 1] = r.f[kW + 2] = 0.0f;
+        for (int i = 0; i < 3; ++i) {
+          r.f[kAttr + 3 * i] = k.flatColor[i];
+          r.f[kAttr + 3 * i + 1] = r.f[kAttr + 3 * i + 2] = 0.0f;
+        }
+        break;
+    }
+    for (int i = 0; i < 3; ++i) r.f[kNGeometric + i] = k.nGeometric[i];
+    r.f[kNormalSign] = k.normalSign;
+    r.group = static_cast<std::uint32_t>(2 * partIndex + (k.back ? 1 : 0));
+    return r;
+  }
+
+  // ---- 3. tiles ---------------------------------------------------------------------------------------
+
+  const ShadeRecord& record(std::uint32_t id) const { return chunks_[id >> kLocalBits].records[id & kLocalMask]; }
+
+  void drawTile(const PreparedScene& scene, Image& image, std::size_t tile, WorkerScratch& s) {
+    const int tx = static_cast<int>(tile % tilesX_) * kTileSize, ty = static_cast<int>(tile / tilesX_) * kTileSize;
+    const int tw = std::min(kTileSize, width_ - tx), th = std::min(kTileSize, height_ - ty);
+
+    // Visibility: every triangle binned here, in submission order.
+    s.tile.clear();
+    for (std::size_t c = 0; c < chunkCount_; ++c) {
+      const Chunk& chunk = chunks_[c];
+      for (std::uint32_t b = chunk.binOffsets[tile]; b < chunk.binOffsets[tile + 1]; ++b) {
+        const std::uint32_t local = chunk.binTriangles[b];
+        s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], static_cast<std::uint32_t>(c) << kLocalBits | local,
+                                                      tx, ty, s.tile);
+      }
+    }
+
+    // Group the visible pixels by material (a counting sort), and fill the background.
+    s.groupsTouched.clear();
+    for (int y = 0; y < th; ++y)
+      for (int x = 0; x < tw; ++x) {
+        const std::uint32_t id = s.tile.id[y * kTileSize + x];
+        if (id == kNoTriangle) {
+          std::memcpy(image.pixel(tx + x, ty + y), background_, 3);
+          continue;
+        }
+        const std::uint32_t g = record(id).group;
+        if (s.groupCount[g]++ == 0) s.groupsTouched.push_back(g);
+      }
+    std::sort(s.groupsTouched.begin(), s.groupsTouched.end());
+    std::uint32_t start = 0;
+    for (std::uint32_t g : s.groupsTouched) {
+      const std::uint32_t n = s.groupCount[g];
+      s.groupCount[g] = start;  // now the group's insertion cursor
+      start += n;
+    }
+    const std::uint32_t visible = start;
+    for (int y = 0; y < th; ++y)
+      for (int x = 0; x < tw; ++x) {
+        const std::uint32_t id = s.tile.id[y * kTileSize + x];
+        if (id != kNoTriangle) s.order[s.groupCount[record(id).group]++] = static_cast<std::uint16_t>(y * kTileSize + x);
+      }
+
+    std::uint32_t begin = 0;
+    for (std::uint32_t g : s.groupsTouched) {
+      const std::uint32_t end = s.groupCount[g];
+      s.groupCount[g] = 0;
+      shadeGroup(scene, image, g, &s.order[begin], end - begin, tx, ty, s.tile);
+      begin = end;
+    }
+    s.shaded += visible;
+  }
+
+  // Shades `count` visible pixels of one material group, kLanes at a time.
+  void shadeGroup(const PreparedScene& scene, Image& image, std::uint32_t group, const std::uint16_t* pixels,
+                  std::uint32_t count, int tx, int ty, const TileBuffers& tile) const {
+    const std::size_t partIndex = group / 2;
+    const PreparedPart& part = scene.parts[partIndex];
+    const ShadeContext& ctx = (group & 1) ? backs_[partIndex] : fronts_[partIndex];
+    constexpr int L = Float::kLanes;
+    for (std::uint32_t i = 0; i < count; i += L) {
+      const int lanes = static_cast<int>(std::min<std::uint32_t>(L, count - i));
+      // Lanes past the end repeat the last pixel: computed, never stored.
+      std::uint16_t pix[L];
+      const float* rec[L];
+      bool uniform = true;
+      std::uint32_t firstId = tile.id[pixels[i]];
+      for (int l = 0; l < L; ++l) {
+        pix[l] = pixels[i + std::min(l, lanes - 1)];
+        const std::uint32_t id = tile.id[pix[l]];
+        uniform = uniform && id == firstId;
+        rec[l] = record(id).f;
+      }
+      auto field = [&](int f) {
+        return uniform ? Float(rec[0][f]) : Float::generate([&](int l) { return rec[l][f]; });
+      };
+      const Float cx = Float::generate([&](int l) { return static_cast<float>(tx + (pix[l] % kTileSize)) + 0.5f; });
+      const Float cy = Float::generate([&](int l) { return static_cast<float>(ty + (pix[l] / kTileSize)) + 0.5f; });
+      const Float dx = cx - field(kXRef), dy = cy - field(kYRef);
+      auto planeAt = [&](int f) { return field(f) + field(f + 1) * dx + field(f + 2) * dy; };
+      const Float invW = Float(1.0f) / planeAt(kW);
+      auto attribute = [&](int slot) { return planeAt(kAttr + 3 * slot) * invW; };
+
+      V3 color;
+      if (part.shading == Shading::Phong) {
+        const V3 P(attribute(0), attribute(1), attribute(2));
+        const V3 n(attribute(3), attribute(4), attribute(5));
+        // N_X renormalised; where the interpolated normals cancel, the geometric normal.
+        const Float len = lighting::length(n);
+        const simd::Mask usable = len > Float(0.0f) && len < Float(3.0e38f);
+        const Float sign = field(kNormalSign);
+        const V3 N(simd::select(usable, n.x / len, field(kNGeometric)) * sign,
+                   simd::select(usable, n.y / len, field(kNGeometric + 1)) * sign,
+                   simd::select(usable, n.z / len, field(kNGeometric + 2)) * sign);
+        const V3 E = ctx.viewer == Viewer::Local
+                         ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
+                         : V3::from(ctx.backwardWorld);
+        const lighting::Reflection<Float> r =
+            lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E);
+        color = r.total();
+      } else {
+        color = V3(attribute(0), attribute(1), attribute(2));
+      }
+      writePixels(image, color, pix, lanes, tx, ty);
+    }
+  }
+
+  static void writePixels(Image& image, const V3& color, const std::uint16_t* pix, int lanes, int tx, int ty) {
+    using simd::NativeFloat;
+    using simd::NativeInt;
+    // clamp to [0,1] (NaN to 0), then round(255·c), as lighting::quantize.
+    auto toByte = [](const Float& c) {
+      NativeFloat v = c.v;
+      simd::stdx::where(!(v >= 0.0f), v) = 0.0f;
+      v = simd::stdx::min(v, NativeFloat(1.0f));
+      return simd::stdx::static_simd_cast<NativeInt>(simd::stdx::floor(v * 255.0f + 0.5f));
+    };
+    const NativeInt r = toByte(color.x), g = toByte(color.y), b = toByte(color.z);
+    for (int l = 0; l < lanes; ++l) {
+      std::uint8_t* p = image.pixel(tx + pix[l] % kTileSize, ty + pix[l] / kTileSize);
+      p[0] = static_cast<std::uint8_t>(r[l]);
+      p[1] = static_cast<std::uint8_t>(g[l]);
+      p[2] = static_cast<std::uint8_t>(b[l]);
+    }
+  }
+
+  struct VertexTask {
+    std::size_t part, begin, end;
+  };
+
+  ThreadPool pool_;
+  std::vector<WorkerScratch> scratch_;
+  int width_ = 0, height_ = 0, tilesX_ = 0, tilesY_ = 0;
+  std::uint8_t background_[3] = {0, 0, 0};
+  std::vector<std::vector<ClipVertex>> vertices_;
+  std::vector<std::vector<glm::vec3>> backColors_;
+  std::vector<ShadeContext> fronts_, backs_;
+  std::vector<std::size_t> partStart_;
+  std::vector<VertexTask> vertexTasks_;
+  std::vector<Chunk> chunks_;
+  std::size_t chunkCount_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameRenderer> makeTiledRenderer(int threads) { return std::make_unique<TiledFrame>(threads); }
+
+}  // namespace phong::render

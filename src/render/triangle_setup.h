@@ -1,0 +1,137 @@
+// Everything between the vertex stage and the rasterizer, shared by the scanline and the tiled renderer so
+// that both draw exactly the same triangles: per-vertex lighting (Gouraud), facing and culling, two-sided
+// selection, the flat colour, clipping, the viewport transform and the snapped-area check.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "pipeline/clip.h"
+#include "pipeline/vertex_stage.h"
+#include "pipeline/viewport.h"
+#include "render/prepared_scene.h"
+#include "render/shading.h"
+
+namespace phong::render {
+
+using pipeline::ClipVertex;
+using pipeline::ScreenVertex;
+
+// What a pixel needs from its triangle, besides the interpolated varyings.
+struct TriangleConstants {
+  glm::vec3 flatColor{0.0f};               // flat: the colour at the centroid, clamped
+  glm::vec3 nGeometric{0.0f, 0.0f, 1.0f};  // world, unit: a fallback where interpolated normals cancel
+  float normalSign = 1.0f;                 // −1 for back faces under two-sided lighting: lit with −N
+  bool back = false;                       // lit from behind with the back material
+};
+
+// The vertex stage for vertices [begin, end) of a part: clip and world space, and for Gouraud the model at
+// each vertex (clamped), also for the back side under two-sided lighting, as OpenGL computes both colours
+// per vertex and lets the facing choose. `vertices` and `backColors` are sized by the caller.
+inline void processVertices(const PreparedScene& scene, const PreparedPart& part, std::size_t begin,
+                            std::size_t end, std::span<ClipVertex> vertices, std::span<glm::vec3> backColors) {
+  const Mesh& mesh = *part.mesh;
+  pipeline::transformVertices(std::span(mesh.positions).subspan(begin, end - begin),
+                              std::span(part.normalsObject).subspan(begin, end - begin), part.worldFromObject,
+                              scene.camera.clipFromWorld, vertices.subspan(begin, end - begin));
+  if (part.shading != Shading::Gouraud) return;
+  const ShadeContext front = scene.shadeContext(part, false);
+  for (std::size_t i = begin; i < end; ++i)
+    vertices[i].v.color = shadePoint(front, vertices[i].v.pWorld, vertices[i].v.nWorld);
+  if (!scene.settings.twoSided) return;
+  const ShadeContext back = scene.shadeContext(part, true);
+  for (std::size_t i = begin; i < end; ++i)
+    backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
+}
+
+// Per-triangle counters, summed into RenderStats.
+struct SetupStats {
+  std::uint64_t in = 0, culled = 0, clippedAway = 0, clipped = 0, degenerate = 0, rasterized = 0;
+};
+
+// Sets up triangle t of a part and calls emit(s0, s1, s2, constants) for each piece of it to rasterize
+// (one, or the fan of its clipped polygon), in order.
+template <class Emit>
+void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const ShadeContext& front,
+                   const ShadeContext& back, std::span<const ClipVertex> vertices,
+                   std::span<const glm::vec3> backColors, std::size_t t, float guardBand, SetupStats& stats,
+                   Emit&& emit) {
+  ++stats.in;
+  const std::vector<std::uint32_t>& indices = part.mesh->indices;
+  const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+  if (i0 >= vertices.size() || i1 >= vertices.size() || i2 >= vertices.size()) {
+    ++stats.degenerate;
+    return;
+  }
+  ClipVertex a = vertices[i0], b = vertices[i1], c = vertices[i2];
+
+  // Facing and culling, decided once for the whole triangle.
+  const int facing = pipeline::clipSpaceFacing(a.pClip, b.pClip, c.pClip);
+  if (facing == 0) {
+    ++stats.degenerate;
+    return;
+  }
+  const CullMode cull = scene.settings.cull;
+  if ((cull == CullMode::Back && facing < 0) || (cull == CullMode::Front && facing > 0)) {
+    ++stats.culled;
+    return;
+  }
+
+  // Two-sided lighting: a back face is lit from its other side, with the back material.
+  TriangleConstants k;
+  k.back = scene.settings.twoSided && facing < 0;
+  k.normalSign = k.back ? -1.0f : 1.0f;
+  if (k.back && part.shading == Shading::Gouraud) {
+    a.v.color = backColors[i0];
+    b.v.color = backColors[i1];
+    c.v.color = backColors[i2];
+  }
+  const glm::vec3 n = glm::cross(b.v.pWorld - a.v.pWorld, c.v.pWorld - a.v.pWorld);
+  const float nLen = glm::length(n);
+  k.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
+  if (part.shading == Shading::Flat) {
+    const glm::vec3 centroid = (a.v.pWorld + b.v.pWorld + c.v.pWorld) / 3.0f;
+    k.flatColor = shadePoint(k.back ? back : front, centroid, k.normalSign * k.nGeometric);
+  }
+
+  // Clipping.
+  pipeline::ClippedPolygon polygon;
+  const pipeline::ClipResult clip = pipeline::clipTriangle(a, b, c, guardBand, polygon);
+  if (clip == pipeline::ClipResult::Outside) {
+    ++stats.clippedAway;
+    return;
+  }
+  if (clip == pipeline::ClipResult::Clipped) ++stats.clipped;
+
+  // Each triangle of the clipped polygon's fan, in raster space.
+  const int w = scene.image.width, h = scene.image.height;
+  const ScreenVertex s0 = pipeline::toScreen(polygon.v[0], w, h);
+  ScreenVertex s1 = pipeline::toScreen(polygon.v[1], w, h);
+  for (int i = 2; i < polygon.count; ++i) {
+    const ScreenVertex s2 = pipeline::toScreen(polygon.v[i], w, h);
+    // Front faces have negative area in raster space (y down). A piece whose snapped area is zero or has
+    // the other sign is a sliver that snapping collapsed: it covers no pixel centre consistently, drop it.
+    const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
+    if (area2 != 0 && (area2 < 0) == (facing > 0)) {
+      ++stats.rasterized;
+      emit(s0, s1, s2, k);
+    } else {
+      ++stats.degenerate;
+    }
+    s1 = s2;
+  }
+}
+
+inline void addSetupStats(const SetupStats& s, RenderStats& r) {
+  r.trianglesIn += s.in;
+  r.trianglesCulled += s.culled;
+  r.trianglesClippedAway += s.clippedAway;
+  r.trianglesClipped += s.clipped;
+  r.trianglesDegenerate += s.degenerate;
+  r.trianglesRasterized += s.rasterized;
+}
+
+}  // namespace phong::render

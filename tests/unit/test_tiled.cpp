@@ -1,0 +1,242 @@
+// The tiled renderer against the scanline reference: identical coverage, colours within 1/255 on at least
+// 99.9% of the pixels in every mode, identical bytes for any thread count; and its SIMD reflection model
+// (fast pow) against the double-precision one.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "phong/render.h"
+#include "phong/scene_io.h"
+#include "raster/tiled/tile_raster.h"
+#include "render/simd_float.h"
+
+using namespace phong;
+using phong::pipeline::ScreenVertex;
+
+namespace {
+
+ScreenVertex fixedAt(std::int64_t X, std::int64_t Y) {
+  ScreenVertex v{};
+  v.X = X;
+  v.Y = Y;
+  v.x = static_cast<float>(X / 256.0);
+  v.y = static_cast<float>(Y / 256.0);
+  v.z = 0.5f;
+  v.invW = 1.0f;
+  return v;
+}
+
+// The edge-function reference of tests/unit/test_scanline.cpp, written again independently.
+bool covers(ScreenVertex a, ScreenVertex b, ScreenVertex c, int x, int y) {
+  std::int64_t area = (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
+  if (area == 0) return false;
+  if (area < 0) std::swap(b, c);
+  const ScreenVertex* v[3] = {&a, &b, &c};
+  const std::int64_t px = x * 256 + 128, py = y * 256 + 128;
+  for (int e = 0; e < 3; ++e) {
+    const ScreenVertex& p = *v[e];
+    const ScreenVertex& q = *v[(e + 1) % 3];
+    const std::int64_t dX = q.X - p.X, dY = q.Y - p.Y;
+    const std::int64_t E = dX * (py - p.Y) - dY * (px - p.X);
+    if (!(E > 0 || (E == 0 && ((dY == 0 && dX > 0) || dY < 0)))) return false;
+  }
+  return true;
+}
+
+struct Diff {
+  std::size_t pixels = 0, over1 = 0;
+  int maxDiff = 0;
+};
+
+Diff compareImages(const Image& a, const Image& b) {
+  Diff d;
+  d.pixels = static_cast<std::size_t>(a.width) * a.height;
+  for (std::size_t i = 0; i < d.pixels; ++i) {
+    int m = 0;
+    for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(a.rgb[3 * i + k] - b.rgb[3 * i + k]));
+    d.maxDiff = std::max(d.maxDiff, m);
+    d.over1 += m > 1;
+  }
+  return d;
+}
+
+Scene testScene() {
+  Scene s = demoScene();
+  s.image.width = 320;
+  s.image.height = 180;
+  return s;
+}
+
+const RenderOptions kScanline{Rasterizer::Scanline, 1};
+
+}  // namespace
+
+// Coverage: every tile of a 150×90 image, triangles with vertices on pixel centres, corners or anywhere.
+TEST(Tiled, CoverageMatchesEdgeFunctions) {
+  std::mt19937 rng(99);
+  const int w = 150, h = 90;
+  for (int i = 0; i < 1500; ++i) {
+    auto coord = [&](int extent) -> std::int64_t {
+      if (i % 2 == 0) return std::uniform_int_distribution<int>(-4, 2 * extent + 4)(rng) * 128;
+      return std::uniform_int_distribution<std::int64_t>(-2000, extent * 256 + 2000)(rng);
+    };
+    const ScreenVertex a = fixedAt(coord(w), coord(h)), b = fixedAt(coord(w), coord(h)), c = fixedAt(coord(w), coord(h));
+    raster::tiled::RasterTriangle t;
+    std::vector<int> count(w * h, 0);
+    if (raster::tiled::setupRasterTriangle(a, b, c, w, h, t)) {
+      for (int ty = 0; ty < h; ty += raster::tiled::kTileSize)
+        for (int tx = 0; tx < w; tx += raster::tiled::kTileSize) {
+          raster::tiled::TileBuffers tile;
+          tile.clear();
+          raster::tiled::rasterizeInTile(t, 7, tx, ty, tile);
+          for (int y = ty; y < std::min(h, ty + 64); ++y)
+            for (int x = tx; x < std::min(w, tx + 64); ++x) count[y * w + x] += tile.id[(y - ty) * 64 + (x - tx)] == 7;
+        }
+    }
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        ASSERT_EQ(count[y * w + x], covers(a, b, c, x, y) ? 1 : 0)
+            << "pixel " << x << "," << y << " triangle (" << a.X << "," << a.Y << ") (" << b.X << "," << b.Y << ") ("
+            << c.X << "," << c.Y << ")";
+  }
+}
+
+// Whole scenes: the coverage of every object is identical (an emission-only scene paints every covered
+// pixel the same colour), and in every mode the colours agree within 1/255 on at least 99.9% of pixels.
+TEST(Tiled, CoverageOfWholeScenesIsIdentical) {
+  Scene s = testScene();
+  for (Material& m : s.materials) {
+    m.ambient = m.diffuse = m.specular = glm::vec3(0.0f);
+    m.emission = {1.0f, 0.0f, 0.0f};
+  }
+  for (CullMode cull : {CullMode::Back, CullMode::None}) {
+    s.render.cull = cull;
+    const Image a = renderScene(s, nullptr, kScanline), b = renderScene(s);
+    EXPECT_EQ(a.rgb, b.rgb);
+  }
+}
+
+TEST(Tiled, ColoursMatchTheScanlineReferenceInEveryMode) {
+  Scene base = testScene();
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+    for (LightingModel lighting : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert})
+      for (Interpolation interp : {Interpolation::Perspective, Interpolation::Screen})
+        for (Viewer viewer : {Viewer::Local, Viewer::Infinite}) {
+          Scene s = base;
+          s.render.shading = shading;
+          s.render.lighting = lighting;
+          s.render.interpolation = interp;
+          s.render.viewer = viewer;
+          for (Object& o : s.objects) o.shading.reset();
+          const Diff d = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));
+          SCOPED_TRACE(testing::Message() << "shading " << int(shading) << " lighting " << int(lighting) << " interp "
+                                          << int(interp) << " viewer " << int(viewer));
+          EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
+        }
+}
+
+TEST(Tiled, TwoSidedAndManyLightsMatchTheReference) {
+  Scene s = testScene();
+  s.render.cull = CullMode::None;
+  s.render.twoSided = true;
+  for (int i = 0; i < 12; ++i) {
+    Light l;
+    l.type = i % 3 == 0 ? LightType::Spot : (i % 3 == 1 ? LightType::Point : LightType::Directional);
+    l.position = {std::sin(i * 1.3f) * 5, 3.0f + (i % 4), std::cos(i * 0.7f) * 5};
+    l.direction = -l.position;
+    l.spotDirection = -l.position;
+    l.spotCutoff = 35;
+    l.spotExponent = 4;
+    l.diffuse = {0.2f + 0.05f * i, 0.15f, 0.3f};
+    l.specular = {0.3f, 0.3f, 0.3f};
+    l.quadraticAttenuation = 0.01f;
+    s.lights.push_back(l);
+  }
+  const Diff d = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));
+  EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
+}
+
+TEST(Tiled, IdenticalBytesForAnyThreadCount) {
+  const Scene s = testScene();
+  const Image one = renderScene(s, nullptr, {Rasterizer::Tiled, 1});
+  for (int threads : {2, 7}) {
+    Renderer r(s, {Rasterizer::Tiled, threads});
+    for (int frame = 0; frame < 3; ++frame) EXPECT_EQ(r.render().rgb, one.rgb) << threads << " threads";
+  }
+}
+
+// pow(x, y) = exp2(y·log2 x) over the whole range the model uses: x in [0,1] (R·E, N·H, the spot cosine),
+// y in [0,128] (shininess, spot exponent), against std::pow in double. The error allowed, 2e-5 absolute,
+// is 1/200 of an 8-bit step.
+TEST(Tiled, FastPowIsAccurate) {
+  double worst = 0;
+  for (int yi = 0; yi <= 256; ++yi) {
+    const float y = yi * 0.5f;
+    for (int xi = 0; xi < 4096; xi += simd::Float::kLanes) {
+      const simd::Float x = simd::Float::generate([&](int l) { return std::min(1.0f, (xi + l) / 4095.0f); });
+      const simd::Float r = simd::pow(x, simd::Float(y));
+      for (int l = 0; l < simd::Float::kLanes; ++l) {
+        const double expected = std::pow(static_cast<double>(x[l]), static_cast<double>(y));
+        worst = std::max(worst, std::abs(r[l] - expected));
+      }
+    }
+  }
+  EXPECT_LT(worst, 2e-5);
+  // The corner cases OpenGL defines: 0^0 = 1 (shininess 0), 0^y = 0, 1^y = 1.
+  EXPECT_EQ(simd::pow(simd::Float(0.0f), simd::Float(0.0f))[0], 1.0f);
+  EXPECT_EQ(simd::pow(simd::Float(0.0f), simd::Float(5.0f))[0], 0.0f);
+  EXPECT_NEAR(simd::pow(simd::Float(1.0f), simd::Float(128.0f))[0], 1.0f, 1e-6);
+}
+
+// The model on SIMD lanes against the double reference at random geometry, for every model, with every
+// light type: the 8-bit colours differ by at most 1.
+TEST(Tiled, SimdModelWithinOneStepOfDouble) {
+  using lighting::Vec3;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<lighting::LightSource> lights;
+  for (int i = 0; i < 4; ++i) {
+    Light l;
+    l.type = static_cast<LightType>(i % 3);
+    l.position = {u(rng) * 4, u(rng) * 4, 2 + u(rng)};
+    l.direction = {u(rng), u(rng), -1};
+    l.spotDirection = -l.position;
+    l.spotCutoff = 60;
+    l.spotExponent = 10;
+    l.linearAttenuation = 0.1f;
+    l.diffuse = {0.6f, 0.5f, 0.4f};
+    lights.push_back(lighting::prepareLight(l));
+  }
+  int worst = 0;
+  for (float shininess : {0.0f, 1.0f, 5.0f, 32.0f, 128.0f}) {
+    lighting::SurfaceMaterial m;
+    m.Ms = {0.8f, 0.8f, 0.8f};
+    m.Msh = shininess;
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert})
+      for (int trial = 0; trial < 200; ++trial) {
+        float P[16][3], N[16][3], E[16][3];
+        for (int l = 0; l < simd::Float::kLanes; ++l) {
+          glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng) + 1.5f));
+          glm::vec3 e = glm::normalize(glm::vec3(u(rng), u(rng), 1.0f));
+          for (int k = 0; k < 3; ++k) P[l][k] = u(rng), N[l][k] = n[k], E[l][k] = e[k];
+        }
+        auto lane = [&](float (*a)[3], int k) { return simd::Float::generate([&](int l) { return a[l][k]; }); };
+        const Vec3<simd::Float> Ps(lane(P, 0), lane(P, 1), lane(P, 2)), Ns(lane(N, 0), lane(N, 1), lane(N, 2)),
+            Es(lane(E, 0), lane(E, 1), lane(E, 2));
+        const Vec3<simd::Float> c = lighting::clampColor(
+            lighting::evaluate<simd::Float>(model, lights, m, {0.2f, 0.2f, 0.2f}, Ps, Ns, Es).total());
+        for (int l = 0; l < simd::Float::kLanes; ++l) {
+          const Vec3<double> d = lighting::clampColor(
+              lighting::evaluate<double>(model, lights, m, {0.2f, 0.2f, 0.2f}, Vec3<double>(P[l][0], P[l][1], P[l][2]),
+                                         Vec3<double>(N[l][0], N[l][1], N[l][2]), Vec3<double>(E[l][0], E[l][1], E[l][2]))
+                  .total());
+          worst = std::max({worst, std::abs(lighting::quantize(c.x[l]) - lighting::quantize(d.x)),
+                            std::abs(lighting::quantize(c.y[l]) - lighting::quantize(d.y)),
+                            std::abs(lighting::quantize(c.z[l]) - lighting::quantize(d.z))});
+        }
+      }
+  }
+  EXPECT_LE(worst, 1);
+}
