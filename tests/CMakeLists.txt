@@ -13,3 +13,9 @@ add_dependencies(phong_tests phong)
 
 include(GoogleTest)
 gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
+
+# Issue 7: the mesh-reader benchmark (tests/fuzz/loader_bench.cpp; not a test), the fuzz targets, the
+# bad-input catalogue.
+find_package(assimp REQUIRED)
+add_executable(phong_loader_bench fuzz/loader_bench.cpp)
+target_link_libraries(phong_loader_bench PRIVATE phong_lib assimp::assimp)

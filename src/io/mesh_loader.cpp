@@ -364,7 +364,8 @@ class MappedFile {
     if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) fail(ErrorCode::FileUnreadable, path, "not a regular file");
     size_ = static_cast<std::size_t>(st.st_size);
     if (size_ == 0) fail(ErrorCode::MeshLoad, path, "empty file");
-    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+    // MAP_POPULATE maps the whole file at once: one fault per page is what made reading slow on a VM.
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
     if (p == MAP_FAILED) fail(ErrorCode::FileUnreadable, path, std::string("cannot read the file: ") + std::strerror(errno));
     data_ = static_cast<const char*>(p);
   }

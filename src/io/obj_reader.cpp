@@ -99,41 +99,53 @@ std::string quoted(std::string_view t) {
   return "'" + s + (t.size() > 40 ? "...'" : "'");
 }
 
-// An open-addressing map from a corner's (position, normal) pair to the mesh's vertex: linear probing in a
-// power-of-two table sized for the corners it will see, so each lookup is O(1) whatever the file does.
+// An open-addressing map from a corner's (position, normal) pair to the mesh's vertex, for the corners whose
+// position already has a vertex with another normal (seams): linear probing in a power-of-two table that
+// doubles at half load, so each lookup is O(1) amortised whatever the file does.
 class CornerMap {
  public:
-  explicit CornerMap(std::size_t corners) {
-    std::size_t size = 16;
-    while (size < 2 * corners) size *= 2;
-    keys_.assign(size, kEmpty);
-    values_.resize(size);
-    mask_ = size - 1;
-  }
   // The value stored for `key`, inserting `fresh` when absent; sets `inserted`.
   std::uint32_t find(std::uint64_t key, std::uint32_t fresh, bool& inserted) {
-    std::uint64_t h = key * 0x9E3779B97F4A7C15ull;
-    std::size_t i = static_cast<std::size_t>(h >> 20) & mask_;
-    while (true) {
+    if (2 * (used_ + 1) > keys_.size()) grow();
+    std::size_t i = slot(key);
+    while (keys_[i] != kEmpty) {
       if (keys_[i] == key) {
         inserted = false;
         return values_[i];
       }
-      if (keys_[i] == kEmpty) {
-        keys_[i] = key;
-        values_[i] = fresh;
-        inserted = true;
-        return fresh;
-      }
       i = (i + 1) & mask_;
     }
+    keys_[i] = key;
+    values_[i] = fresh;
+    ++used_;
+    inserted = true;
+    return fresh;
   }
 
  private:
+  std::size_t slot(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+  }
+  void grow() {
+    std::vector<std::uint64_t> oldKeys = std::move(keys_);
+    std::vector<std::uint32_t> oldValues = std::move(values_);
+    const std::size_t size = std::max<std::size_t>(64, 2 * oldKeys.size());
+    keys_.assign(size, kEmpty);
+    values_.assign(size, 0);
+    mask_ = size - 1;
+    for (std::size_t j = 0; j < oldKeys.size(); ++j) {
+      if (oldKeys[j] == kEmpty) continue;
+      std::size_t i = slot(oldKeys[j]);
+      while (keys_[i] != kEmpty) i = (i + 1) & mask_;
+      keys_[i] = oldKeys[j];
+      values_[i] = oldValues[j];
+    }
+  }
+
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // (kNone, kNone) is never a real corner
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint32_t> values_;
-  std::size_t mask_ = 0;
+  std::size_t mask_ = 0, used_ = 0;
 };
 
 // The faces of one `usemtl` name, as triples of (position index, normal index or kNone).
@@ -202,6 +214,7 @@ class ObjReader {
     if (bytes.size() >= 2 && ((bytes[0] == '\xFE' && bytes[1] == '\xFF') || (bytes[0] == '\xFF' && bytes[1] == '\xFE')))
       failAt(path_, 0, "UTF-16 text is not supported; save the OBJ file as UTF-8");
     if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) bytes.remove_prefix(3);
+    reserve(bytes);
     while (!bytes.empty()) {
       const std::size_t nl = bytes.find('\n');
       line(bytes.substr(0, nl));
@@ -211,6 +224,25 @@ class ObjReader {
   }
 
  private:
+  // One quick pass counting `v`, `vn` and `f` lines, so the big arrays are allocated once at their size
+  // (growing them by doubling costs copies and, on a virtual machine, expensive page faults). Bounded by
+  // the file: every counted line is at least 2 bytes.
+  void reserve(std::string_view bytes) {
+    std::size_t v = 0, vn = 0, f = 0;
+    for (std::size_t at = 0; at + 2 < bytes.size();) {
+      const char* p = bytes.data() + at;
+      if (p[0] == 'v' && (p[1] == ' ' || p[1] == '\t')) ++v;
+      else if (p[0] == 'v' && p[1] == 'n') ++vn;
+      else if (p[0] == 'f' && (p[1] == ' ' || p[1] == '\t')) ++f;
+      const void* nl = std::memchr(p, '\n', bytes.size() - at);
+      if (!nl) break;
+      at = static_cast<std::size_t>(static_cast<const char*>(nl) - bytes.data()) + 1;
+    }
+    positions_.reserve(v);
+    normals_.reserve(vn);
+    firstGroupCorners_ = 3 * f;
+  }
+
   void line(std::string_view text) {
     ++lineNo_;
     Tokens tokens(text);
@@ -312,6 +344,11 @@ class ObjReader {
         groups_.emplace_back();
         groups_.back().material = material_;
         groups_.back().name = objectName_;
+        if (groups_.size() == 1) {
+          // Most files have one material: give it room for a triangle per face line (quads grow it once).
+          groups_.back().v.reserve(firstGroupCorners_);
+          groups_.back().n.reserve(firstGroupCorners_);
+        }
       }
       current_ = it->second;
     }
@@ -355,29 +392,43 @@ class ObjReader {
       normalOk[i] = normaliseInPlace(n.x, n.y, n.z);
     }
 
+    // Position index → the first vertex made from it in the current mesh; only the entries a mesh touched
+    // are reset, so many small meshes cost no more than one big one.
+    std::vector<std::uint32_t> first(positions_.size(), kNone);
+    std::vector<std::uint32_t> touched;
     for (Group& g : groups_) {
       Mesh mesh;
       mesh.name = g.name;
       const auto it = byName.find(g.material);
       mesh.materialIndex = it == byName.end() ? -1 : it->second;
-      CornerMap map(g.v.size());
+      CornerMap seams;
+      std::vector<std::uint32_t> normalOf;  // per vertex: the file's normal index (or kNone)
       std::vector<std::uint32_t> badNormals;
       mesh.indices.reserve(g.v.size());
       for (std::size_t c = 0; c < g.v.size(); ++c) {
-        const std::uint64_t key = (std::uint64_t{g.v[c]} << 32) | g.n[c];
+        const std::uint32_t v = g.v[c], n = g.n[c];
+        std::uint32_t vertex = first[v];
         bool inserted = false;
-        const auto fresh = static_cast<std::uint32_t>(mesh.positions.size());
-        const std::uint32_t vertex = map.find(key, fresh, inserted);
+        if (vertex == kNone) {
+          vertex = first[v] = static_cast<std::uint32_t>(mesh.positions.size());
+          touched.push_back(v);
+          inserted = true;
+        } else if (g.anyNormal && normalOf[vertex] != n) {
+          vertex = seams.find((std::uint64_t{v} << 32) | n, static_cast<std::uint32_t>(mesh.positions.size()), inserted);
+        }
         if (inserted) {
-          mesh.positions.push_back(positions_[g.v[c]]);
+          mesh.positions.push_back(positions_[v]);
           if (g.anyNormal) {
-            const bool ok = g.n[c] != kNone && normalOk[g.n[c]];
-            mesh.normals.push_back(ok ? normals_[g.n[c]] : glm::vec3(0.0f));
+            normalOf.push_back(n);
+            const bool ok = n != kNone && normalOk[n];
+            mesh.normals.push_back(ok ? normals_[n] : glm::vec3(0.0f));
             if (!ok) badNormals.push_back(vertex);  // zero, non-finite or missing in a mesh that has normals
           }
         }
         mesh.indices.push_back(vertex);
       }
+      for (std::uint32_t v : touched) first[v] = kNone;
+      touched.clear();
       std::vector<std::uint32_t>().swap(g.v);
       std::vector<std::uint32_t>().swap(g.n);
       finishMesh(std::move(mesh), std::move(badNormals), out);
@@ -400,6 +451,7 @@ class ObjReader {
   std::string material_, objectName_;
   std::vector<Material> materials_;
   MeshFileStats stats_;
+  std::size_t firstGroupCorners_ = 0;
 };
 
 }  // namespace

@@ -428,12 +428,24 @@ class Fields {
 std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Scene& scene,
                                     int fallbackMaterial) {
   const int base = static_cast<int>(scene.materials.size());
-  if (file.stats.degenerateDropped > 0)
-    scene.warnings.push_back(label + ": " + std::to_string(file.stats.degenerateDropped) +
-                             " degenerate triangles dropped (repeated index or zero area)");
-  if (file.stats.nonTriangleSkipped > 0)
-    scene.warnings.push_back(label + ": " + std::to_string(file.stats.nonTriangleSkipped) +
-                             " point and line primitives skipped");
+  // Everything loading dropped or repaired, as one line per file (a scan with a thousand bad faces is one
+  // problem, not a thousand).
+  std::vector<std::string> notes;
+  const MeshFileStats& st = file.stats;
+  if (st.degenerateDropped > 0)
+    notes.push_back(std::to_string(st.degenerateDropped) +
+                    " degenerate triangles dropped (repeated index, zero area or non-finite coordinates)");
+  if (st.nonTriangleSkipped > 0)
+    notes.push_back(std::to_string(st.nonTriangleSkipped) + " point and line primitives skipped");
+  if (st.normalsRepaired > 0)
+    notes.push_back(std::to_string(st.normalsRepaired) + " zero, non-finite or missing normals regenerated");
+  if (st.duplicateTriangles > 0)
+    notes.push_back(std::to_string(st.duplicateTriangles) + " duplicate triangles (kept)");
+  if (!notes.empty()) {
+    std::string line = label + ": ";
+    for (std::size_t i = 0; i < notes.size(); ++i) line += (i ? "; " : "") + notes[i];
+    scene.warnings.push_back(std::move(line));
+  }
   for (std::size_t i = 0; i < file.materials.size(); ++i) {
     Material m = std::move(file.materials[i]);
     m.name = label + ":" + (m.name.empty() ? "material" + std::to_string(i) : m.name);

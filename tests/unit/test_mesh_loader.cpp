@@ -625,10 +625,12 @@ TEST(MeshLoader, ErrorGzip) {
   expectError(dir.write("disguised.ply", std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00", 8)), ErrorCode::MeshLoad, "gzip");
 }
 
-TEST(MeshLoader, ErrorAssimpMessage) {
+TEST(MeshLoader, ErrorObjIndexOutOfRange) {
+  // Assimp's invalid/malformed.obj: indices 12, -1, 0 on an 8-vertex cube. Our reader names the line of the
+  // first bad one (Assimp said "Invalid face index", without a place).
   const std::string p = kShared + "/meshes/06_nasty/obj/assimp_malformed_out_of_range.obj";
   REQUIRE_FILE(p);
-  expectError(p, ErrorCode::MeshLoad, "Invalid face index");  // Assimp's own words (the data README)
+  expectError(p, ErrorCode::MeshLoad, ":23: vertex index 12 out of range (8 vertices so far)");
 }
 
 // ---- the team's shared data ------------------------------------------------------------------------------
