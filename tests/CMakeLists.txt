@@ -14,6 +14,10 @@ add_dependencies(phong_tests phong)
 include(GoogleTest)
 gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
 
+# The GL reference (Mesa through EGL) and the conformance suite against it (issue 3).
+add_subdirectory(oracle)
+add_subdirectory(conformance)
+
 # Issue 7: the mesh-reader benchmark (tests/fuzz/loader_bench.cpp; not a test), the fuzz targets, the
 # bad-input catalogue.
 find_package(assimp REQUIRED)

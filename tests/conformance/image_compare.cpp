@@ -1,0 +1,143 @@
+// tests/conformance/image_compare.cpp — the metrics and the edge classification of image_compare.h.
+#include "image_compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+namespace phong::conformance {
+
+namespace {
+
+int channelDiff(const Image& a, const Image& b, int x, int y) {
+  const std::uint8_t* p = a.pixel(x, y);
+  const std::uint8_t* q = b.pixel(x, y);
+  int d = 0;
+  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(static_cast<int>(p[k]) - static_cast<int>(q[k])));
+  return d;
+}
+
+}  // namespace
+
+std::string Comparison::summary() const {
+  char psnrText[32];
+  if (std::isinf(psnr))
+    std::snprintf(psnrText, sizeof psnrText, "inf");
+  else
+    std::snprintf(psnrText, sizeof psnrText, "%.1f", psnr);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "max %d (interior %d) mean %.4f PSNR %s dB, over tolerance %ld of %ld (silhouette %ld, facet edge "
+                "%ld, interior %ld), coverage mismatch %ld",
+                maxDiff, maxDiffInterior, meanDiff,
+                psnrText,
+                overTolerance, pixels, overOnSilhouette, overOnFacetEdge, overInterior, coverageMismatch);
+  return buf;
+}
+
+Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
+                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background) {
+  Comparison c;
+  c.width = ours.width;
+  c.height = ours.height;
+  c.pixels = static_cast<long>(ours.width) * ours.height;
+  c.edgeClass.assign(static_cast<std::size_t>(c.pixels), 0);
+  if (mesa.width != ours.width || mesa.height != ours.height || ids.width != ours.width ||
+      ids.height != ours.height) {
+    c.overTolerance = c.overInterior = c.pixels;
+    return c;
+  }
+  const int w = ours.width, h = ours.height;
+
+  // Edge pixels from Mesa's coverage.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t part = ids.partAt(x, y), tri = ids.triangleAt(x, y);
+      bool silhouette = false, facetEdge = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = std::clamp(x + dx, 0, w - 1), ny = std::clamp(y + dy, 0, h - 1);
+          const std::uint32_t np = ids.partAt(nx, ny);
+          if (np != part) silhouette = true;
+          else if (part != 0 && ids.triangleAt(nx, ny) != tri && part - 1 < flatParts.size() && flatParts[part - 1])
+            facetEdge = true;
+        }
+      unsigned char& e = c.edgeClass[static_cast<std::size_t>(y) * w + x];
+      e = silhouette ? 1 : facetEdge ? 2 : 0;
+      c.silhouettePixels += e == 1;
+      c.facetEdgePixels += e == 2;
+    }
+
+  double sumAbs = 0.0, sumSq = 0.0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = ours.pixel(x, y);
+      const std::uint8_t* q = mesa.pixel(x, y);
+      for (int k = 0; k < 3; ++k) {
+        const double d = static_cast<double>(p[k]) - static_cast<double>(q[k]);
+        sumAbs += std::abs(d);
+        sumSq += d * d;
+      }
+      const int d = channelDiff(ours, mesa, x, y);
+      const unsigned char e = c.edgeClass[static_cast<std::size_t>(y) * w + x];
+      c.maxDiff = std::max(c.maxDiff, d);
+      if (e == 0) c.maxDiffInterior = std::max(c.maxDiffInterior, d);
+      if (d > kTolerance) {
+        ++c.overTolerance;
+        if (e == 1) ++c.overOnSilhouette;
+        else if (e == 2) ++c.overOnFacetEdge;
+        else ++c.overInterior;
+      }
+      const bool oursBackground = p[0] == background[0] && p[1] == background[1] && p[2] == background[2];
+      const bool mesaCovered = ids.partAt(x, y) != 0;
+      const bool mesaBackground = q[0] == background[0] && q[1] == background[1] && q[2] == background[2];
+      // A covered pixel may happen to have the background's colour; only a disagreement with a visible colour
+      // difference counts.
+      if (oursBackground == mesaCovered && oursBackground != mesaBackground) ++c.coverageMismatch;
+    }
+  const double n = 3.0 * static_cast<double>(c.pixels);
+  c.meanDiff = sumAbs / n;
+  const double mse = sumSq / n;
+  c.psnr = mse == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
+  return c;
+}
+
+Image heatMap(const Image& ours, const Image& mesa, const Comparison& c) {
+  Image out;
+  out.resize(ours.width, ours.height);
+  const int span = std::max(c.maxDiff - kTolerance, 1);
+  for (int y = 0; y < ours.height; ++y)
+    for (int x = 0; x < ours.width; ++x) {
+      const int d = channelDiff(ours, mesa, x, y);
+      std::uint8_t* o = out.pixel(x, y);
+      const unsigned char e = c.edgeClass[static_cast<std::size_t>(y) * ours.width + x];
+      if (d == 0) {
+        o[0] = o[1] = o[2] = 0;
+      } else if (d <= kTolerance) {
+        o[0] = o[1] = o[2] = static_cast<std::uint8_t>(40 * d);
+      } else if (e != 0) {
+        o[0] = 0;
+        o[1] = 80;
+        o[2] = 255;
+      } else {
+        const double t = static_cast<double>(d - kTolerance) / span;  // red → yellow
+        o[0] = 255;
+        o[1] = static_cast<std::uint8_t>(std::lround(255 * t));
+        o[2] = 0;
+      }
+    }
+  return out;
+}
+
+std::string writeFailureImages(const std::string& directory, const Image& ours, const Image& mesa,
+                               const Comparison& c) {
+  std::filesystem::create_directories(directory);
+  writePng(directory + "/ours.png", ours);
+  writePng(directory + "/mesa.png", mesa);
+  writePng(directory + "/diff.png", heatMap(ours, mesa, c));
+  return directory;
+}
+
+}  // namespace phong::conformance

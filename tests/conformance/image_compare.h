@@ -1,0 +1,59 @@
+// tests/conformance/image_compare.h — comparing phong's image with Mesa's, and where a difference is allowed.
+//
+// The pass criterion of issue 3: at least 99.9% of the pixels within kTolerance (2/255) on every channel, and
+// every other pixel an edge pixel, where the two rasterizers may legitimately disagree on coverage:
+//   silhouette  the 3×3 neighbourhood (in Mesa's coverage image, oracle::IdImage) holds another part or the
+//               background: which surface covers a pixel centre near an outline depends on the last bit of
+//               the snapped vertex positions and on the fill rule, and both differ between the two
+//               pipelines (GL computes clip positions in eye space, we in world space);
+//   facet edge  for flat-shaded parts only, the neighbourhood holds another triangle of the same part: a flat
+//               colour jumps at every triangle edge, so the same ±1/256-pixel uncertainty shows there.
+// Everything else (the interior of every surface, Gouraud and Phong across internal edges, where the
+// interpolated quantities are continuous) must be within tolerance.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gl_reference.h"
+#include "phong/image.h"
+
+namespace phong::conformance {
+
+inline constexpr int kTolerance = 2;          // on every 8-bit channel
+inline constexpr double kMinFractionWithin = 0.999;
+
+struct Comparison {
+  int width = 0, height = 0;
+  long pixels = 0;
+  int maxDiff = 0;            // the largest channel difference anywhere
+  int maxDiffInterior = 0;    // the same, off the edge pixels
+  double meanDiff = 0.0;      // mean absolute channel difference, all pixels and channels (in 1/255)
+  double psnr = 0.0;          // dB over RGB; +inf when identical
+  long overTolerance = 0;     // pixels with a channel difference > kTolerance
+  long overOnSilhouette = 0;
+  long overOnFacetEdge = 0;
+  long overInterior = 0;      // over tolerance and neither: a real disagreement
+  long coverageMismatch = 0;  // background in one image, covered in the other (from colours and Mesa's ids)
+  long silhouettePixels = 0, facetEdgePixels = 0;
+  std::vector<unsigned char> edgeClass;  // per pixel: 0 interior, 1 silhouette, 2 facet edge
+
+  bool passes() const {
+    return overInterior == 0 && static_cast<double>(pixels - overTolerance) >= kMinFractionWithin * pixels;
+  }
+  std::string summary() const;  // "max 2 (interior 1) mean 0.031 PSNR 58.2 dB over 3 (silhouette 3, ...)"
+};
+
+// `flatParts[i]` says whether part i (0-based, as IdImage::part − 1) is flat-shaded.
+Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
+                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background);
+
+// The difference as a heat map: black where equal, grey up to the tolerance, red to yellow beyond it (scaled
+// to the largest difference), and edge pixels over tolerance in blue, so real disagreements stand out.
+Image heatMap(const Image& ours, const Image& mesa, const Comparison& c);
+
+// Writes ours.png, mesa.png and diff.png into `directory` (created). Returns the directory.
+std::string writeFailureImages(const std::string& directory, const Image& ours, const Image& mesa,
+                               const Comparison& c);
+
+}  // namespace phong::conformance

@@ -1,0 +1,483 @@
+// tests/conformance/scenes.cpp — the conformance scenes (scenes.h).
+//
+// Most feature scenes come in three variants, so each feature is seen by per-pixel evaluation with both
+// specular models and by Mesa's own fixed-function lighting:
+//   _phong   phong shading, phong lighting          (GLSL)
+//   _blinn   phong shading, blinn-phong lighting    (GLSL)
+//   _gouraud gouraud shading, blinn-phong lighting  (GLSL and fixed function)
+#include "scenes.h"
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "phong/mesh.h"
+#include "phong/scene_io.h"
+
+#ifndef PHONG_SHARED_DATA
+#define PHONG_SHARED_DATA "../shared/data"
+#endif
+
+namespace phong::conformance {
+
+Scene baseScene(int width, int height) {
+  Scene s;
+  s.image.width = width;
+  s.image.height = height;
+  s.image.background = {0.05f, 0.05f, 0.1f};
+  s.camera.specified = true;
+  s.camera.position = {0.0f, 1.2f, 4.5f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovy = 45.0f;
+  s.camera.near = 0.5f;
+  s.camera.far = 30.0f;
+  s.globalAmbient = {0.1f, 0.1f, 0.1f};
+  s.materials = {defaultMaterial()};
+  return s;
+}
+
+int addMaterial(Scene& scene, const Material& material) {
+  scene.materials.push_back(material);
+  return static_cast<int>(scene.materials.size()) - 1;
+}
+
+Object& addObject(Scene& scene, Mesh mesh, int material, const Transform& transform) {
+  Object o;
+  o.name = mesh.name.empty() ? "mesh" : mesh.name;
+  o.parts.push_back({std::make_shared<Mesh>(std::move(mesh)), material});
+  o.transform = transform;
+  scene.objects.push_back(std::move(o));
+  return scene.objects.back();
+}
+
+namespace {
+
+Transform at(glm::vec3 translate, glm::vec3 rotate = glm::vec3(0.0f), glm::vec3 scale = glm::vec3(1.0f)) {
+  Transform t;
+  t.translate = translate;
+  t.rotateDegrees = rotate;
+  t.scale = scale;
+  return t;
+}
+
+Material material(const char* name, glm::vec3 Md, glm::vec3 Ms, float Msh, glm::vec3 Ma = glm::vec3(0.2f),
+                  glm::vec3 Me = glm::vec3(0.0f)) {
+  Material m;
+  m.name = name;
+  m.ambient = Ma;
+  m.diffuse = Md;
+  m.specular = Ms;
+  m.shininess = Msh;
+  m.emission = Me;
+  return m;
+}
+
+Light pointLight(glm::vec3 position, glm::vec3 Ld, glm::vec3 Ls, glm::vec3 att = {1.0f, 0.0f, 0.0f},
+                 glm::vec3 La = glm::vec3(0.0f)) {
+  Light l;
+  l.type = LightType::Point;
+  l.position = position;
+  l.diffuse = Ld;
+  l.specular = Ls;
+  l.ambient = La;
+  l.constantAttenuation = att.x;
+  l.linearAttenuation = att.y;
+  l.quadraticAttenuation = att.z;
+  return l;
+}
+
+Light directionalLight(glm::vec3 direction, glm::vec3 Ld, glm::vec3 Ls, glm::vec3 La = glm::vec3(0.0f)) {
+  Light l;
+  l.type = LightType::Directional;
+  l.direction = direction;
+  l.diffuse = Ld;
+  l.specular = Ls;
+  l.ambient = La;
+  return l;
+}
+
+Light spotLight(glm::vec3 position, glm::vec3 target, float cutoff, float exponent, glm::vec3 Ld, glm::vec3 Ls,
+                glm::vec3 att = {1.0f, 0.0f, 0.0f}) {
+  Light l = pointLight(position, Ld, Ls, att);
+  l.type = LightType::Spot;
+  l.spotDirection = target - position;
+  l.spotCutoff = cutoff;
+  l.spotExponent = exponent;
+  return l;
+}
+
+// The default pair of lights: an attenuated warm key light and a cool directional fill.
+void keyAndFill(Scene& s) {
+  s.lights = {pointLight({2.0f, 2.5f, 3.0f}, {0.9f, 0.85f, 0.8f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.05f, 0.02f},
+                         {0.05f, 0.05f, 0.05f}),
+              directionalLight({1.0f, -0.3f, -1.0f}, {0.25f, 0.3f, 0.4f}, {0.3f, 0.3f, 0.3f})};
+}
+
+Material plasticRed() { return material("red", {0.7f, 0.15f, 0.12f}, {0.6f, 0.6f, 0.6f}, 32.0f, {0.25f, 0.1f, 0.1f}); }
+Material glossyBlue() { return material("blue", {0.1f, 0.3f, 0.8f}, {0.8f, 0.8f, 0.8f}, 64.0f); }
+Material matte() { return material("matte", {0.6f, 0.6f, 0.5f}, {0.05f, 0.05f, 0.05f}, 4.0f); }
+
+void setShading(Scene& s, Shading shading, LightingModel lighting) {
+  s.render.shading = shading;
+  s.render.lighting = lighting;
+}
+
+// A coarse sphere and a torus: silhouettes, concave self-occlusion, highlights.
+Scene pairScene(Shading shading, LightingModel lighting) {
+  Scene s = baseScene();
+  setShading(s, shading, lighting);
+  keyAndFill(s);
+  addObject(s, makeSphere(1.0f, 24, 12), addMaterial(s, plasticRed()), at({-1.1f, 0.0f, 0.0f}));
+  addObject(s, makeTorus(0.65f, 0.28f, 32, 16), addMaterial(s, glossyBlue()), at({1.2f, 0.0f, 0.0f}, {60, 20, 0}));
+  return s;
+}
+
+// A sphere on a floor: the stage for the light and material scenes.
+Scene stage(Shading shading, LightingModel lighting, const Material& sphereMaterial) {
+  Scene s = baseScene();
+  setShading(s, shading, lighting);
+  addObject(s, makeSphere(0.9f, 32, 16), addMaterial(s, sphereMaterial), at({0.0f, 0.0f, 0.0f}));
+  addObject(s, makePlane(6.0f, 12), addMaterial(s, matte()), at({0.0f, -0.9f, 0.0f}));
+  return s;
+}
+
+// A sphere with its top cut off: seen from above, the inside is back faces.
+Mesh bowl() {
+  const Mesh sphere = makeSphere(1.0f, 32, 16);
+  Mesh m = sphere;
+  m.name = "bowl";
+  m.indices.clear();
+  for (std::size_t t = 0; t + 2 < sphere.indices.size(); t += 3) {
+    bool below = true;
+    for (int k = 0; k < 3; ++k) below = below && sphere.positions[sphere.indices[t + k]].y < 0.45f;
+    if (below) m.indices.insert(m.indices.end(), {sphere.indices[t], sphere.indices[t + 1], sphere.indices[t + 2]});
+  }
+  return m;
+}
+
+Scene bowlScene(Shading shading, LightingModel lighting, CullMode cull, bool twoSided, bool backMaterial) {
+  Scene s = baseScene();
+  setShading(s, shading, lighting);
+  s.render.cull = cull;
+  s.render.twoSided = twoSided;
+  s.camera.position = {0.0f, 2.6f, 2.6f};
+  s.camera.target = {0.0f, -0.1f, 0.0f};
+  keyAndFill(s);
+  s.lights.push_back(pointLight({-1.5f, 3.0f, 0.5f}, {0.5f, 0.5f, 0.45f}, {0.6f, 0.6f, 0.6f}));
+  Object& o = addObject(s, bowl(), addMaterial(s, plasticRed()), at({0.0f, 0.0f, 0.0f}, {0, 25, 0}));
+  (void)o;
+  if (backMaterial) {
+    const int back = addMaterial(s, material("inside", {0.2f, 0.7f, 0.3f}, {0.9f, 0.9f, 0.9f}, 20.0f, {0.1f, 0.3f, 0.1f},
+                                            {0.02f, 0.0f, 0.05f}));
+    s.objects.back().backMaterial = back;
+  }
+  return s;
+}
+
+// An irregular low-poly blob without normals: average, area and angle weighting give visibly different
+// vertex normals. The displacement is a function of the position, so the sphere's seam stays welded.
+Mesh blob() {
+  Mesh m = makeSphere(1.0f, 12, 7);
+  m.name = "blob";
+  for (glm::vec3& p : m.positions) {
+    const float r = 1.0f + 0.2f * std::sin(3.0f * p.x + 1.0f) * std::cos(2.0f * p.y) + 0.12f * std::sin(5.0f * p.z);
+    p *= r;
+  }
+  m.normals.clear();
+  return m;
+}
+
+Scene normalsScene(Shading shading, LightingModel lighting, NormalMode mode, bool withFileNormals) {
+  Scene s = baseScene();
+  setShading(s, shading, lighting);
+  s.render.normals = mode;
+  keyAndFill(s);
+  if (withFileNormals) {
+    addObject(s, makeTorus(0.8f, 0.35f, 20, 10), addMaterial(s, plasticRed()), at({0, 0, 0}, {50, 0, 0}));
+  } else {
+    addObject(s, blob(), addMaterial(s, plasticRed()), at({0, 0, 0}, {10, 30, 0}));
+  }
+  return s;
+}
+
+Scene sharedMeshScene(const char* relative, Shading shading, LightingModel lighting) {
+  const std::string path = std::string(PHONG_SHARED_DATA) + "/" + relative;
+  if (!std::filesystem::exists(path))
+    throw SceneUnavailable{"shared test data not present: " + path + " (CI has ../shared/data; a clone may not)"};
+  Scene s = sceneForMeshFile(path);
+  s.image.width = 160;
+  s.image.height = 120;
+  setShading(s, shading, lighting);
+  return s;
+}
+
+// The camera close above a large floor: the floor's triangles reach behind the eye, and a sphere is cut by the
+// near plane.
+Scene nearPlaneScene(Shading shading, LightingModel lighting) {
+  Scene s = baseScene();
+  setShading(s, shading, lighting);
+  s.render.cull = CullMode::None;
+  s.camera.position = {0.0f, 0.6f, 2.0f};
+  s.camera.target = {0.0f, 0.2f, 0.0f};
+  s.camera.near = 0.6f;
+  keyAndFill(s);
+  s.lights.push_back(pointLight({0.0f, 1.5f, 1.0f}, {0.6f, 0.6f, 0.5f}, {0.8f, 0.8f, 0.8f}, {1.0f, 0.3f, 0.3f}));
+  addObject(s, makePlane(40.0f, 2), addMaterial(s, material("floor", {0.5f, 0.55f, 0.6f}, {0.5f, 0.5f, 0.5f}, 16.0f)),
+            at({0.0f, -0.5f, 0.0f}));
+  addObject(s, makeSphere(0.5f, 24, 12), addMaterial(s, plasticRed()), at({0.6f, 0.5f, 1.3f}));
+  addObject(s, makeTorus(0.5f, 0.2f, 24, 12), addMaterial(s, glossyBlue()), at({-0.4f, 0.1f, -0.5f}, {70, 0, 0}));
+  return s;
+}
+
+// fovy 110 over a floor of two triangles and a cube of twelve, a light close to the floor: screen-space
+// interpolation puts the highlight in the wrong place, perspective-correct does not.
+Scene perspectiveScene(Shading shading, LightingModel lighting, Interpolation interpolation) {
+  Scene s = baseScene();
+  setShading(s, shading, lighting);
+  s.render.interpolation = interpolation;
+  s.camera.position = {0.0f, 1.0f, 2.5f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.fovy = 110.0f;
+  s.camera.near = 0.3f;
+  s.lights = {pointLight({0.3f, 0.25f, 0.8f}, {0.9f, 0.8f, 0.6f}, {1.0f, 1.0f, 1.0f}, {0.3f, 0.4f, 0.6f}),
+              directionalLight({0.0f, -1.0f, -0.3f}, {0.2f, 0.2f, 0.3f}, {0.2f, 0.2f, 0.2f})};
+  addObject(s, makePlane(4.0f, 1), addMaterial(s, material("floor", {0.5f, 0.5f, 0.55f}, {0.8f, 0.8f, 0.8f}, 24.0f)),
+            at({0.0f, -0.2f, 0.0f}));
+  addObject(s, makeCube(0.8f), addMaterial(s, glossyBlue()), at({-0.9f, 0.3f, 0.6f}, {0, 35, 0}));
+  return s;
+}
+
+using Builder = std::function<Scene(Shading, LightingModel)>;
+
+void addVariants(std::vector<SceneCase>& cases, const std::string& name, const Builder& build,
+                 const std::string& knownFixedFunctionDeviation = "", int knownMaxDiff = 0) {
+  cases.push_back({name + "_phong", [build] { return build(Shading::Phong, LightingModel::Phong); }});
+  cases.push_back({name + "_blinn", [build] { return build(Shading::Phong, LightingModel::BlinnPhong); }});
+  cases.push_back({name + "_gouraud", [build] { return build(Shading::Gouraud, LightingModel::BlinnPhong); }, true,
+                   knownFixedFunctionDeviation, knownMaxDiff});
+}
+
+std::vector<SceneCase> buildCases() {
+  std::vector<SceneCase> cases;
+
+  // Each shading × lighting combination.
+  const std::pair<Shading, const char*> shadings[] = {
+      {Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
+  const std::pair<LightingModel, const char*> models[] = {
+      {LightingModel::Phong, "phong"}, {LightingModel::BlinnPhong, "blinn"}, {LightingModel::Lambert, "lambert"}};
+  for (auto [shading, sname] : shadings)
+    for (auto [model, mname] : models)
+      cases.push_back({std::string("shading_") + sname + "_lighting_" + mname,
+                       [shading, model] { return pairScene(shading, model); },
+                       shading == Shading::Gouraud && model != LightingModel::Phong});
+
+  // Lights.
+  addVariants(cases, "light_point", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, plasticRed());
+    s.lights = {pointLight({1.5f, 2.0f, 2.0f}, {0.9f, 0.9f, 0.9f}, {1.0f, 1.0f, 1.0f})};
+    return s;
+  });
+  addVariants(cases, "light_point_attenuated", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, plasticRed());
+    s.lights = {pointLight({1.0f, 1.0f, 1.5f}, {1.5f, 1.4f, 1.2f}, {1.0f, 1.0f, 1.0f}, {0.4f, 0.5f, 0.6f},
+                           {0.1f, 0.1f, 0.1f})};
+    return s;
+  });
+  addVariants(cases, "light_directional", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, glossyBlue());
+    s.lights = {directionalLight({-1.0f, -2.0f, -1.5f}, {0.9f, 0.9f, 0.8f}, {1.0f, 1.0f, 1.0f}, {0.1f, 0.1f, 0.1f})};
+    return s;
+  });
+  addVariants(cases, "light_spot", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, plasticRed());
+    s.lights = {spotLight({1.5f, 3.0f, 1.5f}, {0.0f, -0.5f, 0.0f}, 30.0f, 12.0f, {1.0f, 1.0f, 0.9f},
+                          {1.0f, 1.0f, 1.0f}, {1.0f, 0.05f, 0.01f}),
+                directionalLight({0.0f, -1.0f, -1.0f}, {0.1f, 0.1f, 0.15f}, {0.0f, 0.0f, 0.0f})};
+    return s;
+  });
+  addVariants(cases, "light_spot_hard_edge", [](Shading sh, LightingModel lm) {
+    // spot exponent 0: the cone's edge is a step from 0 to full light.
+    Scene s = stage(sh, lm, plasticRed());
+    s.lights = {spotLight({-1.0f, 3.0f, 1.0f}, {0.3f, -0.9f, 0.0f}, 22.0f, 0.0f, {0.9f, 0.9f, 0.9f},
+                          {1.0f, 1.0f, 1.0f})};
+    return s;
+  });
+  addVariants(cases, "light_spot_cutoff180", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, glossyBlue());
+    // cutoff 180 is no cone at all: the exponent must be ignored (OpenGL 2.1, section 2.14.1).
+    s.lights = {spotLight({1.5f, 2.5f, 2.0f}, {0.0f, 0.0f, 0.0f}, 180.0f, 50.0f, {0.9f, 0.9f, 0.9f},
+                          {1.0f, 1.0f, 1.0f})};
+    return s;
+  });
+  addVariants(cases, "viewer_infinite", [](Shading sh, LightingModel lm) {
+    Scene s = pairScene(sh, lm);
+    s.render.viewer = Viewer::Infinite;
+    return s;
+  });
+  addVariants(cases, "emission_global_ambient", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, material("glow", {0.4f, 0.3f, 0.2f}, {0.5f, 0.5f, 0.5f}, 16.0f, {0.5f, 0.4f, 0.6f},
+                                     {0.15f, 0.05f, 0.0f}));
+    s.globalAmbient = {0.3f, 0.25f, 0.2f};
+    s.lights = {pointLight({1.5f, 2.0f, 2.0f}, {0.5f, 0.5f, 0.5f}, {0.6f, 0.6f, 0.6f}, {1.0f, 0.0f, 0.0f},
+                           {0.2f, 0.2f, 0.3f})};
+    return s;
+  });
+  addVariants(cases, "lights_three_coloured", [](Shading sh, LightingModel lm) {
+    Scene s = pairScene(sh, lm);
+    s.lights = {pointLight({-2.0f, 2.0f, 2.0f}, {0.8f, 0.1f, 0.1f}, {1.0f, 0.3f, 0.3f}, {1.0f, 0.1f, 0.0f}),
+                pointLight({2.0f, 2.0f, 2.0f}, {0.1f, 0.8f, 0.1f}, {0.3f, 1.0f, 0.3f}, {1.0f, 0.0f, 0.05f}),
+                pointLight({0.0f, -1.0f, 3.0f}, {0.1f, 0.1f, 0.8f}, {0.3f, 0.3f, 1.0f})};
+    return s;
+  });
+  // Eight lights, the most fixed function has; twelve, beyond it (GLSL only).
+  auto manyLights = [](int count) {
+    return [count](Shading sh, LightingModel lm) {
+      Scene s = pairScene(sh, lm);
+      s.lights.clear();
+      for (int i = 0; i < count; ++i) {
+        const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(count);
+        const glm::vec3 c(0.5f + 0.5f * std::cos(a), 0.5f + 0.5f * std::cos(a + 2.1f), 0.5f + 0.5f * std::cos(a + 4.2f));
+        Light l = i % 3 == 2 ? directionalLight({-std::cos(a), -0.5f, -std::sin(a)}, c * 0.3f, c * 0.4f)
+                             : pointLight({3.0f * std::cos(a), 1.5f + 0.5f * std::sin(3.0f * a), 3.0f * std::sin(a)},
+                                          c * 0.35f, c * 0.5f, {1.0f, 0.05f, 0.02f});
+        s.lights.push_back(l);
+      }
+      return s;
+    };
+  };
+  addVariants(cases, "lights_eight", manyLights(8));
+  {
+    auto twelve = manyLights(12);
+    cases.push_back({"lights_twelve_phong", [twelve] { return twelve(Shading::Phong, LightingModel::Phong); }});
+    cases.push_back({"lights_twelve_gouraud", [twelve] { return twelve(Shading::Gouraud, LightingModel::BlinnPhong); }});
+    cases.push_back({"lights_twelve_flat", [twelve] { return twelve(Shading::Flat, LightingModel::Phong); }});
+  }
+
+  // Shininess at both ends of OpenGL's range.
+  // Shininess 0: f = 1 wherever N·L > 0, so the specular term steps from 0 to Ls·Ms at N·L = 0.
+  addVariants(cases, "shininess_0", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, material("shin0", {0.5f, 0.2f, 0.2f}, {0.3f, 0.3f, 0.3f}, 0.0f));
+    s.lights = {pointLight({2.0f, 2.5f, 3.0f}, {0.9f, 0.85f, 0.8f}, {1.0f, 1.0f, 1.0f}),
+                directionalLight({1.0f, -0.3f, -1.0f}, {0.25f, 0.3f, 0.4f}, {0.3f, 0.3f, 0.3f})};
+    return s;
+  });
+  addVariants(
+      cases, "shininess_0_attenuated",
+      [](Shading sh, LightingModel lm) {
+        Scene s = stage(sh, lm, material("shin0", {0.5f, 0.2f, 0.2f}, {0.3f, 0.3f, 0.3f}, 0.0f));
+        keyAndFill(s);
+        return s;
+      },
+      "Mesa's fixed function at shininess exactly 0 with an attenuated light: specular below att*Ls*Ms", 16);
+  addVariants(cases, "shininess_128", [](Shading sh, LightingModel lm) {
+    Scene s = stage(sh, lm, material("shin128", {0.3f, 0.3f, 0.6f}, {1.0f, 1.0f, 1.0f}, 128.0f));
+    keyAndFill(s);
+    return s;
+  });
+  addVariants(cases, "saturated", [](Shading sh, LightingModel lm) {
+    // The sum exceeds 1 on every channel over much of the sphere: it is clamped once, at the end.
+    Scene s = stage(sh, lm, plasticRed());
+    s.lights = {pointLight({1.5f, 2.0f, 2.0f}, {2.5f, 2.0f, 1.5f}, {2.0f, 2.0f, 2.0f}),
+                pointLight({-2.0f, 1.0f, 2.0f}, {0.5f, 1.5f, 2.5f}, {1.0f, 1.0f, 1.0f})};
+    return s;
+  });
+
+  // Culling and two-sided lighting on an open bowl.
+  const std::pair<CullMode, const char*> culls[] = {
+      {CullMode::Back, "back"}, {CullMode::Front, "front"}, {CullMode::None, "none"}};
+  for (auto [cull, cname] : culls)
+    addVariants(cases, std::string("cull_") + cname,
+                [cull](Shading sh, LightingModel lm) { return bowlScene(sh, lm, cull, false, false); });
+  addVariants(cases, "two_sided_back_material",
+              [](Shading sh, LightingModel lm) { return bowlScene(sh, lm, CullMode::None, true, true); });
+  addVariants(cases, "two_sided_front_material",
+              [](Shading sh, LightingModel lm) { return bowlScene(sh, lm, CullMode::None, true, false); });
+  cases.push_back({"two_sided_back_material_flat",
+                   [] { return bowlScene(Shading::Flat, LightingModel::Phong, CullMode::None, true, true); }});
+
+  // Vertex normals: each mode on a mesh without normals, and the file's normals.
+  const std::pair<NormalMode, const char*> normalModes[] = {{NormalMode::Auto, "auto"},
+                                                            {NormalMode::Average, "average"},
+                                                            {NormalMode::Area, "area"},
+                                                            {NormalMode::Angle, "angle"}};
+  for (auto [mode, nname] : normalModes)
+    addVariants(cases, std::string("normals_") + nname + "_no_file_normals",
+                [mode](Shading sh, LightingModel lm) { return normalsScene(sh, lm, mode, false); });
+  addVariants(cases, "normals_file",
+              [](Shading sh, LightingModel lm) { return normalsScene(sh, lm, NormalMode::File, true); });
+  addVariants(cases, "normals_auto_file_normals",
+              [](Shading sh, LightingModel lm) { return normalsScene(sh, lm, NormalMode::Auto, true); });
+
+  // Real meshes, when ../shared/data is there: the bare-mesh scene (framing camera, three-point rig).
+  addVariants(cases, "mesh_suzanne", [](Shading sh, LightingModel lm) {
+    return sharedMeshScene("meshes/02_small/suzanne.obj", sh, lm);
+  });
+  addVariants(cases, "mesh_teapot_no_normals", [](Shading sh, LightingModel lm) {
+    return sharedMeshScene("meshes/02_small/teapot.obj", sh, lm);
+  });
+  addVariants(cases, "mesh_bunny", [](Shading sh, LightingModel lm) {
+    return sharedMeshScene("meshes/03_medium/stanford-bunny.obj", sh, lm);
+  });
+
+  // Clipping and projection.
+  addVariants(cases, "near_plane_crossing", nearPlaneScene);
+  for (auto [interp, iname] : {std::pair{Interpolation::Perspective, "perspective"}, std::pair{Interpolation::Screen, "screen"}}) {
+    const bool ff = interp == Interpolation::Perspective;
+    cases.push_back({std::string("strong_perspective_") + iname + "_phong",
+                     [interp] { return perspectiveScene(Shading::Phong, LightingModel::Phong, interp); }});
+    cases.push_back({std::string("strong_perspective_") + iname + "_gouraud",
+                     [interp] { return perspectiveScene(Shading::Gouraud, LightingModel::BlinnPhong, interp); }, ff});
+    cases.push_back({std::string("strong_perspective_") + iname + "_flat",
+                     [interp] { return perspectiveScene(Shading::Flat, LightingModel::BlinnPhong, interp); }});
+  }
+  addVariants(cases, "orthographic", [](Shading sh, LightingModel lm) {
+    Scene s = pairScene(sh, lm);
+    s.camera.projection = Projection::Orthographic;
+    s.camera.height = 3.2f;
+    return s;
+  });
+  addVariants(cases, "transform_nonuniform_scale", [](Shading sh, LightingModel lm) {
+    Scene s = pairScene(sh, lm);
+    s.objects[0].transform = at({-1.1f, 0.0f, 0.0f}, {20, 0, 35}, {1.3f, 0.55f, 0.9f});
+    return s;
+  });
+  addVariants(cases, "transform_mirrored", [](Shading sh, LightingModel lm) {
+    // A negative scale turns the winding around: the torus's outside becomes clockwise, so back-face culling
+    // shows its inside, in GL as in phong.
+    Scene s = pairScene(sh, lm);
+    s.objects[1].transform.scale = {-1.0f, 1.0f, 1.0f};
+    return s;
+  });
+  addVariants(cases, "depth_intersecting", [](Shading sh, LightingModel lm) {
+    Scene s = pairScene(sh, lm);
+    addObject(s, makeCube(1.2f), addMaterial(s, matte()), at({-0.4f, -0.2f, 0.2f}, {15, 30, 0}));
+    addObject(s, makePlane(5.0f, 4), addMaterial(s, matte()), at({0.0f, -0.3f, 0.0f}));
+    return s;
+  });
+  cases.push_back({"per_object_overrides", [] {
+                     // Flat, Gouraud and Phong objects and the three models in one image.
+                     Scene s = pairScene(Shading::Phong, LightingModel::Phong);
+                     s.objects[0].shading = Shading::Flat;
+                     s.objects[1].shading = Shading::Gouraud;
+                     s.objects[1].lighting = LightingModel::BlinnPhong;
+                     addObject(s, makeSphere(0.6f, 16, 8), addMaterial(s, glossyBlue()), at({0.0f, 1.1f, -1.0f}));
+                     s.objects[2].lighting = LightingModel::Lambert;
+                     return s;
+                   }});
+  cases.push_back({"demo_scene", [] {
+                     Scene s = demoScene();
+                     s.image.width = 200;
+                     s.image.height = 150;
+                     return s;
+                   }});
+  return cases;
+}
+
+}  // namespace
+
+const std::vector<SceneCase>& sceneCases() {
+  static const std::vector<SceneCase> cases = buildCases();
+  return cases;
+}
+
+}  // namespace phong::conformance

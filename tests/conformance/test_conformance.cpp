@@ -1,0 +1,160 @@
+// tests/conformance/test_conformance.cpp — every scene of the matrix (scenes.cpp), drawn by phong::Renderer and by
+// Mesa (tests/oracle), compared pixel by pixel.
+//
+// Expected answer for every scene and mode: at least 99.9% of the pixels within 2/255 on every channel of
+// Mesa's image and every other pixel an edge pixel (image_compare.h). Scenes with a discontinuity of the
+// equation itself may have a few interior pixels beyond that, on the discontinuity; expected-differences.md
+// lists them with their measured counts. Each scene prints one line:
+//   [conformance] NAME MODE: max M (interior I) mean A PSNR P dB, over tolerance ...
+// Set PHONG_CONFORMANCE_WRITE_ALL=1 to keep the images of passing scenes too.
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gl_reference.h"
+#include "image_compare.h"
+#include "phong/lighting.h"
+#include "phong/render.h"
+#include "scenes.h"
+
+using namespace phong;
+using phong::oracle::Mode;
+
+namespace {
+
+oracle::GlReference* glReference(std::string* why) {
+  static std::string reason;
+  static std::unique_ptr<oracle::GlReference> ref = oracle::GlReference::create(&reason);
+  *why = reason;
+  return ref.get();
+}
+
+struct Param {
+  int caseIndex;
+  Mode mode;
+};
+
+std::vector<Param> allParams() {
+  std::vector<Param> params;
+  const auto& cases = conformance::sceneCases();
+  for (int i = 0; i < static_cast<int>(cases.size()); ++i) {
+    params.push_back({i, Mode::Glsl});
+    if (cases[i].fixedFunction) params.push_back({i, Mode::FixedFunction});
+  }
+  return params;
+}
+
+std::string paramName(const testing::TestParamInfo<Param>& info) {
+  return conformance::sceneCases()[info.param.caseIndex].name +
+         (info.param.mode == Mode::Glsl ? "__glsl" : "__fixed_function");
+}
+
+class Conformance : public testing::TestWithParam<Param> {};
+
+TEST_P(Conformance, MatchesMesa) {
+  const conformance::SceneCase& c = conformance::sceneCases()[GetParam().caseIndex];
+  const Mode mode = GetParam().mode;
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+
+  Scene scene;
+  try {
+    scene = c.build();
+  } catch (const conformance::SceneUnavailable& u) {
+    GTEST_SKIP() << u.why;
+  }
+  std::string unsupported;
+  ASSERT_TRUE(oracle::supports(scene, mode, &unsupported)) << "the scene table says so, but: " << unsupported;
+
+  Renderer renderer(scene);
+  const Image ours = renderer.render();
+  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, mode);
+  const Image mesa = glScene->render();
+  const oracle::IdImage ids = glScene->renderIds();
+
+  std::vector<bool> flatParts;
+  for (const Object& object : scene.objects)
+    for (std::size_t p = 0; p < object.parts.size(); ++p)
+      flatParts.push_back(object.shading.value_or(scene.render.shading) == Shading::Flat);
+  const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
+                                                lighting::quantize(scene.image.background.g),
+                                                lighting::quantize(scene.image.background.b)};
+  const conformance::Comparison cmp = conformance::compareImages(ours, mesa, ids, flatParts, background);
+
+  std::printf("[conformance] %-44s %-15s %s\n", c.name.c_str(), oracle::modeName(mode), cmp.summary().c_str());
+  RecordProperty("max", cmp.maxDiff);
+  RecordProperty("max_interior", cmp.maxDiffInterior);
+  RecordProperty("mean", std::to_string(cmp.meanDiff));
+  RecordProperty("psnr", std::to_string(cmp.psnr));
+  RecordProperty("over_tolerance", static_cast<int>(cmp.overTolerance));
+  RecordProperty("over_interior", static_cast<int>(cmp.overInterior));
+
+  // The oracle must really draw something: most scenes cover a large part of the image.
+  long covered = 0;
+  for (std::uint32_t p : ids.part) covered += p != 0;
+  EXPECT_GT(covered, cmp.pixels / 20) << "Mesa drew almost nothing: is the oracle broken?";
+
+  // A documented deviation of Mesa's fixed function (expected-differences.md): it must not grow.
+  const bool knownDeviation = mode == Mode::FixedFunction && !c.knownFixedFunctionDeviation.empty();
+  const bool pass = knownDeviation ? cmp.maxDiff <= c.knownDeviationMaxDiff : cmp.passes();
+  if (knownDeviation)
+    std::printf("[conformance] %-44s %-15s known Mesa deviation (max allowed %d): %s\n", c.name.c_str(),
+                oracle::modeName(mode), c.knownDeviationMaxDiff, c.knownFixedFunctionDeviation.c_str());
+  const char* writeAll = std::getenv("PHONG_CONFORMANCE_WRITE_ALL");
+  std::string where;
+  if (!pass || (writeAll && *writeAll && std::string(writeAll) != "0"))
+    where = conformance::writeFailureImages(
+        std::string(PHONG_CONFORMANCE_OUT) + "/" + c.name + "_" + oracle::modeName(mode), ours, mesa, cmp);
+  EXPECT_TRUE(pass) << c.name << " (" << oracle::modeName(mode) << ", Mesa " << gl->description()
+                    << "): " << cmp.summary() << "\n  images: " << where;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, Conformance, testing::ValuesIn(allParams()), paramName);
+
+// The oracle's own limits, so a scene marked for fixed function cannot silently fall back.
+TEST(GlReferenceLimits, FixedFunctionDrawsOnlyWhatItHas) {
+  Scene s = conformance::baseScene();
+  conformance::addObject(s, makeSphere(1.0f, 8, 4), 0);
+  s.render.shading = Shading::Gouraud;
+  s.render.lighting = LightingModel::BlinnPhong;
+  EXPECT_TRUE(oracle::supports(s, Mode::FixedFunction));
+  s.render.lighting = LightingModel::Phong;
+  EXPECT_FALSE(oracle::supports(s, Mode::FixedFunction));  // R·E is not in fixed function
+  s.render.lighting = LightingModel::Lambert;
+  EXPECT_TRUE(oracle::supports(s, Mode::FixedFunction));
+  s.render.interpolation = Interpolation::Screen;
+  EXPECT_FALSE(oracle::supports(s, Mode::FixedFunction));
+  s.render.interpolation = Interpolation::Perspective;
+  s.lights.resize(9);
+  EXPECT_FALSE(oracle::supports(s, Mode::FixedFunction));
+  EXPECT_TRUE(oracle::supports(s, Mode::Glsl));
+  s.lights.resize(oracle::kMaxGlslLights + 1);
+  EXPECT_FALSE(oracle::supports(s, Mode::Glsl));
+}
+
+// The GL reference draws the background where there is nothing, with row 0 at the top: a sphere in the upper
+// half of the image appears in the upper rows.
+TEST(GlReferenceLimits, RowZeroIsTheTop) {
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  Scene s = conformance::baseScene();
+  s.camera.position = {0, 0, 5};
+  conformance::addObject(s, makeSphere(0.5f, 16, 8), 0, [] {
+    Transform t;
+    t.translate = {0.0f, 1.0f, 0.0f};
+    return t;
+  }());
+  const oracle::IdImage ids = gl->upload(s, Mode::Glsl)->renderIds();
+  long upper = 0, lower = 0;
+  for (int y = 0; y < ids.height; ++y)
+    for (int x = 0; x < ids.width; ++x) (y < ids.height / 2 ? upper : lower) += ids.partAt(x, y) != 0;
+  EXPECT_GT(upper, 200);
+  EXPECT_EQ(lower, 0);
+}
+
+}  // namespace

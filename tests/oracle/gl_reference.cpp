@@ -1,0 +1,802 @@
+// tests/oracle/gl_reference.cpp — the GL reference renderer (gl_reference.h): EGL surfaceless set-up, the
+// fixed-function path (OpenGL 2.1 section 2.14.1) and the GLSL 3.30 path that evaluates phong's equation.
+//
+// Nothing here calls phong's lighting code (include/phong/lighting.h, src/lighting): the GLSL equation is
+// written from docs/lighting.md, and the light preparation (normalised directions, the cone's cosine) is done
+// again here in double precision. What is shared with phong on purpose is the *input*: the camera, the lights,
+// the vertex normals and the transforms come from phong's public API, so a difference in the images is a
+// difference in rasterization, interpolation or evaluation, never in set-up.
+#include "gl_reference.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "phong/error.h"
+#include "phong/render.h"
+
+#ifdef PHONG_HAVE_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#endif
+
+namespace phong::oracle {
+
+const char* modeName(Mode mode) { return mode == Mode::FixedFunction ? "fixed-function" : "glsl"; }
+
+namespace {
+
+Shading shadingOf(const Scene& scene, const Object& object) { return object.shading.value_or(scene.render.shading); }
+LightingModel lightingOf(const Scene& scene, const Object& object) {
+  return object.lighting.value_or(scene.render.lighting);
+}
+
+}  // namespace
+
+bool supports(const Scene& scene, Mode mode, std::string* why) {
+  auto no = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  const std::size_t lightCount = scene.lights.empty() ? 1 : scene.lights.size();
+  if (mode == Mode::Glsl) {
+    if (lightCount > static_cast<std::size_t>(kMaxGlslLights))
+      return no("more than " + std::to_string(kMaxGlslLights) + " lights");
+    return true;
+  }
+  if (lightCount > static_cast<std::size_t>(kMaxFixedFunctionLights))
+    return no("fixed function has at most 8 lights (GL_MAX_LIGHTS)");
+  if (scene.render.interpolation != Interpolation::Perspective)
+    return no("fixed function interpolates perspective-correctly only (no noperspective)");
+  for (const Object& object : scene.objects) {
+    if (shadingOf(scene, object) != Shading::Gouraud)
+      return no("fixed function shades per vertex only (GL_SMOOTH): no flat-at-centroid, no per-pixel phong");
+    if (lightingOf(scene, object) == LightingModel::Phong)
+      return no("fixed function has Blinn-Phong (N.H) only, not Phong (R.E)");
+  }
+  for (const Material& m : scene.materials)
+    if (m.shininess < 0.0f || m.shininess > 128.0f) return no("GL_SHININESS must lie in [0, 128]");
+  for (const Light& l : scene.lights)
+    if (l.spotExponent < 0.0f || l.spotExponent > 128.0f) return no("GL_SPOT_EXPONENT must lie in [0, 128]");
+  return true;
+}
+
+#ifndef PHONG_HAVE_EGL
+
+// Built without EGL and OpenGL headers: every test that needs the reference skips.
+struct GlReference::Impl {};
+struct GlScene::Impl {};
+GlReference::GlReference() = default;
+GlReference::~GlReference() = default;
+GlScene::GlScene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+GlScene::~GlScene() = default;
+std::unique_ptr<GlReference> GlReference::create(std::string* whyNot) {
+  if (whyNot) *whyNot = "built without EGL/OpenGL (install libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri)";
+  return nullptr;
+}
+const std::string& GlReference::description() const {
+  static const std::string none = "none";
+  return none;
+}
+std::unique_ptr<GlScene> GlReference::upload(const Scene&, Mode) { throw std::runtime_error("no GL"); }
+Image GlReference::render(const Scene&, Mode) { throw std::runtime_error("no GL"); }
+Image GlScene::render() { throw std::runtime_error("no GL"); }
+IdImage GlScene::renderIds() { throw std::runtime_error("no GL"); }
+std::vector<double> GlScene::timeFrames(int) { throw std::runtime_error("no GL"); }
+std::size_t GlScene::triangleCount() const { return 0; }
+Mode GlScene::mode() const { return Mode::Glsl; }
+
+#else
+
+namespace {
+
+void checkGl(const char* what) {
+  const GLenum e = glGetError();
+  if (e != GL_NO_ERROR) throw std::runtime_error(std::string("GL error 0x") + [e] {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%04x", e);
+    return std::string(buf);
+  }() + " after " + what);
+}
+
+// ---- the GLSL program: phong's equation, in world space ------------------------------------------------
+
+// The shared part: the uniforms and shade(), the equation of docs/lighting.md. pow is guarded because GLSL
+// leaves pow(0, 0) undefined (Mesa computes exp2(0·log2 0) = NaN) while the equation wants 0^0 = 1.
+const char* kShadeGlsl = R"(
+const int kPoint = 0, kDirectional = 1, kSpot = 2;
+const int kPhong = 0, kBlinnPhong = 1, kLambert = 2;
+struct LightSource {
+  int type;
+  vec3 position;       // world
+  vec3 towardLight;    // world, unit: directional lights' L
+  vec3 spotDirection;  // world, unit: D
+  bool hasCone;
+  float spotCosCutoff;
+  float spotExponent;
+  vec3 La, Ld, Ls;
+  float kc, kl, kq;
+};
+struct SurfaceMaterial { vec3 Ma, Md, Ms, Me; float Msh; };
+uniform LightSource uLights[MAX_LIGHTS];
+uniform int uLightCount;
+uniform SurfaceMaterial uFront, uBack;
+uniform vec3 uGa;
+uniform int uModel;
+uniform bool uLocalViewer;
+uniform bool uTwoSided;
+uniform vec3 uEyeWorld;
+uniform vec3 uBackwardWorld;
+
+float powGuarded(float x, float y) { return y == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : pow(x, y)); }
+
+// I = Me + Ga·Ma + Σ att·spot·(La·Ma + Ld·Md·max(N·L,0) + Ls·Ms·f), clamped to [0,1] once.
+vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
+  vec3 E = uLocalViewer ? normalize(uEyeWorld - P) : uBackwardWorld;
+  vec3 I = m.Me + uGa * m.Ma;
+  for (int i = 0; i < uLightCount; ++i) {
+    vec3 L;
+    float att = 1.0;
+    if (uLights[i].type == kDirectional) {
+      L = uLights[i].towardLight;
+    } else {
+      vec3 toLight = uLights[i].position - P;
+      float LV = length(toLight);
+      L = toLight / LV;
+      att = 1.0 / (uLights[i].kc + uLights[i].kl * LV + uLights[i].kq * LV * LV);
+    }
+    float spot = 1.0;
+    if (uLights[i].hasCone) {
+      float cosAngle = dot(-L, uLights[i].spotDirection);
+      spot = cosAngle >= uLights[i].spotCosCutoff ? powGuarded(max(cosAngle, 0.0), uLights[i].spotExponent) : 0.0;
+    }
+    float NdotL = dot(N, L);
+    float f = 0.0;
+    if (NdotL > 0.0) {
+      if (uModel == kPhong) {
+        vec3 R = 2.0 * NdotL * N - L;
+        f = powGuarded(max(dot(R, E), 0.0), m.Msh);
+      } else if (uModel == kBlinnPhong) {
+        vec3 H = normalize(L + E);
+        f = powGuarded(max(dot(N, H), 0.0), m.Msh);
+      }
+    }
+    I += att * spot * (uLights[i].La * m.Ma + uLights[i].Ld * m.Md * max(NdotL, 0.0) + uLights[i].Ls * m.Ms * f);
+  }
+  return clamp(I, 0.0, 1.0);
+}
+)";
+
+const char* kVertexGlsl = R"(
+layout(location = 0) in vec3 aPObject;
+layout(location = 1) in vec3 aNObject;
+uniform mat4 uWorldFromObject;
+uniform mat3 uNormalWorldFromObject;
+uniform mat4 uClipFromWorld;
+#if SHADING_FLAT
+out vec3 gPWorld;
+#elif SHADING_GOURAUD
+INTERP out vec3 vFront;
+INTERP out vec3 vBack;
+#else
+INTERP out vec3 vPWorld;
+INTERP out vec3 vNWorld;
+#endif
+void main() {
+  vec4 pWorld = uWorldFromObject * vec4(aPObject, 1.0);
+  vec3 nWorld = uNormalWorldFromObject * aNObject;
+  float len = length(nWorld);
+  nWorld = len > 0.0 ? nWorld / len : nWorld;
+  gl_Position = uClipFromWorld * pWorld;
+#if SHADING_FLAT
+  gPWorld = pWorld.xyz;
+#elif SHADING_GOURAUD
+  // Both sides' colours per vertex; the fragment's facing picks one (as GL_LIGHT_MODEL_TWO_SIDE).
+  vFront = shade(pWorld.xyz, nWorld, uFront);
+  vBack = uTwoSided ? shade(pWorld.xyz, -nWorld, uBack) : vFront;
+#else
+  vPWorld = pWorld.xyz;
+  vNWorld = nWorld;
+#endif
+}
+)";
+
+// Flat: once per triangle, at the centroid of the whole (unclipped) triangle, with the world-space geometric
+// normal of its counter-clockwise winding.
+const char* kGeometryGlsl = R"(
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in vec3 gPWorld[];
+flat out vec3 vFront;
+flat out vec3 vBack;
+void main() {
+  vec3 a = gPWorld[0], b = gPWorld[1], c = gPWorld[2];
+  vec3 n = cross(b - a, c - a);
+  float len = length(n);
+  n = len > 0.0 ? n / len : vec3(0.0, 0.0, 1.0);
+  vec3 pCentroid = (a + b + c) / 3.0;
+  vec3 front = shade(pCentroid, n, uFront);
+  vec3 back = uTwoSided ? shade(pCentroid, -n, uBack) : front;
+  for (int i = 0; i < 3; ++i) {
+    gl_Position = gl_in[i].gl_Position;
+    gl_PrimitiveID = gl_PrimitiveIDIn;
+    vFront = front;
+    vBack = back;
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+
+const char* kFragmentGlsl = R"(
+#if SHADING_FLAT
+flat in vec3 vFront;
+flat in vec3 vBack;
+#elif SHADING_GOURAUD
+INTERP in vec3 vFront;
+INTERP in vec3 vBack;
+#else
+INTERP in vec3 vPWorld;
+INTERP in vec3 vNWorld;
+#endif
+out vec4 fragColor;
+void main() {
+  bool litFromBehind = uTwoSided && !gl_FrontFacing;
+#if SHADING_PHONG
+  // N_X renormalised: between differing vertex normals the interpolated one is shorter than unit.
+  float len = length(vNWorld);
+  vec3 N = len > 0.0 ? vNWorld / len : vec3(0.0, 0.0, 1.0);
+  fragColor = vec4(shade(vPWorld, litFromBehind ? -N : N, litFromBehind ? uBack : uFront), 1.0);
+#else
+  fragColor = vec4(litFromBehind ? vBack : vFront, 1.0);
+#endif
+}
+)";
+
+// The coverage pass: which part and which triangle won the depth test at each pixel.
+const char* kIdVertexGlsl = R"(#version 330 core
+layout(location = 0) in vec3 aPObject;
+uniform mat4 uWorldFromObject;
+uniform mat4 uClipFromWorld;
+void main() { gl_Position = uClipFromWorld * (uWorldFromObject * vec4(aPObject, 1.0)); }
+)";
+const char* kIdFragmentGlsl = R"(#version 330 core
+uniform uint uPart;
+out uvec2 id;
+void main() { id = uvec2(uPart, uint(gl_PrimitiveID)); }
+)";
+
+GLuint compileShader(GLenum type, const std::string& source) {
+  const GLuint shader = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw std::runtime_error(std::string("GLSL compile error: ") + log);
+  }
+  return shader;
+}
+
+GLuint linkProgram(const std::vector<GLuint>& shaders) {
+  const GLuint program = glCreateProgram();
+  for (GLuint s : shaders) glAttachShader(program, s);
+  glLinkProgram(program);
+  for (GLuint s : shaders) glDeleteShader(s);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glDeleteProgram(program);
+    throw std::runtime_error(std::string("GLSL link error: ") + log);
+  }
+  return program;
+}
+
+GLuint buildShadingProgram(Shading shading, Interpolation interpolation) {
+  std::string prefix = "#version 330 core\n";
+  prefix += "#define MAX_LIGHTS " + std::to_string(kMaxGlslLights) + "\n";
+  prefix += std::string("#define SHADING_FLAT ") + (shading == Shading::Flat ? "1" : "0") + "\n";
+  prefix += std::string("#define SHADING_GOURAUD ") + (shading == Shading::Gouraud ? "1" : "0") + "\n";
+  prefix += std::string("#define SHADING_PHONG ") + (shading == Shading::Phong ? "1" : "0") + "\n";
+  // `screen` is the classic linear-in-screen-space interpolation: GLSL's noperspective.
+  prefix += std::string("#define INTERP ") + (interpolation == Interpolation::Screen ? "noperspective" : "smooth") + "\n";
+  std::vector<GLuint> shaders;
+  shaders.push_back(compileShader(GL_VERTEX_SHADER, prefix + kShadeGlsl + kVertexGlsl));
+  if (shading == Shading::Flat) shaders.push_back(compileShader(GL_GEOMETRY_SHADER, prefix + kShadeGlsl + kGeometryGlsl));
+  shaders.push_back(compileShader(GL_FRAGMENT_SHADER, prefix + kShadeGlsl + kFragmentGlsl));
+  return linkProgram(shaders);
+}
+
+glm::vec3 normalizedInDouble(const glm::vec3& v) {
+  const glm::dvec3 d(v);
+  return glm::vec3(d / std::sqrt(glm::dot(d, d)));
+}
+
+// inverse(transpose(M)) of the upper 3×3, in double: the matrix that keeps normals perpendicular.
+glm::mat3 normalMatrix(const glm::mat4& worldFromObject) {
+  return glm::mat3(glm::transpose(glm::inverse(glm::dmat3(glm::dmat4(worldFromObject)))));
+}
+
+struct PartBuffers {
+  GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+  GLsizei indexCount = 0;
+  glm::mat4 worldFromObject{1.0f};
+  Material front, back;
+  Shading shading = Shading::Phong;
+  LightingModel lighting = LightingModel::Phong;
+};
+
+}  // namespace
+
+struct GlReference::Impl {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+  std::string description;
+  GLuint idProgram = 0;
+
+  void makeCurrent() const {
+    if (eglGetCurrentContext() != context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
+  }
+};
+
+struct GlScene::Impl {
+  const GlReference::Impl* gl = nullptr;
+  Mode mode = Mode::Glsl;
+  int width = 0, height = 0;
+  glm::vec3 background{0.0f};
+  RenderSettings settings;
+  CameraMatrices camera;
+  glm::vec3 Ga{0.2f};
+  std::vector<Light> lights;
+  std::vector<PartBuffers> parts;
+  std::size_t triangles = 0;
+  GLuint fbo = 0, colorRb = 0, depthRb = 0;
+  GLuint idFbo = 0, idRb = 0, idDepthRb = 0;
+  GLuint programs[3][2] = {};  // [shading][interpolation], built when a part needs one
+  std::vector<std::uint8_t> readback;
+
+  ~Impl();
+  void setCommonState() const;
+  void drawFixedFunction();
+  void drawGlsl();
+  void setGlslUniforms(GLuint program, const PartBuffers& part) const;
+  Image readColor();
+};
+
+GlScene::Impl::~Impl() {
+  gl->makeCurrent();
+  for (PartBuffers& p : parts) {
+    glDeleteVertexArrays(1, &p.vao);
+    const GLuint buffers[3] = {p.positions, p.normals, p.indices};
+    glDeleteBuffers(3, buffers);
+  }
+  for (auto& row : programs)
+    for (GLuint p : row)
+      if (p) glDeleteProgram(p);
+  const GLuint rbs[4] = {colorRb, depthRb, idRb, idDepthRb};
+  glDeleteRenderbuffers(4, rbs);
+  const GLuint fbos[2] = {fbo, idFbo};
+  glDeleteFramebuffers(2, fbos);
+}
+
+GlReference::GlReference() : impl_(std::make_unique<Impl>()) {}
+
+GlReference::~GlReference() {
+  if (impl_->display != EGL_NO_DISPLAY) {
+    eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (impl_->context != EGL_NO_CONTEXT) eglDestroyContext(impl_->display, impl_->context);
+    eglTerminate(impl_->display);
+  }
+}
+
+const std::string& GlReference::description() const { return impl_->description; }
+
+std::unique_ptr<GlReference> GlReference::create(std::string* whyNot) {
+  auto fail = [&](const std::string& reason) -> std::unique_ptr<GlReference> {
+    if (whyNot) *whyNot = reason;
+    return nullptr;
+  };
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
+
+  const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!clientExtensions || std::string(clientExtensions).find("EGL_MESA_platform_surfaceless") == std::string::npos)
+    return fail("EGL has no EGL_MESA_platform_surfaceless (is Mesa's libegl-mesa0 installed?)");
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!getPlatformDisplay) return fail("EGL has no eglGetPlatformDisplayEXT");
+
+  std::unique_ptr<GlReference> ref(new GlReference());
+  Impl& r = *ref->impl_;
+  r.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (r.display == EGL_NO_DISPLAY) return fail("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA) failed");
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(r.display, &major, &minor)) {
+    r.display = EGL_NO_DISPLAY;
+    return fail("eglInitialize failed on the surfaceless platform (no Mesa driver? install libgl1-mesa-dri)");
+  }
+  const std::string displayExtensions = eglQueryString(r.display, EGL_EXTENSIONS);
+  if (displayExtensions.find("EGL_KHR_no_config_context") == std::string::npos ||
+      displayExtensions.find("EGL_KHR_surfaceless_context") == std::string::npos)
+    return fail("EGL lacks EGL_KHR_no_config_context or EGL_KHR_surfaceless_context");
+  if (!eglBindAPI(EGL_OPENGL_API)) return fail("eglBindAPI(EGL_OPENGL_API) failed: no desktop OpenGL");
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                      EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+  r.context = eglCreateContext(r.display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttributes);
+  if (r.context == EGL_NO_CONTEXT) return fail("no OpenGL 3.3 compatibility-profile context");
+  if (!eglMakeCurrent(r.display, EGL_NO_SURFACE, EGL_NO_SURFACE, r.context)) return fail("eglMakeCurrent failed");
+
+  r.description = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + " / " +
+                  reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  try {
+    r.idProgram = linkProgram({compileShader(GL_VERTEX_SHADER, kIdVertexGlsl),
+                               compileShader(GL_FRAGMENT_SHADER, kIdFragmentGlsl)});
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  return ref;
+}
+
+Image GlReference::render(const Scene& scene, Mode mode) { return upload(scene, mode)->render(); }
+
+std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
+  std::string why;
+  if (!supports(scene, mode, &why)) throw std::runtime_error(std::string(modeName(mode)) + " cannot draw this scene: " + why);
+  impl_->makeCurrent();
+  auto s = std::make_unique<GlScene::Impl>();
+  s->gl = impl_.get();
+  s->mode = mode;
+  s->width = scene.image.width;
+  s->height = scene.image.height;
+  s->background = scene.image.background;
+  s->settings = scene.render;
+  s->camera = resolveCamera(scene);
+  s->Ga = scene.globalAmbient;
+  s->lights = resolveLights(scene, s->camera);
+
+  const int materialCount = static_cast<int>(scene.materials.size());
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const Object& object = scene.objects[o];
+    for (const MeshPart& meshPart : object.parts) {
+      const Mesh& mesh = *meshPart.mesh;
+      const NormalMode normalMode = object.normals.value_or(scene.render.normals);
+      const std::vector<glm::vec3> normals = resolveVertexNormals(mesh, normalMode);
+      if (normals.size() != mesh.positions.size())
+        throw Error(ErrorCode::InvalidValue, scene.sourcePath, "objects[" + std::to_string(o) + "]",
+                    "normals \"file\" requested but " + object.name + " has no normals");
+      // Triangles with an index out of range are skipped, as the renderer counts them degenerate.
+      std::vector<std::uint32_t> indices;
+      indices.reserve(mesh.indices.size());
+      for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+        if (i0 >= mesh.positions.size() || i1 >= mesh.positions.size() || i2 >= mesh.positions.size()) continue;
+        indices.insert(indices.end(), {i0, i1, i2});
+      }
+      PartBuffers p;
+      p.worldFromObject = object.transform.worldFromObject();
+      const int m = meshPart.material;
+      p.front = m >= 0 && m < materialCount ? scene.materials[m] : defaultMaterial();
+      const int back = object.backMaterial.value_or(-1);
+      p.back = back >= 0 && back < materialCount ? scene.materials[back] : p.front;
+      p.shading = shadingOf(scene, object);
+      p.lighting = lightingOf(scene, object);
+      p.indexCount = static_cast<GLsizei>(indices.size());
+      s->triangles += indices.size() / 3;
+
+      glGenVertexArrays(1, &p.vao);
+      glBindVertexArray(p.vao);
+      glGenBuffers(1, &p.positions);
+      glBindBuffer(GL_ARRAY_BUFFER, p.positions);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.positions.size() * sizeof(glm::vec3)),
+                   mesh.positions.data(), GL_STATIC_DRAW);
+      if (mode == Mode::FixedFunction) {
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(3, GL_FLOAT, 0, nullptr);
+      }
+      // Attribute 0 also feeds the coverage pass in both modes.
+      glEnableVertexAttribArray(0);
+      glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+      glGenBuffers(1, &p.normals);
+      glBindBuffer(GL_ARRAY_BUFFER, p.normals);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(normals.size() * sizeof(glm::vec3)), normals.data(),
+                   GL_STATIC_DRAW);
+      if (mode == Mode::FixedFunction) {
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glNormalPointer(GL_FLOAT, 0, nullptr);
+      } else {
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+      }
+      glGenBuffers(1, &p.indices);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indices);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                   indices.data(), GL_STATIC_DRAW);
+      glBindVertexArray(0);
+      s->parts.push_back(p);
+
+      if (mode == Mode::Glsl) {
+        GLuint& program = s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)];
+        if (!program) program = buildShadingProgram(p.shading, scene.render.interpolation);
+      }
+    }
+  }
+
+  // The framebuffers: colour RGBA8 + depth 32F for the image, RG32UI + depth for the coverage pass.
+  auto makeFbo = [&](GLuint& fbo, GLuint& color, GLuint& depth, GLenum colorFormat) {
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, colorFormat, s->width, s->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glGenRenderbuffers(1, &depth);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, s->width, s->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("incomplete framebuffer");
+  };
+  makeFbo(s->fbo, s->colorRb, s->depthRb, GL_RGBA8);
+  makeFbo(s->idFbo, s->idRb, s->idDepthRb, GL_RG32UI);
+  checkGl("upload");
+  return std::unique_ptr<GlScene>(new GlScene(std::move(s)));
+}
+
+GlScene::GlScene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+GlScene::~GlScene() = default;
+std::size_t GlScene::triangleCount() const { return impl_->triangles; }
+Mode GlScene::mode() const { return impl_->mode; }
+
+// The state both passes share: viewport, depth test LESS, culling, no dithering, no multisampling.
+void GlScene::Impl::setCommonState() const {
+  glViewport(0, 0, width, height);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_DEPTH_CLAMP);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDepthRange(0.0, 1.0);
+  glFrontFace(GL_CCW);
+  if (settings.cull == CullMode::None) {
+    glDisable(GL_CULL_FACE);
+  } else {
+    glEnable(GL_CULL_FACE);
+    glCullFace(settings.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+  }
+}
+
+void GlScene::Impl::setGlslUniforms(GLuint program, const PartBuffers& part) const {
+  auto loc = [&](const std::string& name) { return glGetUniformLocation(program, name.c_str()); };
+  glUniformMatrix4fv(loc("uWorldFromObject"), 1, GL_FALSE, glm::value_ptr(part.worldFromObject));
+  const glm::mat3 n = normalMatrix(part.worldFromObject);
+  glUniformMatrix3fv(loc("uNormalWorldFromObject"), 1, GL_FALSE, glm::value_ptr(n));
+  glUniformMatrix4fv(loc("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(camera.clipFromWorld));
+  glUniform3fv(loc("uGa"), 1, glm::value_ptr(Ga));
+  const int model = part.lighting == LightingModel::Phong ? 0 : part.lighting == LightingModel::BlinnPhong ? 1 : 2;
+  glUniform1i(loc("uModel"), model);
+  glUniform1i(loc("uLocalViewer"), settings.viewer == Viewer::Local);
+  glUniform1i(loc("uTwoSided"), settings.twoSided);
+  glUniform3fv(loc("uEyeWorld"), 1, glm::value_ptr(camera.eyeWorld));
+  glUniform3fv(loc("uBackwardWorld"), 1, glm::value_ptr(camera.backwardWorld));
+  auto material = [&](const std::string& name, const Material& m) {
+    glUniform3fv(loc(name + ".Ma"), 1, glm::value_ptr(m.ambient));
+    glUniform3fv(loc(name + ".Md"), 1, glm::value_ptr(m.diffuse));
+    glUniform3fv(loc(name + ".Ms"), 1, glm::value_ptr(m.specular));
+    glUniform3fv(loc(name + ".Me"), 1, glm::value_ptr(m.emission));
+    glUniform1f(loc(name + ".Msh"), m.shininess);
+  };
+  material("uFront", part.front);
+  material("uBack", part.back);
+  glUniform1i(loc("uLightCount"), static_cast<GLint>(lights.size()));
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    const std::string p = "uLights[" + std::to_string(i) + "].";
+    glUniform1i(loc(p + "type"), l.type == LightType::Point ? 0 : l.type == LightType::Directional ? 1 : 2);
+    glUniform3fv(loc(p + "position"), 1, glm::value_ptr(l.position));
+    const glm::vec3 towardLight = normalizedInDouble(-l.direction);
+    glUniform3fv(loc(p + "towardLight"), 1, glm::value_ptr(towardLight));
+    const glm::vec3 spotDirection = normalizedInDouble(l.spotDirection);
+    glUniform3fv(loc(p + "spotDirection"), 1, glm::value_ptr(spotDirection));
+    // OpenGL: a cutoff of exactly 180 is no cone at all, whatever the exponent.
+    glUniform1i(loc(p + "hasCone"), l.type == LightType::Spot && l.spotCutoff != 180.0f);
+    glUniform1f(loc(p + "spotCosCutoff"), static_cast<float>(std::cos(l.spotCutoff * M_PI / 180.0)));
+    glUniform1f(loc(p + "spotExponent"), l.spotExponent);
+    glUniform3fv(loc(p + "La"), 1, glm::value_ptr(l.ambient));
+    glUniform3fv(loc(p + "Ld"), 1, glm::value_ptr(l.diffuse));
+    glUniform3fv(loc(p + "Ls"), 1, glm::value_ptr(l.specular));
+    glUniform1f(loc(p + "kc"), l.constantAttenuation);
+    glUniform1f(loc(p + "kl"), l.linearAttenuation);
+    glUniform1f(loc(p + "kq"), l.quadraticAttenuation);
+  }
+}
+
+void GlScene::Impl::drawGlsl() {
+  for (const PartBuffers& part : parts) {
+    const GLuint program = programs[static_cast<int>(part.shading)][static_cast<int>(settings.interpolation)];
+    glUseProgram(program);
+    setGlslUniforms(program, part);
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+// OpenGL 2.1 section 2.14.1 through Mesa's fixed-function vertex processing. Light positions and spot
+// directions are transformed by the modelview current when glLightfv is called, so the lights are given
+// with the modelview = viewFromWorld (world → eye), before any object's model matrix is multiplied in.
+void GlScene::Impl::drawFixedFunction() {
+  auto rgba = [](const glm::vec3& c) { return glm::vec4(c, 1.0f); };
+  glUseProgram(0);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixf(glm::value_ptr(camera.clipFromView));
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixf(glm::value_ptr(camera.viewFromWorld));
+
+  glEnable(GL_LIGHTING);
+  glShadeModel(GL_SMOOTH);
+  glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
+  glEnable(GL_NORMALIZE);  // after the inverse-transpose of the modelview, as our vertex stage renormalises
+  glDisable(GL_COLOR_MATERIAL);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_FOG);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(rgba(Ga)));
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, settings.viewer == Viewer::Local ? GL_TRUE : GL_FALSE);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, settings.twoSided ? GL_TRUE : GL_FALSE);
+  // One colour, clamped once after the whole sum: our equation (see docs/lighting.md).
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+
+  for (int i = 0; i < kMaxFixedFunctionLights; ++i) glDisable(GL_LIGHT0 + i);
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& l = lights[i];
+    const GLenum id = GL_LIGHT0 + static_cast<GLenum>(i);
+    glEnable(id);
+    // w = 0: a directional light, the vector toward it; w = 1: a point or spot light at that position.
+    const glm::vec4 position =
+        l.type == LightType::Directional ? glm::vec4(-l.direction, 0.0f) : glm::vec4(l.position, 1.0f);
+    glLightfv(id, GL_POSITION, glm::value_ptr(position));
+    glLightfv(id, GL_AMBIENT, glm::value_ptr(rgba(l.ambient)));
+    glLightfv(id, GL_DIFFUSE, glm::value_ptr(rgba(l.diffuse)));
+    glLightfv(id, GL_SPECULAR, glm::value_ptr(rgba(l.specular)));
+    const bool spot = l.type == LightType::Spot;
+    glLightfv(id, GL_SPOT_DIRECTION, glm::value_ptr(spot ? l.spotDirection : glm::vec3(0, 0, -1)));
+    glLightf(id, GL_SPOT_CUTOFF, spot ? l.spotCutoff : 180.0f);
+    glLightf(id, GL_SPOT_EXPONENT, spot ? l.spotExponent : 0.0f);
+    glLightf(id, GL_CONSTANT_ATTENUATION, l.constantAttenuation);
+    glLightf(id, GL_LINEAR_ATTENUATION, l.linearAttenuation);
+    glLightf(id, GL_QUADRATIC_ATTENUATION, l.quadraticAttenuation);
+  }
+
+  for (const PartBuffers& part : parts) {
+    auto material = [&](GLenum face, const Material& m) {
+      // Lambert is Blinn-Phong without the specular term: a black specular material.
+      const glm::vec3 Ms = part.lighting == LightingModel::Lambert ? glm::vec3(0.0f) : m.specular;
+      glMaterialfv(face, GL_AMBIENT, glm::value_ptr(rgba(m.ambient)));
+      glMaterialfv(face, GL_DIFFUSE, glm::value_ptr(rgba(m.diffuse)));
+      glMaterialfv(face, GL_SPECULAR, glm::value_ptr(rgba(Ms)));
+      glMaterialfv(face, GL_EMISSION, glm::value_ptr(rgba(m.emission)));
+      glMaterialf(face, GL_SHININESS, m.shininess);
+    };
+    material(GL_FRONT, part.front);
+    material(GL_BACK, part.back);
+    glLoadMatrixf(glm::value_ptr(camera.viewFromWorld * part.worldFromObject));
+    glBindVertexArray(part.vao);
+    glDrawElements(GL_TRIANGLES, part.indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_LIGHTING);
+}
+
+Image GlScene::Impl::readColor() {
+  readback.resize(static_cast<std::size_t>(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+  Image image;
+  image.resize(width, height);
+  for (int y = 0; y < height; ++y) {
+    const std::uint8_t* src = &readback[static_cast<std::size_t>(height - 1 - y) * width * 4];  // GL row 0: bottom
+    for (int x = 0; x < width; ++x) {
+      std::uint8_t* dst = image.pixel(x, y);
+      dst[0] = src[4 * x];
+      dst[1] = src[4 * x + 1];
+      dst[2] = src[4 * x + 2];
+    }
+  }
+  return image;
+}
+
+Image GlScene::render() {
+  Impl& s = *impl_;
+  s.gl->makeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+  s.setCommonState();
+  glClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (s.mode == Mode::FixedFunction)
+    s.drawFixedFunction();
+  else
+    s.drawGlsl();
+  glFinish();
+  Image image = s.readColor();
+  checkGl("render");
+  return image;
+}
+
+IdImage GlScene::renderIds() {
+  Impl& s = *impl_;
+  s.gl->makeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, s.idFbo);
+  s.setCommonState();
+  const GLuint zero[4] = {0, 0, 0, 0};
+  glClearBufferuiv(GL_COLOR, 0, zero);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const GLuint program = s.gl->idProgram;
+  glUseProgram(program);
+  glUniformMatrix4fv(glGetUniformLocation(program, "uClipFromWorld"), 1, GL_FALSE,
+                     glm::value_ptr(s.camera.clipFromWorld));
+  for (std::size_t i = 0; i < s.parts.size(); ++i) {
+    glUniformMatrix4fv(glGetUniformLocation(program, "uWorldFromObject"), 1, GL_FALSE,
+                       glm::value_ptr(s.parts[i].worldFromObject));
+    glUniform1ui(glGetUniformLocation(program, "uPart"), static_cast<GLuint>(i + 1));
+    glBindVertexArray(s.parts[i].vao);
+    glDrawElements(GL_TRIANGLES, s.parts[i].indexCount, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+  std::vector<GLuint> ids(static_cast<std::size_t>(s.width) * s.height * 2);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, s.width, s.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
+  checkGl("renderIds");
+  IdImage out;
+  out.width = s.width;
+  out.height = s.height;
+  out.part.resize(static_cast<std::size_t>(s.width) * s.height);
+  out.triangle.resize(out.part.size());
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const std::size_t src = (static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 2;
+      const std::size_t dst = static_cast<std::size_t>(y) * s.width + x;
+      out.part[dst] = ids[src];
+      out.triangle[dst] = ids[src + 1];
+    }
+  return out;
+}
+
+std::vector<double> GlScene::timeFrames(int frames) {
+  impl_->gl->makeCurrent();
+  glFinish();
+  std::vector<double> ms;
+  ms.reserve(static_cast<std::size_t>(frames > 0 ? frames : 0));
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const Image image = render();
+    const auto end = std::chrono::steady_clock::now();
+    ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+  }
+  return ms;
+}
+
+#endif  // PHONG_HAVE_EGL
+
+}  // namespace phong::oracle

@@ -1,0 +1,115 @@
+// tests/oracle/gl_reference.h — Mesa's OpenGL as the outside reference for phong's images.
+//
+// Draws a phong::Scene with OpenGL, headless: EGL on Mesa's surfaceless platform (EGL_MESA_platform_surfaceless,
+// no window and no display server), a desktop OpenGL compatibility-profile context (EGL_KHR_no_config_context,
+// EGL_KHR_surfaceless_context) and a framebuffer object with an RGBA8 colour and a 32-bit float depth buffer,
+// read back with glReadPixels and flipped so that row 0 is the top row, as in phong::Image.
+//
+// Two ways of evaluating the lighting (docs/lighting.md, "How conformance is tested"):
+//   Mode::FixedFunction  Mesa's own fixed-function lighting (OpenGL 2.1 section 2.14.1: glLightfv, glMaterialfv,
+//                        glLightModelfv with GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
+//                        GL_LIGHT_MODEL_AMBIENT, GL_SINGLE_COLOR; GL_SMOOTH; GL_NORMALIZE). Not our code at all,
+//                        so it can only draw what fixed function has: Gouraud shading with Blinn-Phong (or
+//                        Lambert, as Blinn-Phong with a black specular material), perspective-correct
+//                        interpolation, at most 8 lights, shininess and spot exponent in [0, 128].
+//   Mode::Glsl           a GLSL 3.30 program that evaluates phong's equation (include/phong/lighting.h) in
+//                        world space, written independently of lighting.h: flat (per triangle in a geometry
+//                        shader, at the centroid with the geometric normal), Gouraud (per vertex), Phong (per
+//                        fragment, the interpolated normal renormalised), `smooth` or `noperspective`
+//                        varyings for perspective or screen interpolation, up to kMaxGlslLights lights.
+//
+// Both draw exactly what phong::Renderer draws: the camera of phong::resolveCamera, the lights of
+// phong::resolveLights, the vertex normals of phong::resolveVertexNormals under each object's normal mode, the
+// same materials (back materials for two-sided lighting), object transforms, culling (glFrontFace(GL_CCW)),
+// depth test GL_LESS against a depth cleared to 1, no multisampling, parts drawn in the same order.
+//
+// Also used by bench/ to time llvmpipe: upload a scene once, then GlScene::timeFrames.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "phong/image.h"
+#include "phong/scene.h"
+
+namespace phong::oracle {
+
+enum class Mode { FixedFunction, Glsl };
+
+inline constexpr int kMaxFixedFunctionLights = 8;  // GL_MAX_LIGHTS in Mesa
+inline constexpr int kMaxGlslLights = 32;
+
+const char* modeName(Mode mode);
+
+// Whether `mode` can draw `scene` as phong would; when it cannot, `why` (if given) says what it lacks.
+bool supports(const Scene& scene, Mode mode, std::string* why = nullptr);
+
+// Which surface covers each pixel, drawn with the same geometry, culling and depth test as the colour image.
+// Row 0 is the top row.
+struct IdImage {
+  int width = 0, height = 0;
+  std::vector<std::uint32_t> part;      // 0: background; else 1 + the index of the mesh part (objects' parts
+                                        // in scene order)
+  std::vector<std::uint32_t> triangle;  // the triangle's index within its part (gl_PrimitiveID)
+  std::uint32_t partAt(int x, int y) const { return part[static_cast<std::size_t>(y) * width + x]; }
+  std::uint32_t triangleAt(int x, int y) const { return triangle[static_cast<std::size_t>(y) * width + x]; }
+};
+
+class GlReference;
+
+// A scene uploaded to GL once (vertex and index buffers, programs, uniforms): render it as often as needed.
+// It must not outlive the GlReference that made it.
+class GlScene {
+ public:
+  ~GlScene();
+  GlScene(const GlScene&) = delete;
+  GlScene& operator=(const GlScene&) = delete;
+
+  Image render();       // one frame: draw, glFinish, read back
+  IdImage renderIds();  // the coverage of the same frame
+  // Renders `frames` frames and returns each one's wall time in milliseconds, from the first GL call to the
+  // end of the read-back (glReadPixels waits for the frame), so it compares with phong::Renderer::render.
+  std::vector<double> timeFrames(int frames);
+  std::size_t triangleCount() const;
+  Mode mode() const;
+
+  struct Impl;
+
+ private:
+  friend class GlReference;
+  explicit GlScene(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+class GlReference {
+ public:
+  // Initialises EGL (surfaceless) and a compatibility-profile context. Returns nullptr when that is impossible
+  // (no EGL, no Mesa, no surfaceless platform, no desktop GL), with the reason in `whyNot`.
+  // Unless the environment already says otherwise it sets LIBGL_ALWAYS_SOFTWARE=1, so the reference is
+  // llvmpipe even on a machine with a GPU: the accepted differences are measured against it.
+  static std::unique_ptr<GlReference> create(std::string* whyNot = nullptr);
+  ~GlReference();
+  GlReference(const GlReference&) = delete;
+  GlReference& operator=(const GlReference&) = delete;
+
+  // "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Compatibility Profile) Mesa 22.3.6"
+  const std::string& description() const;
+
+  // Uploads `scene` for `mode`. Throws std::runtime_error when !supports(scene, mode) or GL fails (with the
+  // shader log or the GL error). Throws phong::Error as phong::Renderer does (`normals: file` on a mesh
+  // without normals).
+  std::unique_ptr<GlScene> upload(const Scene& scene, Mode mode);
+
+  // upload(scene, mode)->render().
+  Image render(const Scene& scene, Mode mode);
+
+  struct Impl;
+
+ private:
+  GlReference();
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace phong::oracle
