@@ -17,6 +17,24 @@ if(PHONG_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Sanitizer and fuzzing builds (issue 7), each in its own build directory (make test / make fuzz set them up):
+#   -DPHONG_SANITIZE=address,undefined   build-asan: the unit suite under ASan + UBSan
+#   -DPHONG_SANITIZE=thread              build-tsan: the render tests under TSan
+#   -DPHONG_FUZZ=ON (clang)              build-fuzz: the libFuzzer targets of tests/fuzz
+set(PHONG_SANITIZE "" CACHE STRING "Sanitizers for the whole build (address,undefined or thread)")
+option(PHONG_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(PHONG_SANITIZE)
+  # No recovery: a sanitizer report fails the test instead of scrolling past.
+  add_compile_options(-fsanitize=${PHONG_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${PHONG_SANITIZE})
+endif()
+if(PHONG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(PHONG_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -45,6 +63,10 @@ target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
 
 add_executable(phong apps/phong/main.cpp)
 target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)
+
+if(PHONG_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -22,7 +22,8 @@
 //
 // The number type T needs +, −, ×, /, comparisons returning a mask type, and these functions found by
 // unqualified lookup (std:: for float and double; a SIMD type provides them in its own namespace):
-// sqrt(T), pow(T, T), max(T, T), and select(mask, T, T) (defined below for scalars).
+// rsqrt(T) (1/√x), pow(T, float) (the exponent is a material's or a light's parameter, the same for every
+// lane), max(T, T), min(T, T) and select(mask, T, T) (select and rsqrt are defined below for scalars).
 #pragma once
 
 #include <cmath>
@@ -32,6 +33,14 @@
 #include <glm/vec3.hpp>
 
 #include "phong/scene.h"
+
+// The fast renderer evaluates these on SIMD batches: everything must inline into the pixel loop, or the
+// intermediate vectors go through memory.
+#if defined(__GNUC__)
+#define PHONG_LIGHTING_INLINE [[gnu::always_inline]] inline
+#else
+#define PHONG_LIGHTING_INLINE inline
+#endif
 
 namespace phong::lighting {
 
@@ -51,7 +60,10 @@ struct Vec3 {
   friend Vec3 operator*(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
   friend Vec3 operator*(const Vec3& a, T s) { return {a.x * s, a.y * s, a.z * s}; }
   friend Vec3 operator*(T s, const Vec3& a) { return {a.x * s, a.y * s, a.z * s}; }
-  friend Vec3 operator/(const Vec3& a, T s) { return {a.x / s, a.y / s, a.z / s}; }
+  friend Vec3 operator/(const Vec3& a, T s) {
+    const T inv = T(1.0f) / s;  // one division, not three
+    return {a.x * inv, a.y * inv, a.z * inv};
+  }
   friend Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
   Vec3& operator+=(const Vec3& b) {
     x = x + b.x;
@@ -61,25 +73,28 @@ struct Vec3 {
   }
 };
 
+// select and rsqrt for scalars (SIMD types bring their own blend and their own fast reciprocal root).
+inline float select(bool mask, float a, float b) { return mask ? a : b; }
+inline double select(bool mask, double a, double b) { return mask ? a : b; }
+inline float rsqrt(float x) { return 1.0f / std::sqrt(x); }
+inline double rsqrt(double x) { return 1.0 / std::sqrt(x); }
+
 template <class T>
-T dot(const Vec3<T>& a, const Vec3<T>& b) {
+PHONG_LIGHTING_INLINE T dot(const Vec3<T>& a, const Vec3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
 template <class T>
-T length(const Vec3<T>& a) {
+PHONG_LIGHTING_INLINE T length(const Vec3<T>& a) {
   using std::sqrt;
   return sqrt(dot(a, a));
 }
 
 template <class T>
-Vec3<T> normalize(const Vec3<T>& a) {
-  return a / length(a);
+PHONG_LIGHTING_INLINE Vec3<T> normalize(const Vec3<T>& a) {
+  return a * rsqrt(dot(a, a));
 }
 
-// select for scalars (SIMD types bring their own blend).
-inline float select(bool mask, float a, float b) { return mask ? a : b; }
-inline double select(bool mask, double a, double b) { return mask ? a : b; }
 
 // ---- the parameters, prepared once per frame ---------------------------------------------------------
 
@@ -125,7 +140,7 @@ struct LightTerms {
 };
 
 template <class T>
-LightTerms<T> evaluateLight(LightingModel model, const LightSource& light, const SurfaceMaterial& m,
+PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const LightSource& light, const SurfaceMaterial& m,
                             const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
   using std::max;
   using std::pow;
@@ -139,16 +154,18 @@ LightTerms<T> evaluateLight(LightingModel model, const LightSource& light, const
     t.att = one;
   } else {
     const Vec3<T> toLight = Vec3<T>::from(light.position) - P;
-    t.LV = length(toLight);
-    t.L = toLight / t.LV;
-    t.att = one / (T(light.kc) + T(light.kl) * t.LV + T(light.kq) * t.LV * t.LV);
+    const T LV2 = dot(toLight, toLight);
+    const T invLV = rsqrt(LV2);
+    t.LV = LV2 * invLV;
+    t.L = toLight * invLV;
+    t.att = one / (T(light.kc) + T(light.kl) * t.LV + T(light.kq) * LV2);
   }
 
   // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
   t.spot = one;
   if (light.hasCone) {
     const T cosAngle = -dot(t.L, Vec3<T>::from(light.spotDirection));
-    t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), T(light.spotExponent)), zero);
+    t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), light.spotExponent), zero);
   }
 
   // N·L, and the specular base: R·E (Phong) or N·H (Blinn).
@@ -170,7 +187,7 @@ LightTerms<T> evaluateLight(LightingModel model, const LightSource& light, const
   const T lit = max(t.NdotL, zero);
   t.f = model == LightingModel::Lambert
             ? zero
-            : select(t.NdotL > zero, pow(max(t.RdotE, zero), T(m.Msh)), zero);
+            : select(t.NdotL > zero, pow(max(t.RdotE, zero), m.Msh), zero);
 
   const T scale = t.att * t.spot;
   t.ambient = Vec3<T>::from(light.La * m.Ma) * scale;
@@ -195,7 +212,7 @@ struct Reflection {
 
 // I at the world-space point P with unit normal N and unit eye direction E.
 template <class T>
-Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights, const SurfaceMaterial& m,
+PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights, const SurfaceMaterial& m,
                        const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
   const T zero(0.0f);
   Reflection<T> r;
@@ -215,7 +232,7 @@ Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights,
 
 // The sum over all lights is clamped to [0,1] once (OpenGL 2.1 section 2.14.1, "clamped to [0,1]").
 template <class T>
-Vec3<T> clampColor(const Vec3<T>& c) {
+PHONG_LIGHTING_INLINE Vec3<T> clampColor(const Vec3<T>& c) {
   using std::max;
   using std::min;
   const T zero(0.0f), one(1.0f);

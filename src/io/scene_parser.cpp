@@ -48,7 +48,12 @@ constexpr std::size_t kMaxDepth = 64;  // nesting levels; a scene needs 5
 constexpr int kMaxImageSide = 16384;
 // A hostile file must not be able to exhaust memory with one line: a quad costs about 50 bytes once
 // built (two triangles, one vertex with its normal), so these cap primitives at roughly 0.8 and 1.6 GB.
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
 constexpr double kMaxPrimitiveQuads = 16'000'000;          // segments × rings, or subdivisions²
+#else
+// The fuzz build (tests/fuzz/fuzz_scene.cpp) checks the same logic with a cap a run can afford to build.
+constexpr double kMaxPrimitiveQuads = 2'000;
+#endif
 constexpr double kMaxSceneQuads = 2 * kMaxPrimitiveQuads;  // all distinct primitives together
 
 // ---- text helpers -------------------------------------------------------------------------------------

@@ -3,16 +3,25 @@
 //
 // Built on std::experimental::simd (the Parallelism TS 2, shipped with GCC): native_simd<float> is 16 lanes
 // when compiled for AVX-512, 8 for AVX2, 4 for SSE2 — the portable fallback is the same source compiled for
-// another target. The wrapper lives in phong::simd so that the unqualified calls in lighting.h (sqrt, pow,
-// max, min, select) find these overloads by argument-dependent lookup.
+// another target. A batch is kRegisters native registers side by side: the model is one long dependency
+// chain per light (dot, sqrt, divide, dot, pow), and independent registers in flight hide its latency
+// (measured on this machine's AVX-512: 2 registers ~1.8× faster than 1; fixed_size_simd<float, 32>, which
+// should do the same, compiled to scalar code for the bit casts and was 4× slower).
 //
-// pow is exp2(y·log2(x)) with polynomial approximations (relative error below 2e-6 over x in [0,1] and
-// y in [0,128], far inside the 1/255 of an 8-bit channel; tests/unit/test_simd.cpp holds that), because
-// the library pow of the TS is a scalar loop.
+// The wrapper lives in phong::simd so that the unqualified calls in lighting.h (sqrt, pow, max, min,
+// select) find these overloads by argument-dependent lookup.
+//
+// pow is exp2(y·log2(x)) with polynomial approximations (absolute error below 2e-5 over x in [0,1] and
+// y in [0,128], far inside the 1/255 of an 8-bit channel; tests/unit/test_tiled.cpp holds that), because
+// the TS's pow is a scalar loop.
 #pragma once
 
 #include <cstdint>
 #include <experimental/simd>
+#include <immintrin.h>
+
+// The wrappers must disappear into the code that uses them: without this GCC keeps some as calls.
+#define PHONG_SIMD_INLINE [[gnu::always_inline]] inline
 
 namespace phong::simd {
 
@@ -20,81 +29,152 @@ namespace stdx = std::experimental;
 
 using NativeFloat = stdx::native_simd<float>;
 using NativeInt = stdx::rebind_simd_t<std::int32_t, NativeFloat>;
+using NativeMask = NativeFloat::mask_type;
+inline constexpr int kRegisters = 1;
+inline constexpr int kNativeLanes = static_cast<int>(NativeFloat::size());
 
 struct Mask {
-  NativeFloat::mask_type m;
-  friend Mask operator&&(const Mask& a, const Mask& b) { return {a.m && b.m}; }
-  friend Mask operator||(const Mask& a, const Mask& b) { return {a.m || b.m}; }
-  friend Mask operator!(const Mask& a) { return {!a.m}; }
+  NativeMask m[kRegisters];
 };
 
 struct Float {
-  static constexpr int kLanes = static_cast<int>(NativeFloat::size());
-  NativeFloat v;
+  static constexpr int kLanes = kRegisters * kNativeLanes;
+  NativeFloat v[kRegisters];
 
   Float() = default;
-  Float(NativeFloat x) : v(x) {}
-  explicit Float(float s) : v(s) {}
+  PHONG_SIMD_INLINE explicit Float(float s) {
+    for (int r = 0; r < kRegisters; ++r) v[r] = NativeFloat(s);
+  }
   template <class G>
   static Float generate(G&& g) {
-    return Float(NativeFloat([&](auto i) { return g(static_cast<int>(i)); }));
+    Float f;
+    for (int r = 0; r < kRegisters; ++r)
+      f.v[r] = NativeFloat([&](auto i) { return g(r * kNativeLanes + static_cast<int>(i)); });
+    return f;
   }
-  float operator[](int i) const { return v[i]; }
-
-  friend Float operator+(const Float& a, const Float& b) { return {a.v + b.v}; }
-  friend Float operator-(const Float& a, const Float& b) { return {a.v - b.v}; }
-  friend Float operator*(const Float& a, const Float& b) { return {a.v * b.v}; }
-  friend Float operator/(const Float& a, const Float& b) { return {a.v / b.v}; }
-  friend Float operator-(const Float& a) { return {-a.v}; }
-  friend Mask operator<(const Float& a, const Float& b) { return {a.v < b.v}; }
-  friend Mask operator<=(const Float& a, const Float& b) { return {a.v <= b.v}; }
-  friend Mask operator>(const Float& a, const Float& b) { return {a.v > b.v}; }
-  friend Mask operator>=(const Float& a, const Float& b) { return {a.v >= b.v}; }
-  friend Mask operator==(const Float& a, const Float& b) { return {a.v == b.v}; }
+  float operator[](int i) const { return v[i / kNativeLanes][i % kNativeLanes]; }
 };
 
-inline Float select(const Mask& m, const Float& a, const Float& b) {
-  NativeFloat r = b.v;
-  stdx::where(m.m, r) = a.v;
-  return {r};
+// Applies a native operation register by register.
+template <class F>
+PHONG_SIMD_INLINE Float map(F&& f, const Float& a) {
+  Float r;
+  for (int i = 0; i < kRegisters; ++i) r.v[i] = f(a.v[i]);
+  return r;
 }
-inline Float max(const Float& a, const Float& b) { return {stdx::max(a.v, b.v)}; }
-inline Float min(const Float& a, const Float& b) { return {stdx::min(a.v, b.v)}; }
-inline Float sqrt(const Float& a) { return {stdx::sqrt(a.v)}; }
-inline Float floor(const Float& a) { return {stdx::floor(a.v)}; }
+template <class F>
+PHONG_SIMD_INLINE Float map(F&& f, const Float& a, const Float& b) {
+  Float r;
+  for (int i = 0; i < kRegisters; ++i) r.v[i] = f(a.v[i], b.v[i]);
+  return r;
+}
+template <class F>
+PHONG_SIMD_INLINE Mask compare(F&& f, const Float& a, const Float& b) {
+  Mask m;
+  for (int i = 0; i < kRegisters; ++i) m.m[i] = f(a.v[i], b.v[i]);
+  return m;
+}
+
+PHONG_SIMD_INLINE Float operator+(const Float& a, const Float& b) { return map([](auto x, auto y) { return x + y; }, a, b); }
+PHONG_SIMD_INLINE Float operator-(const Float& a, const Float& b) { return map([](auto x, auto y) { return x - y; }, a, b); }
+PHONG_SIMD_INLINE Float operator*(const Float& a, const Float& b) { return map([](auto x, auto y) { return x * y; }, a, b); }
+PHONG_SIMD_INLINE Float operator/(const Float& a, const Float& b) { return map([](auto x, auto y) { return x / y; }, a, b); }
+PHONG_SIMD_INLINE Float operator-(const Float& a) { return map([](auto x) { return -x; }, a); }
+PHONG_SIMD_INLINE Mask operator<(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x < y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator<=(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x <= y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator>(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x > y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator>=(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x >= y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator==(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x == y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator&&(const Mask& a, const Mask& b) {
+  Mask m;
+  for (int i = 0; i < kRegisters; ++i) m.m[i] = a.m[i] && b.m[i];
+  return m;
+}
+
+PHONG_SIMD_INLINE Float select(const Mask& m, const Float& a, const Float& b) {
+  Float r = b;
+  for (int i = 0; i < kRegisters; ++i) stdx::where(m.m[i], r.v[i]) = a.v[i];
+  return r;
+}
+PHONG_SIMD_INLINE Float max(const Float& a, const Float& b) { return map([](auto x, auto y) { return stdx::max(x, y); }, a, b); }
+PHONG_SIMD_INLINE Float min(const Float& a, const Float& b) { return map([](auto x, auto y) { return stdx::min(x, y); }, a, b); }
+PHONG_SIMD_INLINE Float sqrt(const Float& a) { return map([](auto x) { return stdx::sqrt(x); }, a); }
+PHONG_SIMD_INLINE Float floor(const Float& a) { return map([](auto x) { return stdx::floor(x); }, a); }
 
 // log2 for x > 0 (normal numbers): x = m·2^e with m in [√½, √2), then log2 m = (2/ln 2)·atanh(t),
 // t = (m−1)/(m+1), |t| <= 0.1716, by its odd series to t^9 (truncation below 1e-8).
-inline Float log2(const Float& x) {
-  const NativeInt bits = stdx::__proposed::simd_bit_cast<NativeInt>(x.v);
+PHONG_SIMD_INLINE NativeFloat log2(const NativeFloat& x) {
+  const NativeInt bits = stdx::__proposed::simd_bit_cast<NativeInt>(x);
   NativeFloat e = stdx::static_simd_cast<NativeFloat>(((bits >> 23) & 0xFF) - 127);
-  NativeInt mBits = (bits & 0x007FFFFF) | 0x3F800000;  // m in [1, 2)
+  const NativeInt mBits = (bits & 0x007FFFFF) | 0x3F800000;  // m in [1, 2)
   NativeFloat m = stdx::__proposed::simd_bit_cast<NativeFloat>(mBits);
-  const auto big = m > NativeFloat(1.41421356f);       // fold [√2, 2) to [√½, 1)
+  const NativeMask big = m > NativeFloat(1.41421356f);        // fold [√2, 2) to [√½, 1)
   stdx::where(big, m) = m * 0.5f;
   stdx::where(big, e) = e + 1.0f;
   const NativeFloat t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
   const NativeFloat series =
       t * (1.0f + t2 * (1.0f / 3.0f + t2 * (1.0f / 5.0f + t2 * (1.0f / 7.0f + t2 * (1.0f / 9.0f)))));
-  return {e + series * 2.88539008f};  // 2/ln 2
+  return e + series * 2.88539008f;  // 2/ln 2
 }
 
 // exp2 for any x: 2^n · 2^f with n = floor(x), f in [0,1), 2^f by its degree-7 Taylor polynomial in f·ln 2
 // (error below 3e-6); x is clamped to [−126, 127] so the result stays a normal float (or 0 after 2^−126).
-inline Float exp2(const Float& xIn) {
-  NativeFloat x = stdx::min(stdx::max(xIn.v, NativeFloat(-126.0f)), NativeFloat(127.0f));
+PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
+  const NativeFloat x = stdx::min(stdx::max(xIn, NativeFloat(-126.0f)), NativeFloat(127.0f));
   const NativeFloat n = stdx::floor(x);
   const NativeFloat f = (x - n) * 0.693147181f;  // ln 2
   const NativeFloat p =
       1.0f + f * (1.0f + f * (1.0f / 2 + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
   const NativeInt scale = (stdx::static_simd_cast<NativeInt>(n) + 127) << 23;
-  return {p * stdx::__proposed::simd_bit_cast<NativeFloat>(scale)};
+  return p * stdx::__proposed::simd_bit_cast<NativeFloat>(scale);
+}
+
+// 1/√x: the hardware estimate (AVX-512 rsqrt14, AVX rsqrt: 14 and 12 bits) refined by one Newton–Raphson
+// step to within 2 ulp of the correctly rounded value, instead of a square root and a division.
+PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
+#if defined(__AVX512F__)  // native_simd<float> is then one __m512
+  const NativeFloat y(_mm512_rsqrt14_ps(static_cast<__m512>(x)));
+  return y * (1.5f - 0.5f * x * y * y);
+#elif defined(__AVX__)    // one __m256
+  const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
+  return y * (1.5f - 0.5f * x * y * y);
+#else
+  return 1.0f / stdx::sqrt(x);
+#endif
+}
+PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) { return rsqrt(x); }, a); }
+
+// x^y for x >= 0 and a uniform exponent y >= 0 (a shininess or a spot exponent), with 0^0 = 1 (OpenGL's
+// shininess 0). An integral exponent, the common case, is exact repeated squaring (at most 2·log2 y
+// multiplications); any other goes through exp2(y·log2 x).
+PHONG_SIMD_INLINE Float pow(const Float& x, float y) {
+  if (y >= 0.0f && y <= 1024.0f && y == static_cast<float>(static_cast<int>(y))) {
+    Float result(1.0f), base = x;
+    for (int n = static_cast<int>(y); n > 0; n >>= 1) {
+      if (n & 1) result = result * base;
+      if (n > 1) base = base * base;
+    }
+    return result;
+  }
+  Float r;
+  for (int i = 0; i < kRegisters; ++i) {
+    NativeFloat v = exp2(y * log2(stdx::max(x.v[i], NativeFloat(1.17549435e-38f))));
+    stdx::where(!(x.v[i] > 0.0f), v) = NativeFloat(y == 0.0f ? 1.0f : 0.0f);
+    r.v[i] = v;
+  }
+  return r;
 }
 
 // x^y for x >= 0, y >= 0, with 0^0 = 1 (OpenGL's shininess 0) and 0^y = 0 for y > 0.
-inline Float pow(const Float& x, const Float& y) {
-  const Float r = exp2(y * log2(max(x, Float(1.17549435e-38f))));
-  return select(x > Float(0.0f), r, select(y == Float(0.0f), Float(1.0f), Float(0.0f)));
+PHONG_SIMD_INLINE Float pow(const Float& x, const Float& y) {
+  Float r;
+  for (int i = 0; i < kRegisters; ++i) {
+    NativeFloat v = exp2(y.v[i] * log2(stdx::max(x.v[i], NativeFloat(1.17549435e-38f))));
+    stdx::where(!(x.v[i] > 0.0f), v) = NativeFloat(0.0f);
+    stdx::where(!(x.v[i] > 0.0f) && y.v[i] == 0.0f, v) = NativeFloat(1.0f);
+    r.v[i] = v;
+  }
+  return r;
 }
 
 }  // namespace phong::simd

@@ -68,9 +68,6 @@ struct Chunk {
 
 struct WorkerScratch {
   TileBuffers tile;
-  std::vector<std::uint32_t> groupCount;     // per material group
-  std::vector<std::uint32_t> groupsTouched;
-  std::vector<std::uint16_t> order;          // the tile's visible pixels grouped by material
   std::uint64_t fragments = 0, shaded = 0;
 };
 
@@ -100,11 +97,7 @@ class TiledFrame final : public FrameRenderer {
     prepareParts(scene);
     runVertexStage(scene);
     runSetup(scene, tiles);
-    for (WorkerScratch& s : scratch_) {
-      s.fragments = s.shaded = 0;
-      s.groupCount.assign(2 * scene.parts.size(), 0);
-      s.order.resize(kTileSize * kTileSize);
-    }
+    for (WorkerScratch& s : scratch_) s.fragments = s.shaded = 0;
     pool_.run(tiles, [&](std::size_t tile, int worker) { drawTile(scene, image, tile, scratch_[worker]); });
 
     for (std::size_t c = 0; c < chunkCount_; ++c) addSetupStats(chunks_[c].stats, stats);
@@ -244,7 +237,7 @@ class TiledFrame final : public FrameRenderer {
 
   const ShadeRecord& record(std::uint32_t id) const { return chunks_[id >> kLocalBits].records[id & kLocalMask]; }
 
-  void drawTile(const PreparedScene& scene, Image& image, std::size_t tile, WorkerScratch& s) {
+  void drawTile(const PreparedScene& scene, Image& image, std::size_t tile, WorkerScratch& s) const {
     const int tx = static_cast<int>(tile % tilesX_) * kTileSize, ty = static_cast<int>(tile / tilesX_) * kTileSize;
     const int tw = std::min(kTileSize, width_ - tx), th = std::min(kTileSize, height_ - ty);
 
@@ -259,112 +252,113 @@ class TiledFrame final : public FrameRenderer {
       }
     }
 
-    // Group the visible pixels by material (a counting sort), and fill the background.
-    s.groupsTouched.clear();
-    for (int y = 0; y < th; ++y)
-      for (int x = 0; x < tw; ++x) {
-        const std::uint32_t id = s.tile.id[y * kTileSize + x];
-        if (id == kNoTriangle) {
-          std::memcpy(image.pixel(tx + x, ty + y), background_, 3);
-          continue;
+    // Shading, row by row in segments of kLanes pixels: each visible pixel once. A segment usually shows
+    // one material (and often one triangle); where it shows several, each is shaded on its own lanes.
+    constexpr int L = Float::kLanes;
+    for (int y = 0; y < th; ++y) {
+      std::uint8_t* row = image.pixel(tx, ty + y);
+      for (int x0 = 0; x0 < tw; x0 += L) {
+        const int n = std::min(L, tw - x0);
+        const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
+        std::uint32_t group[L];
+        std::uint32_t pending = 0;  // lanes still to shade
+        for (int l = 0; l < n; ++l) {
+          if (ids[l] == kNoTriangle) {
+            std::memcpy(row + 3 * (x0 + l), background_, 3);
+            continue;
+          }
+          group[l] = (l > 0 && ids[l] == ids[l - 1] && (pending >> (l - 1) & 1)) ? group[l - 1] : record(ids[l]).group;
+          pending |= 1u << l;
         }
-        const std::uint32_t g = record(id).group;
-        if (s.groupCount[g]++ == 0) s.groupsTouched.push_back(g);
+        s.shaded += static_cast<std::uint64_t>(__builtin_popcount(pending));
+        while (pending) {
+          const std::uint32_t g = group[__builtin_ctz(pending)];
+          std::uint32_t lanes = 0;
+          for (int l = 0; l < n; ++l)
+            if ((pending >> l & 1) && group[l] == g) lanes |= 1u << l;
+          pending &= ~lanes;
+          shadeSegment(scene, g, ids, lanes, tx + x0, ty + y, row + 3 * x0);
+        }
       }
-    std::sort(s.groupsTouched.begin(), s.groupsTouched.end());
-    std::uint32_t start = 0;
-    for (std::uint32_t g : s.groupsTouched) {
-      const std::uint32_t n = s.groupCount[g];
-      s.groupCount[g] = start;  // now the group's insertion cursor
-      start += n;
     }
-    const std::uint32_t visible = start;
-    for (int y = 0; y < th; ++y)
-      for (int x = 0; x < tw; ++x) {
-        const std::uint32_t id = s.tile.id[y * kTileSize + x];
-        if (id != kNoTriangle) s.order[s.groupCount[record(id).group]++] = static_cast<std::uint16_t>(y * kTileSize + x);
-      }
-
-    std::uint32_t begin = 0;
-    for (std::uint32_t g : s.groupsTouched) {
-      const std::uint32_t end = s.groupCount[g];
-      s.groupCount[g] = 0;
-      shadeGroup(scene, image, g, &s.order[begin], end - begin, tx, ty, s.tile);
-      begin = end;
-    }
-    s.shaded += visible;
   }
 
-  // Shades `count` visible pixels of one material group, kLanes at a time.
-  void shadeGroup(const PreparedScene& scene, Image& image, std::uint32_t group, const std::uint16_t* pixels,
-                  std::uint32_t count, int tx, int ty, const TileBuffers& tile) const {
+  // Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material
+  // group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
+  void shadeSegment(const PreparedScene& scene, std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes,
+                    int px, int py, std::uint8_t* out) const {
+    constexpr int L = Float::kLanes;
     const std::size_t partIndex = group / 2;
     const PreparedPart& part = scene.parts[partIndex];
     const ShadeContext& ctx = (group & 1) ? backs_[partIndex] : fronts_[partIndex];
-    constexpr int L = Float::kLanes;
-    for (std::uint32_t i = 0; i < count; i += L) {
-      const int lanes = static_cast<int>(std::min<std::uint32_t>(L, count - i));
-      // Lanes past the end repeat the last pixel: computed, never stored.
-      std::uint16_t pix[L];
-      const float* rec[L];
-      bool uniform = true;
-      std::uint32_t firstId = tile.id[pixels[i]];
-      for (int l = 0; l < L; ++l) {
-        pix[l] = pixels[i + std::min(l, lanes - 1)];
-        const std::uint32_t id = tile.id[pix[l]];
-        uniform = uniform && id == firstId;
-        rec[l] = record(id).f;
-      }
-      auto field = [&](int f) {
-        return uniform ? Float(rec[0][f]) : Float::generate([&](int l) { return rec[l][f]; });
-      };
-      const Float cx = Float::generate([&](int l) { return static_cast<float>(tx + (pix[l] % kTileSize)) + 0.5f; });
-      const Float cy = Float::generate([&](int l) { return static_cast<float>(ty + (pix[l] / kTileSize)) + 0.5f; });
-      const Float dx = cx - field(kXRef), dy = cy - field(kYRef);
-      auto planeAt = [&](int f) { return field(f) + field(f + 1) * dx + field(f + 2) * dy; };
-      const Float invW = Float(1.0f) / planeAt(kW);
-      auto attribute = [&](int slot) { return planeAt(kAttr + 3 * slot) * invW; };
 
-      V3 color;
-      if (part.shading == Shading::Phong) {
-        const V3 P(attribute(0), attribute(1), attribute(2));
-        const V3 n(attribute(3), attribute(4), attribute(5));
-        // N_X renormalised; where the interpolated normals cancel, the geometric normal.
-        const Float len = lighting::length(n);
-        const simd::Mask usable = len > Float(0.0f) && len < Float(3.0e38f);
-        const Float sign = field(kNormalSign);
-        const V3 N(simd::select(usable, n.x / len, field(kNGeometric)) * sign,
-                   simd::select(usable, n.y / len, field(kNGeometric + 1)) * sign,
-                   simd::select(usable, n.z / len, field(kNGeometric + 2)) * sign);
-        const V3 E = ctx.viewer == Viewer::Local
-                         ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
-                         : V3::from(ctx.backwardWorld);
-        const lighting::Reflection<Float> r =
-            lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E);
-        color = r.total();
-      } else {
-        color = V3(attribute(0), attribute(1), attribute(2));
-      }
-      writePixels(image, color, pix, lanes, tx, ty);
+    // The records of the lanes (lanes not shaded borrow the first shaded lane's, to keep the math finite).
+    const int first = __builtin_ctz(lanes);
+    const float* rec[L];
+    bool uniform = true;
+    for (int l = 0; l < L; ++l) {
+      const std::uint32_t id = (lanes >> l & 1) ? ids[l] : ids[first];
+      uniform = uniform && id == ids[first];
+      rec[l] = (l > 0 && id == ids[l - 1] && (lanes >> (l - 1) & 1)) ? rec[l - 1] : record(id).f;
     }
+    auto field = [&](int f) {
+      return uniform ? Float(rec[0][f]) : Float::generate([&](int l) { return rec[l][f]; });
+    };
+    const Float cx = Float::generate([&](int l) { return static_cast<float>(px + l) + 0.5f; });
+    const Float dx = cx - field(kXRef), dy = Float(static_cast<float>(py) + 0.5f) - field(kYRef);
+    auto planeAt = [&](int f) { return field(f) + field(f + 1) * dx + field(f + 2) * dy; };
+    const Float invW = Float(1.0f) / planeAt(kW);
+    auto attribute = [&](int slot) { return planeAt(kAttr + 3 * slot) * invW; };
+
+    V3 color;
+    if (part.shading == Shading::Phong) {
+      const V3 P(attribute(0), attribute(1), attribute(2));
+      const V3 n(attribute(3), attribute(4), attribute(5));
+      // N_X renormalised; where the interpolated normals cancel, the geometric normal.
+      const Float len2 = lighting::dot(n, n);
+      const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
+      const Float inv = rsqrt(len2), sign = field(kNormalSign);
+      const V3 N(simd::select(usable, n.x * inv, field(kNGeometric)) * sign,
+                 simd::select(usable, n.y * inv, field(kNGeometric + 1)) * sign,
+                 simd::select(usable, n.z * inv, field(kNGeometric + 2)) * sign);
+      const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
+                                               : V3::from(ctx.backwardWorld);
+      color = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+    } else {
+      color = V3(attribute(0), attribute(1), attribute(2));
+    }
+    writePixels(color, lanes, out);
   }
 
-  static void writePixels(Image& image, const V3& color, const std::uint16_t* pix, int lanes, int tx, int ty) {
+  // clamp to [0,1] (NaN to 0), then round(255·c), as lighting::quantize; lanes in the mask only.
+  static void writePixels(const V3& color, std::uint32_t lanes, std::uint8_t* out) {
     using simd::NativeFloat;
-    using simd::NativeInt;
-    // clamp to [0,1] (NaN to 0), then round(255·c), as lighting::quantize.
-    auto toByte = [](const Float& c) {
-      NativeFloat v = c.v;
-      simd::stdx::where(!(v >= 0.0f), v) = 0.0f;
-      v = simd::stdx::min(v, NativeFloat(1.0f));
-      return simd::stdx::static_simd_cast<NativeInt>(simd::stdx::floor(v * 255.0f + 0.5f));
+    auto toBytes = [](const Float& c, std::int32_t* bytes) {
+      for (int r = 0; r < simd::kRegisters; ++r) {
+        NativeFloat v = c.v[r];
+        simd::stdx::where(!(v >= 0.0f), v) = 0.0f;
+        v = simd::stdx::min(v, NativeFloat(1.0f));
+        simd::stdx::static_simd_cast<simd::NativeInt>(simd::stdx::floor(v * 255.0f + 0.5f))
+            .copy_to(bytes + r * simd::kNativeLanes, simd::stdx::element_aligned);
+      }
     };
-    const NativeInt r = toByte(color.x), g = toByte(color.y), b = toByte(color.z);
-    for (int l = 0; l < lanes; ++l) {
-      std::uint8_t* p = image.pixel(tx + pix[l] % kTileSize, ty + pix[l] / kTileSize);
-      p[0] = static_cast<std::uint8_t>(r[l]);
-      p[1] = static_cast<std::uint8_t>(g[l]);
-      p[2] = static_cast<std::uint8_t>(b[l]);
+    std::int32_t r[Float::kLanes], g[Float::kLanes], b[Float::kLanes];
+    toBytes(color.x, r);
+    toBytes(color.y, g);
+    toBytes(color.z, b);
+    if (lanes == (1u << Float::kLanes) - 1) {
+      for (int l = 0; l < Float::kLanes; ++l) {
+        out[3 * l] = static_cast<std::uint8_t>(r[l]);
+        out[3 * l + 1] = static_cast<std::uint8_t>(g[l]);
+        out[3 * l + 2] = static_cast<std::uint8_t>(b[l]);
+      }
+      return;
+    }
+    for (; lanes; lanes &= lanes - 1) {
+      const int l = __builtin_ctz(lanes);
+      out[3 * l] = static_cast<std::uint8_t>(r[l]);
+      out[3 * l + 1] = static_cast<std::uint8_t>(g[l]);
+      out[3 * l + 2] = static_cast<std::uint8_t>(b[l]);
     }
   }
 

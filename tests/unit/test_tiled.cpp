@@ -176,7 +176,7 @@ TEST(Tiled, FastPowIsAccurate) {
     const float y = yi * 0.5f;
     for (int xi = 0; xi < 4096; xi += simd::Float::kLanes) {
       const simd::Float x = simd::Float::generate([&](int l) { return std::min(1.0f, (xi + l) / 4095.0f); });
-      const simd::Float r = simd::pow(x, simd::Float(y));
+      const simd::Float r = simd::pow(x, y);
       for (int l = 0; l < simd::Float::kLanes; ++l) {
         const double expected = std::pow(static_cast<double>(x[l]), static_cast<double>(y));
         worst = std::max(worst, std::abs(r[l] - expected));
@@ -185,9 +185,9 @@ TEST(Tiled, FastPowIsAccurate) {
   }
   EXPECT_LT(worst, 2e-5);
   // The corner cases OpenGL defines: 0^0 = 1 (shininess 0), 0^y = 0, 1^y = 1.
-  EXPECT_EQ(simd::pow(simd::Float(0.0f), simd::Float(0.0f))[0], 1.0f);
-  EXPECT_EQ(simd::pow(simd::Float(0.0f), simd::Float(5.0f))[0], 0.0f);
-  EXPECT_NEAR(simd::pow(simd::Float(1.0f), simd::Float(128.0f))[0], 1.0f, 1e-6);
+  EXPECT_EQ(simd::pow(simd::Float(0.0f), 0.0f)[0], 1.0f);
+  EXPECT_EQ(simd::pow(simd::Float(0.0f), 5.0f)[0], 0.0f);
+  EXPECT_NEAR(simd::pow(simd::Float(1.0f), 128.0f)[0], 1.0f, 1e-6);
 }
 
 // The model on SIMD lanes against the double reference at random geometry, for every model, with every
