@@ -71,4 +71,5 @@ endif()
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(bench)  # uses the GL reference of tests/oracle
 endif()

@@ -399,7 +399,7 @@ std::optional<std::string> readSibling(const std::string& objPath, const std::st
 
 // ---- Assimp in a child process ----------------------------------------------------------------------------
 
-constexpr int kAssimpTimeoutSeconds = 120;
+constexpr int kAssimpTimeoutSeconds = 60;  // Assimp reads a 100 MB glTF in a few seconds
 
 // The child's answer, written to a pipe: a MeshFile, or an Error's code and message.
 class Wire {
@@ -642,6 +642,33 @@ void checkGltf(std::string_view bytes, const std::string& path, bool binary) {
   if (!nlohmann::json::accept(bytes)) fail(ErrorCode::MeshLoad, path, "not a glTF file: not valid JSON");
 }
 
+// OFF ("OFF", then the vertex, face and edge counts) is what Assimp's OutOfMemory.off test file abuses: it
+// claims 3.5 billion vertices and Assimp loops for minutes. Each vertex takes at least 6 bytes (three
+// numbers and their separators) and each face at least 8, so a count the file cannot hold is refused.
+void checkOff(std::string_view bytes, const std::string& path) {
+  std::istringstream in{std::string(bytes.substr(0, 4096))};
+  std::string token;
+  std::vector<unsigned long long> counts;
+  while (counts.size() < 2 && in >> token) {
+    if (token[0] == '#') {
+      std::getline(in, token);
+      continue;
+    }
+    if (counts.empty() && token.size() >= 3 && token.compare(token.size() - 3, 3, "OFF") == 0) continue;
+    try {
+      std::size_t used = 0;
+      counts.push_back(std::stoull(token, &used));
+      if (used != token.size()) return;  // not a plain OFF header: leave the judgement to Assimp
+    } catch (const std::exception&) {
+      return;
+    }
+  }
+  if (counts.size() == 2 && (counts[0] > bytes.size() / 6 || counts[1] > bytes.size() / 8))
+    fail(ErrorCode::MeshLoad, path,
+         "the OFF header claims " + std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) +
+             " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
+}
+
 }  // namespace
 
 MeshFile loadMeshFile(const std::string& path) {
@@ -660,6 +687,7 @@ MeshFile loadMeshFile(const std::string& path) {
     } else {
       if (ext == ".gltf" || ext == ".glb" || bytes.substr(0, 4) == "glTF")
         checkGltf(bytes, path, bytes.substr(0, 4) == "glTF" || ext == ".glb");
+      if (ext == ".off") checkOff(bytes, path);
       out = loadWithAssimpIsolated(path);
     }
   }

@@ -8,6 +8,8 @@
 // (all of ours).
 #pragma once
 
+#include <cmath>
+
 #include "pipeline/vertex_stage.h"
 
 namespace phong::pipeline {
@@ -21,6 +23,14 @@ struct ClippedPolygon {
   ClipVertex v[kMaxClipVertices];
   int count = 0;  // a convex polygon, to be drawn as the fan (v0, v[i], v[i+1])
 };
+
+// Whether a clip-space position is inside all six planes (finite, −w <= z <= w, |x|, |y| <= g·w): exactly
+// the test clipTriangle applies, so a triangle of three such vertices comes back Inside and unchanged.
+inline bool insideClipVolume(const glm::vec4& p, float g) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w)) return false;
+  return p.z + p.w >= 0.0f && p.w - p.z >= 0.0f && p.x + g * p.w >= 0.0f && g * p.w - p.x >= 0.0f &&
+         p.y + g * p.w >= 0.0f && g * p.w - p.y >= 0.0f;
+}
 
 // Clips triangle (a, b, c) with guard band factor `guardBand` (g above). When Inside, `out` is the triangle
 // unchanged; when Outside, out.count is 0.

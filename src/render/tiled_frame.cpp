@@ -114,6 +114,8 @@ class TiledFrame final : public FrameRenderer {
     const std::size_t n = scene.parts.size();
     vertices_.resize(n);
     backColors_.resize(n);
+    screen_.resize(n);
+    inside_.resize(n);
     fronts_.clear();
     backs_.clear();
     partStart_.assign(n + 1, 0);
@@ -121,6 +123,8 @@ class TiledFrame final : public FrameRenderer {
       const PreparedPart& part = scene.parts[p];
       const std::size_t vertexCount = part.mesh->positions.size();
       vertices_[p].resize(vertexCount);
+      screen_[p].resize(vertexCount);
+      inside_[p].resize(vertexCount);
       backColors_[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
       fronts_.push_back(scene.shadeContext(part, false));
       backs_.push_back(scene.shadeContext(part, true));
@@ -136,7 +140,8 @@ class TiledFrame final : public FrameRenderer {
         vertexTasks_.push_back({p, b, std::min(b + kBlock, vertices_[p].size())});
     pool_.run(vertexTasks_.size(), [&](std::size_t task, int) {
       const VertexTask& t = vertexTasks_[task];
-      processVertices(scene, scene.parts[t.part], t.begin, t.end, vertices_[t.part], backColors_[t.part]);
+      processVertices(scene, scene.parts[t.part], t.begin, t.end, vertices_[t.part], backColors_[t.part],
+                      screen_[t.part], inside_[t.part]);
     });
   }
 
@@ -180,7 +185,8 @@ class TiledFrame final : public FrameRenderer {
                       for (int ty = rt.minY / kTileSize; ty <= rt.maxY / kTileSize; ++ty)
                         for (int tx = rt.minX / kTileSize; tx <= rt.maxX / kTileSize; ++tx)
                           chunk.bins.push_back(static_cast<std::uint64_t>(ty * tilesX_ + tx) << 32 | local);
-                    });
+                    },
+                    screen_[p], inside_[p]);
     }
     // A stable counting sort of the bin entries by tile: each tile then walks its triangles in order.
     chunk.binOffsets.assign(tiles + 1, 0);
@@ -372,6 +378,8 @@ class TiledFrame final : public FrameRenderer {
   std::uint8_t background_[3] = {0, 0, 0};
   std::vector<std::vector<ClipVertex>> vertices_;
   std::vector<std::vector<glm::vec3>> backColors_;
+  std::vector<std::vector<ScreenVertex>> screen_;  // each vertex projected, where inside the view volume
+  std::vector<std::vector<std::uint8_t>> inside_;
   std::vector<ShadeContext> fronts_, backs_;
   std::vector<std::size_t> partStart_;
   std::vector<VertexTask> vertexTasks_;

@@ -31,20 +31,39 @@ struct TriangleConstants {
 // The vertex stage for vertices [begin, end) of a part: clip and world space, and for Gouraud the model at
 // each vertex (clamped), also for the back side under two-sided lighting, as OpenGL computes both colours
 // per vertex and lets the facing choose. `vertices` and `backColors` are sized by the caller.
+// The vertex stage may also project every vertex in advance (`screen`, `inside` non-empty): a triangle
+// whose three vertices are inside the view volume is then drawn from them without clipping, with bit for bit
+// the values the clipping path would compute.
 inline void processVertices(const PreparedScene& scene, const PreparedPart& part, std::size_t begin,
-                            std::size_t end, std::span<ClipVertex> vertices, std::span<glm::vec3> backColors) {
+                            std::size_t end, std::span<ClipVertex> vertices, std::span<glm::vec3> backColors,
+                            std::span<ScreenVertex> screen = {}, std::span<std::uint8_t> inside = {}) {
   const Mesh& mesh = *part.mesh;
   pipeline::transformVertices(std::span(mesh.positions).subspan(begin, end - begin),
                               std::span(part.normalsObject).subspan(begin, end - begin), part.worldFromObject,
                               scene.camera.clipFromWorld, vertices.subspan(begin, end - begin));
-  if (part.shading != Shading::Gouraud) return;
+  auto project = [&] {
+    if (screen.empty()) return;
+    const float g = pipeline::guardBandFor(scene.image.width, scene.image.height);
+    for (std::size_t i = begin; i < end; ++i) {
+      inside[i] = pipeline::insideClipVolume(vertices[i].pClip, g);
+      if (inside[i]) screen[i] = pipeline::toScreen(vertices[i], scene.image.width, scene.image.height);
+    }
+  };
+  if (part.shading != Shading::Gouraud) {
+    project();
+    return;
+  }
   const ShadeContext front = scene.shadeContext(part, false);
   for (std::size_t i = begin; i < end; ++i)
     vertices[i].v.color = shadePoint(front, vertices[i].v.pWorld, vertices[i].v.nWorld);
-  if (!scene.settings.twoSided) return;
+  if (!scene.settings.twoSided) {
+    project();
+    return;
+  }
   const ShadeContext back = scene.shadeContext(part, true);
   for (std::size_t i = begin; i < end; ++i)
     backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
+  project();
 }
 
 // Per-triangle counters, summed into RenderStats.
@@ -58,7 +77,8 @@ template <class Emit>
 void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const ShadeContext& front,
                    const ShadeContext& back, std::span<const ClipVertex> vertices,
                    std::span<const glm::vec3> backColors, std::size_t t, float guardBand, SetupStats& stats,
-                   Emit&& emit) {
+                   Emit&& emit, std::span<const ScreenVertex> screen = {},
+                   std::span<const std::uint8_t> inside = {}) {
   ++stats.in;
   const std::vector<std::uint32_t>& indices = part.mesh->indices;
   const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
@@ -95,6 +115,24 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   if (part.shading == Shading::Flat) {
     const glm::vec3 centroid = (a.v.pWorld + b.v.pWorld + c.v.pWorld) / 3.0f;
     k.flatColor = shadePoint(k.back ? back : front, centroid, k.normalSign * k.nGeometric);
+  }
+
+  // A triangle inside the view volume, projected in advance: what the path below would compute for it.
+  if (!screen.empty() && inside[i0] && inside[i1] && inside[i2]) {
+    ScreenVertex s0 = screen[i0], s1 = screen[i1], s2 = screen[i2];
+    if (k.back && part.shading == Shading::Gouraud) {
+      s0.v.color = a.v.color;
+      s1.v.color = b.v.color;
+      s2.v.color = c.v.color;
+    }
+    const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
+    if (area2 != 0 && (area2 < 0) == (facing > 0)) {
+      ++stats.rasterized;
+      emit(s0, s1, s2, k);
+    } else {
+      ++stats.degenerate;
+    }
+    return;
   }
 
   // Clipping.

@@ -1,0 +1,252 @@
+// phong_bench: the tiled renderer against Mesa llvmpipe (through EGL surfaceless, tests/oracle), measured
+// side by side in the same run, frames alternating phong, llvmpipe, phong, llvmpipe, ... so that both see
+// the same machine state. Prints a table and writes a JSON file.
+//
+// llvmpipe runs an equivalent GLSL program (the conformance suite's, phong's equation per pixel) with
+// LP_NUM_THREADS set to the same thread count. Both times are wall-clock per frame, from the first call to a
+// complete RGB8 image in memory (for llvmpipe: draw, glFinish and glReadPixels).
+//
+//   phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "gl_reference.h"
+#include "phong/render.h"
+#include "phong/scene_io.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+// Floating-point operations of the Phong model per pixel and point light in the tiled renderer's SIMD code
+// (an FMA counts 2), counted from lighting.h: L and |LV| 16, att 5, N·L 5, R and R·E 12, the specular power
+// (shininess 32, by squaring) 5, the three terms and their sums 24. Used only for the fraction of the FMA
+// peak, which is therefore an estimate by operation count.
+constexpr double kFlopsPerPixelLight = 67.0;
+constexpr double kPeakGflopsPerCore = 210.0;  // FP32 FMA, AVX-512, measured on this machine (DEVELOPERS.md)
+
+struct Timing {
+  double median = 0, min = 0, max = 0;
+};
+
+Timing summarize(std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  Timing t;
+  if (ms.empty()) return t;
+  t.min = ms.front();
+  t.max = ms.back();
+  const std::size_t n = ms.size();
+  t.median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+  return t;
+}
+
+double nowMs() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double peakRssMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+bool allPhongShaded(const phong::Scene& s) {
+  for (const phong::Object& o : s.objects)
+    if (o.shading.value_or(s.render.shading) != phong::Shading::Phong) return false;
+  return true;
+}
+
+struct Options {
+  int frames = 15;
+  int threads = 0;
+  bool smoke = false, scaling = false;
+  std::string jsonPath = "out/bench.json";
+  std::vector<std::string> scenes;
+};
+
+json benchScene(const std::string& name, phong::Scene scene, const Options& opt, phong::oracle::GlReference* gl) {
+  phong::Renderer renderer(scene, {phong::Rasterizer::Tiled, opt.threads});
+  std::unique_ptr<phong::oracle::GlScene> glScene;
+  std::string glWhy;
+  if (gl) {
+    std::string why;
+    if (phong::oracle::supports(scene, phong::oracle::Mode::Glsl, &why))
+      glScene = gl->upload(scene, phong::oracle::Mode::Glsl);
+    else
+      glWhy = why;
+  }
+  // Warm-up: first-touch page faults and caches, for both.
+  renderer.render();
+  if (glScene) glScene->timeFrames(1);
+
+  std::vector<double> ours, theirs;
+  for (int f = 0; f < opt.frames; ++f) {
+    const double t0 = nowMs();
+    renderer.render();
+    ours.push_back(nowMs() - t0);
+    if (glScene) theirs.push_back(glScene->timeFrames(1).at(0));
+  }
+  const Timing a = summarize(ours), b = summarize(theirs);
+  const phong::RenderStats& st = renderer.stats();
+  const std::size_t lights = std::max<std::size_t>(scene.lights.size(), 1);
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
+
+  json j;
+  j["scene"] = name;
+  j["width"] = scene.image.width;
+  j["height"] = scene.image.height;
+  j["lights"] = lights;
+  j["threads"] = threads;
+  j["triangles"] = renderer.triangleCount();
+  j["phong_ms"] = {{"median", a.median}, {"min", a.min}, {"max", a.max}};
+  if (glScene) {
+    j["llvmpipe_ms"] = {{"median", b.median}, {"min", b.min}, {"max", b.max}};
+    j["ratio"] = b.median / a.median;
+  } else {
+    j["llvmpipe_ms"] = nullptr;
+    j["llvmpipe_unavailable"] = glWhy.empty() ? "no EGL/llvmpipe" : glWhy;
+  }
+  j["mpixel_lights_per_s"] = static_cast<double>(st.pixelsShaded) * lights / (a.median * 1e3);
+  j["mtriangles_per_s"] = static_cast<double>(renderer.triangleCount()) / (a.median * 1e3);
+  if (allPhongShaded(scene))
+    j["fma_peak_fraction"] = static_cast<double>(st.pixelsShaded) * lights * kFlopsPerPixelLight /
+                             (a.median * 1e-3) / (kPeakGflopsPerCore * 1e9 * threads);
+  j["counters"] = {{"triangles_in", st.trianglesIn},         {"culled", st.trianglesCulled},
+                   {"clipped", st.trianglesClipped},         {"clipped_away", st.trianglesClippedAway},
+                   {"degenerate", st.trianglesDegenerate},   {"binned", st.trianglesRasterized},
+                   {"fragments", st.fragments},              {"pixels_shaded", st.pixelsShaded}};
+  return j;
+}
+
+void printRow(const json& j) {
+  const double ours = j["phong_ms"]["median"];
+  std::printf("%-32s %5dx%-5d %8zu tri %2zu L  phong %8.2f ms", j["scene"].get<std::string>().c_str(),
+              j["width"].get<int>(), j["height"].get<int>(), j["triangles"].get<std::size_t>(),
+              j["lights"].get<std::size_t>(), ours);
+  if (!j["llvmpipe_ms"].is_null())
+    std::printf("  llvmpipe %8.2f ms  x%5.2f", j["llvmpipe_ms"]["median"].get<double>(), j["ratio"].get<double>());
+  std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
+              j["mtriangles_per_s"].get<double>());
+  if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+// Generated scenes for the scaling table: a full-screen plane (resolution, lights) and spheres (triangles).
+phong::Scene planeScene(int width, int height, int lights) {
+  phong::Scene s = phong::loadSceneFile(std::string(PHONG_BENCH_SCENES) + "/plane-8lights-phong.json");
+  s.image.width = width;
+  s.image.height = height;
+  const std::vector<phong::Light> base = s.lights;
+  s.lights.clear();
+  for (int i = 0; i < lights; ++i) {
+    phong::Light l = base[i % base.size()];
+    l.position.z += 0.1f * static_cast<float>(i / base.size());
+    s.lights.push_back(l);
+  }
+  return s;
+}
+
+phong::Scene sphereScene(int triangles) {
+  phong::Scene s = phong::loadSceneFile(std::string(PHONG_BENCH_SCENES) + "/sphere1m-4lights-phong.json");
+  // 2·segments·(rings−1) triangles with segments = 2·rings.
+  const int rings = std::max(3, static_cast<int>(std::sqrt(triangles / 4.0)));
+  s.objects[0].parts[0].mesh = std::make_shared<phong::Mesh>(phong::makeSphere(1.0f, 2 * rings, rings));
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "phong_bench: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--frames") opt.frames = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--threads") opt.threads = std::atoi(next().c_str());
+    else if (a == "--json") opt.jsonPath = next();
+    else if (a == "--scaling") opt.scaling = true;
+    else if (a == "--smoke") opt.smoke = true;
+    else if (a == "--help" || a == "-h") {
+      std::printf("phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]\n");
+      return 0;
+    } else opt.scenes.push_back(a);
+  }
+  if (opt.smoke) opt.frames = 1;
+  if (opt.scenes.empty())
+    for (const auto& e : fs::directory_iterator(PHONG_BENCH_SCENES))
+      if (e.path().extension() == ".json") opt.scenes.push_back(e.path().string());
+  std::sort(opt.scenes.begin(), opt.scenes.end());
+
+  // llvmpipe with the same number of threads as phong.
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
+  setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+  std::string why;
+  std::unique_ptr<phong::oracle::GlReference> gl = phong::oracle::GlReference::create(&why);
+  std::printf("phong bench: %d thread(s); reference: %s\n", threads, gl ? gl->description().c_str() : why.c_str());
+
+  json out;
+  out["threads"] = threads;
+  out["reference"] = gl ? gl->description() : "unavailable: " + why;
+  out["frames"] = opt.frames;
+  try {
+    for (const std::string& path : opt.scenes) {
+      phong::Scene scene = phong::loadSceneFile(path);
+      if (opt.smoke) {  // the smoke run proves the harness, not the speed: small images
+        scene.image.width = 320;
+        scene.image.height = 180;
+      }
+      const json j = benchScene(fs::path(path).stem().string(), scene, opt, gl.get());
+      printRow(j);
+      out["scenes"].push_back(j);
+    }
+    if (opt.scaling && !opt.smoke) {
+      Options o = opt;
+      o.frames = std::min(opt.frames, 5);
+      std::printf("\nscaling (phong only):\n");
+      auto add = [&](const std::string& name, const phong::Scene& s, int t) {
+        o.threads = t;
+        json j = benchScene(name, s, o, nullptr);
+        printRow(j);
+        out["scaling"].push_back(j);
+      };
+      for (double mpix : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) {
+        const int h = static_cast<int>(std::sqrt(mpix * 1e6 * 9 / 16)), w = h * 16 / 9;
+        add("resolution " + std::to_string(mpix) + " Mpix", planeScene(w, h, 8), threads);
+      }
+      for (int tris : {1000, 10000, 100000, 1000000, 4000000})
+        add("sphere " + std::to_string(tris) + " triangles", sphereScene(tris), threads);
+      for (int lights : {1, 2, 4, 8, 16, 32}) add("lights " + std::to_string(lights), planeScene(1920, 1080, lights), threads);
+      for (int t : {1, 2}) add("threads " + std::to_string(t) + " (plane, 8 lights)", planeScene(1920, 1080, 8), t);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "phong_bench: %s\n", e.what());
+    return 1;
+  }
+  out["peak_rss_mib"] = peakRssMiB();
+  std::printf("peak memory (RSS): %.0f MiB\n", peakRssMiB());
+  if (!opt.jsonPath.empty() && !opt.smoke) {
+    fs::create_directories(fs::path(opt.jsonPath).parent_path().empty() ? "." : fs::path(opt.jsonPath).parent_path());
+    std::ofstream(opt.jsonPath) << out.dump(2) << "\n";
+    std::printf("wrote %s\n", opt.jsonPath.c_str());
+  }
+  return 0;
+}
