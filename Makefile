@@ -8,7 +8,7 @@ DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build demo test clean
+.PHONY: all deps build demo test clean bench
 
 all: build
 
@@ -38,3 +38,8 @@ test: build
 
 clean:
 	rm -rf $(BUILD) out
+
+# phong against Mesa llvmpipe, side by side (bench/); the JSON goes to out/bench.json.
+bench: build
+	@mkdir -p out
+	$(BUILD)/bench/phong_bench --frames 15 --scaling --json out/bench.json
