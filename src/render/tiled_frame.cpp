@@ -63,6 +63,7 @@ struct Chunk {
   std::vector<std::uint64_t> bins;           // (tile << 32 | triangle), in submission order
   std::vector<std::uint32_t> binOffsets;     // per tile, into binTriangles
   std::vector<std::uint32_t> binTriangles;   // triangles sorted by tile, stable
+  std::vector<glm::vec3> flat;               // flat parts: {front, back} colour per triangle
   SetupStats stats;
 };
 
@@ -71,16 +72,24 @@ struct WorkerScratch {
   std::uint64_t fragments = 0, shaded = 0;
 };
 
-// The plane through (x_i, y_i, f_i) of the three snapped vertices, in double, around vertex 0.
-void plane(const ScreenVertex* v[3], float f0, float f1, float f2, float* out) {
-  const double x0 = v[0]->x, y0 = v[0]->y;
-  const double ax = v[1]->x - x0, ay = v[1]->y - y0, bx = v[2]->x - x0, by = v[2]->y - y0;
-  const double det = ax * by - bx * ay;
-  const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
-  out[0] = f0;
-  out[1] = static_cast<float>((d1 * by - d2 * ay) / det);
-  out[2] = static_cast<float>((d2 * ax - d1 * bx) / det);
-}
+// Planes through the three snapped vertices: value f0 at vertex 0 and its gradient per pixel, in double;
+// the triangle's inverse determinant is computed once for all of its planes.
+struct PlaneSetup {
+  double ax, ay, bx, by, invDet;
+  explicit PlaneSetup(const ScreenVertex* v[3]) {
+    ax = static_cast<double>(v[1]->x) - v[0]->x;
+    ay = static_cast<double>(v[1]->y) - v[0]->y;
+    bx = static_cast<double>(v[2]->x) - v[0]->x;
+    by = static_cast<double>(v[2]->y) - v[0]->y;
+    invDet = 1.0 / (ax * by - bx * ay);
+  }
+  void plane(float f0, float f1, float f2, float* out) const {
+    const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
+    out[0] = f0;
+    out[1] = static_cast<float>((d1 * by - d2 * ay) * invDet);
+    out[2] = static_cast<float>((d2 * ax - d1 * bx) * invDet);
+  }
+};
 
 class TiledFrame final : public FrameRenderer {
  public:
@@ -140,9 +149,83 @@ class TiledFrame final : public FrameRenderer {
         vertexTasks_.push_back({p, b, std::min(b + kBlock, vertices_[p].size())});
     pool_.run(vertexTasks_.size(), [&](std::size_t task, int) {
       const VertexTask& t = vertexTasks_[task];
-      processVertices(scene, scene.parts[t.part], t.begin, t.end, vertices_[t.part], backColors_[t.part],
-                      screen_[t.part], inside_[t.part]);
+      const PreparedPart& part = scene.parts[t.part];
+      std::vector<ClipVertex>& v = vertices_[t.part];
+      processVertices(scene, part, t.begin, t.end, v, backColors_[t.part], /*light=*/false);
+      if (part.shading == Shading::Gouraud) {
+        // The model at every vertex, kLanes vertices at a time (front, and back for two-sided lighting).
+        constexpr int L = Float::kLanes;
+        glm::vec3 P[L], N[L], color[L];
+        for (std::size_t i = t.begin; i < t.end; i += L) {
+          const int n = static_cast<int>(std::min<std::size_t>(L, t.end - i));
+          for (int l = 0; l < L; ++l) {
+            P[l] = v[i + std::min(l, n - 1)].v.pWorld;
+            N[l] = v[i + std::min(l, n - 1)].v.nWorld;
+          }
+          shadeBatch(fronts_[t.part], P, N, 1.0f, color);
+          for (int l = 0; l < n; ++l) v[i + l].v.color = color[l];
+          if (scene.settings.twoSided) {
+            shadeBatch(backs_[t.part], P, N, -1.0f, color);
+            for (int l = 0; l < n; ++l) backColors_[t.part][i + l] = color[l];
+          }
+        }
+      }
+      projectVertices(scene, t.begin, t.end, v, screen_[t.part], inside_[t.part]);
     });
+  }
+
+  // The model, clamped, at kLanes points with normals sign·N.
+  static void shadeBatch(const ShadeContext& ctx, const glm::vec3* P, const glm::vec3* N, float sign, glm::vec3* out) {
+    auto lane = [](const glm::vec3* a, int k) { return Float::generate([&](int l) { return a[l][k]; }); };
+    const V3 p(lane(P, 0), lane(P, 1), lane(P, 2));
+    const Float s(sign);
+    const V3 n(lane(N, 0) * s, lane(N, 1) * s, lane(N, 2) * s);
+    const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - p)
+                                             : V3::from(ctx.backwardWorld);
+    const V3 c = lighting::clampColor(lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, p, n, E).total());
+    for (int l = 0; l < Float::kLanes; ++l) out[l] = {c.x[l], c.y[l], c.z[l]};
+  }
+
+  // Flat shading's colours for the chunk's triangles of flat parts, kLanes triangles at a time: the model
+  // at the centroid with the geometric normal, {front, back} per triangle.
+  void flatColorsForChunk(const PreparedScene& scene, Chunk& chunk) {
+    constexpr int L = Float::kLanes;
+    chunk.flat.resize(2 * (chunk.end - chunk.begin));
+    std::size_t p = std::upper_bound(partStart_.begin(), partStart_.end(), chunk.begin) - partStart_.begin() - 1;
+    for (std::size_t t = chunk.begin; t < chunk.end;) {
+      while (t >= partStart_[p + 1]) ++p;
+      const std::size_t partEnd = std::min(chunk.end, partStart_[p + 1]);
+      if (scene.parts[p].shading != Shading::Flat) {
+        t = partEnd;
+        continue;
+      }
+      const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
+      const std::vector<ClipVertex>& v = vertices_[p];
+      glm::vec3 C[L], N[L], color[L];
+      for (; t < partEnd; t = std::min(t + L, partEnd)) {
+        const int n = static_cast<int>(std::min<std::size_t>(L, partEnd - t));
+        for (int l = 0; l < L; ++l) {
+          const std::size_t tri = t + std::min(l, n - 1) - partStart_[p];
+          const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
+          if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size()) {
+            C[l] = glm::vec3(0.0f);
+            N[l] = glm::vec3(0.0f, 0.0f, 1.0f);
+            continue;
+          }
+          const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
+          const glm::vec3 g = glm::cross(b - a, c - a);
+          const float len = glm::length(g);
+          C[l] = (a + b + c) / 3.0f;
+          N[l] = len > 0.0f ? g / len : glm::vec3(0.0f, 0.0f, 1.0f);
+        }
+        shadeBatch(fronts_[p], C, N, 1.0f, color);
+        for (int l = 0; l < n; ++l) chunk.flat[2 * (t + l - chunk.begin)] = color[l];
+        if (scene.settings.twoSided) {
+          shadeBatch(backs_[p], C, N, -1.0f, color);
+          for (int l = 0; l < n; ++l) chunk.flat[2 * (t + l - chunk.begin) + 1] = color[l];
+        }
+      }
+    }
   }
 
   // ---- 2. setup and binning ---------------------------------------------------------------------------
@@ -169,6 +252,7 @@ class TiledFrame final : public FrameRenderer {
     chunk.stats = SetupStats{};
     const float guardBand = pipeline::guardBandFor(width_, height_);
     const bool perspective = scene.settings.interpolation == Interpolation::Perspective;
+    flatColorsForChunk(scene, chunk);
     std::size_t p = std::upper_bound(partStart_.begin(), partStart_.end(), chunk.begin) - partStart_.begin() - 1;
     for (std::size_t t = chunk.begin; t < chunk.end; ++t) {
       while (t >= partStart_[p + 1]) ++p;
@@ -186,7 +270,7 @@ class TiledFrame final : public FrameRenderer {
                         for (int tx = rt.minX / kTileSize; tx <= rt.maxX / kTileSize; ++tx)
                           chunk.bins.push_back(static_cast<std::uint64_t>(ty * tilesX_ + tx) << 32 | local);
                     },
-                    screen_[p], inside_[p]);
+                    screen_[p], inside_[p], part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr);
     }
     // A stable counting sort of the bin entries by tile: each tile then walks its triangles in order.
     chunk.binOffsets.assign(tiles + 1, 0);
@@ -209,9 +293,10 @@ class TiledFrame final : public FrameRenderer {
     r.f[kYRef] = s0.y;
     const float w0 = perspective ? s0.invW : 1.0f, w1 = perspective ? s1.invW : 1.0f,
                 w2 = perspective ? s2.invW : 1.0f;
-    plane(v, w0, w1, w2, &r.f[kW]);
+    const PlaneSetup planes(v);
+    planes.plane(w0, w1, w2, &r.f[kW]);
     auto attributePlane = [&](int slot, float a0, float a1, float a2) {
-      plane(v, a0 * w0, a1 * w1, a2 * w2, &r.f[kAttr + 3 * slot]);
+      planes.plane(a0 * w0, a1 * w1, a2 * w2, &r.f[kAttr + 3 * slot]);
     };
     switch (part.shading) {
       case Shading::Phong:

@@ -31,39 +31,37 @@ struct TriangleConstants {
 // The vertex stage for vertices [begin, end) of a part: clip and world space, and for Gouraud the model at
 // each vertex (clamped), also for the back side under two-sided lighting, as OpenGL computes both colours
 // per vertex and lets the facing choose. `vertices` and `backColors` are sized by the caller.
-// The vertex stage may also project every vertex in advance (`screen`, `inside` non-empty): a triangle
-// whose three vertices are inside the view volume is then drawn from them without clipping, with bit for bit
-// the values the clipping path would compute.
+// Projects vertices [begin, end) in advance: a triangle whose three vertices are inside the view volume is
+// then drawn from these without clipping, with bit for bit the values the clipping path would compute.
+inline void projectVertices(const PreparedScene& scene, std::size_t begin, std::size_t end,
+                            std::span<const ClipVertex> vertices, std::span<ScreenVertex> screen,
+                            std::span<std::uint8_t> inside) {
+  const float g = pipeline::guardBandFor(scene.image.width, scene.image.height);
+  for (std::size_t i = begin; i < end; ++i) {
+    inside[i] = pipeline::insideClipVolume(vertices[i].pClip, g);
+    if (inside[i]) screen[i] = pipeline::toScreen(vertices[i], scene.image.width, scene.image.height);
+  }
+}
+
+// The vertex stage for vertices [begin, end) of a part: clip and world space, and (when `light`) for
+// Gouraud the model at each vertex, clamped, also for the back side under two-sided lighting, as OpenGL
+// computes both colours per vertex and lets the facing choose. `vertices` and `backColors` are sized by the
+// caller.
 inline void processVertices(const PreparedScene& scene, const PreparedPart& part, std::size_t begin,
                             std::size_t end, std::span<ClipVertex> vertices, std::span<glm::vec3> backColors,
-                            std::span<ScreenVertex> screen = {}, std::span<std::uint8_t> inside = {}) {
+                            bool light = true) {
   const Mesh& mesh = *part.mesh;
   pipeline::transformVertices(std::span(mesh.positions).subspan(begin, end - begin),
                               std::span(part.normalsObject).subspan(begin, end - begin), part.worldFromObject,
                               scene.camera.clipFromWorld, vertices.subspan(begin, end - begin));
-  auto project = [&] {
-    if (screen.empty()) return;
-    const float g = pipeline::guardBandFor(scene.image.width, scene.image.height);
-    for (std::size_t i = begin; i < end; ++i) {
-      inside[i] = pipeline::insideClipVolume(vertices[i].pClip, g);
-      if (inside[i]) screen[i] = pipeline::toScreen(vertices[i], scene.image.width, scene.image.height);
-    }
-  };
-  if (part.shading != Shading::Gouraud) {
-    project();
-    return;
-  }
+  if (!light || part.shading != Shading::Gouraud) return;
   const ShadeContext front = scene.shadeContext(part, false);
   for (std::size_t i = begin; i < end; ++i)
     vertices[i].v.color = shadePoint(front, vertices[i].v.pWorld, vertices[i].v.nWorld);
-  if (!scene.settings.twoSided) {
-    project();
-    return;
-  }
+  if (!scene.settings.twoSided) return;
   const ShadeContext back = scene.shadeContext(part, true);
   for (std::size_t i = begin; i < end; ++i)
     backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
-  project();
 }
 
 // Per-triangle counters, summed into RenderStats.
@@ -72,13 +70,14 @@ struct SetupStats {
 };
 
 // Sets up triangle t of a part and calls emit(s0, s1, s2, constants) for each piece of it to rasterize
-// (one, or the fan of its clipped polygon), in order.
+// (one, or the fan of its clipped polygon), in order. Optional: vertices projected in advance
+// (projectVertices) and the flat colours {front, back} computed in advance.
 template <class Emit>
 void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const ShadeContext& front,
                    const ShadeContext& back, std::span<const ClipVertex> vertices,
                    std::span<const glm::vec3> backColors, std::size_t t, float guardBand, SetupStats& stats,
                    Emit&& emit, std::span<const ScreenVertex> screen = {},
-                   std::span<const std::uint8_t> inside = {}) {
+                   std::span<const std::uint8_t> inside = {}, const glm::vec3* flatColors = nullptr) {
   ++stats.in;
   const std::vector<std::uint32_t>& indices = part.mesh->indices;
   const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
@@ -112,7 +111,9 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   const glm::vec3 n = glm::cross(b.v.pWorld - a.v.pWorld, c.v.pWorld - a.v.pWorld);
   const float nLen = glm::length(n);
   k.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
-  if (part.shading == Shading::Flat) {
+  if (part.shading == Shading::Flat && flatColors) {
+    k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
+  } else if (part.shading == Shading::Flat) {
     const glm::vec3 centroid = (a.v.pWorld + b.v.pWorld + c.v.pWorld) / 3.0f;
     k.flatColor = shadePoint(k.back ? back : front, centroid, k.normalSign * k.nGeometric);
   }
