@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <iterator>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -214,7 +215,7 @@ Light point(glm::vec3 p, glm::vec3 att) {
   return l;
 }
 
-std::vector<AnalyticCase> analyticCases() {
+std::vector<AnalyticCase> buildAnalyticCases() {
   std::vector<AnalyticCase> cases;
   cases.push_back(sphereCase("sphere_phong_point_attenuated", LightingModel::Phong, Viewer::Local,
                              {point({2.0f, 2.0f, 3.0f}, {0.5f, 0.2f, 0.05f})}, 20.0f));
@@ -263,10 +264,25 @@ std::vector<AnalyticCase> analyticCases() {
   return cases;
 }
 
+// The names, in the order buildAnalyticCases makes them: registering the tests must not build the 256×128
+// spheres in every test process.
+const char* const kAnalyticCaseNames[] = {"sphere_phong_point_attenuated",
+                                          "sphere_blinn_infinite_directional_spot",
+                                          "sphere_lambert_three_lights",
+                                          "sphere_phong_shininess_128",
+                                          "sphere_blinn_shininess_0_attenuated",
+                                          "plane_tilted_spot_perspective"};
+
+const std::vector<AnalyticCase>& analyticCases() {
+  static const std::vector<AnalyticCase> cases = buildAnalyticCases();
+  return cases;
+}
+
 class Analytic : public testing::TestWithParam<int> {};
 
 TEST_P(Analytic, OursAndMesaMatchTheEquationInDouble) {
-  const AnalyticCase c = analyticCases()[GetParam()];
+  const AnalyticCase& c = analyticCases()[GetParam()];
+  ASSERT_STREQ(c.name, kAnalyticCaseNames[GetParam()]);
   const Material& m = c.scene.materials.back();
   const Stats ours = compareWithEquation(c.scene, c.surface, m, renderScene(c.scene));
   std::printf("[analytic] %-40s phong: %d samples, max %d, mean %.3f, over %d (%d on a step, not compared)\n", c.name,
@@ -368,7 +384,7 @@ INSTANTIATE_TEST_SUITE_P(Floor, ScreenInterpolation, testing::Values(2.0f, 2.5f)
                            return info.param > 2.2f ? std::string("BeyondMesasGuardBand") : std::string("InsideMesasGuardBand");
                          });
 
-INSTANTIATE_TEST_SUITE_P(Equation, Analytic, testing::Range(0, static_cast<int>(analyticCases().size())),
-                         [](const testing::TestParamInfo<int>& info) { return std::string(analyticCases()[info.param].name); });
+INSTANTIATE_TEST_SUITE_P(Equation, Analytic, testing::Range(0, static_cast<int>(std::size(kAnalyticCaseNames))),
+                         [](const testing::TestParamInfo<int>& info) { return std::string(kAnalyticCaseNames[info.param]); });
 
 }  // namespace
