@@ -127,6 +127,7 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
                    {"clipped", st.trianglesClipped},         {"clipped_away", st.trianglesClippedAway},
                    {"degenerate", st.trianglesDegenerate},   {"binned", st.trianglesRasterized},
                    {"fragments", st.fragments},              {"pixels_shaded", st.pixelsShaded}};
+  j["phases_ms_last_frame"] = {{"vertex", st.msVertex}, {"setup_and_binning", st.msSetup}, {"tiles", st.msTiles}};
   return j;
 }
 
@@ -140,7 +141,9 @@ void printRow(const json& j) {
   std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
               j["mtriangles_per_s"].get<double>());
   if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
-  std::printf("\n");
+  const json& ph = j["phases_ms_last_frame"];
+  std::printf("  [vertex %.1f setup %.1f tiles %.1f]\n", ph["vertex"].get<double>(), ph["setup_and_binning"].get<double>(),
+              ph["tiles"].get<double>());
   std::fflush(stdout);
 }
 

@@ -59,7 +59,10 @@ struct RenderStats {
   std::uint64_t trianglesDegenerate = 0;  // zero area after snapping to the sub-pixel grid
   std::uint64_t trianglesRasterized = 0;  // triangles handed to the rasterizer (after clipping)
   std::uint64_t fragments = 0;          // pixels covered (before the depth test)
-  std::uint64_t pixelsShaded = 0;       // fragments that passed the depth test and were written
+  std::uint64_t pixelsShaded = 0;       // scanline: fragments that passed the depth test and were shaded;
+                                        // tiled (deferred): visible pixels, each shaded once
+  // Tiled only: wall time of the frame's phases, in milliseconds (vertex stage, setup and binning, tiles).
+  double msVertex = 0, msSetup = 0, msTiles = 0;
 };
 
 enum class Rasterizer {

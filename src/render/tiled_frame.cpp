@@ -13,6 +13,7 @@
 // identical for any number of threads. All buffers are kept across frames: after the first frame nothing
 // is allocated.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -102,13 +103,20 @@ class TiledFrame final : public FrameRenderer {
     tilesY_ = (height_ + kTileSize - 1) / kTileSize;
     const std::size_t tiles = static_cast<std::size_t>(tilesX_) * tilesY_;
     for (int i = 0; i < 3; ++i) background_[i] = lighting::quantize(scene.image.background[i]);
+    for (int x = 0; x < kTileSize; ++x) std::memcpy(backgroundRow_ + 3 * x, background_, 3);
 
+    auto t0 = std::chrono::steady_clock::now();
     prepareParts(scene);
     runVertexStage(scene);
+    auto t1 = std::chrono::steady_clock::now();
     runSetup(scene, tiles);
+    auto t2 = std::chrono::steady_clock::now();
     for (WorkerScratch& s : scratch_) s.fragments = s.shaded = 0;
     pool_.run(tiles, [&](std::size_t tile, int worker) { drawTile(scene, image, tile, scratch_[worker]); });
-
+    auto t3 = std::chrono::steady_clock::now();
+    stats.msVertex = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    stats.msSetup = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    stats.msTiles = std::chrono::duration<double, std::milli>(t3 - t2).count();
     for (std::size_t c = 0; c < chunkCount_; ++c) addSetupStats(chunks_[c].stats, stats);
     for (const WorkerScratch& s : scratch_) {
       stats.fragments += s.fragments;
@@ -348,16 +356,14 @@ class TiledFrame final : public FrameRenderer {
     constexpr int L = Float::kLanes;
     for (int y = 0; y < th; ++y) {
       std::uint8_t* row = image.pixel(tx, ty + y);
+      std::memcpy(row, backgroundRow_, 3 * static_cast<std::size_t>(tw));  // shading overwrites what it covers
       for (int x0 = 0; x0 < tw; x0 += L) {
         const int n = std::min(L, tw - x0);
         const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
         std::uint32_t group[L];
         std::uint32_t pending = 0;  // lanes still to shade
         for (int l = 0; l < n; ++l) {
-          if (ids[l] == kNoTriangle) {
-            std::memcpy(row + 3 * (x0 + l), background_, 3);
-            continue;
-          }
+          if (ids[l] == kNoTriangle) continue;
           group[l] = (l > 0 && ids[l] == ids[l - 1] && (pending >> (l - 1) & 1)) ? group[l - 1] : record(ids[l]).group;
           pending |= 1u << l;
         }
@@ -461,6 +467,7 @@ class TiledFrame final : public FrameRenderer {
   std::vector<WorkerScratch> scratch_;
   int width_ = 0, height_ = 0, tilesX_ = 0, tilesY_ = 0;
   std::uint8_t background_[3] = {0, 0, 0};
+  std::uint8_t backgroundRow_[3 * kTileSize] = {};
   std::vector<std::vector<ClipVertex>> vertices_;
   std::vector<std::vector<glm::vec3>> backColors_;
   std::vector<std::vector<ScreenVertex>> screen_;  // each vertex projected, where inside the view volume

@@ -128,21 +128,31 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
       }
       if (reject) continue;
 
+      const int n = rx1 - rx0 + 1;
       for (int y = ry0; y <= ry1; ++y) {
-        const float cy = static_cast<float>(y) + 0.5f - t.yRef;
-        const std::int64_t rowE0 = eCorner[0] + (y - ry0) * stepY[0];
-        const std::int64_t rowE1 = eCorner[1] + (y - ry0) * stepY[1];
-        const std::int64_t rowE2 = eCorner[2] + (y - ry0) * stepY[2];
+        // The row's coverage as a bit mask first (a branch-free loop the compiler vectorizes), then the
+        // depth test for the covered pixels only.
+        std::uint32_t bits = (1u << n) - 1;
+        if (!accept) {
+          const std::int64_t rowE0 = eCorner[0] + (y - ry0) * stepY[0];
+          const std::int64_t rowE1 = eCorner[1] + (y - ry0) * stepY[1];
+          const std::int64_t rowE2 = eCorner[2] + (y - ry0) * stepY[2];
+          bits = 0;
+          for (int k = 0; k < kBlockSize; ++k)
+            bits |= static_cast<std::uint32_t>((rowE0 + k * stepX[0] > bias[0]) & (rowE1 + k * stepX[1] > bias[1]) &
+                                               (rowE2 + k * stepX[2] > bias[2]))
+                    << k;
+          bits &= (1u << n) - 1;
+          if (!bits) continue;
+        }
+        covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
         float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
         std::uint32_t* idRow = &tile.id[(y - ty) * kTileSize + (rx0 - tx)];
-        const float zRow = t.z + t.dzdy * cy;
-        const int n = rx1 - rx0 + 1;
-        for (int k = 0; k < n; ++k) {
-          const bool inside = accept || ((rowE0 + k * stepX[0] > bias[0]) & (rowE1 + k * stepX[1] > bias[1]) &
-                                         (rowE2 + k * stepX[2] > bias[2]));
-          if (!inside) continue;
-          ++covered;
-          const float z = zRow + t.dzdx * (static_cast<float>(rx0 + k) + 0.5f - t.xRef);
+        const float zRow = t.z + t.dzdy * (static_cast<float>(y) + 0.5f - t.yRef);
+        const float xStart = static_cast<float>(rx0) + 0.5f - t.xRef;
+        for (; bits; bits &= bits - 1) {
+          const int k = __builtin_ctz(bits);
+          const float z = zRow + t.dzdx * (xStart + static_cast<float>(k));
           if (z < depthRow[k]) {  // GL_LESS
             depthRow[k] = z;
             idRow[k] = id;
