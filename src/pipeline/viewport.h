@@ -40,8 +40,10 @@ inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
   const float xNdc = c.pClip.x * s.invW, yNdc = c.pClip.y * s.invW, zNdc = c.pClip.z * s.invW;
   const double xRaster = (static_cast<double>(xNdc) + 1.0) * 0.5 * width;
   const double yRaster = (1.0 - static_cast<double>(yNdc)) * 0.5 * height;  // flip: row 0 is the top
-  s.X = std::llround(xRaster * kSubpixelScale);
-  s.Y = std::llround(yRaster * kSubpixelScale);
+  // Round to the nearest 1/256 pixel, ties upward: floor(v + ½) inlines to one instruction where llround is
+  // a library call (this runs for every vertex).
+  s.X = static_cast<std::int64_t>(std::floor(xRaster * kSubpixelScale + 0.5));
+  s.Y = static_cast<std::int64_t>(std::floor(yRaster * kSubpixelScale + 0.5));
   s.x = static_cast<float>(static_cast<double>(s.X) / kSubpixelScale);
   s.y = static_cast<float>(static_cast<double>(s.Y) / kSubpixelScale);
   s.z = zNdc * 0.5f + 0.5f;

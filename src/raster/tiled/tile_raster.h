@@ -34,8 +34,11 @@ struct TileBuffers {
 };
 
 struct RasterTriangle {
-  std::int64_t X[3], Y[3];          // raster space, 1/256 pixel, ordered so that twice the area is > 0
   int minX, minY, maxX, maxY;       // the pixels whose centres can be covered, clamped to the image
+  // Edge i runs from vertex i to vertex i+1 (ordered so that twice the area is > 0, the interior on the
+  // positive side): its value at the centre of pixel (minX, minY), its steps per pixel in x and y, and the
+  // bias of the top-left rule (inside when E > bias).
+  std::int64_t e[3], stepX[3], stepY[3], bias[3];
   float xRef, yRef;                 // pixels: the depth plane's origin
   float z, dzdx, dzdy;              // window depth at (xRef, yRef) and its gradient per pixel
 };
@@ -50,9 +53,10 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   const std::int64_t area2 = (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
   if (area2 == 0) return false;
   if (area2 < 0) std::swap(v[1], v[2]);  // the interior is on the positive side of every edge
+  std::int64_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
-    t.X[i] = v[i]->X;
-    t.Y[i] = v[i]->Y;
+    X[i] = v[i]->X;
+    Y[i] = v[i]->Y;
   }
   // Pixel x has its centre at 256x + 128: the first centre at or right of X is ceil((X − 128)/256).
   auto firstCentre = [](std::int64_t X) {
@@ -63,15 +67,28 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
     const std::int64_t n = X - kHalfPixel;
     return n >= 0 ? n / kSubpixelScale : -((-n + kSubpixelScale - 1) / kSubpixelScale);
   };
-  const std::int64_t minX = firstCentre(std::min({t.X[0], t.X[1], t.X[2]}));
-  const std::int64_t maxX = lastCentre(std::max({t.X[0], t.X[1], t.X[2]}));
-  const std::int64_t minY = firstCentre(std::min({t.Y[0], t.Y[1], t.Y[2]}));
-  const std::int64_t maxY = lastCentre(std::max({t.Y[0], t.Y[1], t.Y[2]}));
+  const std::int64_t minX = firstCentre(std::min({X[0], X[1], X[2]}));
+  const std::int64_t maxX = lastCentre(std::max({X[0], X[1], X[2]}));
+  const std::int64_t minY = firstCentre(std::min({Y[0], Y[1], Y[2]}));
+  const std::int64_t maxY = lastCentre(std::max({Y[0], Y[1], Y[2]}));
   t.minX = static_cast<int>(std::max<std::int64_t>(minX, 0));
   t.minY = static_cast<int>(std::max<std::int64_t>(minY, 0));
   t.maxX = static_cast<int>(std::min<std::int64_t>(maxX, width - 1));
   t.maxY = static_cast<int>(std::min<std::int64_t>(maxY, height - 1));
   if (t.minX > t.maxX || t.minY > t.maxY) return false;
+
+  // E(p) = dX·(Py − Yi) − dY·(Px − Xi) is 0 on the edge; a centre exactly on it is inside only for a top
+  // or left edge (the top-left rule, in raster space with y down: dY < 0, or dY = 0 with dX > 0).
+  const std::int64_t px = static_cast<std::int64_t>(t.minX) * kSubpixelScale + kHalfPixel;
+  const std::int64_t py = static_cast<std::int64_t>(t.minY) * kSubpixelScale + kHalfPixel;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const std::int64_t dX = X[j] - X[i], dY = Y[j] - Y[i];
+    t.stepX[i] = -dY * kSubpixelScale;
+    t.stepY[i] = dX * kSubpixelScale;
+    t.e[i] = dX * (py - Y[i]) - dY * (px - X[i]);
+    t.bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+  }
 
   // The depth plane through the three snapped vertices (window depth is affine in screen space).
   const double x0 = v[0]->x, y0 = v[0]->y, x1 = v[1]->x, y1 = v[1]->y, x2 = v[2]->x, y2 = v[2]->y;
@@ -95,20 +112,11 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
   if (x0 > x1 || y0 > y1) return 0;
 
-  // Edge i runs from vertex i to vertex i+1; E > bias inside. E(p) = dX·(Py − Yi) − dY·(Px − Xi) is 0 on
-  // the edge; a centre exactly on it is inside only for a top or left edge (the top-left rule, in raster
-  // space with y down: dY < 0, or dY = 0 with dX > 0).
-  std::int64_t stepX[3], stepY[3], eOrigin[3], bias[3];
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    const std::int64_t dX = t.X[j] - t.X[i], dY = t.Y[j] - t.Y[i];
-    stepX[i] = -dY * kSubpixelScale;
-    stepY[i] = dX * kSubpixelScale;
-    const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel;
-    const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel;
-    eOrigin[i] = dX * (py - t.Y[i]) - dY * (px - t.X[i]);  // at the centre of pixel (x0, y0)
-    bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
-  }
+  const std::int64_t* stepX = t.stepX;
+  const std::int64_t* stepY = t.stepY;
+  const std::int64_t* bias = t.bias;
+  std::int64_t eOrigin[3];  // at the centre of pixel (x0, y0)
+  for (int i = 0; i < 3; ++i) eOrigin[i] = t.e[i] + (x0 - t.minX) * stepX[i] + (y0 - t.minY) * stepY[i];
 
   std::uint32_t covered = 0;
   for (int by = y0 - ((y0 - ty) % kBlockSize); by <= y1; by += kBlockSize) {
