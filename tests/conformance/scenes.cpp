@@ -354,9 +354,13 @@ std::vector<SceneCase> buildCases() {
   }
 
   // Shininess at both ends of OpenGL's range.
-  // Shininess 0: f = 1 wherever N·L > 0, so the specular term steps from 0 to Ls·Ms at N·L = 0.
+  // Shininess 0: f = 1 wherever N·L > 0, so the specular term steps from 0 to Ls·Ms at N·L = 0. The sphere is
+  // turned by 7° so that none of its vertices lies exactly on that step (the fill light's direction is
+  // perpendicular to the equator's vertices at 45°): there, float rounding alone decides the side, and a
+  // Gouraud vertex colour jumps by Ls·Ms (expected-differences.md, section 5).
   addVariants(cases, "shininess_0", [](Shading sh, LightingModel lm) {
     Scene s = stage(sh, lm, material("shin0", {0.5f, 0.2f, 0.2f}, {0.3f, 0.3f, 0.3f}, 0.0f));
+    s.objects[0].transform.rotateDegrees = {0.0f, 7.0f, 0.0f};
     s.lights = {pointLight({2.0f, 2.5f, 3.0f}, {0.9f, 0.85f, 0.8f}, {1.0f, 1.0f, 1.0f}),
                 directionalLight({1.0f, -0.3f, -1.0f}, {0.25f, 0.3f, 0.4f}, {0.3f, 0.3f, 0.3f})};
     return s;
@@ -365,6 +369,7 @@ std::vector<SceneCase> buildCases() {
       cases, "shininess_0_attenuated",
       [](Shading sh, LightingModel lm) {
         Scene s = stage(sh, lm, material("shin0", {0.5f, 0.2f, 0.2f}, {0.3f, 0.3f, 0.3f}, 0.0f));
+        s.objects[0].transform.rotateDegrees = {0.0f, 7.0f, 0.0f};
         keyAndFill(s);
         return s;
       },

@@ -284,17 +284,23 @@ TEST_P(Analytic, OursAndMesaMatchTheEquationInDouble) {
   const AnalyticCase& c = analyticCases()[GetParam()];
   ASSERT_STREQ(c.name, kAnalyticCaseNames[GetParam()]);
   const Material& m = c.scene.materials.back();
-  const Stats ours = compareWithEquation(c.scene, c.surface, m, renderScene(c.scene));
-  std::printf("[analytic] %-40s phong: %d samples, max %d, mean %.3f, over %d (%d on a step, not compared)\n", c.name,
-              ours.samples, ours.maxDiff, ours.samples ? ours.sumDiff / ours.samples : 0.0, ours.over, ours.nearStep);
-  EXPECT_GT(ours.samples, 500);
-  EXPECT_EQ(ours.over, 0) << "phong: max difference " << ours.maxDiff;
+  for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
+    const char* who = rasterizer == Rasterizer::Scanline ? "scanline" : "tiled";
+    RenderOptions options;
+    options.rasterizer = rasterizer;
+    const Stats ours = compareWithEquation(c.scene, c.surface, m, renderScene(c.scene, nullptr, options));
+    std::printf("[analytic] %-40s %-8s: %d samples, max %d, mean %.3f, over %d (%d on a step, not compared)\n",
+                c.name, who, ours.samples, ours.maxDiff, ours.samples ? ours.sumDiff / ours.samples : 0.0, ours.over,
+                ours.nearStep);
+    EXPECT_GT(ours.samples, 500);
+    EXPECT_EQ(ours.over, 0) << who << ": max difference " << ours.maxDiff;
+  }
 
   static std::string why;
   static std::unique_ptr<oracle::GlReference> gl = oracle::GlReference::create(&why);
   if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
   const Stats mesa = compareWithEquation(c.scene, c.surface, m, gl->render(c.scene, oracle::Mode::Glsl));
-  std::printf("[analytic] %-40s mesa:  %d samples, max %d, mean %.3f, over %d\n", c.name, mesa.samples, mesa.maxDiff,
+  std::printf("[analytic] %-40s mesa    : %d samples, max %d, mean %.3f, over %d\n", c.name, mesa.samples, mesa.maxDiff,
               mesa.samples ? mesa.sumDiff / mesa.samples : 0.0, mesa.over);
   EXPECT_EQ(mesa.over, 0) << "Mesa (GLSL): max difference " << mesa.maxDiff;
 }
@@ -372,7 +378,11 @@ TEST_P(ScreenInterpolation, LinearInScreenSpaceOverTheWholeTriangle) {
       EXPECT_EQ(over, 0) << who << ": max difference " << maxDiff;
     }
   };
-  check(renderScene(s), "phong", true);
+  for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
+    RenderOptions options;
+    options.rasterizer = rasterizer;
+    check(renderScene(s, nullptr, options), rasterizer == Rasterizer::Scanline ? "scanline" : "tiled", true);
+  }
   static std::string why;
   static std::unique_ptr<oracle::GlReference> gl = oracle::GlReference::create(&why);
   if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;

@@ -70,11 +70,13 @@ TEST_P(Conformance, MatchesMesa) {
   std::string unsupported;
   ASSERT_TRUE(oracle::supports(scene, mode, &unsupported)) << "the scene table says so, but: " << unsupported;
 
-  Renderer renderer(scene);
-  const Image ours = renderer.render();
   const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, mode);
   const Image mesa = glScene->render();
   const oracle::IdImage ids = glScene->renderIds();
+  // The oracle must really draw something: most scenes cover a large part of the image.
+  long covered = 0;
+  for (std::uint32_t p : ids.part) covered += p != 0;
+  EXPECT_GT(covered, static_cast<long>(ids.part.size()) / 20) << "Mesa drew almost nothing: is the oracle broken?";
 
   std::vector<bool> flatParts;
   for (const Object& object : scene.objects)
@@ -83,34 +85,39 @@ TEST_P(Conformance, MatchesMesa) {
   const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
                                                 lighting::quantize(scene.image.background.g),
                                                 lighting::quantize(scene.image.background.b)};
-  const conformance::Comparison cmp = conformance::compareImages(ours, mesa, ids, flatParts, background);
 
-  std::printf("[conformance] %-44s %-15s %s\n", c.name.c_str(), oracle::modeName(mode), cmp.summary().c_str());
-  RecordProperty("max", cmp.maxDiff);
-  RecordProperty("max_interior", cmp.maxDiffInterior);
-  RecordProperty("mean", std::to_string(cmp.meanDiff));
-  RecordProperty("psnr", std::to_string(cmp.psnr));
-  RecordProperty("over_tolerance", static_cast<int>(cmp.overTolerance));
-  RecordProperty("over_interior", static_cast<int>(cmp.overInterior));
+  // Both of phong's rasterizers: the scanline reference and the tiled default.
+  for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
+    const char* rname = rasterizer == Rasterizer::Scanline ? "scanline" : "tiled";
+    RenderOptions options;
+    options.rasterizer = rasterizer;
+    Renderer renderer(scene, options);
+    const Image ours = renderer.render();
+    const conformance::Comparison cmp = conformance::compareImages(ours, mesa, ids, flatParts, background);
+    const std::string label = std::string(oracle::modeName(mode)) + "/" + rname;
+    std::printf("[conformance] %-44s %-24s %s\n", c.name.c_str(), label.c_str(), cmp.summary().c_str());
+    RecordProperty(std::string(rname) + "_max", cmp.maxDiff);
+    RecordProperty(std::string(rname) + "_max_interior", cmp.maxDiffInterior);
+    RecordProperty(std::string(rname) + "_mean", std::to_string(cmp.meanDiff));
+    RecordProperty(std::string(rname) + "_psnr", std::to_string(cmp.psnr));
+    RecordProperty(std::string(rname) + "_over_tolerance", static_cast<int>(cmp.overTolerance));
+    RecordProperty(std::string(rname) + "_over_interior", static_cast<int>(cmp.overInterior));
 
-  // The oracle must really draw something: most scenes cover a large part of the image.
-  long covered = 0;
-  for (std::uint32_t p : ids.part) covered += p != 0;
-  EXPECT_GT(covered, cmp.pixels / 20) << "Mesa drew almost nothing: is the oracle broken?";
-
-  // A documented deviation of Mesa's fixed function (expected-differences.md): it must not grow.
-  const bool knownDeviation = mode == Mode::FixedFunction && !c.knownFixedFunctionDeviation.empty();
-  const bool pass = knownDeviation ? cmp.maxDiff <= c.knownDeviationMaxDiff : cmp.passes();
-  if (knownDeviation)
-    std::printf("[conformance] %-44s %-15s known Mesa deviation (max allowed %d): %s\n", c.name.c_str(),
-                oracle::modeName(mode), c.knownDeviationMaxDiff, c.knownFixedFunctionDeviation.c_str());
-  const char* writeAll = std::getenv("PHONG_CONFORMANCE_WRITE_ALL");
-  std::string where;
-  if (!pass || (writeAll && *writeAll && std::string(writeAll) != "0"))
-    where = conformance::writeFailureImages(
-        std::string(PHONG_CONFORMANCE_OUT) + "/" + c.name + "_" + oracle::modeName(mode), ours, mesa, cmp);
-  EXPECT_TRUE(pass) << c.name << " (" << oracle::modeName(mode) << ", Mesa " << gl->description()
-                    << "): " << cmp.summary() << "\n  images: " << where;
+    // A documented deviation of Mesa's fixed function (expected-differences.md): it must not grow.
+    const bool knownDeviation = mode == Mode::FixedFunction && !c.knownFixedFunctionDeviation.empty();
+    const bool pass = knownDeviation ? cmp.maxDiff <= c.knownDeviationMaxDiff : cmp.passes();
+    if (knownDeviation)
+      std::printf("[conformance] %-44s %-24s known Mesa deviation (max allowed %d): %s\n", c.name.c_str(),
+                  label.c_str(), c.knownDeviationMaxDiff, c.knownFixedFunctionDeviation.c_str());
+    const char* writeAll = std::getenv("PHONG_CONFORMANCE_WRITE_ALL");
+    std::string where;
+    if (!pass || (writeAll && *writeAll && std::string(writeAll) != "0"))
+      where = conformance::writeFailureImages(
+          std::string(PHONG_CONFORMANCE_OUT) + "/" + c.name + "_" + oracle::modeName(mode) + "_" + rname, ours,
+          mesa, cmp);
+    EXPECT_TRUE(pass) << c.name << " (" << label << ", Mesa " << gl->description() << "): " << cmp.summary()
+                      << "\n  images: " << where;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Conformance, testing::ValuesIn(allParams()), paramName);

@@ -2,8 +2,7 @@
 // section 4).
 //
 // Expected answer: byte-identical images from one Renderer rendering twice, from two Renderers of the same
-// scene, and from a scene re-parsed from the same JSON. When the tiled renderer lands, the same must hold for
-// every thread count: add its thread counts to this test.
+// scene, from a scene re-parsed from the same JSON, and from the tiled renderer with 1, 2, 3 and 8 threads.
 #include <gtest/gtest.h>
 
 #include "phong/render.h"
@@ -20,13 +19,23 @@ TEST(Determinism, SameSceneSameBytes) {
   for (const conformance::SceneCase& c : cases) {
     if (c.name.rfind("mesh_", 0) == 0) continue;  // shared data: covered by the conformance matrix
     const Scene scene = c.build();
-    Renderer first(scene);
-    const Image a = first.render();
-    const Image again = first.render();
-    Renderer second(scene);
-    const Image b = second.render();
-    EXPECT_EQ(a.rgb, again.rgb) << c.name << ": a second frame of the same Renderer differs";
-    EXPECT_EQ(a.rgb, b.rgb) << c.name << ": a second Renderer of the same scene differs";
+    for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
+      RenderOptions options;
+      options.rasterizer = rasterizer;
+      options.threads = 2;
+      Renderer first(scene, options);
+      const Image a = first.render();
+      const Image again = first.render();
+      Renderer second(scene, options);
+      const Image b = second.render();
+      EXPECT_EQ(a.rgb, again.rgb) << c.name << ": a second frame of the same Renderer differs";
+      EXPECT_EQ(a.rgb, b.rgb) << c.name << ": a second Renderer of the same scene differs";
+      if (rasterizer == Rasterizer::Tiled)
+        for (int threads : {1, 3, 8}) {
+          options.threads = threads;
+          EXPECT_EQ(Renderer(scene, options).render().rgb, a.rgb) << c.name << ": " << threads << " threads differ";
+        }
+    }
     ++checked;
   }
   EXPECT_GT(checked, 50);
