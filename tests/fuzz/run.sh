@@ -1,0 +1,27 @@
+#!/bin/sh
+# tests/fuzz/run.sh BUILD_DIR MODE N [TARGET...] — runs the libFuzzer targets one after another (never two at
+# once: the machine's cores are shared), each from its committed seeds (tests/fuzz/corpus/<target>) plus
+# the corpus it grew before (BUILD_DIR/corpus/<target>, outside the repository).
+#   MODE seconds: N seconds per target (make fuzz: FUZZ_SECONDS; make test: 20)
+#   MODE runs:    N executions per target (the 10-million-execution runs of tests/fuzz/README.md)
+# A crash, leak, timeout or out-of-memory input is saved as BUILD_DIR/artifacts/<target>-crash-... and makes
+# the script exit 1 after the remaining targets have run.
+set -u
+build=$1; mode=$2; n=$3; shift 3
+targets=${*:-scene obj ply stl render}
+here=$(cd "$(dirname "$0")" && pwd)
+status=0
+mkdir -p "$build/artifacts"
+for t in $targets; do
+  mkdir -p "$build/corpus/$t"
+  if [ "$mode" = runs ]; then limit="-runs=$n"; else limit="-max_total_time=$n"; fi
+  echo "== fuzz_$t ($mode $n)"
+  # -timeout: a single input that takes 10 s is a hang. -rss_limit_mb: a run that needs 2 GB is unbounded
+  # memory. -max_len: the seeds are small; 4 KB inputs reach every branch of these formats.
+  if ! "$build/tests/fuzz/fuzz_$t" "$build/corpus/$t" "$here/corpus/$t" $limit -timeout=10 -rss_limit_mb=2048 \
+       -max_len=4096 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" > "$build/fuzz_$t.log" 2>&1; then
+    echo "fuzz_$t FAILED: see $build/fuzz_$t.log and $build/artifacts/"; status=1
+  fi
+  grep -E "stat::number_of_executed_units|stat::average_exec_per_sec" "$build/fuzz_$t.log" | tr '\n' ' '; echo
+done
+exit $status
