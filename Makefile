@@ -4,11 +4,12 @@
 BUILD    ?= build
 JOBS     ?= $(shell nproc)
 DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev \
-            libgtest-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+            libgtest-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
+            clang-14 libclang-rt-14-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build demo test clean bench
+.PHONY: all deps build demo test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -33,11 +34,55 @@ demo: build
 	@mkdir -p out
 	$(BUILD)/phong demo -o out/demo.png
 
+# The whole suite, then (issue 7) a short fuzz pass, the unit suite again under ASan + UBSan, and the render
+# tests (both rasterizers, the tiled one threaded) under TSan, each in its own build directory.
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	$(MAKE) --no-print-directory test-fuzz test-asan test-tsan
+
+# ---- fuzzing and sanitizers (issue 7; tests/fuzz/README.md) ----------------------------------------------
+FUZZ_BUILD   ?= build-fuzz
+ASAN_BUILD   ?= build-asan
+TSAN_BUILD   ?= build-tsan
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_render
+# The unit suite's render tests: whole frames through both rasterizers, the tiled one on several threads.
+TSAN_TESTS   := Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*
+
+$(FUZZ_BUILD)/CMakeCache.txt: | deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_FUZZ=ON \
+	  -DBUILD_TESTING=OFF
+
+fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
+
+# Each target for FUZZ_SECONDS (one at a time), from the committed seeds plus what earlier runs found.
+fuzz: fuzz-build
+	tests/fuzz/run.sh $(FUZZ_BUILD) seconds $(FUZZ_SECONDS)
+
+test-fuzz: fuzz-build
+	tests/fuzz/run.sh $(FUZZ_BUILD) seconds 20
+
+$(ASAN_BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=address,undefined
+
+# No suppressions. detect_leaks: the library must not leak either.
+test-asan: deps $(ASAN_BUILD)/CMakeCache.txt
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target phong phong_tests
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  $(ASAN_BUILD)/tests/phong_tests --gtest_brief=1
+
+$(TSAN_BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=thread
+
+# No suppressions. halt_on_error: the first data race fails the stage.
+test-tsan: deps $(TSAN_BUILD)/CMakeCache.txt
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target phong phong_tests
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 $(TSAN_BUILD)/tests/phong_tests --gtest_brief=1 \
+	  --gtest_filter='$(TSAN_TESTS)'
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(TSAN_BUILD) out
 
 # phong against Mesa llvmpipe, side by side (bench/); the JSON goes to out/bench.json.
 bench: build
