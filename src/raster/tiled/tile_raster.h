@@ -15,6 +15,10 @@
 #include <cstdint>
 #include <iterator>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include "pipeline/viewport.h"
 
 namespace phong::raster::tiled {
@@ -119,6 +123,56 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   for (int i = 0; i < 3; ++i) eOrigin[i] = t.e[i] + (x0 - t.minX) * stepX[i] + (y0 - t.minY) * stepY[i];
 
   std::uint32_t covered = 0;
+  // One row of up to 8 pixels starting at (rx0, y) of the rectangle [x0, x1] × [y0, y1]: the coverage as a
+  // bit mask (a branch-free loop the compiler vectorizes), then the depth test for the covered pixels only.
+#if defined(__AVX512F__)
+  // Eight 64-bit lanes: the three edges' values along the row and their comparison, as one mask.
+  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+  const __m512i off0 = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[0]));
+  const __m512i off1 = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[1]));
+  const __m512i off2 = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[2]));
+  const __m512i bias0 = _mm512_set1_epi64(bias[0]), bias1 = _mm512_set1_epi64(bias[1]),
+                bias2 = _mm512_set1_epi64(bias[2]);
+#endif
+  auto row = [&](int rx0, int n, int y, const std::int64_t* e) {
+#if defined(__AVX512F__)
+    const __mmask8 m0 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[0]), off0), bias0);
+    const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off1), bias1);
+    const __mmask8 m2 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[2]), off2), bias2);
+    std::uint32_t bits = static_cast<std::uint32_t>(m0 & m1 & m2);
+#else
+    std::uint32_t bits = 0;
+    for (int k = 0; k < kBlockSize; ++k)
+      bits |= static_cast<std::uint32_t>((e[0] + k * stepX[0] > bias[0]) & (e[1] + k * stepX[1] > bias[1]) &
+                                         (e[2] + k * stepX[2] > bias[2]))
+              << k;
+#endif
+    bits &= (1u << n) - 1;
+    covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
+    float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
+    std::uint32_t* idRow = &tile.id[(y - ty) * kTileSize + (rx0 - tx)];
+    const float zRow = t.z + t.dzdy * (static_cast<float>(y) + 0.5f - t.yRef);
+    const float xStart = static_cast<float>(rx0) + 0.5f - t.xRef;
+    for (; bits; bits &= bits - 1) {
+      const int k = __builtin_ctz(bits);
+      const float z = zRow + t.dzdx * (xStart + static_cast<float>(k));
+      if (z < depthRow[k]) {  // GL_LESS
+        depthRow[k] = z;
+        idRow[k] = id;
+      }
+    }
+  };
+
+  // A small triangle (the common case in dense meshes): its rectangle row by row, no block hierarchy.
+  if (x1 - x0 < kBlockSize && y1 - y0 < 2 * kBlockSize) {
+    std::int64_t e[3] = {eOrigin[0], eOrigin[1], eOrigin[2]};
+    for (int y = y0; y <= y1; ++y) {
+      row(x0, x1 - x0 + 1, y, e);
+      for (int i = 0; i < 3; ++i) e[i] += stepY[i];
+    }
+    return covered;
+  }
+
   for (int by = y0 - ((y0 - ty) % kBlockSize); by <= y1; by += kBlockSize) {
     const int ry0 = std::max(by, y0), ry1 = std::min(by + kBlockSize - 1, y1);
     for (int bx = x0 - ((x0 - tx) % kBlockSize); bx <= x1; bx += kBlockSize) {
