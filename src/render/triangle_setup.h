@@ -85,10 +85,8 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     ++stats.degenerate;
     return;
   }
-  ClipVertex a = vertices[i0], b = vertices[i1], c = vertices[i2];
-
   // Facing and culling, decided once for the whole triangle.
-  const int facing = pipeline::clipSpaceFacing(a.pClip, b.pClip, c.pClip);
+  const int facing = pipeline::clipSpaceFacing(vertices[i0].pClip, vertices[i1].pClip, vertices[i2].pClip);
   if (facing == 0) {
     ++stats.degenerate;
     return;
@@ -98,6 +96,8 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     ++stats.culled;
     return;
   }
+
+  ClipVertex a = vertices[i0], b = vertices[i1], c = vertices[i2];
 
   // Two-sided lighting: a back face is lit from its other side, with the back material.
   TriangleConstants k;
