@@ -38,8 +38,15 @@ inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
   ScreenVertex s;
   s.invW = 1.0f / c.pClip.w;
   const float xNdc = c.pClip.x * s.invW, yNdc = c.pClip.y * s.invW, zNdc = c.pClip.z * s.invW;
-  const double xRaster = (static_cast<double>(xNdc) + 1.0) * 0.5 * width;
-  const double yRaster = (1.0 - static_cast<double>(yNdc)) * 0.5 * height;  // flip: row 0 is the top
+  // Clipping keeps |x|, |y| <= g·w (the guard band: |raster| < 2^20 pixels), but a w that rounds to 0 (a
+  // vertex at the eye under a degenerate camera) makes x/w infinite or NaN: clamp to just past the guard
+  // band (NaN to its low end) so the conversion below is defined and edge functions cannot overflow.
+  auto bounded = [](double v) {
+    constexpr double kLimit = double(1 << 21);
+    return v >= -kLimit ? (v <= kLimit ? v : kLimit) : -kLimit;
+  };
+  const double xRaster = bounded((static_cast<double>(xNdc) + 1.0) * 0.5 * width);
+  const double yRaster = bounded((1.0 - static_cast<double>(yNdc)) * 0.5 * height);  // flip: row 0 is the top
   // Round to the nearest 1/256 pixel, ties upward: floor(v + ½) inlines to one instruction where llround is
   // a library call (this runs for every vertex).
   s.X = static_cast<std::int64_t>(std::floor(xRaster * kSubpixelScale + 0.5));

@@ -241,3 +241,17 @@ TEST(PipelineRender, WatertightThroughThePipeline) {
     EXPECT_EQ(stats.pixelsShaded, stats.fragments);
   }
 }
+
+// A vertex whose w is 0 (at the eye, reachable with a degenerate camera) projects to finite, bounded raster
+// coordinates instead of converting NaN to an integer (undefined behaviour; found by fuzz_render).
+TEST(Viewport, VertexAtTheEyeProjectsToBoundedCoordinates) {
+  ClipVertex v{};
+  v.pClip = {0.0f, 0.0f, 0.0f, 0.0f};
+  const ScreenVertex s = toScreen(v, 640, 480);
+  EXPECT_LE(std::abs(s.X), std::int64_t{1} << 30);
+  EXPECT_LE(std::abs(s.Y), std::int64_t{1} << 30);
+  v.pClip = {1.0f, -1.0f, 0.0f, 1e-40f};  // x/w = +inf, y/w = −inf
+  const ScreenVertex t = toScreen(v, 640, 480);
+  EXPECT_EQ(t.X, (std::int64_t{1} << 21) * 256);
+  EXPECT_EQ(t.Y, (std::int64_t{1} << 21) * 256);
+}
