@@ -134,7 +134,8 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   const __m512i bias0 = _mm512_set1_epi64(bias[0]), bias1 = _mm512_set1_epi64(bias[1]),
                 bias2 = _mm512_set1_epi64(bias[2]);
 #endif
-  auto row = [&](int rx0, int n, int y, const std::int64_t* e) {
+  // `all`: the block test found every centre inside, only the depth test remains.
+  auto row = [&](int rx0, int n, int y, const std::int64_t* e, bool all) {
 #if defined(__AVX512F__)
     const __mmask8 m0 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[0]), off0), bias0);
     const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off1), bias1);
@@ -147,12 +148,27 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
                                          (e[2] + k * stepX[2] > bias[2]))
               << k;
 #endif
+    if (all) bits = ~0u;
     bits &= (1u << n) - 1;
     covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
     float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
     std::uint32_t* idRow = &tile.id[(y - ty) * kTileSize + (rx0 - tx)];
     const float zRow = t.z + t.dzdy * (static_cast<float>(y) + 0.5f - t.yRef);
     const float xStart = static_cast<float>(rx0) + 0.5f - t.xRef;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    // The depth test of the row's covered pixels at once: masked loads, compares and stores.
+    // z = zRow + dzdx·(xStart + k), rounded exactly as the scalar loop below (no fused multiply-add).
+    const __m256 z = _mm256_add_ps(
+        _mm256_set1_ps(zRow),
+        _mm256_mul_ps(_mm256_set1_ps(t.dzdx),
+                      _mm256_add_ps(_mm256_set1_ps(xStart), _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7))));
+    const __mmask8 m = static_cast<__mmask8>(bits);
+    const __m256 old = _mm256_mask_loadu_ps(_mm256_set1_ps(0.0f), m, depthRow);
+    const __mmask8 pass = _mm256_mask_cmp_ps_mask(m, z, old, _CMP_LT_OQ);  // GL_LESS
+    _mm256_mask_storeu_ps(depthRow, pass, z);
+    _mm256_mask_storeu_epi32(idRow, pass, _mm256_set1_epi32(static_cast<int>(id)));
+    bits = 0;
+#endif
     for (; bits; bits &= bits - 1) {
       const int k = __builtin_ctz(bits);
       const float z = zRow + t.dzdx * (xStart + static_cast<float>(k));
@@ -167,7 +183,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   if (x1 - x0 < kBlockSize && y1 - y0 < 2 * kBlockSize) {
     std::int64_t e[3] = {eOrigin[0], eOrigin[1], eOrigin[2]};
     for (int y = y0; y <= y1; ++y) {
-      row(x0, x1 - x0 + 1, y, e);
+      row(x0, x1 - x0 + 1, y, e, false);
       for (int i = 0; i < 3; ++i) e[i] += stepY[i];
     }
     return covered;
@@ -190,36 +206,11 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
       }
       if (reject) continue;
 
-      const int n = rx1 - rx0 + 1;
+      // Each row of the block (blocks never cross the tile: rows of at most 8 pixels).
+      std::int64_t e[3] = {eCorner[0], eCorner[1], eCorner[2]};
       for (int y = ry0; y <= ry1; ++y) {
-        // The row's coverage as a bit mask first (a branch-free loop the compiler vectorizes), then the
-        // depth test for the covered pixels only.
-        std::uint32_t bits = (1u << n) - 1;
-        if (!accept) {
-          const std::int64_t rowE0 = eCorner[0] + (y - ry0) * stepY[0];
-          const std::int64_t rowE1 = eCorner[1] + (y - ry0) * stepY[1];
-          const std::int64_t rowE2 = eCorner[2] + (y - ry0) * stepY[2];
-          bits = 0;
-          for (int k = 0; k < kBlockSize; ++k)
-            bits |= static_cast<std::uint32_t>((rowE0 + k * stepX[0] > bias[0]) & (rowE1 + k * stepX[1] > bias[1]) &
-                                               (rowE2 + k * stepX[2] > bias[2]))
-                    << k;
-          bits &= (1u << n) - 1;
-          if (!bits) continue;
-        }
-        covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
-        float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
-        std::uint32_t* idRow = &tile.id[(y - ty) * kTileSize + (rx0 - tx)];
-        const float zRow = t.z + t.dzdy * (static_cast<float>(y) + 0.5f - t.yRef);
-        const float xStart = static_cast<float>(rx0) + 0.5f - t.xRef;
-        for (; bits; bits &= bits - 1) {
-          const int k = __builtin_ctz(bits);
-          const float z = zRow + t.dzdx * (xStart + static_cast<float>(k));
-          if (z < depthRow[k]) {  // GL_LESS
-            depthRow[k] = z;
-            idRow[k] = id;
-          }
-        }
+        row(rx0, rx1 - rx0 + 1, y, e, accept);
+        for (int i = 0; i < 3; ++i) e[i] += stepY[i];
       }
     }
   }
