@@ -3,10 +3,11 @@
 //
 // Built on std::experimental::simd (the Parallelism TS 2, shipped with GCC): native_simd<float> is 16 lanes
 // when compiled for AVX-512, 8 for AVX2, 4 for SSE2 — the portable fallback is the same source compiled for
-// another target. A batch is kRegisters native registers side by side: the model is one long dependency
-// chain per light (dot, sqrt, divide, dot, pow), and independent registers in flight hide its latency
-// (measured on this machine's AVX-512: 2 registers ~1.8× faster than 1; fixed_size_simd<float, 32>, which
-// should do the same, compiled to scalar code for the bit casts and was 4× slower).
+// another target. A batch is kRegisters native registers side by side, to give the out-of-order core
+// independent work when the model's dependency chain (dot, rsqrt, dot, the power) is the limit. Measured on
+// this machine (AVX-512, 1920×1080 plane, 8 lights, one thread): 1 register 37 ms, 2 registers 58 ms, so 1
+// it is; std::experimental::fixed_size_simd<float, 32> compiled its bit casts to scalar code and was slower
+// still.
 //
 // The wrapper lives in phong::simd so that the unqualified calls in lighting.h (sqrt, pow, max, min,
 // select) find these overloads by argument-dependent lookup.

@@ -17,6 +17,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <immintrin.h>
+
 #include "core/thread_pool.h"
 #include "raster/tiled/tile_raster.h"
 #include "render/frame.h"
@@ -430,6 +432,28 @@ class TiledFrame final : public FrameRenderer {
   // clamp to [0,1] (NaN to 0), then round(255·c), as lighting::quantize; lanes in the mask only.
   static void writePixels(const V3& color, std::uint32_t lanes, std::uint8_t* out) {
     using simd::NativeFloat;
+#if defined(__AVX512F__) && defined(__AVX512VBMI__) && defined(__BMI2__)
+    if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
+      // Pack r, g, b of 16 lanes into 48 interleaved bytes with one byte permutation, and store the lanes
+      // in the mask (3 bytes each) with one masked store.
+      auto quantized = [](const Float& c) {
+        NativeFloat v = c.v[0];
+        simd::stdx::where(!(v >= 0.0f), v) = 0.0f;
+        v = simd::stdx::min(v, NativeFloat(1.0f));
+        return static_cast<__m512i>(simd::stdx::static_simd_cast<simd::NativeInt>(simd::stdx::floor(v * 255.0f + 0.5f)));
+      };
+      const __m512i packed = _mm512_or_si512(
+          quantized(color.x),
+          _mm512_or_si512(_mm512_slli_epi32(quantized(color.y), 8), _mm512_slli_epi32(quantized(color.z), 16)));
+      alignas(64) static constexpr std::uint8_t kInterleave[64] = {
+          0,  1,  2,  4,  5,  6,  8,  9,  10, 12, 13, 14, 16, 17, 18, 20, 21, 22, 24, 25, 26, 28, 29, 30,
+          32, 33, 34, 36, 37, 38, 40, 41, 42, 44, 45, 46, 48, 49, 50, 52, 53, 54, 56, 57, 58, 60, 61, 62};
+      const __m512i bytes = _mm512_permutexvar_epi8(_mm512_load_si512(kInterleave), packed);
+      const __mmask64 byteMask = _pdep_u64(lanes, 0x249249249249ULL) * 7;  // lane l → bytes 3l..3l+2
+      _mm512_mask_storeu_epi8(out, byteMask, bytes);
+      return;
+    }
+#endif
     auto toBytes = [](const Float& c, std::int32_t* bytes) {
       for (int r = 0; r < simd::kRegisters; ++r) {
         NativeFloat v = c.v[r];
