@@ -413,7 +413,7 @@ class Wire {
   template <class T>
   void vec(const std::vector<T>& v) {
     u64(v.size());
-    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void f3(const glm::vec3& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); }
 };
@@ -440,7 +440,7 @@ class Unwire {
     const std::uint64_t n = u64();
     if (n > (b_.size() - at_) / sizeof(T)) throw std::runtime_error("truncated");
     std::vector<T> v(n);
-    std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));  // an empty vector's data() may be null
     at_ += n * sizeof(T);
     return v;
   }
