@@ -118,6 +118,18 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     k.flatColor = shadePoint(k.back ? back : front, centroid, k.normalSign * k.nGeometric);
   }
 
+  // Front faces have negative area in raster space (y down). A piece whose snapped area is zero or has the
+  // other sign is a sliver that snapping collapsed: it covers no pixel centre consistently, drop it.
+  auto emitPiece = [&](const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2) {
+    const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
+    if (area2 != 0 && (area2 < 0) == (facing > 0)) {
+      ++stats.rasterized;
+      emit(s0, s1, s2, k);
+    } else {
+      ++stats.degenerate;
+    }
+  };
+
   // A triangle inside the view volume, projected in advance: what the path below would compute for it.
   if (!screen.empty() && inside[i0] && inside[i1] && inside[i2]) {
     ScreenVertex s0 = screen[i0], s1 = screen[i1], s2 = screen[i2];
@@ -126,13 +138,7 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
       s1.v.color = b.v.color;
       s2.v.color = c.v.color;
     }
-    const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
-    if (area2 != 0 && (area2 < 0) == (facing > 0)) {
-      ++stats.rasterized;
-      emit(s0, s1, s2, k);
-    } else {
-      ++stats.degenerate;
-    }
+    emitPiece(s0, s1, s2);
     return;
   }
 
@@ -151,15 +157,7 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   ScreenVertex s1 = pipeline::toScreen(polygon.v[1], w, h);
   for (int i = 2; i < polygon.count; ++i) {
     const ScreenVertex s2 = pipeline::toScreen(polygon.v[i], w, h);
-    // Front faces have negative area in raster space (y down). A piece whose snapped area is zero or has
-    // the other sign is a sliver that snapping collapsed: it covers no pixel centre consistently, drop it.
-    const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
-    if (area2 != 0 && (area2 < 0) == (facing > 0)) {
-      ++stats.rasterized;
-      emit(s0, s1, s2, k);
-    } else {
-      ++stats.degenerate;
-    }
+    emitPiece(s0, s1, s2);
     s1 = s2;
   }
 }
