@@ -121,7 +121,16 @@ PHONG_SIMD_INLINE NativeFloat log2(const NativeFloat& x) {
 // exp2 for any x: 2^n · 2^f with n = floor(x), f in [0,1), 2^f by its degree-7 Taylor polynomial in f·ln 2
 // (error below 3e-6); x is clamped to [−126, 127] so the result stays a normal float (or 0 after 2^−126).
 PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
-  const NativeFloat x = stdx::min(stdx::max(xIn, NativeFloat(-126.0f)), NativeFloat(127.0f));
+#if defined(__AVX512F__)
+  // vminps/vmaxps return their second operand for a NaN first one: NaN becomes 127 and the conversion
+  // below never sees NaN (a C++ float-to-int cast of NaN is undefined).
+  const NativeFloat x(_mm512_max_ps(_mm512_min_ps(static_cast<__m512>(xIn), _mm512_set1_ps(127.0f)),
+                                    _mm512_set1_ps(-126.0f)));
+#else
+  NativeFloat x = xIn;
+  stdx::where(!(x == x), x) = NativeFloat(0.0f);  // NaN
+  x = stdx::min(stdx::max(x, NativeFloat(-126.0f)), NativeFloat(127.0f));
+#endif
   const NativeFloat n = stdx::floor(x);
   const NativeFloat f = (x - n) * 0.693147181f;  // ln 2
   const NativeFloat p =

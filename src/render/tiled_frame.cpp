@@ -436,11 +436,12 @@ class TiledFrame final : public FrameRenderer {
     if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
       // Pack r, g, b of 16 lanes into 48 interleaved bytes with one byte permutation, and store the lanes
       // in the mask (3 bytes each) with one masked store.
+      // vmaxps returns its second operand when the first is NaN, so NaN becomes 0, and the conversion is
+      // the instruction's, defined for every input (a C++ float-to-int cast of NaN or ±inf is not).
       auto quantized = [](const Float& c) {
-        NativeFloat v = c.v[0];
-        simd::stdx::where(!(v >= 0.0f), v) = 0.0f;
-        v = simd::stdx::min(v, NativeFloat(1.0f));
-        return static_cast<__m512i>(simd::stdx::static_simd_cast<simd::NativeInt>(simd::stdx::floor(v * 255.0f + 0.5f)));
+        __m512 v = _mm512_max_ps(static_cast<__m512>(c.v[0]), _mm512_setzero_ps());
+        v = _mm512_min_ps(v, _mm512_set1_ps(1.0f));
+        return _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
       };
       const __m512i packed = _mm512_or_si512(
           quantized(color.x),
@@ -454,14 +455,9 @@ class TiledFrame final : public FrameRenderer {
       return;
     }
 #endif
+    // Lane by lane with lighting::quantize, which is defined for NaN and ±inf.
     auto toBytes = [](const Float& c, std::int32_t* bytes) {
-      for (int r = 0; r < simd::kRegisters; ++r) {
-        NativeFloat v = c.v[r];
-        simd::stdx::where(!(v >= 0.0f), v) = 0.0f;
-        v = simd::stdx::min(v, NativeFloat(1.0f));
-        simd::stdx::static_simd_cast<simd::NativeInt>(simd::stdx::floor(v * 255.0f + 0.5f))
-            .copy_to(bytes + r * simd::kNativeLanes, simd::stdx::element_aligned);
-      }
+      for (int l = 0; l < Float::kLanes; ++l) bytes[l] = lighting::quantize(c[l]);
     };
     std::int32_t r[Float::kLanes], g[Float::kLanes], b[Float::kLanes];
     toBytes(color.x, r);
