@@ -61,7 +61,7 @@ fuzz: fuzz-build
 	tests/fuzz/run.sh $(FUZZ_BUILD) seconds $(FUZZ_SECONDS)
 
 test-fuzz: fuzz-build
-	tests/fuzz/run.sh $(FUZZ_BUILD) seconds 20
+	tests/fuzz/run.sh $(FUZZ_BUILD) ci 50000
 
 $(ASAN_BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=address,undefined
