@@ -175,16 +175,4 @@ PHONG_SIMD_INLINE Float pow(const Float& x, float y) {
   return r;
 }
 
-// x^y for x >= 0, y >= 0, with 0^0 = 1 (OpenGL's shininess 0) and 0^y = 0 for y > 0.
-PHONG_SIMD_INLINE Float pow(const Float& x, const Float& y) {
-  Float r;
-  for (int i = 0; i < kRegisters; ++i) {
-    NativeFloat v = exp2(y.v[i] * log2(stdx::max(x.v[i], NativeFloat(1.17549435e-38f))));
-    stdx::where(!(x.v[i] > 0.0f), v) = NativeFloat(0.0f);
-    stdx::where(!(x.v[i] > 0.0f) && y.v[i] == 0.0f, v) = NativeFloat(1.0f);
-    r.v[i] = v;
-  }
-  return r;
-}
-
 }  // namespace phong::simd
