@@ -61,7 +61,9 @@ target_link_libraries(phong_lib PUBLIC glm::glm Threads::Threads PRIVATE nlohman
 target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
                                             GLM_ENABLE_EXPERIMENTAL)
 
-add_executable(phong apps/phong/main.cpp)
+file(GLOB PHONG_CLI_SOURCES CONFIGURE_DEPENDS apps/phong/*.cpp)
+add_executable(phong ${PHONG_CLI_SOURCES})
+target_include_directories(phong PRIVATE apps/phong)
 target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)
 
 if(PHONG_FUZZ)

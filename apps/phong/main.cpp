@@ -5,11 +5,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "cli.h"
 
 #include "phong/error.h"
 #include "phong/image.h"
@@ -18,78 +21,9 @@
 
 namespace {
 
-template <class E>
-std::map<std::string, E> names(std::initializer_list<std::pair<const std::string, E>> list) {
-  return std::map<std::string, E>(list);
-}
-
-const auto kShading = names<phong::Shading>(
-    {{"flat", phong::Shading::Flat}, {"gouraud", phong::Shading::Gouraud}, {"phong", phong::Shading::Phong}});
-const auto kLighting = names<phong::LightingModel>({{"phong", phong::LightingModel::Phong},
-                                                    {"blinn-phong", phong::LightingModel::BlinnPhong},
-                                                    {"lambert", phong::LightingModel::Lambert}});
-const auto kInterpolation = names<phong::Interpolation>(
-    {{"perspective", phong::Interpolation::Perspective}, {"screen", phong::Interpolation::Screen}});
-const auto kViewer = names<phong::Viewer>({{"local", phong::Viewer::Local}, {"infinite", phong::Viewer::Infinite}});
-const auto kCull = names<phong::CullMode>(
-    {{"back", phong::CullMode::Back}, {"front", phong::CullMode::Front}, {"none", phong::CullMode::None}});
-const auto kNormals = names<phong::NormalMode>({{"auto", phong::NormalMode::Auto},
-                                                {"file", phong::NormalMode::File},
-                                                {"average", phong::NormalMode::Average},
-                                                {"area", phong::NormalMode::Area},
-                                                {"angle", phong::NormalMode::Angle}});
-
-// Command-line values that override the scene's `image` and `render` keys.
-struct Overrides {
-  std::optional<int> width, height;
-  std::optional<phong::Shading> shading;
-  std::optional<phong::LightingModel> lighting;
-  std::optional<phong::Interpolation> interpolation;
-  std::optional<phong::Viewer> viewer;
-  std::optional<phong::CullMode> cull;
-  std::optional<phong::NormalMode> normals;
-  phong::RenderOptions options;
-};
-
-void addOverrideOptions(CLI::App& cmd, Overrides& o) {
-  cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")->check(CLI::Range(1, 16384));
-  cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")->check(CLI::Range(1, 16384));
-  cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
-      ->transform(CLI::CheckedTransformer(kShading));
-  cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
-      ->transform(CLI::CheckedTransformer(kLighting));
-  cmd.add_option("--interpolation", o.interpolation, "perspective | screen: how attributes are interpolated")
-      ->transform(CLI::CheckedTransformer(kInterpolation));
-  cmd.add_option("--viewer", o.viewer, "local | infinite: E toward the eye or along the view axis")
-      ->transform(CLI::CheckedTransformer(kViewer));
-  cmd.add_option("--cull", o.cull, "back | front | none: which faces are culled")
-      ->transform(CLI::CheckedTransformer(kCull));
-  cmd.add_option("--normals", o.normals, "auto | file | average | area | angle: vertex normals")
-      ->transform(CLI::CheckedTransformer(kNormals));
-  cmd.add_option("--rasterizer", o.options.rasterizer,
-                 "tiled (default: binned, SIMD, all cores) | scanline (the single-threaded reference)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, phong::Rasterizer>{
-          {"tiled", phong::Rasterizer::Tiled}, {"scanline", phong::Rasterizer::Scanline}}));
-  cmd.add_option("--threads", o.options.threads, "Threads for the tiled rasterizer (default: one per core)")
-      ->check(CLI::Range(1, 256));
-}
-
-// A command-line value wins over the scene's render key and over the objects' own overrides of it.
-void applyOverrides(const Overrides& o, phong::Scene& scene) {
-  if (o.width) scene.image.width = *o.width;
-  if (o.height) scene.image.height = *o.height;
-  if (o.interpolation) scene.render.interpolation = *o.interpolation;
-  if (o.viewer) scene.render.viewer = *o.viewer;
-  if (o.cull) scene.render.cull = *o.cull;
-  if (o.shading) scene.render.shading = *o.shading;
-  if (o.lighting) scene.render.lighting = *o.lighting;
-  if (o.normals) scene.render.normals = *o.normals;
-  for (phong::Object& object : scene.objects) {
-    if (o.shading) object.shading.reset();
-    if (o.lighting) object.lighting.reset();
-    if (o.normals) object.normals.reset();
-  }
-}
+using phong::cli::Overrides;
+using phong::cli::addOverrideOptions;
+using phong::cli::applyOverrides;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -174,6 +108,12 @@ int main(int argc, char** argv) {
   addOverrideOptions(*demo, demoOverrides);
   demo->footer("Example:\n  phong demo -o out/demo.png --shading gouraud");
 
+  // The other subcommands, one file each (cli.h).
+  std::vector<std::unique_ptr<phong::cli::Command>> commands;
+  // EXPLAIN_PENDING
+  std::vector<CLI::App*> commandApps;
+  for (auto& command : commands) commandApps.push_back(command->add(app));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -196,6 +136,8 @@ int main(int argc, char** argv) {
       applyOverrides(demoOverrides, scene);
       return renderAndWrite(scene, demoOverrides.options, demoOutput, 0);
     }
+    for (std::size_t i = 0; i < commands.size(); ++i)
+      if (*commandApps[i]) return commands[i]->run();
   } catch (const phong::Error& e) {
     std::fprintf(stderr, "phong: error: %s\n", e.what());
     return e.code() == phong::ErrorCode::Usage ? 2 : 1;

@@ -85,6 +85,11 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Prepares another scene (or the same one edited) for the next frames, keeping the worker threads and
+  // the buffers: what an interactive client calls after each edit. Throws as the constructor does; the
+  // Renderer then keeps its previous scene.
+  void setScene(const Scene& scene);
+
   // Renders one frame. The returned image stays valid until the next call or the Renderer's end.
   const Image& render();
 

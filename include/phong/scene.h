@@ -54,6 +54,9 @@ struct RenderSettings {
   // OpenGL's GL_LIGHT_MODEL_TWO_SIDE: back faces are lit with the negated normal and the object's back
   // material. Off: every face is lit with its normal as it is (one-sided, OpenGL's default).
   bool twoSided = false;
+  // Phong shading renormalises the interpolated normal N_X before lighting (the text's step). false skips
+  // it, to show the classic artefact: between differing vertex normals |N_X| < 1 and the highlight dims.
+  bool normalize = true;
 };
 
 // OpenGL's glLight parameters (OpenGL 2.1 section 2.14.1), with its defaults except that diffuse and

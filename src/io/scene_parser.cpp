@@ -550,7 +550,7 @@ class SceneParser : public Reader {
 
   void readRender(const Json& j, RenderSettings& r) const {
     Fields f(*this, j, "render",
-             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided"});
+             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided", "normalize"});
     f.read("shading", r.shading);
     f.read("lighting", r.lighting);
     f.read("interpolation", r.interpolation);
@@ -558,6 +558,7 @@ class SceneParser : public Reader {
     f.read("cull", r.cull);
     f.read("normals", r.normals);
     f.read("twoSided", r.twoSided);
+    f.read("normalize", r.normalize);
   }
 
   void readLights(const Json& j, std::vector<Light>& lights) const {

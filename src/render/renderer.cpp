@@ -30,6 +30,8 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : impl_(std
 
 Renderer::~Renderer() = default;
 
+void Renderer::setScene(const Scene& scene) { impl_->scene = render::prepareScene(scene); }
+
 const RenderStats& Renderer::stats() const { return impl_->stats; }
 const CameraMatrices& Renderer::camera() const { return impl_->scene.camera; }
 std::size_t Renderer::triangleCount() const { return impl_->scene.triangles; }

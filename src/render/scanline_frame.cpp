@@ -22,6 +22,7 @@ struct PixelSink {
   std::vector<float>& depth;
   RenderStats& stats;
   Shading shading = Shading::Phong;
+  bool normalize = true;
   const ShadeContext* shade = nullptr;  // the front or, for two-sided back faces, the back material
   TriangleConstants tri;
 
@@ -38,9 +39,12 @@ struct PixelSink {
       case Shading::Flat: color = tri.flatColor; break;
       case Shading::Gouraud: color = v.color; break;
       case Shading::Phong: {
-        // N_X renormalised: the interpolated normal is shorter than unit between differing vertex normals.
+        // N_X renormalised: the interpolated normal is shorter than unit between differing vertex normals
+        // (render.normalize off keeps it as it is, to show the artefact).
         const float len = glm::length(v.nWorld);
-        const glm::vec3 nWorld = len > 0.0f && std::isfinite(len) ? v.nWorld / len : tri.nGeometric;
+        const glm::vec3 nWorld = !(len > 0.0f && std::isfinite(len)) ? tri.nGeometric
+                                 : normalize                         ? v.nWorld / len
+                                                                     : v.nWorld;
         color = shadePoint(*shade, v.pWorld, tri.normalSign * nWorld);
         break;
       }
@@ -69,7 +73,7 @@ class ScanlineFrame final : public FrameRenderer {
       backColors_.resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? n : 0);
       processVertices(scene, part, 0, n, vertices_, backColors_);
       const ShadeContext front = scene.shadeContext(part, false), back = scene.shadeContext(part, true);
-      PixelSink sink{image, depth_, stats, part.shading, &front, {}};
+      PixelSink sink{image, depth_, stats, part.shading, scene.settings.normalize, &front, {}};
       const std::size_t triangles = part.mesh->triangleCount();
       for (std::size_t t = 0; t < triangles; ++t)
         setupTriangle(scene, part, front, back, vertices_, backColors_, t, guardBand, setup,

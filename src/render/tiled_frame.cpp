@@ -413,10 +413,11 @@ class TiledFrame final : public FrameRenderer {
     if (part.shading == Shading::Phong) {
       const V3 P(attribute(0), attribute(1), attribute(2));
       const V3 n(attribute(3), attribute(4), attribute(5));
-      // N_X renormalised; where the interpolated normals cancel, the geometric normal.
+      // N_X renormalised (unless render.normalize is off); where the interpolated normals cancel, the
+      // geometric normal.
       const Float len2 = lighting::dot(n, n);
       const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
-      const Float inv = rsqrt(len2), sign = field(kNormalSign);
+      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = field(kNormalSign);
       const V3 N(simd::select(usable, n.x * inv, field(kNGeometric)) * sign,
                  simd::select(usable, n.y * inv, field(kNGeometric + 1)) * sign,
                  simd::select(usable, n.z * inv, field(kNGeometric + 2)) * sign);

@@ -1,0 +1,64 @@
+// The CLI's shared pieces (cli.h).
+#include "cli.h"
+
+namespace phong::cli {
+
+const std::map<std::string, Shading> kShading = names<Shading>(
+    {{"flat", Shading::Flat}, {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}});
+const std::map<std::string, LightingModel> kLighting = names<LightingModel>({{"phong", LightingModel::Phong},
+                                                    {"blinn-phong", LightingModel::BlinnPhong},
+                                                    {"lambert", LightingModel::Lambert}});
+const std::map<std::string, Interpolation> kInterpolation = names<Interpolation>(
+    {{"perspective", Interpolation::Perspective}, {"screen", Interpolation::Screen}});
+const std::map<std::string, Viewer> kViewer = names<Viewer>({{"local", Viewer::Local}, {"infinite", Viewer::Infinite}});
+const std::map<std::string, CullMode> kCull = names<CullMode>(
+    {{"back", CullMode::Back}, {"front", CullMode::Front}, {"none", CullMode::None}});
+const std::map<std::string, NormalMode> kNormals = names<NormalMode>({{"auto", NormalMode::Auto},
+                                                {"file", NormalMode::File},
+                                                {"average", NormalMode::Average},
+                                                {"area", NormalMode::Area},
+                                                {"angle", NormalMode::Angle}});
+
+void addOverrideOptions(CLI::App& cmd, Overrides& o) {
+  cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")->check(CLI::Range(1, 16384));
+  cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")->check(CLI::Range(1, 16384));
+  cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
+      ->transform(CLI::CheckedTransformer(kShading));
+  cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
+      ->transform(CLI::CheckedTransformer(kLighting));
+  cmd.add_option("--interpolation", o.interpolation, "perspective | screen: how attributes are interpolated")
+      ->transform(CLI::CheckedTransformer(kInterpolation));
+  cmd.add_option("--viewer", o.viewer, "local | infinite: E toward the eye or along the view axis")
+      ->transform(CLI::CheckedTransformer(kViewer));
+  cmd.add_option("--cull", o.cull, "back | front | none: which faces are culled")
+      ->transform(CLI::CheckedTransformer(kCull));
+  cmd.add_option("--normals", o.normals, "auto | file | average | area | angle: vertex normals")
+      ->transform(CLI::CheckedTransformer(kNormals));
+  cmd.add_flag("--no-normalize", o.noNormalize,
+               "Phong shading: light with N_X as interpolated, not renormalised (shows the artefact)");
+  cmd.add_option("--rasterizer", o.options.rasterizer,
+                 "tiled (default: binned, SIMD, all cores) | scanline (the single-threaded reference)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Rasterizer>{
+          {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline}}));
+  cmd.add_option("--threads", o.options.threads, "Threads for the tiled rasterizer (default: one per core)")
+      ->check(CLI::Range(1, 256));
+}
+
+void applyOverrides(const Overrides& o, Scene& scene) {
+  if (o.width) scene.image.width = *o.width;
+  if (o.height) scene.image.height = *o.height;
+  if (o.interpolation) scene.render.interpolation = *o.interpolation;
+  if (o.viewer) scene.render.viewer = *o.viewer;
+  if (o.cull) scene.render.cull = *o.cull;
+  if (o.shading) scene.render.shading = *o.shading;
+  if (o.lighting) scene.render.lighting = *o.lighting;
+  if (o.normals) scene.render.normals = *o.normals;
+  if (o.noNormalize) scene.render.normalize = false;
+  for (Object& object : scene.objects) {
+    if (o.shading) object.shading.reset();
+    if (o.lighting) object.lighting.reset();
+    if (o.normals) object.normals.reset();
+  }
+}
+
+}  // namespace phong::cli

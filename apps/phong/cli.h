@@ -1,0 +1,59 @@
+// The CLI's shared pieces: the names of the render settings on the command line, the options that
+// override a scene's image and render keys, and the subcommand interface (one file per subcommand).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "phong/render.h"
+#include "phong/scene.h"
+
+namespace phong::cli {
+
+template <class E>
+std::map<std::string, E> names(std::initializer_list<std::pair<const std::string, E>> list) {
+  return std::map<std::string, E>(list);
+}
+
+extern const std::map<std::string, Shading> kShading;
+extern const std::map<std::string, LightingModel> kLighting;
+extern const std::map<std::string, Interpolation> kInterpolation;
+extern const std::map<std::string, Viewer> kViewer;
+extern const std::map<std::string, CullMode> kCull;
+extern const std::map<std::string, NormalMode> kNormals;
+
+// Command-line values that override the scene's `image` and `render` keys.
+struct Overrides {
+  std::optional<int> width, height;
+  std::optional<Shading> shading;
+  std::optional<LightingModel> lighting;
+  std::optional<Interpolation> interpolation;
+  std::optional<Viewer> viewer;
+  std::optional<CullMode> cull;
+  std::optional<NormalMode> normals;
+  bool noNormalize = false;
+  RenderOptions options;
+};
+
+void addOverrideOptions(CLI::App& cmd, Overrides& o);
+
+// A command-line value wins over the scene's render key and over the objects' own overrides of it.
+void applyOverrides(const Overrides& o, Scene& scene);
+
+// A subcommand: add() registers it and its options on the app; run() is called when it was chosen and
+// returns the exit code (0 success, 1 bad input, 2 usage). phong::Error thrown by run() is printed by main.
+class Command {
+ public:
+  virtual ~Command() = default;
+  virtual CLI::App* add(CLI::App& app) = 0;
+  virtual int run() = 0;
+};
+
+std::unique_ptr<Command> makeExplainCommand();
+std::unique_ptr<Command> makeCompareCommand();
+
+}  // namespace phong::cli
