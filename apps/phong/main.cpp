@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
   // The other subcommands, one file each (cli.h).
   std::vector<std::unique_ptr<phong::cli::Command>> commands;
   // EXPLAIN_PENDING
+  commands.push_back(phong::cli::makeCompareCommand());
   std::vector<CLI::App*> commandApps;
   for (auto& command : commands) commandApps.push_back(command->add(app));
 
