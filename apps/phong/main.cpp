@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -14,6 +15,7 @@
 
 #include "cli.h"
 
+#include "phong/aov.h"
 #include "phong/error.h"
 #include "phong/image.h"
 #include "phong/render.h"
@@ -31,9 +33,38 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Renders `scene` to `output` (when not empty), or times `frames` frames and prints one JSON line.
+// One --aov NAME=FILE, checked before anything is rendered.
+struct AovRequest {
+  phong::Aov aov;
+  std::string path;
+};
+
+std::vector<AovRequest> parseAovRequests(const std::vector<std::string>& specs) {
+  std::vector<AovRequest> out;
+  for (const std::string& spec : specs) {
+    const std::size_t eq = spec.find('=');
+    const std::string name = spec.substr(0, eq), path = eq == std::string::npos ? "" : spec.substr(eq + 1);
+    const std::optional<phong::Aov> aov = phong::aovFromName(name);
+    if (eq == std::string::npos || path.empty())
+      throw phong::Error(phong::ErrorCode::Usage, "", "--aov", "'" + spec + "' is not NAME=FILE");
+    if (!aov)
+      throw phong::Error(phong::ErrorCode::Usage, "", "--aov",
+                         "unknown AOV '" + name +
+                             "' (ambient, diffuse, specular, emission, normal, depth, object-id, triangle-id, coverage)");
+    const std::string ext = std::filesystem::path(path).extension().string();
+    const bool ids = *aov == phong::Aov::ObjectId || *aov == phong::Aov::TriangleId || *aov == phong::Aov::Coverage;
+    if (!(ext == ".png" || ext == ".pfm" || (ext == ".u32" && ids)))
+      throw phong::Error(phong::ErrorCode::Usage, "", "--aov",
+                         "'" + path + "': an AOV is written as .png or .pfm" + (ids ? " or .u32" : ""));
+    out.push_back({*aov, path});
+  }
+  return out;
+}
+
+// Renders `scene` to `output` (when not empty), or times `frames` frames and prints one JSON line; then
+// the AOVs asked for.
 int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& options, const std::string& output,
-                   int frames) {
+                   int frames, const std::vector<AovRequest>& aovs = {}) {
   for (const std::string& warning : scene.warnings) std::fprintf(stderr, "phong: warning: %s\n", warning.c_str());
   phong::Renderer renderer(scene, options);
   const phong::Image* image = nullptr;
@@ -54,9 +85,15 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
   } else {
     image = &renderer.render();
   }
+  // Everything is computed before the first file is written.
+  const phong::AovBuffers buffers = aovs.empty() ? phong::AovBuffers{} : phong::renderAovs(scene);
   if (!output.empty()) {
     phong::writePng(output, *image);
     if (frames == 0) std::printf("%s\n", output.c_str());
+  }
+  for (const AovRequest& r : aovs) {
+    phong::writeAov(r.path, buffers, r.aov);
+    std::printf("%s\n", r.path.c_str());
   }
   return 0;
 }
@@ -90,6 +127,12 @@ int main(int argc, char** argv) {
   render->add_option("-o,--output", output, "The PNG to write (written atomically; required unless --benchmark)");
   render->add_option("--benchmark", frames, "Render N frames after loading and print timings as one JSON line")
       ->check(CLI::Range(1, 1000000));
+  std::vector<std::string> aovSpecs;
+  render->add_option("--aov", aovSpecs,
+                     "NAME=FILE: also write one term or buffer (repeatable): ambient, diffuse, specular, emission,\n"
+                     "normal, depth, object-id, triangle-id, coverage; FILE .png (8-bit), .pfm (floats),\n"
+                     ".u32 (raw ids/counts); docs/aov.md")
+      ->take_all();
   addOverrideOptions(*render, overrides);
   render->footer(
       "A mesh file gets a camera framing its bounding box from +Z, a three-point light rig and the file's own\n"
@@ -99,7 +142,8 @@ int main(int argc, char** argv) {
       "  phong render scene.json -o out.png\n"
       "  phong render scene.json -o flat.png --shading flat\n"
       "  phong render model.glb -o model.png --width 1920 --height 1080 --cull none\n"
-      "  phong render scene.json --benchmark 50    # prints {\"frames\":50,\"median_ms\":...}");
+      "  phong render scene.json --benchmark 50    # prints {\"frames\":50,\"median_ms\":...}\n"
+      "  phong render scene.json -o out.png --aov specular=spec.png --aov depth=depth.pfm");
 
   CLI::App* demo = app.add_subcommand("demo", "Render the built-in demo scene (needs no file)");
   std::string demoOutput = "out/demo.png";
@@ -110,7 +154,7 @@ int main(int argc, char** argv) {
 
   // The other subcommands, one file each (cli.h).
   std::vector<std::unique_ptr<phong::cli::Command>> commands;
-  // EXPLAIN_PENDING
+  commands.push_back(phong::cli::makeExplainCommand());
   commands.push_back(phong::cli::makeCompareCommand());
   std::vector<CLI::App*> commandApps;
   for (auto& command : commands) commandApps.push_back(command->add(app));
@@ -124,13 +168,14 @@ int main(int argc, char** argv) {
 
   try {
     if (*render) {
-      if (output.empty() && frames == 0) {
-        std::fprintf(stderr, "phong render: -o OUT.png is required (or --benchmark N)\n");
+      const std::vector<AovRequest> aovs = parseAovRequests(aovSpecs);
+      if (output.empty() && frames == 0 && aovs.empty()) {
+        std::fprintf(stderr, "phong render: -o OUT.png is required (or --aov NAME=FILE, or --benchmark N)\n");
         return 2;
       }
       phong::Scene scene = phong::loadSceneOrMesh(input);
       applyOverrides(overrides, scene);
-      return renderAndWrite(scene, overrides.options, output, frames);
+      return renderAndWrite(scene, overrides.options, output, frames, aovs);
     }
     if (*demo) {
       phong::Scene scene = phong::demoScene();

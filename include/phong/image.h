@@ -29,6 +29,10 @@ struct Image {
 // one. Throws phong::Error(ErrorCode::Output) naming `path`.
 void writePng(const std::string& path, const Image& image);
 
+// Writes `bytes` to `path` the same atomic way (a temporary file in the same folder, renamed into place).
+// Throws phong::Error(ErrorCode::Output) naming `path`.
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
 // Reads an 8-bit PNG (any channel count, converted to RGB). Throws phong::Error. Used by tests and tools.
 Image readPng(const std::string& path);
 

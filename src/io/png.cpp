@@ -40,7 +40,11 @@ void writePng(const std::string& path, const Image& image) {
   if (!stbi_write_png_to_func(appendBytes, &png, image.width, image.height, 3, image.rgb.data(),
                               image.width * 3))
     throw Error(ErrorCode::Output, path, "", "PNG encoding failed");
+  writeFileAtomic(path, png);
+}
 
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  const std::vector<std::uint8_t>& png = bytes;
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;

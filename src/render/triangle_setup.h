@@ -26,6 +26,7 @@ struct TriangleConstants {
   glm::vec3 nGeometric{0.0f, 0.0f, 1.0f};  // world, unit: a fallback where interpolated normals cancel
   float normalSign = 1.0f;                 // −1 for back faces under two-sided lighting: lit with −N
   bool back = false;                       // lit from behind with the back material
+  bool clipped = false;                    // cut by a clip plane: the pieces' vertices are the polygon's
 };
 
 // The vertex stage for vertices [begin, end) of a part: clip and world space, and for Gouraud the model at
@@ -149,7 +150,10 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     ++stats.clippedAway;
     return;
   }
-  if (clip == pipeline::ClipResult::Clipped) ++stats.clipped;
+  if (clip == pipeline::ClipResult::Clipped) {
+    ++stats.clipped;
+    k.clipped = true;
+  }
 
   // Each triangle of the clipped polygon's fan, in raster space.
   const int w = scene.image.width, h = scene.image.height;

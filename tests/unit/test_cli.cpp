@@ -218,3 +218,58 @@ TEST_F(Cli, Demo) {
   const phong::Image image = phong::readPng((dir / "demo.png").string());
   EXPECT_EQ(image.width, 192);
 }
+
+// ---- explain and --aov (issue 5) ---------------------------------------------------------------------
+
+TEST_F(Cli, ExplainPrintsTheTermsAndTheRenderedBytes) {
+  const fs::path scene = write("s.json", kGoodScene);
+  const CliRun text = run("explain '" + scene.string() + "' --pixel 32,24");
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  for (const char* s : {"N_X", "N·L", "R = 2N(N·L) − L", "att = 1/(kc + kl·|LV| + kq·|LV|²)", "I_ga", "8-bit"})
+    EXPECT_NE(text.out.find(s), std::string::npos) << s << "\n" << text.out;
+  const CliRun json = run("explain '" + scene.string() + "' --pixel 32,24 --json");
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  // The bytes are the reference renderer's pixel.
+  ASSERT_EQ(run("render '" + scene.string() + "' -o '" + (dir / "r.png").string() + "' --rasterizer scanline").exitCode, 0);
+  const phong::Image image = phong::readPng((dir / "r.png").string());
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(j["rgb8"][c].get<int>(), image.pixel(32, 24)[c]);
+  EXPECT_FALSE(j["background"].get<bool>());
+}
+
+TEST_F(Cli, ExplainErrors) {
+  const fs::path scene = write("s.json", kGoodScene);
+  CliRun r = run("explain '" + scene.string() + "' --pixel 64,0");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("outside the 64x48 image"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  r = run("explain '" + scene.string() + "' --pixel 3");
+  EXPECT_EQ(r.exitCode, 2);
+  r = run("explain '" + write("bad.json", "{\"image\": {\"widht\": 3}}").string() + "' --pixel 1,1");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("image.widht"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, AovsAreWrittenBesideTheImage) {
+  const fs::path scene = write("s.json", kGoodScene);
+  const CliRun r = run("render '" + scene.string() + "' -o '" + (dir / "b.png").string() + "' --aov specular='" +
+                       (dir / "s.png").string() + "' --aov depth='" + (dir / "z.pfm").string() +
+                       "' --aov object-id='" + (dir / "o.u32").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* f : {"b.png", "s.png", "z.pfm", "o.u32"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_EQ(phong::readPng((dir / "s.png").string()).width, 64);
+}
+
+TEST_F(Cli, BadAovsAreUsageErrorsAndWriteNothing) {
+  const fs::path scene = write("s.json", kGoodScene);
+  std::ofstream(dir / "b.png") << "old";
+  for (const std::string aov : {"beauty=x.png", "diffuse", "diffuse=", "diffuse=x.jpg", "diffuse=x.u32"}) {
+    SCOPED_TRACE(aov);
+    const int before = filesInDir();
+    const CliRun r = run("render '" + scene.string() + "' -o '" + (dir / "b.png").string() + "' --aov '" + aov + "'");
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(filesInDir(), before);
+    EXPECT_EQ(slurp(dir / "b.png"), "old");
+  }
+}

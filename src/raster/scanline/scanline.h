@@ -51,8 +51,11 @@ struct Edge {
   float w0, w1;                 // 1/w (or 1)
   float z0, z1;
 
-  Edge(const ScreenVertex& top, const ScreenVertex& bottom, Interpolation mode)
-      : X0(top.X), Y0(top.Y), dX(bottom.X - top.X), dY(bottom.Y - top.Y), z0(top.z), z1(bottom.z) {
+  int from = 0, to = 0;          // the end vertices, 0 = A, 1 = B, 2 = C (for explaining a pixel)
+
+  Edge(const ScreenVertex& top, const ScreenVertex& bottom, Interpolation mode, int from_, int to_)
+      : X0(top.X), Y0(top.Y), dX(bottom.X - top.X), dY(bottom.Y - top.Y), z0(top.z), z1(bottom.z),
+        from(from_), to(to_) {
     const bool perspective = mode == Interpolation::Perspective;
     w0 = perspective ? top.invW : 1.0f;
     w1 = perspective ? bottom.invW : 1.0f;
@@ -79,10 +82,28 @@ inline SpanEnd atRow(const Edge& e, std::int64_t Yc) {
           pipeline::lerp(e.q0, e.q1, tf), e.w0 + (e.w1 - e.w0) * tf, e.z0 + (e.z1 - e.z0) * tf};
 }
 
+}  // namespace detail
+
+// The state of the walk at one pixel, for a sink that explains pixels (an optional `void span(const
+// SpanState&)`, called before each write()).
+struct SpanState {
+  const ScreenVertex* sorted[3];  // A, B, C: the vertices sorted by y (then x)
+  const detail::Edge* left;       // the span's edges at this row (A-B or B-C, and A-C)
+  const detail::Edge* right;
+  detail::SpanEnd l, r;           // their attributes at the row (N_A-B, N_A-C)
+  double s;                       // the pixel's position across the span, in [0, 1]
+  float w;                        // 1/w at the pixel (1 in screen mode)
+};
+
+namespace detail {
+
+template <class Sink>
+concept ExplainingSink = requires(Sink& sink, const SpanState& state) { sink.span(state); };
+
 // Draws the rows whose centres lie in [Ytop, Ybottom) between a left and a right edge.
 template <class Sink>
 void drawSpans(const Edge& left, const Edge& right, std::int64_t Ytop, std::int64_t Ybottom, int width,
-               int height, Sink& sink) {
+               int height, const ScreenVertex* const* sorted, Sink& sink) {
   using pipeline::kHalfPixel;
   using pipeline::kSubpixelScale;
   // Rows y with Ytop <= 256y + 128 < Ybottom: a horizontal top edge is inside, a bottom edge is not.
@@ -110,6 +131,7 @@ void drawSpans(const Edge& left, const Edge& right, std::int64_t Ytop, std::int6
       const int xi = static_cast<int>(x), yi = static_cast<int>(y);
       if (!sink.test(xi, yi, z)) continue;
       const float w = l.w + (r.w - l.w) * sf;
+      if constexpr (ExplainingSink<Sink>) sink.span(SpanState{{sorted[0], sorted[1], sorted[2]}, &left, &right, l, r, s, w});
       sink.write(xi, yi, z, pipeline::lerp(l.q, r.q, sf) * (1.0f / w));
     }
   }
@@ -135,14 +157,15 @@ void rasterizeScanline(const ScreenVertex& v0, const ScreenVertex& v1, const Scr
   if (cross == 0) return;  // zero area on the sub-pixel grid
   const bool bLeft = cross > 0;
 
-  const detail::Edge AC(*A, *C, mode);
+  const ScreenVertex* const sorted[3] = {A, B, C};
+  const detail::Edge AC(*A, *C, mode, 0, 2);
   if (A->Y != B->Y) {  // the upper half: between A–B and A–C
-    const detail::Edge AB(*A, *B, mode);
-    detail::drawSpans(bLeft ? AB : AC, bLeft ? AC : AB, A->Y, B->Y, width, height, sink);
+    const detail::Edge AB(*A, *B, mode, 0, 1);
+    detail::drawSpans(bLeft ? AB : AC, bLeft ? AC : AB, A->Y, B->Y, width, height, sorted, sink);
   }
   if (B->Y != C->Y) {  // the lower half: between B–C and A–C
-    const detail::Edge BC(*B, *C, mode);
-    detail::drawSpans(bLeft ? BC : AC, bLeft ? AC : BC, B->Y, C->Y, width, height, sink);
+    const detail::Edge BC(*B, *C, mode, 1, 2);
+    detail::drawSpans(bLeft ? BC : AC, bLeft ? AC : BC, B->Y, C->Y, width, height, sorted, sink);
   }
 }
 

@@ -1,0 +1,67 @@
+// phong/aov.h — per-term images ("arbitrary output variables"): each term of the equation on its own.
+//
+// renderAovs draws the scene with the reference renderer and keeps, per pixel of the visible surface, the
+// equation's terms before clamping and the geometry's identity. The colour terms add up to the beauty
+// image before clamping: emission + ambient + diffuse + specular = the unclamped I of every Phong- and
+// flat-shaded pixel (Gouraud interpolates clamped vertex colours, so there it holds where no vertex
+// colour was clamped). docs/aov.md documents every image and its file forms.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "phong/image.h"
+#include "phong/scene.h"
+
+namespace phong {
+
+enum class Aov {
+  Ambient,     // Ga·Ma + Σ att·spot·La·Ma
+  Diffuse,     // Σ att·spot·Ld·Md·max(N·L, 0)
+  Specular,    // Σ att·spot·Ls·Ms·(R·E)^Msh
+  Emission,    // Me
+  Normal,      // the unit world normal lit with, N mapped to RGB as (N + 1)/2
+  Depth,       // window z (the depth buffer's value, 1 = far / background)
+  ObjectId,    // index in Scene::objects
+  TriangleId,  // triangle index within its object
+  Coverage,    // how many fragments were rasterized at the pixel (1 inside a closed, convex, culled mesh)
+};
+
+// "ambient", "diffuse", ... "object-id", "triangle-id", "coverage"; nullopt for an unknown name.
+std::optional<Aov> aovFromName(const std::string& name);
+const char* aovName(Aov aov);
+
+inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;  // background in the id images
+
+struct AovBuffers {
+  int width = 0, height = 0;
+  // Row-major, row 0 = top; one element per pixel. Background pixels: zero colours, zero normal, depth 1,
+  // ids kNoId, coverage 0.
+  std::vector<glm::vec3> ambient, diffuse, specular, emission, normal;
+  std::vector<float> depth;
+  std::vector<std::uint32_t> objectId, triangleId, coverage;
+  std::vector<std::uint8_t> covered;  // 1 where a surface is visible
+};
+
+// Draws `scene` (its settings as given) and fills every buffer.
+AovBuffers renderAovs(const Scene& scene);
+
+// The 8-bit picture of one AOV: colours clamped and quantised as the beauty image; normal (N+1)/2; depth
+// normalised over the visible pixels (nearest white, farthest dark grey, background black); ids and
+// coverage colour-coded (background black).
+Image aovImage(const AovBuffers& buffers, Aov aov);
+
+// Writes one AOV, atomically, in the form the file name asks for:
+//   .png  the 8-bit picture (aovImage);
+//   .pfm  exact floats (Portable Float Map, 3 channels; depth: 1 channel; ids and coverage as floats, exact
+//         below 2^24);
+//   .u32  raw: a 16-byte header "PHONGU32" + width + height (uint32 little-endian), then one little-endian
+//         uint32 per pixel, rows top to bottom (ids: kNoId for background) — for ids and coverage only.
+// Throws phong::Error(ErrorCode::Output) naming `path` for an unknown extension or a write failure.
+void writeAov(const std::string& path, const AovBuffers& buffers, Aov aov);
+
+}  // namespace phong

@@ -1,0 +1,140 @@
+// phong/explain.h — why a pixel has its colour: every quantity of its computation, in the text's symbols.
+//
+// explainPixel re-runs the reference renderer (the scanline algorithm, src/raster/scanline) and captures,
+// at one pixel, the fragment that is finally visible there: its triangle, the edge values at the row
+// (N_A-B, N_A-C), the span position, N_X, and every term of the reflection model for every light, computed
+// by the very functions that rendered the pixel (include/phong/lighting.h, src/render/shading.h). So `rgb8`
+// is exactly the byte triple `phong render --rasterizer scanline` writes at that pixel; the fast renderer
+// (the default, `--rasterizer tiled`) writes the same bytes or differs by at most one unit
+// (tests/unit/test_tiled.cpp); `rgb8Tiled` reports what it writes.
+// JSON field names are stable and documented in docs/explain.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "phong/scene.h"
+
+namespace phong {
+
+// One light's contribution at a shading point (lighting::LightTerms, plus the light's parameters).
+struct LightExplanation {
+  int index = 0;  // into the lights the scene was rendered with (the scene's, or the default headlight)
+  LightType type = LightType::Point;
+  glm::vec3 La{0.0f}, Ld{0.0f}, Ls{0.0f};
+  float kc = 1, kl = 0, kq = 0;
+  glm::vec3 L{0.0f};         // world, unit, toward the light
+  float LV = 0;              // |LV|: distance light–point (0 for directional)
+  float att = 1;             // 1/(kc + kl·|LV| + kq·|LV|²)
+  float spot = 1;            // spotlight factor
+  float NdotL = 0;           // N·L before clamping ...
+  float NdotLClamped = 0;    // ... and max(N·L, 0)
+  glm::vec3 R{0.0f};         // phong: R = 2N(N·L) − L; blinn-phong: H = normalize(L + E); lambert: 0
+  float RdotE = 0;           // phong: R·E; blinn-phong: N·H (before clamping) ...
+  float RdotEClamped = 0;    // ... and max(·, 0)
+  float specularFactor = 0;  // max(R·E,0)^Msh, 0 where N·L <= 0 (the clamping rule of OpenGL)
+  glm::vec3 ambient{0.0f};   // att·spot·La·Ma
+  glm::vec3 diffuse{0.0f};   // att·spot·Ld·Md·max(N·L,0)
+  glm::vec3 specular{0.0f};  // att·spot·Ls·Ms·(R·E)^Msh
+};
+
+// One evaluation of the reflection model: at the pixel (phong), at a vertex (gouraud), at the centroid
+// (flat).
+struct ShadingPointExplanation {
+  glm::vec3 P{0.0f};  // world position
+  glm::vec3 N{0.0f};  // world, unit normal used (negated for back faces under two-sided lighting)
+  glm::vec3 E{0.0f};  // world, unit, toward the eye (or the view axis for `viewer: infinite`)
+  glm::vec3 Ma{0.0f}, Md{0.0f}, Ms{0.0f}, Me{0.0f};
+  float Msh = 0;
+  glm::vec3 Ga{0.0f};
+  std::vector<LightExplanation> lights;
+  glm::vec3 emission{0.0f};       // Me
+  glm::vec3 globalAmbient{0.0f};  // Ga·Ma
+  glm::vec3 ambient{0.0f};        // Σ att·spot·La·Ma
+  glm::vec3 diffuse{0.0f};        // Σ diffuse
+  glm::vec3 specular{0.0f};       // Σ specular
+  glm::vec3 sum{0.0f};            // Me + Ga·Ma + Σ (...), before clamping
+  glm::vec3 clamped{0.0f};        // each channel clamped to [0, 1]
+};
+
+// A vertex of the rasterized triangle, named as the scanline algorithm names them: A is the top one.
+struct VertexExplanation {
+  char name = 'A';
+  std::int64_t meshIndex = -1;  // the mesh vertex, or −1 for a vertex made by clipping
+  glm::vec3 P{0.0f};            // world
+  glm::vec3 N{0.0f};            // world vertex normal (N_A, N_B, N_C)
+  glm::vec3 color{0.0f};        // gouraud: the vertex colour (clamped)
+  float X = 0, Y = 0;           // raster position in pixels (after snapping to 1/256)
+  float z = 0;                  // window depth
+  float invW = 1;               // 1/w_clip
+};
+
+// The attributes along one edge at the pixel's row (the text's N_A-B, N_A-C).
+struct EdgeExplanation {
+  std::string name;     // "A-B", "A-C" or "B-C"
+  double x = 0;         // pixels: where the edge crosses the row's centre
+  glm::vec3 P{0.0f};    // world position on the edge at that row
+  glm::vec3 N{0.0f};    // the interpolated normal there (not renormalised)
+  glm::vec3 color{0.0f};
+  float weight = 1;     // perspective: 1/w on the edge (the attributes are interpolated as v/w); screen: 1
+};
+
+struct PixelExplanation {
+  int x = 0, y = 0;  // the pixel (row 0 = top)
+  bool background = true;
+  glm::vec3 backgroundColor{0.0f};
+
+  // The surface seen there.
+  int object = -1;                 // index in Scene::objects
+  std::string objectName;
+  int part = 0;                    // mesh part of the object
+  std::uint32_t triangle = 0;      // triangle index in the object (parts counted in order)
+  bool clipped = false;            // the triangle was cut by a clip plane; A, B, C are its piece's vertices
+  bool backFace = false;           // two-sided lighting lit it from behind with the back material
+  Shading shading = Shading::Phong;
+  LightingModel lighting = LightingModel::Phong;
+  Interpolation interpolation = Interpolation::Perspective;
+  Viewer viewer = Viewer::Local;
+  bool normalize = true;           // render.normalize: N_X renormalised
+  std::array<VertexExplanation, 3> vertices;  // A, B, C
+  float depth = 1;                 // window z of the fragment (the depth buffer's value)
+
+  // The scanline walk at this pixel.
+  EdgeExplanation left, right;     // the span's two edges at row y
+  double spanT = 0;                // (x + 0.5 − left.x) / (right.x − left.x), clamped to [0, 1]
+  float weight = 1;                // perspective: 1/w at the pixel; screen: 1
+  glm::vec3 NX{0.0f};              // N_X interpolated across the span, before normalisation
+  float NXlength = 0;
+  glm::vec3 NXunit{0.0f};          // N_X / |N_X| (what phong shading lights with, before the back-face sign)
+
+  // gouraud: the model at the triangle's three mesh vertices, and the pixel's barycentric weights (of A, B,
+  // C, perspective-corrected when `perspective`).
+  std::array<ShadingPointExplanation, 3> vertexShading;
+  glm::vec3 barycentric{0.0f};
+
+  // flat: the centroid and the face normal the model is evaluated with.
+  glm::vec3 centroid{0.0f};
+  glm::vec3 faceNormal{0.0f};
+
+  // phong: the pixel; flat: the centroid; gouraud: unused (see vertexShading).
+  ShadingPointExplanation point;
+
+  glm::vec3 color{0.0f};                   // the clamped colour written
+  std::array<std::uint8_t, 3> rgb8{};      // round(255·color): the reference renderer's bytes
+  std::array<std::uint8_t, 3> rgb8Tiled{}; // what the fast renderer writes there
+};
+
+// Explains pixel (x, y) of `scene` as rendered. Throws phong::Error (ErrorCode::Usage) when the pixel is
+// outside the image, and what a Renderer throws for a scene it cannot draw.
+PixelExplanation explainPixel(const Scene& scene, int x, int y);
+
+// The explanation as text for people (the text's symbols, one quantity per line) and as one JSON object
+// (docs/explain.md).
+std::string explanationText(const PixelExplanation& e);
+std::string explanationJson(const PixelExplanation& e);
+
+}  // namespace phong

@@ -1,0 +1,285 @@
+// Explaining one pixel (include/phong/explain.h): the reference frame (render/scanline_frame.h) runs with
+// an observer that keeps what is finally written at the pixel, then each term is evaluated again by the
+// same functions (lighting::evaluateLight / evaluate, render::shadePoint) with the same inputs.
+#include "phong/explain.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "phong/error.h"
+#include "phong/render.h"
+#include "render/prepared_scene.h"
+#include "render/scanline_frame.h"
+
+namespace phong {
+
+namespace {
+
+using lighting::Vec3;
+using render::PreparedPart;
+using render::PreparedScene;
+using render::ShadeContext;
+using render::TriangleConstants;
+
+glm::vec3 toGlm(const Vec3<float>& v) { return {v.x, v.y, v.z}; }
+
+// What the observer keeps of the last write at the pixel (the walk's state is copied: its pointers live
+// only while the triangle is rasterized).
+struct Captured {
+  bool hit = false;
+  std::size_t part = 0, triangle = 0;
+  TriangleConstants k;
+  float z = 1;
+  pipeline::Varyings v{};
+  glm::vec3 N{0.0f}, color{0.0f};
+  pipeline::ScreenVertex sorted[3]{};
+  int leftFrom = 0, leftTo = 0, rightFrom = 0, rightTo = 0;
+  raster::detail::SpanEnd l{}, r{};
+  double s = 0;
+  float w = 1;
+};
+
+struct PixelObserver {
+  int x, y;
+  Captured captured;
+  std::size_t part = 0, index = 0;  // the triangle being drawn
+  TriangleConstants k;
+
+  void triangle(std::size_t p, std::size_t t, const TriangleConstants& constants) {
+    part = p;
+    index = t;
+    k = constants;
+  }
+  void fragment(int, int) {}
+  void write(int px, int py, float z, const pipeline::Varyings& v, const glm::vec3& N, const glm::vec3& color,
+             const raster::SpanState& span) {
+    if (px != x || py != y) return;
+    Captured& c = captured;
+    c.hit = true;
+    c.part = part;
+    c.triangle = index;
+    c.k = k;
+    c.z = z;
+    c.v = v;
+    c.N = N;
+    c.color = color;
+    for (int i = 0; i < 3; ++i) c.sorted[i] = *span.sorted[i];
+    c.leftFrom = span.left->from;
+    c.leftTo = span.left->to;
+    c.rightFrom = span.right->from;
+    c.rightTo = span.right->to;
+    c.l = span.l;
+    c.r = span.r;
+    c.s = span.s;
+    c.w = span.w;
+  }
+};
+
+// The model at one point, term by term, by the functions that render it.
+ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeContext& ctx, const glm::vec3& P,
+                                     const glm::vec3& N) {
+  ShadingPointExplanation e;
+  e.P = P;
+  e.N = N;
+  e.E = render::eyeDirection(ctx, P);
+  e.Ma = ctx.material.Ma;
+  e.Md = ctx.material.Md;
+  e.Ms = ctx.material.Ms;
+  e.Me = ctx.material.Me;
+  e.Msh = ctx.material.Msh;
+  e.Ga = ctx.Ga;
+  const Vec3<float> p = render::toLighting(P), n = render::toLighting(N), eye = render::toLighting(e.E);
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const lighting::LightSource& light = scene.lights[i];
+    const lighting::LightTerms<float> t = lighting::evaluateLight<float>(ctx.model, light, ctx.material, p, n, eye);
+    LightExplanation l;
+    l.index = static_cast<int>(i);
+    l.type = light.type;
+    l.La = light.La;
+    l.Ld = light.Ld;
+    l.Ls = light.Ls;
+    l.kc = light.kc;
+    l.kl = light.kl;
+    l.kq = light.kq;
+    l.L = toGlm(t.L);
+    l.LV = t.LV;
+    l.att = t.att;
+    l.spot = t.spot;
+    l.NdotL = t.NdotL;
+    l.NdotLClamped = std::max(t.NdotL, 0.0f);
+    l.R = toGlm(t.R);
+    l.RdotE = t.RdotE;
+    l.RdotEClamped = std::max(t.RdotE, 0.0f);
+    l.specularFactor = t.f;
+    l.ambient = toGlm(t.ambient);
+    l.diffuse = toGlm(t.diffuse);
+    l.specular = toGlm(t.specular);
+    e.lights.push_back(l);
+  }
+  const lighting::Reflection<float> r =
+      lighting::evaluate<float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, p, n, eye);
+  e.emission = toGlm(r.emission);
+  e.globalAmbient = toGlm(r.globalAmbient);
+  e.ambient = toGlm(r.ambient);
+  e.diffuse = toGlm(r.diffuse);
+  e.specular = toGlm(r.specular);
+  e.sum = toGlm(r.total());
+  e.clamped = toGlm(lighting::clampColor(r.total()));
+  return e;
+}
+
+const char kVertexNames[3] = {'A', 'B', 'C'};
+
+EdgeExplanation explainEdge(int from, int to, const raster::detail::SpanEnd& end) {
+  EdgeExplanation e;
+  e.name = std::string(1, kVertexNames[from]) + "-" + kVertexNames[to];
+  e.x = end.x;
+  const float inv = 1.0f / end.w;  // the edge's attributes are v/w (perspective) or v (screen, w = 1)
+  e.P = end.q.pWorld * inv;
+  e.N = end.q.nWorld * inv;
+  e.color = end.q.color * inv;
+  e.weight = end.w;
+  return e;
+}
+
+}  // namespace
+
+PixelExplanation explainPixel(const Scene& scene, int x, int y) {
+  if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
+    throw Error(ErrorCode::Usage, "", "--pixel",
+                "pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                    std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) + " image");
+  const PreparedScene prepared = render::prepareScene(scene);
+
+  PixelExplanation e;
+  e.x = x;
+  e.y = y;
+  e.backgroundColor = scene.image.background;
+  e.interpolation = prepared.settings.interpolation;
+  e.viewer = prepared.settings.viewer;
+  e.normalize = prepared.settings.normalize;
+  e.shading = prepared.settings.shading;
+  e.lighting = prepared.settings.lighting;
+
+  // The reference frame, watched at (x, y).
+  Image image;
+  image.resize(scene.image.width, scene.image.height);
+  render::ScanlineBuffers buffers;
+  RenderStats stats;
+  PixelObserver observer{x, y, {}, 0, 0, {}};
+  render::drawScanlineFrame(prepared, image, buffers, stats, observer);
+  const std::uint8_t* written = image.pixel(x, y);
+  e.rgb8 = {written[0], written[1], written[2]};
+  {
+    Renderer fast(scene, RenderOptions{Rasterizer::Tiled, 0});
+    const std::uint8_t* p = fast.render().pixel(x, y);
+    e.rgb8Tiled = {p[0], p[1], p[2]};
+  }
+  const Captured& c = observer.captured;
+  if (!c.hit) {
+    e.background = true;
+    e.color = scene.image.background;
+    return e;
+  }
+  e.background = false;
+
+  // Which object, part and triangle (prepareScene lists the objects' parts in order).
+  const PreparedPart& part = prepared.parts[c.part];
+  std::size_t partIndex = 0;
+  std::uint32_t triangleOffset = 0;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const Object& object = scene.objects[o];
+    for (std::size_t p = 0; p < object.parts.size(); ++p, ++partIndex) {
+      if (partIndex == c.part) {
+        e.object = static_cast<int>(o);
+        e.objectName = object.name;
+        e.part = static_cast<int>(p);
+        e.triangle = triangleOffset + static_cast<std::uint32_t>(c.triangle);
+      }
+      triangleOffset += static_cast<std::uint32_t>(object.parts[p].mesh->triangleCount());
+    }
+    if (e.object >= 0) break;
+    triangleOffset = 0;
+  }
+  e.shading = part.shading;
+  e.lighting = part.lighting;
+  e.clipped = c.k.clipped;
+  e.backFace = c.k.back;
+  e.depth = c.z;
+
+  // The triangle's mesh vertices in world space, as the vertex stage computes them.
+  const std::vector<std::uint32_t>& indices = part.mesh->indices;
+  const std::uint32_t meshIndex[3] = {indices[3 * c.triangle], indices[3 * c.triangle + 1],
+                                      indices[3 * c.triangle + 2]};
+  std::vector<pipeline::ClipVertex> vertices(part.mesh->positions.size());
+  std::vector<glm::vec3> noBackColors;
+  render::processVertices(prepared, part, 0, vertices.size(), vertices, noBackColors, false);
+
+  for (int i = 0; i < 3; ++i) {
+    const pipeline::ScreenVertex& s = c.sorted[i];
+    VertexExplanation& v = e.vertices[i];
+    v.name = kVertexNames[i];
+    v.P = s.v.pWorld;
+    v.N = s.v.nWorld;
+    v.color = s.v.color;
+    v.X = s.x;
+    v.Y = s.y;
+    v.z = s.z;
+    v.invW = s.invW;
+    for (int m = 0; m < 3; ++m)
+      if (vertices[meshIndex[m]].v.pWorld == s.v.pWorld) v.meshIndex = meshIndex[m];
+  }
+
+  // The walk: the two edges at the row, the position across the span, N_X.
+  e.left = explainEdge(c.leftFrom, c.leftTo, c.l);
+  e.right = explainEdge(c.rightFrom, c.rightTo, c.r);
+  e.spanT = c.s;
+  e.weight = c.w;
+  e.NX = c.v.nWorld;
+  e.NXlength = glm::length(c.v.nWorld);
+  e.NXunit = e.NXlength > 0.0f ? c.v.nWorld / e.NXlength : glm::vec3(0.0f);
+
+  // The pixel's barycentric weights of A, B, C (perspective-corrected in perspective mode), from the pixel
+  // centre and the snapped raster positions, in double.
+  {
+    const double px = x + 0.5, py = y + 0.5;
+    const pipeline::ScreenVertex &a = c.sorted[0], &b = c.sorted[1], &cc = c.sorted[2];
+    auto edge = [](double x0, double y0, double x1, double y1, double qx, double qy) {
+      return (x1 - x0) * (qy - y0) - (y1 - y0) * (qx - x0);
+    };
+    const double area = edge(a.x, a.y, b.x, b.y, cc.x, cc.y);
+    double l[3] = {edge(b.x, b.y, cc.x, cc.y, px, py) / area, edge(cc.x, cc.y, a.x, a.y, px, py) / area,
+                   edge(a.x, a.y, b.x, b.y, px, py) / area};
+    if (e.interpolation == Interpolation::Perspective) {
+      const double wa = l[0] * a.invW, wb = l[1] * b.invW, wc = l[2] * cc.invW, sum = wa + wb + wc;
+      l[0] = wa / sum;
+      l[1] = wb / sum;
+      l[2] = wc / sum;
+    }
+    e.barycentric = glm::vec3(static_cast<float>(l[0]), static_cast<float>(l[1]), static_cast<float>(l[2]));
+  }
+
+  const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
+  switch (part.shading) {
+    case Shading::Phong: e.point = explainPoint(prepared, ctx, c.v.pWorld, c.N); break;
+    case Shading::Flat: {
+      e.centroid = (vertices[meshIndex[0]].v.pWorld + vertices[meshIndex[1]].v.pWorld +
+                    vertices[meshIndex[2]].v.pWorld) /
+                   3.0f;
+      e.faceNormal = c.k.normalSign * c.k.nGeometric;
+      e.point = explainPoint(prepared, ctx, e.centroid, e.faceNormal);
+      break;
+    }
+    case Shading::Gouraud:
+      for (int m = 0; m < 3; ++m)
+        e.vertexShading[m] = explainPoint(prepared, ctx, vertices[meshIndex[m]].v.pWorld,
+                                          c.k.normalSign * vertices[meshIndex[m]].v.nWorld);
+      break;
+  }
+  e.color = c.color;
+  return e;
+}
+
+}  // namespace phong

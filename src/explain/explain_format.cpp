@@ -1,0 +1,284 @@
+// An explanation as text (the source text's symbols) and as JSON (docs/explain.md): formatting only.
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "phong/explain.h"
+
+namespace phong {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* shadingName(Shading s) {
+  switch (s) {
+    case Shading::Flat: return "flat";
+    case Shading::Gouraud: return "gouraud";
+    case Shading::Phong: return "phong";
+  }
+  return "?";
+}
+const char* lightingName(LightingModel m) {
+  switch (m) {
+    case LightingModel::Phong: return "phong";
+    case LightingModel::BlinnPhong: return "blinn-phong";
+    case LightingModel::Lambert: return "lambert";
+  }
+  return "?";
+}
+const char* lightTypeName(LightType t) {
+  switch (t) {
+    case LightType::Point: return "point";
+    case LightType::Directional: return "directional";
+    case LightType::Spot: return "spot";
+  }
+  return "?";
+}
+const char* interpolationName(Interpolation i) { return i == Interpolation::Perspective ? "perspective" : "screen"; }
+const char* viewerName(Viewer v) { return v == Viewer::Local ? "local" : "infinite"; }
+
+// ---- JSON --------------------------------------------------------------------------------------------
+
+Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+Json lightJson(const LightExplanation& l, LightingModel model) {
+  Json j;
+  j["index"] = l.index;
+  j["type"] = lightTypeName(l.type);
+  j["La"] = vec(l.La);
+  j["Ld"] = vec(l.Ld);
+  j["Ls"] = vec(l.Ls);
+  j["kc"] = l.kc;
+  j["kl"] = l.kl;
+  j["kq"] = l.kq;
+  j["L"] = vec(l.L);
+  j["LV"] = l.LV;
+  j["att"] = l.att;
+  j["spot"] = l.spot;
+  j["NdotL"] = l.NdotL;
+  j["NdotLClamped"] = l.NdotLClamped;
+  j[model == LightingModel::BlinnPhong ? "H" : "R"] = vec(l.R);
+  j[model == LightingModel::BlinnPhong ? "NdotH" : "RdotE"] = l.RdotE;
+  j[model == LightingModel::BlinnPhong ? "NdotHClamped" : "RdotEClamped"] = l.RdotEClamped;
+  j["specularFactor"] = l.specularFactor;
+  j["ambient"] = vec(l.ambient);
+  j["diffuse"] = vec(l.diffuse);
+  j["specular"] = vec(l.specular);
+  return j;
+}
+
+Json termsJson(const ShadingPointExplanation& p) {
+  Json t;
+  t["emission"] = vec(p.emission);
+  t["globalAmbient"] = vec(p.globalAmbient);
+  t["ambient"] = vec(p.ambient);
+  t["diffuse"] = vec(p.diffuse);
+  t["specular"] = vec(p.specular);
+  t["sum"] = vec(p.sum);
+  t["clamped"] = vec(p.clamped);
+  return t;
+}
+
+Json materialJson(const ShadingPointExplanation& p) {
+  return Json{{"Ma", vec(p.Ma)}, {"Md", vec(p.Md)}, {"Ms", vec(p.Ms)}, {"Me", vec(p.Me)}, {"Msh", p.Msh}};
+}
+
+// P, N, E, the material, the lights and the terms of one evaluation, into `j`.
+void pointJson(Json& j, const ShadingPointExplanation& p, LightingModel model) {
+  j["P"] = vec(p.P);
+  j["N"] = vec(p.N);
+  j["E"] = vec(p.E);
+  j["material"] = materialJson(p);
+  j["Ga"] = vec(p.Ga);
+  Json lights = Json::array();
+  for (const LightExplanation& l : p.lights) lights.push_back(lightJson(l, model));
+  j["lights"] = lights;
+  j["terms"] = termsJson(p);
+}
+
+Json edgeJson(const EdgeExplanation& e) {
+  return Json{{"edge", e.name}, {"x", e.x}, {"P", vec(e.P)}, {"N", vec(e.N)}, {"color", vec(e.color)},
+              {"weight", e.weight}};
+}
+
+Json rgb8(const std::array<std::uint8_t, 3>& c) { return Json::array({c[0], c[1], c[2]}); }
+
+// ---- text --------------------------------------------------------------------------------------------
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+std::string v3(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+std::string bytes(const std::array<std::uint8_t, 3>& c) {
+  return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + ")";
+}
+
+void pointText(std::string& out, const ShadingPointExplanation& p, LightingModel model, const std::string& indent) {
+  const bool blinn = model == LightingModel::BlinnPhong;
+  out += indent + "P = " + v3(p.P) + "   N = " + v3(p.N) + "   E = " + v3(p.E) + "\n";
+  out += indent + "material: Ma = " + v3(p.Ma) + "  Md = " + v3(p.Md) + "  Ms = " + v3(p.Ms) + "  Me = " +
+         v3(p.Me) + "  Msh = " + num(p.Msh) + "\n";
+  out += indent + "I_ga = Ga·Ma = " + v3(p.Ga) + "·" + v3(p.Ma) + " = " + v3(p.globalAmbient) + "\n";
+  for (const LightExplanation& l : p.lights) {
+    out += indent + "light " + std::to_string(l.index) + " (" + lightTypeName(l.type) + "): La = " + v3(l.La) +
+           "  Ld = " + v3(l.Ld) + "  Ls = " + v3(l.Ls) + "\n";
+    const std::string in = indent + "  ";
+    out += in + "L = " + v3(l.L) + "   |LV| = " + num(l.LV) + "\n";
+    out += in + "att = 1/(kc + kl·|LV| + kq·|LV|²) = 1/(" + num(l.kc) + " + " + num(l.kl) + "·" + num(l.LV) +
+           " + " + num(l.kq) + "·" + num(l.LV * l.LV) + ") = " + num(l.att) + "   spot = " + num(l.spot) + "\n";
+    out += in + "N·L = " + num(l.NdotL) + "   max(N·L, 0) = " + num(l.NdotLClamped) + "\n";
+    if (model == LightingModel::Lambert) {
+      out += in + "lambert: no specular term\n";
+    } else {
+      out += in + (blinn ? "H = normalize(L + E) = " : "R = 2N(N·L) − L = ") + v3(l.R) + "\n";
+      out += in + (blinn ? "N·H = " : "R·E = ") + num(l.RdotE) + "   max(·, 0) = " + num(l.RdotEClamped) +
+             "   " + (blinn ? "(N·H)^Msh" : "(R·E)^Msh") + " = " + num(l.specularFactor) +
+             (l.NdotL <= 0 ? "   (0: N·L <= 0, the light is behind the surface)" : "") + "\n";
+    }
+    out += in + "I_la = att·spot·La·Ma = " + v3(l.ambient) + "\n";
+    out += in + "I_ld = att·spot·Ld·Md·max(N·L,0) = " + v3(l.diffuse) + "\n";
+    out += in + "I_ls = att·spot·Ls·Ms·" + (blinn ? "(N·H)^Msh" : "(R·E)^Msh") + " = " + v3(l.specular) + "\n";
+  }
+  out += indent + "Me = " + v3(p.emission) + "   Σ I_la = " + v3(p.ambient) + "   Σ I_ld = " + v3(p.diffuse) +
+         "   Σ I_ls = " + v3(p.specular) + "\n";
+  out += indent + "I = Me + I_ga + Σ(I_la + I_ld + I_ls) = " + v3(p.sum) + "\n";
+  out += indent + "clamped to [0, 1] = " + v3(p.clamped) + "\n";
+}
+
+}  // namespace
+
+std::string explanationJson(const PixelExplanation& e) {
+  Json j;
+  j["pixel"] = Json::array({e.x, e.y});
+  j["background"] = e.background;
+  if (e.background) {
+    j["color"] = vec(e.backgroundColor);
+    j["rgb8"] = rgb8(e.rgb8);
+    j["rgb8Tiled"] = rgb8(e.rgb8Tiled);
+    return j.dump(2);
+  }
+  j["object"] = Json{{"index", e.object}, {"name", e.objectName}, {"part", e.part}};
+  j["triangle"] = e.triangle;
+  j["clipped"] = e.clipped;
+  j["backFace"] = e.backFace;
+  j["shading"] = shadingName(e.shading);
+  j["lighting"] = lightingName(e.lighting);
+  j["interpolation"] = interpolationName(e.interpolation);
+  j["viewer"] = viewerName(e.viewer);
+  j["normalize"] = e.normalize;
+  Json vertices = Json::array();
+  for (const VertexExplanation& v : e.vertices)
+    vertices.push_back(Json{{"name", std::string(1, v.name)},
+                            {"meshIndex", v.meshIndex},
+                            {"P", vec(v.P)},
+                            {"N", vec(v.N)},
+                            {"color", vec(v.color)},
+                            {"raster", Json::array({v.X, v.Y})},
+                            {"z", v.z},
+                            {"invW", v.invW}});
+  j["vertices"] = vertices;
+  j["depth"] = e.depth;
+  j["scanline"] = Json{{"row", e.y},
+                       {"left", edgeJson(e.left)},
+                       {"right", edgeJson(e.right)},
+                       {"t", e.spanT},
+                       {"weight", e.weight},
+                       {"NX", vec(e.NX)},
+                       {"NXlength", e.NXlength},
+                       {"NXunit", vec(e.NXunit)}};
+  j["barycentric"] = vec(e.barycentric);
+  switch (e.shading) {
+    case Shading::Phong:
+      j["evaluatedAt"] = "pixel";
+      pointJson(j, e.point, e.lighting);
+      break;
+    case Shading::Flat:
+      j["evaluatedAt"] = "centroid";
+      j["flat"] = Json{{"centroid", vec(e.centroid)}, {"faceNormal", vec(e.faceNormal)}};
+      pointJson(j, e.point, e.lighting);
+      break;
+    case Shading::Gouraud: {
+      j["evaluatedAt"] = "vertices";
+      Json points = Json::array();
+      for (const ShadingPointExplanation& p : e.vertexShading) {
+        Json pj;
+        pointJson(pj, p, e.lighting);
+        points.push_back(pj);
+      }
+      j["gouraud"] = Json{{"vertexShading", points}};
+      break;
+    }
+  }
+  j["color"] = vec(e.color);
+  j["rgb8"] = rgb8(e.rgb8);
+  j["rgb8Tiled"] = rgb8(e.rgb8Tiled);
+  return j.dump(2);
+}
+
+std::string explanationText(const PixelExplanation& e) {
+  std::string out = "pixel (" + std::to_string(e.x) + ", " + std::to_string(e.y) + ")";
+  if (e.background) {
+    out += ": background, no surface is visible here\n";
+    out += "colour = " + v3(e.backgroundColor) + "   8-bit = " + bytes(e.rgb8) + "\n";
+    return out;
+  }
+  out += ": object " + std::to_string(e.object) + " \"" + e.objectName + "\"";
+  if (e.part > 0) out += " part " + std::to_string(e.part);
+  out += ", triangle " + std::to_string(e.triangle) + (e.backFace ? ", back face (two-sided: −N, back material)" : "") +
+         (e.clipped ? ", clipped (A, B, C are the piece's vertices)" : "") + "\n";
+  out += std::string("shading ") + shadingName(e.shading) + ", lighting " + lightingName(e.lighting) +
+         ", interpolation " + interpolationName(e.interpolation) + ", viewer " + viewerName(e.viewer) +
+         (e.normalize ? "" : ", N_X not renormalised") + "\n";
+  out += "vertices sorted by y (the scanline algorithm's A, B, C):\n";
+  for (const VertexExplanation& v : e.vertices)
+    out += std::string("  ") + v.name + (v.meshIndex >= 0 ? "  mesh vertex " + std::to_string(v.meshIndex) : "  (from clipping)") +
+           "   P = " + v3(v.P) + "   N_" + v.name + " = " + v3(v.N) + "\n     raster (" + num(v.X) + ", " + num(v.Y) +
+           ")  z = " + num(v.z) + "  1/w = " + num(v.invW) +
+           (e.shading == Shading::Gouraud ? "  colour = " + v3(v.color) : "") + "\n";
+  out += "depth z = " + num(e.depth) + "\n";
+  out += "scanline walk at row y = " + std::to_string(e.y) + " (centre " + num(e.y + 0.5) + "):\n";
+  auto edge = [&](const char* side, const EdgeExplanation& d) {
+    out += std::string("  ") + side + " edge " + d.name + " crosses the row at x = " + num(d.x) + ":  N_" + d.name +
+           " = " + v3(d.N) + "   P = " + v3(d.P) +
+           (e.interpolation == Interpolation::Perspective ? "   1/w = " + num(d.weight) : "") + "\n";
+  };
+  edge("left ", e.left);
+  edge("right", e.right);
+  out += "  t = (x + 0.5 − x_left)/(x_right − x_left) = (" + num(e.x + 0.5) + " − " + num(e.left.x) + ")/(" +
+         num(e.right.x) + " − " + num(e.left.x) + ") = " + num(e.spanT) +
+         (e.interpolation == Interpolation::Perspective ? "   1/w at the pixel = " + num(e.weight) : "") + "\n";
+  out += "  N_X = " + v3(e.NX) + "   |N_X| = " + num(e.NXlength) + "   N_X/|N_X| = " + v3(e.NXunit) + "\n";
+  out += "barycentric weights of A, B, C" +
+         std::string(e.interpolation == Interpolation::Perspective ? " (perspective-corrected)" : "") + " = " +
+         v3(e.barycentric) + "\n";
+  switch (e.shading) {
+    case Shading::Phong:
+      out += "phong shading: the model at the pixel, with N = " + std::string(e.normalize ? "N_X/|N_X|" : "N_X") +
+             (e.backFace ? " negated" : "") + ":\n";
+      pointText(out, e.point, e.lighting, "  ");
+      break;
+    case Shading::Flat:
+      out += "flat shading: the model once for the triangle, at its centroid with the face normal:\n";
+      out += "  centroid = " + v3(e.centroid) + "   face normal = " + v3(e.faceNormal) + "\n";
+      pointText(out, e.point, e.lighting, "  ");
+      break;
+    case Shading::Gouraud:
+      out += "gouraud shading: the model at the three vertices, the clamped colours interpolated:\n";
+      for (int i = 0; i < 3; ++i) {
+        out += "  vertex " + std::to_string(i + 1) + " of the triangle:\n";
+        pointText(out, e.vertexShading[i], e.lighting, "    ");
+      }
+      out += "  interpolated colour of A, B, C at the pixel (the walk's value)\n";
+      break;
+  }
+  out += "colour written = " + v3(e.color) + "\n";
+  out += "8-bit = round(255·colour) = " + bytes(e.rgb8) + "   (reference renderer; the fast renderer writes " +
+         bytes(e.rgb8Tiled) + ")\n";
+  return out;
+}
+
+}  // namespace phong

@@ -1,0 +1,240 @@
+// phong explain (include/phong/explain.h): the 8-bit value it reports is the rendered pixel, in every mode;
+// its quantities are the ones an independent double-precision computation gives; its parts agree with
+// each other (the terms add up, N_X is the interpolation of the edges' normals, the weights reproduce the
+// Gouraud colour).
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <glm/geometric.hpp>
+
+#include "phong/error.h"
+#include "phong/explain.h"
+#include "phong/render.h"
+#include "phong/scene_io.h"
+
+using namespace phong;
+
+namespace {
+
+const RenderOptions kScanline{Rasterizer::Scanline, 1};
+
+void expectNear(const glm::vec3& a, const glm::dvec3& b, double tol, const char* what) {
+  EXPECT_NEAR(a.x, b.x, tol) << what;
+  EXPECT_NEAR(a.y, b.y, tol) << what;
+  EXPECT_NEAR(a.z, b.z, tol) << what;
+}
+
+Scene smallDemo() {
+  Scene s = demoScene();
+  s.image.width = 96;
+  s.image.height = 54;
+  return s;
+}
+
+// Every mode: the explanation's bytes are the reference renderer's bytes at the pixel, and the fast
+// renderer's bytes it reports are the fast renderer's.
+void expectExplainsImage(const Scene& scene, int step) {
+  const Image reference = renderScene(scene, nullptr, kScanline);
+  const Image fast = renderScene(scene);
+  int surfaces = 0;
+  for (int y = 1; y < scene.image.height; y += step)
+    for (int x = 2; x < scene.image.width; x += step) {
+      const PixelExplanation e = explainPixel(scene, x, y);
+      const std::uint8_t* p = reference.pixel(x, y);
+      const std::uint8_t* q = fast.pixel(x, y);
+      ASSERT_EQ(e.rgb8[0], p[0]) << x << "," << y;
+      ASSERT_EQ(e.rgb8[1], p[1]) << x << "," << y;
+      ASSERT_EQ(e.rgb8[2], p[2]) << x << "," << y;
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(e.rgb8Tiled[c], q[c]);
+        ASSERT_LE(std::abs(int(e.rgb8Tiled[c]) - int(e.rgb8[c])), 1);
+        ASSERT_EQ(e.rgb8[c], lighting::quantize(e.color[c]));
+      }
+      if (e.background) continue;
+      ++surfaces;
+      // The walk: the pixel centre lies within the span, t places it there, N_X interpolates the edges.
+      EXPECT_LE(e.left.x, x + 0.5 + 1e-3);
+      EXPECT_GE(e.right.x, x + 0.5 - 1e-3);
+      const glm::vec3 nLeft = e.left.N * e.left.weight, nRight = e.right.N * e.right.weight;
+      const glm::vec3 nx = (nLeft + (nRight - nLeft) * static_cast<float>(e.spanT)) / e.weight;
+      expectNear(e.NX, nx, 1e-4, "N_X = lerp(N_left/w, N_right/w, t)·w");
+      const glm::vec3 b = e.barycentric;
+      EXPECT_NEAR(b.x + b.y + b.z, 1.0, 1e-5);
+      const ShadingPointExplanation& pt = e.point;
+      switch (e.shading) {
+        case Shading::Phong:
+        case Shading::Flat: {
+          // The written colour is the clamped sum of the terms.
+          EXPECT_EQ(e.color, pt.clamped);
+          glm::vec3 sum = pt.emission + pt.globalAmbient;
+          for (const LightExplanation& l : pt.lights) sum += l.ambient + l.diffuse + l.specular;
+          expectNear(pt.sum, sum, 1e-5, "I = Me + Ga·Ma + Σ terms");
+          if (e.shading == Shading::Phong && e.normalize) EXPECT_NEAR(glm::length(pt.N), 1.0, 1e-5);
+          break;
+        }
+        case Shading::Gouraud: {
+          // The colour is the interpolation of the vertex colours (the walk's value: within float rounding
+          // of the barycentric one), and each vertex colour is its own evaluation, clamped.
+          if (!e.clipped) {
+            const glm::vec3 c = b.x * e.vertices[0].color + b.y * e.vertices[1].color + b.z * e.vertices[2].color;
+            expectNear(e.color, c, 2e-3, "Σ barycentric·vertex colour");
+            for (int i = 0; i < 3; ++i) {
+              bool found = false;
+              for (const ShadingPointExplanation& v : e.vertexShading)
+                found = found || (v.P == e.vertices[i].P && v.clamped == e.vertices[i].color);
+              EXPECT_TRUE(found) << "vertex " << i;
+            }
+          }
+          break;
+        }
+      }
+    }
+  EXPECT_GT(surfaces, 5);
+}
+
+}  // namespace
+
+TEST(Explain, ReportsTheRenderedBytesInEveryMode) {
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+    for (LightingModel lighting : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert})
+      for (Interpolation interp : {Interpolation::Perspective, Interpolation::Screen}) {
+        SCOPED_TRACE(testing::Message() << int(shading) << " " << int(lighting) << " " << int(interp));
+        Scene s = smallDemo();
+        s.render.shading = shading;
+        s.render.lighting = lighting;
+        s.render.interpolation = interp;
+        for (Object& o : s.objects) o.shading.reset(), o.lighting.reset();
+        expectExplainsImage(s, 9);
+      }
+}
+
+TEST(Explain, ReportsTheRenderedBytesWithTwoSidedInfiniteViewerAndNoNormalize) {
+  Scene s = smallDemo();
+  s.render.twoSided = true;
+  s.render.cull = CullMode::None;
+  s.render.viewer = Viewer::Infinite;
+  s.render.normalize = false;
+  expectExplainsImage(s, 7);
+}
+
+// A point on a plane seen from above: every quantity against a double-precision computation from the
+// camera, the light and the material alone.
+TEST(Explain, QuantitiesMatchAnIndependentComputation) {
+  const Scene s = parseScene(R"({
+    "image": {"width": 80, "height": 60, "background": [0.1, 0.2, 0.3]},
+    "camera": {"position": [0, 5, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fovy": 45, "near": 1, "far": 10},
+    "render": {"shading": "phong", "lighting": "phong"},
+    "globalAmbient": [0.1, 0.1, 0.1],
+    "lights": [{"type": "point", "position": [0.3, 2, 0.2], "ambient": [0.05, 0.05, 0.05],
+                "diffuse": [0.9, 0.8, 0.7], "specular": [1, 1, 1],
+                "constantAttenuation": 1, "linearAttenuation": 0.1, "quadraticAttenuation": 0.05}],
+    "materials": {"m": {"ambient": [0.3, 0.2, 0.1], "diffuse": [0.6, 0.5, 0.4], "specular": [0.5, 0.5, 0.5],
+                        "shininess": 20, "emission": [0.01, 0.02, 0.03]}},
+    "objects": [{"mesh": {"primitive": "plane", "size": 6, "subdivisions": 3}, "material": "m"}]})",
+                             "plane.json");
+  const int px = 47, py = 26;
+  const PixelExplanation e = explainPixel(s, px, py);
+  ASSERT_FALSE(e.background);
+  EXPECT_EQ(e.object, 0);
+  EXPECT_EQ(e.shading, Shading::Phong);
+
+  // The pixel centre's ray from the eye (gluPerspective, y down in raster space) meets y = 0 at P.
+  const double W = 80, H = 60, t = std::tan(22.5 * M_PI / 180.0);
+  const double nx = 2.0 * (px + 0.5) / W - 1.0, ny = 1.0 - 2.0 * (py + 0.5) / H;
+  const glm::dvec3 eye(0, 5, 0), forward(0, -1, 0), right(1, 0, 0), up(0, 0, -1);
+  const glm::dvec3 dir = forward + right * (nx * t * W / H) + up * (ny * t);
+  const glm::dvec3 P = eye + dir * (5.0 / 1.0);  // dir.y = −1: 5 units down to y = 0
+  const glm::dvec3 N(0, 1, 0), E = glm::normalize(eye - P);
+  const glm::dvec3 toLight = glm::dvec3(0.3, 2, 0.2) - P;
+  const double LV = glm::length(toLight);
+  const glm::dvec3 L = toLight / LV;
+  const double att = 1.0 / (1.0 + 0.1 * LV + 0.05 * LV * LV);
+  const double NdotL = glm::dot(N, L);
+  const glm::dvec3 R = 2.0 * NdotL * N - L;
+  const double RdotE = glm::dot(R, E), f = std::pow(std::max(RdotE, 0.0), 20.0);
+  const glm::dvec3 Ma(0.3, 0.2, 0.1), Md(0.6, 0.5, 0.4), Ms(0.5), Me(0.01, 0.02, 0.03);
+  const glm::dvec3 ambient = att * glm::dvec3(0.05) * Ma, diffuse = att * glm::dvec3(0.9, 0.8, 0.7) * Md * NdotL,
+                   specular = att * Ms * f;
+  const glm::dvec3 sum = Me + glm::dvec3(0.1) * Ma + ambient + diffuse + specular;
+
+  const ShadingPointExplanation& p = e.point;
+  expectNear(p.P, P, 2e-4, "P");
+  expectNear(p.N, N, 1e-5, "N");
+  expectNear(p.E, E, 1e-4, "E");
+  ASSERT_EQ(p.lights.size(), 1u);
+  const LightExplanation& l = p.lights[0];
+  expectNear(l.L, L, 1e-4, "L");
+  EXPECT_NEAR(l.LV, LV, 2e-4);
+  EXPECT_NEAR(l.att, att, 1e-5);
+  EXPECT_NEAR(l.spot, 1.0, 0);
+  EXPECT_NEAR(l.NdotL, NdotL, 1e-4);
+  EXPECT_NEAR(l.NdotLClamped, NdotL, 1e-4);
+  expectNear(l.R, R, 1e-4, "R");
+  EXPECT_NEAR(l.RdotE, RdotE, 1e-4);
+  EXPECT_NEAR(l.specularFactor, f, 2e-3 * f + 1e-6);
+  expectNear(l.ambient, ambient, 1e-5, "I_la");
+  expectNear(l.diffuse, diffuse, 1e-4, "I_ld");
+  expectNear(l.specular, specular, 2e-3 * specular.x + 1e-5, "I_ls");
+  expectNear(p.globalAmbient, glm::dvec3(0.1) * Ma, 1e-6, "I_ga");
+  expectNear(p.emission, Me, 1e-7, "Me");
+  expectNear(p.sum, sum, 2e-3 * specular.x + 1e-4, "I");
+  for (int c = 0; c < 3; ++c)
+    EXPECT_LE(std::abs(int(e.rgb8[c]) - int(std::lround(std::clamp(sum[c], 0.0, 1.0) * 255.0))), 1);
+  // A flat plane: the vertex normals, the edges' normals and N_X are all the face normal.
+  for (const VertexExplanation& v : e.vertices) expectNear(v.N, N, 1e-6, "N_A/N_B/N_C");
+  expectNear(e.left.N, N, 1e-5, "N_A-B");
+  expectNear(e.NXunit, N, 1e-5, "N_X");
+  // Depth: OpenGL's window z of a point 5 units in front of the eye (n = 1, f = 10).
+  const double zNdc = (10.0 + 1.0) / (10.0 - 1.0) - 2.0 * 10.0 * 1.0 / ((10.0 - 1.0) * 5.0);
+  EXPECT_NEAR(e.depth, 0.5 * zNdc + 0.5, 1e-5);
+
+  // Looking past the plane: background, with the background's bytes.
+  Scene sky = s;
+  sky.camera.target = glm::vec3(0, 5, -10);
+  sky.camera.up = glm::vec3(0, 1, 0);
+  const PixelExplanation b = explainPixel(sky, 40, 5);
+  EXPECT_TRUE(b.background);
+  EXPECT_EQ(b.rgb8, (std::array<std::uint8_t, 3>{26, 51, 77}));
+  EXPECT_NE(explanationText(b).find("background"), std::string::npos);
+}
+
+TEST(Explain, PixelOutsideTheImageIsAUsageError) {
+  const Scene s = smallDemo();
+  for (auto [x, y] : {std::pair{-1, 0}, {0, -1}, {96, 0}, {0, 54}}) {
+    try {
+      explainPixel(s, x, y);
+      FAIL() << x << "," << y;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Usage);
+      EXPECT_NE(std::string(e.what()).find("outside the 96x54 image"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Explain, JsonHasTheDocumentedFields) {
+  Scene s = smallDemo();
+  const PixelExplanation e = explainPixel(s, 66, 20);
+  ASSERT_FALSE(e.background);
+  const nlohmann::json j = nlohmann::json::parse(explanationJson(e));
+  for (const char* key : {"pixel", "object", "triangle", "P", "N", "E", "lights", "terms", "color", "rgb8",
+                          "rgb8Tiled", "vertices", "scanline", "depth", "shading", "lighting", "evaluatedAt"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_FALSE(j["lights"].empty());
+  for (const char* key : {"L", "LV", "att", "spot", "NdotL", "R", "RdotE", "ambient", "diffuse", "specular"})
+    EXPECT_TRUE(j["lights"][0].contains(key)) << key;
+  for (const char* key : {"emission", "globalAmbient", "ambient", "diffuse", "specular", "sum", "clamped"})
+    EXPECT_TRUE(j["terms"].contains(key)) << key;
+  for (const char* key : {"left", "right", "t", "NX", "NXunit", "NXlength"})
+    EXPECT_TRUE(j["scanline"].contains(key)) << key;
+  EXPECT_EQ(j["pixel"], nlohmann::json::array({66, 20}));
+  EXPECT_EQ(j["rgb8"][0].get<int>(), e.rgb8[0]);
+  EXPECT_FLOAT_EQ(j["lights"][0]["att"].get<float>(), e.point.lights[0].att);
+  // Gouraud puts the model at the vertices.
+  s.render.shading = Shading::Gouraud;
+  for (Object& o : s.objects) o.shading.reset();
+  const nlohmann::json g = nlohmann::json::parse(explanationJson(explainPixel(s, 66, 20)));
+  EXPECT_EQ(g["evaluatedAt"], "vertices");
+  EXPECT_EQ(g["gouraud"]["vertexShading"].size(), 3u);
+}
