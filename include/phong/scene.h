@@ -110,6 +110,11 @@ struct Object {
   std::optional<LightingModel> lighting;
   std::optional<NormalMode> normals;
   std::optional<int> backMaterial;  // into Scene::materials, for back faces with twoSided; default: the front one
+  // Where the mesh came from, so that the scene can be written back (phong/scene_writer.h): the "mesh"
+  // value as JSON text, a primitive object or a file path as written (the label of the file's materials),
+  // and for a file its path resolved (absolute). Both "" when built in code.
+  std::string meshSource;
+  std::string meshFile;
 };
 
 struct Scene {

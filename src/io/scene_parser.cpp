@@ -306,6 +306,13 @@ Json parseJson(const std::string& text, const std::string& file) {
   }
 }
 
+// An absolute, lexically normal form of `path` (as it is when the current directory is unknown).
+std::string absolutePath(const std::string& path) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  return (ec ? fs::path(path) : absolute).lexically_normal().string();
+}
+
 // ---- reading values -----------------------------------------------------------------------------------
 
 // Reads JSON values into scene types. Each read takes the value and its JSON path and throws a
@@ -646,6 +653,7 @@ class SceneParser : public Reader {
     if (!f.has("mesh"))
       fail(ErrorCode::InvalidValue, path, "an object needs a \"mesh\" (a file path or a primitive)");
     const Json& mesh = f.at("mesh");
+    spec.object.meshSource = mesh.dump();
     if (mesh.is_string()) {
       spec.meshPath = mesh.get<std::string>();
       if (spec.meshPath.empty()) fail(ErrorCode::InvalidValue, f.path("mesh"), "the mesh path is empty");
@@ -804,6 +812,7 @@ class SceneParser : public Reader {
           it = files.emplace(resolved, std::move(parts)).first;
         }
         object.parts = it->second;
+        object.meshFile = absolutePath(resolved);
       }
       if (spec.material)
         for (MeshPart& part : object.parts) part.material = *spec.material;
@@ -924,6 +933,8 @@ Scene sceneForMeshFile(const std::string& path) {
 
   Object object;
   object.name = path;
+  object.meshSource = Json(path).dump(-1, ' ', false, Json::error_handler_t::replace);
+  object.meshFile = absolutePath(path);
   object.parts = adoptMeshFile(std::move(file), path, scene, fallback);
   scene.lights = threePointRig(object.parts);
   scene.objects.push_back(std::move(object));

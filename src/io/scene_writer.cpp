@@ -1,0 +1,284 @@
+// A Scene back to a scene file (include/phong/scene_writer.h), the inverse of src/io/scene_parser.cpp.
+//
+// Numbers are written as the shortest decimal that reads back to the same float (std::to_chars), so a
+// colour of 0.1f is written 0.1, not 0.10000000149011612, and parsing gives the very same bits. The
+// layout follows docs/scene-format.md's examples: one line per light, material and object.
+#include <algorithm>
+#include <charconv>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "phong/error.h"
+#include "phong/image.h"
+#include "phong/scene_writer.h"
+
+namespace phong {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+// The names the format gives the enumerations (docs/scene-format.md; the parser's tables).
+std::string_view name(Shading v) {
+  switch (v) {
+    case Shading::Flat: return "flat";
+    case Shading::Gouraud: return "gouraud";
+    case Shading::Phong: return "phong";
+  }
+  return "phong";
+}
+std::string_view name(LightingModel v) {
+  switch (v) {
+    case LightingModel::Phong: return "phong";
+    case LightingModel::BlinnPhong: return "blinn-phong";
+    case LightingModel::Lambert: return "lambert";
+  }
+  return "phong";
+}
+std::string_view name(Interpolation v) { return v == Interpolation::Screen ? "screen" : "perspective"; }
+std::string_view name(Viewer v) { return v == Viewer::Infinite ? "infinite" : "local"; }
+std::string_view name(CullMode v) {
+  switch (v) {
+    case CullMode::Back: return "back";
+    case CullMode::Front: return "front";
+    case CullMode::None: return "none";
+  }
+  return "back";
+}
+std::string_view name(NormalMode v) {
+  switch (v) {
+    case NormalMode::Auto: return "auto";
+    case NormalMode::File: return "file";
+    case NormalMode::Average: return "average";
+    case NormalMode::Area: return "area";
+    case NormalMode::Angle: return "angle";
+  }
+  return "auto";
+}
+std::string_view name(Projection v) { return v == Projection::Orthographic ? "orthographic" : "perspective"; }
+std::string_view name(LightType v) {
+  switch (v) {
+    case LightType::Point: return "point";
+    case LightType::Directional: return "directional";
+    case LightType::Spot: return "spot";
+  }
+  return "point";
+}
+
+// ---- values ---------------------------------------------------------------------------------------------
+
+std::string number(float v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
+  return std::string(buffer, result.ptr);
+}
+
+std::string vec(glm::vec3 v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
+
+std::string jsonString(std::string_view s) {
+  return Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+// `"key": value` pairs joined into one JSON object on one line.
+class Line {
+ public:
+  // `json`: a value already written as JSON text.
+  Line& raw(std::string_view key, const std::string& json) {
+    text_ += (text_.empty() ? "{" : ", ") + jsonString(key) + ": " + json;
+    return *this;
+  }
+  Line& add(std::string_view key, std::string_view text) { return raw(key, jsonString(text)); }
+  Line& add(std::string_view key, const char* text) { return raw(key, jsonString(text)); }
+  Line& add(std::string_view key, bool v) { return raw(key, v ? "true" : "false"); }
+  Line& add(std::string_view key, float v) { return raw(key, number(v)); }
+  Line& add(std::string_view key, int v) { return raw(key, std::to_string(v)); }
+  Line& add(std::string_view key, glm::vec3 v) { return raw(key, vec(v)); }
+  std::string str() const { return text_.empty() ? "{}" : text_ + "}"; }
+
+ private:
+  std::string text_;
+};
+
+// A primitive's JSON as the parser kept it ({"primitive":"sphere","radius":0.9}), laid out as a Line.
+std::string primitive(const std::string& source) {
+  const Json j = Json::parse(source);
+  Line line;
+  for (const auto& item : j.items()) line.raw(item.key(), item.value().dump());
+  return line.str();
+}
+
+// ---- materials and mesh paths ---------------------------------------------------------------------------
+
+// The label a mesh file's materials are named with ("<label>:<name>"): the path as the scene wrote it.
+std::string meshLabel(const Object& object) {
+  if (object.meshFile.empty() || object.meshSource.empty()) return {};
+  const Json j = Json::parse(object.meshSource);
+  return j.is_string() ? j.get<std::string>() : std::string();
+}
+
+bool sameFile(const fs::path& a, const std::string& b) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(a, ec);
+  return !ec && absolute.lexically_normal() == fs::path(b).lexically_normal();
+}
+
+// The path to write for a mesh file, when the scene is saved in `saveFolder`.
+std::string meshPathToWrite(const Object& object, const fs::path& saveFolder) {
+  const std::string label = meshLabel(object);
+  const fs::path asWritten(label);
+  if (!label.empty() && (asWritten.is_absolute() ? sameFile(asWritten, object.meshFile)
+                                                 : sameFile(saveFolder / asWritten, object.meshFile)))
+    return label;
+  return object.meshFile;
+}
+
+std::string cameraLine(const CameraSettings& c) {
+  return Line()
+      .add("position", c.position)
+      .add("target", c.target)
+      .add("up", c.up)
+      .add("projection", name(c.projection))
+      .add("fovy", c.fovy)
+      .add("height", c.height)
+      .add("near", c.near)
+      .add("far", c.far)
+      .str();
+}
+
+std::string renderLine(const RenderSettings& r) {
+  return Line()
+      .add("shading", name(r.shading))
+      .add("lighting", name(r.lighting))
+      .add("interpolation", name(r.interpolation))
+      .add("viewer", name(r.viewer))
+      .add("cull", name(r.cull))
+      .add("normals", name(r.normals))
+      .add("twoSided", r.twoSided)
+      .add("normalize", r.normalize)
+      .str();
+}
+
+// Only the keys of the light's type: the parser rejects the others (docs/scene-format.md, lights).
+std::string lightLine(const Light& l) {
+  Line line;
+  line.add("type", name(l.type));
+  if (l.type == LightType::Directional) {
+    line.add("direction", l.direction);
+  } else {
+    line.add("position", l.position);
+    if (l.type == LightType::Spot)
+      line.add("spotDirection", l.spotDirection).add("spotCutoff", l.spotCutoff).add("spotExponent", l.spotExponent);
+  }
+  line.add("ambient", l.ambient).add("diffuse", l.diffuse).add("specular", l.specular);
+  if (l.type != LightType::Directional)
+    line.add("constantAttenuation", l.constantAttenuation)
+        .add("linearAttenuation", l.linearAttenuation)
+        .add("quadraticAttenuation", l.quadraticAttenuation);
+  return line.str();
+}
+
+std::string materialLine(const Material& m) {
+  return Line()
+      .add("ambient", m.ambient)
+      .add("diffuse", m.diffuse)
+      .add("specular", m.specular)
+      .add("emission", m.emission)
+      .add("shininess", m.shininess)
+      .str();
+}
+
+std::string transformLine(const Transform& t) {
+  Line line;
+  if (t.scale != glm::vec3(1.0f))
+    line.raw("scale", t.scale.x == t.scale.y && t.scale.y == t.scale.z ? number(t.scale.x) : vec(t.scale));
+  if (t.rotateDegrees != glm::vec3(0.0f)) line.add("rotate", t.rotateDegrees);
+  if (t.translate != glm::vec3(0.0f)) line.add("translate", t.translate);
+  return line.str();
+}
+
+std::string objectLine(const Scene& scene, std::size_t i, int sceneMaterials, const fs::path& saveFolder,
+                       const std::string& savePath) {
+  const Object& o = scene.objects[i];
+  if (o.meshSource.empty())
+    throw Error(ErrorCode::Output, savePath, "objects[" + std::to_string(i) + "]",
+                "built in code: its mesh has no source to write");
+  Line line;
+  line.raw("mesh", o.meshFile.empty() ? primitive(o.meshSource) : jsonString(meshPathToWrite(o, saveFolder)));
+  // A material is named only when every part has the same one and the scene defines it (index 0, the
+  // default, is what an object without "material" gets; a mesh file's own materials come with the file).
+  const int m = o.parts.empty() ? 0 : o.parts.front().material;
+  const bool shared = std::all_of(o.parts.begin(), o.parts.end(), [&](const MeshPart& p) { return p.material == m; });
+  const auto defined = [&](int index) { return index >= 1 && index < sceneMaterials; };
+  if (shared && defined(m)) line.add("material", scene.materials[m].name);
+  if (o.backMaterial && defined(*o.backMaterial)) line.add("backMaterial", scene.materials[*o.backMaterial].name);
+  const std::string transform = transformLine(o.transform);
+  if (transform != "{}") line.raw("transform", transform);
+  if (o.shading) line.add("shading", name(*o.shading));
+  if (o.lighting) line.add("lighting", name(*o.lighting));
+  if (o.normals) line.add("normals", name(*o.normals));
+  return line.str();
+}
+
+// "  key: [\n    a,\n    b\n  ]" for an array or an object of one-line items.
+std::string block(std::string_view open, std::string_view close, const std::vector<std::string>& items) {
+  if (items.empty()) return std::string(open) + std::string(close);
+  std::string s(open);
+  for (std::size_t i = 0; i < items.size(); ++i) s += "\n    " + items[i] + (i + 1 < items.size() ? "," : "");
+  return s + "\n  " + std::string(close);
+}
+
+}  // namespace
+
+int sceneMaterialCount(const Scene& scene) {
+  // Mesh files' materials follow the scene's own, each named "<label>:<name>" (scene_parser.cpp,
+  // adoptMeshFile): the longest such tail of the list is theirs.
+  std::vector<std::string> prefixes;
+  for (const Object& o : scene.objects)
+    if (const std::string label = meshLabel(o); !label.empty()) prefixes.push_back(label + ":");
+  int count = static_cast<int>(scene.materials.size());
+  while (count > 1) {
+    const std::string& n = scene.materials[count - 1].name;
+    if (!std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) { return n.rfind(p, 0) == 0; }))
+      break;
+    --count;
+  }
+  return std::max(count, 1);
+}
+
+std::string sceneToJson(const Scene& scene, const std::string& savePath) {
+  const fs::path saveFolder = fs::path(savePath).parent_path();
+  const int sceneMaterials = sceneMaterialCount(scene);
+
+  std::vector<std::string> lights, materials, objects;
+  for (const Light& l : scene.lights) lights.push_back(lightLine(l));
+  for (int m = 1; m < sceneMaterials; ++m)
+    materials.push_back(jsonString(scene.materials[m].name) + ": " + materialLine(scene.materials[m]));
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    objects.push_back(objectLine(scene, i, sceneMaterials, saveFolder, savePath));
+
+  const ImageSettings& image = scene.image;
+  std::string s = "{\n  \"version\": 1,\n";
+  s += "  \"image\": " +
+       Line().add("width", image.width).add("height", image.height).add("background", image.background).str() +
+       ",\n";
+  if (scene.camera.specified) s += "  \"camera\": " + cameraLine(scene.camera) + ",\n";
+  s += "  \"render\": " + renderLine(scene.render) + ",\n";
+  s += "  \"globalAmbient\": " + vec(scene.globalAmbient) + ",\n";
+  s += "  \"lights\": " + block("[", "]", lights) + ",\n";
+  s += "  \"materials\": " + block("{", "}", materials) + ",\n";
+  s += "  \"objects\": " + block("[", "]", objects) + "\n}\n";
+  return s;
+}
+
+void saveSceneFile(const Scene& scene, const std::string& path) {
+  const std::string text = sceneToJson(scene, path);
+  writeFileAtomic(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+}  // namespace phong
