@@ -9,7 +9,7 @@ DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build demo test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -33,6 +33,11 @@ build: deps $(BUILD)/CMakeCache.txt
 demo: build
 	@mkdir -p out
 	$(BUILD)/phong demo -o out/demo.png
+
+# The course images (scenes/course/README.md): every term alone, attenuation, shininess, Phong vs Blinn,
+# flat/Gouraud/Phong, N_X normalised or not, screen vs perspective interpolation.
+course: build
+	scenes/course/render.sh $(BUILD)/phong out/course
 
 # The whole suite, then (issue 7) a short fuzz pass, the unit suite again under ASan + UBSan, and the render
 # tests (both rasterizers, the tiled one threaded) under TSan, each in its own build directory.

@@ -39,7 +39,7 @@ Variation parseVariation(const std::string& text);
 //
 // A column is as wide as its widest image; a row is as high as its highest image plus the caption band,
 // whose height is captionHeight(n) for the most caption lines n of any cell in the row. Caption lines are
-// wrapped to the column width less 2·padding (after '.', ',', '=', ' ' where possible). So the grid is
+// wrapped to the column width less 2·padding (after '.', ',', '=', '-', ' ' where possible). So the grid is
 //   width  = border + Σ (column width + border),
 //   height = border + Σ (row image height + caption band + border).
 struct GridStyle {
@@ -88,10 +88,11 @@ struct CompareOptions {
   GridStyle style;
 };
 
-// `source` rendered once per value of one variation (one row) or per pair of values of two (rows: the
-// first variation's values, columns: the second's), each cell captioned "key=value" per variation, with a
-// heat-map row under each row when `options.diff` (captioned with the largest difference and the share
-// of pixels that differ). Every variant is built (and so validated) before the first is rendered, and the
+// `source` rendered once per value of one variation (one row, a column per value) or per pair of values
+// of two (rows: the first variation's values, columns: the second's), each cell captioned "key=value" per variation, with a
+// heat-map row under each row when `options.diff`, each map of its cell against the grid's first cell,
+// captioned "diff max D/255" and "in P% of px" (the largest difference and the share of pixels that
+// differ). Every variant is built (and so validated) before the first is rendered, and the
 // grid is returned whole, so a bad value costs no rendering and leaves nothing half-done. Throws
 // Error(Usage) for no variation, more than two, a variation without values, or cells of different sizes
 // with `diff`; the variants' errors as EditableScene::variant throws them.

@@ -16,7 +16,7 @@ namespace {
 
 // ---- captions -----------------------------------------------------------------------------------------
 
-bool isBreakAfter(char c) { return c == '.' || c == ',' || c == '=' || c == ' ' || c == ']'; }
+bool isBreakAfter(char c) { return c == '.' || c == ',' || c == '=' || c == '-' || c == ' ' || c == ']'; }
 
 // `line` cut into pieces of at most `maxChars` characters, each cut after the last break character of the
 // piece when one is in its second half (so `materials.plastic.shininess=64` breaks at a dot, not inside
@@ -224,9 +224,10 @@ Image compareScene(const EditableScene& source, const std::vector<Variation>& va
     if (v.values.empty()) throw Error(ErrorCode::Usage, "", "", "--vary " + v.key + ": no values");
 
   // Step 1: every variant, so that a bad key or value is reported before anything is rendered.
-  const Variation& rowsVary = variations[0];
-  const Variation* columnsVary = variations.size() > 1 ? &variations[1] : nullptr;
-  const std::size_t rows = rowsVary.values.size(), columns = columnsVary ? columnsVary->values.size() : 1;
+  // One variation is one row; with two, the first gives the rows and the second the columns.
+  const Variation* rowsVary = variations.size() > 1 ? &variations[0] : nullptr;
+  const Variation& columnsVary = variations.back();
+  const std::size_t rows = rowsVary ? rowsVary->values.size() : 1, columns = columnsVary.values.size();
   struct Variant {
     Scene scene;
     std::vector<std::string> caption;
@@ -234,8 +235,9 @@ Image compareScene(const EditableScene& source, const std::vector<Variation>& va
   std::vector<Variant> variants;
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < columns; ++c) {
-      std::vector<SceneEdit> edits{{rowsVary.key, rowsVary.values[r]}};
-      if (columnsVary) edits.push_back({columnsVary->key, columnsVary->values[c]});
+      std::vector<SceneEdit> edits;
+      if (rowsVary) edits.push_back({rowsVary->key, rowsVary->values[r]});
+      edits.push_back({columnsVary.key, columnsVary.values[c]});
       Variant v{source.variant(edits), {}};
       if (options.adjust) options.adjust(v.scene);
       for (const SceneEdit& e : edits) v.caption.push_back(e.key + "=" + e.value);
@@ -274,8 +276,8 @@ Image compareScene(const EditableScene& source, const std::vector<Variation>& va
         DiffSummary s;
         Image map = diffHeatMap(cell.image, reference, &s);
         heat.push_back(GridCell{std::move(map),
-                                {"|diff| vs first", "max " + std::to_string(s.maxDifference) + "/255, " +
-                                                        percent(s.pixelsDiffering, s.pixels) + " px"}});
+                                {"diff max " + std::to_string(s.maxDifference) + "/255",
+                                 "in " + percent(s.pixelsDiffering, s.pixels) + " of px"}});
       }
       withDiffs.push_back(std::move(row));
       withDiffs.push_back(std::move(heat));
