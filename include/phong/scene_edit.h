@@ -18,9 +18,10 @@
 // Values: JSON if the text parses as JSON (`64`, `true`, `[1, 0, 0]`, `"phong"`), else the text itself as
 // a string (`flat`, `blinn-phong`).
 // Missing objects on the way are created (`camera.fovy` in a scene without a camera adds a camera, which
-// then replaces the automatic framing), except a material: `materials.NAME...` must name a material the
-// scene defines, so a misspelt name is an error and not a new, unused material. An array index must
-// exist (`lights[3]` in a scene with two lights is an error).
+// then replaces the automatic framing), except a material: `materials.NAME.key` must name a material
+// the scene defines, so a misspelt name is an error and not a new, unused material (a whole material,
+// `materials.NAME={...}`, may be added). An array index must exist (`lights[3]` in a scene with two
+// lights is an error).
 #pragma once
 
 #include <optional>
