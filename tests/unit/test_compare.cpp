@@ -769,7 +769,7 @@ int maxDifference(const Image& a, const Image& b) {
 }  // namespace
 
 // Every scene parses without warnings, and every scene and every image of render.sh has its README line.
-TEST(CourseScenes, EveryScenePartsAndIsDocumented) {
+TEST(CourseScenes, EverySceneParsesAndIsDocumented) {
   const std::string readme = slurp(kCourse / "README.md"), script = slurp(kCourse / "render.sh");
   int scenes = 0;
   for (const auto& entry : fs::directory_iterator(kCourse)) {
