@@ -66,6 +66,8 @@ add_executable(phong ${PHONG_CLI_SOURCES})
 target_include_directories(phong PRIVATE apps/phong)
 target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)
 
+add_subdirectory(apps/phong-view)  # the viewer: only where SDL2 and Dear ImGui are found (its CMakeLists.txt)
+
 if(PHONG_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -17,6 +17,9 @@ gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
 # The GL reference (Mesa through EGL) and the conformance suite against it (issue 3).
 add_subdirectory(oracle)
 add_subdirectory(conformance)
+if(TARGET phong-view)  # issue 6: the viewer's scripted session under Xvfb
+  add_subdirectory(viewer)
+endif()
 
 # Issue 7: the mesh-reader benchmark (tests/fuzz/loader_bench.cpp; not a test), the fuzz targets, the
 # bad-input catalogue.

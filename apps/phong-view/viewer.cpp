@@ -1,0 +1,685 @@
+// The viewer's document, frames, input and scripted sessions (viewer.h).
+#include "viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <utility>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+#include <imgui.h>
+
+#include "camera_control.h"
+#include "phong/error.h"
+#include "phong/scene_edit.h"
+#include "phong/scene_io.h"
+#include "phong/scene_writer.h"
+
+namespace phong::view {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// A frame that takes longer than this is drawn at half resolution while the user drags (progressive mode).
+constexpr double kFrameBudgetMs = 1000.0 / 30.0;
+// A press that moves less than this (pixels) before its release is a click, not a drag.
+constexpr int kClickSlop = 3;
+
+struct ModeName {
+  ViewMode mode;
+  const char* name;
+};
+constexpr ModeName kModes[] = {
+    {ViewMode::Beauty, "beauty"},     {ViewMode::Ambient, "ambient"}, {ViewMode::Diffuse, "diffuse"},
+    {ViewMode::Specular, "specular"}, {ViewMode::Emission, "emission"}, {ViewMode::Normal, "normal"},
+    {ViewMode::Depth, "depth"},       {ViewMode::Split, "split"},     {ViewMode::Wipe, "wipe"},
+};
+
+std::optional<Aov> aovOf(ViewMode mode) {
+  switch (mode) {
+    case ViewMode::Ambient: return Aov::Ambient;
+    case ViewMode::Diffuse: return Aov::Diffuse;
+    case ViewMode::Specular: return Aov::Specular;
+    case ViewMode::Emission: return Aov::Emission;
+    case ViewMode::Normal: return Aov::Normal;
+    case ViewMode::Depth: return Aov::Depth;
+    default: return std::nullopt;
+  }
+}
+
+std::optional<Shading> shadingFromName(const std::string& name) {
+  if (name == "flat") return Shading::Flat;
+  if (name == "gouraud") return Shading::Gouraud;
+  if (name == "phong") return Shading::Phong;
+  return std::nullopt;
+}
+
+// Copies columns [x0, x1) of `from` into `to` (same size).
+void copyColumns(const Image& from, Image& to, int x0, int x1) {
+  x0 = std::clamp(x0, 0, from.width);
+  x1 = std::clamp(x1, 0, from.width);
+  if (x1 <= x0) return;
+  for (int y = 0; y < from.height; ++y)
+    std::copy_n(from.pixel(x0, y), static_cast<std::size_t>(x1 - x0) * 3, to.pixel(x0, y));
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int toInt(const ScriptStep& step, std::size_t i) {
+  try {
+    std::size_t used = 0;
+    const int v = std::stoi(step.args.at(i), &used);
+    if (used == step.args[i].size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw Error(ErrorCode::Usage, "", "", "'" + step.args.at(i) + "' is not an integer");
+}
+
+float toFloat(const ScriptStep& step, std::size_t i) {
+  try {
+    std::size_t used = 0;
+    const float v = std::stof(step.args.at(i), &used);
+    if (used == step.args[i].size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw Error(ErrorCode::Usage, "", "", "'" + step.args.at(i) + "' is not a number");
+}
+
+bool onOff(const ScriptStep& step) {
+  if (step.args[0] == "on") return true;
+  if (step.args[0] == "off") return false;
+  throw Error(ErrorCode::Usage, "", "", "expected on or off, got '" + step.args[0] + "'");
+}
+
+}  // namespace
+
+const char* viewModeName(ViewMode mode) {
+  for (const ModeName& m : kModes)
+    if (m.mode == mode) return m.name;
+  return "beauty";
+}
+
+std::optional<ViewMode> viewModeFromName(const std::string& name) {
+  for (const ModeName& m : kModes)
+    if (name == m.name) return m.mode;
+  return std::nullopt;
+}
+
+// ---- the document ---------------------------------------------------------------------------------------
+
+App::App(ViewerOptions options) : options_(std::move(options)) {
+  Scene scene = options_.input.empty() ? demoScene() : loadSceneOrMesh(options_.input);
+  viewWidth_ = options_.viewWidth > 0 ? options_.viewWidth : scene.image.width;
+  viewHeight_ = options_.viewHeight > 0 ? options_.viewHeight : scene.image.height;
+  if (!options_.script.empty()) script_ = loadScript(options_.script);
+  RenderOptions renderOptions;
+  renderOptions.threads = options_.threads;
+  scene.image.width = viewWidth_;
+  scene.image.height = viewHeight_;
+  renderer_ = std::make_unique<Renderer>(scene, renderOptions);  // one for the viewer's lifetime
+  adopt(std::move(scene));
+}
+
+App::~App() = default;
+
+void App::adopt(Scene scene) {
+  scene.image.width = viewWidth_;
+  scene.image.height = viewHeight_;
+  renderer_->setScene(scene);  // throws before anything changes for a scene it cannot draw
+  rendererVersion_ = version_ + 1;
+  scene_ = std::move(scene);
+  loadedCamera_ = scene_.camera;
+  wipeX_ = viewWidth_ / 2;
+  picked_.reset();
+  explanation_.reset();
+  const std::string source = scene_.sourcePath;
+  const fs::path stem = fs::path(source).stem();
+  saveField_ = (stem.empty() || source.front() == '<' ? std::string("scene") : stem.string()) + "-view.json";
+  if (openField_.empty()) openField_ = options_.input;
+  for (const std::string& warning : scene_.warnings) std::fprintf(stderr, "phong-view: warning: %s\n", warning.c_str());
+  changed();
+}
+
+void App::open(const std::string& path) {
+  try {
+    adopt(loadSceneOrMesh(path));
+    openField_ = path;
+    status_ = "opened " + path;
+    statusIsError_ = false;
+  } catch (const Error& e) {
+    status_ = e.what();
+    statusIsError_ = true;
+  }
+}
+
+void App::save(const std::string& path) {
+  saveSceneFile(scene_, path);
+  status_ = "saved " + path;
+  statusIsError_ = false;
+}
+
+void App::screenshot(const std::string& path) {
+  pendingScreenshot_ = path;  // taken once this frame is drawn
+}
+
+void App::changed() {
+  ++version_;
+  frameDirty_ = true;
+  explanationStale_ = picked_.has_value();
+  bounds_ = sceneBounds(scene_);
+  camera_ = resolveCamera(scene_);
+}
+
+bool App::accept(const Scene& before) {
+  try {
+    // The parser's rules for every value the panel can set (a scene without its objects reads no mesh).
+    Scene settings = scene_;
+    settings.objects.clear();
+    parseScene(sceneToJson(settings, "edit.json"), "edit");
+    renderer_->setScene(scene_);  // and the renderer's (normals "file" on a mesh without normals)
+    rendererVersion_ = version_ + 1;
+    changed();
+    return true;
+  } catch (const Error& e) {
+    scene_ = before;
+    status_ = e.message().empty() ? e.what() : (e.where().empty() ? "" : e.where() + ": ") + e.message();
+    statusIsError_ = true;
+    return false;
+  }
+}
+
+bool App::sameSettings(const Scene& b) const {
+  const Scene& a = scene_;
+  const auto sameCamera = [](const CameraSettings& x, const CameraSettings& y) {
+    return x.specified == y.specified && x.position == y.position && x.target == y.target && x.up == y.up &&
+           x.projection == y.projection && x.fovy == y.fovy && x.height == y.height && x.near == y.near &&
+           x.far == y.far;
+  };
+  const auto sameRender = [](const RenderSettings& x, const RenderSettings& y) {
+    return x.shading == y.shading && x.lighting == y.lighting && x.interpolation == y.interpolation &&
+           x.viewer == y.viewer && x.cull == y.cull && x.normals == y.normals && x.twoSided == y.twoSided &&
+           x.normalize == y.normalize;
+  };
+  const auto sameLight = [](const Light& x, const Light& y) {
+    return x.type == y.type && x.position == y.position && x.direction == y.direction &&
+           x.spotDirection == y.spotDirection && x.spotCutoff == y.spotCutoff && x.spotExponent == y.spotExponent &&
+           x.ambient == y.ambient && x.diffuse == y.diffuse && x.specular == y.specular &&
+           x.constantAttenuation == y.constantAttenuation && x.linearAttenuation == y.linearAttenuation &&
+           x.quadraticAttenuation == y.quadraticAttenuation;
+  };
+  const auto sameMaterial = [](const Material& x, const Material& y) {
+    return x.ambient == y.ambient && x.diffuse == y.diffuse && x.specular == y.specular &&
+           x.emission == y.emission && x.shininess == y.shininess;
+  };
+  const auto sameObject = [](const Object& x, const Object& y) {
+    return x.transform.scale == y.transform.scale && x.transform.rotateDegrees == y.transform.rotateDegrees &&
+           x.transform.translate == y.transform.translate && x.shading == y.shading && x.lighting == y.lighting &&
+           x.normals == y.normals;
+  };
+  return a.image.width == b.image.width && a.image.height == b.image.height &&
+         a.image.background == b.image.background && sameCamera(a.camera, b.camera) &&
+         sameRender(a.render, b.render) && a.globalAmbient == b.globalAmbient &&
+         std::equal(a.lights.begin(), a.lights.end(), b.lights.begin(), b.lights.end(), sameLight) &&
+         std::equal(a.materials.begin(), a.materials.end(), b.materials.begin(), b.materials.end(), sameMaterial) &&
+         std::equal(a.objects.begin(), a.objects.end(), b.objects.begin(), b.objects.end(), sameObject);
+}
+
+void App::resizeView(int width, int height) {
+  width = std::max(width, 16);
+  height = std::max(height, 16);
+  if (width == viewWidth_ && height == viewHeight_) return;
+  viewWidth_ = width;
+  viewHeight_ = height;
+  scene_.image.width = width;
+  scene_.image.height = height;
+  wipeX_ = std::min(wipeX_, width - 1);
+  picked_.reset();
+  explanation_.reset();
+  changed();
+}
+
+CameraSettings& App::cameraForEditing() {
+  if (!scene_.camera.specified) scene_.camera = explicitCamera(scene_, camera_);
+  return scene_.camera;
+}
+
+void App::resetCamera() {
+  scene_.camera = loadedCamera_;
+  changed();
+}
+
+void App::frameAllObjects() {
+  frameAll(cameraForEditing(), bounds_, float(viewWidth_) / float(viewHeight_));
+  changed();
+}
+
+void App::addLight() {
+  // A white point light above and in front of the scene, outside its bounding sphere.
+  Light light;
+  const glm::vec3 centre = bounds_.empty() ? glm::vec3(0.0f) : 0.5f * (bounds_.min + bounds_.max);
+  const float radius = bounds_.empty() ? 1.0f : std::max(0.5f * glm::length(bounds_.max - bounds_.min), 1e-3f);
+  light.position = centre + radius * glm::normalize(glm::normalize(camera_.backwardWorld) + glm::vec3(0, 1, 0)) * 2.0f;
+  scene_.lights.push_back(light);
+  changed();
+}
+
+void App::removeLight(int index) {
+  if (index < 0 || index >= static_cast<int>(scene_.lights.size())) return;
+  scene_.lights.erase(scene_.lights.begin() + index);
+  changed();
+}
+
+// ---- frames ---------------------------------------------------------------------------------------------
+
+bool App::interacting() const {
+  return drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Light || ImGui::IsAnyItemActive();
+}
+
+Scene App::variantWithShading(const Scene& scene, Shading shading) const {
+  Scene variant = scene;
+  variant.render.shading = shading;
+  for (Object& object : variant.objects) object.shading.reset();  // as `phong render --shading` does
+  return variant;
+}
+
+const Scene& App::sceneShownAt(int x, Scene& storage) const {
+  if (mode_ == ViewMode::Split) {
+    const Shading thirds[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
+    storage = variantWithShading(scene_, thirds[std::clamp(x * 3 / viewWidth_, 0, 2)]);
+    return storage;
+  }
+  if (mode_ == ViewMode::Wipe) {
+    storage = variantWithShading(scene_, x < wipeX_ ? wipeLeft_ : wipeRight_);
+    return storage;
+  }
+  return scene_;
+}
+
+void App::produceFrame() {
+  if (!frameDirty_) return;
+  const auto t0 = Clock::now();
+  // Progressive: while the user drags and a full frame is too slow, half the pixels in each direction.
+  const bool reduce = progressive_ && benchLeft_ == 0 && interacting() && fullRenderMs_ > kFrameBudgetMs;
+  Scene reducedScene;
+  const Scene* scene = &scene_;
+  if (reduce) {
+    reducedScene = scene_;
+    reducedScene.image.width = std::max(1, viewWidth_ / 2);
+    reducedScene.image.height = std::max(1, viewHeight_ / 2);
+    scene = &reducedScene;
+  }
+  try {
+    if (const std::optional<Aov> aov = aovOf(mode_)) {
+      if (!aovs_ || aovsVersion_ != version_ || aovs_->width != scene->image.width) {
+        aovs_ = renderAovs(*scene);
+        aovsVersion_ = version_;
+      }
+      composite_ = aovImage(*aovs_, *aov);
+      shown_ = &composite_;
+    } else if (mode_ == ViewMode::Beauty) {
+      if (reduce || rendererVersion_ != version_) renderer_->setScene(*scene);
+      rendererVersion_ = reduce ? ~0ull : version_;
+      shown_ = &renderer_->render();
+      stats_ = renderer_->stats();
+    } else {
+      // Split: flat | Gouraud | Phong in thirds; wipe: two shadings either side of the divider.
+      const int w = scene->image.width;
+      const bool split = mode_ == ViewMode::Split;
+      const Shading shadings[3] = {split ? Shading::Flat : wipeLeft_, split ? Shading::Gouraud : wipeRight_,
+                                   Shading::Phong};
+      const int wipe = reduce ? wipeX_ / 2 : wipeX_;
+      const int edges[4] = {0, split ? w / 3 : wipe, split ? 2 * w / 3 : w, w};
+      composite_.resize(scene->image.width, scene->image.height);
+      for (int part = 0; part < (split ? 3 : 2); ++part) {
+        renderer_->setScene(variantWithShading(*scene, shadings[part]));
+        copyColumns(renderer_->render(), composite_, edges[part], edges[part + 1]);
+      }
+      rendererVersion_ = ~0ull;
+      stats_ = renderer_->stats();
+      shown_ = &composite_;
+    }
+  } catch (const Error& e) {
+    // A scene the renderer refuses (accept() checks edits first, so only a script or a file brings one).
+    status_ = e.what();
+    statusIsError_ = true;
+    frameDirty_ = false;
+    return;
+  }
+  renderMs_ = msSince(t0);
+  if (!reduce) fullRenderMs_ = renderMs_;
+  reduced_ = reduce;
+  uploadPending_ = true;
+  frameDirty_ = false;
+}
+
+void App::pick(int x, int y) {
+  if (x < 0 || y < 0 || x >= viewWidth_ || y >= viewHeight_) return;
+  picked_ = {x, y};
+  explainPicked();
+}
+
+void App::explainPicked() {
+  explanationStale_ = false;
+  if (!picked_) return;
+  try {
+    Scene storage;
+    explanation_ = explainPixel(sceneShownAt(picked_->first, storage), picked_->first, picked_->second);
+  } catch (const Error& e) {
+    explanation_.reset();
+    status_ = e.what();
+    statusIsError_ = true;
+  }
+}
+
+// ---- input ----------------------------------------------------------------------------------------------
+
+void App::handleEvent(const SDL_Event& event) {
+  const ImGuiIO& io = ImGui::GetIO();
+  switch (event.type) {
+    case SDL_QUIT: quit_ = true; break;
+    case SDL_WINDOWEVENT:
+      if (event.window.event == SDL_WINDOWEVENT_SIZE_CHANGED)
+        resizeView(window_->width() - kPanelWidth, window_->height());
+      break;
+    case SDL_DROPFILE:
+      open(event.drop.file);
+      SDL_free(event.drop.file);
+      break;
+    case SDL_MOUSEBUTTONDOWN:
+      if (!io.WantCaptureMouse && event.button.x < viewWidth_)
+        press(event.button.x, event.button.y, event.button.button, (SDL_GetModState() & KMOD_SHIFT) != 0);
+      break;
+    case SDL_MOUSEMOTION:
+      if (drag_ != Drag::None) motion(event.motion.x, event.motion.y, event.motion.xrel, event.motion.yrel);
+      break;
+    case SDL_MOUSEBUTTONUP:
+      if (drag_ != Drag::None) release(event.button.x, event.button.y);
+      break;
+    case SDL_MOUSEWHEEL:
+      if (!io.WantCaptureMouse) {
+        int x = 0, y = 0;
+        SDL_GetMouseState(&x, &y);
+        if (x < viewWidth_ && event.wheel.y != 0) {
+          zoom(cameraForEditing(), static_cast<float>(event.wheel.y));
+          changed();
+        }
+      }
+      break;
+    case SDL_KEYDOWN:
+      if (!io.WantCaptureKeyboard) keyPressed(event.key.keysym.sym);
+      break;
+    default: break;
+  }
+}
+
+void App::press(int x, int y, int button, bool shift) {
+  pressX_ = x;
+  pressY_ = y;
+  if (mode_ == ViewMode::Wipe && button == SDL_BUTTON_LEFT && std::abs(x - wipeX_) <= 4) {
+    drag_ = Drag::Wipe;
+  } else if (button == SDL_BUTTON_LEFT && (dragLight_ = lightHandleAt(x, y)) >= 0) {
+    drag_ = Drag::Light;
+  } else if (button == SDL_BUTTON_MIDDLE || button == SDL_BUTTON_RIGHT || (button == SDL_BUTTON_LEFT && shift)) {
+    drag_ = Drag::Pan;
+  } else if (button == SDL_BUTTON_LEFT) {
+    drag_ = Drag::MaybeClick;
+  }
+}
+
+void App::motion(int x, int y, int dx, int dy) {
+  if (drag_ == Drag::MaybeClick && std::max(std::abs(x - pressX_), std::abs(y - pressY_)) > kClickSlop) {
+    drag_ = Drag::Orbit;
+    dx = x - pressX_;
+    dy = y - pressY_;
+  }
+  switch (drag_) {
+    case Drag::Orbit:
+      orbit(cameraForEditing(), static_cast<float>(dx), static_cast<float>(dy));
+      changed();
+      break;
+    case Drag::Pan:
+      pan(cameraForEditing(), static_cast<float>(dx), static_cast<float>(dy), viewHeight_);
+      changed();
+      break;
+    case Drag::Wipe:
+      wipeX_ = std::clamp(x, 0, viewWidth_ - 1);
+      frameDirty_ = true;
+      break;
+    case Drag::Light: {
+      // In the plane through the light parallel to the image: keep its window depth, follow the mouse.
+      Light& light = scene_.lights[static_cast<std::size_t>(dragLight_)];
+      const glm::vec4 clip = camera_.clipFromWorld * glm::vec4(light.position, 1.0f);
+      if (clip.w <= 0) break;
+      const glm::vec4 ndc((2.0f * (static_cast<float>(x) + 0.5f)) / static_cast<float>(viewWidth_) - 1.0f,
+                          1.0f - (2.0f * (static_cast<float>(y) + 0.5f)) / static_cast<float>(viewHeight_),
+                          clip.z / clip.w, 1.0f);
+      const glm::vec4 world = glm::inverse(camera_.clipFromWorld) * ndc;
+      if (world.w != 0) light.position = glm::vec3(world) / world.w;
+      changed();
+      break;
+    }
+    default: break;
+  }
+}
+
+void App::release(int x, int y) {
+  if (drag_ == Drag::MaybeClick) pick(x, y);
+  drag_ = Drag::None;
+  dragLight_ = -1;
+}
+
+void App::keyPressed(SDL_Keycode key) {
+  switch (key) {
+    case SDLK_r: resetCamera(); break;
+    case SDLK_f: frameAllObjects(); break;
+    case SDLK_s: {
+      std::string path;
+      do path = "phong-view-" + std::to_string(++screenshotCounter_) + ".png";
+      while (fs::exists(path));
+      screenshot(path);
+      break;
+    }
+    default:
+      if (key >= SDLK_1 && key <= SDLK_9) {
+        mode_ = kModes[key - SDLK_1].mode;
+        frameDirty_ = true;
+        if (picked_) explainPicked();
+      }
+      break;
+  }
+}
+
+// ---- the loop -------------------------------------------------------------------------------------------
+
+int App::run() {
+  window_ = std::make_unique<Window>("phong-view", viewWidth_ + kPanelWidth, viewHeight_);
+  Clock::time_point lastFrameEnd = Clock::now();
+  while (!quit_) {
+    // Idle: wait for an event (the frame changes only through one); busy: just take what is queued.
+    const bool busy = frameDirty_ || uploadPending_ || nextStep_ < script_.size() || benchLeft_ > 0 ||
+                      waitFrames_ > 0 || frameNumber_ < 3;
+    SDL_Event event;
+    if (!busy && window_->nextEvent(event, 100)) handleEvent(event);
+    const auto t0 = Clock::now();  // the frame's work, without the idle wait
+    while (window_->nextEvent(event, 0)) handleEvent(event);
+
+    if (benchLeft_ > 0) {
+      orbit(cameraForEditing(), 2.0f, 0.0f);
+      changed();
+    } else {
+      runScriptStep();
+    }
+    if (reduced_ && !interacting()) frameDirty_ = true;  // the full-resolution frame, now that all is still
+    produceFrame();
+    if (explanationStale_ && !interacting()) explainPicked();
+    if (uploadPending_ && shown_) {
+      window_->uploadFrame(*shown_);
+      uploadPending_ = false;
+    }
+
+    window_->beginFrame();
+    drawView();
+    drawOverlay();
+    drawPanel();
+    window_->render();
+    if (!pendingScreenshot_.empty()) {
+      const std::string path = std::exchange(pendingScreenshot_, std::string());
+      try {
+        writePng(path, window_->readPixels());
+        status_ = "screenshot " + path;
+        statusIsError_ = false;
+        if (!script_.empty()) std::printf("%s\n", path.c_str());
+      } catch (const Error& e) {
+        status_ = e.what();
+        statusIsError_ = true;
+      }
+    }
+    window_->present();
+    ++frameNumber_;
+    loopMs_ = msSince(t0);
+    if (benchLeft_ > 0) benchFrameDone(msSince(lastFrameEnd));  // the frame period, all included
+    lastFrameEnd = Clock::now();
+  }
+  window_.reset();
+  return exitCode_;
+}
+
+// ---- scripted sessions ----------------------------------------------------------------------------------
+
+void App::runScriptStep() {
+  if (nextStep_ >= script_.size() || frameNumber_ < 3) return;  // the first frames lay the panel out
+  if (waitFrames_ > 0) {
+    --waitFrames_;
+    return;
+  }
+  const ScriptStep& step = script_[nextStep_++];
+  try {
+    runStep(step);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "phong-view: %s:%d: %s: %s\n", options_.script.c_str(), step.line, step.command.c_str(),
+                 e.what());
+    exitCode_ = 1;
+    quit_ = true;
+  }
+}
+
+void App::runStep(const ScriptStep& step) {
+  const std::string& c = step.command;
+  if (c == "set") {
+    // Through the scene file's JSON and the parser (scene_edit.h): the edit obeys the format's rules.
+    const std::string& key = step.args[0];
+    const std::string value = scriptValue(step.rest.substr(step.rest.find(key) + key.size()));
+    const std::string path = scene_.sourcePath.empty() ? "scene.json" : scene_.sourcePath;
+    Scene edited;
+    editSceneJson(sceneToJson(scene_, path), path, {SceneEdit{key, value}}, &edited);
+    edited.sourcePath = scene_.sourcePath;
+    if (edited.image.width != viewWidth_ || edited.image.height != viewHeight_) {
+      // The view follows the scene's size, as the window does.
+      viewWidth_ = edited.image.width;
+      viewHeight_ = edited.image.height;
+      window_->resize(viewWidth_ + kPanelWidth, viewHeight_);
+    }
+    renderer_->setScene(edited);
+    scene_ = std::move(edited);
+    rendererVersion_ = version_ + 1;
+    changed();
+  } else if (c == "view") {
+    const std::optional<ViewMode> mode = viewModeFromName(step.args[0]);
+    if (!mode) throw Error(ErrorCode::Usage, "", "", "unknown view '" + step.args[0] + "'");
+    mode_ = *mode;
+    frameDirty_ = true;
+    if (picked_) explainPicked();
+  } else if (c == "wipe") {
+    const std::optional<Shading> left = shadingFromName(step.args[0]), right = shadingFromName(step.args[1]);
+    if (!left || !right) throw Error(ErrorCode::Usage, "", "", "expected flat, gouraud or phong");
+    wipeLeft_ = *left;
+    wipeRight_ = *right;
+    if (step.args.size() > 2) wipeX_ = std::clamp(toInt(step, 2), 0, viewWidth_ - 1);
+    frameDirty_ = true;
+  } else if (c == "click") {
+    const int x = toInt(step, 0), y = toInt(step, 1);
+    if (x < 0 || y < 0 || x >= viewWidth_ || y >= viewHeight_)
+      throw Error(ErrorCode::Usage, "", "", "pixel outside the " + std::to_string(viewWidth_) + "x" +
+                                                std::to_string(viewHeight_) + " frame");
+    pick(x, y);
+  } else if (c == "explain") {
+    if (!explanation_) throw Error(ErrorCode::Usage, "", "", "no pixel clicked yet");
+    const std::string json = explanationJson(*explanation_);
+    writeFileAtomic(step.args[0], std::vector<std::uint8_t>(json.begin(), json.end()));
+  } else if (c == "orbit" || c == "pan") {
+    const float dx = toFloat(step, 0), dy = toFloat(step, 1);
+    if (c == "orbit")
+      orbit(cameraForEditing(), dx, dy);
+    else
+      pan(cameraForEditing(), dx, dy, viewHeight_);
+    changed();
+  } else if (c == "zoom") {
+    zoom(cameraForEditing(), toFloat(step, 0));
+    changed();
+  } else if (c == "key") {
+    const std::string& k = step.args[0];
+    if (k.size() != 1 || std::string("RFSrfs").find(k[0]) == std::string::npos)
+      throw Error(ErrorCode::Usage, "", "", "expected the key R, F or S");
+    keyPressed(static_cast<SDL_Keycode>(std::tolower(static_cast<unsigned char>(k[0]))));
+  } else if (c == "light") {
+    if (step.args[0] == "add" && step.args.size() == 1)
+      addLight();
+    else if (step.args[0] == "remove" && step.args.size() == 2) {
+      const int i = toInt(step, 1);
+      if (i < 0 || i >= static_cast<int>(scene_.lights.size()))
+        throw Error(ErrorCode::Usage, "", "", "no light " + std::to_string(i));
+      removeLight(i);
+    } else {
+      throw Error(ErrorCode::Usage, "", "", "expected 'light add' or 'light remove I'");
+    }
+  } else if (c == "gizmos") {
+    gizmos_ = onOff(step);
+  } else if (c == "progressive") {
+    progressive_ = onOff(step);
+  } else if (c == "open") {
+    adopt(loadSceneOrMesh(step.args[0]));
+  } else if (c == "save") {
+    save(step.args[0]);
+  } else if (c == "screenshot") {
+    screenshot(step.args[0]);
+  } else if (c == "bench") {
+    benchTotal_ = benchLeft_ = std::max(1, toInt(step, 0));
+    benchLoopMs_.clear();
+    benchRenderMs_.clear();
+  } else if (c == "wait") {
+    waitFrames_ = std::max(0, toInt(step, 0));
+  } else if (c == "quit") {
+    quit_ = true;
+  }
+}
+
+void App::benchFrameDone(double ms) {
+  benchLoopMs_.push_back(ms);
+  benchRenderMs_.push_back(renderMs_);
+  if (--benchLeft_ > 0) return;
+  const double loop = median(benchLoopMs_);
+  std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"fps\":%.1f,\"render_median_ms\":%.3f,\"min_ms\":%.3f,"
+              "\"max_ms\":%.3f,\"triangles\":%zu,\"lights\":%zu,\"width\":%d,\"height\":%d,\"view\":\"%s\"}\n",
+              benchTotal_, loop, loop > 0 ? 1000.0 / loop : 0.0, median(benchRenderMs_),
+              *std::min_element(benchLoopMs_.begin(), benchLoopMs_.end()),
+              *std::max_element(benchLoopMs_.begin(), benchLoopMs_.end()), renderer_->triangleCount(),
+              scene_.lights.size(), viewWidth_, viewHeight_, viewModeName(mode_));
+  std::fflush(stdout);
+}
+
+}  // namespace phong::view
