@@ -78,6 +78,8 @@ inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline double select(bool mask, double a, double b) { return mask ? a : b; }
 inline float rsqrt(float x) { return 1.0f / std::sqrt(x); }
 inline double rsqrt(double x) { return 1.0 / std::sqrt(x); }
+inline float reciprocal(float x) { return 1.0f / x; }
+inline double reciprocal(double x) { return 1.0 / x; }
 
 template <class T>
 PHONG_LIGHTING_INLINE T dot(const Vec3<T>& a, const Vec3<T>& b) {
@@ -158,7 +160,7 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
     const T invLV = rsqrt(LV2);
     t.LV = LV2 * invLV;
     t.L = toLight * invLV;
-    t.att = one / (T(light.kc) + T(light.kl) * t.LV + T(light.kq) * LV2);
+    t.att = reciprocal(T(light.kc) + T(light.kl) * t.LV + T(light.kq) * LV2);
   }
 
   // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
@@ -214,17 +216,25 @@ struct Reflection {
 template <class T>
 PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights, const SurfaceMaterial& m,
                        const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
+  using std::max;
   const T zero(0.0f);
   Reflection<T> r;
   r.emission = Vec3<T>::from(m.Me);
   r.globalAmbient = Vec3<T>::from(Ga * m.Ma);
-  r.ambient = r.diffuse = r.specular = Vec3<T>(zero, zero, zero);
+  // Σ att·spot·La·Ma = Ma·Σ (att·spot)·La, and so on: the light colours are summed with their scalar
+  // weights (three fused multiply-adds per term and light) and multiplied by the material once. The
+  // per-light colour terms of evaluateLight are not needed here and compile away.
+  Vec3<T> a(zero, zero, zero), d(zero, zero, zero), s(zero, zero, zero);
   for (const LightSource& light : lights) {
     const LightTerms<T> t = evaluateLight(model, light, m, P, N, E);
-    r.ambient += t.ambient;
-    r.diffuse += t.diffuse;
-    r.specular += t.specular;
+    const T scale = t.att * t.spot;
+    a += Vec3<T>::from(light.La) * scale;
+    d += Vec3<T>::from(light.Ld) * (scale * max(t.NdotL, zero));
+    s += Vec3<T>::from(light.Ls) * (scale * t.f);
   }
+  r.ambient = a * Vec3<T>::from(m.Ma);
+  r.diffuse = d * Vec3<T>::from(m.Md);
+  r.specular = s * Vec3<T>::from(m.Ms);
   return r;
 }
 

@@ -32,10 +32,7 @@ struct Terms {
 };
 
 Terms termsAt(const ShadeContext& ctx, const glm::vec3& P, const glm::vec3& N) {
-  const glm::vec3 E = render::eyeDirection(ctx, P);
-  const Reflection<float> r = lighting::evaluate<float>(ctx.model, ctx.lights, ctx.material, ctx.Ga,
-                                                        render::toLighting(P), render::toLighting(N),
-                                                        render::toLighting(E));
+  const Reflection<float> r = render::reflectionAt(ctx, P, N);  // the renderer's own copy
   return {toGlm(r.emission), toGlm(r.globalAmbient + r.ambient), toGlm(r.diffuse), toGlm(r.specular)};
 }
 

@@ -118,8 +118,7 @@ ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeCont
     l.specular = toGlm(t.specular);
     e.lights.push_back(l);
   }
-  const lighting::Reflection<float> r =
-      lighting::evaluate<float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, p, n, eye);
+  const lighting::Reflection<float> r = render::reflectionAt(ctx, P, N);  // the renderer's own copy
   e.emission = toGlm(r.emission);
   e.globalAmbient = toGlm(r.globalAmbient);
   e.ambient = toGlm(r.ambient);

@@ -34,13 +34,10 @@ inline glm::vec3 eyeDirection(const ShadeContext& c, const glm::vec3& pWorld) {
   return c.viewer == Viewer::Local ? glm::normalize(c.eyeWorld - pWorld) : c.backwardWorld;
 }
 
-// The clamped colour at world point P with unit world normal N.
-inline glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld) {
-  const glm::vec3 E = eyeDirection(c, pWorld);
-  const lighting::Reflection<float> r = lighting::evaluate<float>(
-      c.model, c.lights, c.material, c.Ga, toLighting(pWorld), toLighting(nWorld), toLighting(E));
-  const lighting::Vec3<float> I = lighting::clampColor(r.total());
-  return {I.x, I.y, I.z};
-}
+// The equation's terms at world point P with unit world normal N, and the clamped colour there. Not inline,
+// on purpose: the reference renderer, explain and the AOVs run this one compiled copy, so they agree to
+// the last bit (compiled inline into different callers, floating-point contraction may round differently).
+lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
+glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 
 }  // namespace phong::render

@@ -23,6 +23,8 @@
 
 // The wrappers must disappear into the code that uses them: without this GCC keeps some as calls.
 #define PHONG_SIMD_INLINE [[gnu::always_inline]] inline
+// ... and so must the lambdas they are written with (GCC otherwise outlines e.g. max as a call per use).
+#define PHONG_SIMD_LAMBDA __attribute__((always_inline))
 
 namespace phong::simd {
 
@@ -50,7 +52,7 @@ struct Float {
   static Float generate(G&& g) {
     Float f;
     for (int r = 0; r < kRegisters; ++r)
-      f.v[r] = NativeFloat([&](auto i) { return g(r * kNativeLanes + static_cast<int>(i)); });
+      f.v[r] = NativeFloat([&](auto i) PHONG_SIMD_LAMBDA { return g(r * kNativeLanes + static_cast<int>(i)); });
     return f;
   }
   float operator[](int i) const { return v[i / kNativeLanes][i % kNativeLanes]; }
@@ -76,16 +78,16 @@ PHONG_SIMD_INLINE Mask compare(F&& f, const Float& a, const Float& b) {
   return m;
 }
 
-PHONG_SIMD_INLINE Float operator+(const Float& a, const Float& b) { return map([](auto x, auto y) { return x + y; }, a, b); }
-PHONG_SIMD_INLINE Float operator-(const Float& a, const Float& b) { return map([](auto x, auto y) { return x - y; }, a, b); }
-PHONG_SIMD_INLINE Float operator*(const Float& a, const Float& b) { return map([](auto x, auto y) { return x * y; }, a, b); }
-PHONG_SIMD_INLINE Float operator/(const Float& a, const Float& b) { return map([](auto x, auto y) { return x / y; }, a, b); }
-PHONG_SIMD_INLINE Float operator-(const Float& a) { return map([](auto x) { return -x; }, a); }
-PHONG_SIMD_INLINE Mask operator<(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x < y; }, a, b); }
-PHONG_SIMD_INLINE Mask operator<=(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x <= y; }, a, b); }
-PHONG_SIMD_INLINE Mask operator>(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x > y; }, a, b); }
-PHONG_SIMD_INLINE Mask operator>=(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x >= y; }, a, b); }
-PHONG_SIMD_INLINE Mask operator==(const Float& a, const Float& b) { return compare([](auto x, auto y) { return x == y; }, a, b); }
+PHONG_SIMD_INLINE Float operator+(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return x + y; }, a, b); }
+PHONG_SIMD_INLINE Float operator-(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return x - y; }, a, b); }
+PHONG_SIMD_INLINE Float operator*(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return x * y; }, a, b); }
+PHONG_SIMD_INLINE Float operator/(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return x / y; }, a, b); }
+PHONG_SIMD_INLINE Float operator-(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return -x; }, a); }
+PHONG_SIMD_INLINE Mask operator<(const Float& a, const Float& b) { return compare([](auto x, auto y) PHONG_SIMD_LAMBDA { return x < y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator<=(const Float& a, const Float& b) { return compare([](auto x, auto y) PHONG_SIMD_LAMBDA { return x <= y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator>(const Float& a, const Float& b) { return compare([](auto x, auto y) PHONG_SIMD_LAMBDA { return x > y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator>=(const Float& a, const Float& b) { return compare([](auto x, auto y) PHONG_SIMD_LAMBDA { return x >= y; }, a, b); }
+PHONG_SIMD_INLINE Mask operator==(const Float& a, const Float& b) { return compare([](auto x, auto y) PHONG_SIMD_LAMBDA { return x == y; }, a, b); }
 PHONG_SIMD_INLINE Mask operator&&(const Mask& a, const Mask& b) {
   Mask m;
   for (int i = 0; i < kRegisters; ++i) m.m[i] = a.m[i] && b.m[i];
@@ -97,10 +99,10 @@ PHONG_SIMD_INLINE Float select(const Mask& m, const Float& a, const Float& b) {
   for (int i = 0; i < kRegisters; ++i) stdx::where(m.m[i], r.v[i]) = a.v[i];
   return r;
 }
-PHONG_SIMD_INLINE Float max(const Float& a, const Float& b) { return map([](auto x, auto y) { return stdx::max(x, y); }, a, b); }
-PHONG_SIMD_INLINE Float min(const Float& a, const Float& b) { return map([](auto x, auto y) { return stdx::min(x, y); }, a, b); }
-PHONG_SIMD_INLINE Float sqrt(const Float& a) { return map([](auto x) { return stdx::sqrt(x); }, a); }
-PHONG_SIMD_INLINE Float floor(const Float& a) { return map([](auto x) { return stdx::floor(x); }, a); }
+PHONG_SIMD_INLINE Float max(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return stdx::max(x, y); }, a, b); }
+PHONG_SIMD_INLINE Float min(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return stdx::min(x, y); }, a, b); }
+PHONG_SIMD_INLINE Float sqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return stdx::sqrt(x); }, a); }
+PHONG_SIMD_INLINE Float floor(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return stdx::floor(x); }, a); }
 
 // log2 for x > 0 (normal numbers): x = m·2^e with m in [√½, √2), then log2 m = (2/ln 2)·atanh(t),
 // t = (m−1)/(m+1), |t| <= 0.1716, by its odd series to t^9 (truncation below 1e-8).
@@ -152,7 +154,19 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
   return 1.0f / stdx::sqrt(x);
 #endif
 }
-PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) { return rsqrt(x); }, a); }
+PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return rsqrt(x); }, a); }
+
+// 1/x: the hardware estimate (rcp14) refined by one Newton–Raphson step (relative error ~2^-27), instead
+// of a division (the attenuation's, once per light and pixel).
+PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
+#if defined(__AVX512F__)
+  const NativeFloat y(_mm512_rcp14_ps(static_cast<__m512>(x)));
+  return y * (2.0f - x * y);
+#else
+  return 1.0f / x;
+#endif
+}
+PHONG_SIMD_INLINE Float reciprocal(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return reciprocal(x); }, a); }
 
 // x^y for x >= 0 and a uniform exponent y >= 0 (a shininess or a spot exponent), with 0^0 = 1 (OpenGL's
 // shininess 0). An integral exponent, the common case, is exact repeated squaring (at most 2·log2 y

@@ -362,6 +362,12 @@ class TiledFrame final : public FrameRenderer {
       for (int x0 = 0; x0 < tw; x0 += L) {
         const int n = std::min(L, tw - x0);
         const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
+        // The common case, a whole segment of one triangle: one comparison, one record lookup.
+        if (n == L && ids[0] != kNoTriangle && sameId(ids, ids[0]) == (1u << L) - 1) {
+          s.shaded += L;
+          shadeLanes<true>(scene, record(ids[0]).group, ids, (1u << L) - 1, tx + x0, ty + y, row + 3 * x0);
+          continue;
+        }
         std::uint32_t group[L];
         std::uint32_t pending = 0;  // lanes still to shade
         for (int l = 0; l < n; ++l) {
@@ -382,10 +388,33 @@ class TiledFrame final : public FrameRenderer {
     }
   }
 
+  // The lanes l of a segment whose id is `id` (a bit mask).
+  static std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
+    constexpr int L = Float::kLanes;
+#if defined(__AVX512F__)
+    if constexpr (L == 16)
+      return _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(ids), _mm512_set1_epi32(static_cast<int>(id)));
+#endif
+    std::uint32_t m = 0;
+    for (int l = 0; l < L; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
+    return m;
+  }
+
   // Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material
   // group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
   void shadeSegment(const PreparedScene& scene, std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes,
                     int px, int py, std::uint8_t* out) const {
+    constexpr std::uint32_t all = (1u << Float::kLanes) - 1;
+    // One triangle on every lane that is shaded (the others borrow its record): its fields are broadcast.
+    if ((sameId(ids, ids[__builtin_ctz(lanes)]) | (~lanes & all)) == all)
+      shadeLanes<true>(scene, group, ids, lanes, px, py, out);
+    else
+      shadeLanes<false>(scene, group, ids, lanes, px, py, out);
+  }
+
+  template <bool Uniform>
+  void shadeLanes(const PreparedScene& scene, std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes,
+                  int px, int py, std::uint8_t* out) const {
     constexpr int L = Float::kLanes;
     const std::size_t partIndex = group / 2;
     const PreparedPart& part = scene.parts[partIndex];
@@ -393,21 +422,24 @@ class TiledFrame final : public FrameRenderer {
 
     // The records of the lanes (lanes not shaded borrow the first shaded lane's, to keep the math finite).
     const int first = __builtin_ctz(lanes);
-    const float* rec[L];
-    bool uniform = true;
-    for (int l = 0; l < L; ++l) {
-      const std::uint32_t id = (lanes >> l & 1) ? ids[l] : ids[first];
-      uniform = uniform && id == ids[first];
-      rec[l] = (l > 0 && id == ids[l - 1] && (lanes >> (l - 1) & 1)) ? rec[l - 1] : record(id).f;
+    const float* rec[Uniform ? 1 : L];
+    if constexpr (Uniform) {
+      rec[0] = record(ids[first]).f;
+    } else {
+      for (int l = 0; l < L; ++l) {
+        const std::uint32_t id = (lanes >> l & 1) ? ids[l] : ids[first];
+        rec[l] = (l > 0 && id == ids[l - 1] && (lanes >> (l - 1) & 1)) ? rec[l - 1] : record(id).f;
+      }
     }
-    auto field = [&](int f) {
-      return uniform ? Float(rec[0][f]) : Float::generate([&](int l) { return rec[l][f]; });
+    auto field = [&](int f) PHONG_SIMD_LAMBDA {
+      if constexpr (Uniform) return Float(rec[0][f]);
+      else return Float::generate([&](int l) PHONG_SIMD_LAMBDA { return rec[l][f]; });
     };
-    const Float cx = Float::generate([&](int l) { return static_cast<float>(px + l) + 0.5f; });
+    const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
     const Float dx = cx - field(kXRef), dy = Float(static_cast<float>(py) + 0.5f) - field(kYRef);
-    auto planeAt = [&](int f) { return field(f) + field(f + 1) * dx + field(f + 2) * dy; };
+    auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return field(f) + field(f + 1) * dx + field(f + 2) * dy; };
     const Float invW = Float(1.0f) / planeAt(kW);
-    auto attribute = [&](int slot) { return planeAt(kAttr + 3 * slot) * invW; };
+    auto attribute = [&](int slot) PHONG_SIMD_LAMBDA { return planeAt(kAttr + 3 * slot) * invW; };
 
     V3 color;
     if (part.shading == Shading::Phong) {
@@ -439,7 +471,7 @@ class TiledFrame final : public FrameRenderer {
       // in the mask (3 bytes each) with one masked store.
       // vmaxps returns its second operand when the first is NaN, so NaN becomes 0, and the conversion is
       // the instruction's, defined for every input (a C++ float-to-int cast of NaN or ±inf is not).
-      auto quantized = [](const Float& c) {
+      auto quantized = [](const Float& c) PHONG_SIMD_LAMBDA {
         __m512 v = _mm512_max_ps(static_cast<__m512>(c.v[0]), _mm512_setzero_ps());
         v = _mm512_min_ps(v, _mm512_set1_ps(1.0f));
         return _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
