@@ -44,15 +44,6 @@ void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 c, const char* label)
 
 }  // namespace
 
-void App::drawView() {
-  ImDrawList* list = ImGui::GetBackgroundDrawList();
-  if (window_->frameWidth() > 0)
-    // Drawn over the whole view: at 1:1 for a full frame, each texel on a 2×2 block for a progressive one.
-    list->AddImage(window_->frameTexture(), ImVec2(0, 0),
-                   ImVec2(static_cast<float>(viewWidth_), static_cast<float>(viewHeight_)), ImVec2(0, 0),
-                   ImVec2(window_->frameU(), window_->frameV()));
-}
-
 int App::lightHandleAt(int x, int y) const {
   if (!gizmos_) return -1;
   for (int i = static_cast<int>(scene_.lights.size()) - 1; i >= 0; --i) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <imgui.h>
@@ -115,12 +116,19 @@ void App::drawPanel() {
   const std::uint64_t version = version_;
   panelFile();
   panelView();
-  if (ImGui::CollapsingHeader("Render settings", ImGuiTreeNodeFlags_DefaultOpen)) panelRender();
-  if (ImGui::CollapsingHeader("Camera")) panelCamera();
-  if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) panelLights();
-  if (ImGui::CollapsingHeader("Materials")) panelMaterials();
-  if (ImGui::CollapsingHeader("Objects")) panelObjects();
-  if (ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen)) panelPixel();
+  if (ImGui::BeginTabBar("scene")) {
+    const auto tab = [](const char* name, bool select) {
+      return ImGui::BeginTabItem(name, nullptr, select ? ImGuiTabItemFlags_SetSelected : 0);
+    };
+    if (tab("Render", false)) panelRender(), ImGui::EndTabItem();
+    if (tab("Lights", false)) panelLights(), ImGui::EndTabItem();
+    if (tab("Materials", false)) panelMaterials(), ImGui::EndTabItem();
+    if (tab("Camera", false)) panelCamera(), ImGui::EndTabItem();
+    if (tab("Objects", false)) panelObjects(), ImGui::EndTabItem();
+    // A click brings the pixel's explanation to the front.
+    if (tab("Pixel", std::exchange(showPixelTab_, false))) panelPixel(), ImGui::EndTabItem();
+    ImGui::EndTabBar();
+  }
   ImGui::PopItemWidth();
   ImGui::End();
   // The panel's widgets edit scene_ directly and bump nothing; buttons that call changed() bump version_.
@@ -186,7 +194,10 @@ void App::panelView() {
   ImGui::Checkbox("gizmos (light handles, vectors)", &gizmos_);
   ImGui::SameLine();
   ImGui::Checkbox("progressive", &progressive_);
-  ImGui::TextDisabled("drag: orbit, shift/middle/right drag: pan, wheel: zoom, R reset, F frame all");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("drag: orbit, shift/middle/right drag: pan, wheel: zoom, click: explain a pixel, R reset, "
+                     "F frame all, S screenshot");
+  ImGui::PopStyleColor();
 }
 
 void App::panelRender() {

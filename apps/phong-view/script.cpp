@@ -21,7 +21,7 @@ const std::map<std::string, Arity>& commands() {
       {"explain", {1, 1}},   {"orbit", {2, 2}},    {"pan", {2, 2}},   {"zoom", {1, 1}},
       {"key", {1, 1}},       {"light", {1, 2}},    {"gizmos", {1, 1}}, {"progressive", {1, 1}},
       {"open", {1, 1}},      {"save", {1, 1}},     {"screenshot", {1, 1}}, {"bench", {1, 1}},
-      {"wait", {1, 1}},      {"quit", {0, 0}},
+      {"wait", {1, 1}},      {"quit", {0, 0}},     {"drag", {5, 5}},
   };
   return table;
 }

@@ -8,6 +8,8 @@
 //   click X Y              explain pixel (X, Y) of the frame, as a mouse click there does
 //   explain FILE           write the clicked pixel's explanation as JSON (explanationJson)
 //   orbit DX DY | pan DX DY | zoom STEPS      the camera, as a drag of DX, DY pixels or wheel steps
+//   drag BUTTON X0 Y0 X1 Y1                   a mouse drag as the window gets it (BUTTON: left, middle,
+//                          right, shift-left): orbits, pans, moves a light's handle or the wipe's divider
 //   key K                  press a key: R (reset the camera), F (frame all), S (screenshot)
 //   light add | light remove I
 //   gizmos on|off | progressive on|off

@@ -313,6 +313,7 @@ const Scene& App::sceneShownAt(int x, Scene& storage) const {
 void App::produceFrame() {
   if (!frameDirty_) return;
   const auto t0 = Clock::now();
+  prepareMs_ = 0;
   // Progressive: while the user drags and a full frame is too slow, half the pixels in each direction.
   const bool reduce = progressive_ && benchLeft_ == 0 && interacting() && fullRenderMs_ > kFrameBudgetMs;
   Scene reducedScene;
@@ -332,7 +333,9 @@ void App::produceFrame() {
       composite_ = aovImage(*aovs_, *aov);
       shown_ = &composite_;
     } else if (mode_ == ViewMode::Beauty) {
+      const auto tPrepare = Clock::now();
       if (reduce || rendererVersion_ != version_) renderer_->setScene(*scene);
+      prepareMs_ = msSince(tPrepare);
       rendererVersion_ = reduce ? ~0ull : version_;
       shown_ = &renderer_->render();
       stats_ = renderer_->stats();
@@ -370,6 +373,7 @@ void App::produceFrame() {
 void App::pick(int x, int y) {
   if (x < 0 || y < 0 || x >= viewWidth_ || y >= viewHeight_) return;
   picked_ = {x, y};
+  showPixelTab_ = true;
   explainPicked();
 }
 
@@ -527,16 +531,18 @@ int App::run() {
     if (reduced_ && !interacting()) frameDirty_ = true;  // the full-resolution frame, now that all is still
     produceFrame();
     if (explanationStale_ && !interacting()) explainPicked();
+    const auto tUpload = Clock::now();
     if (uploadPending_ && shown_) {
       window_->uploadFrame(*shown_);
       uploadPending_ = false;
     }
+    uploadMs_ = msSince(tUpload);
 
+    const auto tDraw = Clock::now();
     window_->beginFrame();
-    drawView();
     drawOverlay();
     drawPanel();
-    window_->render();
+    window_->render(viewWidth_, viewHeight_);
     if (!pendingScreenshot_.empty()) {
       const std::string path = std::exchange(pendingScreenshot_, std::string());
       try {
@@ -550,6 +556,7 @@ int App::run() {
       }
     }
     window_->present();
+    drawMs_ = msSince(tDraw);
     ++frameNumber_;
     loopMs_ = msSince(t0);
     if (benchLeft_ > 0) benchFrameDone(msSince(lastFrameEnd));  // the frame period, all included
@@ -628,6 +635,24 @@ void App::runStep(const ScriptStep& step) {
     else
       pan(cameraForEditing(), dx, dy, viewHeight_);
     changed();
+  } else if (c == "drag") {
+    const std::string& b = step.args[0];
+    const int button = b == "left" || b == "shift-left" ? SDL_BUTTON_LEFT
+                       : b == "middle"                  ? SDL_BUTTON_MIDDLE
+                       : b == "right"                   ? SDL_BUTTON_RIGHT
+                                                        : 0;
+    if (button == 0) throw Error(ErrorCode::Usage, "", "", "expected left, middle, right or shift-left");
+    const int x0 = toInt(step, 1), y0 = toInt(step, 2), x1 = toInt(step, 3), y1 = toInt(step, 4);
+    // Through the same handlers as the window's events, in eight moves.
+    press(x0, y0, button, b == "shift-left");
+    int x = x0, y = y0;
+    for (int i = 1; i <= 8; ++i) {
+      const int nx = x0 + (x1 - x0) * i / 8, ny = y0 + (y1 - y0) * i / 8;
+      motion(nx, ny, nx - x, ny - y);
+      x = nx;
+      y = ny;
+    }
+    release(x1, y1);
   } else if (c == "zoom") {
     zoom(cameraForEditing(), toFloat(step, 0));
     changed();
@@ -659,8 +684,7 @@ void App::runStep(const ScriptStep& step) {
     screenshot(step.args[0]);
   } else if (c == "bench") {
     benchTotal_ = benchLeft_ = std::max(1, toInt(step, 0));
-    benchLoopMs_.clear();
-    benchRenderMs_.clear();
+    for (std::vector<double>& phase : benchMs_) phase.clear();
   } else if (c == "wait") {
     waitFrames_ = std::max(0, toInt(step, 0));
   } else if (c == "quit") {
@@ -669,15 +693,19 @@ void App::runStep(const ScriptStep& step) {
 }
 
 void App::benchFrameDone(double ms) {
-  benchLoopMs_.push_back(ms);
-  benchRenderMs_.push_back(renderMs_);
+  const double phases[] = {ms, prepareMs_, renderMs_ - prepareMs_, uploadMs_, drawMs_};
+  for (std::size_t i = 0; i < benchMs_.size(); ++i) benchMs_[i].push_back(phases[i]);
   if (--benchLeft_ > 0) return;
-  const double loop = median(benchLoopMs_);
-  std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"fps\":%.1f,\"render_median_ms\":%.3f,\"min_ms\":%.3f,"
-              "\"max_ms\":%.3f,\"triangles\":%zu,\"lights\":%zu,\"width\":%d,\"height\":%d,\"view\":\"%s\"}\n",
-              benchTotal_, loop, loop > 0 ? 1000.0 / loop : 0.0, median(benchRenderMs_),
-              *std::min_element(benchLoopMs_.begin(), benchLoopMs_.end()),
-              *std::max_element(benchLoopMs_.begin(), benchLoopMs_.end()), renderer_->triangleCount(),
+  const std::vector<double>& frames = benchMs_[0];
+  const double frame = median(frames);
+  // The frame period and its parts: preparing the edited scene (Renderer::setScene), rendering, uploading
+  // the texture, and the panel with the window's drawing and presentation (OpenGL through Mesa).
+  std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"fps\":%.1f,\"min_ms\":%.3f,\"max_ms\":%.3f,"
+              "\"prepare_ms\":%.3f,\"render_ms\":%.3f,\"upload_ms\":%.3f,\"draw_ms\":%.3f,"
+              "\"triangles\":%zu,\"lights\":%zu,\"width\":%d,\"height\":%d,\"view\":\"%s\"}\n",
+              benchTotal_, frame, frame > 0 ? 1000.0 / frame : 0.0, *std::min_element(frames.begin(), frames.end()),
+              *std::max_element(frames.begin(), frames.end()), median(benchMs_[1]), median(benchMs_[2]),
+              median(benchMs_[3]), median(benchMs_[4]), renderer_->triangleCount(),
               scene_.lights.size(), viewWidth_, viewHeight_, viewModeName(mode_));
   std::fflush(stdout);
 }

@@ -8,6 +8,7 @@
 // same pixels.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -85,7 +86,6 @@ class App {
   void keyPressed(SDL_Keycode key);
 
   // ---- drawing (panel.cpp, overlay.cpp) ----
-  void drawView();
   void drawOverlay();
   void drawPanel();
   void panelFile();
@@ -126,12 +126,14 @@ class App {
   std::optional<AovBuffers> aovs_;
   std::uint64_t aovsVersion_ = 0;
   bool frameDirty_ = true, reduced_ = false, uploadPending_ = false;
-  double renderMs_ = 0, fullRenderMs_ = 0, loopMs_ = 0;
+  double renderMs_ = 0, fullRenderMs_ = 0, loopMs_ = 0;  // produceFrame (prepare included); the whole frame
+  double prepareMs_ = 0, uploadMs_ = 0, drawMs_ = 0;     // Renderer::setScene; the texture; panel and window
   RenderStats stats_;
 
   std::optional<std::pair<int, int>> picked_;
   std::optional<PixelExplanation> explanation_;
   bool explanationStale_ = false;
+  bool showPixelTab_ = false;  // select the panel's Pixel tab on the next frame
 
   Drag drag_ = Drag::None;
   int dragLight_ = -1;
@@ -146,7 +148,7 @@ class App {
   std::size_t nextStep_ = 0;
   int waitFrames_ = 0, frameNumber_ = 0;
   int benchLeft_ = 0, benchTotal_ = 0;
-  std::vector<double> benchLoopMs_, benchRenderMs_;
+  std::array<std::vector<double>, 5> benchMs_;  // per frame: period, prepare, render, upload, draw
   std::string pendingScreenshot_;
   bool quit_ = false;
   int exitCode_ = 0;

@@ -90,7 +90,7 @@ void Window::uploadFrame(const Image& image) {
     // Grown only, so that a progressive (smaller) frame does not reallocate.
     allocatedWidth_ = std::max(allocatedWidth_, image.width);
     allocatedHeight_ = std::max(allocatedHeight_, image.height);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, allocatedWidth_, allocatedHeight_, 0, GL_RGB, GL_UNSIGNED_BYTE,
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, allocatedWidth_, allocatedHeight_, 0, GL_RGB, GL_UNSIGNED_BYTE,
                  nullptr);
   }
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image.width, image.height, GL_RGB, GL_UNSIGNED_BYTE,
@@ -99,19 +99,48 @@ void Window::uploadFrame(const Image& image) {
   textureHeight_ = image.height;
 }
 
-void* Window::frameTexture() const { return reinterpret_cast<void*>(static_cast<std::intptr_t>(texture_)); }
-
-void Window::render() {
+void Window::render(int width, int height) {
   ImGui::Render();
   const ImGuiIO& io = ImGui::GetIO();
-  glViewport(0, 0, static_cast<int>(io.DisplaySize.x), static_cast<int>(io.DisplaySize.y));
+  const int windowWidth = static_cast<int>(io.DisplaySize.x), windowHeight = static_cast<int>(io.DisplaySize.y);
+  glViewport(0, 0, windowWidth, windowHeight);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+
+  // The frame: one textured rectangle, without blending (it is opaque) and with the texel replacing the
+  // colour, in a pixel-exact projection with y down like the image's rows.
+  if (textureWidth_ > 0) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, windowWidth, windowHeight, 0, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    const float u = static_cast<float>(textureWidth_) / static_cast<float>(allocatedWidth_);
+    const float v = static_cast<float>(textureHeight_) / static_cast<float>(allocatedHeight_);
+    const float w = static_cast<float>(width), h = static_cast<float>(height);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0);
+    glVertex2f(0, 0);
+    glTexCoord2f(u, 0);
+    glVertex2f(w, 0);
+    glTexCoord2f(u, v);
+    glVertex2f(w, h);
+    glTexCoord2f(0, v);
+    glVertex2f(0, h);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+  }
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
-  glFinish();
 }
 
 Image Window::readPixels() const {
+  glFinish();
   Image image;
   image.resize(width(), height());
   std::vector<std::uint8_t> rows(image.rgb.size());

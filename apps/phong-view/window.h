@@ -29,15 +29,12 @@ class Window {
   void beginFrame();  // a new ImGui frame
   // Uploads `image` into the frame texture (resized as needed): one glTexSubImage2D per frame.
   void uploadFrame(const Image& image);
-  // The texture for ImGui's draw lists (ImTextureID), and the size of what was last uploaded.
-  void* frameTexture() const;
-  int frameWidth() const { return textureWidth_; }
+  int frameWidth() const { return textureWidth_; }  // the size of what was last uploaded
   int frameHeight() const { return textureHeight_; }
-  // The texture coordinates of the uploaded frame's bottom-right corner (the texture only grows).
-  float frameU() const { return allocatedWidth_ ? float(textureWidth_) / float(allocatedWidth_) : 1.0f; }
-  float frameV() const { return allocatedHeight_ ? float(textureHeight_) / float(allocatedHeight_) : 1.0f; }
-  // Draws ImGui's lists over a cleared back buffer; the caller may then read it before present().
-  void render();
+  // Draws the frame texture over [0, width) × [0, height) of the window (at 1:1 when that is its size,
+  // else stretched, texels on blocks) and ImGui's lists over it; the caller may read the result before
+  // present().
+  void render(int width, int height);
   // The back buffer as drawn by render(), row 0 at the top.
   Image readPixels() const;
   void present();

@@ -35,6 +35,7 @@
 
 #include "phong/aov.h"
 #include "phong/image.h"
+#include "phong/render.h"
 #include "phong/scene_io.h"
 
 extern char** environ;
@@ -404,6 +405,57 @@ TEST_F(ViewerSession, VectorsAreDrawnAtTheClickedPixel) {
     }
   EXPECT_GT(near, 50);
   EXPECT_EQ(far, 0);
+}
+
+// ---- the mouse ------------------------------------------------------------------------------------------
+
+// A second session with a light in view: its handle dragged, then the camera orbited by a drag.
+constexpr const char* kLitScene = R"({
+  "image": {"width": 360, "height": 240},
+  "camera": {"position": [0, 0, 5], "target": [0, 0, 0], "fovy": 45},
+  "lights": [{"type": "point", "position": [-1, 0.8, 1.5]}],
+  "objects": [{"mesh": {"primitive": "sphere", "radius": 0.8}}]
+})";
+
+// The raster position of a world point: OpenGL's viewport transform, y down (docs/architecture.md).
+glm::vec2 rasterOf(const phong::CameraMatrices& camera, glm::vec3 pWorld) {
+  const glm::vec4 pClip = camera.clipFromWorld * glm::vec4(pWorld, 1.0f);
+  return {(pClip.x / pClip.w * 0.5f + 0.5f) * kViewW, (0.5f - pClip.y / pClip.w * 0.5f) * kViewH};
+}
+
+glm::vec3 vec3Of(const Json& j) { return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
+
+TEST(ViewerMouse, DraggingALightHandleMovesTheLightUnderTheMouse) {
+  fs::create_directories(kDir);
+  writeText(kDir / "lit.json", kLitScene);
+  const phong::Scene scene = phong::loadSceneFile((kDir / "lit.json").string());
+  const phong::CameraMatrices camera = phong::resolveCamera(scene);
+  const glm::vec2 handle = rasterOf(camera, scene.lights[0].position);
+  ASSERT_TRUE(handle.x > 10 && handle.x < kViewW - 10 && handle.y > 10 && handle.y < kViewH - 10) << "in view";
+  const int toX = 60, toY = 200;
+  writeText(kDir / "mouse.txt", "drag left " + std::to_string(int(handle.x)) + " " + std::to_string(int(handle.y)) +
+                                    " " + std::to_string(toX) + " " + std::to_string(toY) +
+                                    "\nsave dragged.json\ndrag left 250 60 310 60\nsave orbited.json\nquit\n");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(kDir);
+  const int rc = run({PHONG_VIEW, "lit.json", "--size", "360x240", "--script", "mouse.txt"}, 120, kDir / "mouse.stderr");
+  fs::current_path(cwd);
+  ASSERT_EQ(rc, 0) << readText(kDir / "mouse.stderr");
+
+  // The light now projects onto the centre of the pixel the drag ended on, at the depth it had.
+  const Json dragged = Json::parse(readText(kDir / "dragged.json"));
+  const glm::vec3 moved = vec3Of(dragged.at("lights")[0].at("position"));
+  const glm::vec2 at = rasterOf(camera, moved);
+  EXPECT_NEAR(at.x, toX + 0.5f, 0.01f);
+  EXPECT_NEAR(at.y, toY + 0.5f, 0.01f);
+  const auto depth = [&](glm::vec3 p) { return (camera.viewFromWorld * glm::vec4(p, 1.0f)).z; };
+  EXPECT_NEAR(depth(moved), depth(scene.lights[0].position), 1e-3f);
+  EXPECT_EQ(vec3Of(dragged.at("camera").at("position")), glm::vec3(0, 0, 5)) << "the drag moved only the light";
+
+  // A drag of 60 pixels to the right, away from the handle, orbits the camera by 60 · 0.3 = 18 degrees.
+  const glm::vec3 eye = vec3Of(Json::parse(readText(kDir / "orbited.json")).at("camera").at("position"));
+  EXPECT_NEAR(std::atan2(eye.x, eye.z) * 180.0 / M_PI, -18.0, 1e-3);
+  EXPECT_NEAR(eye.y, 0.0f, 1e-5f);
 }
 
 // ---- failures -------------------------------------------------------------------------------------------
