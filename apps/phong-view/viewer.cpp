@@ -140,9 +140,10 @@ App::~App() = default;
 void App::adopt(Scene scene) {
   scene.image.width = viewWidth_;
   scene.image.height = viewHeight_;
-  renderer_->setScene(scene);  // throws before anything changes for a scene it cannot draw
+  renderer_->setScene(withPreparedNormals(scene));  // throws before anything changes for a scene it cannot draw
   rendererVersion_ = version_ + 1;
   scene_ = std::move(scene);
+  pruneNormals();
   loadedCamera_ = scene_.camera;
   wipeX_ = viewWidth_ / 2;
   picked_.reset();
@@ -191,7 +192,7 @@ bool App::accept(const Scene& before) {
     Scene settings = scene_;
     settings.objects.clear();
     parseScene(sceneToJson(settings, "edit.json"), "edit");
-    renderer_->setScene(scene_);  // and the renderer's (normals "file" on a mesh without normals)
+    renderer_->setScene(withPreparedNormals(scene_));  // and the renderer's (normals "file" without normals)
     rendererVersion_ = version_ + 1;
     changed();
     return true;
@@ -290,6 +291,36 @@ bool App::interacting() const {
   return drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Light || ImGui::IsAnyItemActive();
 }
 
+// Renderer::setScene generates the vertex normals of every mesh that has none on each call, and a camera
+// move is a call: 10 ms per frame for a 50 000-vertex scan. So the renderer is given meshes that carry the
+// normals resolveVertexNormals makes for their mode (the very ones it would generate, made once) with the
+// normal mode `file`: the same pixels, without the per-frame cost. The document, and with it what is
+// saved, explained and drawn as terms, keeps the meshes as loaded.
+Scene App::withPreparedNormals(const Scene& scene) {
+  Scene prepared = scene;
+  for (Object& object : prepared.objects) {
+    const NormalMode mode = object.normals.value_or(scene.render.normals);
+    if (mode == NormalMode::File) continue;  // as it is, with the renderer's error for a mesh without them
+    for (MeshPart& part : object.parts) {
+      if (mode == NormalMode::Auto && part.mesh->hasNormals()) continue;  // the file's, as `file` takes them
+      PreparedMesh& entry = normals_[{part.mesh.get(), mode}];
+      if (!entry.withNormals) {
+        Mesh copy = *part.mesh;
+        copy.normals = resolveVertexNormals(*part.mesh, mode);
+        entry = PreparedMesh{part.mesh, std::make_shared<const Mesh>(std::move(copy))};
+      }
+      part.mesh = entry.withNormals;
+    }
+    object.normals = NormalMode::File;
+  }
+  return prepared;
+}
+
+void App::pruneNormals() {
+  // Meshes only the cache still holds belong to scenes no longer open.
+  std::erase_if(normals_, [](const auto& entry) { return entry.second.source.use_count() == 1; });
+}
+
 Scene App::variantWithShading(const Scene& scene, Shading shading) const {
   Scene variant = scene;
   variant.render.shading = shading;
@@ -334,7 +365,7 @@ void App::produceFrame() {
       shown_ = &composite_;
     } else if (mode_ == ViewMode::Beauty) {
       const auto tPrepare = Clock::now();
-      if (reduce || rendererVersion_ != version_) renderer_->setScene(*scene);
+      if (reduce || rendererVersion_ != version_) renderer_->setScene(withPreparedNormals(*scene));
       prepareMs_ = msSince(tPrepare);
       rendererVersion_ = reduce ? ~0ull : version_;
       shown_ = &renderer_->render();
@@ -349,7 +380,7 @@ void App::produceFrame() {
       const int edges[4] = {0, split ? w / 3 : wipe, split ? 2 * w / 3 : w, w};
       composite_.resize(scene->image.width, scene->image.height);
       for (int part = 0; part < (split ? 3 : 2); ++part) {
-        renderer_->setScene(variantWithShading(*scene, shadings[part]));
+        renderer_->setScene(withPreparedNormals(variantWithShading(*scene, shadings[part])));
         copyColumns(renderer_->render(), composite_, edges[part], edges[part + 1]);
       }
       rendererVersion_ = ~0ull;
@@ -601,8 +632,9 @@ void App::runStep(const ScriptStep& step) {
       viewHeight_ = edited.image.height;
       window_->resize(viewWidth_ + kPanelWidth, viewHeight_);
     }
-    renderer_->setScene(edited);
+    renderer_->setScene(withPreparedNormals(edited));
     scene_ = std::move(edited);
+    pruneNormals();
     rendererVersion_ = version_ + 1;
     changed();
   } else if (c == "view") {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,6 +73,8 @@ class App {
 
   // ---- frames (viewer.cpp) ----
   bool interacting() const;
+  Scene withPreparedNormals(const Scene& scene);
+  void pruneNormals();
   void produceFrame();
   Scene variantWithShading(const Scene& scene, Shading shading) const;
   const Scene& sceneShownAt(int x, Scene& storage) const;  // the scene whose pixel the view shows at column x
@@ -119,6 +122,13 @@ class App {
   Shading wipeLeft_ = Shading::Gouraud, wipeRight_ = Shading::Phong;
   int wipeX_ = 320;
   bool gizmos_ = true, progressive_ = true;
+
+  // Generated vertex normals by mesh and normal mode (withPreparedNormals): the mesh they were made for
+  // (held, so that its address is not reused) and a copy of it that carries them.
+  struct PreparedMesh {
+    std::shared_ptr<const Mesh> source, withNormals;
+  };
+  std::map<std::pair<const Mesh*, NormalMode>, PreparedMesh> normals_;
 
   // The frame shown: `shown_` points at the renderer's image or at `composite_`.
   const Image* shown_ = nullptr;

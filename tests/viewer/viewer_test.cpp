@@ -182,8 +182,14 @@ phong::Image renderWithCli(const fs::path& scene, const std::string& name, const
 
 // ---- the session ----------------------------------------------------------------------------------------
 
-// A sphere and a cube, one point light behind the camera (so its handle is off screen) and a directional
-// light the script turns off; no global ambient and no light ambient, so every colour is diffuse or specular.
+// A sphere, a cube and a mesh file without normals (a lopsided pyramid, whose average, area and angle
+// normals all differ: the viewer generates its normals once and hands them to the renderer, which must not
+// change a pixel); one point light behind the camera (so
+// its handle is off screen) and a directional light the script turns off; no global ambient and no light
+// ambient, so every colour is diffuse or specular.
+constexpr const char* kPyramid =
+    "v -1 -0.5 -1\nv 1 -0.5 -1\nv 1 -0.5 1\nv -1 -0.5 1\nv 0.3 1 0.2\n"
+    "f 4 3 5\nf 3 2 5\nf 2 1 5\nf 1 4 5\nf 1 2 3\nf 1 3 4\n";
 constexpr const char* kScene = R"({
   "image": {"width": 320, "height": 200, "background": [0.1, 0.1, 0.1]},
   "camera": {"position": [0, 0, 5], "target": [0, 0, 0], "fovy": 45},
@@ -197,7 +203,8 @@ constexpr const char* kScene = R"({
   "objects": [
     {"mesh": {"primitive": "sphere", "radius": 1, "segments": 40, "rings": 20}, "material": "white"},
     {"mesh": {"primitive": "cube", "size": 0.8}, "material": "white", "shading": "flat",
-     "transform": {"rotate": [20, 30, 0], "translate": [1.6, -0.2, -0.5]}}
+     "transform": {"rotate": [20, 30, 0], "translate": [1.6, -0.2, -0.5]}},
+    {"mesh": "pyramid.obj", "material": "white", "transform": {"scale": 0.6, "rotate": [20, 30, 0], "translate": [-1.7, 0.3, 0]}}
   ]
 })";
 
@@ -236,6 +243,7 @@ Session* session = nullptr;
 void writeScene() {
   fs::create_directories(kDir);
   writeText(kDir / "scene.json", kScene);
+  writeText(kDir / "pyramid.obj", kPyramid);
 }
 
 class ViewerSession : public ::testing::Test {
