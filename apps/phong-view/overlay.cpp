@@ -39,7 +39,11 @@ void arrow(ImDrawList* list, ImVec2 from, ImVec2 to, ImU32 c, const char* label)
     list->AddTriangleFilled(to, ImVec2(to.x - head * ux + 0.5f * head * uy, to.y - head * uy - 0.5f * head * ux),
                             ImVec2(to.x - head * ux - 0.5f * head * uy, to.y - head * uy + 0.5f * head * ux), c);
   }
-  list->AddText(ImVec2(to.x + 4, to.y - 7), c, label);
+  // The label just beyond the tip, centred on the arrow's line.
+  const ImVec2 size = ImGui::CalcTextSize(label);
+  const float ux = length > 0 ? dx / length : 1.0f, uy = length > 0 ? dy / length : 0.0f;
+  list->AddText(ImVec2(to.x + ux * (4 + 0.5f * size.x) - 0.5f * size.x, to.y + uy * (4 + 0.5f * size.y) - 0.5f * size.y),
+                c, label);
 }
 
 }  // namespace
@@ -100,8 +104,7 @@ void App::drawOverlay() {
       for (const ShadingPointExplanation& v : e.vertexShading) points.push_back(&v);
     else
       points.push_back(&e.point);
-    const float radius = bounds_.empty() ? 1.0f : 0.5f * glm::length(bounds_.max - bounds_.min);
-    const float length = 0.18f * radius;  // world units
+    const float length = vectorLength_;  // world units
     const ImU32 cN = IM_COL32(255, 230, 60, 255), cE = IM_COL32(80, 220, 255, 255),
                 cL = IM_COL32(255, 150, 40, 255), cR = IM_COL32(240, 90, 255, 255);
     const char* reflected = e.lighting == LightingModel::BlinnPhong ? "H" : "R";

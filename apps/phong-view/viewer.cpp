@@ -32,6 +32,8 @@ double msSince(Clock::time_point t0) {
 
 // A frame that takes longer than this is drawn at half resolution while the user drags (progressive mode).
 constexpr double kFrameBudgetMs = 1000.0 / 30.0;
+// An edited scene's pixel is explained again once nothing has changed for this long.
+constexpr double kExplainDelayMs = 150.0;
 // A press that moves less than this (pixels) before its release is a click, not a drag.
 constexpr int kClickSlop = 3;
 
@@ -152,6 +154,7 @@ void App::adopt(Scene scene) {
   const fs::path stem = fs::path(source).stem();
   saveField_ = (stem.empty() || source.front() == '<' ? std::string("scene") : stem.string()) + "-view.json";
   if (openField_.empty()) openField_ = options_.input;
+  if (window_) window_->setTitle("phong-view - " + (source.empty() ? std::string("scene") : source));
   for (const std::string& warning : scene_.warnings) std::fprintf(stderr, "phong-view: warning: %s\n", warning.c_str());
   changed();
 }
@@ -182,6 +185,7 @@ void App::changed() {
   ++version_;
   frameDirty_ = true;
   explanationStale_ = picked_.has_value();
+  lastChange_ = Clock::now();
   bounds_ = sceneBounds(scene_);
   camera_ = resolveCamera(scene_);
 }
@@ -414,6 +418,14 @@ void App::explainPicked() {
   try {
     Scene storage;
     explanation_ = explainPixel(sceneShownAt(picked_->first, storage), picked_->first, picked_->second);
+    // The vectors are drawn about as long as the object is large (but short beside a large floor).
+    const auto radius = [](const Bounds& b) { return b.empty() ? 1.0f : 0.5f * glm::length(b.max - b.min); };
+    vectorLength_ = 0.15f * radius(bounds_);
+    if (!explanation_->background && explanation_->object >= 0) {
+      Scene one;
+      one.objects = {scene_.objects[static_cast<std::size_t>(explanation_->object)]};
+      vectorLength_ = std::min(vectorLength_, 0.6f * radius(sceneBounds(one)));
+    }
   } catch (const Error& e) {
     explanation_.reset();
     status_ = e.what();
@@ -465,6 +477,7 @@ void App::handleEvent(const SDL_Event& event) {
 void App::press(int x, int y, int button, bool shift) {
   pressX_ = x;
   pressY_ = y;
+  SDL_CaptureMouse(SDL_TRUE);  // the drag goes on when the mouse leaves the window
   if (mode_ == ViewMode::Wipe && button == SDL_BUTTON_LEFT && std::abs(x - wipeX_) <= 4) {
     drag_ = Drag::Wipe;
   } else if (button == SDL_BUTTON_LEFT && (dragLight_ = lightHandleAt(x, y)) >= 0) {
@@ -513,6 +526,7 @@ void App::motion(int x, int y, int dx, int dy) {
 }
 
 void App::release(int x, int y) {
+  SDL_CaptureMouse(SDL_FALSE);
   if (drag_ == Drag::MaybeClick) pick(x, y);
   drag_ = Drag::None;
   dragLight_ = -1;
@@ -542,12 +556,12 @@ void App::keyPressed(SDL_Keycode key) {
 // ---- the loop -------------------------------------------------------------------------------------------
 
 int App::run() {
-  window_ = std::make_unique<Window>("phong-view", viewWidth_ + kPanelWidth, viewHeight_);
+  window_ = std::make_unique<Window>("phong-view - " + scene_.sourcePath, viewWidth_ + kPanelWidth, viewHeight_);
   Clock::time_point lastFrameEnd = Clock::now();
   while (!quit_) {
     // Idle: wait for an event (the frame changes only through one); busy: just take what is queued.
-    const bool busy = frameDirty_ || uploadPending_ || nextStep_ < script_.size() || benchLeft_ > 0 ||
-                      waitFrames_ > 0 || frameNumber_ < 3;
+    const bool busy = frameDirty_ || uploadPending_ || explanationStale_ || nextStep_ < script_.size() ||
+                      benchLeft_ > 0 || waitFrames_ > 0 || frameNumber_ < 3;
     SDL_Event event;
     if (!busy && window_->nextEvent(event, 100)) handleEvent(event);
     const auto t0 = Clock::now();  // the frame's work, without the idle wait
@@ -561,7 +575,9 @@ int App::run() {
     }
     if (reduced_ && !interacting()) frameDirty_ = true;  // the full-resolution frame, now that all is still
     produceFrame();
-    if (explanationStale_ && !interacting()) explainPicked();
+    // The explanation re-runs the reference renderer: once the scene has been still for a moment, not on
+    // every step of a drag or a wheel.
+    if (explanationStale_ && !interacting() && msSince(lastChange_) > kExplainDelayMs) explainPicked();
     const auto tUpload = Clock::now();
     if (uploadPending_ && shown_) {
       window_->uploadFrame(*shown_);
@@ -606,6 +622,7 @@ void App::runScriptStep() {
     return;
   }
   const ScriptStep& step = script_[nextStep_++];
+  if (explanationStale_) explainPicked();  // each step sees the explanation of the scene as it is
   try {
     runStep(step);
   } catch (const Error& e) {

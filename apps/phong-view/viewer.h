@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -143,7 +144,9 @@ class App {
   std::optional<std::pair<int, int>> picked_;
   std::optional<PixelExplanation> explanation_;
   bool explanationStale_ = false;
-  bool showPixelTab_ = false;  // select the panel's Pixel tab on the next frame
+  std::chrono::steady_clock::time_point lastChange_;
+  bool showPixelTab_ = false;
+  float vectorLength_ = 1.0f;  // of the drawn vectors, world units  // select the panel's Pixel tab on the next frame
 
   Drag drag_ = Drag::None;
   int dragLight_ = -1;

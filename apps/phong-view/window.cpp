@@ -170,4 +170,6 @@ int Window::height() const {
 
 void Window::resize(int width, int height) { SDL_SetWindowSize(window_, width, height); }
 
+void Window::setTitle(const std::string& title) { SDL_SetWindowTitle(window_, title.c_str()); }
+
 }  // namespace phong::view

@@ -39,6 +39,7 @@ class Window {
   Image readPixels() const;
   void present();
 
+  void setTitle(const std::string& title);
   int width() const;   // drawable size in pixels
   int height() const;
   void resize(int width, int height);
