@@ -1,6 +1,8 @@
 // The CLI's shared pieces (cli.h).
 #include "cli.h"
 
+#include "phong/error.h"
+
 namespace phong::cli {
 
 const std::map<std::string, Shading> kShading = names<Shading>(
@@ -20,8 +22,15 @@ const std::map<std::string, NormalMode> kNormals = names<NormalMode>({{"auto", N
                                                 {"angle", NormalMode::Angle}});
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o) {
-  cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")->check(CLI::Range(1, 16384));
-  cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")->check(CLI::Range(1, 16384));
+  cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
+      ->check(CLI::Range(1, kMaxImageSideCeiling));
+  cmd.add_option("--height", o.height, "Image height in pixels (overrides image.height)")
+      ->check(CLI::Range(1, kMaxImageSideCeiling));
+  cmd.add_option("--max-image-side", o.maxImageSide,
+                 "The largest image width or height accepted, from the scene file or --width/--height\n"
+                 "(default 16384: an image of 16384² pixels needs ~2 GiB with its depth buffer)")
+      ->check(CLI::Range(1, kMaxImageSideCeiling))
+      ->capture_default_str();
   cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
       ->transform(CLI::CheckedTransformer(kShading));
   cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
@@ -45,6 +54,11 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
 }
 
 void applyOverrides(const Overrides& o, Scene& scene) {
+  for (auto [name, side] : {std::pair{"--width", o.width}, std::pair{"--height", o.height}})
+    if (side && *side > o.maxImageSide)
+      throw Error(ErrorCode::Usage, "", name,
+                  std::to_string(*side) + " pixels is beyond the image-size limit " +
+                      std::to_string(o.maxImageSide) + " (raise it with --max-image-side)");
   if (o.width) scene.image.width = *o.width;
   if (o.height) scene.image.height = *o.height;
   if (o.interpolation) scene.render.interpolation = *o.interpolation;

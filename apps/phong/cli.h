@@ -11,6 +11,7 @@
 
 #include "phong/render.h"
 #include "phong/scene.h"
+#include "phong/scene_io.h"
 
 namespace phong::cli {
 
@@ -36,12 +37,16 @@ struct Overrides {
   std::optional<CullMode> cull;
   std::optional<NormalMode> normals;
   bool noNormalize = false;
+  int maxImageSide = kDefaultMaxImageSide;  // the scene file's image.width/height and --width/--height
   RenderOptions options;
+
+  SceneLimits limits() const { return SceneLimits{maxImageSide}; }
 };
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o);
 
 // A command-line value wins over the scene's render key and over the objects' own overrides of it.
+// Throws phong::Error (Usage) for a --width or --height beyond the image-size limit.
 void applyOverrides(const Overrides& o, Scene& scene);
 
 // A subcommand: add() registers it and its options on the app; run() is called when it was chosen and

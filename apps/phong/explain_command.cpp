@@ -29,7 +29,7 @@ class ExplainCommand final : public Command {
   }
 
   int run() override {
-    Scene scene = loadSceneOrMesh(input_);
+    Scene scene = loadSceneOrMesh(input_, overrides_.limits());
     applyOverrides(overrides_, scene);
     const PixelExplanation e = explainPixel(scene, pixel_[0], pixel_[1]);
     const std::string text = json_ ? explanationJson(e) : explanationText(e);

@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "phong render: -o OUT.png is required (or --aov NAME=FILE, or --benchmark N)\n");
         return 2;
       }
-      phong::Scene scene = phong::loadSceneOrMesh(input);
+      phong::Scene scene = phong::loadSceneOrMesh(input, overrides.limits());
       applyOverrides(overrides, scene);
       return renderAndWrite(scene, overrides.options, output, frames, aovs);
     }

@@ -7,20 +7,27 @@
 
 namespace phong {
 
+// Limits on what a scene file may ask for, checked before anything is allocated (docs/scene-format.md).
+inline constexpr int kDefaultMaxImageSide = 16384;  // 16384² RGB8 is 768 MiB of image alone
+inline constexpr int kMaxImageSideCeiling = 65536;  // what the limit itself may be raised to
+struct SceneLimits {
+  int maxImageSide = kDefaultMaxImageSide;  // image.width and image.height, each; CLI --max-image-side
+};
+
 // Parses a scene from JSON text. `path` names the file in errors and is the base for relative mesh paths.
 // Every key is optional; an unknown key, a wrong type or an illegal value throws phong::Error with the
 // JSON path of the offending value (e.g. "lights[1].diffuse"); a syntax error gives line and column.
-Scene parseScene(const std::string& jsonText, const std::string& path);
+Scene parseScene(const std::string& jsonText, const std::string& path, const SceneLimits& limits = {});
 
 // Reads and parses a scene file. Throws phong::Error.
-Scene loadSceneFile(const std::string& path);
+Scene loadSceneFile(const std::string& path, const SceneLimits& limits = {});
 
 // A scene for a bare mesh file: the camera frames its bounding box from the front (+Z), a three-point
 // light rig (key, fill, back) scaled to its size, and the file's materials or else a default grey plastic.
 Scene sceneForMeshFile(const std::string& path);
 
 // Loads `path` as a scene when it ends in .json, otherwise as a bare mesh.
-Scene loadSceneOrMesh(const std::string& path);
+Scene loadSceneOrMesh(const std::string& path, const SceneLimits& limits = {});
 
 // The built-in demo scene (scenes/demo.json, compiled in): it needs no file at all.
 Scene demoScene();

@@ -45,7 +45,6 @@ using Json = nlohmann::ordered_json;
 
 constexpr int kFormatVersion = 1;
 constexpr std::size_t kMaxDepth = 64;  // nesting levels; a scene needs 5
-constexpr int kMaxImageSide = 16384;
 // A hostile file must not be able to exhaust memory with one line: a quad costs about 50 bytes once
 // built (two triangles, one vertex with its normal), so these cap primitives at roughly 0.8 and 1.6 GB.
 #ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
@@ -485,7 +484,7 @@ struct ObjectSpec {
 
 class SceneParser : public Reader {
  public:
-  explicit SceneParser(const std::string& file) : Reader(file) {}
+  SceneParser(const std::string& file, const SceneLimits& limits) : Reader(file), limits_(limits) {}
 
   Scene parse(const Json& root) {
     Scene scene;
@@ -514,13 +513,18 @@ class SceneParser : public Reader {
   }
 
  private:
+  SceneLimits limits_;
+
   void readImage(const Json& j, ImageSettings& image) const {
     Fields f(*this, j, "image", {"width", "height", "background"});
     for (auto [key, side] : {std::pair{"width", &image.width}, std::pair{"height", &image.height}})
-      if (f.read(key, *side) && (*side < 1 || *side > kMaxImageSide))
+      if (f.read(key, *side) && (*side < 1 || *side > limits_.maxImageSide))
         fail(ErrorCode::InvalidValue, f.path(key),
-             std::string(key) + " must be 1 to " + std::to_string(kMaxImageSide) + " pixels, got " +
-                 std::to_string(*side));
+             std::string(key) + " must be 1 to " + std::to_string(limits_.maxImageSide) + " pixels, got " +
+                 std::to_string(*side) +
+                 (*side > limits_.maxImageSide && limits_.maxImageSide < kMaxImageSideCeiling
+                      ? " (the limit is raised with --max-image-side, up to " + std::to_string(kMaxImageSideCeiling) + ")"
+                      : ""));
     f.read("background", image.background);
   }
 
@@ -894,12 +898,12 @@ std::vector<Light> threePointRig(const std::vector<MeshPart>& parts) {
 
 }  // namespace
 
-Scene parseScene(const std::string& jsonText, const std::string& path) {
+Scene parseScene(const std::string& jsonText, const std::string& path, const SceneLimits& limits) {
   const Json root = parseJson(jsonText, path);
-  return SceneParser(path).parse(root);
+  return SceneParser(path, limits).parse(root);
 }
 
-Scene loadSceneFile(const std::string& path) {
+Scene loadSceneFile(const std::string& path, const SceneLimits& limits) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (status.type() == fs::file_type::not_found)
@@ -913,7 +917,7 @@ Scene loadSceneFile(const std::string& path) {
     throw Error(ErrorCode::FileUnreadable, path, "", std::string("cannot open: ") + std::strerror(errno));
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw Error(ErrorCode::FileUnreadable, path, "", "read error");
-  return parseScene(text, path);
+  return parseScene(text, path, limits);
 }
 
 Scene sceneForMeshFile(const std::string& path) {
@@ -941,11 +945,11 @@ Scene sceneForMeshFile(const std::string& path) {
   return scene;
 }
 
-Scene loadSceneOrMesh(const std::string& path) {
+Scene loadSceneOrMesh(const std::string& path, const SceneLimits& limits) {
   std::string extension = fs::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".json" ? loadSceneFile(path) : sceneForMeshFile(path);
+  return extension == ".json" ? loadSceneFile(path, limits) : sceneForMeshFile(path);
 }
 
 }  // namespace phong

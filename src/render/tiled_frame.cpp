@@ -407,9 +407,8 @@ class TiledFrame final : public FrameRenderer {
     constexpr std::uint32_t all = (1u << Float::kLanes) - 1;
     // One triangle on every lane that is shaded (the others borrow its record): its fields are broadcast.
     if ((sameId(ids, ids[__builtin_ctz(lanes)]) | (~lanes & all)) == all)
-      shadeLanes<true>(scene, group, ids, lanes, px, py, out);
-    else
-      shadeLanes<false>(scene, group, ids, lanes, px, py, out);
+      return shadeLanes<true>(scene, group, ids, lanes, px, py, out);
+    shadeLanes<false>(scene, group, ids, lanes, px, py, out);
   }
 
   template <bool Uniform>

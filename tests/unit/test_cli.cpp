@@ -273,3 +273,26 @@ TEST_F(Cli, BadAovsAreUsageErrorsAndWriteNothing) {
     EXPECT_EQ(slurp(dir / "b.png"), "old");
   }
 }
+
+// Issue 7: hostile image sizes are refused before allocation; the limit is documented and overridable.
+TEST_F(Cli, ImageSizeLimitIsOverridable) {
+  const fs::path wide = write("wide.json", R"({"image": {"width": 16385, "height": 1}})");
+  const fs::path out = dir / "o.png";
+  CliRun r = run("render '" + wide.string() + "' -o '" + out.string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("image.width: width must be 1 to 16384 pixels, got 16385"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--max-image-side"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("render '" + wide.string() + "' -o '" + out.string() + "' --max-image-side 16385");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(phong::readPng(out.string()).width, 16385);
+  // The command-line sizes obey the same limit; the limit itself has a ceiling.
+  const fs::path good = write("s.json", kGoodScene);
+  r = run("render '" + good.string() + "' -o '" + (dir / "p.png").string() + "' --width 16385");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("beyond the image-size limit 16384"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "p.png"));
+  r = run("render '" + good.string() + "' -o '" + (dir / "p.png").string() + "' --max-image-side 65537");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(fs::exists(dir / "p.png"));
+}

@@ -842,4 +842,20 @@ TEST_F(SceneFiles, LoadSceneOrMeshDispatchesOnTheExtension) {
 }
 
 }  // namespace
+// The image-size limit is a parameter of the parser (SceneLimits), checked before anything is allocated.
+TEST(SceneParser, ImageSizeLimitIsAParameter) {
+  const std::string text = R"({"image": {"width": 300, "height": 20}})";
+  EXPECT_EQ(parseScene(text, "s.json").image.width, 300);
+  try {
+    parseScene(text, "s.json", SceneLimits{256});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidValue);
+    EXPECT_EQ(e.where(), "image.width");
+    EXPECT_NE(e.message().find("must be 1 to 256 pixels, got 300"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(parseScene(R"({"image": {"width": 20000, "height": 1}})", "s.json", SceneLimits{20000}).image.width,
+            20000);
+}
+
 }  // namespace phong
