@@ -133,7 +133,7 @@ App::App(ViewerOptions options) : options_(std::move(options)) {
   renderOptions.threads = options_.threads;
   scene.image.width = viewWidth_;
   scene.image.height = viewHeight_;
-  renderer_ = std::make_unique<Renderer>(scene, renderOptions);  // one for the viewer's lifetime
+  renderer_ = std::make_unique<Renderer>(Scene{}, renderOptions);  // one for the viewer's lifetime; adopt prepares
   adopt(std::move(scene));
 }
 
@@ -335,7 +335,8 @@ Scene App::variantWithShading(const Scene& scene, Shading shading) const {
 const Scene& App::sceneShownAt(int x, Scene& storage) const {
   if (mode_ == ViewMode::Split) {
     const Shading thirds[] = {Shading::Flat, Shading::Gouraud, Shading::Phong};
-    storage = variantWithShading(scene_, thirds[std::clamp(x * 3 / viewWidth_, 0, 2)]);
+    // The thirds' edges as produceFrame cuts them.
+    storage = variantWithShading(scene_, thirds[x < viewWidth_ / 3 ? 0 : x < 2 * viewWidth_ / 3 ? 1 : 2]);
     return storage;
   }
   if (mode_ == ViewMode::Wipe) {
