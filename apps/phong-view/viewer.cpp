@@ -192,9 +192,13 @@ void App::changed() {
 
 bool App::accept(const Scene& before) {
   try {
-    // The parser's rules for every value the panel can set (a scene without its objects reads no mesh).
+    // The parser's rules for every value the panel can set, on the scene as it would be saved, with each
+    // object's mesh replaced by a cube so that no file is read.
     Scene settings = scene_;
-    settings.objects.clear();
+    for (Object& object : settings.objects) {
+      object.meshSource = R"({"primitive": "cube"})";
+      object.meshFile.clear();
+    }
     parseScene(sceneToJson(settings, "edit.json"), "edit");
     renderer_->setScene(withPreparedNormals(scene_));  // and the renderer's (normals "file" without normals)
     rendererVersion_ = version_ + 1;
