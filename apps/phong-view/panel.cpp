@@ -12,6 +12,7 @@
 #include <imgui_stdlib.h>
 
 #include "camera_control.h"
+#include "phong/names.h"
 #include "phong/error.h"
 #include "phong/scene_writer.h"
 #include "viewer.h"
@@ -19,42 +20,20 @@
 namespace phong::view {
 namespace {
 
+// The format's names of a setting (phong/names.h), as ImGui wants them (the names are string literals).
 template <class E>
-struct Choice {
-  E value;
-  const char* name;
-};
-
-constexpr Choice<Shading> kShadings[] = {{Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
-constexpr Choice<LightingModel> kLightings[] = {
-    {LightingModel::Phong, "phong"}, {LightingModel::BlinnPhong, "blinn-phong"}, {LightingModel::Lambert, "lambert"}};
-constexpr Choice<Interpolation> kInterpolations[] = {{Interpolation::Perspective, "perspective"},
-                                                     {Interpolation::Screen, "screen"}};
-constexpr Choice<Viewer> kViewers[] = {{Viewer::Local, "local"}, {Viewer::Infinite, "infinite"}};
-constexpr Choice<CullMode> kCulls[] = {{CullMode::Back, "back"}, {CullMode::Front, "front"}, {CullMode::None, "none"}};
-constexpr Choice<NormalMode> kNormalModes[] = {{NormalMode::Auto, "auto"},       {NormalMode::File, "file"},
-                                               {NormalMode::Average, "average"}, {NormalMode::Area, "area"},
-                                               {NormalMode::Angle, "angle"}};
-constexpr Choice<Projection> kProjections[] = {{Projection::Perspective, "perspective"},
-                                               {Projection::Orthographic, "orthographic"}};
-constexpr Choice<LightType> kLightTypes[] = {
-    {LightType::Point, "point"}, {LightType::Directional, "directional"}, {LightType::Spot, "spot"}};
-
-template <class E, std::size_t N>
-const char* nameOf(const Choice<E> (&choices)[N], E value) {
-  for (const Choice<E>& c : choices)
-    if (c.value == value) return c.name;
-  return "?";
+const char* label(E value) {
+  return phong::nameOf(value).data();
 }
 
-template <class E, std::size_t N>
-bool combo(const char* label, E& value, const Choice<E> (&choices)[N]) {
+template <class E>
+bool combo(const char* title, E& value) {
   bool changed = false;
-  if (ImGui::BeginCombo(label, nameOf(choices, value))) {
-    for (const Choice<E>& c : choices)
-      if (ImGui::Selectable(c.name, c.value == value)) {
-        changed = c.value != value;
-        value = c.value;
+  if (ImGui::BeginCombo(title, label(value))) {
+    for (const auto& [name, v] : EnumNames<E>::names)
+      if (ImGui::Selectable(name.data(), v == value)) {
+        changed = v != value;
+        value = v;
       }
     ImGui::EndCombo();
   }
@@ -62,18 +41,18 @@ bool combo(const char* label, E& value, const Choice<E> (&choices)[N]) {
 }
 
 // An object's override: "(scene's)" for none.
-template <class E, std::size_t N>
-bool overrideCombo(const char* label, std::optional<E>& value, const Choice<E> (&choices)[N]) {
+template <class E>
+bool overrideCombo(const char* title, std::optional<E>& value) {
   bool changed = false;
-  if (ImGui::BeginCombo(label, value ? nameOf(choices, *value) : "(scene's)")) {
+  if (ImGui::BeginCombo(title, value ? label(*value) : "(scene's)")) {
     if (ImGui::Selectable("(scene's)", !value)) {
       changed = value.has_value();
       value.reset();
     }
-    for (const Choice<E>& c : choices)
-      if (ImGui::Selectable(c.name, value && *value == c.value)) {
-        changed = !value || *value != c.value;
-        value = c.value;
+    for (const auto& [name, v] : EnumNames<E>::names)
+      if (ImGui::Selectable(name.data(), value && *value == v)) {
+        changed = !value || *value != v;
+        value = v;
       }
     ImGui::EndCombo();
   }
@@ -186,8 +165,8 @@ void App::panelView() {
   }
   if (mode_ == ViewMode::Split) ImGui::TextDisabled("flat | gouraud | phong, every object");
   if (mode_ == ViewMode::Wipe) {
-    bool wipeChanged = combo("left of the divider", wipeLeft_, kShadings);
-    wipeChanged |= combo("right of the divider", wipeRight_, kShadings);
+    bool wipeChanged = combo("left of the divider", wipeLeft_);
+    wipeChanged |= combo("right of the divider", wipeRight_);
     wipeChanged |= ImGui::SliderInt("divider", &wipeX_, 0, viewWidth_ - 1);
     if (wipeChanged) frameDirty_ = true;
   }
@@ -202,12 +181,12 @@ void App::panelView() {
 
 void App::panelRender() {
   RenderSettings& r = scene_.render;
-  combo("shading", r.shading, kShadings);
-  combo("lighting model", r.lighting, kLightings);
-  combo("interpolation", r.interpolation, kInterpolations);
-  combo("viewer", r.viewer, kViewers);
-  combo("cull", r.cull, kCulls);
-  combo("normals", r.normals, kNormalModes);
+  combo("shading", r.shading);
+  combo("lighting model", r.lighting);
+  combo("interpolation", r.interpolation);
+  combo("viewer", r.viewer);
+  combo("cull", r.cull);
+  combo("normals", r.normals);
   ImGui::Checkbox("two-sided", &r.twoSided);
   ImGui::SameLine();
   ImGui::Checkbox("normalize N_X", &r.normalize);
@@ -222,7 +201,7 @@ void App::panelCamera() {
   bool edited = ImGui::DragFloat3("position", &c.position.x, 0.01f);
   edited |= ImGui::DragFloat3("target", &c.target.x, 0.01f);
   edited |= ImGui::DragFloat3("up", &c.up.x, 0.01f);
-  edited |= combo("projection", c.projection, kProjections);
+  edited |= combo("projection", c.projection);
   if (c.projection == Projection::Perspective)
     edited |= ImGui::SliderFloat("fovy", &c.fovy, 1.0f, 170.0f, "%.1f deg");
   else
@@ -242,9 +221,9 @@ void App::panelLights() {
     Light& l = scene_.lights[i];
     ImGui::PushID(static_cast<int>(i));
     char title[64];
-    std::snprintf(title, sizeof title, "light %zu: %s###light", i, nameOf(kLightTypes, l.type));
+    std::snprintf(title, sizeof title, "light %zu: %s###light", i, label(l.type));
     if (ImGui::TreeNodeEx(title, i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
-      combo("type", l.type, kLightTypes);
+      combo("type", l.type);
       if (l.type == LightType::Directional) {
         ImGui::DragFloat3("direction", &l.direction.x, 0.01f);
       } else {
@@ -305,9 +284,9 @@ void App::panelObjects() {
       for (const MeshPart& p : o.parts) triangles += p.mesh->triangleCount();
       ImGui::TextDisabled("%zu part(s), %zu triangles, material %s", o.parts.size(), triangles,
                           o.parts.empty() ? "-" : scene_.materials[static_cast<std::size_t>(o.parts[0].material)].name.c_str());
-      overrideCombo("shading", o.shading, kShadings);
-      overrideCombo("lighting model", o.lighting, kLightings);
-      overrideCombo("normals", o.normals, kNormalModes);
+      overrideCombo("shading", o.shading);
+      overrideCombo("lighting model", o.lighting);
+      overrideCombo("normals", o.normals);
       ImGui::DragFloat3("scale", &o.transform.scale.x, 0.01f);
       ImGui::DragFloat3("rotate", &o.transform.rotateDegrees.x, 0.5f);
       ImGui::DragFloat3("translate", &o.transform.translate.x, 0.01f);
@@ -331,7 +310,7 @@ void App::panelPixel() {
   }
   ImGui::Text("object %d (%s), triangle %u%s", e.object, e.objectName.c_str(), e.triangle,
               e.backFace ? ", back face" : "");
-  ImGui::Text("%s shading, %s model", nameOf(kShadings, e.shading), nameOf(kLightings, e.lighting));
+  ImGui::Text("%s shading, %s model", label(e.shading), label(e.lighting));
   ImGui::Text("rgb8 %d %d %d (fast renderer %d %d %d)", e.rgb8[0], e.rgb8[1], e.rgb8[2], e.rgb8Tiled[0],
               e.rgb8Tiled[1], e.rgb8Tiled[2]);
   const ShadingPointExplanation& p = e.shading == Shading::Gouraud ? e.vertexShading[0] : e.point;

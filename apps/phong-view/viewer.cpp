@@ -1,6 +1,8 @@
 // The viewer's document, frames, input and scripted sessions (viewer.h).
 #include "viewer.h"
 
+#include "phong/names.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -59,12 +61,7 @@ std::optional<Aov> aovOf(ViewMode mode) {
   }
 }
 
-std::optional<Shading> shadingFromName(const std::string& name) {
-  if (name == "flat") return Shading::Flat;
-  if (name == "gouraud") return Shading::Gouraud;
-  if (name == "phong") return Shading::Phong;
-  return std::nullopt;
-}
+std::optional<Shading> shadingFromName(const std::string& name) { return fromName<Shading>(name); }
 
 // Copies columns [x0, x1) of `from` into `to` (same size).
 void copyColumns(const Image& from, Image& to, int x0, int x1) {

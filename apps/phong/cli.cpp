@@ -2,24 +2,16 @@
 #include "cli.h"
 
 #include "phong/error.h"
+#include "phong/names.h"
 
 namespace phong::cli {
 
-const std::map<std::string, Shading> kShading = names<Shading>(
-    {{"flat", Shading::Flat}, {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}});
-const std::map<std::string, LightingModel> kLighting = names<LightingModel>({{"phong", LightingModel::Phong},
-                                                    {"blinn-phong", LightingModel::BlinnPhong},
-                                                    {"lambert", LightingModel::Lambert}});
-const std::map<std::string, Interpolation> kInterpolation = names<Interpolation>(
-    {{"perspective", Interpolation::Perspective}, {"screen", Interpolation::Screen}});
-const std::map<std::string, Viewer> kViewer = names<Viewer>({{"local", Viewer::Local}, {"infinite", Viewer::Infinite}});
-const std::map<std::string, CullMode> kCull = names<CullMode>(
-    {{"back", CullMode::Back}, {"front", CullMode::Front}, {"none", CullMode::None}});
-const std::map<std::string, NormalMode> kNormals = names<NormalMode>({{"auto", NormalMode::Auto},
-                                                {"file", NormalMode::File},
-                                                {"average", NormalMode::Average},
-                                                {"area", NormalMode::Area},
-                                                {"angle", NormalMode::Angle}});
+const std::map<std::string, Shading> kShading = nameMap<Shading>();
+const std::map<std::string, LightingModel> kLighting = nameMap<LightingModel>();
+const std::map<std::string, Interpolation> kInterpolation = nameMap<Interpolation>();
+const std::map<std::string, Viewer> kViewer = nameMap<Viewer>();
+const std::map<std::string, CullMode> kCull = nameMap<CullMode>();
+const std::map<std::string, NormalMode> kNormals = nameMap<NormalMode>();
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o) {
   cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")

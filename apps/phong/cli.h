@@ -15,11 +15,7 @@
 
 namespace phong::cli {
 
-template <class E>
-std::map<std::string, E> names(std::initializer_list<std::pair<const std::string, E>> list) {
-  return std::map<std::string, E>(list);
-}
-
+// The format's names (phong/names.h) as CLI11 wants them.
 extern const std::map<std::string, Shading> kShading;
 extern const std::map<std::string, LightingModel> kLighting;
 extern const std::map<std::string, Interpolation> kInterpolation;

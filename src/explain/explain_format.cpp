@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "phong/explain.h"
+#include "phong/names.h"
 
 namespace phong {
 
@@ -12,32 +13,15 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* shadingName(Shading s) {
-  switch (s) {
-    case Shading::Flat: return "flat";
-    case Shading::Gouraud: return "gouraud";
-    case Shading::Phong: return "phong";
-  }
-  return "?";
+template <class E>
+const char* nameText(E v) {
+  return nameOf(v).data();  // phong/names.h: the names are string literals
 }
-const char* lightingName(LightingModel m) {
-  switch (m) {
-    case LightingModel::Phong: return "phong";
-    case LightingModel::BlinnPhong: return "blinn-phong";
-    case LightingModel::Lambert: return "lambert";
-  }
-  return "?";
-}
-const char* lightTypeName(LightType t) {
-  switch (t) {
-    case LightType::Point: return "point";
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
-  }
-  return "?";
-}
-const char* interpolationName(Interpolation i) { return i == Interpolation::Perspective ? "perspective" : "screen"; }
-const char* viewerName(Viewer v) { return v == Viewer::Local ? "local" : "infinite"; }
+const char* shadingName(Shading s) { return nameText(s); }
+const char* lightingName(LightingModel m) { return nameText(m); }
+const char* lightTypeName(LightType t) { return nameText(t); }
+const char* interpolationName(Interpolation i) { return nameText(i); }
+const char* viewerName(Viewer v) { return nameText(v); }
 
 // ---- JSON --------------------------------------------------------------------------------------------
 

@@ -33,6 +33,7 @@
 #include "phong/error.h"
 #include "phong/mesh.h"
 #include "phong/mesh_io.h"
+#include "phong/names.h"
 #include "phong/scene_io.h"
 
 namespace phong {
@@ -142,35 +143,17 @@ std::string lineColumn(const std::string& text, std::size_t offset) {
 
 enum class PrimitiveKind { Sphere, Cube, Plane, Torus };
 
+// The public enumerations' names are phong/names.h's; the primitives' are the parser's own.
 template <class E>
-struct EnumInfo;
+struct EnumInfo : EnumNames<E> {};
 
-#define PHONG_ENUM_INFO(Type, kindName, ...)                                    \
-  template <>                                                                   \
-  struct EnumInfo<Type> {                                                       \
-    static constexpr std::string_view kind = kindName;                          \
-    static constexpr std::pair<std::string_view, Type> names[] = {__VA_ARGS__}; \
-  }
-
-PHONG_ENUM_INFO(Shading, "shading", {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud},
-                {"phong", Shading::Phong});
-PHONG_ENUM_INFO(LightingModel, "lighting model", {"phong", LightingModel::Phong},
-                {"blinn-phong", LightingModel::BlinnPhong}, {"lambert", LightingModel::Lambert});
-PHONG_ENUM_INFO(Interpolation, "interpolation", {"perspective", Interpolation::Perspective},
-                {"screen", Interpolation::Screen});
-PHONG_ENUM_INFO(Viewer, "viewer", {"local", Viewer::Local}, {"infinite", Viewer::Infinite});
-PHONG_ENUM_INFO(CullMode, "cull mode", {"back", CullMode::Back}, {"front", CullMode::Front},
-                {"none", CullMode::None});
-PHONG_ENUM_INFO(NormalMode, "normal mode", {"auto", NormalMode::Auto}, {"file", NormalMode::File},
-                {"average", NormalMode::Average}, {"area", NormalMode::Area}, {"angle", NormalMode::Angle});
-PHONG_ENUM_INFO(Projection, "projection", {"perspective", Projection::Perspective},
-                {"orthographic", Projection::Orthographic});
-PHONG_ENUM_INFO(LightType, "light type", {"point", LightType::Point}, {"directional", LightType::Directional},
-                {"spot", LightType::Spot});
-PHONG_ENUM_INFO(PrimitiveKind, "primitive", {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube},
-                {"plane", PrimitiveKind::Plane}, {"torus", PrimitiveKind::Torus});
-
-#undef PHONG_ENUM_INFO
+template <>
+struct EnumInfo<PrimitiveKind> {
+  static constexpr std::string_view kind = "primitive";
+  static constexpr std::pair<std::string_view, PrimitiveKind> names[] = {
+      {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube}, {"plane", PrimitiveKind::Plane},
+      {"torus", PrimitiveKind::Torus}};
+};
 
 template <class E>
 std::string_view enumName(E value) {

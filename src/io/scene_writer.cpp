@@ -18,57 +18,17 @@
 #include "phong/image.h"
 #include "phong/scene_writer.h"
 
+#include "phong/names.h"
+
 namespace phong {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-// The names the format gives the enumerations (docs/scene-format.md; the parser's tables).
-std::string_view name(Shading v) {
-  switch (v) {
-    case Shading::Flat: return "flat";
-    case Shading::Gouraud: return "gouraud";
-    case Shading::Phong: return "phong";
-  }
-  return "phong";
-}
-std::string_view name(LightingModel v) {
-  switch (v) {
-    case LightingModel::Phong: return "phong";
-    case LightingModel::BlinnPhong: return "blinn-phong";
-    case LightingModel::Lambert: return "lambert";
-  }
-  return "phong";
-}
-std::string_view name(Interpolation v) { return v == Interpolation::Screen ? "screen" : "perspective"; }
-std::string_view name(Viewer v) { return v == Viewer::Infinite ? "infinite" : "local"; }
-std::string_view name(CullMode v) {
-  switch (v) {
-    case CullMode::Back: return "back";
-    case CullMode::Front: return "front";
-    case CullMode::None: return "none";
-  }
-  return "back";
-}
-std::string_view name(NormalMode v) {
-  switch (v) {
-    case NormalMode::Auto: return "auto";
-    case NormalMode::File: return "file";
-    case NormalMode::Average: return "average";
-    case NormalMode::Area: return "area";
-    case NormalMode::Angle: return "angle";
-  }
-  return "auto";
-}
-std::string_view name(Projection v) { return v == Projection::Orthographic ? "orthographic" : "perspective"; }
-std::string_view name(LightType v) {
-  switch (v) {
-    case LightType::Point: return "point";
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
-  }
-  return "point";
+template <class E>
+std::string_view name(E v) {
+  return nameOf(v);  // phong/names.h
 }
 
 // ---- values ---------------------------------------------------------------------------------------------

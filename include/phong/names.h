@@ -1,0 +1,68 @@
+// phong/names.h — the names the scene format gives the enumerated settings (docs/scene-format.md), in one
+// place: the parser reads them, the scene writer, the CLI, explain and the viewer write or offer them.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "phong/scene.h"
+
+namespace phong {
+
+// EnumNames<E>::kind is what the value is called in messages; names lists every value with its name.
+template <class E>
+struct EnumNames;
+
+#define PHONG_ENUM_NAMES(Type, kindName, ...)                                   \
+  template <>                                                                   \
+  struct EnumNames<Type> {                                                      \
+    static constexpr std::string_view kind = kindName;                          \
+    static constexpr std::pair<std::string_view, Type> names[] = {__VA_ARGS__}; \
+  }
+
+PHONG_ENUM_NAMES(Shading, "shading", {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud},
+                 {"phong", Shading::Phong});
+PHONG_ENUM_NAMES(LightingModel, "lighting model", {"phong", LightingModel::Phong},
+                 {"blinn-phong", LightingModel::BlinnPhong}, {"lambert", LightingModel::Lambert});
+PHONG_ENUM_NAMES(Interpolation, "interpolation", {"perspective", Interpolation::Perspective},
+                 {"screen", Interpolation::Screen});
+PHONG_ENUM_NAMES(Viewer, "viewer", {"local", Viewer::Local}, {"infinite", Viewer::Infinite});
+PHONG_ENUM_NAMES(CullMode, "cull mode", {"back", CullMode::Back}, {"front", CullMode::Front},
+                 {"none", CullMode::None});
+PHONG_ENUM_NAMES(NormalMode, "normal mode", {"auto", NormalMode::Auto}, {"file", NormalMode::File},
+                 {"average", NormalMode::Average}, {"area", NormalMode::Area}, {"angle", NormalMode::Angle});
+PHONG_ENUM_NAMES(Projection, "projection", {"perspective", Projection::Perspective},
+                 {"orthographic", Projection::Orthographic});
+PHONG_ENUM_NAMES(LightType, "light type", {"point", LightType::Point}, {"directional", LightType::Directional},
+                 {"spot", LightType::Spot});
+
+#undef PHONG_ENUM_NAMES
+
+// The format's name of a value ("?" for a value outside the enumeration).
+template <class E>
+constexpr std::string_view nameOf(E value) {
+  for (const auto& [name, v] : EnumNames<E>::names)
+    if (v == value) return name;
+  return "?";
+}
+
+// The value with that name, if any.
+template <class E>
+std::optional<E> fromName(std::string_view name) {
+  for (const auto& [n, v] : EnumNames<E>::names)
+    if (n == name) return v;
+  return std::nullopt;
+}
+
+// Name → value, e.g. for a command-line parser's checked transformer.
+template <class E>
+std::map<std::string, E> nameMap() {
+  std::map<std::string, E> m;
+  for (const auto& [n, v] : EnumNames<E>::names) m.emplace(std::string(n), v);
+  return m;
+}
+
+}  // namespace phong
