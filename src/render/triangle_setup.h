@@ -98,24 +98,20 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     return;
   }
 
-  ClipVertex a = vertices[i0], b = vertices[i1], c = vertices[i2];
+  const ClipVertex &va = vertices[i0], &vb = vertices[i1], &vc = vertices[i2];
 
   // Two-sided lighting: a back face is lit from its other side, with the back material.
   TriangleConstants k;
   k.back = scene.settings.twoSided && facing < 0;
   k.normalSign = k.back ? -1.0f : 1.0f;
-  if (k.back && part.shading == Shading::Gouraud) {
-    a.v.color = backColors[i0];
-    b.v.color = backColors[i1];
-    c.v.color = backColors[i2];
-  }
-  const glm::vec3 n = glm::cross(b.v.pWorld - a.v.pWorld, c.v.pWorld - a.v.pWorld);
+  const bool backColorsUsed = k.back && part.shading == Shading::Gouraud;
+  const glm::vec3 n = glm::cross(vb.v.pWorld - va.v.pWorld, vc.v.pWorld - va.v.pWorld);
   const float nLen = glm::length(n);
   k.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
   if (part.shading == Shading::Flat && flatColors) {
     k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
   } else if (part.shading == Shading::Flat) {
-    const glm::vec3 centroid = (a.v.pWorld + b.v.pWorld + c.v.pWorld) / 3.0f;
+    const glm::vec3 centroid = (va.v.pWorld + vb.v.pWorld + vc.v.pWorld) / 3.0f;
     k.flatColor = shadePoint(k.back ? back : front, centroid, k.normalSign * k.nGeometric);
   }
 
@@ -133,17 +129,21 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
 
   // A triangle inside the view volume, projected in advance: what the path below would compute for it.
   if (!screen.empty() && inside[i0] && inside[i1] && inside[i2]) {
+    if (!backColorsUsed) return emitPiece(screen[i0], screen[i1], screen[i2]);
     ScreenVertex s0 = screen[i0], s1 = screen[i1], s2 = screen[i2];
-    if (k.back && part.shading == Shading::Gouraud) {
-      s0.v.color = a.v.color;
-      s1.v.color = b.v.color;
-      s2.v.color = c.v.color;
-    }
-    emitPiece(s0, s1, s2);
-    return;
+    s0.v.color = backColors[i0];
+    s1.v.color = backColors[i1];
+    s2.v.color = backColors[i2];
+    return emitPiece(s0, s1, s2);
   }
 
-  // Clipping.
+  // Clipping (of copies: the back colours of two-sided Gouraud replace the front ones).
+  ClipVertex a = va, b = vb, c = vc;
+  if (backColorsUsed) {
+    a.v.color = backColors[i0];
+    b.v.color = backColors[i1];
+    c.v.color = backColors[i2];
+  }
   pipeline::ClippedPolygon polygon;
   const pipeline::ClipResult clip = pipeline::clipTriangle(a, b, c, guardBand, polygon);
   if (clip == pipeline::ClipResult::Outside) {
