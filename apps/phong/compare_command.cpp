@@ -55,7 +55,7 @@ class CompareCommand : public Command {
     options.diff = diff_;
     options.render = overrides_.options;
     options.adjust = [this](Scene& scene) { applyOverrides(overrides_, scene); };
-    const EditableScene source(input_);
+    const EditableScene source(input_, overrides_.limits());
     std::vector<std::string> warnings;
     const Image grid = compareScene(source, variations, options, &warnings);
     for (const std::string& warning : warnings) std::fprintf(stderr, "phong: warning: %s\n", warning.c_str());

@@ -49,13 +49,9 @@ std::vector<AovRequest> parseAovRequests(const std::vector<std::string>& specs) 
       throw phong::Error(phong::ErrorCode::Usage, "", "--aov", "'" + spec + "' is not NAME=FILE");
     if (!aov)
       throw phong::Error(phong::ErrorCode::Usage, "", "--aov",
-                         "unknown AOV '" + name +
-                             "' (ambient, diffuse, specular, emission, normal, depth, object-id, triangle-id, coverage)");
-    const std::string ext = std::filesystem::path(path).extension().string();
-    const bool ids = *aov == phong::Aov::ObjectId || *aov == phong::Aov::TriangleId || *aov == phong::Aov::Coverage;
-    if (!(ext == ".png" || ext == ".pfm" || (ext == ".u32" && ids)))
-      throw phong::Error(phong::ErrorCode::Usage, "", "--aov",
-                         "'" + path + "': an AOV is written as .png or .pfm" + (ids ? " or .u32" : ""));
+                         "unknown AOV '" + name + "' (" + phong::aovNameList() + ")");
+    if (const std::string problem = phong::aovFormProblem(*aov, path); !problem.empty())
+      throw phong::Error(phong::ErrorCode::Usage, "", "--aov", "'" + path + "': " + problem);
     out.push_back({*aov, path});
   }
   return out;
@@ -65,6 +61,9 @@ std::vector<AovRequest> parseAovRequests(const std::vector<std::string>& specs) 
 // the AOVs asked for.
 int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& options, const std::string& output,
                    int frames, const std::vector<AovRequest>& aovs = {}) {
+  // Every output path is checked before anything is rendered or written: one bad path writes nothing.
+  if (!output.empty()) phong::checkOutputPath(output);
+  for (const AovRequest& r : aovs) phong::checkOutputPath(r.path);
   for (const std::string& warning : scene.warnings) std::fprintf(stderr, "phong: warning: %s\n", warning.c_str());
   phong::Renderer renderer(scene, options);
   const phong::Image* image = nullptr;

@@ -31,9 +31,17 @@ enum class Aov {
   Coverage,    // how many fragments were rasterized at the pixel (1 inside a closed, convex, culled mesh)
 };
 
+inline constexpr Aov kAllAovs[] = {Aov::Ambient,  Aov::Diffuse,    Aov::Specular,   Aov::Emission, Aov::Normal,
+                                   Aov::Depth,    Aov::ObjectId,   Aov::TriangleId, Aov::Coverage};
+
 // "ambient", "diffuse", ... "object-id", "triangle-id", "coverage"; nullopt for an unknown name.
 std::optional<Aov> aovFromName(const std::string& name);
 const char* aovName(Aov aov);
+std::string aovNameList();  // "ambient, diffuse, ..., coverage", for messages
+
+// "" when `path` names a file form `aov` can be written as (below; the extension in any case), else
+// what is wrong, for a message. writeAov refuses exactly these; a client checks before rendering.
+std::string aovFormProblem(Aov aov, const std::string& path);
 
 inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;  // background in the id images
 
@@ -55,7 +63,7 @@ AovBuffers renderAovs(const Scene& scene);
 // coverage colour-coded (background black).
 Image aovImage(const AovBuffers& buffers, Aov aov);
 
-// Writes one AOV, atomically, in the form the file name asks for:
+// Writes one AOV, atomically, in the form the file name asks for (its extension, in any case):
 //   .png  the 8-bit picture (aovImage);
 //   .pfm  exact floats (Portable Float Map, 3 channels; depth: 1 channel; ids and coverage as floats, exact
 //         below 2^24);

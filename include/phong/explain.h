@@ -45,6 +45,7 @@ struct LightExplanation {
 // One evaluation of the reflection model: at the pixel (phong), at a vertex (gouraud), at the centroid
 // (flat).
 struct ShadingPointExplanation {
+  std::int64_t meshVertex = -1;  // gouraud: the mesh vertex evaluated; −1 for a pixel or a centroid
   glm::vec3 P{0.0f};  // world position
   glm::vec3 N{0.0f};  // world, unit normal used (negated for back faces under two-sided lighting)
   glm::vec3 E{0.0f};  // world, unit, toward the eye (or the view axis for `viewer: infinite`)
@@ -111,8 +112,9 @@ struct PixelExplanation {
   float NXlength = 0;
   glm::vec3 NXunit{0.0f};          // N_X / |N_X| (what phong shading lights with, before the back-face sign)
 
-  // gouraud: the model at the triangle's three mesh vertices, and the pixel's barycentric weights (of A, B,
-  // C, perspective-corrected when `perspective`).
+  // gouraud: the model at the triangle's three mesh vertices — in the order A, B, C unless the triangle was
+  // clipped (then in the triangle's own order; see meshVertex) — and the pixel's barycentric weights of
+  // A, B, C (perspective-corrected when `perspective`).
   std::array<ShadingPointExplanation, 3> vertexShading;
   glm::vec3 barycentric{0.0f};
 

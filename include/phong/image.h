@@ -33,6 +33,11 @@ void writePng(const std::string& path, const Image& image);
 // Throws phong::Error(ErrorCode::Output) naming `path`.
 void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
+// Throws what writing `path` would throw before anything is written (the path is a directory, its folder
+// is missing or not writable): a command with several outputs checks them all first, so that one bad path
+// writes none of them.
+void checkOutputPath(const std::string& path);
+
 // Reads an 8-bit PNG (any channel count, converted to RGB). Throws phong::Error. Used by tests and tools.
 Image readPng(const std::string& path);
 

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "phong/scene.h"
+#include "phong/scene_io.h"
 
 namespace phong {
 
@@ -49,7 +50,8 @@ std::string sceneKeyPath(const std::string& key);
 // end or a key that cannot be written (a step into a number); UnknownMaterial for an undefined material;
 // the parser's error for a bad value or an unknown key.
 std::string editSceneJson(const std::string& jsonText, const std::string& path,
-                          const std::vector<SceneEdit>& edits, Scene* parsed = nullptr);
+                          const std::vector<SceneEdit>& edits, Scene* parsed = nullptr,
+                          const SceneLimits& limits = {});
 
 // One edit: `key` set to `valueText`.
 std::string editSceneJson(const std::string& jsonText, const std::string& path, const std::string& key,
@@ -64,8 +66,8 @@ std::string editSceneJson(const std::string& jsonText, const std::string& path, 
 // (validated by the parser as in a scene file): anything else needs a scene file that names the mesh.
 class EditableScene {
  public:
-  // Reads `path` as loadSceneOrMesh does, with its errors.
-  explicit EditableScene(const std::string& path);
+  // Reads `path` as loadSceneOrMesh does, with its errors; variants are parsed with `limits`.
+  explicit EditableScene(const std::string& path, const SceneLimits& limits = {});
 
   // The scene with `edits` applied (none: the scene as it is). Throws phong::Error as editSceneJson does.
   Scene variant(const std::vector<SceneEdit>& edits) const;
@@ -75,6 +77,7 @@ class EditableScene {
 
  private:
   std::string path_;
+  SceneLimits limits_;
   std::string jsonText_;             // a scene file's text
   std::optional<Scene> meshScene_;   // a mesh file's scene
 };

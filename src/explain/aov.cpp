@@ -4,6 +4,7 @@
 #include "phong/aov.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -49,10 +50,8 @@ glm::dvec3 barycentric(const glm::vec3& p, const glm::vec3& a, const glm::vec3& 
 }
 
 struct AovObserver {
-  const Scene& scene;
   const PreparedScene& prepared;
   AovBuffers& out;
-  std::vector<std::uint32_t> objectOfPart, triangleOffsetOfPart;
 
   std::size_t part = 0, index = 0;  // the triangle being drawn
   TriangleConstants k;
@@ -63,16 +62,7 @@ struct AovObserver {
   std::vector<Terms> vertexTerms[2];
   std::vector<glm::vec3> noBackColors;
 
-  AovObserver(const Scene& s, const PreparedScene& p, AovBuffers& o) : scene(s), prepared(p), out(o) {
-    for (std::size_t obj = 0; obj < scene.objects.size(); ++obj) {
-      std::uint32_t offset = 0;
-      for (const MeshPart& mp : scene.objects[obj].parts) {
-        objectOfPart.push_back(static_cast<std::uint32_t>(obj));
-        triangleOffsetOfPart.push_back(offset);
-        offset += static_cast<std::uint32_t>(mp.mesh->triangleCount());
-      }
-    }
-  }
+  AovObserver(const PreparedScene& p, AovBuffers& o) : prepared(p), out(o) {}
 
   const ShadeContext context(bool back) const { return prepared.shadeContext(prepared.parts[part], back); }
 
@@ -131,8 +121,7 @@ struct AovObserver {
                            b.z * glm::dvec3(vt[idx[2]].*m));
         };
         t = {mix(&Terms::emission), mix(&Terms::ambient), mix(&Terms::diffuse), mix(&Terms::specular)};
-        const float len = glm::length(v.nWorld);
-        normal = k.normalSign * (len > 0.0f && std::isfinite(len) ? v.nWorld / len : k.nGeometric);
+        normal = render::phongPixelNormal(v.nWorld, true, k);  // the interpolated normal, renormalised
         break;
       }
     }
@@ -142,8 +131,8 @@ struct AovObserver {
     out.specular[i] = t.specular;
     out.normal[i] = normal;
     out.depth[i] = z;
-    out.objectId[i] = objectOfPart[part];
-    out.triangleId[i] = triangleOffsetOfPart[part] + static_cast<std::uint32_t>(index);
+    out.objectId[i] = static_cast<std::uint32_t>(pp.object);
+    out.triangleId[i] = pp.firstTriangle + static_cast<std::uint32_t>(index);
     out.covered[i] = 1;
   }
 };
@@ -183,10 +172,37 @@ void appendFloat(std::vector<std::uint8_t>& out, float f) {
 }  // namespace
 
 std::optional<Aov> aovFromName(const std::string& name) {
-  for (Aov a : {Aov::Ambient, Aov::Diffuse, Aov::Specular, Aov::Emission, Aov::Normal, Aov::Depth, Aov::ObjectId,
-                Aov::TriangleId, Aov::Coverage})
+  for (Aov a : kAllAovs)
     if (name == aovName(a)) return a;
   return std::nullopt;
+}
+
+std::string aovNameList() {
+  std::string list;
+  for (Aov a : kAllAovs) list += (list.empty() ? "" : ", ") + std::string(aovName(a));
+  return list;
+}
+
+namespace {
+
+bool isIdBuffer(Aov aov) { return aov == Aov::ObjectId || aov == Aov::TriangleId || aov == Aov::Coverage; }
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+std::string aovFormProblem(Aov aov, const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".png" || ext == ".pfm" || (ext == ".u32" && isIdBuffer(aov))) return "";
+  if (ext == ".u32")
+    return std::string("the raw .u32 form is for object-id, triangle-id and coverage, not ") + aovName(aov) +
+           " (use .png or .pfm)";
+  return std::string("an AOV ") + aovName(aov) + " is written as .png or .pfm" + (isIdBuffer(aov) ? " or .u32" : "") +
+         ", not '" + ext + "'";
 }
 
 const char* aovName(Aov aov) {
@@ -220,7 +236,7 @@ AovBuffers renderAovs(const Scene& scene) {
   image.resize(out.width, out.height);
   render::ScanlineBuffers buffers;
   RenderStats stats;
-  AovObserver observer(scene, prepared, out);
+  AovObserver observer(prepared, out);
   render::drawScanlineFrame(prepared, image, buffers, stats, observer);
   return out;
 }
@@ -262,13 +278,15 @@ Image aovImage(const AovBuffers& b, Aov aov) {
 }
 
 void writeAov(const std::string& path, const AovBuffers& b, Aov aov) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  if (const std::string problem = aovFormProblem(aov, path); !problem.empty())
+    throw Error(ErrorCode::Output, path, "", problem);
+  const std::string ext = lowerExtension(path);
   const std::size_t n = static_cast<std::size_t>(b.width) * b.height;
   if (ext == ".png") return writePng(path, aovImage(b, aov));
   std::vector<std::uint8_t> bytes;
   if (ext == ".pfm") {
     // Portable Float Map: "PF" (3 channels) or "Pf" (1), size, −1 = little-endian; rows bottom to top.
-    const bool one = aov == Aov::Depth || aov == Aov::ObjectId || aov == Aov::TriangleId || aov == Aov::Coverage;
+    const bool one = aov == Aov::Depth || isIdBuffer(aov);
     const std::string header = std::string(one ? "Pf" : "PF") + "\n" + std::to_string(b.width) + " " +
                                std::to_string(b.height) + "\n-1.0\n";
     bytes.assign(header.begin(), header.end());
@@ -298,20 +316,13 @@ void writeAov(const std::string& path, const AovBuffers& b, Aov aov) {
           case Aov::Coverage: appendFloat(bytes, static_cast<float>(b.coverage[i])); break;
         }
       }
-  } else if (ext == ".u32") {
-    if (aov != Aov::ObjectId && aov != Aov::TriangleId && aov != Aov::Coverage)
-      throw Error(ErrorCode::Output, path, "",
-                  std::string("the raw .u32 form is for object-id, triangle-id and coverage, not ") + aovName(aov) +
-                      " (use .png or .pfm)");
+  } else {  // .u32 (aovFormProblem allows nothing else)
     const char magic[8] = {'P', 'H', 'O', 'N', 'G', 'U', '3', '2'};
     bytes.assign(magic, magic + 8);
     appendU32(bytes, static_cast<std::uint32_t>(b.width));
     appendU32(bytes, static_cast<std::uint32_t>(b.height));
     const std::vector<std::uint32_t>& v = aov == Aov::ObjectId ? b.objectId : aov == Aov::TriangleId ? b.triangleId : b.coverage;
     for (std::size_t i = 0; i < n; ++i) appendU32(bytes, v[i]);
-  } else {
-    throw Error(ErrorCode::Output, path, "",
-                "unknown image type '" + ext + "' for an AOV (use .png, .pfm, or .u32 for ids and coverage)");
   }
   writeFileAtomic(path, bytes);
 }

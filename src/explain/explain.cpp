@@ -184,24 +184,12 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   }
   e.background = false;
 
-  // Which object, part and triangle (prepareScene lists the objects' parts in order).
+  // Which object, part and triangle.
   const PreparedPart& part = prepared.parts[c.part];
-  std::size_t partIndex = 0;
-  std::uint32_t triangleOffset = 0;
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    const Object& object = scene.objects[o];
-    for (std::size_t p = 0; p < object.parts.size(); ++p, ++partIndex) {
-      if (partIndex == c.part) {
-        e.object = static_cast<int>(o);
-        e.objectName = object.name;
-        e.part = static_cast<int>(p);
-        e.triangle = triangleOffset + static_cast<std::uint32_t>(c.triangle);
-      }
-      triangleOffset += static_cast<std::uint32_t>(object.parts[p].mesh->triangleCount());
-    }
-    if (e.object >= 0) break;
-    triangleOffset = 0;
-  }
+  e.object = static_cast<int>(part.object);
+  e.objectName = scene.objects[part.object].name;
+  e.part = static_cast<int>(part.partInObject);
+  e.triangle = part.firstTriangle + static_cast<std::uint32_t>(c.triangle);
   e.shading = part.shading;
   e.lighting = part.lighting;
   e.clipped = c.k.clipped;
@@ -271,11 +259,17 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
       e.point = explainPoint(prepared, ctx, e.centroid, e.faceNormal);
       break;
     }
-    case Shading::Gouraud:
-      for (int m = 0; m < 3; ++m)
-        e.vertexShading[m] = explainPoint(prepared, ctx, vertices[meshIndex[m]].v.pWorld,
-                                          c.k.normalSign * vertices[meshIndex[m]].v.nWorld);
+    case Shading::Gouraud: {
+      // In the order A, B, C (as `vertices` and `barycentric`) when the piece's vertices are the mesh's;
+      // a clipped piece's are not, then in the triangle's own order.
+      const bool sorted = e.vertices[0].meshIndex >= 0 && e.vertices[1].meshIndex >= 0 && e.vertices[2].meshIndex >= 0;
+      for (int m = 0; m < 3; ++m) {
+        const std::uint32_t v = sorted ? static_cast<std::uint32_t>(e.vertices[m].meshIndex) : meshIndex[m];
+        e.vertexShading[m] = explainPoint(prepared, ctx, vertices[v].v.pWorld, c.k.normalSign * vertices[v].v.nWorld);
+        e.vertexShading[m].meshVertex = v;
+      }
       break;
+    }
   }
   e.color = c.color;
   return e;

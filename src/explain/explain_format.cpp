@@ -190,6 +190,7 @@ std::string explanationJson(const PixelExplanation& e) {
       Json points = Json::array();
       for (const ShadingPointExplanation& p : e.vertexShading) {
         Json pj;
+        pj["meshIndex"] = p.meshVertex;
         pointJson(pj, p, e.lighting);
         points.push_back(pj);
       }
@@ -253,7 +254,9 @@ std::string explanationText(const PixelExplanation& e) {
     case Shading::Gouraud:
       out += "gouraud shading: the model at the three vertices, the clamped colours interpolated:\n";
       for (int i = 0; i < 3; ++i) {
-        out += "  vertex " + std::to_string(i + 1) + " of the triangle:\n";
+        const bool sorted = !e.clipped || e.vertexShading[i].meshVertex == e.vertices[i].meshIndex;
+        out += "  " + (sorted ? std::string("vertex ") + e.vertices[i].name : "triangle vertex " + std::to_string(i + 1)) +
+               " (mesh vertex " + std::to_string(e.vertexShading[i].meshVertex) + "):\n";
         pointText(out, e.vertexShading[i], e.lighting, "    ");
       }
       out += "  interpolated colour of A, B, C at the pixel (the walk's value)\n";

@@ -43,8 +43,7 @@ void writePng(const std::string& path, const Image& image) {
   writeFileAtomic(path, png);
 }
 
-void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  const std::vector<std::uint8_t>& png = bytes;
+void checkOutputPath(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
@@ -52,6 +51,16 @@ void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& b
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(folder, ec))
     throw Error(ErrorCode::Output, path, "", "the folder " + folder.string() + " does not exist");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    throw Error(ErrorCode::Output, path, "", "the folder " + folder.string() + " is not writable: " + errnoText());
+}
+
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  const std::vector<std::uint8_t>& png = bytes;
+  namespace fs = std::filesystem;
+  checkOutputPath(path);
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
 
   std::string name = ".";
   name += target.filename().string();

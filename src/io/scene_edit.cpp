@@ -285,7 +285,7 @@ std::string sceneKeyPath(const std::string& key) {
 }
 
 std::string editSceneJson(const std::string& jsonText, const std::string& path,
-                          const std::vector<SceneEdit>& edits, Scene* parsed) {
+                          const std::vector<SceneEdit>& edits, Scene* parsed, const SceneLimits& limits) {
   Json root = parseDocument(jsonText, path);
   std::string lastWhere;
   for (const SceneEdit& edit : edits) {
@@ -300,7 +300,7 @@ std::string editSceneJson(const std::string& jsonText, const std::string& path,
     lastWhere = where;
   }
   std::string text = dumpDocument(root, path, lastWhere);
-  Scene scene = parseScene(text, path);
+  Scene scene = parseScene(text, path, limits);
   if (parsed) *parsed = std::move(scene);
   return text;
 }
@@ -310,7 +310,7 @@ std::string editSceneJson(const std::string& jsonText, const std::string& path, 
   return editSceneJson(jsonText, path, {SceneEdit{key, valueText}});
 }
 
-EditableScene::EditableScene(const std::string& path) : path_(path) {
+EditableScene::EditableScene(const std::string& path, const SceneLimits& limits) : path_(path), limits_(limits) {
   if (lowerExtension(path) != ".json") {
     meshScene_ = sceneForMeshFile(path);
     return;
@@ -329,7 +329,7 @@ EditableScene::EditableScene(const std::string& path) : path_(path) {
 Scene EditableScene::variant(const std::vector<SceneEdit>& edits) const {
   if (!meshScene_) {
     Scene scene;
-    editSceneJson(jsonText_, path_, edits, &scene);
+    editSceneJson(jsonText_, path_, edits, &scene, limits_);
     return scene;
   }
   // A mesh file's scene differs from the format's defaults only in its objects, materials, lights and
@@ -343,7 +343,7 @@ Scene EditableScene::variant(const std::vector<SceneEdit>& edits) const {
                   "names the mesh to change the rest)");
   }
   Scene settings;
-  editSceneJson("{}", path_, edits, &settings);
+  editSceneJson("{}", path_, edits, &settings, limits_);
   Scene scene = *meshScene_;
   scene.image = settings.image;
   scene.render = settings.render;

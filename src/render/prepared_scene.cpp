@@ -30,8 +30,14 @@ PreparedScene prepareScene(const Scene& scene) {
   const int materialCount = static_cast<int>(scene.materials.size());
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const Object& object = scene.objects[o];
-    for (const MeshPart& meshPart : object.parts) {
+    std::uint32_t firstTriangle = 0;
+    for (std::size_t inObject = 0; inObject < object.parts.size(); ++inObject) {
+      const MeshPart& meshPart = object.parts[inObject];
       PreparedPart part;
+      part.object = o;
+      part.partInObject = inObject;
+      part.firstTriangle = firstTriangle;
+      firstTriangle += static_cast<std::uint32_t>(meshPart.mesh->triangleCount());
       part.mesh = meshPart.mesh;
       part.worldFromObject = object.transform.worldFromObject();
       const NormalMode mode = object.normals.value_or(scene.render.normals);

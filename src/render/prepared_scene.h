@@ -24,6 +24,10 @@ struct PreparedPart {
   lighting::SurfaceMaterial backMaterial;  // two-sided lighting's back faces
   Shading shading = Shading::Phong;
   LightingModel lighting = LightingModel::Phong;
+  // Where it came from: Scene::objects[object].parts[partInObject]; its triangle t is triangle
+  // firstTriangle + t of the object (the object's parts counted in order).
+  std::size_t object = 0, partInObject = 0;
+  std::uint32_t firstTriangle = 0;
 };
 
 struct PreparedScene {

@@ -143,13 +143,19 @@ PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
 
 // 1/√x: the hardware estimate (AVX-512 rsqrt14, AVX rsqrt: 14 and 12 bits) refined by one Newton–Raphson
 // step to within 2 ulp of the correctly rounded value, instead of a square root and a division.
+// The step turns the estimate's exact 0 (x = +inf) and inf (x = 0) into NaN (0·inf); those lanes keep the
+// estimate, which is then the scalar 1/√x.
 PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
 #if defined(__AVX512F__)  // native_simd<float> is then one __m512
   const NativeFloat y(_mm512_rsqrt14_ps(static_cast<__m512>(x)));
-  return y * (1.5f - 0.5f * x * y * y);
+  NativeFloat r = y * (1.5f - 0.5f * x * y * y);
+  stdx::where(!(r == r), r) = y;
+  return r;
 #elif defined(__AVX__)    // one __m256
   const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
-  return y * (1.5f - 0.5f * x * y * y);
+  NativeFloat r = y * (1.5f - 0.5f * x * y * y);
+  stdx::where(!(r == r), r) = y;
+  return r;
 #else
   return 1.0f / stdx::sqrt(x);
 #endif
@@ -157,11 +163,14 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
 PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return rsqrt(x); }, a); }
 
 // 1/x: the hardware estimate (rcp14) refined by one Newton–Raphson step (relative error ~2^-27), instead
-// of a division (the attenuation's, once per light and pixel).
+// of a division (the attenuation's, once per light and pixel). As for rsqrt, x = ±inf and ±0 keep the
+// estimate (±0 and ±inf, the scalar 1/x) where the step would give NaN.
 PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
 #if defined(__AVX512F__)
   const NativeFloat y(_mm512_rcp14_ps(static_cast<__m512>(x)));
-  return y * (2.0f - x * y);
+  NativeFloat r = y * (2.0f - x * y);
+  stdx::where(!(r == r), r) = y;
+  return r;
 #else
   return 1.0f / x;
 #endif

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -263,14 +264,16 @@ TEST_F(Cli, AovsAreWrittenBesideTheImage) {
 TEST_F(Cli, BadAovsAreUsageErrorsAndWriteNothing) {
   const fs::path scene = write("s.json", kGoodScene);
   std::ofstream(dir / "b.png") << "old";
-  for (const std::string aov : {"beauty=x.png", "diffuse", "diffuse=", "diffuse=x.jpg", "diffuse=x.u32"}) {
+  const std::string d = dir.string() + "/";
+  for (const std::string& aov : std::vector<std::string>{"beauty=" + d + "x.png", "diffuse", "diffuse=", "diffuse=" + d + "x.jpg",
+                                "diffuse=" + d + "x.u32", "diffuse=" + d + "missing/x.png"}) {
     SCOPED_TRACE(aov);
     const int before = filesInDir();
     const CliRun r = run("render '" + scene.string() + "' -o '" + (dir / "b.png").string() + "' --aov '" + aov + "'");
-    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.exitCode, aov.find("missing/") != std::string::npos ? 1 : 2) << r.err;  // a missing folder: bad output
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(filesInDir(), before);
-    EXPECT_EQ(slurp(dir / "b.png"), "old");
+    EXPECT_EQ(slurp(dir / "b.png"), "old") << "the image is not written when an AOV cannot be";
   }
 }
 

@@ -80,11 +80,11 @@ void expectExplainsImage(const Scene& scene, int step) {
           if (!e.clipped) {
             const glm::vec3 c = b.x * e.vertices[0].color + b.y * e.vertices[1].color + b.z * e.vertices[2].color;
             expectNear(e.color, c, 2e-3, "Σ barycentric·vertex colour");
+            // vertexShading is in the order A, B, C: the same points, whose clamped sums are the colours.
             for (int i = 0; i < 3; ++i) {
-              bool found = false;
-              for (const ShadingPointExplanation& v : e.vertexShading)
-                found = found || (v.P == e.vertices[i].P && v.clamped == e.vertices[i].color);
-              EXPECT_TRUE(found) << "vertex " << i;
+              EXPECT_EQ(e.vertexShading[i].meshVertex, e.vertices[i].meshIndex);
+              EXPECT_EQ(e.vertexShading[i].P, e.vertices[i].P);
+              EXPECT_EQ(e.vertexShading[i].clamped, e.vertices[i].color);
             }
           }
           break;
@@ -200,6 +200,50 @@ TEST(Explain, QuantitiesMatchAnIndependentComputation) {
   EXPECT_NE(explanationText(b).find("background"), std::string::npos);
 }
 
+// An open plane seen from below with two-sided lighting: the pixel is a back face, lit with −N and the
+// back material; and a plane reaching behind the camera: its triangles are clipped, the piece's vertices
+// made by clipping have no mesh index, and the bytes are still the rendered ones.
+TEST(Explain, BackFacesAndClippedTriangles) {
+  Scene s = parseScene(R"({
+    "image": {"width": 64, "height": 48},
+    "camera": {"position": [0, -3, 0.5], "target": [0, 0, 0], "up": [0, 0, 1]},
+    "render": {"cull": "none", "twoSided": true},
+    "lights": [{"type": "point", "position": [0.5, -2, 1]}],
+    "materials": {"front": {"diffuse": [1, 0, 0]}, "back": {"diffuse": [0, 0, 1], "specular": [1, 1, 1], "shininess": 10}},
+    "objects": [{"mesh": {"primitive": "plane", "size": 4}, "material": "front", "backMaterial": "back"}]})",
+                       "b.json");
+  for (Shading shading : {Shading::Phong, Shading::Gouraud, Shading::Flat}) {
+    s.render.shading = shading;
+    const Image reference = renderScene(s, nullptr, kScanline);
+    const PixelExplanation e = explainPixel(s, 32, 24);
+    ASSERT_FALSE(e.background);
+    EXPECT_TRUE(e.backFace);
+    const ShadingPointExplanation& p = shading == Shading::Gouraud ? e.vertexShading[0] : e.point;
+    EXPECT_NEAR(p.N.y, -1.0f, 1e-6) << "lit with −N";
+    EXPECT_EQ(p.Md, glm::vec3(0, 0, 1)) << "the back material";
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(e.rgb8[c], reference.pixel(32, 24)[c]);
+  }
+  // The camera just above a large floor, looking along it: near triangles cross the near plane.
+  Scene near = parseScene(R"({
+    "image": {"width": 64, "height": 48},
+    "camera": {"position": [0, 0.2, 0], "target": [0, 0, -5], "near": 0.1, "far": 50},
+    "objects": [{"mesh": {"primitive": "plane", "size": 40}}]})",
+                          "n.json");
+  const Image reference = renderScene(near, nullptr, kScanline);
+  int clipped = 0;
+  for (int x = 0; x < 64; x += 9) {
+    const PixelExplanation e = explainPixel(near, x, 47);
+    ASSERT_FALSE(e.background);
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(e.rgb8[c], reference.pixel(x, 47)[c]);
+    if (!e.clipped) continue;
+    ++clipped;
+    int made = 0;
+    for (const VertexExplanation& v : e.vertices) made += v.meshIndex < 0;
+    EXPECT_GE(made, 1) << "a clipped piece has a vertex made by clipping";
+  }
+  EXPECT_GT(clipped, 0);
+}
+
 TEST(Explain, PixelOutsideTheImageIsAUsageError) {
   const Scene s = smallDemo();
   for (auto [x, y] : {std::pair{-1, 0}, {0, -1}, {96, 0}, {0, 54}}) {
@@ -219,7 +263,9 @@ TEST(Explain, JsonHasTheDocumentedFields) {
   ASSERT_FALSE(e.background);
   const nlohmann::json j = nlohmann::json::parse(explanationJson(e));
   for (const char* key : {"pixel", "object", "triangle", "P", "N", "E", "lights", "terms", "color", "rgb8",
-                          "rgb8Tiled", "vertices", "scanline", "depth", "shading", "lighting", "evaluatedAt"})
+                          "rgb8Tiled", "vertices", "scanline", "depth", "shading", "lighting", "evaluatedAt",
+                          "background", "clipped", "backFace", "interpolation", "viewer", "normalize",
+                          "barycentric", "material", "Ga"})
     EXPECT_TRUE(j.contains(key)) << key;
   ASSERT_FALSE(j["lights"].empty());
   for (const char* key : {"L", "LV", "att", "spot", "NdotL", "R", "RdotE", "ambient", "diffuse", "specular"})

@@ -158,6 +158,26 @@ TEST(Tiled, TwoSidedAndManyLightsMatchTheReference) {
   EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
 }
 
+// Extreme but legal parameters, where the fast reciprocal (rcp14 + Newton) and reciprocal square root
+// meet infinities: an attenuation whose denominator overflows to +inf (att = 1/inf = 0 in the reference,
+// so only emission and global ambient remain), and a light exactly at a vertex (|LV| = 0, L = 0·inf).
+TEST(Tiled, InfiniteAttenuationAndALightOnTheSurfaceMatchTheReference) {
+  Scene s = testScene();
+  for (Light& l : s.lights) l.quadraticAttenuation = 1e38f;
+  for (Material& m : s.materials) m.emission = {0.1f, 0.2f, 0.3f};
+  Diff d = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));
+  EXPECT_EQ(d.maxDiff, 0);  // att = 0 exactly: the same constant colours
+  s = testScene();
+  Light atVertex;  // at the first vertex of the first object, with kc = 0: att = 1/0 there
+  const Object& o = s.objects[0];
+  atVertex.position = glm::vec3(o.transform.worldFromObject() * glm::vec4(o.parts[0].mesh->positions[0], 1.0f));
+  atVertex.constantAttenuation = 0.0f;
+  atVertex.linearAttenuation = 1.0f;
+  s.lights.push_back(atVertex);
+  d = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));
+  EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
+}
+
 TEST(Tiled, IdenticalBytesForAnyThreadCount) {
   const Scene s = testScene();
   const Image one = renderScene(s, nullptr, {Rasterizer::Tiled, 1});
