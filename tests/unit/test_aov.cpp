@@ -208,8 +208,11 @@ TEST(Aov, FileForms) {
   writeAov((dir / "n.png").string(), b, Aov::Normal);
   const Image n = readPng((dir / "n.png").string());
   EXPECT_EQ(n.rgb, aovImage(b, Aov::Normal).rgb);
-  for (std::size_t i = 0; i < b.covered.size(); ++i)
-    if (!b.covered[i]) ASSERT_EQ(n.rgb[3 * i] + n.rgb[3 * i + 1] + n.rgb[3 * i + 2], 0);
+  for (std::size_t i = 0; i < b.covered.size(); ++i) {
+    if (!b.covered[i]) {
+      ASSERT_EQ(n.rgb[3 * i] + n.rgb[3 * i + 1] + n.rgb[3 * i + 2], 0);
+    }
+  }
 
   // Bad forms are errors naming the file, and write nothing.
   EXPECT_THROW(writeAov((dir / "x.jpg").string(), b, Aov::Diffuse), Error);

@@ -71,7 +71,9 @@ void expectExplainsImage(const Scene& scene, int step) {
           glm::vec3 sum = pt.emission + pt.globalAmbient;
           for (const LightExplanation& l : pt.lights) sum += l.ambient + l.diffuse + l.specular;
           expectNear(pt.sum, sum, 1e-5, "I = Me + Ga·Ma + Σ terms");
-          if (e.shading == Shading::Phong && e.normalize) EXPECT_NEAR(glm::length(pt.N), 1.0, 1e-5);
+          if (e.shading == Shading::Phong && e.normalize) {
+            EXPECT_NEAR(glm::length(pt.N), 1.0, 1e-5);
+          }
           break;
         }
         case Shading::Gouraud: {
