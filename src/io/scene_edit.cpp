@@ -5,6 +5,7 @@
 // ranges, unknown keys, which keys a light type takes) is checked in one place, the parser, and an edited
 // scene can never hold a value a written one could not. The document is read as ordered_json so that the
 // key order, and with it the numbering of the scene's materials, is kept.
+#include "io/json_text.h"
 #include "phong/scene_edit.h"
 
 #include <algorithm>
@@ -26,6 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using io::offsetBeyondDepth;
+using io::typeName;
 
 // The scene parser's limit; deeper text is refused before it is built (dump() and the parser recurse).
 constexpr std::size_t kMaxDepth = 64;
@@ -161,51 +164,17 @@ Json parseDocument(const std::string& text, const std::string& file) {
   throw Error(ErrorCode::JsonSyntax, file, "", "not a scene file");  // not reached: parseScene threw
 }
 
-std::size_t nesting(const std::string& text) {
-  std::size_t depth = 0, deepest = 0;
-  bool inString = false, escaped = false;
-  for (char c : text) {
-    if (inString) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '{' || c == '[') {
-      deepest = std::max(deepest, ++depth);
-    } else if ((c == '}' || c == ']') && depth > 0) {
-      --depth;
-    }
-  }
-  return deepest;
-}
 
 // JSON when the text is JSON, else the text as a string: `64`, `true`, `[1,0,0]`, `"x"` are JSON; `flat`
 // and `blinn-phong` are not, so `shading=flat` needs no quotes.
 Json parseValue(const std::string& text, const std::string& file, const std::string& where) {
-  if (nesting(text) > kMaxDepth)
+  if (offsetBeyondDepth(text, kMaxDepth) < text.size())
     throw Error(ErrorCode::JsonSyntax, file, where, "the value is nested deeper than 64 levels");
   Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded()) value = text;
   return value;
 }
 
-std::string typeName(const Json& j) {
-  switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::boolean: return "a boolean";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::object: return "an object";
-    default: return "a binary value";
-  }
-}
 
 std::string definedMaterials(const Json& materials) {
   if (!materials.is_object() || materials.empty()) return "the scene defines no materials";

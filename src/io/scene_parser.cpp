@@ -33,6 +33,7 @@
 #include "phong/error.h"
 #include "phong/mesh.h"
 #include "phong/mesh_io.h"
+#include "io/json_text.h"
 #include "phong/names.h"
 #include "phong/scene_io.h"
 
@@ -43,6 +44,8 @@ namespace fs = std::filesystem;
 
 // ordered_json keeps the file's key order, so scene materials are numbered in the order they are written.
 using Json = nlohmann::ordered_json;
+using io::offsetBeyondDepth;
+using io::typeName;
 
 constexpr int kFormatVersion = 1;
 constexpr std::size_t kMaxDepth = 64;  // nesting levels; a scene needs 5
@@ -110,19 +113,6 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::string typeName(const Json& j) {
-  switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::boolean: return "a boolean";
-    case Json::value_t::number_integer:
-    case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::object: return "an object";
-    default: return "a binary value";
-  }
-}
 
 // "LINE:COL" of a byte offset, both 1-based; columns count characters (UTF-8 lead bytes), not bytes.
 std::string lineColumn(const std::string& text, std::size_t offset) {
@@ -220,29 +210,6 @@ class ParseGuard {
   std::vector<Frame> frames_;
 };
 
-// The offset of the bracket that opens nesting level `maxDepth + 1`, to locate a NestingTooDeep.
-std::size_t offsetBeyondDepth(const std::string& text, std::size_t maxDepth) {
-  std::size_t depth = 0;
-  bool inString = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '{' || c == '[') {
-      if (++depth > maxDepth) return i;
-    } else if (c == '}' || c == ']') {
-      if (depth > 0) --depth;
-    }
-  }
-  return text.size();
-}
 
 // nlohmann's message without its "[json.exception.parse_error.101] parse error at line L, column C: "
 // preamble (we give our own position), and with bytes that are not printable ASCII replaced, since its
