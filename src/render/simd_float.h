@@ -99,8 +99,18 @@ PHONG_SIMD_INLINE Float select(const Mask& m, const Float& a, const Float& b) {
   for (int i = 0; i < kRegisters; ++i) stdx::where(m.m[i], r.v[i]) = a.v[i];
   return r;
 }
-PHONG_SIMD_INLINE Float max(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return stdx::max(x, y); }, a, b); }
-PHONG_SIMD_INLINE Float min(const Float& a, const Float& b) { return map([](auto x, auto y) PHONG_SIMD_LAMBDA { return stdx::min(x, y); }, a, b); }
+// max and min are written out register by register: as lambdas through map, GCC outlined them (a call in
+// the pixel loop, and every vector register spilled around it).
+PHONG_SIMD_INLINE Float max(const Float& a, const Float& b) {
+  Float r;
+  for (int i = 0; i < kRegisters; ++i) r.v[i] = stdx::max(a.v[i], b.v[i]);
+  return r;
+}
+PHONG_SIMD_INLINE Float min(const Float& a, const Float& b) {
+  Float r;
+  for (int i = 0; i < kRegisters; ++i) r.v[i] = stdx::min(a.v[i], b.v[i]);
+  return r;
+}
 PHONG_SIMD_INLINE Float sqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return stdx::sqrt(x); }, a); }
 PHONG_SIMD_INLINE Float floor(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return stdx::floor(x); }, a); }
 

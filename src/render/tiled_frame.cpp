@@ -63,6 +63,8 @@ struct Chunk {
   std::size_t begin = 0, end = 0;  // the frame's triangles [begin, end)
   std::vector<RasterTriangle> tris;
   std::vector<ShadeRecord> records;          // one per entry of tris
+  std::vector<std::uint32_t> groups;         // records[i].group, dense: read per pixel of mixed segments
+  bool oneGroup = true;                      // every entry of groups is groups[0]
   std::vector<std::uint64_t> bins;           // (tile << 32 | triangle), in submission order
   std::vector<std::uint32_t> binOffsets;     // per tile, into binTriangles
   std::vector<std::uint32_t> binTriangles;   // triangles sorted by tile, stable
@@ -253,11 +255,24 @@ class TiledFrame final : public FrameRenderer {
       chunk.end = std::min(total, chunk.begin + chunkSize);
       setupChunk(scene, chunk, tiles);
     });
+    // One material group in the whole frame (the common case): mixed segments need no grouping.
+    oneGroup_ = kNoTriangle;
+    for (std::size_t c = 0; c < chunkCount_; ++c) {
+      const Chunk& chunk = chunks_[c];
+      if (chunk.groups.empty()) continue;
+      if (!chunk.oneGroup || (oneGroup_ != kNoTriangle && oneGroup_ != chunk.groups[0])) {
+        oneGroup_ = kNoTriangle;
+        break;
+      }
+      oneGroup_ = chunk.groups[0];
+    }
   }
 
   void setupChunk(const PreparedScene& scene, Chunk& chunk, std::size_t tiles) {
     chunk.tris.clear();
     chunk.records.clear();
+    chunk.groups.clear();
+    chunk.oneGroup = true;
     chunk.bins.clear();
     chunk.stats = SetupStats{};
     const float guardBand = pipeline::guardBandFor(width_, height_);
@@ -271,11 +286,18 @@ class TiledFrame final : public FrameRenderer {
                     chunk.stats,
                     [&](const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
                         const TriangleConstants& k) {
-                      RasterTriangle rt;
-                      if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) return;
-                      const auto local = static_cast<std::uint32_t>(chunk.tris.size());
-                      chunk.tris.push_back(rt);
-                      chunk.records.push_back(makeRecord(part, p, s0, s1, s2, k, perspective));
+                      // Records are written in place: built on the stack and copied, their small stores
+                      // stalled the copy's wide loads (store forwarding).
+                      RasterTriangle& rt = chunk.tris.emplace_back();
+                      if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) {
+                        chunk.tris.pop_back();
+                        return;
+                      }
+                      const auto local = static_cast<std::uint32_t>(chunk.tris.size() - 1);
+                      makeRecord(part, p, s0, s1, s2, k, perspective, chunk.records.emplace_back());
+                      const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
+                      chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
+                      chunk.groups.push_back(group);
                       for (int ty = rt.minY / kTileSize; ty <= rt.maxY / kTileSize; ++ty)
                         for (int tx = rt.minX / kTileSize; tx <= rt.maxX / kTileSize; ++tx)
                           chunk.bins.push_back(static_cast<std::uint64_t>(ty * tilesX_ + tx) << 32 | local);
@@ -294,10 +316,9 @@ class TiledFrame final : public FrameRenderer {
     chunk.binOffsets[0] = 0;
   }
 
-  static ShadeRecord makeRecord(const PreparedPart& part, std::size_t partIndex, const ScreenVertex& s0,
-                                const ScreenVertex& s1, const ScreenVertex& s2, const TriangleConstants& k,
-                                bool perspective) {
-    ShadeRecord r;
+  static void makeRecord(const PreparedPart& part, std::size_t partIndex, const ScreenVertex& s0,
+                         const ScreenVertex& s1, const ScreenVertex& s2, const TriangleConstants& k,
+                         bool perspective, ShadeRecord& r) {
     const ScreenVertex* v[3] = {&s0, &s1, &s2};
     r.f[kXRef] = s0.x;
     r.f[kYRef] = s0.y;
@@ -331,23 +352,62 @@ class TiledFrame final : public FrameRenderer {
     for (int i = 0; i < 3; ++i) r.f[kNGeometric + i] = k.nGeometric[i];
     r.f[kNormalSign] = k.normalSign;
     r.group = static_cast<std::uint32_t>(2 * partIndex + (k.back ? 1 : 0));
-    return r;
   }
 
   // ---- 3. tiles ---------------------------------------------------------------------------------------
 
   const ShadeRecord& record(std::uint32_t id) const { return chunks_[id >> kLocalBits].records[id & kLocalMask]; }
+  std::uint32_t group(std::uint32_t id) const { return chunks_[id >> kLocalBits].groups[id & kLocalMask]; }
 
   void drawTile(const PreparedScene& scene, Image& image, std::size_t tile, WorkerScratch& s) const {
     const int tx = static_cast<int>(tile % tilesX_) * kTileSize, ty = static_cast<int>(tile / tilesX_) * kTileSize;
     const int tw = std::min(kTileSize, width_ - tx), th = std::min(kTileSize, height_ - ty);
 
+    // The rectangle the tile's triangles can cover (tile coordinates; columns widened to whole shading
+    // segments): only it is cleared, rasterized and shaded, the rest of the tile is background.
+    constexpr int L = Float::kLanes;
+    int bx0 = tw, bx1 = 0, by0 = th, by1 = 0;
+    for (std::size_t c = 0; c < chunkCount_; ++c) {
+      const Chunk& chunk = chunks_[c];
+      for (std::uint32_t b = chunk.binOffsets[tile]; b < chunk.binOffsets[tile + 1]; ++b) {
+        const RasterTriangle& t = chunk.tris[chunk.binTriangles[b]];
+        bx0 = std::min(bx0, t.minX - tx);
+        bx1 = std::max(bx1, t.maxX - tx + 1);
+        by0 = std::min(by0, t.minY - ty);
+        by1 = std::max(by1, t.maxY - ty + 1);
+      }
+    }
+    bx0 = std::max(bx0, 0) / L * L;
+    bx1 = std::min((std::min(bx1, tw) + L - 1) / L * L, kTileSize);
+    by0 = std::max(by0, 0);
+    by1 = std::min(by1, th);
+    for (int y = 0; y < th; ++y) {  // shading overwrites what it covers
+      if (y < by0 || y >= by1 || bx0 >= bx1) {
+        std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw));
+      } else {
+        std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(bx0));
+        if (bx1 < tw) std::memcpy(image.pixel(tx + bx1, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw - bx1));
+      }
+    }
+    if (bx0 >= bx1 || by0 >= by1) return;
+
     // Visibility: every triangle binned here, in submission order.
-    s.tile.clear();
+    s.tile.clear(bx0, bx1, by0, by1);
     for (std::size_t c = 0; c < chunkCount_; ++c) {
       const Chunk& chunk = chunks_[c];
       for (std::uint32_t b = chunk.binOffsets[tile]; b < chunk.binOffsets[tile + 1]; ++b) {
         const std::uint32_t local = chunk.binTriangles[b];
+        // The shading pass reads the records of the tile's triangles: fetch them now (they were written by
+        // the setup, usually long evicted to memory), not one cache miss per segment later.
+        const char* r = reinterpret_cast<const char*>(&chunk.records[local]);
+        __builtin_prefetch(r);
+        __builtin_prefetch(r + 64);
+        if (b + 4 < chunk.binOffsets[tile + 1]) {
+          const char* t = reinterpret_cast<const char*>(&chunk.tris[chunk.binTriangles[b + 4]]);
+          __builtin_prefetch(t);
+          __builtin_prefetch(t + 64);
+          __builtin_prefetch(t + 128);
+        }
         s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], static_cast<std::uint32_t>(c) << kLocalBits | local,
                                                       tx, ty, s.tile);
       }
@@ -355,11 +415,10 @@ class TiledFrame final : public FrameRenderer {
 
     // Shading, row by row in segments of kLanes pixels: each visible pixel once. A segment usually shows
     // one material (and often one triangle); where it shows several, each is shaded on its own lanes.
-    constexpr int L = Float::kLanes;
-    for (int y = 0; y < th; ++y) {
+    for (int y = by0; y < by1; ++y) {
       std::uint8_t* row = image.pixel(tx, ty + y);
-      std::memcpy(row, backgroundRow_, 3 * static_cast<std::size_t>(tw));  // shading overwrites what it covers
-      for (int x0 = 0; x0 < tw; x0 += L) {
+      std::memcpy(row + 3 * bx0, backgroundRow_, 3 * static_cast<std::size_t>(std::min(bx1, tw) - bx0));
+      for (int x0 = bx0; x0 < std::min(bx1, tw); x0 += L) {
         const int n = std::min(L, tw - x0);
         const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
         // The common case, a whole segment of one triangle: one comparison, one record lookup.
@@ -368,11 +427,19 @@ class TiledFrame final : public FrameRenderer {
           shadeLanes<true>(scene, record(ids[0]).group, ids, (1u << L) - 1, tx + x0, ty + y, row + 3 * x0);
           continue;
         }
+        if (oneGroup_ != kNoTriangle) {
+          const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & ((1u << n) - 1);
+          if (lanes) {
+            s.shaded += static_cast<std::uint64_t>(__builtin_popcount(lanes));
+            shadeSegment(scene, oneGroup_, ids, lanes, tx + x0, ty + y, row + 3 * x0);
+          }
+          continue;
+        }
         std::uint32_t group[L];
         std::uint32_t pending = 0;  // lanes still to shade
         for (int l = 0; l < n; ++l) {
           if (ids[l] == kNoTriangle) continue;
-          group[l] = (l > 0 && ids[l] == ids[l - 1] && (pending >> (l - 1) & 1)) ? group[l - 1] : record(ids[l]).group;
+          group[l] = (l > 0 && ids[l] == ids[l - 1] && (pending >> (l - 1) & 1)) ? group[l - 1] : this->group(ids[l]);
           pending |= 1u << l;
         }
         s.shaded += static_cast<std::uint64_t>(__builtin_popcount(pending));
@@ -386,6 +453,13 @@ class TiledFrame final : public FrameRenderer {
         }
       }
     }
+  }
+
+  // A bit mask of lanes as a SIMD mask.
+  static simd::Mask laneMask(std::uint32_t bits) {
+    const Float lane = Float::generate([](int l) { return static_cast<float>(l); });
+    const Float bit = Float::generate([&](int l) { return static_cast<float>(bits >> l & 1); });
+    return bit > Float(0.5f) && lane >= Float(0.0f);
   }
 
   // The lanes l of a segment whose id is `id` (a bit mask).
@@ -419,20 +493,35 @@ class TiledFrame final : public FrameRenderer {
     const PreparedPart& part = scene.parts[partIndex];
     const ShadeContext& ctx = (group & 1) ? backs_[partIndex] : fronts_[partIndex];
 
-    // The records of the lanes (lanes not shaded borrow the first shaded lane's, to keep the math finite).
+    // The records' fields, lane by lane: broadcast when one triangle covers every lane; otherwise one
+    // (masked) broadcast per distinct triangle of the segment, which is a few, not one load per lane.
+    // Lanes not shaded keep the first shaded lane's fields, to keep the math finite.
     const int first = __builtin_ctz(lanes);
-    const float* rec[Uniform ? 1 : L];
-    if constexpr (Uniform) {
-      rec[0] = record(ids[first]).f;
-    } else {
-      for (int l = 0; l < L; ++l) {
-        const std::uint32_t id = (lanes >> l & 1) ? ids[l] : ids[first];
-        rec[l] = (l > 0 && id == ids[l - 1] && (lanes >> (l - 1) & 1)) ? rec[l - 1] : record(id).f;
+    const float* rec0 = record(ids[first]).f;
+    [[maybe_unused]] Float fields[Uniform ? 1 : kRecordFloats];
+    if constexpr (!Uniform) {
+      const int used = part.shading == Shading::Phong ? kRecordFloats : kAttr + 9;
+      for (int f = 0; f < used; ++f) fields[f] = Float(rec0[f]);
+      std::uint32_t remaining = lanes & ~sameId(ids, ids[first]);
+      while (remaining) {
+        const std::uint32_t id = ids[__builtin_ctz(remaining)];
+        const std::uint32_t m = sameId(ids, id) & remaining;
+        remaining &= ~m;
+        const float* rec = record(id).f;
+#if defined(__AVX512F__)
+        if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
+          for (int f = 0; f < used; ++f)
+            fields[f].v[0] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(fields[f].v[0]),
+                                                                  static_cast<__mmask16>(m), _mm512_set1_ps(rec[f])));
+          continue;
+        }
+#endif
+        for (int f = 0; f < used; ++f) fields[f] = simd::select(laneMask(m), Float(rec[f]), fields[f]);
       }
     }
     auto field = [&](int f) PHONG_SIMD_LAMBDA {
-      if constexpr (Uniform) return Float(rec[0][f]);
-      else return Float::generate([&](int l) PHONG_SIMD_LAMBDA { return rec[l][f]; });
+      if constexpr (Uniform) return Float(rec0[f]);
+      else return fields[f];
     };
     const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
     const Float dx = cx - field(kXRef), dy = Float(static_cast<float>(py) + 0.5f) - field(kYRef);
@@ -529,6 +618,7 @@ class TiledFrame final : public FrameRenderer {
   std::vector<VertexTask> vertexTasks_;
   std::vector<Chunk> chunks_;
   std::size_t chunkCount_ = 0;
+  std::uint32_t oneGroup_ = kNoTriangle;  // the frame's only material group, if it has one
 };
 
 }  // namespace

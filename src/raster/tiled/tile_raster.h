@@ -31,9 +31,13 @@ struct TileBuffers {
   float depth[kTileSize * kTileSize];
   std::uint32_t id[kTileSize * kTileSize];
 
-  void clear() {
-    std::fill(std::begin(depth), std::end(depth), 1.0f);  // the far plane: glClearDepth(1)
-    std::fill(std::begin(id), std::end(id), kNoTriangle);
+  void clear() { clear(0, kTileSize, 0, kTileSize); }
+  // Clears the rectangle [x0, x1) × [y0, y1) of the tile (tile coordinates).
+  void clear(int x0, int x1, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      std::fill(&depth[y * kTileSize + x0], &depth[y * kTileSize + x1], 1.0f);  // the far plane: glClearDepth(1)
+      std::fill(&id[y * kTileSize + x0], &id[y * kTileSize + x1], kNoTriangle);
+    }
   }
 };
 
