@@ -424,14 +424,14 @@ class TiledFrame final : public FrameRenderer {
         // The common case, a whole segment of one triangle: one comparison, one record lookup.
         if (n == L && ids[0] != kNoTriangle && sameId(ids, ids[0]) == (1u << L) - 1) {
           s.shaded += L;
-          shadeLanes<true>(scene, record(ids[0]).group, ids, (1u << L) - 1, tx + x0, ty + y, row + 3 * x0);
+          shadeLanes(scene, group(ids[0]), ids, (1u << L) - 1, tx + x0, ty + y, row + 3 * x0);
           continue;
         }
         if (oneGroup_ != kNoTriangle) {
           const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & ((1u << n) - 1);
           if (lanes) {
             s.shaded += static_cast<std::uint64_t>(__builtin_popcount(lanes));
-            shadeSegment(scene, oneGroup_, ids, lanes, tx + x0, ty + y, row + 3 * x0);
+            shadeLanes(scene, oneGroup_, ids, lanes, tx + x0, ty + y, row + 3 * x0);
           }
           continue;
         }
@@ -449,7 +449,7 @@ class TiledFrame final : public FrameRenderer {
           for (int l = 0; l < n; ++l)
             if ((pending >> l & 1) && group[l] == g) lanes |= 1u << l;
           pending &= ~lanes;
-          shadeSegment(scene, g, ids, lanes, tx + x0, ty + y, row + 3 * x0);
+          shadeLanes(scene, g, ids, lanes, tx + x0, ty + y, row + 3 * x0);
         }
       }
     }
@@ -474,78 +474,75 @@ class TiledFrame final : public FrameRenderer {
     return m;
   }
 
-  // Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material
-  // group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
-  void shadeSegment(const PreparedScene& scene, std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes,
-                    int px, int py, std::uint8_t* out) const {
-    constexpr std::uint32_t all = (1u << Float::kLanes) - 1;
-    // One triangle on every lane that is shaded (the others borrow its record): its fields are broadcast.
-    if ((sameId(ids, ids[__builtin_ctz(lanes)]) | (~lanes & all)) == all)
-      return shadeLanes<true>(scene, group, ids, lanes, px, py, out);
-    shadeLanes<false>(scene, group, ids, lanes, px, py, out);
+  // A segment's interpolated attributes (Phong: P xyz, n xyz, the geometric normal xyz and the normal's
+  // sign; Gouraud and flat: the colour rgb). They are evaluated with the record's fields broadcast: once
+  // when one triangle covers every lane, otherwise once per distinct triangle of the segment (a few) and
+  // blended into its lanes, rather than loading every field lane by lane. Each lane gets exactly the
+  // arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle (finite math).
+  template <bool Phong>
+  void interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
+    constexpr int kValues = Phong ? 10 : 3;
+    const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
+    const Float cy(static_cast<float>(py) + 0.5f);
+    auto evaluate = [&](const float* rec, Float* values) PHONG_SIMD_LAMBDA {
+      const Float dx = cx - Float(rec[kXRef]), dy = cy - Float(rec[kYRef]);
+      auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
+      const Float invW = Float(1.0f) / planeAt(kW);
+      for (int slot = 0; slot < (Phong ? 6 : 3); ++slot) values[slot] = planeAt(kAttr + 3 * slot) * invW;
+      if constexpr (Phong) {
+        for (int i = 0; i < 3; ++i) values[6 + i] = Float(rec[kNGeometric + i]);
+        values[9] = Float(rec[kNormalSign]);
+      }
+    };
+    const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
+    evaluate(record(firstId).f, out);
+    std::uint32_t remaining = lanes & ~sameId(ids, firstId);
+    while (remaining) {
+      const std::uint32_t id = ids[__builtin_ctz(remaining)];
+      const std::uint32_t m = sameId(ids, id) & remaining;
+      remaining &= ~m;
+      Float values[kValues];
+      evaluate(record(id).f, values);
+#if defined(__AVX512F__)
+      if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
+        for (int i = 0; i < kValues; ++i)
+          out[i].v[0] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(out[i].v[0]), static_cast<__mmask16>(m),
+                                                             static_cast<__m512>(values[i].v[0])));
+        continue;
+      }
+#endif
+      const simd::Mask mask = laneMask(m);
+      for (int i = 0; i < kValues; ++i) out[i] = simd::select(mask, values[i], out[i]);
+    }
   }
 
-  template <bool Uniform>
+  // Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material
+  // group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
   void shadeLanes(const PreparedScene& scene, std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes,
                   int px, int py, std::uint8_t* out) const {
-    constexpr int L = Float::kLanes;
     const std::size_t partIndex = group / 2;
     const PreparedPart& part = scene.parts[partIndex];
     const ShadeContext& ctx = (group & 1) ? backs_[partIndex] : fronts_[partIndex];
-
-    // The records' fields, lane by lane: broadcast when one triangle covers every lane; otherwise one
-    // (masked) broadcast per distinct triangle of the segment, which is a few, not one load per lane.
-    // Lanes not shaded keep the first shaded lane's fields, to keep the math finite.
-    const int first = __builtin_ctz(lanes);
-    const float* rec0 = record(ids[first]).f;
-    [[maybe_unused]] Float fields[Uniform ? 1 : kRecordFloats];
-    if constexpr (!Uniform) {
-      const int used = part.shading == Shading::Phong ? kRecordFloats : kAttr + 9;
-      for (int f = 0; f < used; ++f) fields[f] = Float(rec0[f]);
-      std::uint32_t remaining = lanes & ~sameId(ids, ids[first]);
-      while (remaining) {
-        const std::uint32_t id = ids[__builtin_ctz(remaining)];
-        const std::uint32_t m = sameId(ids, id) & remaining;
-        remaining &= ~m;
-        const float* rec = record(id).f;
-#if defined(__AVX512F__)
-        if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
-          for (int f = 0; f < used; ++f)
-            fields[f].v[0] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(fields[f].v[0]),
-                                                                  static_cast<__mmask16>(m), _mm512_set1_ps(rec[f])));
-          continue;
-        }
-#endif
-        for (int f = 0; f < used; ++f) fields[f] = simd::select(laneMask(m), Float(rec[f]), fields[f]);
-      }
-    }
-    auto field = [&](int f) PHONG_SIMD_LAMBDA {
-      if constexpr (Uniform) return Float(rec0[f]);
-      else return fields[f];
-    };
-    const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
-    const Float dx = cx - field(kXRef), dy = Float(static_cast<float>(py) + 0.5f) - field(kYRef);
-    auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return field(f) + field(f + 1) * dx + field(f + 2) * dy; };
-    const Float invW = Float(1.0f) / planeAt(kW);
-    auto attribute = [&](int slot) PHONG_SIMD_LAMBDA { return planeAt(kAttr + 3 * slot) * invW; };
-
     V3 color;
     if (part.shading == Shading::Phong) {
-      const V3 P(attribute(0), attribute(1), attribute(2));
-      const V3 n(attribute(3), attribute(4), attribute(5));
+      Float a[10];
+      interpolate<true>(ids, lanes, px, py, a);
+      const V3 P(a[0], a[1], a[2]);
+      const V3 n(a[3], a[4], a[5]);
       // N_X renormalised (unless render.normalize is off); where the interpolated normals cancel, the
       // geometric normal.
       const Float len2 = lighting::dot(n, n);
       const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
-      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = field(kNormalSign);
-      const V3 N(simd::select(usable, n.x * inv, field(kNGeometric)) * sign,
-                 simd::select(usable, n.y * inv, field(kNGeometric + 1)) * sign,
-                 simd::select(usable, n.z * inv, field(kNGeometric + 2)) * sign);
+      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = a[9];
+      const V3 N(simd::select(usable, n.x * inv, a[6]) * sign, simd::select(usable, n.y * inv, a[7]) * sign,
+                 simd::select(usable, n.z * inv, a[8]) * sign);
       const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
                                                : V3::from(ctx.backwardWorld);
       color = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
     } else {
-      color = V3(attribute(0), attribute(1), attribute(2));
+      Float a[3];
+      interpolate<false>(ids, lanes, px, py, a);
+      color = V3(a[0], a[1], a[2]);
     }
     writePixels(color, lanes, out);
   }
