@@ -2,9 +2,13 @@
 // side by side in the same run, frames alternating phong, llvmpipe, phong, llvmpipe, ... so that both see
 // the same machine state. Prints a table and writes a JSON file.
 //
-// llvmpipe runs an equivalent GLSL program (the conformance suite's, phong's equation per pixel) with
-// LP_NUM_THREADS set to the same thread count. Both times are wall-clock per frame, from the first call to a
-// complete RGB8 image in memory (for llvmpipe: draw, glFinish and glReadPixels).
+// llvmpipe runs phong's equation per pixel in GLSL with LP_NUM_THREADS set to the same thread count, in two
+// programs: the conformance suite's general one (light count, kinds, model and viewer are uniforms) and the
+// same source specialised for the scene (those compiled in as constants, as an application would write it;
+// Mesa then unrolls the light loop and drops the branches not taken). The ratio is against the specialised,
+// faster one. Frames alternate phong, specialised, general. Times are wall-clock per frame, from the first
+// call to a complete RGB8 image in memory (for llvmpipe: draw, glFinish and glReadPixels). The bench also
+// compares the images: phong's frame against llvmpipe's (specialised), channel by channel.
 //
 //   phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]
 #include <sys/resource.h>
@@ -78,27 +82,35 @@ struct Options {
 
 json benchScene(const std::string& name, phong::Scene scene, const Options& opt, phong::oracle::GlReference* gl) {
   phong::Renderer renderer(scene, {phong::Rasterizer::Tiled, opt.threads});
-  std::unique_ptr<phong::oracle::GlScene> glScene;
+  std::unique_ptr<phong::oracle::GlScene> glScene, glGeneral;
   std::string glWhy;
   if (gl) {
     std::string why;
-    if (phong::oracle::supports(scene, phong::oracle::Mode::Glsl, &why))
-      glScene = gl->upload(scene, phong::oracle::Mode::Glsl);
-    else
+    if (phong::oracle::supports(scene, phong::oracle::Mode::GlslSpecialized, &why)) {
+      glScene = gl->upload(scene, phong::oracle::Mode::GlslSpecialized);
+      glGeneral = gl->upload(scene, phong::oracle::Mode::Glsl);
+    } else {
       glWhy = why;
+    }
   }
-  // Warm-up: first-touch page faults and caches, for both.
+  // Warm-up: first-touch page faults and caches, for all.
   renderer.render();
-  if (glScene) glScene->timeFrames(1);
+  if (glScene) {
+    glScene->timeFrames(1);
+    glGeneral->timeFrames(1);
+  }
 
-  std::vector<double> ours, theirs;
+  std::vector<double> ours, theirs, general;
   for (int f = 0; f < opt.frames; ++f) {
     const double t0 = nowMs();
     renderer.render();
     ours.push_back(nowMs() - t0);
-    if (glScene) theirs.push_back(glScene->timeFrames(1).at(0));
+    if (glScene) {
+      theirs.push_back(glScene->timeFrames(1).at(0));
+      general.push_back(glGeneral->timeFrames(1).at(0));
+    }
   }
-  const Timing a = summarize(ours), b = summarize(theirs);
+  const Timing a = summarize(ours), b = summarize(theirs), g = summarize(general);
   const phong::RenderStats& st = renderer.stats();
   const std::size_t lights = std::max<std::size_t>(scene.lights.size(), 1);
   const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
@@ -113,7 +125,23 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   j["phong_ms"] = {{"median", a.median}, {"min", a.min}, {"max", a.max}};
   if (glScene) {
     j["llvmpipe_ms"] = {{"median", b.median}, {"min", b.min}, {"max", b.max}};
+    j["llvmpipe_general_ms"] = {{"median", g.median}, {"min", g.min}, {"max", g.max}};
     j["ratio"] = b.median / a.median;
+    j["ratio_general"] = g.median / a.median;
+    // The same image? phong's frame against llvmpipe's, channel by channel.
+    const phong::Image& mine = renderer.render();
+    const phong::Image theirsImage = glScene->render();
+    int maxDiff = 0;
+    std::size_t over1 = 0;
+    for (std::size_t i = 0; i < mine.rgb.size() && i < theirsImage.rgb.size(); i += 3) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(mine.rgb[i + c]) - int(theirsImage.rgb[i + c])));
+      maxDiff = std::max(maxDiff, d);
+      over1 += d > 1;
+    }
+    j["image_vs_llvmpipe"] = {{"max_channel_difference", maxDiff},
+                              {"pixels_over_1", over1},
+                              {"fraction_over_1", static_cast<double>(over1) / (mine.rgb.size() / 3)}};
   } else {
     j["llvmpipe_ms"] = nullptr;
     j["llvmpipe_unavailable"] = glWhy.empty() ? "no EGL/llvmpipe" : glWhy;
@@ -137,7 +165,10 @@ void printRow(const json& j) {
               j["width"].get<int>(), j["height"].get<int>(), j["triangles"].get<std::size_t>(),
               j["lights"].get<std::size_t>(), ours);
   if (!j["llvmpipe_ms"].is_null())
-    std::printf("  llvmpipe %8.2f ms  x%5.2f", j["llvmpipe_ms"]["median"].get<double>(), j["ratio"].get<double>());
+    std::printf("  llvmpipe %8.2f ms  x%5.2f  (general program %7.2f ms x%5.2f)  image: %5.3f%% px > 1/255",
+                j["llvmpipe_ms"]["median"].get<double>(), j["ratio"].get<double>(),
+                j["llvmpipe_general_ms"]["median"].get<double>(), j["ratio_general"].get<double>(),
+                100.0 * j["image_vs_llvmpipe"]["fraction_over_1"].get<double>());
   std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
               j["mtriangles_per_s"].get<double>());
   if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());

@@ -7,6 +7,7 @@
 // lists them with their measured counts. Each scene prints one line:
 //   [conformance] NAME MODE: max M (interior I) mean A PSNR P dB, over tolerance ...
 // Set PHONG_CONFORMANCE_WRITE_ALL=1 to keep the images of passing scenes too.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -141,6 +142,34 @@ TEST(GlReferenceLimits, FixedFunctionDrawsOnlyWhatItHas) {
   EXPECT_TRUE(oracle::supports(s, Mode::Glsl));
   s.lights.resize(oracle::kMaxGlslLights + 1);
   EXPECT_FALSE(oracle::supports(s, Mode::Glsl));
+}
+
+// bench/ times llvmpipe with the GLSL program specialised for the scene (light count, kinds, model and
+// viewer compiled in); it must draw what the general program draws. Every scene of the matrix (spot,
+// directional and point lights, all three models, local and infinite viewer, two-sided): within 1/255 on
+// every channel of every pixel.
+TEST(GlReferenceLimits, SpecializedProgramDrawsTheGeneralProgramsImage) {
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  int compared = 0;
+  for (const conformance::SceneCase& c : conformance::sceneCases()) {
+    Scene scene;
+    try {
+      scene = c.build();
+    } catch (const conformance::SceneUnavailable&) {
+      continue;  // a mesh file this machine lacks: MatchesMesa reports it
+    }
+    ++compared;
+    const Image general = gl->render(scene, Mode::Glsl);
+    const Image specialized = gl->render(scene, Mode::GlslSpecialized);
+    ASSERT_EQ(general.rgb.size(), specialized.rgb.size()) << c.name;
+    int maxDiff = 0;
+    for (std::size_t i = 0; i < general.rgb.size(); ++i)
+      maxDiff = std::max(maxDiff, std::abs(int(general.rgb[i]) - int(specialized.rgb[i])));
+    EXPECT_LE(maxDiff, 1) << c.name;
+  }
+  EXPECT_GT(compared, 50);
 }
 
 // The GL reference draws the background where there is nothing, with row 0 at the top: a sphere in the upper

@@ -32,7 +32,14 @@
 
 namespace phong::oracle {
 
-const char* modeName(Mode mode) { return mode == Mode::FixedFunction ? "fixed-function" : "glsl"; }
+const char* modeName(Mode mode) {
+  switch (mode) {
+    case Mode::FixedFunction: return "fixed-function";
+    case Mode::Glsl: return "glsl";
+    case Mode::GlslSpecialized: return "glsl-specialized";
+  }
+  return "?";
+}
 
 namespace {
 
@@ -49,7 +56,7 @@ bool supports(const Scene& scene, Mode mode, std::string* why) {
     return false;
   };
   const std::size_t lightCount = scene.lights.empty() ? 1 : scene.lights.size();
-  if (mode == Mode::Glsl) {
+  if (mode == Mode::Glsl || mode == Mode::GlslSpecialized) {
     if (lightCount > static_cast<std::size_t>(kMaxGlslLights))
       return no("more than " + std::to_string(kMaxGlslLights) + " lights");
     return true;
@@ -140,14 +147,33 @@ uniform vec3 uBackwardWorld;
 
 float powGuarded(float x, float y) { return y == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : pow(x, y)); }
 
+// The general program reads the light count, each light's kind, the model and the viewer from uniforms;
+// the specialised one has them compiled in as constants (as an application writes a shader for a known
+// scene), so the compiler unrolls the loop and drops the branches not taken.
+#if SPECIALIZED
+const int kLightType[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_TYPES);
+const bool kLightCone[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_CONES);
+#define LIGHTS LIGHT_COUNT
+#define LIGHT_TYPE(i) kLightType[i]
+#define LIGHT_CONE(i) kLightCone[i]
+#define MODEL_IS(m) (MODEL == m)
+#define VIEWER_LOCAL LOCAL_VIEWER
+#else
+#define LIGHTS uLightCount
+#define LIGHT_TYPE(i) uLights[i].type
+#define LIGHT_CONE(i) uLights[i].hasCone
+#define MODEL_IS(m) (uModel == m)
+#define VIEWER_LOCAL uLocalViewer
+#endif
+
 // I = Me + Ga·Ma + Σ att·spot·(La·Ma + Ld·Md·max(N·L,0) + Ls·Ms·f), clamped to [0,1] once.
 vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
-  vec3 E = uLocalViewer ? normalize(uEyeWorld - P) : uBackwardWorld;
+  vec3 E = VIEWER_LOCAL ? normalize(uEyeWorld - P) : uBackwardWorld;
   vec3 I = m.Me + uGa * m.Ma;
-  for (int i = 0; i < uLightCount; ++i) {
+  for (int i = 0; i < LIGHTS; ++i) {
     vec3 L;
     float att = 1.0;
-    if (uLights[i].type == kDirectional) {
+    if (LIGHT_TYPE(i) == kDirectional) {
       L = uLights[i].towardLight;
     } else {
       vec3 toLight = uLights[i].position - P;
@@ -156,17 +182,17 @@ vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
       att = 1.0 / (uLights[i].kc + uLights[i].kl * LV + uLights[i].kq * LV * LV);
     }
     float spot = 1.0;
-    if (uLights[i].hasCone) {
+    if (LIGHT_CONE(i)) {
       float cosAngle = dot(-L, uLights[i].spotDirection);
       spot = cosAngle >= uLights[i].spotCosCutoff ? powGuarded(max(cosAngle, 0.0), uLights[i].spotExponent) : 0.0;
     }
     float NdotL = dot(N, L);
     float f = 0.0;
     if (NdotL > 0.0) {
-      if (uModel == kPhong) {
+      if (MODEL_IS(kPhong)) {
         vec3 R = 2.0 * NdotL * N - L;
         f = powGuarded(max(dot(R, E), 0.0), m.Msh);
-      } else if (uModel == kBlinnPhong) {
+      } else if (MODEL_IS(kBlinnPhong)) {
         vec3 H = normalize(L + E);
         f = powGuarded(max(dot(N, H), 0.0), m.Msh);
       }
@@ -308,9 +334,25 @@ GLuint linkProgram(const std::vector<GLuint>& shaders) {
   return program;
 }
 
-GLuint buildShadingProgram(Shading shading, Interpolation interpolation) {
+// `specialized`: the scene's lights, whose count and kinds (and the model and viewer) are then compiled in.
+GLuint buildShadingProgram(Shading shading, Interpolation interpolation, const std::vector<Light>* specialized,
+                           LightingModel model, Viewer viewer) {
   std::string prefix = "#version 330 core\n";
   prefix += "#define MAX_LIGHTS " + std::to_string(kMaxGlslLights) + "\n";
+  prefix += std::string("#define SPECIALIZED ") + (specialized ? "1" : "0") + "\n";
+  if (specialized) {
+    std::string types, cones;
+    for (const Light& l : *specialized) {
+      if (!types.empty()) types += ", ", cones += ", ";
+      types += l.type == LightType::Point ? "0" : l.type == LightType::Directional ? "1" : "2";
+      cones += l.type == LightType::Spot && l.spotCutoff != 180.0f ? "true" : "false";
+    }
+    prefix += "#define LIGHT_COUNT " + std::to_string(specialized->size()) + "\n";
+    prefix += "#define LIGHT_TYPES " + types + "\n";
+    prefix += "#define LIGHT_CONES " + cones + "\n";
+    prefix += "#define MODEL " + std::to_string(model == LightingModel::Phong ? 0 : model == LightingModel::BlinnPhong ? 1 : 2) + "\n";
+    prefix += std::string("#define LOCAL_VIEWER ") + (viewer == Viewer::Local ? "true" : "false") + "\n";
+  }
   prefix += std::string("#define SHADING_FLAT ") + (shading == Shading::Flat ? "1" : "0") + "\n";
   prefix += std::string("#define SHADING_GOURAUD ") + (shading == Shading::Gouraud ? "1" : "0") + "\n";
   prefix += std::string("#define SHADING_PHONG ") + (shading == Shading::Phong ? "1" : "0") + "\n";
@@ -368,7 +410,7 @@ struct GlScene::Impl {
   std::size_t triangles = 0;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   GLuint idFbo = 0, idRb = 0, idDepthRb = 0;
-  GLuint programs[3][2] = {};  // [shading][interpolation], built when a part needs one
+  GLuint programs[3][2][3] = {};  // [shading][interpolation][model], built when a part needs one
   std::vector<std::uint8_t> readback;
 
   ~Impl();
@@ -386,9 +428,10 @@ GlScene::Impl::~Impl() {
     const GLuint buffers[3] = {p.positions, p.normals, p.indices};
     glDeleteBuffers(3, buffers);
   }
-  for (auto& row : programs)
-    for (GLuint p : row)
-      if (p) glDeleteProgram(p);
+  for (auto& byShading : programs)
+    for (auto& byInterpolation : byShading)
+      for (GLuint p : byInterpolation)
+        if (p) glDeleteProgram(p);
   const GLuint rbs[4] = {colorRb, depthRb, idRb, idDepthRb};
   glDeleteRenderbuffers(4, rbs);
   const GLuint fbos[2] = {fbo, idFbo};
@@ -530,9 +573,14 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
       glBindVertexArray(0);
       s->parts.push_back(p);
 
-      if (mode == Mode::Glsl) {
-        GLuint& program = s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)];
-        if (!program) program = buildShadingProgram(p.shading, scene.render.interpolation);
+      if (mode != Mode::FixedFunction) {
+        // The general program serves every lighting model (a uniform); the specialised one is built per model.
+        const int model = mode == Mode::GlslSpecialized ? static_cast<int>(p.lighting) : 0;
+        GLuint& program = s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)][model];
+        if (!program)
+          program = buildShadingProgram(p.shading, scene.render.interpolation,
+                                        mode == Mode::GlslSpecialized ? &s->lights : nullptr, p.lighting,
+                                        s->settings.viewer);
       }
     }
   }
@@ -631,7 +679,8 @@ void GlScene::Impl::setGlslUniforms(GLuint program, const PartBuffers& part) con
 
 void GlScene::Impl::drawGlsl() {
   for (const PartBuffers& part : parts) {
-    const GLuint program = programs[static_cast<int>(part.shading)][static_cast<int>(settings.interpolation)];
+    const int model = mode == Mode::GlslSpecialized ? static_cast<int>(part.lighting) : 0;
+    const GLuint program = programs[static_cast<int>(part.shading)][static_cast<int>(settings.interpolation)][model];
     glUseProgram(program);
     setGlslUniforms(program, part);
     glBindVertexArray(part.vao);

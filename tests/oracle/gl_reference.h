@@ -36,7 +36,10 @@
 
 namespace phong::oracle {
 
-enum class Mode { FixedFunction, Glsl };
+// Glsl: one program for every scene (light count, kinds, model and viewer are uniforms), used by the
+// conformance suite. GlslSpecialized: the same equation with those compiled in as constants, as an
+// application would write it for a known scene; bench/ times llvmpipe with it.
+enum class Mode { FixedFunction, Glsl, GlslSpecialized };
 
 inline constexpr int kMaxFixedFunctionLights = 8;  // GL_MAX_LIGHTS in Mesa
 inline constexpr int kMaxGlslLights = 32;
