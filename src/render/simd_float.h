@@ -159,12 +159,12 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
 #if defined(__AVX512F__)  // native_simd<float> is then one __m512
   const NativeFloat y(_mm512_rsqrt14_ps(static_cast<__m512>(x)));
   NativeFloat r = y * (1.5f - 0.5f * x * y * y);
-  stdx::where(!(r == r), r) = y;
+  stdx::where(r != r, r) = y;  // NaN: one unordered compare
   return r;
 #elif defined(__AVX__)    // one __m256
   const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
   NativeFloat r = y * (1.5f - 0.5f * x * y * y);
-  stdx::where(!(r == r), r) = y;
+  stdx::where(r != r, r) = y;  // NaN: one unordered compare
   return r;
 #else
   return 1.0f / stdx::sqrt(x);
@@ -179,7 +179,7 @@ PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
 #if defined(__AVX512F__)
   const NativeFloat y(_mm512_rcp14_ps(static_cast<__m512>(x)));
   NativeFloat r = y * (2.0f - x * y);
-  stdx::where(!(r == r), r) = y;
+  stdx::where(r != r, r) = y;  // NaN: one unordered compare
   return r;
 #else
   return 1.0f / x;
@@ -192,6 +192,27 @@ PHONG_SIMD_INLINE Float reciprocal(const Float& a) { return map([](auto x) PHONG
 // multiplications); any other goes through exp2(y·log2 x).
 PHONG_SIMD_INLINE Float pow(const Float& x, float y) {
   if (y >= 0.0f && y <= 1024.0f && y == static_cast<float>(static_cast<int>(y))) {
+    const int n = static_cast<int>(y);
+    if (n > 0 && (n & (n - 1)) == 0) {
+      // A power of two (the usual shininess: 8, 16, 32, 64, 128): k squarings, entered at the right depth
+      // of one straight-line chain. Measured: ~10% of the 8-light plane against the loop below, whose
+      // branches split the light loop's body.
+      Float b = x;
+      switch (__builtin_ctz(static_cast<unsigned>(n))) {
+        case 10: b = b * b; [[fallthrough]];
+        case 9: b = b * b; [[fallthrough]];
+        case 8: b = b * b; [[fallthrough]];
+        case 7: b = b * b; [[fallthrough]];
+        case 6: b = b * b; [[fallthrough]];
+        case 5: b = b * b; [[fallthrough]];
+        case 4: b = b * b; [[fallthrough]];
+        case 3: b = b * b; [[fallthrough]];
+        case 2: b = b * b; [[fallthrough]];
+        case 1: b = b * b; [[fallthrough]];
+        default: break;
+      }
+      return b;
+    }
     Float result(1.0f), base = x;
     for (int n = static_cast<int>(y); n > 0; n >>= 1) {
       if (n & 1) result = result * base;
