@@ -422,13 +422,13 @@ class TiledFrame final : public FrameRenderer {
         const int n = std::min(L, tw - x0);
         const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
         // The common case, a whole segment of one triangle: one comparison, one record lookup.
-        if (n == L && ids[0] != kNoTriangle && sameId(ids, ids[0]) == (1u << L) - 1) {
+        if (n == L && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(L)) {
           s.shaded += L;
-          shadeLanes(scene, group(ids[0]), ids, (1u << L) - 1, tx + x0, ty + y, row + 3 * x0);
+          shadeLanes(scene, group(ids[0]), ids, lanesBelow(L), tx + x0, ty + y, row + 3 * x0);
           continue;
         }
         if (oneGroup_ != kNoTriangle) {
-          const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & ((1u << n) - 1);
+          const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
           if (lanes) {
             s.shaded += static_cast<std::uint64_t>(__builtin_popcount(lanes));
             shadeLanes(scene, oneGroup_, ids, lanes, tx + x0, ty + y, row + 3 * x0);
@@ -462,12 +462,21 @@ class TiledFrame final : public FrameRenderer {
     return bit > Float(0.5f) && lane >= Float(0.0f);
   }
 
+  // The mask of lanes [0, n).
+  static constexpr std::uint32_t lanesBelow(int n) { return n >= 32 ? ~0u : (1u << n) - 1; }
+
   // The lanes l of a segment whose id is `id` (a bit mask).
   static std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
     constexpr int L = Float::kLanes;
 #if defined(__AVX512F__)
-    if constexpr (L == 16)
-      return _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(ids), _mm512_set1_epi32(static_cast<int>(id)));
+    if constexpr (L % 16 == 0) {
+      std::uint32_t m = 0;
+      for (int r = 0; r < L / 16; ++r)
+        m |= static_cast<std::uint32_t>(_mm512_cmpeq_epi32_mask(_mm512_loadu_si512(ids + 16 * r),
+                                                                _mm512_set1_epi32(static_cast<int>(id))))
+             << (16 * r);
+      return m;
+    }
 #endif
     std::uint32_t m = 0;
     for (int l = 0; l < L; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
@@ -504,10 +513,12 @@ class TiledFrame final : public FrameRenderer {
       Float values[kValues];
       evaluate(record(id).f, values);
 #if defined(__AVX512F__)
-      if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
+      if constexpr (simd::kNativeLanes == 16) {
         for (int i = 0; i < kValues; ++i)
-          out[i].v[0] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(out[i].v[0]), static_cast<__mmask16>(m),
-                                                             static_cast<__m512>(values[i].v[0])));
+          for (int r = 0; r < simd::kRegisters; ++r)
+            out[i].v[r] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(out[i].v[r]),
+                                                               static_cast<__mmask16>(m >> (16 * r)),
+                                                               static_cast<__m512>(values[i].v[r])));
         continue;
       }
 #endif
@@ -551,13 +562,14 @@ class TiledFrame final : public FrameRenderer {
   static void writePixels(const V3& color, std::uint32_t lanes, std::uint8_t* out) {
     using simd::NativeFloat;
 #if defined(__AVX512F__) && defined(__AVX512VBMI__) && defined(__BMI2__)
-    if constexpr (simd::kRegisters == 1 && simd::kNativeLanes == 16) {
+    if constexpr (simd::kNativeLanes == 16) {
       // Pack r, g, b of 16 lanes into 48 interleaved bytes with one byte permutation, and store the lanes
       // in the mask (3 bytes each) with one masked store.
       // vmaxps returns its second operand when the first is NaN, so NaN becomes 0, and the conversion is
       // the instruction's, defined for every input (a C++ float-to-int cast of NaN or ±inf is not).
-      auto quantized = [](const Float& c) PHONG_SIMD_LAMBDA {
-        __m512 v = _mm512_max_ps(static_cast<__m512>(c.v[0]), _mm512_setzero_ps());
+      for (int reg = 0; reg < simd::kRegisters; ++reg) {
+      auto quantized = [&](const Float& c) PHONG_SIMD_LAMBDA {
+        __m512 v = _mm512_max_ps(static_cast<__m512>(c.v[reg]), _mm512_setzero_ps());
         v = _mm512_min_ps(v, _mm512_set1_ps(1.0f));
         return _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
       };
@@ -568,8 +580,9 @@ class TiledFrame final : public FrameRenderer {
           0,  1,  2,  4,  5,  6,  8,  9,  10, 12, 13, 14, 16, 17, 18, 20, 21, 22, 24, 25, 26, 28, 29, 30,
           32, 33, 34, 36, 37, 38, 40, 41, 42, 44, 45, 46, 48, 49, 50, 52, 53, 54, 56, 57, 58, 60, 61, 62};
       const __m512i bytes = _mm512_permutexvar_epi8(_mm512_load_si512(kInterleave), packed);
-      const __mmask64 byteMask = _pdep_u64(lanes, 0x249249249249ULL) * 7;  // lane l → bytes 3l..3l+2
-      _mm512_mask_storeu_epi8(out, byteMask, bytes);
+      const __mmask64 byteMask = _pdep_u64((lanes >> (16 * reg)) & 0xFFFF, 0x249249249249ULL) * 7;  // lane l → bytes 3l..3l+2
+      _mm512_mask_storeu_epi8(out + 48 * reg, byteMask, bytes);
+      }
       return;
     }
 #endif
@@ -581,7 +594,7 @@ class TiledFrame final : public FrameRenderer {
     toBytes(color.x, r);
     toBytes(color.y, g);
     toBytes(color.z, b);
-    if (lanes == (1u << Float::kLanes) - 1) {
+    if (lanes == lanesBelow(Float::kLanes)) {
       for (int l = 0; l < Float::kLanes; ++l) {
         out[3 * l] = static_cast<std::uint8_t>(r[l]);
         out[3 * l + 1] = static_cast<std::uint8_t>(g[l]);
