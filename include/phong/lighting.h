@@ -149,19 +149,26 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
   const T zero(0.0f), one(1.0f);
   LightTerms<T> t;
 
-  // L, |LV| and att.
+  // L, |LV| and att; N·L and L·E. For point and spot lights L = toLight/|LV|: the dot products are taken
+  // with toLight and scaled by 1/|LV| afterwards (the same quantities, but they need not wait for the
+  // reciprocal square root: the fast renderer's light loop is bound by this chain's latency).
+  Vec3<T> toL;         // L, up to the positive factor invLV
+  T invLV = one;
   if (light.type == LightType::Directional) {
     t.L = Vec3<T>::from(light.towardLight);
     t.LV = zero;
     t.att = one;
+    toL = t.L;
   } else {
-    const Vec3<T> toLight = Vec3<T>::from(light.position) - P;
-    const T LV2 = dot(toLight, toLight);
-    const T invLV = rsqrt(LV2);
+    toL = Vec3<T>::from(light.position) - P;
+    const T LV2 = dot(toL, toL);
+    invLV = rsqrt(LV2);
     t.LV = LV2 * invLV;
-    t.L = toLight * invLV;
+    t.L = toL * invLV;
     t.att = reciprocal(T(light.kc) + T(light.kl) * t.LV + T(light.kq) * LV2);
   }
+  const T NdotToL = dot(N, toL);
+  t.NdotL = NdotToL * invLV;
 
   // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
   t.spot = one;
@@ -170,12 +177,13 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
     t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), light.spotExponent), zero);
   }
 
-  // N·L, and the specular base: R·E (Phong) or N·H (Blinn).
-  t.NdotL = dot(N, t.L);
+  // The specular base: R·E (Phong) or N·H (Blinn).
   switch (model) {
     case LightingModel::Phong:
       t.R = N * (T(2.0f) * t.NdotL) - t.L;  // R = 2N(N·L) − L
-      t.RdotE = dot(t.R, E);
+      // R·E = 2(N·L)(N·E) − L·E, with toL for L and then scaled: the same number, without waiting for R
+      // or for 1/|LV| (N·E is the same for every light).
+      t.RdotE = (T(2.0f) * NdotToL * dot(N, E) - dot(toL, E)) * invLV;
       break;
     case LightingModel::BlinnPhong:
       t.R = normalize(t.L + E);  // H
