@@ -34,10 +34,17 @@ struct ScreenVertex {
   Varyings v;
 };
 
-inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
-  ScreenVertex s;
-  s.invW = 1.0f / c.pClip.w;
-  const float xNdc = c.pClip.x * s.invW, yNdc = c.pClip.y * s.invW, zNdc = c.pClip.z * s.invW;
+// A vertex's raster position alone (16 bytes): what a renderer that projects every vertex in advance
+// keeps per vertex (the varyings stay in the ClipVertex). |X|, |Y| < 2^29: see project().
+struct ScreenPosition {
+  std::int32_t X, Y;  // as ScreenVertex
+  float z, invW;
+};
+
+inline ScreenPosition project(const glm::vec4& pClip, int width, int height) {
+  ScreenPosition s;
+  s.invW = 1.0f / pClip.w;
+  const float xNdc = pClip.x * s.invW, yNdc = pClip.y * s.invW, zNdc = pClip.z * s.invW;
   // Clipping keeps |x|, |y| <= g·w (the guard band: |raster| < 2^20 pixels), but a w that rounds to 0 (a
   // vertex at the eye under a degenerate camera) makes x/w infinite or NaN: clamp to just past the guard
   // band (NaN to its low end) so the conversion below is defined and edge functions cannot overflow.
@@ -48,14 +55,27 @@ inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
   const double xRaster = bounded((static_cast<double>(xNdc) + 1.0) * 0.5 * width);
   const double yRaster = bounded((1.0 - static_cast<double>(yNdc)) * 0.5 * height);  // flip: row 0 is the top
   // Round to the nearest 1/256 pixel, ties upward: floor(v + ½) inlines to one instruction where llround is
-  // a library call (this runs for every vertex).
-  s.X = static_cast<std::int64_t>(std::floor(xRaster * kSubpixelScale + 0.5));
-  s.Y = static_cast<std::int64_t>(std::floor(yRaster * kSubpixelScale + 0.5));
-  s.x = static_cast<float>(static_cast<double>(s.X) / kSubpixelScale);
-  s.y = static_cast<float>(static_cast<double>(s.Y) / kSubpixelScale);
+  // a library call (this runs for every vertex). |v·256| <= 2^29: the value fits in 32 bits.
+  s.X = static_cast<std::int32_t>(std::floor(xRaster * kSubpixelScale + 0.5));
+  s.Y = static_cast<std::int32_t>(std::floor(yRaster * kSubpixelScale + 0.5));
   s.z = zNdc * 0.5f + 0.5f;
-  s.v = c.v;
   return s;
+}
+
+inline ScreenVertex screenVertex(const ScreenPosition& p, const Varyings& v) {
+  ScreenVertex s;
+  s.X = p.X;
+  s.Y = p.Y;
+  s.x = static_cast<float>(static_cast<double>(p.X) / kSubpixelScale);
+  s.y = static_cast<float>(static_cast<double>(p.Y) / kSubpixelScale);
+  s.z = p.z;
+  s.invW = p.invW;
+  s.v = v;
+  return s;
+}
+
+inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
+  return screenVertex(project(c.pClip, width, height), c.v);
 }
 
 // Twice the signed area of the snapped triangle in raster space (y down): negative for triangles that are

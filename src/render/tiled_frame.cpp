@@ -59,7 +59,9 @@ constexpr int kLocalBits = 20;
 constexpr std::uint32_t kLocalMask = (1u << kLocalBits) - 1;
 constexpr std::size_t kMaxPiecesPerTriangle = pipeline::kMaxClipVertices - 2;
 
-struct Chunk {
+// Chunks and worker scratch are written concurrently by different threads, the counters and vector ends
+// for every triangle: each on its own cache lines (false sharing made the setup scale 1.2x on 2 threads).
+struct alignas(64) Chunk {
   std::size_t begin = 0, end = 0;  // the frame's triangles [begin, end)
   std::vector<RasterTriangle> tris;
   std::vector<ShadeRecord> records;          // one per entry of tris
@@ -72,7 +74,7 @@ struct Chunk {
   SetupStats stats;
 };
 
-struct WorkerScratch {
+struct alignas(64) WorkerScratch {
   TileBuffers tile;
   std::uint64_t fragments = 0, shaded = 0;
 };
@@ -621,7 +623,7 @@ class TiledFrame final : public FrameRenderer {
   std::uint8_t backgroundRow_[3 * kTileSize] = {};
   std::vector<std::vector<ClipVertex>> vertices_;
   std::vector<std::vector<glm::vec3>> backColors_;
-  std::vector<std::vector<ScreenVertex>> screen_;  // each vertex projected, where inside the view volume
+  std::vector<std::vector<pipeline::ScreenPosition>> screen_;  // each vertex projected, where inside the view volume
   std::vector<std::vector<std::uint8_t>> inside_;
   std::vector<ShadeContext> fronts_, backs_;
   std::vector<std::size_t> partStart_;

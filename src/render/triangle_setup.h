@@ -35,12 +35,12 @@ struct TriangleConstants {
 // Projects vertices [begin, end) in advance: a triangle whose three vertices are inside the view volume is
 // then drawn from these without clipping, with bit for bit the values the clipping path would compute.
 inline void projectVertices(const PreparedScene& scene, std::size_t begin, std::size_t end,
-                            std::span<const ClipVertex> vertices, std::span<ScreenVertex> screen,
+                            std::span<const ClipVertex> vertices, std::span<pipeline::ScreenPosition> screen,
                             std::span<std::uint8_t> inside) {
   const float g = pipeline::guardBandFor(scene.image.width, scene.image.height);
   for (std::size_t i = begin; i < end; ++i) {
     inside[i] = pipeline::insideClipVolume(vertices[i].pClip, g);
-    if (inside[i]) screen[i] = pipeline::toScreen(vertices[i], scene.image.width, scene.image.height);
+    if (inside[i]) screen[i] = pipeline::project(vertices[i].pClip, scene.image.width, scene.image.height);
   }
 }
 
@@ -77,7 +77,7 @@ template <class Emit>
 void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const ShadeContext& front,
                    const ShadeContext& back, std::span<const ClipVertex> vertices,
                    std::span<const glm::vec3> backColors, std::size_t t, float guardBand, SetupStats& stats,
-                   Emit&& emit, std::span<const ScreenVertex> screen = {},
+                   Emit&& emit, std::span<const pipeline::ScreenPosition> screen = {},
                    std::span<const std::uint8_t> inside = {}, const glm::vec3* flatColors = nullptr) {
   ++stats.in;
   const std::vector<std::uint32_t>& indices = part.mesh->indices;
@@ -129,8 +129,9 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
 
   // A triangle inside the view volume, projected in advance: what the path below would compute for it.
   if (!screen.empty() && inside[i0] && inside[i1] && inside[i2]) {
-    if (!backColorsUsed) return emitPiece(screen[i0], screen[i1], screen[i2]);
-    ScreenVertex s0 = screen[i0], s1 = screen[i1], s2 = screen[i2];
+    ScreenVertex s0 = pipeline::screenVertex(screen[i0], va.v), s1 = pipeline::screenVertex(screen[i1], vb.v),
+                 s2 = pipeline::screenVertex(screen[i2], vc.v);
+    if (!backColorsUsed) return emitPiece(s0, s1, s2);
     s0.v.color = backColors[i0];
     s1.v.color = backColors[i1];
     s2.v.color = backColors[i2];
