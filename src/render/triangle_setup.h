@@ -105,9 +105,11 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   k.back = scene.settings.twoSided && facing < 0;
   k.normalSign = k.back ? -1.0f : 1.0f;
   const bool backColorsUsed = k.back && part.shading == Shading::Gouraud;
-  const glm::vec3 n = glm::cross(vb.v.pWorld - va.v.pWorld, vc.v.pWorld - va.v.pWorld);
-  const float nLen = glm::length(n);
-  k.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
+  if (part.shading != Shading::Gouraud) {  // Gouraud colours are per vertex: no use for the face normal
+    const glm::vec3 n = glm::cross(vb.v.pWorld - va.v.pWorld, vc.v.pWorld - va.v.pWorld);
+    const float nLen = glm::length(n);
+    k.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
   if (part.shading == Shading::Flat && flatColors) {
     k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
   } else if (part.shading == Shading::Flat) {

@@ -105,8 +105,9 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   t.xRef = v[0]->x;
   t.yRef = v[0]->y;
   t.z = v[0]->z;
-  t.dzdx = static_cast<float>((dz1 * (y2 - y0) - dz2 * (y1 - y0)) / det);
-  t.dzdy = static_cast<float>((dz2 * (x1 - x0) - dz1 * (x2 - x0)) / det);
+  const double invDet = 1.0 / det;  // one division for both gradients
+  t.dzdx = static_cast<float>((dz1 * (y2 - y0) - dz2 * (y1 - y0)) * invDet);
+  t.dzdy = static_cast<float>((dz2 * (x1 - x0) - dz1 * (x2 - x0)) * invDet);
   return true;
 }
 
