@@ -89,7 +89,7 @@ struct AovObserver {
     if (pp.shading == Shading::Flat) {
       const std::uint32_t* idx = &pp.mesh->indices[3 * t];
       const glm::vec3 centroid =
-          (vertices[idx[0]].v.pWorld + vertices[idx[1]].v.pWorld + vertices[idx[2]].v.pWorld) / 3.0f;
+          render::centroidWorld(vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld, vertices[idx[2]].v.pWorld);
       flat = termsAt(context(k.back), centroid, k.normalSign * k.nGeometric);
     }
   }

@@ -1,6 +1,8 @@
 // The scalar evaluation of the model for the reference renderer and the tools (render/shading.h).
 #include "render/shading.h"
 
+#include <glm/geometric.hpp>
+
 namespace phong::render {
 
 lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld) {
@@ -12,6 +14,14 @@ lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3&
 glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld) {
   const lighting::Vec3<float> I = lighting::clampColor(reflectionAt(c, pWorld, nWorld).total());
   return {I.x, I.y, I.z};
+}
+
+glm::vec3 centroidWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) { return (a + b + c) / 3.0f; }
+
+glm::vec3 faceNormalWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 n = glm::cross(b - a, c - a);
+  const float len = glm::length(n);
+  return len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
 }
 
 }  // namespace phong::render

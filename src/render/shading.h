@@ -40,4 +40,9 @@ inline glm::vec3 eyeDirection(const ShadeContext& c, const glm::vec3& pWorld) {
 lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 
+// Flat shading's point and normal: the centroid of the triangle (a, b, c) and its unit geometric normal
+// (counter-clockwise winding; (0, 0, 1) when degenerate), world space. Not inline, for the same reason.
+glm::vec3 centroidWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+glm::vec3 faceNormalWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
 }  // namespace phong::render

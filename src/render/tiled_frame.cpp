@@ -227,10 +227,8 @@ class TiledFrame final : public FrameRenderer {
             continue;
           }
           const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
-          const glm::vec3 g = glm::cross(b - a, c - a);
-          const float len = glm::length(g);
-          C[l] = (a + b + c) / 3.0f;
-          N[l] = len > 0.0f ? g / len : glm::vec3(0.0f, 0.0f, 1.0f);
+          C[l] = centroidWorld(a, b, c);
+          N[l] = faceNormalWorld(a, b, c);
         }
         shadeBatch(fronts_[p], C, N, 1.0f, color);
         for (int l = 0; l < n; ++l) chunk.flat[2 * (t + l - chunk.begin)] = color[l];

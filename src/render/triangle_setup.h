@@ -86,8 +86,31 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     ++stats.degenerate;
     return;
   }
-  // Facing and culling, decided once for the whole triangle.
-  const int facing = pipeline::clipSpaceFacing(vertices[i0].pClip, vertices[i1].pClip, vertices[i2].pClip);
+  const ClipVertex &va = vertices[i0], &vb = vertices[i1], &vc = vertices[i2];
+
+  // Facing and culling, decided once for the whole triangle. A triangle inside the clip volume (drawn
+  // without clipping, the common case) faces by the sign of its snapped window-space area, as OpenGL
+  // defines facing (OpenGL 2.1 section 3.5.1, equation 3.6) and as llvmpipe computes it on its fixed-point
+  // coordinates; one that needs clipping by the sign of det[x y w] of its clip-space vertices, which is the
+  // sign of its window-space area wherever it is visible. Vertices projected in advance (projectVertices)
+  // are used as they are: the same values.
+  const int w = scene.image.width, h = scene.image.height;
+  const bool allInside = !screen.empty() ? (inside[i0] && inside[i1] && inside[i2])
+                                         : (pipeline::insideClipVolume(va.pClip, guardBand) &&
+                                            pipeline::insideClipVolume(vb.pClip, guardBand) &&
+                                            pipeline::insideClipVolume(vc.pClip, guardBand));
+  pipeline::ScreenPosition p0{}, p1{}, p2{};
+  int facing;
+  if (allInside) {
+    p0 = !screen.empty() ? screen[i0] : pipeline::project(va.pClip, w, h);
+    p1 = !screen.empty() ? screen[i1] : pipeline::project(vb.pClip, w, h);
+    p2 = !screen.empty() ? screen[i2] : pipeline::project(vc.pClip, w, h);
+    const std::int64_t area2 = (std::int64_t{p1.X} - p0.X) * (std::int64_t{p2.Y} - p0.Y) -
+                               (std::int64_t{p2.X} - p0.X) * (std::int64_t{p1.Y} - p0.Y);
+    facing = area2 < 0 ? 1 : (area2 > 0 ? -1 : 0);  // raster y is down: front faces have negative area
+  } else {
+    facing = pipeline::clipSpaceFacing(va.pClip, vb.pClip, vc.pClip);
+  }
   if (facing == 0) {
     ++stats.degenerate;
     return;
@@ -98,23 +121,18 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     return;
   }
 
-  const ClipVertex &va = vertices[i0], &vb = vertices[i1], &vc = vertices[i2];
-
   // Two-sided lighting: a back face is lit from its other side, with the back material.
   TriangleConstants k;
   k.back = scene.settings.twoSided && facing < 0;
   k.normalSign = k.back ? -1.0f : 1.0f;
   const bool backColorsUsed = k.back && part.shading == Shading::Gouraud;
-  if (part.shading != Shading::Gouraud) {  // Gouraud colours are per vertex: no use for the face normal
-    const glm::vec3 n = glm::cross(vb.v.pWorld - va.v.pWorld, vc.v.pWorld - va.v.pWorld);
-    const float nLen = glm::length(n);
-    k.nGeometric = nLen > 0.0f ? n / nLen : glm::vec3(0.0f, 0.0f, 1.0f);
-  }
+  if (part.shading != Shading::Gouraud)  // Gouraud colours are per vertex: no use for the face normal
+    k.nGeometric = faceNormalWorld(va.v.pWorld, vb.v.pWorld, vc.v.pWorld);
   if (part.shading == Shading::Flat && flatColors) {
     k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
   } else if (part.shading == Shading::Flat) {
-    const glm::vec3 centroid = (va.v.pWorld + vb.v.pWorld + vc.v.pWorld) / 3.0f;
-    k.flatColor = shadePoint(k.back ? back : front, centroid, k.normalSign * k.nGeometric);
+    k.flatColor = shadePoint(k.back ? back : front, centroidWorld(va.v.pWorld, vb.v.pWorld, vc.v.pWorld),
+                             k.normalSign * k.nGeometric);
   }
 
   // Front faces have negative area in raster space (y down). A piece whose snapped area is zero or has the
@@ -129,10 +147,10 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     }
   };
 
-  // A triangle inside the view volume, projected in advance: what the path below would compute for it.
-  if (!screen.empty() && inside[i0] && inside[i1] && inside[i2]) {
-    ScreenVertex s0 = pipeline::screenVertex(screen[i0], va.v), s1 = pipeline::screenVertex(screen[i1], vb.v),
-                 s2 = pipeline::screenVertex(screen[i2], vc.v);
+  // A triangle inside the view volume: no clipping.
+  if (allInside) {
+    ScreenVertex s0 = pipeline::screenVertex(p0, va.v), s1 = pipeline::screenVertex(p1, vb.v),
+                 s2 = pipeline::screenVertex(p2, vc.v);
     if (!backColorsUsed) return emitPiece(s0, s1, s2);
     s0.v.color = backColors[i0];
     s1.v.color = backColors[i1];
@@ -159,7 +177,6 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   }
 
   // Each triangle of the clipped polygon's fan, in raster space.
-  const int w = scene.image.width, h = scene.image.height;
   const ScreenVertex s0 = pipeline::toScreen(polygon.v[0], w, h);
   ScreenVertex s1 = pipeline::toScreen(polygon.v[1], w, h);
   for (int i = 2; i < polygon.count; ++i) {
