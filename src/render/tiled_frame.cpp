@@ -44,7 +44,7 @@ enum RecordField : int {
   kYRef = 1,
   kW = 2,            // 3 floats: the plane of 1/w
   kAttr = 5,         // 6 planes of 3 floats: Phong: pWorld xyz, nWorld xyz; Gouraud and flat: colour rgb
-  kNGeometric = 23,  // 3 floats
+  kNGeometric = 23,  // 3 floats: the face's cross product, normalised where it is used
   kNormalSign = 26,
   kRecordFloats = 27,
 };
@@ -302,7 +302,8 @@ class TiledFrame final : public FrameRenderer {
                         for (int tx = rt.minX / kTileSize; tx <= rt.maxX / kTileSize; ++tx)
                           chunk.bins.push_back(static_cast<std::uint64_t>(ty * tilesX_ + tx) << 32 | local);
                     },
-                    screen_[p], inside_[p], part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr);
+                    screen_[p], inside_[p], part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
+                    /*unitFaceNormal=*/false);
     }
     // A stable counting sort of the bin entries by tile: each tile then walks its triangles in order.
     chunk.binOffsets.assign(tiles + 1, 0);
@@ -349,7 +350,7 @@ class TiledFrame final : public FrameRenderer {
         }
         break;
     }
-    for (int i = 0; i < 3; ++i) r.f[kNGeometric + i] = k.nGeometric[i];
+    for (int i = 0; i < 3; ++i) r.f[kNGeometric + i] = k.faceCross[i];  // normalised where it is used
     r.f[kNormalSign] = k.normalSign;
     r.group = static_cast<std::uint32_t>(2 * partIndex + (k.back ? 1 : 0));
   }
@@ -545,8 +546,15 @@ class TiledFrame final : public FrameRenderer {
       const Float len2 = lighting::dot(n, n);
       const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
       const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = a[9];
-      const V3 N(simd::select(usable, n.x * inv, a[6]) * sign, simd::select(usable, n.y * inv, a[7]) * sign,
-                 simd::select(usable, n.z * inv, a[8]) * sign);
+      // The geometric normal, normalised here (not per triangle in the setup); (0, 0, 1) when degenerate.
+      const V3 g(a[6], a[7], a[8]);
+      const Float g2 = lighting::dot(g, g);
+      const simd::Mask gUsable = g2 > Float(0.0f) && g2 < Float(3.0e38f);
+      const Float gInv = rsqrt(g2);
+      const V3 nGeometric(simd::select(gUsable, g.x * gInv, Float(0.0f)), simd::select(gUsable, g.y * gInv, Float(0.0f)),
+                          simd::select(gUsable, g.z * gInv, Float(1.0f)));
+      const V3 N(simd::select(usable, n.x * inv, nGeometric.x) * sign, simd::select(usable, n.y * inv, nGeometric.y) * sign,
+                 simd::select(usable, n.z * inv, nGeometric.z) * sign);
       const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
                                                : V3::from(ctx.backwardWorld);
       color = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();

@@ -24,6 +24,7 @@ using pipeline::ScreenVertex;
 struct TriangleConstants {
   glm::vec3 flatColor{0.0f};               // flat: the colour at the centroid, clamped
   glm::vec3 nGeometric{0.0f, 0.0f, 1.0f};  // world, unit: a fallback where interpolated normals cancel
+  glm::vec3 faceCross{0.0f};               // world: (b − a) × (c − a), nGeometric before normalising
   float normalSign = 1.0f;                 // −1 for back faces under two-sided lighting: lit with −N
   bool back = false;                       // lit from behind with the back material
   bool clipped = false;                    // cut by a clip plane: the pieces' vertices are the polygon's
@@ -72,13 +73,15 @@ struct SetupStats {
 
 // Sets up triangle t of a part and calls emit(s0, s1, s2, constants) for each piece of it to rasterize
 // (one, or the fan of its clipped polygon), in order. Optional: vertices projected in advance
-// (projectVertices) and the flat colours {front, back} computed in advance.
+// (projectVertices), the flat colours {front, back} computed in advance, and unitFaceNormal = false for a
+// caller that normalises faceCross itself (then nGeometric is left at its default).
 template <class Emit>
 void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const ShadeContext& front,
                    const ShadeContext& back, std::span<const ClipVertex> vertices,
                    std::span<const glm::vec3> backColors, std::size_t t, float guardBand, SetupStats& stats,
                    Emit&& emit, std::span<const pipeline::ScreenPosition> screen = {},
-                   std::span<const std::uint8_t> inside = {}, const glm::vec3* flatColors = nullptr) {
+                   std::span<const std::uint8_t> inside = {}, const glm::vec3* flatColors = nullptr,
+                   bool unitFaceNormal = true) {
   ++stats.in;
   const std::vector<std::uint32_t>& indices = part.mesh->indices;
   const std::uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
@@ -126,8 +129,12 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   k.back = scene.settings.twoSided && facing < 0;
   k.normalSign = k.back ? -1.0f : 1.0f;
   const bool backColorsUsed = k.back && part.shading == Shading::Gouraud;
-  if (part.shading != Shading::Gouraud)  // Gouraud colours are per vertex: no use for the face normal
-    k.nGeometric = faceNormalWorld(va.v.pWorld, vb.v.pWorld, vc.v.pWorld);
+  // Gouraud colours are per vertex: no use for the face normal.
+  if (part.shading != Shading::Gouraud) {
+    k.faceCross = glm::cross(vb.v.pWorld - va.v.pWorld, vc.v.pWorld - va.v.pWorld);
+    if (unitFaceNormal || (part.shading == Shading::Flat && !flatColors))
+      k.nGeometric = faceNormalWorld(va.v.pWorld, vb.v.pWorld, vc.v.pWorld);
+  }
   if (part.shading == Shading::Flat && flatColors) {
     k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
   } else if (part.shading == Shading::Flat) {
