@@ -63,7 +63,8 @@ constexpr std::size_t kMaxPiecesPerTriangle = pipeline::kMaxClipVertices - 2;
 // for every triangle: each on its own cache lines (false sharing made the setup scale 1.2x on 2 threads).
 struct alignas(64) Chunk {
   std::size_t begin = 0, end = 0;  // the frame's triangles [begin, end)
-  std::vector<RasterTriangle> tris;
+  std::size_t count = 0;                     // triangles set up this frame: tris[0, count)
+  std::vector<RasterTriangle> tris;          // sized to the largest count so far
   std::vector<ShadeRecord> records;          // one per entry of tris
   std::vector<std::uint32_t> groups;         // records[i].group, dense: read per pixel of mixed segments
   bool oneGroup = true;                      // every entry of groups is groups[0]
@@ -269,8 +270,7 @@ class TiledFrame final : public FrameRenderer {
   }
 
   void setupChunk(const PreparedScene& scene, Chunk& chunk, std::size_t tiles) {
-    chunk.tris.clear();
-    chunk.records.clear();
+    chunk.count = 0;
     chunk.groups.clear();
     chunk.oneGroup = true;
     chunk.bins.clear();
@@ -288,13 +288,15 @@ class TiledFrame final : public FrameRenderer {
                         const TriangleConstants& k) {
                       // Records are written in place: built on the stack and copied, their small stores
                       // stalled the copy's wide loads (store forwarding).
-                      RasterTriangle& rt = chunk.tris.emplace_back();
-                      if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) {
-                        chunk.tris.pop_back();
-                        return;
+                      // The vectors only grow (value-initialising new elements once, not per frame).
+                      if (chunk.count == chunk.tris.size()) {
+                        chunk.tris.resize(std::max<std::size_t>(256, 2 * chunk.count));
+                        chunk.records.resize(chunk.tris.size());
                       }
-                      const auto local = static_cast<std::uint32_t>(chunk.tris.size() - 1);
-                      makeRecord(part, p, s0, s1, s2, k, perspective, chunk.records.emplace_back());
+                      RasterTriangle& rt = chunk.tris[chunk.count];
+                      if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) return;
+                      const auto local = static_cast<std::uint32_t>(chunk.count++);
+                      makeRecord(part, p, s0, s1, s2, k, perspective, chunk.records[local]);
                       const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
                       chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
                       chunk.groups.push_back(group);
