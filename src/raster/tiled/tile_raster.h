@@ -41,15 +41,17 @@ struct TileBuffers {
   }
 };
 
-struct RasterTriangle {
-  int minX, minY, maxX, maxY;       // the pixels whose centres can be covered, clamped to the image
-  // Edge i runs from vertex i to vertex i+1 (ordered so that twice the area is > 0, the interior on the
-  // positive side): its value at the centre of pixel (minX, minY), its steps per pixel in x and y, and the
-  // bias of the top-left rule (inside when E > bias).
-  std::int64_t e[3], stepX[3], stepY[3], bias[3];
-  float xRef, yRef;                 // pixels: the depth plane's origin
-  float z, dzdx, dzdy;              // window depth at (xRef, yRef) and its gradient per pixel
+// One cache line per triangle: the setup writes one per visible triangle and every tile it touches reads
+// it back, so its size is memory traffic (the edge functions are derived from the vertices per tile).
+struct alignas(64) RasterTriangle {
+  std::int32_t minX, minY, maxX, maxY;  // the pixels whose centres can be covered, clamped to the image
+  // The snapped vertices (1/256 pixel; |X|, |Y| < 2^29, pipeline/viewport.h), ordered so that twice the
+  // area is > 0: edge i runs from vertex i to vertex i+1 with the interior on its positive side.
+  std::int32_t X[3], Y[3];
+  float xRef, yRef;                     // pixels: the depth plane's origin
+  float z, dzdx, dzdy;                  // window depth at (xRef, yRef) and its gradient per pixel
 };
+static_assert(sizeof(RasterTriangle) == 64);
 
 // Sets up triangle (a, b, c) of any winding. Returns false when no pixel centre of the image can be
 // covered (zero area, or a bounding box between pixel centres or outside the image).
@@ -85,17 +87,9 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   t.maxY = static_cast<int>(std::min<std::int64_t>(maxY, height - 1));
   if (t.minX > t.maxX || t.minY > t.maxY) return false;
 
-  // E(p) = dX·(Py − Yi) − dY·(Px − Xi) is 0 on the edge; a centre exactly on it is inside only for a top
-  // or left edge (the top-left rule, in raster space with y down: dY < 0, or dY = 0 with dX > 0).
-  const std::int64_t px = static_cast<std::int64_t>(t.minX) * kSubpixelScale + kHalfPixel;
-  const std::int64_t py = static_cast<std::int64_t>(t.minY) * kSubpixelScale + kHalfPixel;
   for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    const std::int64_t dX = X[j] - X[i], dY = Y[j] - Y[i];
-    t.stepX[i] = -dY * kSubpixelScale;
-    t.stepY[i] = dX * kSubpixelScale;
-    t.e[i] = dX * (py - Y[i]) - dY * (px - X[i]);
-    t.bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+    t.X[i] = static_cast<std::int32_t>(X[i]);
+    t.Y[i] = static_cast<std::int32_t>(Y[i]);
   }
 
   // The depth plane through the three snapped vertices (window depth is affine in screen space).
@@ -121,11 +115,23 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
   if (x0 > x1 || y0 > y1) return 0;
 
-  const std::int64_t* stepX = t.stepX;
-  const std::int64_t* stepY = t.stepY;
-  const std::int64_t* bias = t.bias;
-  std::int64_t eOrigin[3];  // at the centre of pixel (x0, y0)
-  for (int i = 0; i < 3; ++i) eOrigin[i] = t.e[i] + (x0 - t.minX) * stepX[i] + (y0 - t.minY) * stepY[i];
+  // Edge i: E(p) = dX·(Py − Yi) − dY·(Px − Xi), 0 on the edge; its value at the centre of pixel (x0, y0),
+  // its steps per pixel in x and y, and the bias of the top-left rule (inside when E > bias: a centre
+  // exactly on an edge is inside only for a top or left edge, in raster space with y down: dY < 0, or
+  // dY = 0 with dX > 0).
+  std::int64_t eOrigin[3], stepX[3], stepY[3], bias[3];
+  {
+    const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel;
+    const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
+      stepX[i] = -dY * kSubpixelScale;
+      stepY[i] = dX * kSubpixelScale;
+      eOrigin[i] = dX * (py - t.Y[i]) - dY * (px - t.X[i]);
+      bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+    }
+  }
 
   std::uint32_t covered = 0;
   // One row of up to 8 pixels starting at (rx0, y) of the rectangle [x0, x1] × [y0, y1]: the coverage as a
