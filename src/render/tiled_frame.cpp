@@ -49,10 +49,11 @@ enum RecordField : int {
   kRecordFloats = 27,
 };
 
-struct ShadeRecord {
-  float f[kRecordFloats];
-  std::uint32_t group;  // 2·part + back: pixels are shaded in batches of one material
-};
+// Records are kRecordFloats floats in a frame with Phong-shaded parts, else only the first kColorRecordFloats
+// (xRef, yRef, the 1/w plane and the colour planes: one cache line), so a Gouraud or flat frame moves half
+// the memory.
+constexpr int kColorRecordFloats = 16;
+static_assert(kAttr + 9 <= kColorRecordFloats);
 
 // Triangle ids in the visibility buffer: the chunk in the high bits, the triangle within the chunk below.
 constexpr int kLocalBits = 20;
@@ -65,8 +66,9 @@ struct alignas(64) Chunk {
   std::size_t begin = 0, end = 0;  // the frame's triangles [begin, end)
   std::size_t count = 0;                     // triangles set up this frame: tris[0, count)
   std::vector<RasterTriangle> tris;          // sized to the largest count so far
-  std::vector<ShadeRecord> records;          // one per entry of tris
-  std::vector<std::uint32_t> groups;         // records[i].group, dense: read per pixel of mixed segments
+  std::vector<float> records;                // a shading record per entry of tris, recordFloats_ apart
+  std::vector<std::uint32_t> groups;         // per entry of tris: 2·part + back (pixels are shaded in
+                                             // batches of one material); dense, read per pixel
   bool oneGroup = true;                      // every entry of groups is groups[0]
   std::vector<std::uint64_t> bins;           // (tile << 32 | triangle), in submission order
   std::vector<std::uint32_t> binOffsets;     // per tile, into binTriangles
@@ -113,6 +115,9 @@ class TiledFrame final : public FrameRenderer {
     for (int x = 0; x < kTileSize; ++x) std::memcpy(backgroundRow_ + 3 * x, background_, 3);
 
     auto t0 = std::chrono::steady_clock::now();
+    recordFloats_ = kColorRecordFloats;
+    for (const PreparedPart& part : scene.parts)
+      if (part.shading == Shading::Phong) recordFloats_ = kRecordFloats;
     prepareParts(scene);
     runVertexStage(scene);
     auto t1 = std::chrono::steady_clock::now();
@@ -271,6 +276,7 @@ class TiledFrame final : public FrameRenderer {
 
   void setupChunk(const PreparedScene& scene, Chunk& chunk, std::size_t tiles) {
     chunk.count = 0;
+    if (chunk.records.size() < chunk.tris.size() * recordFloats_) chunk.records.resize(chunk.tris.size() * recordFloats_);
     chunk.groups.clear();
     chunk.oneGroup = true;
     chunk.bins.clear();
@@ -291,12 +297,12 @@ class TiledFrame final : public FrameRenderer {
                       // The vectors only grow (value-initialising new elements once, not per frame).
                       if (chunk.count == chunk.tris.size()) {
                         chunk.tris.resize(std::max<std::size_t>(256, 2 * chunk.count));
-                        chunk.records.resize(chunk.tris.size());
+                        chunk.records.resize(chunk.tris.size() * recordFloats_);
                       }
                       RasterTriangle& rt = chunk.tris[chunk.count];
                       if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) return;
                       const auto local = static_cast<std::uint32_t>(chunk.count++);
-                      makeRecord(part, p, s0, s1, s2, k, perspective, chunk.records[local]);
+                      makeRecord(part, s0, s1, s2, k, perspective, &chunk.records[local * recordFloats_]);
                       const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
                       chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
                       chunk.groups.push_back(group);
@@ -319,18 +325,17 @@ class TiledFrame final : public FrameRenderer {
     chunk.binOffsets[0] = 0;
   }
 
-  static void makeRecord(const PreparedPart& part, std::size_t partIndex, const ScreenVertex& s0,
-                         const ScreenVertex& s1, const ScreenVertex& s2, const TriangleConstants& k,
-                         bool perspective, ShadeRecord& r) {
+  static void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1,
+                         const ScreenVertex& s2, const TriangleConstants& k, bool perspective, float* f) {
     const ScreenVertex* v[3] = {&s0, &s1, &s2};
-    r.f[kXRef] = s0.x;
-    r.f[kYRef] = s0.y;
+    f[kXRef] = s0.x;
+    f[kYRef] = s0.y;
     const float w0 = perspective ? s0.invW : 1.0f, w1 = perspective ? s1.invW : 1.0f,
                 w2 = perspective ? s2.invW : 1.0f;
     const PlaneSetup planes(v);
-    planes.plane(w0, w1, w2, &r.f[kW]);
+    planes.plane(w0, w1, w2, &f[kW]);
     auto attributePlane = [&](int slot, float a0, float a1, float a2) {
-      planes.plane(a0 * w0, a1 * w1, a2 * w2, &r.f[kAttr + 3 * slot]);
+      planes.plane(a0 * w0, a1 * w1, a2 * w2, &f[kAttr + 3 * slot]);
     };
     switch (part.shading) {
       case Shading::Phong:
@@ -344,22 +349,24 @@ class TiledFrame final : public FrameRenderer {
         break;
       case Shading::Flat:
         // A constant: value 1·colour, no gradient, over a constant 1/w of 1, exactly the flat colour.
-        r.f[kW] = 1.0f;
-        r.f[kW + 1] = r.f[kW + 2] = 0.0f;
+        f[kW] = 1.0f;
+        f[kW + 1] = f[kW + 2] = 0.0f;
         for (int i = 0; i < 3; ++i) {
-          r.f[kAttr + 3 * i] = k.flatColor[i];
-          r.f[kAttr + 3 * i + 1] = r.f[kAttr + 3 * i + 2] = 0.0f;
+          f[kAttr + 3 * i] = k.flatColor[i];
+          f[kAttr + 3 * i + 1] = f[kAttr + 3 * i + 2] = 0.0f;
         }
         break;
     }
-    for (int i = 0; i < 3; ++i) r.f[kNGeometric + i] = k.faceCross[i];  // normalised where it is used
-    r.f[kNormalSign] = k.normalSign;
-    r.group = static_cast<std::uint32_t>(2 * partIndex + (k.back ? 1 : 0));
+    if (part.shading != Shading::Phong) return;  // a colour record
+    for (int i = 0; i < 3; ++i) f[kNGeometric + i] = k.faceCross[i];  // normalised where it is used
+    f[kNormalSign] = k.normalSign;
   }
 
   // ---- 3. tiles ---------------------------------------------------------------------------------------
 
-  const ShadeRecord& record(std::uint32_t id) const { return chunks_[id >> kLocalBits].records[id & kLocalMask]; }
+  const float* record(std::uint32_t id) const {
+    return &chunks_[id >> kLocalBits].records[(id & kLocalMask) * recordFloats_];
+  }
   std::uint32_t group(std::uint32_t id) const { return chunks_[id >> kLocalBits].groups[id & kLocalMask]; }
 
   void drawTile(const PreparedScene& scene, Image& image, std::size_t tile, WorkerScratch& s) const {
@@ -402,7 +409,7 @@ class TiledFrame final : public FrameRenderer {
         const std::uint32_t local = chunk.binTriangles[b];
         // The shading pass reads the records of the tile's triangles: fetch them now (they were written by
         // the setup, usually long evicted to memory), not one cache miss per segment later.
-        const char* r = reinterpret_cast<const char*>(&chunk.records[local]);
+        const char* r = reinterpret_cast<const char*>(&chunk.records[local * recordFloats_]);
         __builtin_prefetch(r);
         __builtin_prefetch(r + 64);
         if (b + 4 < chunk.binOffsets[tile + 1]) {
@@ -507,14 +514,14 @@ class TiledFrame final : public FrameRenderer {
       }
     };
     const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
-    evaluate(record(firstId).f, out);
+    evaluate(record(firstId), out);
     std::uint32_t remaining = lanes & ~sameId(ids, firstId);
     while (remaining) {
       const std::uint32_t id = ids[__builtin_ctz(remaining)];
       const std::uint32_t m = sameId(ids, id) & remaining;
       remaining &= ~m;
       Float values[kValues];
-      evaluate(record(id).f, values);
+      evaluate(record(id), values);
 #if defined(__AVX512F__)
       if constexpr (simd::kNativeLanes == 16) {
         for (int i = 0; i < kValues; ++i)
@@ -638,7 +645,8 @@ class TiledFrame final : public FrameRenderer {
   std::vector<VertexTask> vertexTasks_;
   std::vector<Chunk> chunks_;
   std::size_t chunkCount_ = 0;
-  std::uint32_t oneGroup_ = kNoTriangle;  // the frame's only material group, if it has one
+  std::uint32_t oneGroup_ = kNoTriangle;
+  std::size_t recordFloats_ = kRecordFloats;  // the frame's shading record size  // the frame's only material group, if it has one
 };
 
 }  // namespace
