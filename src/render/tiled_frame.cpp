@@ -221,28 +221,43 @@ class TiledFrame final : public FrameRenderer {
       }
       const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
       const std::vector<ClipVertex>& v = vertices_[p];
+      const std::vector<pipeline::ScreenPosition>& screen = screen_[p];
+      const std::vector<std::uint8_t>& inside = inside_[p];
+      const CullMode cull = scene.settings.cull;
+      // The triangles the setup will certainly cull (inside the view volume, facing away by their snapped
+      // area, as setupTriangle decides) need no colour: batches of kLanes of the others.
+      auto culled = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
+        if (cull == CullMode::None || !inside[i0] || !inside[i1] || !inside[i2]) return false;
+        const pipeline::ScreenPosition &p0 = screen[i0], &p1 = screen[i1], &p2 = screen[i2];
+        const std::int64_t area2 = (std::int64_t{p1.X} - p0.X) * (std::int64_t{p2.Y} - p0.Y) -
+                                   (std::int64_t{p2.X} - p0.X) * (std::int64_t{p1.Y} - p0.Y);
+        return cull == CullMode::Back ? area2 >= 0 : area2 <= 0;
+      };
       glm::vec3 C[L], N[L], color[L];
-      for (; t < partEnd; t = std::min(t + L, partEnd)) {
-        const int n = static_cast<int>(std::min<std::size_t>(L, partEnd - t));
-        for (int l = 0; l < L; ++l) {
-          const std::size_t tri = t + std::min(l, n - 1) - partStart_[p];
-          const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
-          if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size()) {
-            C[l] = glm::vec3(0.0f);
-            N[l] = glm::vec3(0.0f, 0.0f, 1.0f);
-            continue;
-          }
-          const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
-          C[l] = centroidWorld(a, b, c);
-          N[l] = faceNormalWorld(a, b, c);
-        }
+      std::size_t slot[L];  // the batch's triangles (frame indices)
+      int n = 0;
+      auto flush = [&] {
+        if (n == 0) return;
+        for (int l = n; l < L; ++l) C[l] = C[0], N[l] = N[0];
         shadeBatch(fronts_[p], C, N, 1.0f, color);
-        for (int l = 0; l < n; ++l) chunk.flat[2 * (t + l - chunk.begin)] = color[l];
+        for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin)] = color[l];
         if (scene.settings.twoSided) {
           shadeBatch(backs_[p], C, N, -1.0f, color);
-          for (int l = 0; l < n; ++l) chunk.flat[2 * (t + l - chunk.begin) + 1] = color[l];
+          for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin) + 1] = color[l];
         }
+        n = 0;
+      };
+      for (; t < partEnd; ++t) {
+        const std::size_t tri = t - partStart_[p];
+        const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
+        if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() || culled(i0, i1, i2)) continue;
+        const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
+        C[n] = centroidWorld(a, b, c);
+        N[n] = faceNormalWorld(a, b, c);
+        slot[n++] = t;
+        if (n == L) flush();
       }
+      flush();
     }
   }
 
