@@ -426,13 +426,7 @@ class TiledFrame final : public FrameRenderer {
         // the setup, usually long evicted to memory), not one cache miss per segment later.
         const char* r = reinterpret_cast<const char*>(&chunk.records[local * recordFloats_]);
         __builtin_prefetch(r);
-        __builtin_prefetch(r + 64);
-        if (b + 4 < chunk.binOffsets[tile + 1]) {
-          const char* t = reinterpret_cast<const char*>(&chunk.tris[chunk.binTriangles[b + 4]]);
-          __builtin_prefetch(t);
-          __builtin_prefetch(t + 64);
-          __builtin_prefetch(t + 128);
-        }
+        if (recordFloats_ > kColorRecordFloats) __builtin_prefetch(r + 64);
         s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], static_cast<std::uint32_t>(c) << kLocalBits | local,
                                                       tx, ty, s.tile);
       }
