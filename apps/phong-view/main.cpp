@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "phong/error.h"
+#include "phong/scene_io.h"
 #include "viewer.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,10 @@ int main(int argc, char** argv) {
   app.add_option("--script", options.script, "Run a scripted session (docs/viewer.md): set, view, click, screenshot, save, quit ...");
   app.add_option("--size", size, "The frame's size WxH (the window adds the panel); default: the scene's image size");
   app.add_option("--threads", options.threads, "Threads for the renderer (default: one per core)")->check(CLI::Range(1, 256));
+  app.add_option("--max-image-side", options.maxImageSide,
+                 "The largest image width or height a loaded scene may ask for (default " +
+                     std::to_string(phong::kDefaultMaxImageSide) + ")")
+      ->check(CLI::Range(1, phong::kMaxImageSideCeiling));
   app.footer(
       "Mouse: drag to orbit, shift-drag / middle / right drag to pan, wheel to zoom, click to explain a pixel,\n"
       "drag a light's handle to move it. Keys: R reset camera, F frame all, S screenshot, 1-9 views.\n"

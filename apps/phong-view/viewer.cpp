@@ -122,7 +122,7 @@ std::optional<ViewMode> viewModeFromName(const std::string& name) {
 // ---- the document ---------------------------------------------------------------------------------------
 
 App::App(ViewerOptions options) : options_(std::move(options)) {
-  Scene scene = options_.input.empty() ? demoScene() : loadSceneOrMesh(options_.input);
+  Scene scene = options_.input.empty() ? demoScene() : loadSceneOrMesh(options_.input, SceneLimits{options_.maxImageSide});
   viewWidth_ = options_.viewWidth > 0 ? options_.viewWidth : scene.image.width;
   viewHeight_ = options_.viewHeight > 0 ? options_.viewHeight : scene.image.height;
   if (!options_.script.empty()) script_ = loadScript(options_.script);
@@ -158,7 +158,7 @@ void App::adopt(Scene scene) {
 
 void App::open(const std::string& path) {
   try {
-    adopt(loadSceneOrMesh(path));
+    adopt(loadSceneOrMesh(path, SceneLimits{options_.maxImageSide}));
     openField_ = path;
     status_ = "opened " + path;
     statusIsError_ = false;
@@ -196,7 +196,7 @@ bool App::accept(const Scene& before) {
       object.meshSource = R"({"primitive": "cube"})";
       object.meshFile.clear();
     }
-    parseScene(sceneToJson(settings, "edit.json"), "edit");
+    parseScene(sceneToJson(settings, "edit.json"), "edit", SceneLimits{options_.maxImageSide});
     renderer_->setScene(withPreparedNormals(scene_));  // and the renderer's (normals "file" without normals)
     rendererVersion_ = version_ + 1;
     changed();
@@ -643,7 +643,8 @@ void App::runStep(const ScriptStep& step) {
     const std::string value = scriptValue(step.rest.substr(step.rest.find(key) + key.size()));
     const std::string path = scene_.sourcePath.empty() ? "scene.json" : scene_.sourcePath;
     Scene edited;
-    editSceneJson(sceneToJson(scene_, path), path, {SceneEdit{key, value}}, &edited);
+    editSceneJson(sceneToJson(scene_, path), path, {SceneEdit{key, value}}, &edited,
+                  SceneLimits{options_.maxImageSide});
     edited.sourcePath = scene_.sourcePath;
     if (edited.image.width != viewWidth_ || edited.image.height != viewHeight_) {
       // The view follows the scene's size, as the window does.
@@ -728,7 +729,7 @@ void App::runStep(const ScriptStep& step) {
   } else if (c == "progressive") {
     progressive_ = onOff(step);
   } else if (c == "open") {
-    adopt(loadSceneOrMesh(step.args[0]));
+    adopt(loadSceneOrMesh(step.args[0], SceneLimits{options_.maxImageSide}));
   } else if (c == "save") {
     save(step.args[0]);
   } else if (c == "screenshot") {

@@ -20,6 +20,7 @@
 
 #include "phong/aov.h"
 #include "phong/explain.h"
+#include "phong/scene_io.h"
 #include "phong/image.h"
 #include "phong/render.h"
 #include "phong/scene.h"
@@ -37,6 +38,7 @@ struct ViewerOptions {
   int viewWidth = 0, viewHeight = 0;  // the frame's size; 0 = the scene's image size
   std::string script;                 // a scripted session (script.h), "" = interactive
   int threads = 0;                    // the tiled renderer's threads; 0 = one per core
+  int maxImageSide = kDefaultMaxImageSide;  // bounds a loaded scene's image size (as phong's --max-image-side)
 };
 
 inline constexpr int kPanelWidth = 400;

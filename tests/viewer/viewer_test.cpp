@@ -479,6 +479,22 @@ TEST(ViewerScript, FailingStepStopsWithItsLine) {
   EXPECT_NE(message.find("lights[7]"), std::string::npos) << message;
 }
 
+// The image-size limit is phong's (--max-image-side): a scene beyond it is refused before any window, with
+// the message naming the limit and the option.
+TEST(ViewerLimits, MaxImageSideBoundsTheLoadedScene) {
+  writeScene();
+  writeText(kDir / "quit.txt", "quit\n");
+  const fs::path err = kDir / "limit.stderr";
+  EXPECT_EQ(run({PHONG_VIEW, (kDir / "scene.json").string(), "--max-image-side", "16", "--script",
+                 (kDir / "quit.txt").string()},
+                60, err),
+            1);
+  const std::string message = readText(err);
+  EXPECT_NE(message.find("16"), std::string::npos) << message;
+  EXPECT_NE(message.find("--max-image-side"), std::string::npos) << message;
+  EXPECT_EQ(run({PHONG_VIEW, (kDir / "scene.json").string(), "--max-image-side", "0"}, 60, err), 2);
+}
+
 TEST(ViewerScript, UnknownStepIsAUsageErrorBeforeAnyWindow) {
   writeScene();
   writeText(kDir / "unknown.txt", "view beauty\nfly away\n");
