@@ -1,5 +1,6 @@
-// Small helpers on scene-file JSON shared by the parser (scene_parser.cpp) and the key-path editor
-// (scene_edit.cpp): the type names their messages use and the nesting-depth check done on the raw text.
+// Small helpers on scene-file JSON shared by the parser (scene_parser.cpp), the key-path editor
+// (scene_edit.cpp) and `compare`'s value lists (tools/compare.cpp): the type names their messages use and
+// a scanner of the raw text (strings and bracket depth).
 #pragma once
 
 #include <cstddef>
@@ -23,12 +24,14 @@ inline std::string typeName(const nlohmann::ordered_json& j) {
   }
 }
 
-// The offset of the bracket that opens nesting level `maxDepth + 1`, to locate a NestingTooDeep.
-inline std::size_t offsetBeyondDepth(const std::string& text, std::size_t maxDepth) {
+// Where JSON text is, character by character: inside a string or not, and how deeply brackets nest
+// outside strings. feed() each character in order.
+struct JsonScanner {
   std::size_t depth = 0;
   bool inString = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
+
+  // Returns +1 for a bracket that opens a level, -1 for one that closes it, else 0.
+  int feed(char c) {
     if (inString) {
       if (escaped)
         escaped = false;
@@ -36,14 +39,26 @@ inline std::size_t offsetBeyondDepth(const std::string& text, std::size_t maxDep
         escaped = true;
       else if (c == '"')
         inString = false;
-    } else if (c == '"') {
+      return 0;
+    }
+    if (c == '"') {
       inString = true;
     } else if (c == '{' || c == '[') {
-      if (++depth > maxDepth) return i;
-    } else if (c == '}' || c == ']') {
-      if (depth > 0) --depth;
+      ++depth;
+      return 1;
+    } else if ((c == '}' || c == ']') && depth > 0) {
+      --depth;
+      return -1;
     }
+    return 0;
   }
+};
+
+// The offset of the bracket that opens nesting level `maxDepth + 1`, to locate a NestingTooDeep.
+inline std::size_t offsetBeyondDepth(const std::string& text, std::size_t maxDepth) {
+  JsonScanner scan;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (scan.feed(text[i]) > 0 && scan.depth > maxDepth) return i;
   return text.size();
 }
 

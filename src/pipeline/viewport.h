@@ -78,6 +78,15 @@ inline ScreenVertex toScreen(const ClipVertex& c, int width, int height) {
   return screenVertex(project(c.pClip, width, height), c.v);
 }
 
+// The facing of a triangle drawn without clipping, from its snapped window-space area (OpenGL 2.1 section
+// 3.5.1, equation 3.6; raster y is down, so front faces have negative area): +1 front (counter-clockwise),
+// −1 back, 0 when the snapped area is 0.
+inline int snappedFacing(const ScreenPosition& a, const ScreenPosition& b, const ScreenPosition& c) {
+  const std::int64_t area2 = (std::int64_t{b.X} - a.X) * (std::int64_t{c.Y} - a.Y) -
+                             (std::int64_t{c.X} - a.X) * (std::int64_t{b.Y} - a.Y);
+  return area2 < 0 ? 1 : (area2 > 0 ? -1 : 0);
+}
+
 // Twice the signed area of the snapped triangle in raster space (y down): negative for triangles that are
 // counter-clockwise in OpenGL's window space (y up), i.e. front faces under glFrontFace(GL_CCW).
 inline std::int64_t signedArea2(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {

@@ -5,8 +5,8 @@
 // when compiled for AVX-512, 8 for AVX2, 4 for SSE2 — the portable fallback is the same source compiled for
 // another target. A batch is kRegisters native registers side by side, to give the out-of-order core
 // independent work when the model's dependency chain (dot, rsqrt, dot, the power) is the limit. Measured on
-// this machine (AVX-512, 1920×1080 plane, 8 lights, one thread): 1 register 37 ms, 2 registers 58 ms, so 1
-// it is; std::experimental::fixed_size_simd<float, 32> compiled its bit casts to scalar code and was slower
+// this machine (AVX-512, 1920×1080 plane, 8 lights, one thread, 2026-12-14): 1 register 21.9 ms,
+// 2 registers 23.3 ms (register pressure), so 1 it is; std::experimental::fixed_size_simd<float, 32> compiled its bit casts to scalar code and was slower
 // still.
 //
 // The wrapper lives in phong::simd so that the unqualified calls in lighting.h (sqrt, pow, max, min,

@@ -223,15 +223,12 @@ class TiledFrame final : public FrameRenderer {
       const std::vector<ClipVertex>& v = vertices_[p];
       const std::vector<pipeline::ScreenPosition>& screen = screen_[p];
       const std::vector<std::uint8_t>& inside = inside_[p];
-      const CullMode cull = scene.settings.cull;
-      // The triangles the setup will certainly cull (inside the view volume, facing away by their snapped
-      // area, as setupTriangle decides) need no colour: batches of kLanes of the others.
+      // The triangles the setup will certainly drop (inside the view volume, and degenerate or culled by
+      // their snapped facing: setupTriangle's decision) need no colour: batches of kLanes of the others.
       auto culled = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-        if (cull == CullMode::None || !inside[i0] || !inside[i1] || !inside[i2]) return false;
-        const pipeline::ScreenPosition &p0 = screen[i0], &p1 = screen[i1], &p2 = screen[i2];
-        const std::int64_t area2 = (std::int64_t{p1.X} - p0.X) * (std::int64_t{p2.Y} - p0.Y) -
-                                   (std::int64_t{p2.X} - p0.X) * (std::int64_t{p1.Y} - p0.Y);
-        return cull == CullMode::Back ? area2 >= 0 : area2 <= 0;
+        if (!inside[i0] || !inside[i1] || !inside[i2]) return false;
+        const int facing = pipeline::snappedFacing(screen[i0], screen[i1], screen[i2]);
+        return facing == 0 || culls(scene.settings.cull, facing);
       };
       glm::vec3 C[L], N[L], color[L];
       std::size_t slot[L];  // the batch's triangles (frame indices)
@@ -406,14 +403,8 @@ class TiledFrame final : public FrameRenderer {
     bx1 = std::min((std::min(bx1, tw) + L - 1) / L * L, kTileSize);
     by0 = std::max(by0, 0);
     by1 = std::min(by1, th);
-    for (int y = 0; y < th; ++y) {  // shading overwrites what it covers
-      if (y < by0 || y >= by1 || bx0 >= bx1) {
-        std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw));
-      } else {
-        std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(bx0));
-        if (bx1 < tw) std::memcpy(image.pixel(tx + bx1, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw - bx1));
-      }
-    }
+    for (int y = 0; y < th; ++y)  // shading overwrites what it covers
+      std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw));
     if (bx0 >= bx1 || by0 >= by1) return;
 
     // Visibility: every triangle binned here, in submission order.
@@ -436,7 +427,6 @@ class TiledFrame final : public FrameRenderer {
     // one material (and often one triangle); where it shows several, each is shaded on its own lanes.
     for (int y = by0; y < by1; ++y) {
       std::uint8_t* row = image.pixel(tx, ty + y);
-      std::memcpy(row + 3 * bx0, backgroundRow_, 3 * static_cast<std::size_t>(std::min(bx1, tw) - bx0));
       for (int x0 = bx0; x0 < std::min(bx1, tw); x0 += L) {
         const int n = std::min(L, tw - x0);
         const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
@@ -476,9 +466,7 @@ class TiledFrame final : public FrameRenderer {
 
   // A bit mask of lanes as a SIMD mask.
   static simd::Mask laneMask(std::uint32_t bits) {
-    const Float lane = Float::generate([](int l) { return static_cast<float>(l); });
-    const Float bit = Float::generate([&](int l) { return static_cast<float>(bits >> l & 1); });
-    return bit > Float(0.5f) && lane >= Float(0.0f);
+    return Float::generate([&](int l) { return static_cast<float>(bits >> l & 1); }) > Float(0.5f);
   }
 
   // The mask of lanes [0, n).

@@ -66,6 +66,11 @@ inline void processVertices(const PreparedScene& scene, const PreparedPart& part
     backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
 }
 
+// Whether the cull mode discards a triangle of this facing (+1 front, −1 back).
+inline bool culls(CullMode cull, int facing) {
+  return (cull == CullMode::Back && facing < 0) || (cull == CullMode::Front && facing > 0);
+}
+
 // Per-triangle counters, summed into RenderStats.
 struct SetupStats {
   std::uint64_t in = 0, culled = 0, clippedAway = 0, clipped = 0, degenerate = 0, rasterized = 0;
@@ -98,19 +103,18 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   // sign of its window-space area wherever it is visible. Vertices projected in advance (projectVertices)
   // are used as they are: the same values.
   const int w = scene.image.width, h = scene.image.height;
-  const bool allInside = !screen.empty() ? (inside[i0] && inside[i1] && inside[i2])
-                                         : (pipeline::insideClipVolume(va.pClip, guardBand) &&
-                                            pipeline::insideClipVolume(vb.pClip, guardBand) &&
-                                            pipeline::insideClipVolume(vc.pClip, guardBand));
+  const bool projected = !screen.empty();
+  const bool allInside = projected ? (inside[i0] && inside[i1] && inside[i2])
+                                   : (pipeline::insideClipVolume(va.pClip, guardBand) &&
+                                      pipeline::insideClipVolume(vb.pClip, guardBand) &&
+                                      pipeline::insideClipVolume(vc.pClip, guardBand));
   pipeline::ScreenPosition p0{}, p1{}, p2{};
   int facing;
   if (allInside) {
-    p0 = !screen.empty() ? screen[i0] : pipeline::project(va.pClip, w, h);
-    p1 = !screen.empty() ? screen[i1] : pipeline::project(vb.pClip, w, h);
-    p2 = !screen.empty() ? screen[i2] : pipeline::project(vc.pClip, w, h);
-    const std::int64_t area2 = (std::int64_t{p1.X} - p0.X) * (std::int64_t{p2.Y} - p0.Y) -
-                               (std::int64_t{p2.X} - p0.X) * (std::int64_t{p1.Y} - p0.Y);
-    facing = area2 < 0 ? 1 : (area2 > 0 ? -1 : 0);  // raster y is down: front faces have negative area
+    p0 = projected ? screen[i0] : pipeline::project(va.pClip, w, h);
+    p1 = projected ? screen[i1] : pipeline::project(vb.pClip, w, h);
+    p2 = projected ? screen[i2] : pipeline::project(vc.pClip, w, h);
+    facing = pipeline::snappedFacing(p0, p1, p2);
   } else {
     facing = pipeline::clipSpaceFacing(va.pClip, vb.pClip, vc.pClip);
   }
@@ -118,8 +122,7 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     ++stats.degenerate;
     return;
   }
-  const CullMode cull = scene.settings.cull;
-  if ((cull == CullMode::Back && facing < 0) || (cull == CullMode::Front && facing > 0)) {
+  if (culls(scene.settings.cull, facing)) {
     ++stats.culled;
     return;
   }

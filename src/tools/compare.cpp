@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "io/json_text.h"
 #include "phong/error.h"
 #include "tools/bitmap_font.h"
 
@@ -84,30 +85,16 @@ Variation parseVariation(const std::string& text) {
   if (v.key.empty()) throw bad("empty key");
   // Commas inside [...], {...} or "..." belong to a value.
   std::string value;
-  int depth = 0;
-  bool inString = false, escaped = false;
+  io::JsonScanner scan;
   for (std::size_t i = eq + 1; i <= text.size(); ++i) {
     const char c = i < text.size() ? text[i] : ',';
-    if (i == text.size() || (c == ',' && depth == 0 && !inString)) {
+    if (i == text.size() || (c == ',' && scan.depth == 0 && !scan.inString)) {
       if (value.empty()) throw bad(v.values.empty() && i == text.size() ? "no values" : "an empty value");
       v.values.push_back(std::move(value));
       value.clear();
       continue;
     }
-    if (inString) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '[' || c == '{') {
-      ++depth;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
+    scan.feed(c);
     value += c;
   }
   return v;
