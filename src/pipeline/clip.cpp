@@ -7,7 +7,8 @@ namespace phong::pipeline {
 
 namespace {
 
-// Signed distances to the six planes; a vertex is inside a plane when its distance is >= 0.
+// Signed distances to the six planes; a vertex is inside a plane when its distance is >= 0. Fused
+// multiply-adds, spelled out: insideClipVolume and the SIMD vertex stage compute the same values.
 struct PlaneDistances {
   float d[6];
 };
@@ -16,10 +17,10 @@ PlaneDistances distances(const glm::vec4& p, float g) {
   return {{
       p.z + p.w,      // near:   z >= −w
       p.w - p.z,      // far:    z <=  w
-      p.x + g * p.w,  // left:   x >= −g·w
-      g * p.w - p.x,  // right:  x <=  g·w
-      p.y + g * p.w,  // bottom: y >= −g·w
-      g * p.w - p.y,  // top:    y <=  g·w
+      std::fma(g, p.w, p.x),   // left:   x >= −g·w
+      std::fma(g, p.w, -p.x),  // right:  x <=  g·w
+      std::fma(g, p.w, p.y),   // bottom: y >= −g·w
+      std::fma(g, p.w, -p.y),  // top:    y <=  g·w
   }};
 }
 

@@ -28,8 +28,8 @@ struct ClippedPolygon {
 // the test clipTriangle applies, so a triangle of three such vertices comes back Inside and unchanged.
 inline bool insideClipVolume(const glm::vec4& p, float g) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) || !std::isfinite(p.w)) return false;
-  return p.z + p.w >= 0.0f && p.w - p.z >= 0.0f && p.x + g * p.w >= 0.0f && g * p.w - p.x >= 0.0f &&
-         p.y + g * p.w >= 0.0f && g * p.w - p.y >= 0.0f;
+  return p.z + p.w >= 0.0f && p.w - p.z >= 0.0f && std::fma(g, p.w, p.x) >= 0.0f &&
+         std::fma(g, p.w, -p.x) >= 0.0f && std::fma(g, p.w, p.y) >= 0.0f && std::fma(g, p.w, -p.y) >= 0.0f;
 }
 
 // Clips triangle (a, b, c) with guard band factor `guardBand` (g above). When Inside, `out` is the triangle

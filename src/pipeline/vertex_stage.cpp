@@ -22,15 +22,8 @@ void transformVertices(std::span<const glm::vec3> positionsObject, std::span<con
 void transformVertices(std::span<const glm::vec3> positionsObject, std::span<const glm::vec3> normalsObject,
                        const glm::mat4& worldFromObject, const glm::mat4& clipFromWorld,
                        std::span<ClipVertex> out) {
-  const glm::mat3 nWorldFromObject = normalWorldFromObject(worldFromObject);
-  for (std::size_t i = 0; i < positionsObject.size(); ++i) {
-    const glm::vec4 pWorld = worldFromObject * glm::vec4(positionsObject[i], 1.0f);
-    glm::vec3 nWorld = nWorldFromObject * normalsObject[i];
-    const float len = glm::length(nWorld);
-    nWorld = len > 0.0f ? nWorld / len : nWorld;
-    out[i].pClip = clipFromWorld * pWorld;
-    out[i].v = Varyings{glm::vec3(pWorld), nWorld, glm::vec3(0.0f)};
-  }
+  const VertexTransform t = makeVertexTransform(worldFromObject, clipFromWorld);
+  for (std::size_t i = 0; i < positionsObject.size(); ++i) out[i] = transformVertex(t, positionsObject[i], normalsObject[i]);
 }
 
 }  // namespace phong::pipeline

@@ -20,6 +20,7 @@
 #include <immintrin.h>
 
 #include "core/thread_pool.h"
+#include "pipeline/vertex_batch.h"
 #include "raster/tiled/tile_raster.h"
 #include "render/frame.h"
 #include "render/simd_float.h"
@@ -171,7 +172,14 @@ class TiledFrame final : public FrameRenderer {
       const VertexTask& t = vertexTasks_[task];
       const PreparedPart& part = scene.parts[t.part];
       std::vector<ClipVertex>& v = vertices_[t.part];
-      processVertices(scene, part, t.begin, t.end, v, backColors_[t.part], /*light=*/false);
+      // Transformed and projected 16 at a time, with the reference's arithmetic (pipeline/vertex_batch.h).
+      const std::size_t n = t.end - t.begin;
+      pipeline::transformAndProject(pipeline::makeVertexTransform(part.worldFromObject, scene.camera.clipFromWorld),
+                                    std::span(part.mesh->positions).subspan(t.begin, n),
+                                    std::span(part.normalsObject).subspan(t.begin, n), width_, height_,
+                                    pipeline::guardBandFor(width_, height_), std::span(v).subspan(t.begin, n),
+                                    std::span(screen_[t.part]).subspan(t.begin, n),
+                                    std::span(inside_[t.part]).subspan(t.begin, n));
       if (part.shading == Shading::Gouraud) {
         // The model at every vertex, kLanes vertices at a time (front, and back for two-sided lighting).
         constexpr int L = Float::kLanes;
@@ -190,7 +198,6 @@ class TiledFrame final : public FrameRenderer {
           }
         }
       }
-      projectVertices(scene, t.begin, t.end, v, screen_[t.part], inside_[t.part]);
     });
   }
 

@@ -30,21 +30,6 @@ struct TriangleConstants {
   bool clipped = false;                    // cut by a clip plane: the pieces' vertices are the polygon's
 };
 
-// The vertex stage for vertices [begin, end) of a part: clip and world space, and for Gouraud the model at
-// each vertex (clamped), also for the back side under two-sided lighting, as OpenGL computes both colours
-// per vertex and lets the facing choose. `vertices` and `backColors` are sized by the caller.
-// Projects vertices [begin, end) in advance: a triangle whose three vertices are inside the view volume is
-// then drawn from these without clipping, with bit for bit the values the clipping path would compute.
-inline void projectVertices(const PreparedScene& scene, std::size_t begin, std::size_t end,
-                            std::span<const ClipVertex> vertices, std::span<pipeline::ScreenPosition> screen,
-                            std::span<std::uint8_t> inside) {
-  const float g = pipeline::guardBandFor(scene.image.width, scene.image.height);
-  for (std::size_t i = begin; i < end; ++i) {
-    inside[i] = pipeline::insideClipVolume(vertices[i].pClip, g);
-    if (inside[i]) screen[i] = pipeline::project(vertices[i].pClip, scene.image.width, scene.image.height);
-  }
-}
-
 // The vertex stage for vertices [begin, end) of a part: clip and world space, and (when `light`) for
 // Gouraud the model at each vertex, clamped, also for the back side under two-sided lighting, as OpenGL
 // computes both colours per vertex and lets the facing choose. `vertices` and `backColors` are sized by the
@@ -78,8 +63,9 @@ struct SetupStats {
 
 // Sets up triangle t of a part and calls emit(s0, s1, s2, constants) for each piece of it to rasterize
 // (one, or the fan of its clipped polygon), in order. Optional: vertices projected in advance
-// (projectVertices), the flat colours {front, back} computed in advance, and unitFaceNormal = false for a
-// caller that normalises faceCross itself (then nGeometric is left at its default).
+// (pipeline::transformAndProject), the flat colours {front, back} computed in advance, and
+// unitFaceNormal = false for a caller that normalises faceCross itself (then nGeometric is left at its
+// default).
 template <class Emit>
 void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const ShadeContext& front,
                    const ShadeContext& back, std::span<const ClipVertex> vertices,
@@ -100,8 +86,8 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   // without clipping, the common case) faces by the sign of its snapped window-space area, as OpenGL
   // defines facing (OpenGL 2.1 section 3.5.1, equation 3.6) and as llvmpipe computes it on its fixed-point
   // coordinates; one that needs clipping by the sign of det[x y w] of its clip-space vertices, which is the
-  // sign of its window-space area wherever it is visible. Vertices projected in advance (projectVertices)
-  // are used as they are: the same values.
+  // sign of its window-space area wherever it is visible. Vertices projected in advance
+  // (pipeline::transformAndProject) are used as they are: the same values.
   const int w = scene.image.width, h = scene.image.height;
   const bool projected = !screen.empty();
   const bool allInside = projected ? (inside[i0] && inside[i1] && inside[i2])
