@@ -4,6 +4,7 @@
 #include <immintrin.h>
 
 #include "pipeline/clip.h"
+#include "pipeline/deinterleave.h"
 
 namespace phong::pipeline {
 
@@ -19,24 +20,6 @@ inline void referenceVertex(const VertexTransform& t, const glm::vec3& p, const 
 
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
 
-// Lane l of component k of 16 consecutive vec3 (48 floats a|b|c) is float 3l + k: the first permutation
-// takes it from a|b where it lies there, the second from c.
-struct Deinterleave {
-  alignas(64) std::int32_t first[3][16];
-  alignas(64) std::int32_t second[3][16];
-};
-constexpr Deinterleave makeDeinterleave() {
-  Deinterleave d{};
-  for (int k = 0; k < 3; ++k)
-    for (int l = 0; l < 16; ++l) {
-      const int source = 3 * l + k;
-      d.first[k][l] = source < 32 ? source : 0;
-      d.second[k][l] = source < 32 ? l : 16 + (source - 32);
-    }
-  return d;
-}
-constexpr Deinterleave kDeinterleave = makeDeinterleave();
-
 struct Lanes3 {
   __m512 x, y, z;
 };
@@ -44,11 +27,7 @@ struct Lanes3 {
 inline Lanes3 load16(const glm::vec3* v) {
   const float* f = &v[0].x;
   const __m512 a = _mm512_loadu_ps(f), b = _mm512_loadu_ps(f + 16), c = _mm512_loadu_ps(f + 32);
-  auto component = [&](int k) {
-    const __m512 ab = _mm512_permutex2var_ps(a, _mm512_load_si512(kDeinterleave.first[k]), b);
-    return _mm512_permutex2var_ps(ab, _mm512_load_si512(kDeinterleave.second[k]), c);
-  };
-  return {component(0), component(1), component(2)};
+  return {deinterleave3(a, b, c, 0), deinterleave3(a, b, c, 1), deinterleave3(a, b, c, 2)};
 }
 
 inline __m512 all(float s) { return _mm512_set1_ps(s); }

@@ -24,6 +24,7 @@
 #include "raster/tiled/tile_raster.h"
 #include "render/frame.h"
 #include "render/simd_float.h"
+#include "render/triangle_cull.h"
 #include "render/triangle_setup.h"
 
 namespace phong::render {
@@ -154,7 +155,7 @@ class TiledFrame final : public FrameRenderer {
       const std::size_t vertexCount = part.mesh->positions.size();
       vertices_[p].resize(vertexCount);
       screen_[p].resize(vertexCount);
-      inside_[p].resize(vertexCount);
+      inside_[p].resize(vertexCount + 3);  // droppedTriangles16 reads 4 bytes at a time
       backColors_[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
       fronts_.push_back(scene.shadeContext(part, false));
       backs_.push_back(scene.shadeContext(part, true));
@@ -304,8 +305,7 @@ class TiledFrame final : public FrameRenderer {
     const bool perspective = scene.settings.interpolation == Interpolation::Perspective;
     flatColorsForChunk(scene, chunk);
     std::size_t p = std::upper_bound(partStart_.begin(), partStart_.end(), chunk.begin) - partStart_.begin() - 1;
-    for (std::size_t t = chunk.begin; t < chunk.end; ++t) {
-      while (t >= partStart_[p + 1]) ++p;
+    auto setupOne = [&](std::size_t t) {
       const PreparedPart& part = scene.parts[p];
       setupTriangle(scene, part, fronts_[p], backs_[p], vertices_[p], backColors_[p], t - partStart_[p], guardBand,
                     chunk.stats,
@@ -331,6 +331,22 @@ class TiledFrame final : public FrameRenderer {
                     },
                     screen_[p], inside_[p], part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
                     /*unitFaceNormal=*/false);
+    };
+    for (std::size_t t = chunk.begin; t < chunk.end;) {
+      while (t >= partStart_[p + 1]) ++p;
+      const std::size_t partEnd = std::min(chunk.end, partStart_[p + 1]);
+      const std::uint32_t* indices = scene.parts[p].mesh->indices.data();
+      // 16 at a time, the triangles the setup would drop at once (culled, or of zero area) are counted and
+      // skipped: the setup runs for the others only.
+      for (; t + 16 <= partEnd; t += 16) {
+        const DroppedTriangles d =
+            droppedTriangles16(&indices[3 * (t - partStart_[p])], screen_[p], inside_[p].data(), scene.settings.cull);
+        chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
+        chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
+        chunk.stats.culled += static_cast<std::uint64_t>(d.culled);
+        for (std::uint32_t keep = ~d.mask & 0xFFFFu; keep; keep &= keep - 1) setupOne(t + __builtin_ctz(keep));
+      }
+      for (; t < partEnd; ++t) setupOne(t);
     }
     // A stable counting sort of the bin entries by tile: each tile then walks its triangles in order.
     chunk.binOffsets.assign(tiles + 1, 0);

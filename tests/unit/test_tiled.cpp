@@ -11,6 +11,7 @@
 #include "phong/scene_io.h"
 #include "raster/tiled/tile_raster.h"
 #include "render/simd_float.h"
+#include "render/triangle_cull.h"
 
 using namespace phong;
 using phong::pipeline::ScreenVertex;
@@ -259,4 +260,77 @@ TEST(Tiled, SimdModelWithinOneStepOfDouble) {
       }
   }
   EXPECT_LE(worst, 1);
+}
+
+// The setup's first pass, 16 triangles at a time, against the setup's own decision per triangle: random
+// snapped positions (some collinear, some huge), vertices outside the view volume, indices out of range,
+// every cull mode.
+TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
+  std::mt19937 rng(3);
+  constexpr std::size_t kVertices = 300;
+  std::vector<pipeline::ScreenPosition> screen(kVertices);
+  std::vector<std::uint8_t> inside(kVertices + 3, 0);
+  std::uniform_int_distribution<int> small(-2000, 2000), huge(-(1 << 29) + 1, (1 << 29) - 1), coin(0, 9);
+  for (std::size_t i = 0; i < kVertices; ++i) {
+    const bool big = coin(rng) == 0;
+    screen[i] = {big ? huge(rng) : small(rng), big ? huge(rng) : small(rng), 0.5f, 1.0f};
+    inside[i] = coin(rng) != 0;
+  }
+  // Collinear triples: vertex 3k+2 on the line through 3k and 3k+1 (zero area, whatever the order).
+  for (std::size_t k = 0; 3 * k + 2 < 60; ++k) {
+    const auto &a = screen[3 * k], &b = screen[3 * k + 1];
+    screen[3 * k + 2] = {a.X + 2 * (b.X - a.X), a.Y + 2 * (b.Y - a.Y), 0.5f, 1.0f};
+    inside[3 * k] = inside[3 * k + 1] = inside[3 * k + 2] = 1;
+  }
+  std::uniform_int_distribution<std::uint32_t> index(0, kVertices - 1);
+  int dropped = 0, degenerate = 0;
+  for (CullMode cull : {CullMode::Back, CullMode::Front, CullMode::None}) {
+    for (int batch = 0; batch < 400; ++batch) {
+      std::uint32_t indices[48];
+      for (int l = 0; l < 16; ++l) {
+        const int kind = coin(rng);
+        const std::uint32_t k = index(rng) % 20;
+        for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 2 ? 3 * k + (v + l) % 3 : index(rng);
+        if (kind == 9) indices[3 * l + coin(rng) % 3] = static_cast<std::uint32_t>(kVertices + coin(rng) * 1000);
+      }
+      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, inside.data(), cull);
+      int expectDegenerate = 0, expectCulled = 0;
+      for (int l = 0; l < 16; ++l) {
+        const int r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull);
+        ASSERT_EQ((d.mask >> l) & 1, r != 0 ? 1u : 0u) << "batch " << batch << " lane " << l;
+        expectDegenerate += r == 1;
+        expectCulled += r == 2;
+      }
+      EXPECT_EQ(d.degenerate, expectDegenerate);
+      EXPECT_EQ(d.culled, expectCulled);
+      dropped += __builtin_popcount(d.mask);
+      degenerate += d.degenerate;
+    }
+  }
+  EXPECT_GT(degenerate, 100);  // the cases occur
+  EXPECT_GT(dropped, 5000);
+}
+
+// Both renderers count the same triangles in, culled, degenerate, clipped and rasterized, for every cull
+// mode, with a mesh that crosses the near plane.
+TEST(Tiled, SetupCountsMatchTheScanlineReference) {
+  Scene s = testScene();
+  s.camera.specified = true;
+  s.camera.position = {0.0f, 0.3f, 1.2f};
+  s.camera.near = 0.5f;
+  for (CullMode cull : {CullMode::Back, CullMode::Front, CullMode::None}) {
+    s.render.cull = cull;
+    RenderStats a, b;
+    renderScene(s, &a, kScanline);
+    renderScene(s, &b);
+    SCOPED_TRACE(static_cast<int>(cull));
+    EXPECT_EQ(a.trianglesIn, b.trianglesIn);
+    EXPECT_EQ(a.trianglesCulled, b.trianglesCulled);
+    EXPECT_EQ(a.trianglesDegenerate, b.trianglesDegenerate);
+    EXPECT_EQ(a.trianglesClipped, b.trianglesClipped);
+    EXPECT_EQ(a.trianglesClippedAway, b.trianglesClippedAway);
+    EXPECT_EQ(a.trianglesRasterized, b.trianglesRasterized);
+    EXPECT_GT(b.trianglesClipped, 0u);
+    if (cull != CullMode::None) EXPECT_GT(b.trianglesCulled, b.trianglesIn / 4);
+  }
 }

@@ -1,0 +1,32 @@
+// The tiled renderer's first look at its triangles, 16 at a time: which of them setupTriangle would drop at
+// once, being inside the view volume and of zero snapped area or culled by their facing (half of a closed
+// mesh). The setup then runs only for the others; the decision is setupTriangle's own (the sign of the
+// snapped window-space area, triangle_setup.h), on the same integers, so the result is the same.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "phong/scene.h"
+#include "pipeline/viewport.h"
+
+namespace phong::render {
+
+struct DroppedTriangles {
+  std::uint32_t mask = 0;  // bit l: triangle l is dropped
+  int degenerate = 0;      // of them, zero snapped area
+  int culled = 0;          // of them, culled by the cull mode
+};
+
+// Triangles l = 0..15 with vertex indices indices[3l..3l+2]. `screen` and `inside` are the part's vertices
+// projected in advance (pipeline::transformAndProject); `inside` must have 3 readable bytes past its last
+// element (it is read 4 bytes at a time). A triangle with an index >= screen.size(), or with a vertex
+// outside the view volume, is never dropped: setupTriangle decides. Without AVX-512, droppedTriangle 16 times.
+DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                                    const std::uint8_t* inside, CullMode cull);
+
+// The same decision for one triangle, as setupTriangle makes it: 0 kept, 1 degenerate, 2 culled.
+int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                    const std::uint8_t* inside, CullMode cull);
+
+}  // namespace phong::render
