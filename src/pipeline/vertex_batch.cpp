@@ -15,7 +15,7 @@ inline void referenceVertex(const VertexTransform& t, const glm::vec3& p, const 
                             float guardBand, ClipVertex& out, ScreenPosition& screen, std::uint8_t& inside) {
   out = transformVertex(t, p, n);
   inside = insideClipVolume(out.pClip, guardBand) ? 1 : 0;
-  if (inside) screen = project(out.pClip, width, height);
+  screen = inside ? project(out.pClip, width, height) : kNotProjected;
 }
 
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
@@ -107,7 +107,7 @@ void batch16(const VertexTransform& t, const glm::vec3* positions, const glm::ve
     o.v.color = glm::vec3(0.0f);
     const bool laneInside = (in >> l) & 1;
     inside[l] = laneInside ? 1 : 0;
-    if (laneInside) screen[l] = ScreenPosition{xy[0][l], xy[1][l], f[10][l], f[11][l]};
+    screen[l] = laneInside ? ScreenPosition{xy[0][l], xy[1][l], f[10][l], f[11][l]} : kNotProjected;
   }
 }
 

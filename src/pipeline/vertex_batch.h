@@ -17,8 +17,8 @@
 namespace phong::pipeline {
 
 // Vertices i of [0, positions.size()): out[i] = transformVertex(t, positions[i], normals[i]);
-// inside[i] = insideClipVolume(out[i].pClip, guardBand); where inside, screen[i] = project(out[i].pClip,
-// width, height) (elsewhere screen[i] is left as it is). All spans have positions.size() elements.
+// inside[i] = insideClipVolume(out[i].pClip, guardBand); screen[i] = project(out[i].pClip, width, height)
+// where inside, else kNotProjected. All spans have positions.size() elements.
 void transformAndProject(const VertexTransform& t, std::span<const glm::vec3> positions,
                          std::span<const glm::vec3> normals, int width, int height, float guardBand,
                          std::span<ClipVertex> out, std::span<ScreenPosition> screen,

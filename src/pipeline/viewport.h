@@ -41,6 +41,10 @@ struct ScreenPosition {
   float z, invW;
 };
 
+// The position kept for a vertex outside the view volume (which is not projected): X and Y are never
+// this for a projected one.
+inline constexpr ScreenPosition kNotProjected{INT32_MIN, INT32_MIN, 0.0f, 0.0f};
+
 inline ScreenPosition project(const glm::vec4& pClip, int width, int height) {
   ScreenPosition s;
   s.invW = 1.0f / pClip.w;

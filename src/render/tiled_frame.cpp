@@ -155,7 +155,7 @@ class TiledFrame final : public FrameRenderer {
       const std::size_t vertexCount = part.mesh->positions.size();
       vertices_[p].resize(vertexCount);
       screen_[p].resize(vertexCount);
-      inside_[p].resize(vertexCount + 3);  // droppedTriangles16 reads 4 bytes at a time
+      inside_[p].resize(vertexCount);
       backColors_[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
       fronts_.push_back(scene.shadeContext(part, false));
       backs_.push_back(scene.shadeContext(part, true));
@@ -340,7 +340,7 @@ class TiledFrame final : public FrameRenderer {
       // skipped: the setup runs for the others only.
       for (; t + 16 <= partEnd; t += 16) {
         const DroppedTriangles d =
-            droppedTriangles16(&indices[3 * (t - partStart_[p])], screen_[p], inside_[p].data(), scene.settings.cull);
+            droppedTriangles16(&indices[3 * (t - partStart_[p])], screen_[p], scene.settings.cull);
         chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
         chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
         chunk.stats.culled += static_cast<std::uint64_t>(d.culled);

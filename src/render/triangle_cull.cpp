@@ -20,7 +20,7 @@ int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::Scre
 }
 
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    const std::uint8_t* inside, CullMode cull) {
+                                    CullMode cull) {
   DroppedTriangles d;
 #if defined(__AVX512F__)
   static_assert(sizeof(pipeline::ScreenPosition) == 16 && offsetof(pipeline::ScreenPosition, X) == 0 &&
@@ -28,31 +28,37 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
   const __m512i a = _mm512_loadu_si512(indices), b = _mm512_loadu_si512(indices + 16),
                 c = _mm512_loadu_si512(indices + 32);
   const __m512i count = _mm512_set1_epi32(static_cast<int>(std::min<std::size_t>(screen.size(), 0x7FFFFFFF)));
-  const int* base = reinterpret_cast<const int*>(screen.data());
-  __m512i X[3], Y[3];
+  const long long* base = reinterpret_cast<const long long*>(screen.data());
+  // Per half (8 triangles) and vertex: X | Y << 32 of its position, one 64-bit gather.
+  __m512i XY[2][3];
   __mmask16 candidate = 0xFFFF;
   for (int k = 0; k < 3; ++k) {
     const __m512i index = pipeline::deinterleave3(a, b, c, k);
     const __mmask16 valid = _mm512_cmplt_epu32_mask(index, count);
     candidate &= valid;
-    // Four bytes at inside + index (the caller pads the array), of which the first is the flag.
-    const __m512i flags = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), valid, index, inside, 1);
-    candidate &= _mm512_test_epi32_mask(flags, _mm512_set1_epi32(0xFF));
-    const __m512i offset = _mm512_slli_epi32(index, 2);  // in ints: 16 bytes per position
-    X[k] = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), valid, offset, base, 4);
-    Y[k] = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), valid, offset, base + 1, 4);
+    const __m512i offset = _mm512_slli_epi32(index, 1);  // in 8-byte units: 16 bytes per position
+    XY[0][k] = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(valid),
+                                           _mm512_castsi512_si256(offset), base, 8);
+    XY[1][k] = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(valid >> 8),
+                                           _mm512_extracti64x4_epi64(offset, 1), base, 8);
   }
-  if (!candidate) return d;
-  // Twice the snapped area, (bX − aX)(cY − aY) − (cX − aX)(bY − aY), in 64 bits (pipeline::snappedFacing);
-  // the differences fit 32 bits (|X|, |Y| < 2^29).
-  const __m512i dX1 = _mm512_sub_epi32(X[1], X[0]), dY2 = _mm512_sub_epi32(Y[2], Y[0]);
-  const __m512i dX2 = _mm512_sub_epi32(X[2], X[0]), dY1 = _mm512_sub_epi32(Y[1], Y[0]);
   __mmask16 zero = 0, positive = 0, negative = 0;
+  const __m512i notProjected = _mm512_set1_epi64(static_cast<std::int64_t>(pipeline::kNotProjected.X));
   for (int half = 0; half < 2; ++half) {
-    auto wide = [&](__m512i v) {
-      return _mm512_cvtepi32_epi64(half == 0 ? _mm512_castsi512_si256(v) : _mm512_extracti64x4_epi64(v, 1));
-    };
-    const __m512i area2 = _mm512_sub_epi64(_mm512_mul_epi32(wide(dX1), wide(dY2)), _mm512_mul_epi32(wide(dX2), wide(dY1)));
+    // X sign-extended from the low half, Y from the high half; a vertex outside the view volume has
+    // X = kNotProjected.X and leaves the decision to the setup.
+    __m512i X[3], Y[3];
+    __mmask8 projected = 0xFF;
+    for (int k = 0; k < 3; ++k) {
+      X[k] = _mm512_srai_epi64(_mm512_slli_epi64(XY[half][k], 32), 32);
+      Y[k] = _mm512_srai_epi64(XY[half][k], 32);
+      projected &= _mm512_cmpneq_epi64_mask(X[k], notProjected);
+    }
+    candidate &= static_cast<__mmask16>(half == 0 ? (projected | 0xFF00) : (projected << 8 | 0x00FF));
+    // Twice the snapped area, (bX − aX)(cY − aY) − (cX − aX)(bY − aY) (pipeline::snappedFacing); the
+    // differences fit 32 bits (|X|, |Y| < 2^29), the products are taken on them in 64.
+    const __m512i area2 = _mm512_sub_epi64(_mm512_mul_epi32(_mm512_sub_epi64(X[1], X[0]), _mm512_sub_epi64(Y[2], Y[0])),
+                                           _mm512_mul_epi32(_mm512_sub_epi64(X[2], X[0]), _mm512_sub_epi64(Y[1], Y[0])));
     const int shift = 8 * half;
     zero |= static_cast<__mmask16>(_mm512_cmpeq_epi64_mask(area2, _mm512_setzero_si512()) << shift);
     positive |= static_cast<__mmask16>(_mm512_cmpgt_epi64_mask(area2, _mm512_setzero_si512()) << shift);
@@ -66,7 +72,12 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
   d.culled = __builtin_popcount(culled);
 #else
   for (int l = 0; l < 16; ++l) {
-    const int r = droppedTriangle(&indices[3 * l], screen, inside, cull);
+    const std::uint32_t* v = &indices[3 * l];
+    bool projected = true;
+    for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
+    if (!projected) continue;
+    const int facing = pipeline::snappedFacing(screen[v[0]], screen[v[1]], screen[v[2]]);
+    const int r = facing == 0 ? 1 : culls(cull, facing) ? 2 : 0;
     d.mask |= static_cast<std::uint32_t>(r != 0) << l;
     d.degenerate += r == 1;
     d.culled += r == 2;

@@ -18,14 +18,15 @@ struct DroppedTriangles {
   int culled = 0;          // of them, culled by the cull mode
 };
 
-// Triangles l = 0..15 with vertex indices indices[3l..3l+2]. `screen` and `inside` are the part's vertices
-// projected in advance (pipeline::transformAndProject); `inside` must have 3 readable bytes past its last
-// element (it is read 4 bytes at a time). A triangle with an index >= screen.size(), or with a vertex
-// outside the view volume, is never dropped: setupTriangle decides. Without AVX-512, droppedTriangle 16 times.
+// Triangles l = 0..15 with vertex indices indices[3l..3l+2]. `screen` holds the part's vertices projected
+// in advance by pipeline::transformAndProject (kNotProjected for those outside the view volume). A triangle
+// with an index >= screen.size(), or with a vertex outside the view volume, is never dropped: setupTriangle
+// decides.
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    const std::uint8_t* inside, CullMode cull);
+                                    CullMode cull);
 
-// The same decision for one triangle, as setupTriangle makes it: 0 kept, 1 degenerate, 2 culled.
+// The same decision for one triangle, as setupTriangle makes it (from the inside flags of
+// pipeline::transformAndProject): 0 kept, 1 degenerate, 2 culled.
 int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                     const std::uint8_t* inside, CullMode cull);
 

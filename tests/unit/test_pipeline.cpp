@@ -110,7 +110,8 @@ void expectBatchMatchesReference(const VertexTransform& t, const std::vector<glm
     const bool in = insideClipVolume(r.pClip, g);
     ASSERT_EQ(inside[i], in ? 1 : 0) << "vertex " << i;
     if (!in) {
-      EXPECT_EQ(screen[i].X, -7) << "left as it was";
+      EXPECT_EQ(screen[i].X, kNotProjected.X);
+      EXPECT_EQ(screen[i].Y, kNotProjected.Y);
       continue;
     }
     ++insideCount;

@@ -269,19 +269,24 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   std::mt19937 rng(3);
   constexpr std::size_t kVertices = 300;
   std::vector<pipeline::ScreenPosition> screen(kVertices);
-  std::vector<std::uint8_t> inside(kVertices + 3, 0);
+  std::vector<std::uint8_t> inside(kVertices, 0);
   std::uniform_int_distribution<int> small(-2000, 2000), huge(-(1 << 29) + 1, (1 << 29) - 1), coin(0, 9);
   for (std::size_t i = 0; i < kVertices; ++i) {
     const bool big = coin(rng) == 0;
     screen[i] = {big ? huge(rng) : small(rng), big ? huge(rng) : small(rng), 0.5f, 1.0f};
     inside[i] = coin(rng) != 0;
   }
+  auto markOutside = [&] {  // as pipeline::transformAndProject keeps them
+    for (std::size_t i = 0; i < kVertices; ++i)
+      if (!inside[i]) screen[i] = pipeline::kNotProjected;
+  };
   // Collinear triples: vertex 3k+2 on the line through 3k and 3k+1 (zero area, whatever the order).
   for (std::size_t k = 0; 3 * k + 2 < 60; ++k) {
     const auto &a = screen[3 * k], &b = screen[3 * k + 1];
     screen[3 * k + 2] = {a.X + 2 * (b.X - a.X), a.Y + 2 * (b.Y - a.Y), 0.5f, 1.0f};
     inside[3 * k] = inside[3 * k + 1] = inside[3 * k + 2] = 1;
   }
+  markOutside();
   std::uniform_int_distribution<std::uint32_t> index(0, kVertices - 1);
   int dropped = 0, degenerate = 0;
   for (CullMode cull : {CullMode::Back, CullMode::Front, CullMode::None}) {
@@ -293,7 +298,7 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
         for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 2 ? 3 * k + (v + l) % 3 : index(rng);
         if (kind == 9) indices[3 * l + coin(rng) % 3] = static_cast<std::uint32_t>(kVertices + coin(rng) * 1000);
       }
-      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, inside.data(), cull);
+      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull);
       int expectDegenerate = 0, expectCulled = 0;
       for (int l = 0; l < 16; ++l) {
         const int r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull);
