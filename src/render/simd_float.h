@@ -94,6 +94,13 @@ PHONG_SIMD_INLINE Mask operator&&(const Mask& a, const Mask& b) {
   return m;
 }
 
+// Whether every lane of the mask is set.
+PHONG_SIMD_INLINE bool all(const Mask& m) {
+  for (int i = 0; i < kRegisters; ++i)
+    if (!stdx::all_of(m.m[i])) return false;
+  return true;
+}
+
 PHONG_SIMD_INLINE Float select(const Mask& m, const Float& a, const Float& b) {
   Float r = b;
   for (int i = 0; i < kRegisters; ++i) stdx::where(m.m[i], r.v[i]) = a.v[i];

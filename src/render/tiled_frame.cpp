@@ -426,8 +426,13 @@ class TiledFrame final : public FrameRenderer {
     bx1 = std::min((std::min(bx1, tw) + L - 1) / L * L, kTileSize);
     by0 = std::max(by0, 0);
     by1 = std::min(by1, th);
-    for (int y = 0; y < th; ++y)  // shading overwrites what it covers
-      std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw));
+    for (int y = 0; y < th; ++y) {  // shading overwrites what it covers
+      // A whole row as a constant-size copy, which the compiler inlines (three vector stores, not a call).
+      if (tw == kTileSize)
+        std::memcpy(image.pixel(tx, ty + y), backgroundRow_, sizeof backgroundRow_);
+      else
+        std::memcpy(image.pixel(tx, ty + y), backgroundRow_, 3 * static_cast<std::size_t>(tw));
+    }
     if (bx0 >= bx1 || by0 >= by1) return;
 
     // Visibility: every triangle binned here, in submission order.
@@ -513,14 +518,14 @@ class TiledFrame final : public FrameRenderer {
     return m;
   }
 
-  // A segment's interpolated attributes (Phong: P xyz, n xyz, the geometric normal xyz and the normal's
-  // sign; Gouraud and flat: the colour rgb). They are evaluated with the record's fields broadcast: once
+  // A segment's interpolated attributes (Phong: P xyz, n xyz and the normal's sign; Gouraud and flat: the
+  // colour rgb). They are evaluated with the record's fields broadcast: once
   // when one triangle covers every lane, otherwise once per distinct triangle of the segment (a few) and
   // blended into its lanes, rather than loading every field lane by lane. Each lane gets exactly the
   // arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle (finite math).
   template <bool Phong>
   void interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
-    constexpr int kValues = Phong ? 10 : 3;
+    constexpr int kValues = Phong ? 7 : 3;
     const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
     const Float cy(static_cast<float>(py) + 0.5f);
     auto evaluate = [&](const float* rec, Float* values) PHONG_SIMD_LAMBDA {
@@ -529,8 +534,7 @@ class TiledFrame final : public FrameRenderer {
       const Float invW = Float(1.0f) / planeAt(kW);
       for (int slot = 0; slot < (Phong ? 6 : 3); ++slot) values[slot] = planeAt(kAttr + 3 * slot) * invW;
       if constexpr (Phong) {
-        for (int i = 0; i < 3; ++i) values[6 + i] = Float(rec[kNGeometric + i]);
-        values[9] = Float(rec[kNormalSign]);
+        values[6] = Float(rec[kNormalSign]);
       }
     };
     const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
@@ -566,7 +570,7 @@ class TiledFrame final : public FrameRenderer {
     const ShadeContext& ctx = (group & 1) ? backs_[partIndex] : fronts_[partIndex];
     V3 color;
     if (part.shading == Shading::Phong) {
-      Float a[10];
+      Float a[7];
       interpolate<true>(ids, lanes, px, py, a);
       const V3 P(a[0], a[1], a[2]);
       const V3 n(a[3], a[4], a[5]);
@@ -574,16 +578,25 @@ class TiledFrame final : public FrameRenderer {
       // geometric normal.
       const Float len2 = lighting::dot(n, n);
       const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
-      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = a[9];
-      // The geometric normal, normalised here (not per triangle in the setup); (0, 0, 1) when degenerate.
-      const V3 g(a[6], a[7], a[8]);
-      const Float g2 = lighting::dot(g, g);
-      const simd::Mask gUsable = g2 > Float(0.0f) && g2 < Float(3.0e38f);
-      const Float gInv = rsqrt(g2);
-      const V3 nGeometric(simd::select(gUsable, g.x * gInv, Float(0.0f)), simd::select(gUsable, g.y * gInv, Float(0.0f)),
-                          simd::select(gUsable, g.z * gInv, Float(1.0f)));
-      const V3 N(simd::select(usable, n.x * inv, nGeometric.x) * sign, simd::select(usable, n.y * inv, nGeometric.y) * sign,
-                 simd::select(usable, n.z * inv, nGeometric.z) * sign);
+      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = a[6];
+      V3 N(n.x * inv, n.y * inv, n.z * inv);
+      if (!simd::all(usable)) {
+        // The geometric normal of each lane's triangle, normalised here (not per triangle in the setup);
+        // (0, 0, 1) when degenerate. Rare: read lane by lane.
+        auto field = [&](int i) {
+          const int first = __builtin_ctz(lanes);
+          return Float::generate([&](int l) { return record(ids[(lanes >> l & 1) ? l : first])[kNGeometric + i]; });
+        };
+        const V3 g(field(0), field(1), field(2));
+        const Float g2 = lighting::dot(g, g);
+        const simd::Mask gUsable = g2 > Float(0.0f) && g2 < Float(3.0e38f);
+        const Float gInv = rsqrt(g2);
+        const V3 nGeometric(simd::select(gUsable, g.x * gInv, Float(0.0f)), simd::select(gUsable, g.y * gInv, Float(0.0f)),
+                            simd::select(gUsable, g.z * gInv, Float(1.0f)));
+        N = V3(simd::select(usable, N.x, nGeometric.x), simd::select(usable, N.y, nGeometric.y),
+               simd::select(usable, N.z, nGeometric.z));
+      }
+      N = V3(N.x * sign, N.y * sign, N.z * sign);
       const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
                                                : V3::from(ctx.backwardWorld);
       color = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();

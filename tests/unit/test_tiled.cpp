@@ -339,3 +339,39 @@ TEST(Tiled, SetupCountsMatchTheScanlineReference) {
     if (cull != CullMode::None) EXPECT_GT(b.trianglesCulled, b.trianglesIn / 4);
   }
 }
+
+// Where the interpolated normals cancel (here: a mesh whose normals are all zero), Phong shading falls back
+// to the triangle's geometric normal: the image equals that of the same quad with the geometric normal as
+// its vertex normals, and the scanline reference's.
+TEST(Tiled, CancellingNormalsFallBackToTheGeometricNormal) {
+  Scene s = testScene();
+  s.camera.specified = true;
+  s.camera.position = {0.0f, 0.0f, 3.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.render.shading = Shading::Phong;
+  const std::vector<glm::vec3> quad = {{-1, -1, 0}, {1, -1, 0.6f}, {1, 1, 0.6f}, {-1, 1, 0}};
+  const glm::vec3 geometric = glm::normalize(glm::cross(quad[1] - quad[0], quad[2] - quad[0]));
+  auto meshWith = [&](glm::vec3 n) {
+    auto m = std::make_shared<Mesh>();
+    m->positions = quad;
+    m->normals.assign(4, n);
+    m->indices = {0, 1, 2, 0, 2, 3};
+    return m;
+  };
+  s.objects.resize(1);
+  s.objects[0].transform = Transform{};
+  s.objects[0].shading.reset();
+  s.objects[0].normals = NormalMode::File;
+  s.objects[0].parts = {{meshWith(glm::vec3(0.0f)), 0}};
+  RenderStats stats;
+  const Image zero = renderScene(s, &stats), zeroReference = renderScene(s, nullptr, kScanline);
+  s.objects[0].parts = {{meshWith(geometric), 0}};
+  const Image withGeometric = renderScene(s);
+  EXPECT_GT(stats.pixelsShaded, 10000u);
+  const Diff a = compareImages(zero, withGeometric), b = compareImages(zero, zeroReference);
+  EXPECT_LE(a.maxDiff, 1);
+  EXPECT_LE(b.maxDiff, 1);
+  std::size_t lit = 0;  // and it is lit, not black
+  for (std::size_t i = 0; i < zero.rgb.size(); i += 3) lit += zero.rgb[i] + zero.rgb[i + 1] + zero.rgb[i + 2] > 60;
+  EXPECT_GT(lit, 10000u);
+}
