@@ -163,11 +163,15 @@ PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
 // The step turns the estimate's exact 0 (x = +inf) and inf (x = 0) into NaN (0·inf); those lanes keep the
 // estimate, which is then the scalar 1/√x.
 PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
-#if defined(__AVX512F__)  // native_simd<float> is then one __m512
-  const NativeFloat y(_mm512_rsqrt14_ps(static_cast<__m512>(x)));
-  NativeFloat r = y * (1.5f - 0.5f * x * y * y);
-  stdx::where(r != r, r) = y;  // NaN: one unordered compare
-  return r;
+#if defined(__AVX512F__) && defined(__AVX512DQ__)  // native_simd<float> is then one __m512
+  // The lanes whose step gives NaN (x = ±0, +inf; NaN x stays NaN either way) found from x by one
+  // classification, beside the estimate rather than after the step: off the dependency chain.
+  const __m512 xv = static_cast<__m512>(x);
+  const __m512 y = _mm512_rsqrt14_ps(xv);
+  const __mmask16 keep = _mm512_fpclass_ps_mask(xv, 0x02 | 0x04 | 0x08);  // +0, −0, +inf
+  const __m512 step = _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(0.5f), xv), y), y,
+                                                        _mm512_set1_ps(1.5f)));
+  return NativeFloat(_mm512_mask_mov_ps(step, keep, y));
 #elif defined(__AVX__)    // one __m256
   const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
   NativeFloat r = y * (1.5f - 0.5f * x * y * y);
@@ -181,13 +185,15 @@ PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) PHONG_SIMD
 
 // 1/x: the hardware estimate (rcp14) refined by one Newton–Raphson step (relative error ~2^-27), instead
 // of a division (the attenuation's, once per light and pixel). As for rsqrt, x = ±inf and ±0 keep the
-// estimate (±0 and ±inf, the scalar 1/x) where the step would give NaN.
+// estimate (±0 and ±inf, the scalar 1/x) where the step would give NaN, and so does a denormal x (the
+// estimate is ±inf, as 1/x in float; the step would turn it into −inf).
 PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
-#if defined(__AVX512F__)
-  const NativeFloat y(_mm512_rcp14_ps(static_cast<__m512>(x)));
-  NativeFloat r = y * (2.0f - x * y);
-  stdx::where(r != r, r) = y;  // NaN: one unordered compare
-  return r;
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  const __m512 xv = static_cast<__m512>(x);
+  const __m512 y = _mm512_rcp14_ps(xv);
+  const __mmask16 keep = _mm512_fpclass_ps_mask(xv, 0x02 | 0x04 | 0x08 | 0x10 | 0x20);  // ±0, ±inf, denormal
+  const __m512 step = _mm512_mul_ps(y, _mm512_fnmadd_ps(xv, y, _mm512_set1_ps(2.0f)));
+  return NativeFloat(_mm512_mask_mov_ps(step, keep, y));
 #else
   return 1.0f / x;
 #endif
