@@ -45,9 +45,9 @@ enum RecordField : int {
   kXRef = 0,
   kYRef = 1,
   kW = 2,            // 3 floats: the plane of 1/w
-  kAttr = 5,         // 6 planes of 3 floats: Phong: pWorld xyz, nWorld xyz; Gouraud and flat: colour rgb
-  kNGeometric = 23,  // 3 floats: the face's cross product, normalised where it is used
-  kNormalSign = 26,
+  kAttr = 5,         // 6 planes of 3 floats: Phong: pWorld xyz, normalSign·nWorld xyz; Gouraud and flat: colour rgb
+  kNGeometric = 23,  // 3 floats: the face's cross product, normalised where it is used (rarely)
+  kNormalSign = 26,  // −1 for back faces lit from behind (two-sided), else 1; for the geometric normal
   kRecordFloats = 27,
 };
 
@@ -376,7 +376,10 @@ class TiledFrame final : public FrameRenderer {
       case Shading::Phong:
         for (int i = 0; i < 3; ++i) {
           attributePlane(i, s0.v.pWorld[i], s1.v.pWorld[i], s2.v.pWorld[i]);
-          attributePlane(3 + i, s0.v.nWorld[i], s1.v.nWorld[i], s2.v.nWorld[i]);
+          // The normal with its sign (−1 for back faces under two-sided lighting): the planes of −n are
+          // exactly the negated planes of n, so this costs the pixels nothing.
+          const float s = k.normalSign;
+          attributePlane(3 + i, s * s0.v.nWorld[i], s * s1.v.nWorld[i], s * s2.v.nWorld[i]);
         }
         break;
       case Shading::Gouraud:
@@ -518,14 +521,14 @@ class TiledFrame final : public FrameRenderer {
     return m;
   }
 
-  // A segment's interpolated attributes (Phong: P xyz, n xyz and the normal's sign; Gouraud and flat: the
+  // A segment's interpolated attributes (Phong: P xyz, the signed n xyz; Gouraud and flat: the
   // colour rgb). They are evaluated with the record's fields broadcast: once
   // when one triangle covers every lane, otherwise once per distinct triangle of the segment (a few) and
   // blended into its lanes, rather than loading every field lane by lane. Each lane gets exactly the
   // arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle (finite math).
   template <bool Phong>
   void interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
-    constexpr int kValues = Phong ? 7 : 3;
+    constexpr int kValues = Phong ? 6 : 3;
     const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
     const Float cy(static_cast<float>(py) + 0.5f);
     auto evaluate = [&](const float* rec, Float* values) PHONG_SIMD_LAMBDA {
@@ -533,9 +536,6 @@ class TiledFrame final : public FrameRenderer {
       auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
       const Float invW = Float(1.0f) / planeAt(kW);
       for (int slot = 0; slot < (Phong ? 6 : 3); ++slot) values[slot] = planeAt(kAttr + 3 * slot) * invW;
-      if constexpr (Phong) {
-        values[6] = Float(rec[kNormalSign]);
-      }
     };
     const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
     evaluate(record(firstId), out);
@@ -570,7 +570,7 @@ class TiledFrame final : public FrameRenderer {
     const ShadeContext& ctx = (group & 1) ? backs_[partIndex] : fronts_[partIndex];
     V3 color;
     if (part.shading == Shading::Phong) {
-      Float a[7];
+      Float a[6];
       interpolate<true>(ids, lanes, px, py, a);
       const V3 P(a[0], a[1], a[2]);
       const V3 n(a[3], a[4], a[5]);
@@ -578,25 +578,25 @@ class TiledFrame final : public FrameRenderer {
       // geometric normal.
       const Float len2 = lighting::dot(n, n);
       const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
-      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f), sign = a[6];
+      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f);
       V3 N(n.x * inv, n.y * inv, n.z * inv);
       if (!simd::all(usable)) {
         // The geometric normal of each lane's triangle, normalised here (not per triangle in the setup);
         // (0, 0, 1) when degenerate. Rare: read lane by lane.
-        auto field = [&](int i) {
+        auto field = [&](int f) {
           const int first = __builtin_ctz(lanes);
-          return Float::generate([&](int l) { return record(ids[(lanes >> l & 1) ? l : first])[kNGeometric + i]; });
+          return Float::generate([&](int l) { return record(ids[(lanes >> l & 1) ? l : first])[f]; });
         };
-        const V3 g(field(0), field(1), field(2));
+        const V3 g(field(kNGeometric), field(kNGeometric + 1), field(kNGeometric + 2));
+        const Float sign = field(kNormalSign);
         const Float g2 = lighting::dot(g, g);
         const simd::Mask gUsable = g2 > Float(0.0f) && g2 < Float(3.0e38f);
         const Float gInv = rsqrt(g2);
         const V3 nGeometric(simd::select(gUsable, g.x * gInv, Float(0.0f)), simd::select(gUsable, g.y * gInv, Float(0.0f)),
                             simd::select(gUsable, g.z * gInv, Float(1.0f)));
-        N = V3(simd::select(usable, N.x, nGeometric.x), simd::select(usable, N.y, nGeometric.y),
-               simd::select(usable, N.z, nGeometric.z));
+        N = V3(simd::select(usable, N.x, nGeometric.x * sign), simd::select(usable, N.y, nGeometric.y * sign),
+               simd::select(usable, N.z, nGeometric.z * sign));
       }
-      N = V3(N.x * sign, N.y * sign, N.z * sign);
       const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
                                                : V3::from(ctx.backwardWorld);
       color = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
