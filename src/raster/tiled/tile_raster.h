@@ -147,19 +147,21 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
 #endif
   // `all`: the block test found every centre inside, only the depth test remains.
   auto row = [&](int rx0, int n, int y, const std::int64_t* e, bool all) {
+    std::uint32_t bits = ~0u;
+    if (!all) {
 #if defined(__AVX512F__)
-    const __mmask8 m0 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[0]), off0), bias0);
-    const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off1), bias1);
-    const __mmask8 m2 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[2]), off2), bias2);
-    std::uint32_t bits = static_cast<std::uint32_t>(m0 & m1 & m2);
+      const __mmask8 m0 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[0]), off0), bias0);
+      const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off1), bias1);
+      const __mmask8 m2 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[2]), off2), bias2);
+      bits = static_cast<std::uint32_t>(m0 & m1 & m2);
 #else
-    std::uint32_t bits = 0;
-    for (int k = 0; k < kBlockSize; ++k)
-      bits |= static_cast<std::uint32_t>((e[0] + k * stepX[0] > bias[0]) & (e[1] + k * stepX[1] > bias[1]) &
-                                         (e[2] + k * stepX[2] > bias[2]))
-              << k;
+      bits = 0;
+      for (int k = 0; k < kBlockSize; ++k)
+        bits |= static_cast<std::uint32_t>((e[0] + k * stepX[0] > bias[0]) & (e[1] + k * stepX[1] > bias[1]) &
+                                           (e[2] + k * stepX[2] > bias[2]))
+                << k;
 #endif
-    if (all) bits = ~0u;
+    }
     bits &= (1u << n) - 1;
     covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
     float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
