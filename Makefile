@@ -52,7 +52,7 @@ TSAN_BUILD   ?= build-tsan
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_render
 # The unit suite's render tests: whole frames through both rasterizers, the tiled one on several threads.
-TSAN_TESTS   := Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*
+TSAN_TESTS   := ThreadPool*:Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*
 
 $(FUZZ_BUILD)/CMakeCache.txt: | deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_FUZZ=ON \

@@ -12,11 +12,24 @@ ThreadPool::ThreadPool(int threads) {
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    stop_.store(true, std::memory_order_relaxed);
   }
   start_.notify_all();
   for (std::thread& t : workers_) t.join();
 }
+
+namespace {
+
+// How long a thread spins before it sleeps: about 30 µs (a pause is some tens of cycles).
+constexpr int kSpins = 2000;
+
+inline void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+}  // namespace
 
 void ThreadPool::run(std::size_t count, const std::function<void(std::size_t, int)>& fn) {
   if (workers_.empty() || count <= 1) {
@@ -28,33 +41,44 @@ void ThreadPool::run(std::size_t count, const std::function<void(std::size_t, in
     job_ = &fn;
     count_ = count;
     next_.store(0, std::memory_order_relaxed);
-    active_ = static_cast<int>(workers_.size());
+    active_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
     ++generation_;
+    published_.store(generation_, std::memory_order_release);  // job_, count_, next_ and active_ with it
   }
   start_.notify_all();
   work(0);
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return active_ == 0; });
+  for (int i = 0; i < kSpins && active_.load(std::memory_order_acquire) != 0; ++i) pause();
+  if (active_.load(std::memory_order_acquire) != 0) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return active_.load(std::memory_order_acquire) == 0; });
+  }
   job_ = nullptr;
 }
 
 void ThreadPool::work(int worker) {
-  // job_ and count_ were published under the mutex before this run's generation became visible.
+  // job_ and count_ were published (published_, release) before this run's generation became visible.
   for (std::size_t task; (task = next_.fetch_add(1, std::memory_order_relaxed)) < count_;) (*job_)(task, worker);
 }
 
 void ThreadPool::workerLoop(int worker) {
   std::uint64_t seen = 0;
   for (;;) {
-    {
+    for (int i = 0; i < kSpins && published_.load(std::memory_order_acquire) == seen &&
+                    !stop_.load(std::memory_order_relaxed);
+         ++i)
+      pause();
+    if (published_.load(std::memory_order_acquire) == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      start_.wait(lock, [&] { return stop_.load(std::memory_order_relaxed) || generation_ != seen; });
     }
+    if (stop_.load(std::memory_order_relaxed)) return;
+    seen = published_.load(std::memory_order_acquire);
     work(worker);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (--active_ == 0) done_.notify_one();
+    // The caller checks active_ under the mutex before it sleeps: notifying under it cannot be missed.
+    if (active_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_.notify_one();
+    }
   }
 }
 
