@@ -272,6 +272,28 @@ int main(int argc, char** argv) {
         add("sphere " + std::to_string(tris) + " triangles", sphereScene(tris), threads);
       for (int lights : {1, 2, 4, 8, 16, 32}) add("lights " + std::to_string(lights), planeScene(1920, 1080, lights), threads);
       for (int t : {1, 2}) add("threads " + std::to_string(t) + " (plane, 8 lights)", planeScene(1920, 1080, 8), t);
+      // The same, frames alternating between a 1-thread and a 2-thread renderer: the VM's speed drifts
+      // between the two rows above, not within this pair.
+      {
+        const phong::Scene s = planeScene(1920, 1080, 8);
+        phong::Renderer one(s, {phong::Rasterizer::Tiled, 1}), two(s, {phong::Rasterizer::Tiled, 2});
+        one.render();
+        two.render();
+        std::vector<double> t1, t2;
+        for (int f = 0; f < opt.frames; ++f) {
+          double t0 = nowMs();
+          one.render();
+          t1.push_back(nowMs() - t0);
+          t0 = nowMs();
+          two.render();
+          t2.push_back(nowMs() - t0);
+        }
+        const Timing a = summarize(t1), b = summarize(t2);
+        std::printf("threads 1 vs 2, frames alternating (plane, 8 lights): %.2f ms / %.2f ms = %.2fx\n", a.median,
+                    b.median, a.median / b.median);
+        out["thread_scaling"] = {{"scene", "plane, 8 lights"}, {"one_thread_ms", a.median}, {"two_threads_ms", b.median},
+                                 {"speedup", a.median / b.median}};
+      }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "phong_bench: %s\n", e.what());
