@@ -61,6 +61,54 @@ struct SetupStats {
   std::uint64_t in = 0, culled = 0, clippedAway = 0, clipped = 0, degenerate = 0, rasterized = 0;
 };
 
+// Front faces have negative area in raster space (y down). A piece whose snapped area is zero or has the
+// other sign is a sliver that snapping collapsed: it covers no pixel centre consistently, drop it.
+template <class Emit>
+inline void emitPiece(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, int facing,
+                      const TriangleConstants& k, SetupStats& stats, Emit& emit) {
+  const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
+  if (area2 != 0 && (area2 < 0) == (facing > 0)) {
+    ++stats.rasterized;
+    emit(s0, s1, s2, k);
+  } else {
+    ++stats.degenerate;
+  }
+}
+
+// setupTriangle's clipping path: a triangle with a vertex outside the view volume, clipped (copies: the
+// back colours of two-sided Gouraud, when given, replace the front ones), then each triangle of the clipped
+// polygon's fan in raster space. Kept out of line: it is rare, and its polygon would weigh on the common
+// path's stack frame.
+template <class Emit>
+[[gnu::noinline]] void setupClippedTriangle(const ClipVertex& va, const ClipVertex& vb, const ClipVertex& vc,
+                                            const glm::vec3* backColors, std::uint32_t i0, std::uint32_t i1,
+                                            std::uint32_t i2, float guardBand, int w, int h, int facing,
+                                            TriangleConstants k, SetupStats& stats, Emit& emit) {
+  ClipVertex a = va, b = vb, c = vc;
+  if (backColors) {
+    a.v.color = backColors[i0];
+    b.v.color = backColors[i1];
+    c.v.color = backColors[i2];
+  }
+  pipeline::ClippedPolygon polygon;
+  const pipeline::ClipResult clip = pipeline::clipTriangle(a, b, c, guardBand, polygon);
+  if (clip == pipeline::ClipResult::Outside) {
+    ++stats.clippedAway;
+    return;
+  }
+  if (clip == pipeline::ClipResult::Clipped) {
+    ++stats.clipped;
+    k.clipped = true;
+  }
+  const ScreenVertex s0 = pipeline::toScreen(polygon.v[0], w, h);
+  ScreenVertex s1 = pipeline::toScreen(polygon.v[1], w, h);
+  for (int i = 2; i < polygon.count; ++i) {
+    const ScreenVertex s2 = pipeline::toScreen(polygon.v[i], w, h);
+    emitPiece(s0, s1, s2, facing, k, stats, emit);
+    s1 = s2;
+  }
+}
+
 // Sets up triangle t of a part and calls emit(s0, s1, s2, constants) for each piece of it to rasterize
 // (one, or the fan of its clipped polygon), in order. Optional: vertices projected in advance
 // (pipeline::transformAndProject), the flat colours {front, back} computed in advance, and
@@ -131,55 +179,19 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
                              k.normalSign * k.nGeometric);
   }
 
-  // Front faces have negative area in raster space (y down). A piece whose snapped area is zero or has the
-  // other sign is a sliver that snapping collapsed: it covers no pixel centre consistently, drop it.
-  auto emitPiece = [&](const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2) {
-    const std::int64_t area2 = pipeline::signedArea2(s0, s1, s2);
-    if (area2 != 0 && (area2 < 0) == (facing > 0)) {
-      ++stats.rasterized;
-      emit(s0, s1, s2, k);
-    } else {
-      ++stats.degenerate;
-    }
-  };
-
   // A triangle inside the view volume: no clipping.
   if (allInside) {
     ScreenVertex s0 = pipeline::screenVertex(p0, va.v), s1 = pipeline::screenVertex(p1, vb.v),
                  s2 = pipeline::screenVertex(p2, vc.v);
-    if (!backColorsUsed) return emitPiece(s0, s1, s2);
-    s0.v.color = backColors[i0];
-    s1.v.color = backColors[i1];
-    s2.v.color = backColors[i2];
-    return emitPiece(s0, s1, s2);
+    if (backColorsUsed) {
+      s0.v.color = backColors[i0];
+      s1.v.color = backColors[i1];
+      s2.v.color = backColors[i2];
+    }
+    return emitPiece(s0, s1, s2, facing, k, stats, emit);
   }
-
-  // Clipping (of copies: the back colours of two-sided Gouraud replace the front ones).
-  ClipVertex a = va, b = vb, c = vc;
-  if (backColorsUsed) {
-    a.v.color = backColors[i0];
-    b.v.color = backColors[i1];
-    c.v.color = backColors[i2];
-  }
-  pipeline::ClippedPolygon polygon;
-  const pipeline::ClipResult clip = pipeline::clipTriangle(a, b, c, guardBand, polygon);
-  if (clip == pipeline::ClipResult::Outside) {
-    ++stats.clippedAway;
-    return;
-  }
-  if (clip == pipeline::ClipResult::Clipped) {
-    ++stats.clipped;
-    k.clipped = true;
-  }
-
-  // Each triangle of the clipped polygon's fan, in raster space.
-  const ScreenVertex s0 = pipeline::toScreen(polygon.v[0], w, h);
-  ScreenVertex s1 = pipeline::toScreen(polygon.v[1], w, h);
-  for (int i = 2; i < polygon.count; ++i) {
-    const ScreenVertex s2 = pipeline::toScreen(polygon.v[i], w, h);
-    emitPiece(s0, s1, s2);
-    s1 = s2;
-  }
+  setupClippedTriangle(va, vb, vc, backColorsUsed ? backColors.data() : nullptr, i0, i1, i2, guardBand, w, h, facing,
+                       k, stats, emit);
 }
 
 inline void addSetupStats(const SetupStats& s, RenderStats& r) {
