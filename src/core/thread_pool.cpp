@@ -1,11 +1,16 @@
 // The worker pool (thread_pool.h).
 #include "core/thread_pool.h"
 
+#include <algorithm>
+#include <chrono>
+
 namespace phong {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
   if (threads <= 0) threads = 1;
+  // With more threads than processors a spinning thread would hold a processor another one needs.
+  spin_ = threads <= static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
@@ -20,13 +25,25 @@ ThreadPool::~ThreadPool() {
 
 namespace {
 
-// How long a thread spins before it sleeps: about 30 µs (a pause is some tens of cycles).
-constexpr int kSpins = 2000;
+// How long a thread spins before it sleeps.
+constexpr auto kSpin = std::chrono::microseconds(30);
 
 inline void pause() {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
 #endif
+}
+
+// Spins while `waiting()` holds, for at most kSpin (the clock is read every 16 pauses: a pause takes from
+// some tens to ~150 cycles, depending on the processor). Returns whether it still holds.
+template <class F>
+bool spinWhile(F&& waiting) {
+  const auto deadline = std::chrono::steady_clock::now() + kSpin;
+  while (waiting()) {
+    for (int i = 0; i < 16; ++i) pause();
+    if (std::chrono::steady_clock::now() >= deadline) return waiting();
+  }
+  return false;
 }
 
 }  // namespace
@@ -47,8 +64,9 @@ void ThreadPool::run(std::size_t count, const std::function<void(std::size_t, in
   }
   start_.notify_all();
   work(0);
-  for (int i = 0; i < kSpins && active_.load(std::memory_order_acquire) != 0; ++i) pause();
-  if (active_.load(std::memory_order_acquire) != 0) {
+  const bool busy = spin_ ? spinWhile([this] { return active_.load(std::memory_order_acquire) != 0; })
+                          : active_.load(std::memory_order_acquire) != 0;
+  if (busy) {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return active_.load(std::memory_order_acquire) == 0; });
   }
@@ -63,10 +81,8 @@ void ThreadPool::work(int worker) {
 void ThreadPool::workerLoop(int worker) {
   std::uint64_t seen = 0;
   for (;;) {
-    for (int i = 0; i < kSpins && published_.load(std::memory_order_acquire) == seen &&
-                    !stop_.load(std::memory_order_relaxed);
-         ++i)
-      pause();
+    if (spin_)
+      spinWhile([&] { return published_.load(std::memory_order_acquire) == seen && !stop_.load(std::memory_order_relaxed); });
     if (published_.load(std::memory_order_acquire) == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
       start_.wait(lock, [&] { return stop_.load(std::memory_order_relaxed) || generation_ != seen; });

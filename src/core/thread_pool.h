@@ -2,9 +2,9 @@
 //
 // run(count, fn) calls fn(task, worker) for every task in [0, count) on all threads (the calling thread is
 // worker 0 and takes part), handing out tasks one at a time from an atomic counter, and returns when all
-// have finished. Between runs a worker spins for a few tens of microseconds before it sleeps, and so does
-// the caller waiting for the workers: a frame is three runs in quick succession, and waking a sleeping
-// thread costs tens of microseconds on a virtual machine. Which worker runs which task varies from run to run; callers that need identical output
+// have finished. Between runs a worker spins for 30 microseconds before it sleeps, and so does the caller
+// waiting for the workers (unless there are more threads than processors): a frame is three runs in quick
+// succession, and waking a sleeping thread costs tens of microseconds on a virtual machine. Which worker runs which task varies from run to run; callers that need identical output
 // for any thread count must make each task's result depend on the task index only.
 #pragma once
 
@@ -41,6 +41,7 @@ class ThreadPool {
   std::atomic<std::uint64_t> published_{0};  // generation_, for workers that spin instead of waiting
   std::atomic<bool> stop_{false};
   std::atomic<int> active_{0};    // workers still in the current run
+  bool spin_ = true;              // not when there are more threads than processors
   const std::function<void(std::size_t, int)>* job_ = nullptr;
   std::size_t count_ = 0;
   std::atomic<std::size_t> next_{0};

@@ -160,21 +160,26 @@ PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
 
 // 1/√x: the hardware estimate (AVX-512 rsqrt14, AVX rsqrt: 14 and 12 bits) refined by one Newton–Raphson
 // step to within 2 ulp of the correctly rounded value, instead of a square root and a division.
-// The step turns the estimate's exact 0 (x = +inf) and inf (x = 0) into NaN (0·inf); those lanes keep the
-// estimate, which is then the scalar 1/√x.
+// The step turns the estimate's exact 0 (x = +inf) and ±inf (x = ±0) into NaN (0·inf); those lanes keep the
+// estimate, which is then the scalar 1/√x. With AVX-512DQ they are found by classifying the estimate
+// (vfpclassps, beside the step rather than after it: the light loop's dependency chain is the limit).
 PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)  // native_simd<float> is then one __m512
-  // The lanes whose step gives NaN (x = ±0, +inf; NaN x stays NaN either way) found from x by one
-  // classification, beside the estimate rather than after the step: off the dependency chain.
+#if defined(__AVX512F__)  // native_simd<float> is then one __m512
   const __m512 xv = static_cast<__m512>(x);
   const __m512 y = _mm512_rsqrt14_ps(xv);
-  const __mmask16 keep = _mm512_fpclass_ps_mask(xv, 0x02 | 0x04 | 0x08);  // +0, −0, +inf
-  const __m512 step = _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(0.5f), xv), y), y,
-                                                        _mm512_set1_ps(1.5f)));
+  // y·(3/2 − ½·x·y²) as 3/2·y − ((x·y)·(½·y))·y: x·y first, so that a denormal x does not lose its bits
+  // to ½·x, and three steps after y, as many as the plain form.
+  const __m512 h = _mm512_mul_ps(_mm512_mul_ps(xv, y), _mm512_mul_ps(_mm512_set1_ps(0.5f), y));
+  const __m512 step = _mm512_fnmadd_ps(h, y, _mm512_mul_ps(_mm512_set1_ps(1.5f), y));
+#if defined(__AVX512DQ__)
+  const __mmask16 keep = _mm512_fpclass_ps_mask(y, 0x02 | 0x04 | 0x08 | 0x10);  // estimate ±0 or ±inf
+#else
+  const __mmask16 keep = _mm512_cmp_ps_mask(step, step, _CMP_UNORD_Q);  // the step's NaN
+#endif
   return NativeFloat(_mm512_mask_mov_ps(step, keep, y));
 #elif defined(__AVX__)    // one __m256
   const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
-  NativeFloat r = y * (1.5f - 0.5f * x * y * y);
+  NativeFloat r = y * (1.5f - 0.5f * ((x * y) * y));
   stdx::where(r != r, r) = y;  // NaN: one unordered compare
   return r;
 #else
@@ -184,15 +189,20 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
 PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return rsqrt(x); }, a); }
 
 // 1/x: the hardware estimate (rcp14) refined by one Newton–Raphson step (relative error ~2^-27), instead
-// of a division (the attenuation's, once per light and pixel). As for rsqrt, x = ±inf and ±0 keep the
-// estimate (±0 and ±inf, the scalar 1/x) where the step would give NaN, and so does a denormal x (the
-// estimate is ±inf, as 1/x in float; the step would turn it into −inf).
+// of a division (the attenuation's, once per light and pixel). Where the estimate is ±0 or ±inf (x = ±inf,
+// ±0, or a denormal so small that 1/x overflows) it is the scalar 1/x, and the step would give NaN or −inf:
+// those lanes keep it.
 PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#if defined(__AVX512F__)
   const __m512 xv = static_cast<__m512>(x);
   const __m512 y = _mm512_rcp14_ps(xv);
-  const __mmask16 keep = _mm512_fpclass_ps_mask(xv, 0x02 | 0x04 | 0x08 | 0x10 | 0x20);  // ±0, ±inf, denormal
   const __m512 step = _mm512_mul_ps(y, _mm512_fnmadd_ps(xv, y, _mm512_set1_ps(2.0f)));
+#if defined(__AVX512DQ__)
+  const __mmask16 keep = _mm512_fpclass_ps_mask(y, 0x02 | 0x04 | 0x08 | 0x10);  // estimate ±0 or ±inf
+#else
+  const __mmask16 keep = _mm512_cmp_ps_mask(_mm512_abs_ps(y), _mm512_set1_ps(3.4028235e38f), _CMP_NLE_UQ) |
+                         _mm512_cmp_ps_mask(y, _mm512_setzero_ps(), _CMP_EQ_OQ);  // ±inf (or NaN), ±0
+#endif
   return NativeFloat(_mm512_mask_mov_ps(step, keep, y));
 #else
   return 1.0f / x;

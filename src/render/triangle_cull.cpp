@@ -27,7 +27,9 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
                 offsetof(pipeline::ScreenPosition, Y) == 4);
   const __m512i a = _mm512_loadu_si512(indices), b = _mm512_loadu_si512(indices + 16),
                 c = _mm512_loadu_si512(indices + 32);
-  const __m512i count = _mm512_set1_epi32(static_cast<int>(std::min<std::size_t>(screen.size(), 0x7FFFFFFF)));
+  // Indices at or past 2^30 (whose doubled offsets would not fit the gather's signed 32-bit lanes) are left
+  // to the setup, as those past the end.
+  const __m512i count = _mm512_set1_epi32(static_cast<int>(std::min<std::size_t>(screen.size(), 1u << 30)));
   const long long* base = reinterpret_cast<const long long*>(screen.data());
   // Per half (8 triangles) and vertex: X | Y << 32 of its position, one 64-bit gather.
   __m512i XY[2][3];

@@ -88,7 +88,8 @@ TEST(VertexStage, TransformMatchesDoublePrecision) {
 
 namespace {
 
-bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+// The same bits, or both NaN (which NaN a fused operation passes on is the compiler's choice).
+bool sameBits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
 
 // transformAndProject against the reference vertex by vertex, bit for bit: every output float, the inside
 // flag, and the projected position where inside.
@@ -176,6 +177,30 @@ TEST(VertexBatch, MatchesTheReferenceOnExtremeInputs) {
     N.push_back(N[(N.size() * 5) % 17]);
   }
   expectBatchMatchesReference(makeVertexTransform(glm::mat4(1.0f), C), P, N, 640, 480);
+}
+
+// Vertices on the guard band's planes and one ulp to either side, for many w (for most of them g·w is not
+// a float): the inside test's fused multiply-adds decide them, in the batch as in the reference.
+TEST(VertexBatch, MatchesTheReferenceOnTheGuardBand) {
+  const int width = 640, height = 480;
+  const float g = guardBandFor(width, height);
+  glm::mat4 C(1.0f);  // clip (x, y, 0, w) = world (x, y, ·, z)
+  C[2][2] = 0.0f;
+  C[2][3] = 1.0f;
+  C[3][3] = 0.0f;
+  std::vector<glm::vec3> P;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> wDist(0.05f, 3.0f);
+  for (int i = 0; i < 200; ++i) {
+    const float w = wDist(rng), edge = g * w;  // the rounded g·w
+    for (float x : {edge, std::nextafter(edge, 0.0f), std::nextafter(edge, 1e30f)})
+      for (float sign : {1.0f, -1.0f}) {
+        P.push_back({sign * x, 0.0f, w});
+        P.push_back({0.0f, sign * x, w});
+      }
+  }
+  const std::vector<glm::vec3> N(P.size(), glm::vec3(0.0f, 0.0f, 1.0f));
+  expectBatchMatchesReference(makeVertexTransform(glm::mat4(1.0f), C), P, N, width, height);
 }
 
 TEST(Clip, InsideIsUntouched) {

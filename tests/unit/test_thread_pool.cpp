@@ -33,7 +33,7 @@ TEST(ThreadPool, EveryTaskOnceBackToBackAndAfterSleeping) {
     EXPECT_EQ(pool.size(), threads);
     for (int run = 0; run < 300; ++run) expectEveryTaskOnce(pool, static_cast<std::size_t>(run % 37));
     for (int run = 0; run < 5; ++run) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));  // past the spin: the workers sleep
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));  // past the spin: the workers sleep
       expectEveryTaskOnce(pool, 100);
     }
   }
@@ -60,5 +60,5 @@ TEST(ThreadPool, DestroyedWhileSpinningOrAsleep) {
   }
   ThreadPool pool(3);
   expectEveryTaskOnce(pool, 10);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2));  // asleep
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // asleep
 }

@@ -2,6 +2,7 @@
 // 99.9% of the pixels in every mode, identical bytes for any thread count; and its SIMD reflection model
 // (fast pow) against the double-precision one.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -340,38 +341,76 @@ TEST(Tiled, SetupCountsMatchTheScanlineReference) {
   }
 }
 
-// Where the interpolated normals cancel (here: a mesh whose normals are all zero), Phong shading falls back
-// to the triangle's geometric normal: the image equals that of the same quad with the geometric normal as
-// its vertex normals, and the scanline reference's.
+// Where the interpolated normals cancel (here: a triangle whose vertex normals are all zero), Phong shading
+// falls back to the triangle's geometric normal. A folded quad of two triangles with different geometric
+// normals, one with zero normals and one with valid ones (segments that mix them), seen from the front and,
+// two-sided, from behind: the image equals that of the same mesh with the geometric normal as the zero
+// triangle's vertex normals, and the scanline reference's.
 TEST(Tiled, CancellingNormalsFallBackToTheGeometricNormal) {
   Scene s = testScene();
   s.camera.specified = true;
-  s.camera.position = {0.0f, 0.0f, 3.0f};
   s.camera.target = {0.0f, 0.0f, 0.0f};
   s.render.shading = Shading::Phong;
-  const std::vector<glm::vec3> quad = {{-1, -1, 0}, {1, -1, 0.6f}, {1, 1, 0.6f}, {-1, 1, 0}};
-  const glm::vec3 geometric = glm::normalize(glm::cross(quad[1] - quad[0], quad[2] - quad[0]));
-  auto meshWith = [&](glm::vec3 n) {
+  s.render.cull = CullMode::None;
+  s.render.twoSided = true;
+  const std::vector<glm::vec3> quad = {{-1, -1, 0}, {1, -1, 0.6f}, {1, 1, -0.3f}, {-1, 1, 0}};
+  const glm::vec3 geometricA = glm::normalize(glm::cross(quad[1] - quad[0], quad[2] - quad[0]));
+  const glm::vec3 validB = glm::normalize(glm::vec3(0.2f, 0.1f, 1.0f));
+  auto meshWith = [&](glm::vec3 nA) {  // triangle A (0, 1, 2) with normals nA, B (0, 2, 3) with validB
     auto m = std::make_shared<Mesh>();
-    m->positions = quad;
-    m->normals.assign(4, n);
-    m->indices = {0, 1, 2, 0, 2, 3};
+    m->positions = {quad[0], quad[1], quad[2], quad[0], quad[2], quad[3]};
+    m->normals = {nA, nA, nA, validB, validB, validB};
+    m->indices = {0, 1, 2, 3, 4, 5};
     return m;
   };
   s.objects.resize(1);
   s.objects[0].transform = Transform{};
   s.objects[0].shading.reset();
   s.objects[0].normals = NormalMode::File;
-  s.objects[0].parts = {{meshWith(glm::vec3(0.0f)), 0}};
-  RenderStats stats;
-  const Image zero = renderScene(s, &stats), zeroReference = renderScene(s, nullptr, kScanline);
-  s.objects[0].parts = {{meshWith(geometric), 0}};
-  const Image withGeometric = renderScene(s);
-  EXPECT_GT(stats.pixelsShaded, 10000u);
-  const Diff a = compareImages(zero, withGeometric), b = compareImages(zero, zeroReference);
-  EXPECT_LE(a.maxDiff, 1);
-  EXPECT_LE(b.maxDiff, 1);
-  std::size_t lit = 0;  // and it is lit, not black
-  for (std::size_t i = 0; i < zero.rgb.size(); i += 3) lit += zero.rgb[i] + zero.rgb[i + 1] + zero.rgb[i + 2] > 60;
-  EXPECT_GT(lit, 10000u);
+  Light behind;  // the back side needs a light of its own
+  behind.position = {0.5f, 0.8f, -3.0f};
+  s.lights.push_back(behind);
+  for (float z : {3.0f, -3.0f}) {  // the front, then the back (lit from behind: −N)
+    SCOPED_TRACE(z);
+    s.camera.position = {0.2f, 0.1f, z};
+    s.objects[0].parts = {{meshWith(glm::vec3(0.0f)), 0}};
+    RenderStats stats;
+    const Image zero = renderScene(s, &stats), zeroReference = renderScene(s, nullptr, kScanline);
+    s.objects[0].parts = {{meshWith(geometricA), 0}};
+    const Image withGeometric = renderScene(s);
+    EXPECT_GT(stats.pixelsShaded, 10000u);
+    const Diff a = compareImages(zero, withGeometric), b = compareImages(zero, zeroReference);
+    EXPECT_LE(a.maxDiff, 1);
+    EXPECT_LE(b.maxDiff, 1);
+    std::size_t lit = 0;  // and it is lit, not black
+    for (std::size_t i = 0; i < zero.rgb.size(); i += 3) lit += zero.rgb[i] + zero.rgb[i + 1] + zero.rgb[i + 2] > 60;
+    EXPECT_GT(lit, 5000u);
+  }
+}
+
+// The fast 1/x and 1/√x of the SIMD path at the edges of the float range: zeros, infinities, denormals
+// (some so small that 1/x overflows), and ordinary values, against the scalar operations.
+TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> xs = {0.0f, -0.0f, inf, -inf, 0x1p-149f, -0x1p-149f, 0x1p-130f, 0x1p-128f, 0x1.8p-128f,
+                                 0x1p-127f, -0x1p-127f, 0x1.fffffcp-127f, 0x1p-126f, 1e-30f, 0.5f, 1.0f, 3.0f,
+                                 1e30f, 3.4e38f, -2.0f};
+  for (std::size_t start = 0; start < xs.size(); start += simd::Float::kLanes) {
+    const simd::Float x = simd::Float::generate([&](int l) { return xs[std::min(start + l, xs.size() - 1)]; });
+    const simd::Float r = simd::reciprocal(x), q = simd::rsqrt(x);
+    for (int l = 0; l < simd::Float::kLanes && start + l < xs.size(); ++l) {
+      const float v = xs[start + l];
+      auto expectClose = [&](float got, float want, const char* what) {
+        if (std::isnan(want)) {
+          EXPECT_TRUE(std::isnan(got)) << what << "(" << v << ")";
+        } else if (std::isinf(want) || want == 0.0f) {
+          EXPECT_EQ(got, want) << what << "(" << v << ")";
+        } else {
+          EXPECT_NEAR(got / want, 1.0f, 1e-6f) << what << "(" << v << ") = " << got << ", want " << want;
+        }
+      };
+      expectClose(r[l], 1.0f / v, "1/x");
+      if (v >= 0.0f || std::isnan(v)) expectClose(q[l], 1.0f / std::sqrt(v), "1/sqrt");
+    }
+  }
 }
