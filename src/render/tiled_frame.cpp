@@ -229,15 +229,8 @@ class TiledFrame final : public FrameRenderer {
       }
       const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
       const std::vector<ClipVertex>& v = vertices_[p];
-      const std::vector<pipeline::ScreenPosition>& screen = screen_[p];
-      const std::vector<std::uint8_t>& inside = inside_[p];
-      // The triangles the setup will certainly drop (inside the view volume, and degenerate or culled by
-      // their snapped facing: setupTriangle's decision) need no colour: batches of kLanes of the others.
-      auto culled = [&](std::uint32_t i0, std::uint32_t i1, std::uint32_t i2) {
-        if (!inside[i0] || !inside[i1] || !inside[i2]) return false;
-        const int facing = pipeline::snappedFacing(screen[i0], screen[i1], screen[i2]);
-        return facing == 0 || culls(scene.settings.cull, facing);
-      };
+      // The triangles the setup will certainly drop (setupTriangle's decision, droppedTriangle) need no
+      // colour: batches of kLanes of the others.
       glm::vec3 C[L], N[L], color[L];
       std::size_t slot[L];  // the batch's triangles (frame indices)
       int n = 0;
@@ -255,7 +248,9 @@ class TiledFrame final : public FrameRenderer {
       for (; t < partEnd; ++t) {
         const std::size_t tri = t - partStart_[p];
         const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
-        if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() || culled(i0, i1, i2)) continue;
+        if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
+            droppedTriangle(&idx[3 * tri], screen_[p], inside_[p].data(), scene.settings.cull) != 0)
+          continue;
         const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
         C[n] = centroidWorld(a, b, c);
         N[n] = faceNormalWorld(a, b, c);

@@ -9,14 +9,23 @@
 
 namespace phong::render {
 
+namespace {
+
+// A projected triangle: 1 degenerate (zero snapped area), 2 culled by its facing, 0 kept.
+int dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
+             CullMode cull) {
+  const int facing = pipeline::snappedFacing(a, b, c);
+  return facing == 0 ? 1 : culls(cull, facing) ? 2 : 0;
+}
+
+}  // namespace
+
 int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                     const std::uint8_t* inside, CullMode cull) {
   const std::uint32_t i0 = indices[0], i1 = indices[1], i2 = indices[2];
   if (i0 >= screen.size() || i1 >= screen.size() || i2 >= screen.size()) return 0;
   if (!inside[i0] || !inside[i1] || !inside[i2]) return 0;
-  const int facing = pipeline::snappedFacing(screen[i0], screen[i1], screen[i2]);
-  if (facing == 0) return 1;
-  return culls(cull, facing) ? 2 : 0;
+  return dropKind(screen[i0], screen[i1], screen[i2], cull);
 }
 
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
@@ -78,8 +87,7 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
     bool projected = true;
     for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
     if (!projected) continue;
-    const int facing = pipeline::snappedFacing(screen[v[0]], screen[v[1]], screen[v[2]]);
-    const int r = facing == 0 ? 1 : culls(cull, facing) ? 2 : 0;
+    const int r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull);
     d.mask |= static_cast<std::uint32_t>(r != 0) << l;
     d.degenerate += r == 1;
     d.culled += r == 2;
