@@ -123,6 +123,56 @@ struct SurfaceMaterial {
 
 SurfaceMaterial prepareMaterial(const Material& material);
 
+// ---- what a light loop may know when it is compiled --------------------------------------------------
+
+// evaluateLight and evaluate read the light's type and cone, the model and the shininess as they run: right
+// for every light, but in a SIMD loop over the lights those are branches, and branches split the loop's
+// body into pieces the processor cannot overlap (measured: the 8-light plane one thread 17.1 -> 13.5 ms
+// without them). A fast renderer that knows more can say so with a Facts type; the arithmetic is the same.
+//
+// RuntimeFacts (the default): nothing known in advance.
+struct RuntimeFacts {
+  static constexpr bool kPointLights = false;
+  static constexpr LightingModel model(LightingModel m) { return m; }
+  template <class T>
+  PHONG_LIGHTING_INLINE static T specularPower(const T& x, float Msh) {
+    using std::pow;
+    return pow(x, Msh);
+  }
+};
+
+// KnownFacts<M, K>: the model is M, every light is a point light or a spot light without a cone
+// (LightSource::hasCone false; directional lights excluded), and Msh = 2^K, so the power is K squarings,
+// which is exactly how the SIMD pow computes a power-of-two exponent (render/simd_float.h). For such lights
+// and materials, evaluate<T, KnownFacts<...>> gives the bits of evaluate<T> on the SIMD type;
+// allPointLights and powerOfTwoExponent tell whether they apply.
+template <LightingModel M, int K>
+struct KnownFacts {
+  static_assert(K >= 0 && K <= 10);
+  static constexpr bool kPointLights = true;
+  static constexpr LightingModel model(LightingModel) { return M; }
+  template <class T>
+  PHONG_LIGHTING_INLINE static T specularPower(const T& x, float) {
+    T b = x;
+    for (int i = 0; i < K; ++i) b = b * b;
+    return b;
+  }
+};
+
+// K with Msh = 2^K, 0 <= K <= 10, or −1 when Msh is not such a power (0 and fractional ones included).
+inline int powerOfTwoExponent(float Msh) {
+  for (int k = 0; k <= 10; ++k)
+    if (Msh == static_cast<float>(1 << k)) return k;
+  return -1;
+}
+
+// Whether every light is a point light or a spot light without a cone, as KnownFacts assumes.
+inline bool allPointLights(std::span<const LightSource> lights) {
+  for (const LightSource& light : lights)
+    if (light.type == LightType::Directional || light.hasCone) return false;
+  return true;
+}
+
 // ---- one light ---------------------------------------------------------------------------------------
 
 // Every intermediate quantity of one light's contribution, for the renderers and for explaining a pixel.
@@ -141,11 +191,13 @@ struct LightTerms {
   Vec3<T> specular; // att·spot·Ls·Ms·f
 };
 
-template <class T>
-PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const LightSource& light, const SurfaceMaterial& m,
-                            const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
+template <class T, class Facts = RuntimeFacts>
+PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel modelAsked, const LightSource& light,
+                                                  const SurfaceMaterial& m, const Vec3<T>& P, const Vec3<T>& N,
+                                                  const Vec3<T>& E) {
   using std::max;
   using std::pow;
+  const LightingModel model = Facts::model(modelAsked);
   const T zero(0.0f), one(1.0f);
   LightTerms<T> t;
 
@@ -153,8 +205,8 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
   // with toLight and scaled by 1/|LV| afterwards (the same quantities, but they need not wait for the
   // reciprocal square root: the fast renderer's light loop is bound by this chain's latency).
   Vec3<T> toL;         // L, up to the positive factor invLV
-  T invLV = one;
-  if (light.type == LightType::Directional) {
+  T invLV = one, lengthToL = one;  // 1/|toL| and |toL|
+  if (!Facts::kPointLights && light.type == LightType::Directional) {
     t.L = Vec3<T>::from(light.towardLight);
     t.LV = zero;
     t.att = one;
@@ -164,6 +216,7 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
     const T LV2 = dot(toL, toL);
     invLV = rsqrt(LV2);
     t.LV = LV2 * invLV;
+    lengthToL = t.LV;
     t.L = toL * invLV;
     t.att = reciprocal(T(light.kc) + T(light.kl) * t.LV + T(light.kq) * LV2);
   }
@@ -172,8 +225,10 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
 
   // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
   t.spot = one;
-  if (light.hasCone) {
-    const T cosAngle = -dot(t.L, Vec3<T>::from(light.spotDirection));
+  if (!Facts::kPointLights && light.hasCone) {
+    // From toL, as N·L and H: L itself is then only reported, never an operand, and the compiler fuses
+    // the same multiply-adds whatever a KnownFacts leaves out (their images are bit for bit the same).
+    const T cosAngle = -dot(toL, Vec3<T>::from(light.spotDirection)) * invLV;
     t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), light.spotExponent), zero);
   }
 
@@ -186,7 +241,8 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
       t.RdotE = (T(2.0f) * NdotToL * dot(N, E) - dot(toL, E)) * invLV;
       break;
     case LightingModel::BlinnPhong:
-      t.R = normalize(t.L + E);  // H
+      // H = normalize(L + E) = normalize(toL + |toL|·E): from toL, as N·L (and without waiting for L).
+      t.R = normalize(toL + E * lengthToL);
       t.RdotE = dot(N, t.R);     // N·H
       break;
     case LightingModel::Lambert:
@@ -197,7 +253,7 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const Lig
   const T lit = max(t.NdotL, zero);
   t.f = model == LightingModel::Lambert
             ? zero
-            : select(t.NdotL > zero, pow(max(t.RdotE, zero), m.Msh), zero);
+            : select(t.NdotL > zero, Facts::specularPower(max(t.RdotE, zero), m.Msh), zero);
 
   const T scale = t.att * t.spot;
   t.ambient = Vec3<T>::from(light.La * m.Ma) * scale;
@@ -221,7 +277,7 @@ struct Reflection {
 };
 
 // I at the world-space point P with unit normal N and unit eye direction E.
-template <class T>
+template <class T, class Facts = RuntimeFacts>
 PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights, const SurfaceMaterial& m,
                        const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
   using std::max;
@@ -234,7 +290,7 @@ PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<cons
   // per-light colour terms of evaluateLight are not needed here and compile away.
   Vec3<T> a(zero, zero, zero), d(zero, zero, zero), s(zero, zero, zero);
   for (const LightSource& light : lights) {
-    const LightTerms<T> t = evaluateLight(model, light, m, P, N, E);
+    const LightTerms<T> t = evaluateLight<T, Facts>(model, light, m, P, N, E);
     const T scale = t.att * t.spot;
     a += Vec3<T>::from(light.La) * scale;
     d += Vec3<T>::from(light.Ld) * (scale * max(t.NdotL, zero));

@@ -13,9 +13,11 @@
 // identical for any number of threads. All buffers are kept across frames: after the first frame nothing
 // is allocated.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include <immintrin.h>
 
@@ -103,6 +105,32 @@ struct PlaneSetup {
   }
 };
 
+// The model's sum over the lights at a batch of points, unclamped. Instantiated with what a context lets
+// be known when compiling (lighting::KnownFacts: the model, point lights only, a power-of-two shininess)
+// so that the light loop runs without branches; chosen once per frame and context (totalFor).
+template <class Facts>
+V3 reflectedTotal(const ShadeContext& ctx, const V3& P, const V3& N, const V3& E) {
+  return lighting::evaluate<Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+}
+using TotalFn = V3 (*)(const ShadeContext&, const V3&, const V3&, const V3&);
+
+template <LightingModel M, int... K>
+constexpr std::array<TotalFn, sizeof...(K)> knownTotals(std::integer_sequence<int, K...>) {
+  return {&reflectedTotal<lighting::KnownFacts<M, K>>...};
+}
+
+TotalFn totalFor(const ShadeContext& ctx) {
+  static constexpr auto kPhong = knownTotals<LightingModel::Phong>(std::make_integer_sequence<int, 11>());
+  static constexpr auto kBlinn = knownTotals<LightingModel::BlinnPhong>(std::make_integer_sequence<int, 11>());
+  const int k = lighting::powerOfTwoExponent(ctx.material.Msh);
+  if (lighting::allPointLights(ctx.lights)) {
+    if (ctx.model == LightingModel::Lambert) return &reflectedTotal<lighting::KnownFacts<LightingModel::Lambert, 0>>;
+    if (ctx.model == LightingModel::Phong && k >= 0) return kPhong[static_cast<std::size_t>(k)];
+    if (ctx.model == LightingModel::BlinnPhong && k >= 0) return kBlinn[static_cast<std::size_t>(k)];
+  }
+  return &reflectedTotal<lighting::RuntimeFacts>;
+}
+
 class TiledFrame final : public FrameRenderer {
  public:
   explicit TiledFrame(int threads) : pool_(threads), scratch_(pool_.size()) {}
@@ -149,6 +177,8 @@ class TiledFrame final : public FrameRenderer {
     inside_.resize(n);
     fronts_.clear();
     backs_.clear();
+    frontTotals_.clear();
+    backTotals_.clear();
     partStart_.assign(n + 1, 0);
     for (std::size_t p = 0; p < n; ++p) {
       const PreparedPart& part = scene.parts[p];
@@ -159,6 +189,8 @@ class TiledFrame final : public FrameRenderer {
       backColors_[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
       fronts_.push_back(scene.shadeContext(part, false));
       backs_.push_back(scene.shadeContext(part, true));
+      frontTotals_.push_back(totalFor(fronts_.back()));
+      backTotals_.push_back(totalFor(backs_.back()));
       partStart_[p + 1] = partStart_[p] + part.mesh->triangleCount();
     }
   }
@@ -191,10 +223,10 @@ class TiledFrame final : public FrameRenderer {
             P[l] = v[i + std::min(l, n - 1)].v.pWorld;
             N[l] = v[i + std::min(l, n - 1)].v.nWorld;
           }
-          shadeBatch(fronts_[t.part], P, N, 1.0f, color);
+          shadeBatch(fronts_[t.part], frontTotals_[t.part], P, N, 1.0f, color);
           for (int l = 0; l < n; ++l) v[i + l].v.color = color[l];
           if (scene.settings.twoSided) {
-            shadeBatch(backs_[t.part], P, N, -1.0f, color);
+            shadeBatch(backs_[t.part], backTotals_[t.part], P, N, -1.0f, color);
             for (int l = 0; l < n; ++l) backColors_[t.part][i + l] = color[l];
           }
         }
@@ -203,14 +235,15 @@ class TiledFrame final : public FrameRenderer {
   }
 
   // The model, clamped, at kLanes points with normals sign·N.
-  static void shadeBatch(const ShadeContext& ctx, const glm::vec3* P, const glm::vec3* N, float sign, glm::vec3* out) {
+  static void shadeBatch(const ShadeContext& ctx, TotalFn total, const glm::vec3* P, const glm::vec3* N, float sign,
+                         glm::vec3* out) {
     auto lane = [](const glm::vec3* a, int k) { return Float::generate([&](int l) { return a[l][k]; }); };
     const V3 p(lane(P, 0), lane(P, 1), lane(P, 2));
     const Float s(sign);
     const V3 n(lane(N, 0) * s, lane(N, 1) * s, lane(N, 2) * s);
     const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - p)
                                              : V3::from(ctx.backwardWorld);
-    const V3 c = lighting::clampColor(lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, p, n, E).total());
+    const V3 c = lighting::clampColor(total(ctx, p, n, E));
     for (int l = 0; l < Float::kLanes; ++l) out[l] = {c.x[l], c.y[l], c.z[l]};
   }
 
@@ -237,10 +270,10 @@ class TiledFrame final : public FrameRenderer {
       auto flush = [&] {
         if (n == 0) return;
         for (int l = n; l < L; ++l) C[l] = C[0], N[l] = N[0];
-        shadeBatch(fronts_[p], C, N, 1.0f, color);
+        shadeBatch(fronts_[p], frontTotals_[p], C, N, 1.0f, color);
         for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin)] = color[l];
         if (scene.settings.twoSided) {
-          shadeBatch(backs_[p], C, N, -1.0f, color);
+          shadeBatch(backs_[p], backTotals_[p], C, N, -1.0f, color);
           for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin) + 1] = color[l];
         }
         n = 0;
@@ -594,7 +627,7 @@ class TiledFrame final : public FrameRenderer {
       }
       const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P)
                                                : V3::from(ctx.backwardWorld);
-      color = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+      color = ((group & 1) ? backTotals_ : frontTotals_)[partIndex](ctx, P, N, E);
     } else {
       Float a[3];
       interpolate<false>(ids, lanes, px, py, a);
@@ -669,6 +702,7 @@ class TiledFrame final : public FrameRenderer {
   std::vector<std::vector<pipeline::ScreenPosition>> screen_;  // each vertex projected, where inside the view volume
   std::vector<std::vector<std::uint8_t>> inside_;
   std::vector<ShadeContext> fronts_, backs_;
+  std::vector<TotalFn> frontTotals_, backTotals_;  // per part: its contexts' model sums (totalFor)
   std::vector<std::size_t> partStart_;
   std::vector<VertexTask> vertexTasks_;
   std::vector<Chunk> chunks_;

@@ -2,9 +2,12 @@
 // 99.9% of the pixels in every mode, identical bytes for any thread count; and its SIMD reflection model
 // (fast pow) against the double-precision one.
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <random>
+#include <span>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -263,6 +266,105 @@ TEST(Tiled, SimdModelWithinOneStepOfDouble) {
   EXPECT_LE(worst, 1);
 }
 
+// The light loop with what the renderer knows in advance (lighting::KnownFacts: the model, point lights
+// only, Msh = 2^K) against the general loop and the double reference, for every model and K, on random
+// geometry with points behind the surface, at a light and far away: the same arithmetic, so within a few
+// ulp of the general loop (not always bit for bit: the compiler may fuse a multiply-add differently where
+// the branches are gone), and within one 8-bit step of double precision. allPointLights and
+// powerOfTwoExponent say when it applies.
+TEST(Tiled, KnownFactsComputeTheGeneralModel) {
+  using lighting::Vec3;
+  using simd::Float;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<lighting::LightSource> lights;
+  for (int i = 0; i < 5; ++i) {
+    Light l;
+    l.type = i == 4 ? LightType::Spot : LightType::Point;  // a spot without a cone (cutoff 180) counts
+    l.position = {u(rng) * 3, u(rng) * 3, 1 + u(rng)};
+    l.spotCutoff = 180;
+    l.linearAttenuation = 0.1f * static_cast<float>(i);
+    l.quadraticAttenuation = 0.05f;
+    l.ambient = {0.1f, 0.05f, 0.0f};
+    l.diffuse = {0.6f, 0.5f, 0.4f};
+    l.specular = {0.9f, 0.8f, 0.7f};
+    lights.push_back(lighting::prepareLight(l));
+  }
+  ASSERT_TRUE(lighting::allPointLights(lights));
+  const glm::vec3 Ga(0.2f);
+  auto check = [&]<LightingModel M, int K>() {
+    lighting::SurfaceMaterial m;
+    m.Ma = {0.2f, 0.2f, 0.2f};
+    m.Md = {0.7f, 0.6f, 0.5f};
+    m.Ms = {0.8f, 0.8f, 0.8f};
+    m.Msh = static_cast<float>(1 << K);
+    ASSERT_EQ(lighting::powerOfTwoExponent(m.Msh), K);
+    double worstRelative = 0;
+    int worstStep = 0, lanes = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      // Points on and around the lights (trial 0: exactly at the first light, where L is undefined),
+      // unit normals of any direction (half of them facing away), unit eye directions.
+      glm::vec3 p[Float::kLanes], n[Float::kLanes], e[Float::kLanes];
+      for (int l = 0; l < Float::kLanes; ++l) {
+        p[l] = trial == 0 ? lights[0].position
+                          : glm::vec3(u(rng) * 4, u(rng) * 4, u(rng) * (trial % 7 == 0 ? 1e4f : 2.0f));
+        n[l] = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 1e-3f));
+        e[l] = glm::normalize(glm::vec3(u(rng), u(rng), 1.0f));
+      }
+      auto lanesOf = [&](const glm::vec3* v) {
+        return Vec3<Float>(Float::generate([&](int l) { return v[l].x; }), Float::generate([&](int l) { return v[l].y; }),
+                           Float::generate([&](int l) { return v[l].z; }));
+      };
+      const Vec3<Float> P = lanesOf(p), N = lanesOf(n), E = lanesOf(e);
+      const Vec3<Float> general = lighting::evaluate<Float>(M, lights, m, Ga, P, N, E).total();
+      const Vec3<Float> known = lighting::evaluate<Float, lighting::KnownFacts<M, K>>(M, lights, m, Ga, P, N, E).total();
+      for (int l = 0; l < Float::kLanes; ++l) {
+        if (trial == 0) continue;  // at the light: N·L is 0·inf in both, whatever the rounding
+        const Vec3<double> d = lighting::evaluate<double>(M, lights, m, Ga, Vec3<double>(p[l].x, p[l].y, p[l].z),
+                                                          Vec3<double>(n[l].x, n[l].y, n[l].z),
+                                                          Vec3<double>(e[l].x, e[l].y, e[l].z)).total();
+        const float g[3] = {general.x[l], general.y[l], general.z[l]}, k[3] = {known.x[l], known.y[l], known.z[l]};
+        const double r[3] = {d.x, d.y, d.z};
+        for (int c = 0; c < 3; ++c) {
+          ASSERT_TRUE(std::isfinite(k[c])) << "trial " << trial << " lane " << l;
+          worstRelative = std::max(worstRelative, std::abs(double{k[c]} - g[c]) / std::max(1e-3, std::abs(double{g[c]})));
+          worstStep = std::max(worstStep, std::abs(lighting::quantize(k[c]) - lighting::quantize(r[c])));
+        }
+        ++lanes;
+      }
+      // At the light both loops give the same bytes.
+      if (trial == 0) {
+        for (int l = 0; l < Float::kLanes; ++l) {
+          EXPECT_EQ(lighting::quantize(known.x[l]), lighting::quantize(general.x[l])) << "at the light, lane " << l;
+        }
+      }
+    }
+    EXPECT_EQ(lanes, 39 * Float::kLanes);
+    EXPECT_LT(worstRelative, 1e-6) << "model " << static_cast<int>(M) << ", Msh 2^" << K;
+    EXPECT_LE(worstStep, 1) << "model " << static_cast<int>(M) << ", Msh 2^" << K;
+  };
+  [&]<int... K>(std::integer_sequence<int, K...>) {
+    (check.template operator()<LightingModel::Phong, K>(), ...);
+    (check.template operator()<LightingModel::BlinnPhong, K>(), ...);
+  }(std::make_integer_sequence<int, 11>());
+  check.template operator()<LightingModel::Lambert, 5>();
+
+  // When the facts hold.
+  for (float msh : {0.0f, 3.0f, 2.5f, 2048.0f, -2.0f}) {
+    EXPECT_EQ(lighting::powerOfTwoExponent(msh), -1) << msh;
+  }
+  EXPECT_EQ(lighting::powerOfTwoExponent(1.0f), 0);
+  EXPECT_EQ(lighting::powerOfTwoExponent(1024.0f), 10);
+  for (LightType type : {LightType::Directional, LightType::Spot}) {
+    Light l;
+    l.type = type;
+    l.spotCutoff = 45;  // a cone
+    std::vector<lighting::LightSource> mixed = lights;
+    mixed.push_back(lighting::prepareLight(l));
+    EXPECT_FALSE(lighting::allPointLights(mixed)) << static_cast<int>(type);
+  }
+}
+
 // The setup's first pass, 16 triangles at a time, against the setup's own decision per triangle: random
 // snapped positions (some collinear, some huge), vertices outside the view volume, indices out of range,
 // every cull mode.
@@ -337,7 +439,9 @@ TEST(Tiled, SetupCountsMatchTheScanlineReference) {
     EXPECT_EQ(a.trianglesClippedAway, b.trianglesClippedAway);
     EXPECT_EQ(a.trianglesRasterized, b.trianglesRasterized);
     EXPECT_GT(b.trianglesClipped, 0u);
-    if (cull != CullMode::None) EXPECT_GT(b.trianglesCulled, b.trianglesIn / 4);
+    if (cull != CullMode::None) {
+      EXPECT_GT(b.trianglesCulled, b.trianglesIn / 4);
+    }
   }
 }
 
