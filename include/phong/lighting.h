@@ -22,8 +22,10 @@
 //
 // The number type T needs +, −, ×, /, comparisons returning a mask type, and these functions found by
 // unqualified lookup (std:: for float and double; a SIMD type provides them in its own namespace):
-// rsqrt(T) (1/√x), pow(T, float) (the exponent is a material's or a light's parameter, the same for every
-// lane), max(T, T), min(T, T) and select(mask, T, T) (select and rsqrt are defined below for scalars).
+// rsqrt(T) (1/√x), reciprocal(T) (1/x, for the attenuation: a SIMD type may estimate it, as it scales the
+// colour linearly), pow(T, float) (the exponent is a material's or a light's parameter, the same for every
+// lane), max(T, T), min(T, T) and select(mask, T, T) (select, rsqrt and reciprocal are defined below for
+// scalars).
 #pragma once
 
 #include <cmath>
@@ -73,7 +75,7 @@ struct Vec3 {
   }
 };
 
-// select and rsqrt for scalars (SIMD types bring their own blend and their own fast reciprocal root).
+// select, rsqrt and reciprocal for scalars (SIMD types bring their own blend and fast reciprocals).
 inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline double select(bool mask, double a, double b) { return mask ? a : b; }
 inline float rsqrt(float x) { return 1.0f / std::sqrt(x); }

@@ -188,22 +188,14 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
 }
 PHONG_SIMD_INLINE Float rsqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return rsqrt(x); }, a); }
 
-// 1/x: the hardware estimate (rcp14) refined by one Newton–Raphson step (relative error ~2^-27), instead
-// of a division (the attenuation's, once per light and pixel). Where the estimate is ±0 or ±inf (x = ±inf,
-// ±0, or a denormal so small that 1/x overflows) it is the scalar 1/x, and the step would give NaN or −inf:
-// those lanes keep it.
+// 1/x for the attenuation, 1/(kc + kl·|LV| + kq·|LV|²), once per light and pixel: the hardware estimate
+// (AVX-512 rcp14) as it is, relative error below 2^-14. The attenuation scales a light's colour linearly,
+// so this moves an 8-bit channel by at most 255·2^-14 ≈ 0.016 of a step (tests/unit/test_tiled.cpp holds
+// the model within one step of double precision); a Newton–Raphson step (to 2^-27) cost 8% of the 8-light
+// plane, on the light loop's dependency chain. rcp14 is exact where it matters: 1/±0 = ±inf, 1/±inf = ±0.
 PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
 #if defined(__AVX512F__)
-  const __m512 xv = static_cast<__m512>(x);
-  const __m512 y = _mm512_rcp14_ps(xv);
-  const __m512 step = _mm512_mul_ps(y, _mm512_fnmadd_ps(xv, y, _mm512_set1_ps(2.0f)));
-#if defined(__AVX512DQ__)
-  const __mmask16 keep = _mm512_fpclass_ps_mask(y, 0x02 | 0x04 | 0x08 | 0x10);  // estimate ±0 or ±inf
-#else
-  const __mmask16 keep = _mm512_cmp_ps_mask(_mm512_abs_ps(y), _mm512_set1_ps(3.4028235e38f), _CMP_NLE_UQ) |
-                         _mm512_cmp_ps_mask(y, _mm512_setzero_ps(), _CMP_EQ_OQ);  // ±inf (or NaN), ±0
-#endif
-  return NativeFloat(_mm512_mask_mov_ps(step, keep, y));
+  return NativeFloat(_mm512_rcp14_ps(static_cast<__m512>(x)));
 #else
   return 1.0f / x;
 #endif

@@ -504,17 +504,18 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
     const simd::Float r = simd::reciprocal(x), q = simd::rsqrt(x);
     for (int l = 0; l < simd::Float::kLanes && start + l < xs.size(); ++l) {
       const float v = xs[start + l];
-      auto expectClose = [&](float got, float want, const char* what) {
+      auto expectClose = [&](float got, float want, float relative, const char* what) {
         if (std::isnan(want)) {
           EXPECT_TRUE(std::isnan(got)) << what << "(" << v << ")";
         } else if (std::isinf(want) || want == 0.0f) {
           EXPECT_EQ(got, want) << what << "(" << v << ")";
         } else {
-          EXPECT_NEAR(got / want, 1.0f, 1e-6f) << what << "(" << v << ") = " << got << ", want " << want;
+          EXPECT_NEAR(got / want, 1.0f, relative) << what << "(" << v << ") = " << got << ", want " << want;
         }
       };
-      expectClose(r[l], 1.0f / v, "1/x");
-      if (v >= 0.0f || std::isnan(v)) expectClose(q[l], 1.0f / std::sqrt(v), "1/sqrt");
+      // 1/x is the hardware's estimate (2^-14, for the attenuation); 1/sqrt x is refined (2 ulp).
+      expectClose(r[l], 1.0f / v, 0x1p-14f, "1/x");
+      if (v >= 0.0f || std::isnan(v)) expectClose(q[l], 1.0f / std::sqrt(v), 1e-6f, "1/sqrt");
     }
   }
 }
