@@ -35,12 +35,13 @@ using nlohmann::json;
 namespace {
 
 // Floating-point operations of the Phong model per pixel and point light in the tiled renderer's SIMD code
-// (an FMA counts 2), counted from lighting.h as compiled (L itself is not needed for Phong and compiles
-// away): toL and |toL|² 8, 1/|LV| by rsqrt14 and a Newton step 5, |LV| 1, att 4 and its reciprocal 4,
+// (an FMA counts 2), counted from the compiled light loop (lighting::KnownFacts<Phong, 5>; L itself is not
+// needed for Phong and compiles away): toL and |toL|² 8, 1/|LV| by rsqrt14 and a Newton step 7 (the
+// estimate, x·y, ½·y, their product, 3/2·y, one FMA), |LV| 1, att 4 and its reciprocal 1 (the estimate),
 // N·toL and N·L 6, R·E = (2(N·toL)(N·E) − toL·E)/|LV| 9 (N·E once per pixel, not counted), max and the
 // specular power (shininess 32, by squaring) 6, the three sums 21. Used only for the fraction of the FMA
 // peak, which is therefore an estimate by operation count.
-constexpr double kFlopsPerPixelLight = 64.0;
+constexpr double kFlopsPerPixelLight = 63.0;
 constexpr double kPeakGflopsPerCore = 210.0;  // FP32 FMA, AVX-512, measured on this machine (DEVELOPERS.md)
 
 struct Timing {

@@ -145,12 +145,15 @@ struct RuntimeFacts {
 
 // KnownFacts<M, K>: the model is M, every light is a point light or a spot light without a cone
 // (LightSource::hasCone false; directional lights excluded), and Msh = 2^K, so the power is K squarings,
-// which is exactly how the SIMD pow computes a power-of-two exponent (render/simd_float.h). For such lights
-// and materials, evaluate<T, KnownFacts<...>> gives the bits of evaluate<T> on the SIMD type;
+// which is how the SIMD pow computes a power-of-two exponent (render/simd_float.h, up to 2^10). For such
+// lights and materials evaluate<T, KnownFacts<...>> performs the operations of evaluate<T> on the SIMD type
+// (where the branches are gone the compiler may fuse a multiply-add differently: last-bit differences);
 // allPointLights and powerOfTwoExponent tell whether they apply.
+inline constexpr int kMaxSquarings = 10;  // Msh up to 2^10 = 1024
+
 template <LightingModel M, int K>
 struct KnownFacts {
-  static_assert(K >= 0 && K <= 10);
+  static_assert(K >= 0 && K <= kMaxSquarings);
   static constexpr bool kPointLights = true;
   static constexpr LightingModel model(LightingModel) { return M; }
   template <class T>
@@ -161,9 +164,10 @@ struct KnownFacts {
   }
 };
 
-// K with Msh = 2^K, 0 <= K <= 10, or −1 when Msh is not such a power (0 and fractional ones included).
+// K with Msh = 2^K, 0 <= K <= kMaxSquarings, or −1 when Msh is not such a power (0 and fractional ones
+// included).
 inline int powerOfTwoExponent(float Msh) {
-  for (int k = 0; k <= 10; ++k)
+  for (int k = 0; k <= kMaxSquarings; ++k)
     if (Msh == static_cast<float>(1 << k)) return k;
   return -1;
 }
@@ -228,8 +232,8 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel modelAsked, cons
   // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
   t.spot = one;
   if (!Facts::kPointLights && light.hasCone) {
-    // From toL, as N·L and H: L itself is then only reported, never an operand, and the compiler fuses
-    // the same multiply-adds whatever a KnownFacts leaves out (their images are bit for bit the same).
+    // From toL, as N·L and H: L itself is then only reported, never an operand, whatever a KnownFacts
+    // leaves out.
     const T cosAngle = -dot(toL, Vec3<T>::from(light.spotDirection)) * invLV;
     t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), light.spotExponent), zero);
   }
@@ -243,7 +247,7 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel modelAsked, cons
       t.RdotE = (T(2.0f) * NdotToL * dot(N, E) - dot(toL, E)) * invLV;
       break;
     case LightingModel::BlinnPhong:
-      // H = normalize(L + E) = normalize(toL + |toL|·E): from toL, as N·L (and without waiting for L).
+      // H = normalize(L + E) = normalize(toL + |toL|·E): from toL, as N·L.
       t.R = normalize(toL + E * lengthToL);
       t.RdotE = dot(N, t.R);     // N·H
       break;

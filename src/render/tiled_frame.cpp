@@ -120,8 +120,9 @@ constexpr std::array<TotalFn, sizeof...(K)> knownTotals(std::integer_sequence<in
 }
 
 TotalFn totalFor(const ShadeContext& ctx) {
-  static constexpr auto kPhong = knownTotals<LightingModel::Phong>(std::make_integer_sequence<int, 11>());
-  static constexpr auto kBlinn = knownTotals<LightingModel::BlinnPhong>(std::make_integer_sequence<int, 11>());
+  constexpr auto kPowers = std::make_integer_sequence<int, lighting::kMaxSquarings + 1>();
+  static constexpr auto kPhong = knownTotals<LightingModel::Phong>(kPowers);
+  static constexpr auto kBlinn = knownTotals<LightingModel::BlinnPhong>(kPowers);
   const int k = lighting::powerOfTwoExponent(ctx.material.Msh);
   if (lighting::allPointLights(ctx.lights)) {
     if (ctx.model == LightingModel::Lambert) return &reflectedTotal<lighting::KnownFacts<LightingModel::Lambert, 0>>;

@@ -163,7 +163,71 @@ TEST(Tiled, TwoSidedAndManyLightsMatchTheReference) {
   EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
 }
 
-// Extreme but legal parameters, where the fast reciprocal (rcp14 + Newton) and reciprocal square root
+// The light loops instantiated for what is known (lighting::KnownFacts: shininess 2^K, point lights) and
+// the general one where it is not, through the renderer's own choice: materials of shininess 32 and 1, a
+// back material of 24 (two-sided), for every model and for point lights only, then with a spot light with
+// a cone, a directional light, and a spot of cutoff 180 added: always the scanline reference's image.
+TEST(Tiled, EveryLightLoopMatchesTheReference) {
+  Scene base = testScene();
+  base.render.cull = CullMode::None;
+  base.render.twoSided = true;
+  base.lights.clear();
+  for (int i = 0; i < 3; ++i) {
+    Light l;
+    l.position = {std::sin(i * 2.1f) * 4, 2.0f + i, std::cos(i * 2.1f) * 4};
+    l.diffuse = {0.5f, 0.4f, 0.3f};
+    l.specular = {0.6f, 0.6f, 0.6f};
+    l.linearAttenuation = 0.05f;
+    base.lights.push_back(l);
+  }
+  ASSERT_GE(base.materials.size(), 2u);
+  for (std::size_t m = 0; m < base.materials.size(); ++m) {
+    base.materials[m].specular = {0.7f, 0.7f, 0.7f};
+    base.materials[m].shininess = m % 2 == 0 ? 32.0f : 1.0f;
+  }
+  Material back = base.materials[0];
+  back.name = "back";
+  back.shininess = 24.0f;
+  back.diffuse = {0.2f, 0.6f, 0.3f};
+  base.materials.push_back(back);
+  for (Object& o : base.objects) o.backMaterial = static_cast<int>(base.materials.size()) - 1;
+  Light cone, directional, wide;
+  cone.type = LightType::Spot;
+  cone.position = {0, 4, 2};
+  cone.spotDirection = {0, -1, -0.5f};
+  cone.spotCutoff = 40;
+  cone.spotExponent = 8;
+  directional.type = LightType::Directional;
+  directional.direction = {-0.3f, -1, -0.4f};
+  wide.type = LightType::Spot;
+  wide.position = {2, 3, 3};
+  wide.spotCutoff = 180;
+  wide.spotExponent = 50;  // no cone: the exponent does nothing
+  const Light* extras[] = {nullptr, &cone, &directional, &wide};
+  for (const Light* extra : extras)
+    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert}) {
+      Scene s = base;
+      if (extra) s.lights.push_back(*extra);
+      s.render.shading = Shading::Phong;
+      s.render.lighting = model;
+      for (Object& o : s.objects) {
+        o.shading.reset();
+        o.lighting.reset();
+      }
+      const Diff d = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));
+      SCOPED_TRACE(testing::Message() << "extra light " << (extra ? static_cast<int>(extra->type) : -1) << " cone "
+                                      << (extra ? extra->spotCutoff : 0) << " model " << static_cast<int>(model));
+      EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
+      EXPECT_LE(d.maxDiff, 8);
+      for (Shading shading : {Shading::Gouraud, Shading::Flat}) {  // the per-vertex and per-face loops
+        s.render.shading = shading;
+        const Diff g = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));
+        EXPECT_LE(g.over1, g.pixels / 1000) << "shading " << static_cast<int>(shading) << ", max " << g.maxDiff;
+      }
+    }
+}
+
+// Extreme but legal parameters, where the fast reciprocal (rcp14) and reciprocal square root
 // meet infinities: an attenuation whose denominator overflows to +inf (att = 1/inf = 0 in the reference,
 // so only emission and global ambient remain), and a light exactly at a vertex (|LV| = 0, L = 0·inf).
 TEST(Tiled, InfiniteAttenuationAndALightOnTheSurfaceMatchTheReference) {
@@ -346,7 +410,7 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
   [&]<int... K>(std::integer_sequence<int, K...>) {
     (check.template operator()<LightingModel::Phong, K>(), ...);
     (check.template operator()<LightingModel::BlinnPhong, K>(), ...);
-  }(std::make_integer_sequence<int, 11>());
+  }(std::make_integer_sequence<int, lighting::kMaxSquarings + 1>());
   check.template operator()<LightingModel::Lambert, 5>();
 
   // When the facts hold.
@@ -510,7 +574,7 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
         } else if (std::isinf(want) || want == 0.0f) {
           EXPECT_EQ(got, want) << what << "(" << v << ")";
         } else {
-          EXPECT_NEAR(got / want, 1.0f, relative) << what << "(" << v << ") = " << got << ", want " << want;
+          EXPECT_NEAR(static_cast<double>(got) / want, 1.0, relative) << what << "(" << v << ") = " << got << ", want " << want;
         }
       };
       // 1/x is the hardware's estimate (2^-14, for the attenuation); 1/sqrt x is refined (2 ulp).
