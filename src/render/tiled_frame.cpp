@@ -283,7 +283,7 @@ class TiledFrame final : public FrameRenderer {
         const std::size_t tri = t - partStart_[p];
         const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
         if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
-            droppedTriangle(&idx[3 * tri], screen_[p], inside_[p].data(), scene.settings.cull) != 0)
+            droppedTriangle(&idx[3 * tri], screen_[p], inside_[p].data(), scene.settings.cull, width_, height_) != 0)
           continue;
         const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
         C[n] = centroidWorld(a, b, c);
@@ -365,14 +365,16 @@ class TiledFrame final : public FrameRenderer {
       while (t >= partStart_[p + 1]) ++p;
       const std::size_t partEnd = std::min(chunk.end, partStart_[p + 1]);
       const std::uint32_t* indices = scene.parts[p].mesh->indices.data();
-      // 16 at a time, the triangles the setup would drop at once (culled, or of zero area) are counted and
-      // skipped: the setup runs for the others only.
+      // 16 at a time, the triangles the setup would drop at once (culled, of zero area, or covering no pixel
+      // centre: most of a dense mesh's smallest triangles) are counted and skipped: the setup runs for the
+      // others only.
       for (; t + 16 <= partEnd; t += 16) {
         const DroppedTriangles d =
-            droppedTriangles16(&indices[3 * (t - partStart_[p])], screen_[p], scene.settings.cull);
+            droppedTriangles16(&indices[3 * (t - partStart_[p])], screen_[p], scene.settings.cull, width_, height_);
         chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
         chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
         chunk.stats.culled += static_cast<std::uint64_t>(d.culled);
+        chunk.stats.rasterized += static_cast<std::uint64_t>(d.noCentre);  // as emitPiece counts them
         for (std::uint32_t keep = ~d.mask & 0xFFFFu; keep; keep &= keep - 1) setupOne(t + __builtin_ctz(keep));
       }
       for (; t < partEnd; ++t) setupOne(t);

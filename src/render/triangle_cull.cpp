@@ -5,31 +5,38 @@
 #include <cstddef>
 
 #include "pipeline/deinterleave.h"
+#include "raster/tiled/tile_raster.h"
 #include "render/triangle_setup.h"
 
 namespace phong::render {
 
 namespace {
 
-// A projected triangle: 1 degenerate (zero snapped area), 2 culled by its facing, 0 kept.
+// A projected triangle: 1 degenerate (zero snapped area), 2 culled by its facing, 3 no pixel centre in its
+// bounding box, 0 kept.
 int dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
-             CullMode cull) {
+             CullMode cull, int width, int height) {
   const int facing = pipeline::snappedFacing(a, b, c);
-  return facing == 0 ? 1 : culls(cull, facing) ? 2 : 0;
+  if (facing == 0) return 1;
+  if (culls(cull, facing)) return 2;
+  const raster::tiled::PixelBounds box =
+      raster::tiled::centreBounds(std::min({a.X, b.X, c.X}), std::max({a.X, b.X, c.X}), std::min({a.Y, b.Y, c.Y}),
+                                  std::max({a.Y, b.Y, c.Y}), width, height);
+  return box.empty() ? 3 : 0;
 }
 
 }  // namespace
 
 int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                    const std::uint8_t* inside, CullMode cull) {
+                    const std::uint8_t* inside, CullMode cull, int width, int height) {
   const std::uint32_t i0 = indices[0], i1 = indices[1], i2 = indices[2];
   if (i0 >= screen.size() || i1 >= screen.size() || i2 >= screen.size()) return 0;
   if (!inside[i0] || !inside[i1] || !inside[i2]) return 0;
-  return dropKind(screen[i0], screen[i1], screen[i2], cull);
+  return dropKind(screen[i0], screen[i1], screen[i2], cull, width, height);
 }
 
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    CullMode cull) {
+                                    CullMode cull, int width, int height) {
   DroppedTriangles d;
 #if defined(__AVX512F__)
   static_assert(sizeof(pipeline::ScreenPosition) == 16 && offsetof(pipeline::ScreenPosition, X) == 0 &&
@@ -53,7 +60,19 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
     XY[1][k] = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(valid >> 8),
                                            _mm512_extracti64x4_epi64(offset, 1), base, 8);
   }
-  __mmask16 zero = 0, positive = 0, negative = 0;
+  __mmask16 zero = 0, positive = 0, negative = 0, noCentre = 0;
+  // raster::tiled::centreBounds on the bounding box: the first centre at or after X is
+  // ceil((X − 128)/256) = (X − 128 + 255) >> 8, the last floor((X − 128)/256) = (X − 128) >> 8 (arithmetic
+  // shifts, for either sign), clamped to the image.
+  auto emptyBox = [](const __m512i* V, int size) {
+    const __m512i lo = _mm512_min_epi64(V[0], _mm512_min_epi64(V[1], V[2]));
+    const __m512i hi = _mm512_max_epi64(V[0], _mm512_max_epi64(V[1], V[2]));
+    const __m512i first = _mm512_max_epi64(
+        _mm512_srai_epi64(_mm512_add_epi64(lo, _mm512_set1_epi64(255 - pipeline::kHalfPixel)), 8), _mm512_setzero_si512());
+    const __m512i last = _mm512_min_epi64(_mm512_srai_epi64(_mm512_sub_epi64(hi, _mm512_set1_epi64(pipeline::kHalfPixel)), 8),
+                                          _mm512_set1_epi64(size - 1));
+    return _mm512_cmpgt_epi64_mask(first, last);
+  };
   const __m512i notProjected = _mm512_set1_epi64(static_cast<std::int64_t>(pipeline::kNotProjected.X));
   for (int half = 0; half < 2; ++half) {
     // X sign-extended from the low half, Y from the high half; a vertex outside the view volume has
@@ -74,23 +93,27 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
     zero |= static_cast<__mmask16>(_mm512_cmpeq_epi64_mask(area2, _mm512_setzero_si512()) << shift);
     positive |= static_cast<__mmask16>(_mm512_cmpgt_epi64_mask(area2, _mm512_setzero_si512()) << shift);
     negative |= static_cast<__mmask16>(_mm512_cmplt_epi64_mask(area2, _mm512_setzero_si512()) << shift);
+    noCentre |= static_cast<__mmask16>((emptyBox(X, width) | emptyBox(Y, height)) << shift);
   }
   // Raster y is down: a negative area is a front face (+1), a positive one a back face (−1).
   const __mmask16 culledFacing = cull == CullMode::Back ? positive : cull == CullMode::Front ? negative : 0;
   const __mmask16 degenerate = candidate & zero, culled = candidate & culledFacing;
-  d.mask = static_cast<std::uint32_t>(degenerate | culled);
+  const __mmask16 empty = candidate & noCentre & ~zero & ~culledFacing;
+  d.mask = static_cast<std::uint32_t>(degenerate | culled | empty);
   d.degenerate = __builtin_popcount(degenerate);
   d.culled = __builtin_popcount(culled);
+  d.noCentre = __builtin_popcount(empty);
 #else
   for (int l = 0; l < 16; ++l) {
     const std::uint32_t* v = &indices[3 * l];
     bool projected = true;
     for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
     if (!projected) continue;
-    const int r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull);
+    const int r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height);
     d.mask |= static_cast<std::uint32_t>(r != 0) << l;
     d.degenerate += r == 1;
     d.culled += r == 2;
+    d.noCentre += r == 3;
   }
 #endif
   return d;

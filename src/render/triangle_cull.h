@@ -16,6 +16,8 @@ struct DroppedTriangles {
   std::uint32_t mask = 0;  // bit l: triangle l is dropped
   int degenerate = 0;      // of them, zero snapped area
   int culled = 0;          // of them, culled by the cull mode
+  int noCentre = 0;        // of them, kept but covering no pixel centre of the image (the setup counts them
+                           // rasterized, and its raster record rejects them)
 };
 
 // Triangles l = 0..15 with vertex indices indices[3l..3l+2]. `screen` holds the part's vertices projected
@@ -23,11 +25,12 @@ struct DroppedTriangles {
 // with an index >= screen.size(), or with a vertex outside the view volume, is never dropped: setupTriangle
 // decides.
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    CullMode cull);
+                                    CullMode cull, int width, int height);
 
 // The same decision for one triangle, as setupTriangle makes it (from the inside flags of
-// pipeline::transformAndProject): 0 kept, 1 degenerate, 2 culled.
+// pipeline::transformAndProject) and its raster record (raster::tiled::setupRasterTriangle) make it: 0 kept,
+// 1 degenerate, 2 culled, 3 no pixel centre of the width × height image in its bounding box.
 int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                    const std::uint8_t* inside, CullMode cull);
+                    const std::uint8_t* inside, CullMode cull, int width, int height);
 
 }  // namespace phong::render

@@ -440,7 +440,12 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   std::uniform_int_distribution<int> small(-2000, 2000), huge(-(1 << 29) + 1, (1 << 29) - 1), coin(0, 9);
   for (std::size_t i = 0; i < kVertices; ++i) {
     const bool big = coin(rng) == 0;
-    screen[i] = {big ? huge(rng) : small(rng), big ? huge(rng) : small(rng), 0.5f, 1.0f};
+    // Small positions often exactly on a pixel centre (256k + 128) or edge (256k): the bounding box's rounding.
+    auto snapped = [&](int X) {
+      const int kind = coin(rng);
+      return kind < 3 ? X - X % 256 + 128 : kind < 5 ? X - X % 256 : X;
+    };
+    screen[i] = {big ? huge(rng) : snapped(small(rng)), big ? huge(rng) : snapped(small(rng)), 0.5f, 1.0f};
     inside[i] = coin(rng) != 0;
   }
   auto markOutside = [&] {  // as pipeline::transformAndProject keeps them
@@ -455,7 +460,9 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   }
   markOutside();
   std::uniform_int_distribution<std::uint32_t> index(0, kVertices - 1);
-  int dropped = 0, degenerate = 0;
+  int dropped = 0, degenerate = 0, noCentre = 0;
+  // A small image (the small positions are within ±8 pixels of its corner) and a large one.
+  for (const auto& [width, height] : {std::pair{12, 7}, std::pair{1920, 1080}})
   for (CullMode cull : {CullMode::Back, CullMode::Front, CullMode::None}) {
     for (int batch = 0; batch < 400; ++batch) {
       std::uint32_t indices[48];
@@ -465,21 +472,31 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
         for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 2 ? 3 * k + (v + l) % 3 : index(rng);
         if (kind == 9) indices[3 * l + coin(rng) % 3] = static_cast<std::uint32_t>(kVertices + coin(rng) * 1000);
       }
-      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull);
-      int expectDegenerate = 0, expectCulled = 0;
+      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull, width, height);
+      int expectDegenerate = 0, expectCulled = 0, expectNoCentre = 0;
       for (int l = 0; l < 16; ++l) {
-        const int r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull);
-        ASSERT_EQ((d.mask >> l) & 1, r != 0 ? 1u : 0u) << "batch " << batch << " lane " << l;
+        const int r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull, width, height);
+        ASSERT_EQ((d.mask >> l) & 1, r != 0 ? 1u : 0u) << "batch " << batch << " lane " << l << " kind " << r;
         expectDegenerate += r == 1;
         expectCulled += r == 2;
+        expectNoCentre += r == 3;
+        if (r == 3) {  // what the raster record says of it (its facing is the snapped area's)
+          ScreenVertex v[3];
+          for (int k = 0; k < 3; ++k) v[k] = fixedAt(screen[indices[3 * l + k]].X, screen[indices[3 * l + k]].Y);
+          raster::tiled::RasterTriangle t;
+          EXPECT_FALSE(raster::tiled::setupRasterTriangle(v[0], v[1], v[2], width, height, t));
+        }
       }
       EXPECT_EQ(d.degenerate, expectDegenerate);
       EXPECT_EQ(d.culled, expectCulled);
+      EXPECT_EQ(d.noCentre, expectNoCentre);
       dropped += __builtin_popcount(d.mask);
       degenerate += d.degenerate;
+      noCentre += d.noCentre;
     }
   }
   EXPECT_GT(degenerate, 100);  // the cases occur
+  EXPECT_GT(noCentre, 500);
   EXPECT_GT(dropped, 5000);
 }
 

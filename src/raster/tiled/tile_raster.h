@@ -53,6 +53,31 @@ struct alignas(64) RasterTriangle {
 };
 static_assert(sizeof(RasterTriangle) == 64);
 
+// The pixels whose centres a box of window positions [minX, maxX] × [minY, maxY] (1/256 pixel) contains,
+// clamped to the image: none when minX > maxX or minY > maxY. Pixel x has its centre at 256x + 128: the
+// first centre at or right of X is ceil((X − 128)/256), the last at or left of it floor((X − 128)/256).
+struct PixelBounds {
+  int minX, minY, maxX, maxY;
+  bool empty() const { return minX > maxX || minY > maxY; }
+};
+inline PixelBounds centreBounds(std::int64_t minX, std::int64_t maxX, std::int64_t minY, std::int64_t maxY,
+                                int width, int height) {
+  using pipeline::kHalfPixel;
+  using pipeline::kSubpixelScale;
+  auto firstCentre = [](std::int64_t X) {
+    const std::int64_t n = X - kHalfPixel;
+    return n >= 0 ? (n + kSubpixelScale - 1) / kSubpixelScale : -((-n) / kSubpixelScale);
+  };
+  auto lastCentre = [](std::int64_t X) {
+    const std::int64_t n = X - kHalfPixel;
+    return n >= 0 ? n / kSubpixelScale : -((-n + kSubpixelScale - 1) / kSubpixelScale);
+  };
+  return {static_cast<int>(std::max<std::int64_t>(firstCentre(minX), 0)),
+          static_cast<int>(std::max<std::int64_t>(firstCentre(minY), 0)),
+          static_cast<int>(std::min<std::int64_t>(lastCentre(maxX), width - 1)),
+          static_cast<int>(std::min<std::int64_t>(lastCentre(maxY), height - 1))};
+}
+
 // Sets up triangle (a, b, c) of any winding. Returns false when no pixel centre of the image can be
 // covered (zero area, or a bounding box between pixel centres or outside the image).
 inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
@@ -68,23 +93,12 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
     X[i] = v[i]->X;
     Y[i] = v[i]->Y;
   }
-  // Pixel x has its centre at 256x + 128: the first centre at or right of X is ceil((X − 128)/256).
-  auto firstCentre = [](std::int64_t X) {
-    const std::int64_t n = X - kHalfPixel;
-    return n >= 0 ? (n + kSubpixelScale - 1) / kSubpixelScale : -((-n) / kSubpixelScale);
-  };
-  auto lastCentre = [](std::int64_t X) {
-    const std::int64_t n = X - kHalfPixel;
-    return n >= 0 ? n / kSubpixelScale : -((-n + kSubpixelScale - 1) / kSubpixelScale);
-  };
-  const std::int64_t minX = firstCentre(std::min({X[0], X[1], X[2]}));
-  const std::int64_t maxX = lastCentre(std::max({X[0], X[1], X[2]}));
-  const std::int64_t minY = firstCentre(std::min({Y[0], Y[1], Y[2]}));
-  const std::int64_t maxY = lastCentre(std::max({Y[0], Y[1], Y[2]}));
-  t.minX = static_cast<int>(std::max<std::int64_t>(minX, 0));
-  t.minY = static_cast<int>(std::max<std::int64_t>(minY, 0));
-  t.maxX = static_cast<int>(std::min<std::int64_t>(maxX, width - 1));
-  t.maxY = static_cast<int>(std::min<std::int64_t>(maxY, height - 1));
+  const PixelBounds box = centreBounds(std::min({X[0], X[1], X[2]}), std::max({X[0], X[1], X[2]}),
+                                       std::min({Y[0], Y[1], Y[2]}), std::max({Y[0], Y[1], Y[2]}), width, height);
+  t.minX = box.minX;
+  t.minY = box.minY;
+  t.maxX = box.maxX;
+  t.maxY = box.maxY;
   if (t.minX > t.maxX || t.minY > t.maxY) return false;
 
   for (int i = 0; i < 3; ++i) {
