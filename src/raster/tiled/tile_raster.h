@@ -82,8 +82,6 @@ inline PixelBounds centreBounds(std::int64_t minX, std::int64_t maxX, std::int64
 // covered (zero area, or a bounding box between pixel centres or outside the image).
 inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
                                 const pipeline::ScreenVertex& c, int width, int height, RasterTriangle& t) {
-  using pipeline::kHalfPixel;
-  using pipeline::kSubpixelScale;
   const pipeline::ScreenVertex* v[3] = {&a, &b, &c};
   const std::int64_t area2 = (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
   if (area2 == 0) return false;
@@ -99,7 +97,7 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   t.minY = box.minY;
   t.maxX = box.maxX;
   t.maxY = box.maxY;
-  if (t.minX > t.maxX || t.minY > t.maxY) return false;
+  if (box.empty()) return false;
 
   for (int i = 0; i < 3; ++i) {
     t.X[i] = static_cast<std::int32_t>(X[i]);
