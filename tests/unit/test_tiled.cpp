@@ -330,8 +330,25 @@ TEST(Tiled, SimdModelWithinOneStepOfDouble) {
   EXPECT_LE(worst, 1);
 }
 
+// The model's sum on SIMD lanes with the given facts, and in double: each compiled once, out of line (inlined
+// into every instantiation of the test's check, the sanitizer builds took many minutes to compile them).
+template <class Facts>
+[[gnu::noinline]] lighting::Vec3<simd::Float> simdTotal(LightingModel model, std::span<const lighting::LightSource> lights,
+                                                       const lighting::SurfaceMaterial& m, const glm::vec3& Ga,
+                                                       const lighting::Vec3<simd::Float>& P,
+                                                       const lighting::Vec3<simd::Float>& N,
+                                                       const lighting::Vec3<simd::Float>& E) {
+  return lighting::evaluate<simd::Float, Facts>(model, lights, m, Ga, P, N, E).total();
+}
+[[gnu::noinline]] lighting::Vec3<double> doubleTotal(LightingModel model, std::span<const lighting::LightSource> lights,
+                                                     const lighting::SurfaceMaterial& m, const glm::vec3& Ga,
+                                                     const glm::vec3& p, const glm::vec3& n, const glm::vec3& e) {
+  using V = lighting::Vec3<double>;
+  return lighting::evaluate<double>(model, lights, m, Ga, V(p.x, p.y, p.z), V(n.x, n.y, n.z), V(e.x, e.y, e.z)).total();
+}
+
 // The light loop with what the renderer knows in advance (lighting::KnownFacts: the model, point lights
-// only, Msh = 2^K) against the general loop and the double reference, for every model and K, on random
+// only, Msh = 2^K) against the general loop and the double reference, for every model (one K each), on random
 // geometry with points behind the surface, at a light and far away: the same arithmetic, so within a few
 // ulp of the general loop (not always bit for bit: the compiler may fuse a multiply-add differently where
 // the branches are gone), and within one 8-bit step of double precision. allPointLights and
@@ -380,13 +397,11 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
                            Float::generate([&](int l) { return v[l].z; }));
       };
       const Vec3<Float> P = lanesOf(p), N = lanesOf(n), E = lanesOf(e);
-      const Vec3<Float> general = lighting::evaluate<Float>(M, lights, m, Ga, P, N, E).total();
-      const Vec3<Float> known = lighting::evaluate<Float, lighting::KnownFacts<M, K>>(M, lights, m, Ga, P, N, E).total();
+      const Vec3<Float> general = simdTotal<lighting::RuntimeFacts>(M, lights, m, Ga, P, N, E);
+      const Vec3<Float> known = simdTotal<lighting::KnownFacts<M, K>>(M, lights, m, Ga, P, N, E);
       for (int l = 0; l < Float::kLanes; ++l) {
         if (trial == 0) continue;  // at the light: N·L is 0·inf in both, whatever the rounding
-        const Vec3<double> d = lighting::evaluate<double>(M, lights, m, Ga, Vec3<double>(p[l].x, p[l].y, p[l].z),
-                                                          Vec3<double>(n[l].x, n[l].y, n[l].z),
-                                                          Vec3<double>(e[l].x, e[l].y, e[l].z)).total();
+        const Vec3<double> d = doubleTotal(M, lights, m, Ga, p[l], n[l], e[l]);
         const float g[3] = {general.x[l], general.y[l], general.z[l]}, k[3] = {known.x[l], known.y[l], known.z[l]};
         const double r[3] = {d.x, d.y, d.z};
         for (int c = 0; c < 3; ++c) {
@@ -407,10 +422,11 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
     EXPECT_LT(worstRelative, 1e-6) << "model " << static_cast<int>(M) << ", Msh 2^" << K;
     EXPECT_LE(worstStep, 1) << "model " << static_cast<int>(M) << ", Msh 2^" << K;
   };
-  [&]<int... K>(std::integer_sequence<int, K...>) {
-    (check.template operator()<LightingModel::Phong, K>(), ...);
-    (check.template operator()<LightingModel::BlinnPhong, K>(), ...);
-  }(std::make_integer_sequence<int, lighting::kMaxSquarings + 1>());
+  // One power per model (each instantiation is a light loop of its own, ~35 s to compile under ASan: all 23
+  // made the sanitizer builds of this file take many minutes). Every K and model the renderer picks is
+  // compared with the scanline reference in Tiled.EveryLightLoopMatchesTheReference.
+  check.template operator()<LightingModel::Phong, 5>();
+  check.template operator()<LightingModel::BlinnPhong, 7>();
   check.template operator()<LightingModel::Lambert, 5>();
 
   // When the facts hold.
