@@ -149,7 +149,9 @@ struct RuntimeFacts {
 // lights and materials evaluate<T, KnownFacts<...>> performs the operations of evaluate<T> on the SIMD type
 // (where the branches are gone the compiler may fuse a multiply-add differently: last-bit differences);
 // allPointLights and powerOfTwoExponent tell whether they apply.
-inline constexpr int kMaxSquarings = 10;  // Msh up to 2^10 = 1024
+// Msh up to 2^7 = 128, OpenGL's range (larger ones take the general loop): each K is a light loop of its own
+// to compile.
+inline constexpr int kMaxSquarings = 7;
 
 template <LightingModel M, int K>
 struct KnownFacts {

@@ -430,11 +430,11 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
   check.template operator()<LightingModel::Lambert, 5>();
 
   // When the facts hold.
-  for (float msh : {0.0f, 3.0f, 2.5f, 2048.0f, -2.0f}) {
+  for (float msh : {0.0f, 3.0f, 2.5f, 256.0f, 1024.0f, -2.0f}) {
     EXPECT_EQ(lighting::powerOfTwoExponent(msh), -1) << msh;
   }
   EXPECT_EQ(lighting::powerOfTwoExponent(1.0f), 0);
-  EXPECT_EQ(lighting::powerOfTwoExponent(1024.0f), 10);
+  EXPECT_EQ(lighting::powerOfTwoExponent(128.0f), lighting::kMaxSquarings);
   for (LightType type : {LightType::Directional, LightType::Spot}) {
     Light l;
     l.type = type;
