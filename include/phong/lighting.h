@@ -22,10 +22,11 @@
 //
 // The number type T needs +, −, ×, /, comparisons returning a mask type, and these functions found by
 // unqualified lookup (std:: for float and double; a SIMD type provides them in its own namespace):
-// rsqrt(T) (1/√x), reciprocal(T) (1/x, for the attenuation: a SIMD type may estimate it, as it scales the
-// colour linearly), pow(T, float) (the exponent is a material's or a light's parameter, the same for every
-// lane), max(T, T), min(T, T) and select(mask, T, T) (select, rsqrt and reciprocal are defined below for
-// scalars).
+// rsqrt(T) (1/√x), rsqrtFinite(T) (1/√x for finite x > 0; a SIMD type may return NaN for 0 and ±inf, where
+// the light's distance LV = LV2·(1/√LV2) is NaN whichever it returns), reciprocal(T) (1/x, for the
+// attenuation: a SIMD type may estimate it, as it scales the colour linearly), pow(T, float) (the exponent
+// is a material's or a light's parameter, the same for every lane), max(T, T), min(T, T) and
+// select(mask, T, T) (select, rsqrt, rsqrtFinite and reciprocal are defined below for scalars).
 #pragma once
 
 #include <cmath>
@@ -75,11 +76,14 @@ struct Vec3 {
   }
 };
 
-// select, rsqrt and reciprocal for scalars (SIMD types bring their own blend and fast reciprocals).
+// select, rsqrt, rsqrtFinite and reciprocal for scalars (SIMD types bring their own blend and fast
+// reciprocals).
 inline float select(bool mask, float a, float b) { return mask ? a : b; }
 inline double select(bool mask, double a, double b) { return mask ? a : b; }
 inline float rsqrt(float x) { return 1.0f / std::sqrt(x); }
 inline double rsqrt(double x) { return 1.0 / std::sqrt(x); }
+inline float rsqrtFinite(float x) { return rsqrt(x); }
+inline double rsqrtFinite(double x) { return rsqrt(x); }
 inline float reciprocal(float x) { return 1.0f / x; }
 inline double reciprocal(double x) { return 1.0 / x; }
 
@@ -222,7 +226,7 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel modelAsked, cons
   } else {
     toL = Vec3<T>::from(light.position) - P;
     const T LV2 = dot(toL, toL);
-    invLV = rsqrt(LV2);
+    invLV = rsqrtFinite(LV2);  // LV2 = 0 or inf: LV, att and every term are NaN with any 1/√LV2
     t.LV = LV2 * invLV;
     lengthToL = t.LV;
     t.L = toL * invLV;

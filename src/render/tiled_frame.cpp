@@ -609,7 +609,7 @@ class TiledFrame final : public FrameRenderer {
       // geometric normal.
       const Float len2 = lighting::dot(n, n);
       const simd::Mask usable = len2 > Float(0.0f) && len2 < Float(3.0e38f);
-      const Float inv = scene.settings.normalize ? rsqrt(len2) : Float(1.0f);
+      const Float inv = scene.settings.normalize ? rsqrtFinite(len2) : Float(1.0f);  // lanes not usable are replaced
       V3 N(n.x * inv, n.y * inv, n.z * inv);
       if (!simd::all(usable)) {
         // The geometric normal of each lane's triangle, normalised here (not per triangle in the setup);

@@ -411,10 +411,13 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
         }
         ++lanes;
       }
-      // At the light both loops give the same bytes.
+      // At the light both loops give the same bytes, and so does double precision (|LV| = 0·inf there, whatever
+      // 1/|LV| is: rsqrtFinite need not return inf).
       if (trial == 0) {
         for (int l = 0; l < Float::kLanes; ++l) {
+          const Vec3<double> d = doubleTotal(M, lights, m, Ga, p[l], n[l], e[l]);
           EXPECT_EQ(lighting::quantize(known.x[l]), lighting::quantize(general.x[l])) << "at the light, lane " << l;
+          EXPECT_EQ(lighting::quantize(known.y[l]), lighting::quantize(d.y)) << "at the light, lane " << l;
         }
       }
     }
@@ -589,7 +592,7 @@ TEST(Tiled, CancellingNormalsFallBackToTheGeometricNormal) {
   }
 }
 
-// The fast 1/x and 1/√x of the SIMD path at the edges of the float range: zeros, infinities, denormals
+// The fast 1/x and 1/√x (and rsqrtFinite) of the SIMD path at the edges of the float range: zeros, infinities, denormals
 // (some so small that 1/x overflows), and ordinary values, against the scalar operations.
 TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
   const float inf = std::numeric_limits<float>::infinity();
@@ -598,7 +601,7 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
                                  1e30f, 3.4e38f, -2.0f};
   for (std::size_t start = 0; start < xs.size(); start += simd::Float::kLanes) {
     const simd::Float x = simd::Float::generate([&](int l) { return xs[std::min(start + l, xs.size() - 1)]; });
-    const simd::Float r = simd::reciprocal(x), q = simd::rsqrt(x);
+    const simd::Float r = simd::reciprocal(x), q = simd::rsqrt(x), qFinite = simd::rsqrtFinite(x);
     for (int l = 0; l < simd::Float::kLanes && start + l < xs.size(); ++l) {
       const float v = xs[start + l];
       auto expectClose = [&](float got, float want, float relative, const char* what) {
@@ -613,6 +616,8 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
       // 1/x is the hardware's estimate (2^-14, for the attenuation); 1/sqrt x is refined (2 ulp).
       expectClose(r[l], 1.0f / v, 0x1p-14f, "1/x");
       if (v >= 0.0f || std::isnan(v)) expectClose(q[l], 1.0f / std::sqrt(v), 1e-6f, "1/sqrt");
+      // Without the fix-up for 0 and inf: the same for every finite x > 0, denormals included.
+      if (v > 0.0f && std::isfinite(v)) expectClose(qFinite[l], 1.0f / std::sqrt(v), 1e-6f, "rsqrtFinite");
     }
   }
 }
