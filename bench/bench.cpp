@@ -103,11 +103,12 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
     glGeneral->timeFrames(1);
   }
 
-  std::vector<double> ours, theirs, general;
+  std::vector<double> ours, theirs, general, shading;
   for (int f = 0; f < opt.frames; ++f) {
     const double t0 = nowMs();
     renderer.render();
     ours.push_back(nowMs() - t0);
+    shading.push_back(renderer.stats().msShadingAllThreads);
     if (glScene) {
       theirs.push_back(glScene->timeFrames(1).at(0));
       general.push_back(glGeneral->timeFrames(1).at(0));
@@ -151,14 +152,23 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   }
   j["mpixel_lights_per_s"] = static_cast<double>(st.pixelsShaded) * lights / (a.median * 1e3);
   j["mtriangles_per_s"] = static_cast<double>(renderer.triangleCount()) / (a.median * 1e3);
-  if (allPhongShaded(scene))
-    j["fma_peak_fraction"] = static_cast<double>(st.pixelsShaded) * lights * kFlopsPerPixelLight /
-                             (a.median * 1e-3) / (kPeakGflopsPerCore * 1e9 * threads);
+  if (allPhongShaded(scene)) {
+    // The model's operations against the peak of every thread: over the whole frame (wall time, setup,
+    // rasterization and clears included), and in shading (the time the threads spent in the tiles'
+    // shading loops, summed: the interpolation and normalisation of each pixel included, not counted as
+    // operations).
+    const double flops = static_cast<double>(st.pixelsShaded) * lights * kFlopsPerPixelLight;
+    j["fma_peak_fraction"] = flops / (a.median * 1e-3) / (kPeakGflopsPerCore * 1e9 * threads);
+    j["fma_peak_fraction_in_shading"] = flops / (summarize(shading).median * 1e-3) / (kPeakGflopsPerCore * 1e9);
+  }
   j["counters"] = {{"triangles_in", st.trianglesIn},         {"culled", st.trianglesCulled},
                    {"clipped", st.trianglesClipped},         {"clipped_away", st.trianglesClippedAway},
                    {"degenerate", st.trianglesDegenerate},   {"binned", st.trianglesRasterized},
                    {"fragments", st.fragments},              {"pixels_shaded", st.pixelsShaded}};
-  j["phases_ms_last_frame"] = {{"vertex", st.msVertex}, {"setup_and_binning", st.msSetup}, {"tiles", st.msTiles}};
+  j["phases_ms_last_frame"] = {{"vertex", st.msVertex},
+                               {"setup_and_binning", st.msSetup},
+                               {"tiles", st.msTiles},
+                               {"shading_all_threads", st.msShadingAllThreads}};
   return j;
 }
 
@@ -174,7 +184,9 @@ void printRow(const json& j) {
                 100.0 * j["image_vs_llvmpipe"]["fraction_over_1"].get<double>());
   std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
               j["mtriangles_per_s"].get<double>());
-  if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
+  if (j.contains("fma_peak_fraction"))
+    std::printf("  FMA %4.1f%% (in shading %4.1f%%)", 100.0 * j["fma_peak_fraction"].get<double>(),
+                100.0 * j["fma_peak_fraction_in_shading"].get<double>());
   const json& ph = j["phases_ms_last_frame"];
   std::printf("  [vertex %.1f setup %.1f tiles %.1f]\n", ph["vertex"].get<double>(), ph["setup_and_binning"].get<double>(),
               ph["tiles"].get<double>());

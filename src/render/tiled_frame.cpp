@@ -84,6 +84,7 @@ struct alignas(64) Chunk {
 struct alignas(64) WorkerScratch {
   TileBuffers tile;
   std::uint64_t fragments = 0, shaded = 0;
+  std::chrono::steady_clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
 };
 
 // Planes through the three snapped vertices: value f0 at vertex 0 and its gradient per pixel, in double;
@@ -154,16 +155,21 @@ class TiledFrame final : public FrameRenderer {
     auto t1 = std::chrono::steady_clock::now();
     runSetup(scene, tiles);
     auto t2 = std::chrono::steady_clock::now();
-    for (WorkerScratch& s : scratch_) s.fragments = s.shaded = 0;
+    for (WorkerScratch& s : scratch_) {
+      s.fragments = s.shaded = 0;
+      s.shading = {};
+    }
     pool_.run(tiles, [&](std::size_t tile, int worker) { drawTile(scene, image, tile, scratch_[worker]); });
     auto t3 = std::chrono::steady_clock::now();
     stats.msVertex = std::chrono::duration<double, std::milli>(t1 - t0).count();
     stats.msSetup = std::chrono::duration<double, std::milli>(t2 - t1).count();
     stats.msTiles = std::chrono::duration<double, std::milli>(t3 - t2).count();
     for (std::size_t c = 0; c < chunkCount_; ++c) addSetupStats(chunks_[c].stats, stats);
+    stats.msShadingAllThreads = 0;
     for (const WorkerScratch& s : scratch_) {
       stats.fragments += s.fragments;
       stats.pixelsShaded += s.shaded;
+      stats.msShadingAllThreads += std::chrono::duration<double, std::milli>(s.shading).count();
     }
   }
 
@@ -487,6 +493,7 @@ class TiledFrame final : public FrameRenderer {
 
     // Shading, row by row in segments of kLanes pixels: each visible pixel once. A segment usually shows
     // one material (and often one triangle); where it shows several, each is shaded on its own lanes.
+    const auto shadingStart = std::chrono::steady_clock::now();
     for (int y = by0; y < by1; ++y) {
       std::uint8_t* row = image.pixel(tx, ty + y);
       for (int x0 = bx0; x0 < std::min(bx1, tw); x0 += L) {
@@ -524,6 +531,7 @@ class TiledFrame final : public FrameRenderer {
         }
       }
     }
+    s.shading += std::chrono::steady_clock::now() - shadingStart;
   }
 
   // A bit mask of lanes as a SIMD mask.
