@@ -360,9 +360,20 @@ class TiledFrame final : public FrameRenderer {
                       const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
                       chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
                       chunk.groups.push_back(group);
-                      for (int ty = rt.minY / kTileSize; ty <= rt.maxY / kTileSize; ++ty)
-                        for (int tx = rt.minX / kTileSize; tx <= rt.maxX / kTileSize; ++tx)
+                      // Every tile of its bounding box, but for a triangle larger than a tile those it
+                      // covers no pixel of (its box is mostly outside it). Not for the small ones of dense
+                      // meshes: the test cost more there than the rasterizer calls it saved (2–4%).
+                      const int tx0 = rt.minX / kTileSize, tx1 = rt.maxX / kTileSize;
+                      const int ty0 = rt.minY / kTileSize, ty1 = rt.maxY / kTileSize;
+                      const bool large = rt.maxX - rt.minX >= kTileSize || rt.maxY - rt.minY >= kTileSize;
+                      for (int ty = ty0; ty <= ty1; ++ty)
+                        for (int tx = tx0; tx <= tx1; ++tx) {
+                          if (large && raster::tiled::missesRectangle(rt, tx * kTileSize, ty * kTileSize,
+                                                                             (tx + 1) * kTileSize - 1,
+                                                                             (ty + 1) * kTileSize - 1))
+                            continue;
                           chunk.bins.push_back(static_cast<std::uint64_t>(ty * tilesX_ + tx) << 32 | local);
+                        }
                     },
                     screen_[p], inside_[p], part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
                     /*unitFaceNormal=*/false);
@@ -452,8 +463,12 @@ class TiledFrame final : public FrameRenderer {
     // segments): only it is cleared, rasterized and shaded, the rest of the tile is background.
     constexpr int L = Float::kLanes;
     int bx0 = tw, bx1 = 0, by0 = th, by1 = 0;
+    std::size_t binned = 0, lastChunk = 0;
     for (std::size_t c = 0; c < chunkCount_; ++c) {
       const Chunk& chunk = chunks_[c];
+      if (chunk.binOffsets[tile + 1] == chunk.binOffsets[tile]) continue;
+      binned += chunk.binOffsets[tile + 1] - chunk.binOffsets[tile];
+      lastChunk = c;
       for (std::uint32_t b = chunk.binOffsets[tile]; b < chunk.binOffsets[tile + 1]; ++b) {
         const RasterTriangle& t = chunk.tris[chunk.binTriangles[b]];
         bx0 = std::min(bx0, t.minX - tx);
@@ -461,6 +476,24 @@ class TiledFrame final : public FrameRenderer {
         by0 = std::min(by0, t.minY - ty);
         by1 = std::max(by1, t.maxY - ty + 1);
       }
+    }
+    // One triangle over the whole tile (large triangles: floors, walls, a full-screen pass): every pixel
+    // shows it, nothing to clear, rasterize or depth-test.
+    const std::uint32_t onlyLocal = binned == 1 ? chunks_[lastChunk].binTriangles[chunks_[lastChunk].binOffsets[tile]] : 0;
+    if (binned == 1 && raster::tiled::coversRectangle(chunks_[lastChunk].tris[onlyLocal], tx, ty, tx + tw - 1, ty + th - 1)) {
+      const std::uint32_t lastId = static_cast<std::uint32_t>(lastChunk) << kLocalBits | onlyLocal;
+      std::uint32_t ids[L];
+      std::fill(ids, ids + L, lastId);
+      const auto shadingStart = std::chrono::steady_clock::now();
+      const std::uint32_t g = group(lastId);
+      for (int y = 0; y < th; ++y) {
+        std::uint8_t* row = image.pixel(tx, ty + y);
+        for (int x0 = 0; x0 < tw; x0 += L) shadeLanes(scene, g, ids, lanesBelow(std::min(L, tw - x0)), tx + x0, ty + y, row + 3 * x0);
+      }
+      s.shading += std::chrono::steady_clock::now() - shadingStart;
+      s.fragments += static_cast<std::uint64_t>(tw) * th;
+      s.shaded += static_cast<std::uint64_t>(tw) * th;
+      return;
     }
     bx0 = std::max(bx0, 0) / L * L;
     bx1 = std::min((std::min(bx1, tw) + L - 1) / L * L, kTileSize);

@@ -108,6 +108,76 @@ TEST(Tiled, CoverageMatchesEdgeFunctions) {
   }
 }
 
+// The whole-rectangle decisions (a tile the binning leaves out, a tile shown by one triangle without
+// rasterizing it) against the rasterizer and the independent edge-function reference: random triangles,
+// mostly larger than a tile, with depths around the far plane, and random rectangles inside a tile.
+TEST(Tiled, WholeRectangleTestsAgreeWithTheRasterizer) {
+  std::mt19937 rng(5);
+  const int w = 200, h = 140;
+  int covering = 0, missing = 0, coveredButTooFar = 0;
+  for (int i = 0; i < 3000; ++i) {
+    auto coord = [&](int extent) -> std::int64_t {
+      if (i % 3 == 0) return std::uniform_int_distribution<int>(-8, 2 * extent + 8)(rng) * 128;  // centres, edges
+      return std::uniform_int_distribution<std::int64_t>(-extent * 256, 2 * extent * 256)(rng);
+    };
+    ScreenVertex v[3];
+    for (ScreenVertex& x : v) x = fixedAt(coord(w), coord(h));
+    // Every third triangle a right triangle whose legs run along a row and a column of pixel centres, and
+    // rectangles with a side on one of them: centres exactly on an edge, where the top-left rule decides.
+    const int legX = std::uniform_int_distribution<int>(0, w - 1)(rng), legY = std::uniform_int_distribution<int>(0, h - 1)(rng);
+    if (i % 3 == 1) {
+      const int lx = (i & 4 ? 1 : -1) * std::uniform_int_distribution<int>(40, 300)(rng);
+      const int ly = (i & 8 ? 1 : -1) * std::uniform_int_distribution<int>(40, 300)(rng);
+      v[0] = fixedAt(256 * legX + 128, 256 * legY + 128);
+      v[1] = fixedAt(256 * (legX + lx) + 128, 256 * legY + 128);
+      v[2] = fixedAt(256 * legX + 128, 256 * (legY + ly) + 128);
+    }
+    for (ScreenVertex& x : v) x.z = std::uniform_real_distribution<float>(0.9f, i % 2 ? 1.0f : 1.1f)(rng);
+    raster::tiled::RasterTriangle t;
+    if (!raster::tiled::setupRasterTriangle(v[0], v[1], v[2], w, h, t)) continue;
+    for (int r = 0; r < 4; ++r) {
+      int tx = std::uniform_int_distribution<int>(0, (w - 1) / 64)(rng) * 64;
+      int ty = std::uniform_int_distribution<int>(0, (h - 1) / 64)(rng) * 64;
+      if (i % 3 == 1 && r > 0) tx = legX / 64 * 64, ty = legY / 64 * 64;
+      const int tw = std::min(64, w - tx), th = std::min(64, h - ty);
+      int x0 = tx + std::uniform_int_distribution<int>(0, tw - 1)(rng), y0 = ty + std::uniform_int_distribution<int>(0, th - 1)(rng);
+      int x1 = tx + std::uniform_int_distribution<int>(0, tw - 1)(rng), y1 = ty + std::uniform_int_distribution<int>(0, th - 1)(rng);
+      if (r == 0) x0 = tx, y0 = ty, x1 = tx + tw - 1, y1 = ty + th - 1;  // the whole tile, as the renderer asks
+      if (i % 3 == 1 && r == 1) y0 = legY;  // a side on the horizontal leg
+      if (i % 3 == 1 && r == 2) x0 = legX;  // on the vertical one
+      if (i % 3 == 1 && r == 3) x0 = legX, y0 = legY;
+      if (x0 > x1) std::swap(x0, x1);
+      if (y0 > y1) std::swap(y0, y1);
+      raster::tiled::TileBuffers tile;
+      tile.clear();
+      raster::tiled::rasterizeInTile(t, 7, tx, ty, tile);
+      bool allWritten = true, noneCovered = true, allCovered = true;
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          allWritten = allWritten && tile.id[(y - ty) * 64 + (x - tx)] == 7;
+          const bool c = covers(v[0], v[1], v[2], x, y);
+          noneCovered = noneCovered && !c;
+          allCovered = allCovered && c;
+        }
+      const bool claimsAll = raster::tiled::coversRectangle(t, x0, y0, x1, y1);
+      const bool claimsNone = raster::tiled::missesRectangle(t, x0, y0, x1, y1);
+      ASSERT_TRUE(!claimsAll || allWritten) << "triangle " << i << " rectangle " << x0 << "," << y0 << "-" << x1 << "," << y1;
+      ASSERT_TRUE(!claimsNone || noneCovered) << "triangle " << i << " rectangle " << x0 << "," << y0 << "-" << x1 << "," << y1;
+      // The edge part is exact: all four corner centres inside is all centres inside.
+      if (x0 >= t.minX && x1 <= t.maxX && y0 >= t.minY && y1 <= t.maxY) {
+        ASSERT_EQ(raster::tiled::EdgeRanges(t, x0, y0, x1, y1).coversAll(), allCovered) << "triangle " << i;
+      }
+      covering += claimsAll;
+      missing += claimsNone && !(x1 < t.minX || x0 > t.maxX || y1 < t.minY || y0 > t.maxY);
+      coveredButTooFar += allCovered && !claimsAll;
+    }
+  }
+  // Every decision was taken often enough to mean something.
+  EXPECT_GT(covering, 300);
+  EXPECT_GT(missing, 300);
+  EXPECT_GT(coveredButTooFar, 100);
+}
+
 // Whole scenes: the coverage of every object is identical (an emission-only scene paints every covered
 // pixel the same colour), and in every mode the colours agree within 1/255 on at least 99.9% of pixels.
 TEST(Tiled, CoverageOfWholeScenesIsIdentical) {

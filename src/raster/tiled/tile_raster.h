@@ -12,6 +12,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 
@@ -115,6 +116,58 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   t.dzdx = static_cast<float>((dz1 * (y2 - y0) - dz2 * (y1 - y0)) * invDet);
   t.dzdy = static_cast<float>((dz2 * (x1 - x0) - dz1 * (x2 - x0)) * invDet);
   return true;
+}
+
+// The range of each edge function of `t` over the pixel centres of the rectangle [x0, x1] × [y0, y1]
+// (image pixels), from its four corners (the functions are affine), against the top-left rule's bias:
+// covered where E > bias, as rasterizeInTile decides.
+struct EdgeRanges {
+  std::int64_t lo[3], hi[3], bias[3];
+  EdgeRanges(const RasterTriangle& t, int x0, int y0, int x1, int y1) {
+    using pipeline::kHalfPixel;
+    using pipeline::kSubpixelScale;
+    const std::int64_t X0 = std::int64_t{x0} * kSubpixelScale + kHalfPixel, X1 = std::int64_t{x1} * kSubpixelScale + kHalfPixel;
+    const std::int64_t Y0 = std::int64_t{y0} * kSubpixelScale + kHalfPixel, Y1 = std::int64_t{y1} * kSubpixelScale + kHalfPixel;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
+      bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+      const std::int64_t a = dX * (Y0 - t.Y[i]), b = dX * (Y1 - t.Y[i]), c = dY * (X0 - t.X[i]), d = dY * (X1 - t.X[i]);
+      lo[i] = std::min(a, b) - std::max(c, d);
+      hi[i] = std::max(a, b) - std::min(c, d);
+    }
+  }
+  bool coversAll() const { return lo[0] > bias[0] && lo[1] > bias[1] && lo[2] > bias[2]; }
+  bool coversNone() const { return hi[0] <= bias[0] || hi[1] <= bias[1] || hi[2] <= bias[2]; }
+};
+
+// Whether `t` covers no pixel centre of the rectangle [x0, x1] × [y0, y1] (image pixels): the binning
+// leaves such tiles out (a large triangle's bounding box touches many tiles it does not cover).
+inline bool missesRectangle(const RasterTriangle& t, int x0, int y0, int x1, int y1) {
+  return x1 < t.minX || x0 > t.maxX || y1 < t.minY || y0 > t.maxY || EdgeRanges(t, x0, y0, x1, y1).coversNone();
+}
+
+// Whether rasterizeInTile(t, …) into a freshly cleared tile would cover and write every pixel of the
+// rectangle [x0, x1] × [y0, y1] (image pixels): every centre inside by the same edge functions and top-left
+// rule, and the depth test LESS against the cleared depth 1 passing everywhere. Then a tile with this one
+// triangle needs no rasterization: every pixel shows it. The depth plane is affine too: its corner values
+// are taken in double with a margin far above the float rounding of rasterizeInTile's z (a few units of
+// 2^-24 of its terms' magnitudes).
+inline bool coversRectangle(const RasterTriangle& t, int x0, int y0, int x1, int y1) {
+  if (x0 < t.minX || x1 > t.maxX || y0 < t.minY || y1 > t.maxY) return false;
+  if (!EdgeRanges(t, x0, y0, x1, y1).coversAll()) return false;
+  const int cx[2] = {x0, x1}, cy[2] = {y0, y1};
+  // The largest z and the largest sum of its terms' magnitudes over the rectangle are at corners.
+  double zMax = -1.0, magnitude = 0.0;
+  for (int px : cx)
+    for (int py : cy) {
+      const double dx = px + 0.5 - t.xRef, dy = py + 0.5 - t.yRef;
+      const double z = t.z + t.dzdx * dx + t.dzdy * dy;
+      if (!std::isfinite(z)) return false;
+      zMax = std::max(zMax, z);
+      magnitude = std::max(magnitude, std::abs(double{t.z}) + std::abs(t.dzdx * dx) + std::abs(t.dzdy * dy));
+    }
+  return zMax + magnitude * 0x1p-20 < 1.0;
 }
 
 // Rasterizes `t` into the tile whose top-left pixel is (tx, ty): for each covered pixel, the depth test
