@@ -488,6 +488,10 @@ class TiledFrame final : public FrameRenderer {
       const std::uint32_t g = group(lastId);
       for (int y = 0; y < th; ++y) {
         std::uint8_t* row = image.pixel(tx, ty + y);
+        // The image's lines are first touched here (no background is written under such a tile): ask for
+        // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
+        if (y + 1 < th)
+          for (int b = 0; b < 3 * tw; b += 64) __builtin_prefetch(image.pixel(tx, ty + y + 1) + b, 1);
         for (int x0 = 0; x0 < tw; x0 += L) shadeLanes(scene, g, ids, lanesBelow(std::min(L, tw - x0)), tx + x0, ty + y, row + 3 * x0);
       }
       s.shading += std::chrono::steady_clock::now() - shadingStart;
