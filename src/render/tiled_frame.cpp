@@ -159,7 +159,12 @@ class TiledFrame final : public FrameRenderer {
       s.fragments = s.shaded = 0;
       s.shading = {};
     }
-    pool_.run(tiles, [&](std::size_t tile, int worker) { drawTile(scene, image, tile, scratch_[worker]); });
+    // Tiles are handed out column by column: the threads then work on tiles one above the other, whose
+    // image rows share no cache line (side by side, a row's first and last line can be both tiles'; 1%).
+    pool_.run(tiles, [&](std::size_t task, int worker) {
+      const std::size_t tile = (task % tilesY_) * tilesX_ + task / tilesY_;
+      drawTile(scene, image, tile, scratch_[worker]);
+    });
     auto t3 = std::chrono::steady_clock::now();
     stats.msVertex = std::chrono::duration<double, std::milli>(t1 - t0).count();
     stats.msSetup = std::chrono::duration<double, std::milli>(t2 - t1).count();
