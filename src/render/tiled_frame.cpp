@@ -509,6 +509,9 @@ class TiledFrame final : public FrameRenderer {
     by0 = std::max(by0, 0);
     by1 = std::min(by1, th);
     for (int y = 0; y < th; ++y) {  // shading overwrites what it covers
+      // The first write of these image lines this frame: asked for two rows ahead (torus: 2%).
+      if (y + 2 < th)
+        for (int b = 0; b < 3 * tw; b += 64) __builtin_prefetch(image.pixel(tx, ty + y + 2) + b, 1);
       // A whole row as a constant-size copy, which the compiler inlines (three vector stores, not a call).
       if (tw == kTileSize)
         std::memcpy(image.pixel(tx, ty + y), backgroundRow_, sizeof backgroundRow_);
