@@ -24,6 +24,7 @@
 #include "core/thread_pool.h"
 #include "pipeline/vertex_batch.h"
 #include "raster/tiled/tile_raster.h"
+#include "render/attribute_planes.h"
 #include "render/frame.h"
 #include "render/simd_float.h"
 #include "render/triangle_cull.h"
@@ -85,25 +86,6 @@ struct alignas(64) WorkerScratch {
   TileBuffers tile;
   std::uint64_t fragments = 0, shaded = 0;
   std::chrono::steady_clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
-};
-
-// Planes through the three snapped vertices: value f0 at vertex 0 and its gradient per pixel, in double;
-// the triangle's inverse determinant is computed once for all of its planes.
-struct PlaneSetup {
-  double ax, ay, bx, by, invDet;
-  explicit PlaneSetup(const ScreenVertex* v[3]) {
-    ax = static_cast<double>(v[1]->x) - v[0]->x;
-    ay = static_cast<double>(v[1]->y) - v[0]->y;
-    bx = static_cast<double>(v[2]->x) - v[0]->x;
-    by = static_cast<double>(v[2]->y) - v[0]->y;
-    invDet = 1.0 / (ax * by - bx * ay);
-  }
-  void plane(float f0, float f1, float f2, float* out) const {
-    const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
-    out[0] = f0;
-    out[1] = static_cast<float>((d1 * by - d2 * ay) * invDet);
-    out[2] = static_cast<float>((d2 * ax - d1 * bx) * invDet);
-  }
 };
 
 // The model's sum over the lights at a batch of points, unclamped. Instantiated with what a context lets
@@ -415,28 +397,15 @@ class TiledFrame final : public FrameRenderer {
 
   static void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1,
                          const ScreenVertex& s2, const TriangleConstants& k, bool perspective, float* f) {
-    const ScreenVertex* v[3] = {&s0, &s1, &s2};
+    static_assert(kAttr == kW + 3);  // the planes of 1/w and the attributes are one run (attribute_planes.h)
     f[kXRef] = s0.x;
     f[kYRef] = s0.y;
-    const float w0 = perspective ? s0.invW : 1.0f, w1 = perspective ? s1.invW : 1.0f,
-                w2 = perspective ? s2.invW : 1.0f;
-    const PlaneSetup planes(v);
-    planes.plane(w0, w1, w2, &f[kW]);
-    auto attributePlane = [&](int slot, float a0, float a1, float a2) {
-      planes.plane(a0 * w0, a1 * w1, a2 * w2, &f[kAttr + 3 * slot]);
-    };
     switch (part.shading) {
       case Shading::Phong:
-        for (int i = 0; i < 3; ++i) {
-          attributePlane(i, s0.v.pWorld[i], s1.v.pWorld[i], s2.v.pWorld[i]);
-          // The normal with its sign (−1 for back faces under two-sided lighting): the planes of −n are
-          // exactly the negated planes of n, so this costs the pixels nothing.
-          const float s = k.normalSign;
-          attributePlane(3 + i, s * s0.v.nWorld[i], s * s1.v.nWorld[i], s * s2.v.nWorld[i]);
-        }
+        planes(PlaneSet::Phong, s0, s1, s2, k.normalSign, perspective, &f[kW]);
         break;
       case Shading::Gouraud:
-        for (int i = 0; i < 3; ++i) attributePlane(i, s0.v.color[i], s1.v.color[i], s2.v.color[i]);
+        planes(PlaneSet::Gouraud, s0, s1, s2, 1.0f, perspective, &f[kW]);
         break;
       case Shading::Flat:
         // A constant: value 1·colour, no gradient, over a constant 1/w of 1, exactly the flat colour.

@@ -14,6 +14,7 @@
 #include "phong/render.h"
 #include "phong/scene_io.h"
 #include "raster/tiled/tile_raster.h"
+#include "render/attribute_planes.h"
 #include "render/simd_float.h"
 #include "render/triangle_cull.h"
 
@@ -106,6 +107,46 @@ TEST(Tiled, CoverageMatchesEdgeFunctions) {
             << "pixel " << x << "," << y << " triangle (" << a.X << "," << a.Y << ") (" << b.X << "," << b.Y << ") ("
             << c.X << "," << c.Y << ")";
   }
+}
+
+// The shading record's attribute planes, all at once (AVX-512) against one at a time: random triangles
+// from tiny to larger than the image, random positions, normals, colours and depths, both sets of planes,
+// with and without perspective, either sign of the normal. Both compute in double and round to float: equal
+// up to the last bit of a rounding tie (or an FMA the compiler chose in one of them).
+TEST(Tiled, AttributePlanesMatchTheReference) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int compared = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const double size = std::pow(10.0, std::uniform_real_distribution<double>(-0.5, 3.5)(rng));
+    const double cx = 960 + 900 * u(rng), cy = 540 + 500 * u(rng);
+    ScreenVertex v[3];
+    for (ScreenVertex& x : v) {
+      x = fixedAt(static_cast<std::int64_t>((cx + size * u(rng)) * 256), static_cast<std::int64_t>((cy + size * u(rng)) * 256));
+      x.invW = std::pow(10.0f, 2.0f * u(rng));
+      x.v.pWorld = glm::vec3(u(rng), u(rng), u(rng)) * 100.0f;
+      x.v.nWorld = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 1e-3f));
+      x.v.color = glm::vec3(u(rng), u(rng), u(rng)) * 0.5f + 0.5f;
+    }
+    if (pipeline::signedArea2(v[0], v[1], v[2]) == 0) continue;
+    for (render::PlaneSet set : {render::PlaneSet::Phong, render::PlaneSet::Gouraud}) {
+      const float sign = i % 2 ? -1.0f : 1.0f;
+      const bool perspective = i % 3 != 0;
+      float fast[24], reference[24];
+      std::fill(fast, fast + 24, -7.0f);
+      render::planes(set, v[0], v[1], v[2], sign, perspective, fast);
+      render::planesReference(set, v[0], v[1], v[2], sign, perspective, reference);
+      const int floats = 3 * static_cast<int>(set);
+      for (int j = 0; j < floats; ++j) {
+        const double a = fast[j], b = reference[j];
+        ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)
+            << "triangle " << i << " set " << static_cast<int>(set) << " float " << j << ": " << a << " vs " << b;
+      }
+      ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: set " << static_cast<int>(set) << " triangle " << i;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 7000);
 }
 
 // The whole-rectangle decisions (a tile the binning leaves out, a tile shown by one triangle without

@@ -1,0 +1,113 @@
+// The tiled renderer's attribute planes: for a triangle's three snapped vertices, each attribute's value at
+// vertex 0 and its gradient per pixel, so that a pixel's attribute is value + d/dx·(x − x0) + d/dy·(y − y0)
+// (divided by the plane of 1/w under perspective: Heckbert and Moreton 1991). Set up in double: a plane is
+// evaluated hundreds of pixels from its vertex.
+//
+// Written once plainly (planesReference: one attribute at a time) and once for AVX-512 (planes: all of a
+// triangle's attributes in one register of 8 doubles); tests/unit/test_tiled.cpp holds that they agree.
+// The attributes, in the shading record's order (render/tiled_frame.cpp):
+//   Phong:          1/w, pWorld xyz/w, sign·nWorld xyz/w   (7 planes, 21 floats)
+//   Gouraud:        1/w, colour rgb/w                      (4 planes, 12 floats)
+// with 1/w replaced by 1 for screen-space (non-perspective) interpolation. sign is −1 for back faces lit
+// from behind (two-sided lighting), so the planes of −n are exactly the negated planes of n.
+#pragma once
+
+#include <cstddef>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+#include "pipeline/viewport.h"
+
+namespace phong::render {
+
+using pipeline::ScreenVertex;
+
+enum class PlaneSet { Phong = 7, Gouraud = 4 };
+
+// The triangle's edge vectors from vertex 0 and the inverse of its determinant, in double.
+struct PlaneSetup {
+  double ax, ay, bx, by, invDet;
+  PlaneSetup(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2) {
+    ax = static_cast<double>(s1.x) - s0.x;
+    ay = static_cast<double>(s1.y) - s0.y;
+    bx = static_cast<double>(s2.x) - s0.x;
+    by = static_cast<double>(s2.y) - s0.y;
+    invDet = 1.0 / (ax * by - bx * ay);
+  }
+  // The plane of values f0, f1, f2 at the vertices: out = {f0, d/dx, d/dy}.
+  void plane(float f0, float f1, float f2, float* out) const {
+    const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
+    out[0] = f0;
+    out[1] = static_cast<float>((d1 * by - d2 * ay) * invDet);
+    out[2] = static_cast<float>((d2 * ax - d1 * bx) * invDet);
+  }
+};
+
+// Attribute k of a vertex as the planes take it (already multiplied by the vertex's 1/w, or by 1).
+inline float planeAttribute(PlaneSet set, const ScreenVertex& s, int k, float sign, bool perspective) {
+  const float w = perspective ? s.invW : 1.0f;
+  if (k == 0) return w;
+  if (set == PlaneSet::Gouraud) return s.v.color[k - 1] * w;
+  return k <= 3 ? s.v.pWorld[k - 1] * w : (sign * s.v.nWorld[k - 4]) * w;
+}
+
+// The reference: one plane at a time, into out[3k .. 3k + 2] for attribute k.
+inline void planesReference(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
+                            float sign, bool perspective, float* out) {
+  const PlaneSetup p(s0, s1, s2);
+  for (int k = 0; k < static_cast<int>(set); ++k)
+    p.plane(planeAttribute(set, s0, k, sign, perspective), planeAttribute(set, s1, k, sign, perspective),
+            planeAttribute(set, s2, k, sign, perspective), &out[3 * k]);
+}
+
+// The same planes, all attributes at once where AVX-512 is there: ~30 instructions instead of ~130 per
+// visible triangle (the setup of a dense mesh's small triangles).
+inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign,
+                   bool perspective, float* out) {
+#if defined(__AVX512F__)
+  // A vertex's attributes straight from memory: invW, pWorld and nWorld are 7 consecutive floats
+  // (Gouraud: the colour's 3), lane 0 then replaced by 1 and everything multiplied by w (sign·w for the
+  // normal).
+  static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
+  static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
+  const int n = static_cast<int>(set);
+  auto attributes = [&](const ScreenVertex& s) {
+    const float w = perspective ? s.invW : 1.0f;
+    __m256 a;
+    __m256 scale = _mm256_set1_ps(w);
+    if (set == PlaneSet::Phong) {
+      a = _mm256_maskz_loadu_ps(0x7E, &s.invW);  // lanes 1–6: pWorld, nWorld
+      scale = _mm256_mask_mov_ps(scale, 0x70, _mm256_set1_ps(sign * w));
+    } else {
+      a = _mm256_maskz_loadu_ps(0x0E, reinterpret_cast<const float*>(&s.v.color) - 1);  // lanes 1–3: colour
+    }
+    a = _mm256_mask_mov_ps(a, 0x01, _mm256_set1_ps(1.0f));
+    return _mm256_mul_ps(a, scale);
+  };
+  const __m256 f0 = attributes(s0);
+  const __m512d v0 = _mm512_cvtps_pd(f0), v1 = _mm512_cvtps_pd(attributes(s1)), v2 = _mm512_cvtps_pd(attributes(s2));
+  const PlaneSetup p(s0, s1, s2);
+  const __m512d d1 = _mm512_sub_pd(v1, v0), d2 = _mm512_sub_pd(v2, v0);
+  const __m512d invDet = _mm512_set1_pd(p.invDet);
+  const __m256 gx = _mm512_cvtpd_ps(_mm512_mul_pd(
+      _mm512_sub_pd(_mm512_mul_pd(d1, _mm512_set1_pd(p.by)), _mm512_mul_pd(d2, _mm512_set1_pd(p.ay))), invDet));
+  const __m256 gy = _mm512_cvtpd_ps(_mm512_mul_pd(
+      _mm512_sub_pd(_mm512_mul_pd(d2, _mm512_set1_pd(p.ax)), _mm512_mul_pd(d1, _mm512_set1_pd(p.bx))), invDet));
+  // Interleave {f0, gx, gy} per attribute: output j is attribute j/3's (value, d/dx, d/dy)[j % 3].
+  const __m512 valueAndX = _mm512_insertf32x8(_mm512_castps256_ps512(f0), gx, 1);
+  const __m512 yy = _mm512_castps256_ps512(gy);
+  alignas(64) static constexpr int kLo[16] = {0, 8, 16, 1, 9, 17, 2, 10, 18, 3, 11, 19, 4, 12, 20, 5};
+  alignas(64) static constexpr int kHi[16] = {13, 21, 6, 14, 22, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  const __m512 lo = _mm512_permutex2var_ps(valueAndX, _mm512_load_si512(kLo), yy);
+  const __m512 hi = _mm512_permutex2var_ps(valueAndX, _mm512_load_si512(kHi), yy);
+  const int floats = 3 * n;
+  _mm512_mask_storeu_ps(out, static_cast<__mmask16>(floats >= 16 ? 0xFFFF : (1u << floats) - 1), lo);
+  if (floats > 16) _mm512_mask_storeu_ps(out + 16, static_cast<__mmask16>((1u << (floats - 16)) - 1), hi);
+#else
+  planesReference(set, s0, s1, s2, sign, perspective, out);
+#endif
+}
+
+}  // namespace phong::render
