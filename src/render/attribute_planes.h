@@ -5,6 +5,7 @@
 //
 // Written once plainly (planesReference: one attribute at a time) and once for AVX-512 (planes: all of a
 // triangle's attributes in one register of 8 doubles); tests/unit/test_tiled.cpp holds that they agree.
+// With them, the plane of window depth for the raster record (raster/tiled/tile_raster.h), in a spare lane.
 // The attributes, in the shading record's order (render/tiled_frame.cpp):
 //   Phong:          1/w, pWorld xyz/w, sign·nWorld xyz/w   (7 planes, 21 floats)
 //   Gouraud:        1/w, colour rgb/w                      (4 planes, 12 floats)
@@ -53,23 +54,25 @@ inline float planeAttribute(PlaneSet set, const ScreenVertex& s, int k, float si
   return k <= 3 ? s.v.pWorld[k - 1] * w : (sign * s.v.nWorld[k - 4]) * w;
 }
 
-// The reference: one plane at a time, into out[3k .. 3k + 2] for attribute k.
+// The reference: one plane at a time, into out[3k .. 3k + 2] for attribute k, and the plane of window depth
+// (not divided by w) into depth[0 .. 2], as raster::tiled::setDepthPlane computes it.
 inline void planesReference(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
-                            float sign, bool perspective, float* out) {
+                            float sign, bool perspective, float* out, float* depth) {
   const PlaneSetup p(s0, s1, s2);
   for (int k = 0; k < static_cast<int>(set); ++k)
     p.plane(planeAttribute(set, s0, k, sign, perspective), planeAttribute(set, s1, k, sign, perspective),
             planeAttribute(set, s2, k, sign, perspective), &out[3 * k]);
+  p.plane(s0.z, s1.z, s2.z, depth);
 }
 
-// The same planes, all attributes at once where AVX-512 is there: ~30 instructions instead of ~130 per
-// visible triangle (the setup of a dense mesh's small triangles).
+// The same planes, all attributes and the depth at once where AVX-512 is there: ~35 instructions instead
+// of ~160 per visible triangle (the setup of a dense mesh's small triangles).
 inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign,
-                   bool perspective, float* out) {
+                   bool perspective, float* out, float* depth) {
 #if defined(__AVX512F__)
   // A vertex's attributes straight from memory: invW, pWorld and nWorld are 7 consecutive floats
   // (Gouraud: the colour's 3), lane 0 then replaced by 1 and everything multiplied by w (sign·w for the
-  // normal).
+  // normal); the depth in lane 7, as it is.
   static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
   static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
   const int n = static_cast<int>(set);
@@ -84,7 +87,8 @@ inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1,
       a = _mm256_maskz_loadu_ps(0x0E, reinterpret_cast<const float*>(&s.v.color) - 1);  // lanes 1–3: colour
     }
     a = _mm256_mask_mov_ps(a, 0x01, _mm256_set1_ps(1.0f));
-    return _mm256_mul_ps(a, scale);
+    a = _mm256_mask_mov_ps(a, 0x80, _mm256_set1_ps(s.z));
+    return _mm256_mul_ps(a, _mm256_mask_mov_ps(scale, 0x80, _mm256_set1_ps(1.0f)));
   };
   const __m256 f0 = attributes(s0);
   const __m512d v0 = _mm512_cvtps_pd(f0), v1 = _mm512_cvtps_pd(attributes(s1)), v2 = _mm512_cvtps_pd(attributes(s2));
@@ -105,8 +109,12 @@ inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1,
   const int floats = 3 * n;
   _mm512_mask_storeu_ps(out, static_cast<__mmask16>(floats >= 16 ? 0xFFFF : (1u << floats) - 1), lo);
   if (floats > 16) _mm512_mask_storeu_ps(out + 16, static_cast<__mmask16>((1u << (floats - 16)) - 1), hi);
+  auto lane7 = [](__m256 v) { return _mm_cvtss_f32(_mm_permute_ps(_mm256_extractf128_ps(v, 1), 0xFF)); };
+  depth[0] = s0.z;
+  depth[1] = lane7(gx);
+  depth[2] = lane7(gy);
 #else
-  planesReference(set, s0, s1, s2, sign, perspective, out);
+  planesReference(set, s0, s1, s2, sign, perspective, out, depth);
 #endif
 }
 

@@ -341,9 +341,9 @@ class TiledFrame final : public FrameRenderer {
                         chunk.records.resize(chunk.tris.size() * recordFloats_);
                       }
                       RasterTriangle& rt = chunk.tris[chunk.count];
-                      if (!raster::tiled::setupRasterTriangle(s0, s1, s2, width_, height_, rt)) return;
+                      if (!raster::tiled::setupRasterCoverage(s0, s1, s2, width_, height_, rt)) return;
                       const auto local = static_cast<std::uint32_t>(chunk.count++);
-                      makeRecord(part, s0, s1, s2, k, perspective, &chunk.records[local * recordFloats_]);
+                      makeRecord(part, s0, s1, s2, k, perspective, &chunk.records[local * recordFloats_], rt);
                       const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
                       chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
                       chunk.groups.push_back(group);
@@ -395,19 +395,26 @@ class TiledFrame final : public FrameRenderer {
     chunk.binOffsets[0] = 0;
   }
 
+  // The shading record f, and the depth plane of the raster record rt (computed with the attribute planes).
   static void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1,
-                         const ScreenVertex& s2, const TriangleConstants& k, bool perspective, float* f) {
+                         const ScreenVertex& s2, const TriangleConstants& k, bool perspective, float* f,
+                         RasterTriangle& rt) {
     static_assert(kAttr == kW + 3);  // the planes of 1/w and the attributes are one run (attribute_planes.h)
     f[kXRef] = s0.x;
     f[kYRef] = s0.y;
+    rt.xRef = s0.x;
+    rt.yRef = s0.y;
+    float depth[3];
     switch (part.shading) {
       case Shading::Phong:
-        planes(PlaneSet::Phong, s0, s1, s2, k.normalSign, perspective, &f[kW]);
+        planes(PlaneSet::Phong, s0, s1, s2, k.normalSign, perspective, &f[kW], depth);
         break;
       case Shading::Gouraud:
-        planes(PlaneSet::Gouraud, s0, s1, s2, 1.0f, perspective, &f[kW]);
+        planes(PlaneSet::Gouraud, s0, s1, s2, 1.0f, perspective, &f[kW], depth);
         break;
       case Shading::Flat:
+        raster::tiled::setDepthPlane(s0, s1, s2, rt);
+        depth[0] = rt.z, depth[1] = rt.dzdx, depth[2] = rt.dzdy;
         // A constant: value 1·colour, no gradient, over a constant 1/w of 1, exactly the flat colour.
         f[kW] = 1.0f;
         f[kW + 1] = f[kW + 2] = 0.0f;
@@ -417,6 +424,9 @@ class TiledFrame final : public FrameRenderer {
         }
         break;
     }
+    rt.z = depth[0];
+    rt.dzdx = depth[1];
+    rt.dzdy = depth[2];
     if (part.shading != Shading::Phong) return;  // a colour record
     for (int i = 0; i < 3; ++i) f[kNGeometric + i] = k.faceCross[i];  // normalised where it is used
     f[kNormalSign] = k.normalSign;

@@ -109,7 +109,8 @@ TEST(Tiled, CoverageMatchesEdgeFunctions) {
   }
 }
 
-// The shading record's attribute planes, all at once (AVX-512) against one at a time: random triangles
+// The shading record's attribute planes and the raster record's depth plane, all at once (AVX-512) against
+// one at a time and against the raster setup's own depth plane: random triangles
 // from tiny to larger than the image, random positions, normals, colours and depths, both sets of planes,
 // with and without perspective, either sign of the normal. Both compute in double and round to float: equal
 // up to the last bit of a rounding tie (or an FMA the compiler chose in one of them).
@@ -127,6 +128,7 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       x.v.pWorld = glm::vec3(u(rng), u(rng), u(rng)) * 100.0f;
       x.v.nWorld = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 1e-3f));
       x.v.color = glm::vec3(u(rng), u(rng), u(rng)) * 0.5f + 0.5f;
+      x.z = 0.5f + 0.5f * u(rng);
     }
     if (pipeline::signedArea2(v[0], v[1], v[2]) == 0) continue;
     for (render::PlaneSet set : {render::PlaneSet::Phong, render::PlaneSet::Gouraud}) {
@@ -134,15 +136,24 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       const bool perspective = i % 3 != 0;
       float fast[24], reference[24];
       std::fill(fast, fast + 24, -7.0f);
-      render::planes(set, v[0], v[1], v[2], sign, perspective, fast);
-      render::planesReference(set, v[0], v[1], v[2], sign, perspective, reference);
+      render::planes(set, v[0], v[1], v[2], sign, perspective, fast, &fast[21]);
+      render::planesReference(set, v[0], v[1], v[2], sign, perspective, reference, &reference[21]);
+      // The depth plane as the raster record's own setup computes it.
+      raster::tiled::RasterTriangle t;
+      raster::tiled::setDepthPlane(v[0], v[1], v[2], t);
+      const float raster[3] = {t.z, t.dzdx, t.dzdy};
+      for (int j = 0; j < 3; ++j) {
+        const double a = fast[21 + j], b = raster[j], c = reference[21 + j];
+        ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
+        ASSERT_LE(std::abs(c - b), 2e-7 * std::max(std::abs(c), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
+      }
       const int floats = 3 * static_cast<int>(set);
       for (int j = 0; j < floats; ++j) {
         const double a = fast[j], b = reference[j];
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)
             << "triangle " << i << " set " << static_cast<int>(set) << " float " << j << ": " << a << " vs " << b;
       }
-      ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: set " << static_cast<int>(set) << " triangle " << i;
+      if (floats < 21) ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: set " << static_cast<int>(set) << " triangle " << i;
       ++compared;
     }
   }

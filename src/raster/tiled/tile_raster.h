@@ -79,9 +79,11 @@ inline PixelBounds centreBounds(std::int64_t minX, std::int64_t maxX, std::int64
           static_cast<int>(std::min<std::int64_t>(lastCentre(maxY), height - 1))};
 }
 
-// Sets up triangle (a, b, c) of any winding. Returns false when no pixel centre of the image can be
-// covered (zero area, or a bounding box between pixel centres or outside the image).
-inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
+// The coverage part of the raster record of triangle (a, b, c), of any winding: the box and the vertices in
+// the order that makes the interior the positive side of every edge. Returns false when no pixel centre of
+// the image can be covered (zero area, or a bounding box between pixel centres or outside the image). The
+// depth plane is left to setDepthPlane (or to a caller that computes it with other planes: attribute_planes.h).
+inline bool setupRasterCoverage(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
                                 const pipeline::ScreenVertex& c, int width, int height, RasterTriangle& t) {
   const pipeline::ScreenVertex* v[3] = {&a, &b, &c};
   const std::int64_t area2 = (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
@@ -99,22 +101,33 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   t.maxX = box.maxX;
   t.maxY = box.maxY;
   if (box.empty()) return false;
-
   for (int i = 0; i < 3; ++i) {
     t.X[i] = static_cast<std::int32_t>(X[i]);
     t.Y[i] = static_cast<std::int32_t>(Y[i]);
   }
+  return true;
+}
 
-  // The depth plane through the three snapped vertices (window depth is affine in screen space).
-  const double x0 = v[0]->x, y0 = v[0]->y, x1 = v[1]->x, y1 = v[1]->y, x2 = v[2]->x, y2 = v[2]->y;
+// The depth plane through the three snapped vertices (window depth is affine in screen space), from vertex a,
+// in double: z, dz/dx, dz/dy.
+inline void setDepthPlane(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
+                          const pipeline::ScreenVertex& c, RasterTriangle& t) {
+  const double x0 = a.x, y0 = a.y, x1 = b.x, y1 = b.y, x2 = c.x, y2 = c.y;
   const double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
-  const double dz1 = static_cast<double>(v[1]->z) - v[0]->z, dz2 = static_cast<double>(v[2]->z) - v[0]->z;
-  t.xRef = v[0]->x;
-  t.yRef = v[0]->y;
-  t.z = v[0]->z;
+  const double dz1 = static_cast<double>(b.z) - a.z, dz2 = static_cast<double>(c.z) - a.z;
+  t.xRef = a.x;
+  t.yRef = a.y;
+  t.z = a.z;
   const double invDet = 1.0 / det;  // one division for both gradients
   t.dzdx = static_cast<float>((dz1 * (y2 - y0) - dz2 * (y1 - y0)) * invDet);
   t.dzdy = static_cast<float>((dz2 * (x1 - x0) - dz1 * (x2 - x0)) * invDet);
+}
+
+// The whole raster record: setupRasterCoverage, then setDepthPlane.
+inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
+                                const pipeline::ScreenVertex& c, int width, int height, RasterTriangle& t) {
+  if (!setupRasterCoverage(a, b, c, width, height, t)) return false;
+  setDepthPlane(a, b, c, t);
   return true;
 }
 
