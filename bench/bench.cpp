@@ -11,6 +11,8 @@
 // compares the images: phong's frame against llvmpipe's (specialised), channel by channel.
 //
 //   phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -57,6 +59,18 @@ Timing summarize(std::vector<double> ms) {
   const std::size_t n = ms.size();
   t.median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
   return t;
+}
+
+// Pins the calling thread to processor `cpu`, or (−1) lets it run on the first two again.
+void pinTo(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (cpu >= 0) {
+    CPU_SET(cpu, &set);
+  } else {
+    for (int c = 0; c < 2; ++c) CPU_SET(c, &set);
+  }
+  pthread_setaffinity_np(pthread_self(), sizeof set, &set);
 }
 
 double nowMs() {
@@ -286,26 +300,47 @@ int main(int argc, char** argv) {
       for (int lights : {1, 2, 4, 8, 16, 32}) add("lights " + std::to_string(lights), planeScene(1920, 1080, lights), threads);
       for (int t : {1, 2}) add("threads " + std::to_string(t) + " (plane, 8 lights)", planeScene(1920, 1080, 8), t);
       // The same, frames alternating between a 1-thread and a 2-thread renderer: the VM's speed drifts
-      // between the two rows above, not within this pair.
+      // between the two rows above, not within this pair. The 1-thread frames run pinned to each processor
+      // in turn: this machine's two virtual processors are not equally fast (measured: one 20–25% slower
+      // on this scene, though not on a pure FMA loop), so "one thread" depends on where it runs, and the
+      // best two threads can do is both processors' rates added: 1/(1/t0 + 1/t1).
       {
         const phong::Scene s = planeScene(1920, 1080, 8);
-        phong::Renderer one(s, {phong::Rasterizer::Tiled, 1}), two(s, {phong::Rasterizer::Tiled, 2});
+        phong::Renderer one(s, {phong::Rasterizer::Tiled, 1}), two(s, {phong::Rasterizer::Tiled, 2});  // unpinned
         one.render();
         two.render();
-        std::vector<double> t1, t2;
+        const int cpus = std::min(2, static_cast<int>(std::thread::hardware_concurrency()));
+        std::vector<std::vector<double>> t1(static_cast<std::size_t>(cpus));
+        std::vector<double> t2;
         for (int f = 0; f < opt.frames; ++f) {
-          double t0 = nowMs();
-          one.render();
-          t1.push_back(nowMs() - t0);
-          t0 = nowMs();
+          for (int c = 0; c < cpus; ++c) {
+            pinTo(c);
+            const double t0 = nowMs();
+            one.render();
+            t1[static_cast<std::size_t>(c)].push_back(nowMs() - t0);
+          }
+          pinTo(-1);
+          const double t0 = nowMs();
           two.render();
           t2.push_back(nowMs() - t0);
         }
-        const Timing a = summarize(t1), b = summarize(t2);
-        std::printf("threads 1 vs 2, frames alternating (plane, 8 lights): %.2f ms / %.2f ms = %.2fx\n", a.median,
-                    b.median, a.median / b.median);
-        out["thread_scaling"] = {{"scene", "plane, 8 lights"}, {"one_thread_ms", a.median}, {"two_threads_ms", b.median},
-                                 {"speedup", a.median / b.median}};
+        const double b = summarize(t2).median;
+        json rows = json::array();
+        double rateSum = 0;
+        std::printf("threads 1 vs 2, frames alternating (plane, 8 lights): 2 threads %.2f ms;", b);
+        for (int c = 0; c < cpus; ++c) {
+          const double a = summarize(t1[static_cast<std::size_t>(c)]).median;
+          rateSum += 1.0 / a;
+          std::printf(" 1 thread on processor %d %.2f ms (%.2fx);", c, a, a / b);
+          rows.push_back({{"processor", c}, {"one_thread_ms", a}, {"speedup", a / b}});
+        }
+        const double ideal = 1.0 / rateSum;
+        std::printf(" both processors' rates added %.2f ms: 2 threads reach %.0f%% of it\n", ideal, 100.0 * ideal / b);
+        out["thread_scaling"] = {{"scene", "plane, 8 lights"},
+                                 {"two_threads_ms", b},
+                                 {"one_thread_pinned", rows},
+                                 {"ideal_two_threads_ms", ideal},
+                                 {"parallel_efficiency", ideal / b}};
       }
     }
   } catch (const std::exception& e) {
