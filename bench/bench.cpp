@@ -61,16 +61,34 @@ Timing summarize(std::vector<double> ms) {
   return t;
 }
 
-// Pins the calling thread to processor `cpu`, or (−1) lets it run on the first two again.
-void pinTo(int cpu) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
+// The processors this process may run on, as the bench found them.
+cpu_set_t allowedProcessors() {
+  static const cpu_set_t allowed = [] {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (pthread_getaffinity_np(pthread_self(), sizeof set, &set) != 0) CPU_SET(0, &set);
+    return set;
+  }();
+  return allowed;
+}
+
+// The n-th processor this process may run on, or −1.
+int allowedProcessor(int n) {
+  const cpu_set_t allowed = allowedProcessors();
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &allowed) && n-- == 0) return c;
+  return -1;
+}
+
+// Pins the calling thread to processor `cpu`, or (−1) gives it back every processor it had. Returns
+// whether that worked.
+bool pinTo(int cpu) {
+  cpu_set_t set = allowedProcessors();
   if (cpu >= 0) {
+    CPU_ZERO(&set);
     CPU_SET(cpu, &set);
-  } else {
-    for (int c = 0; c < 2; ++c) CPU_SET(c, &set);
   }
-  pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
 
 double nowMs() {
@@ -173,7 +191,8 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
     // operations).
     const double flops = static_cast<double>(st.pixelsShaded) * lights * kFlopsPerPixelLight;
     j["fma_peak_fraction"] = flops / (a.median * 1e-3) / (kPeakGflopsPerCore * 1e9 * threads);
-    j["fma_peak_fraction_in_shading"] = flops / (summarize(shading).median * 1e-3) / (kPeakGflopsPerCore * 1e9);
+    const double shadingMs = summarize(shading).median;
+    if (shadingMs > 0) j["fma_peak_fraction_in_shading"] = flops / (shadingMs * 1e-3) / (kPeakGflopsPerCore * 1e9);
   }
   j["counters"] = {{"triangles_in", st.trianglesIn},         {"culled", st.trianglesCulled},
                    {"clipped", st.trianglesClipped},         {"clipped_away", st.trianglesClippedAway},
@@ -198,9 +217,9 @@ void printRow(const json& j) {
                 100.0 * j["image_vs_llvmpipe"]["fraction_over_1"].get<double>());
   std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
               j["mtriangles_per_s"].get<double>());
-  if (j.contains("fma_peak_fraction"))
-    std::printf("  FMA %4.1f%% (in shading %4.1f%%)", 100.0 * j["fma_peak_fraction"].get<double>(),
-                100.0 * j["fma_peak_fraction_in_shading"].get<double>());
+  if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
+  if (j.contains("fma_peak_fraction_in_shading"))
+    std::printf(" (in shading %4.1f%%)", 100.0 * j["fma_peak_fraction_in_shading"].get<double>());
   const json& ph = j["phases_ms_last_frame"];
   std::printf("  [vertex %.1f setup %.1f tiles %.1f]\n", ph["vertex"].get<double>(), ph["setup_and_binning"].get<double>(),
               ph["tiles"].get<double>());
@@ -309,34 +328,39 @@ int main(int argc, char** argv) {
         phong::Renderer one(s, {phong::Rasterizer::Tiled, 1}), two(s, {phong::Rasterizer::Tiled, 2});  // unpinned
         one.render();
         two.render();
-        const int cpus = std::min(2, static_cast<int>(std::thread::hardware_concurrency()));
-        std::vector<std::vector<double>> t1(static_cast<std::size_t>(cpus));
+        allowedProcessors();  // the process's own set, read before any pinning
+        std::vector<int> processors;
+        for (int n = 0; n < 2 && allowedProcessor(n) >= 0; ++n) processors.push_back(allowedProcessor(n));
+        bool pinned = true;
+        std::vector<std::vector<double>> t1(processors.size());
         std::vector<double> t2;
         for (int f = 0; f < opt.frames; ++f) {
-          for (int c = 0; c < cpus; ++c) {
-            pinTo(c);
+          for (std::size_t c = 0; c < processors.size(); ++c) {
+            pinned = pinTo(processors[c]) && pinned;
             const double t0 = nowMs();
             one.render();
-            t1[static_cast<std::size_t>(c)].push_back(nowMs() - t0);
+            t1[c].push_back(nowMs() - t0);
           }
-          pinTo(-1);
+          pinned = pinTo(-1) && pinned;
           const double t0 = nowMs();
           two.render();
           t2.push_back(nowMs() - t0);
         }
+        if (!pinned) std::printf("(could not pin the 1-thread frames to one processor: they ran anywhere)\n");
         const double b = summarize(t2).median;
         json rows = json::array();
         double rateSum = 0;
         std::printf("threads 1 vs 2, frames alternating (plane, 8 lights): 2 threads %.2f ms;", b);
-        for (int c = 0; c < cpus; ++c) {
-          const double a = summarize(t1[static_cast<std::size_t>(c)]).median;
+        for (std::size_t c = 0; c < processors.size(); ++c) {
+          const double a = summarize(t1[c]).median;
           rateSum += 1.0 / a;
-          std::printf(" 1 thread on processor %d %.2f ms (%.2fx);", c, a, a / b);
-          rows.push_back({{"processor", c}, {"one_thread_ms", a}, {"speedup", a / b}});
+          std::printf(" 1 thread on processor %d %.2f ms (%.2fx);", processors[c], a, a / b);
+          rows.push_back({{"processor", processors[c]}, {"one_thread_ms", a}, {"speedup", a / b}});
         }
         const double ideal = 1.0 / rateSum;
         std::printf(" both processors' rates added %.2f ms: 2 threads reach %.0f%% of it\n", ideal, 100.0 * ideal / b);
         out["thread_scaling"] = {{"scene", "plane, 8 lights"},
+                                 {"pinned", pinned},
                                  {"two_threads_ms", b},
                                  {"one_thread_pinned", rows},
                                  {"ideal_two_threads_ms", ideal},

@@ -226,7 +226,9 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel modelAsked, cons
   } else {
     toL = Vec3<T>::from(light.position) - P;
     const T LV2 = dot(toL, toL);
-    invLV = rsqrtFinite(LV2);  // LV2 = 0 or inf: LV, att and every term are NaN with any 1/√LV2
+    // LV2 = 0 or inf: LV = LV2·(1/√LV2) is NaN whether 1/√LV2 is inf, 0 (rsqrt's) or NaN (rsqrtFinite's
+    // may be), and so are att and every term.
+    invLV = rsqrtFinite(LV2);
     t.LV = LV2 * invLV;
     lengthToL = t.LV;
     t.L = toL * invLV;

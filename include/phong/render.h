@@ -61,6 +61,7 @@ struct RenderStats {
   std::uint64_t fragments = 0;          // pixels covered (before the depth test)
   std::uint64_t pixelsShaded = 0;       // scanline: fragments that passed the depth test and were shaded;
                                         // tiled (deferred): visible pixels, each shaded once
+  std::uint64_t tilesOneTriangle = 0;   // tiled: tiles shown by one triangle, shaded without rasterizing
   // Tiled only: wall time of the frame's phases, in milliseconds (vertex stage, setup and binning, tiles),
   // and the time the tiles' shading loops took (after their rasterization), summed over the threads.
   double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0;

@@ -72,8 +72,9 @@ inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1,
 #if defined(__AVX512F__)
   // A vertex's attributes straight from memory: invW, pWorld and nWorld are 7 consecutive floats
   // (Gouraud: the colour's 3), lane 0 then replaced by 1 and everything multiplied by w (sign·w for the
-  // normal); the depth in lane 7, as it is.
+  // normal: n·(sign·w) is the reference's (sign·n)·w exactly, as sign is ±1); the depth in lane 7, as it is.
   static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
+  static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
   static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
   const int n = static_cast<int>(set);
   auto attributes = [&](const ScreenVertex& s) {

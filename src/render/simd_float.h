@@ -168,6 +168,15 @@ PHONG_SIMD_INLINE __m512 rsqrtStep(__m512 xv, __m512 y) {
 }
 #endif
 
+#if defined(__AVX__) && !defined(__AVX512F__)
+// AVX's rsqrt reads a denormal x as 0: those lanes (rare) take 1/√x exactly.
+PHONG_SIMD_INLINE NativeFloat denormalsExactly(const NativeFloat& x, NativeFloat r) {
+  const NativeMask tiny = x > 0.0f && x < 1.17549435e-38f;
+  if (stdx::any_of(tiny)) stdx::where(tiny, r) = 1.0f / stdx::sqrt(x);
+  return r;
+}
+#endif
+
 // 1/√x: the hardware estimate (AVX-512 rsqrt14, AVX rsqrt: 14 and 12 bits) refined by one Newton–Raphson
 // step to within 2 ulp of the correctly rounded value, instead of a square root and a division.
 // The step turns the estimate's exact 0 (x = +inf) and ±inf (x = ±0) into NaN (0·inf); those lanes keep the
@@ -188,7 +197,7 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
   const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
   NativeFloat r = y * (1.5f - 0.5f * ((x * y) * y));
   stdx::where(r != r, r) = y;  // NaN: one unordered compare
-  return r;
+  return denormalsExactly(x, r);
 #else
   return 1.0f / stdx::sqrt(x);
 #endif
@@ -205,7 +214,7 @@ PHONG_SIMD_INLINE NativeFloat rsqrtFinite(const NativeFloat& x) {
   return NativeFloat(rsqrtStep(xv, _mm512_rsqrt14_ps(xv)));
 #elif defined(__AVX__)
   const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
-  return y * (1.5f - 0.5f * ((x * y) * y));
+  return denormalsExactly(x, y * (1.5f - 0.5f * ((x * y) * y)));
 #else
   return rsqrt(x);
 #endif

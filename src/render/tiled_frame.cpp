@@ -84,7 +84,7 @@ struct alignas(64) Chunk {
 
 struct alignas(64) WorkerScratch {
   TileBuffers tile;
-  std::uint64_t fragments = 0, shaded = 0;
+  std::uint64_t fragments = 0, shaded = 0, oneTriangleTiles = 0;
   std::chrono::steady_clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
 };
 
@@ -138,11 +138,12 @@ class TiledFrame final : public FrameRenderer {
     runSetup(scene, tiles);
     auto t2 = std::chrono::steady_clock::now();
     for (WorkerScratch& s : scratch_) {
-      s.fragments = s.shaded = 0;
+      s.fragments = s.shaded = s.oneTriangleTiles = 0;
       s.shading = {};
     }
-    // Tiles are handed out column by column: the threads then work on tiles one above the other, whose
-    // image rows share no cache line (side by side, a row's first and last line can be both tiles'; 1%).
+    // Tiles are handed out column by column: the two threads then mostly work on tiles one above the
+    // other, whose image rows share no cache line (side by side, a row's first and last line can be both
+    // tiles'; 1%).
     pool_.run(tiles, [&](std::size_t task, int worker) {
       const std::size_t tile = (task % tilesY_) * tilesX_ + task / tilesY_;
       drawTile(scene, image, tile, scratch_[worker]);
@@ -156,6 +157,7 @@ class TiledFrame final : public FrameRenderer {
     for (const WorkerScratch& s : scratch_) {
       stats.fragments += s.fragments;
       stats.pixelsShaded += s.shaded;
+      stats.tilesOneTriangle += s.oneTriangleTiles;
       stats.msShadingAllThreads += std::chrono::duration<double, std::milli>(s.shading).count();
     }
   }
@@ -474,13 +476,13 @@ class TiledFrame final : public FrameRenderer {
         std::uint8_t* row = image.pixel(tx, ty + y);
         // The image's lines are first touched here (no background is written under such a tile): ask for
         // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
-        if (y + 1 < th)
-          for (int b = 0; b < 3 * tw; b += 64) __builtin_prefetch(image.pixel(tx, ty + y + 1) + b, 1);
+        if (y + 1 < th) prefetchRowForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
         for (int x0 = 0; x0 < tw; x0 += L) shadeLanes(scene, g, ids, lanesBelow(std::min(L, tw - x0)), tx + x0, ty + y, row + 3 * x0);
       }
       s.shading += std::chrono::steady_clock::now() - shadingStart;
       s.fragments += static_cast<std::uint64_t>(tw) * th;
       s.shaded += static_cast<std::uint64_t>(tw) * th;
+      ++s.oneTriangleTiles;
       return;
     }
     bx0 = std::max(bx0, 0) / L * L;
@@ -489,8 +491,7 @@ class TiledFrame final : public FrameRenderer {
     by1 = std::min(by1, th);
     for (int y = 0; y < th; ++y) {  // shading overwrites what it covers
       // The first write of these image lines this frame: asked for two rows ahead (torus: 2%).
-      if (y + 2 < th)
-        for (int b = 0; b < 3 * tw; b += 64) __builtin_prefetch(image.pixel(tx, ty + y + 2) + b, 1);
+      if (y + 2 < th) prefetchRowForWriting(image.pixel(tx, ty + y + 2), 3 * tw);
       // A whole row as a constant-size copy, which the compiler inlines (three vector stores, not a call).
       if (tw == kTileSize)
         std::memcpy(image.pixel(tx, ty + y), backgroundRow_, sizeof backgroundRow_);
@@ -556,6 +557,13 @@ class TiledFrame final : public FrameRenderer {
       }
     }
     s.shading += std::chrono::steady_clock::now() - shadingStart;
+  }
+
+  // Asks for the cache lines of bytes [row, row + bytes) of the image, for writing.
+  static void prefetchRowForWriting(const std::uint8_t* row, int bytes) {
+    const auto end = reinterpret_cast<std::uintptr_t>(row) + static_cast<std::uintptr_t>(bytes);
+    for (std::uintptr_t a = reinterpret_cast<std::uintptr_t>(row) & ~std::uintptr_t{63}; a < end; a += 64)
+      __builtin_prefetch(reinterpret_cast<const void*>(a), 1);
   }
 
   // A bit mask of lanes as a SIMD mask.

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "phong/render.h"
+#include "phong/mesh.h"
 #include "phong/scene_io.h"
 #include "raster/tiled/tile_raster.h"
 #include "render/attribute_planes.h"
@@ -107,6 +108,34 @@ TEST(Tiled, CoverageMatchesEdgeFunctions) {
             << "pixel " << x << "," << y << " triangle (" << a.X << "," << a.Y << ") (" << b.X << "," << b.Y << ") ("
             << c.X << "," << c.Y << ")";
   }
+}
+
+// Tiles shown by one triangle (shaded without rasterizing: coversRectangle) and tiles a large triangle's
+// box touches but it misses (not binned: missesRectangle), in the bench's full-screen plane at a size with
+// partial tiles, with a sphere in front (tiles of several triangles): against the scanline reference, the
+// same coverage, the same counters, the colours within one step; the same bytes for any thread count.
+TEST(Tiled, LargeTrianglesMatchTheReference) {
+  Scene s = loadSceneFile(PHONG_SOURCE_DIR "/bench/scenes/plane-8lights-phong.json");
+  s.image.width = 1001;
+  s.image.height = 703;
+  Object ball;
+  ball.name = "ball";
+  ball.parts = {{std::make_shared<Mesh>(makeSphere(0.4f, 32, 16)), 0}};
+  ball.transform.translate = {0.3f, -0.2f, 0.8f};
+  s.objects.push_back(ball);
+  RenderStats fast, reference;
+  const Image a = renderScene(s, &fast), b = renderScene(s, &reference, kScanline);
+  EXPECT_GT(fast.tilesOneTriangle, 60u);
+  EXPECT_EQ(fast.fragments, reference.fragments);  // covered pixels, before the depth test
+  EXPECT_EQ(fast.pixelsShaded, 1001u * 703u);      // each visible pixel once: the plane covers the image
+  const Diff d = compareImages(b, a);
+  EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
+  for (int threads : {2, 7}) EXPECT_EQ(renderScene(s, nullptr, {Rasterizer::Tiled, threads}).rgb, a.rgb) << threads;
+  for (Material& m : s.materials) {
+    m.ambient = m.diffuse = m.specular = glm::vec3(0.0f);
+    m.emission = {1.0f, 0.0f, 0.0f};
+  }
+  EXPECT_EQ(renderScene(s).rgb, renderScene(s, nullptr, kScanline).rgb);  // the same pixels covered
 }
 
 // The shading record's attribute planes and the raster record's depth plane, all at once (AVX-512) against
@@ -228,6 +257,42 @@ TEST(Tiled, WholeRectangleTestsAgreeWithTheRasterizer) {
   EXPECT_GT(covering, 300);
   EXPECT_GT(missing, 300);
   EXPECT_GT(coveredButTooFar, 100);
+
+  // The depth margin at the scale of float rounding: huge triangles around a tile (their reference vertex up
+  // to 10^5 pixels away, so the depth's terms are large and cancel), their depth plane grazing the far plane
+  // inside the tile: its largest value 1 + δ, δ of either sign from 2^-12 down to 2^-28 of the terms'
+  // magnitude. The rasterizer, not the construction, says which pixels pass.
+  int claimed = 0, nearMiss = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const double pi = 3.14159265358979;
+    const double angle = std::uniform_real_distribution<double>(0, 2 * pi)(rng);
+    const double radius = std::pow(10.0, std::uniform_real_distribution<double>(2.2, 5.0)(rng));
+    const double gx = std::pow(10.0, std::uniform_real_distribution<double>(-8, -3)(rng)) * (i & 1 ? 1 : -1);
+    const double gy = std::pow(10.0, std::uniform_real_distribution<double>(-8, -3)(rng)) * (i & 2 ? 1 : -1);
+    const double cx = 96, cy = 96;  // the tile (64, 64)–(127, 127); its extreme centres ±31.5 away
+    const double magnitude = 1 + (std::abs(gx) + std::abs(gy)) * radius;
+    const double delta = (i & 4 ? 1 : -1) * magnitude * std::pow(2.0, -std::uniform_real_distribution<double>(12, 28)(rng));
+    const double zCentre = 1 + delta - (std::abs(gx) + std::abs(gy)) * 31.5;
+    ScreenVertex v[3];
+    for (int k = 0; k < 3; ++k) {
+      const double x = cx + radius * std::cos(angle + 2 * pi * k / 3), y = cy + radius * std::sin(angle + 2 * pi * k / 3);
+      v[k] = fixedAt(static_cast<std::int64_t>(std::llround(x * 256)), static_cast<std::int64_t>(std::llround(y * 256)));
+      v[k].z = static_cast<float>(zCentre + gx * (x - cx) + gy * (y - cy));
+    }
+    raster::tiled::RasterTriangle t;
+    if (!raster::tiled::setupRasterTriangle(v[0], v[1], v[2], 256, 256, t)) continue;
+    raster::tiled::TileBuffers tile;
+    tile.clear();
+    raster::tiled::rasterizeInTile(t, 7, 64, 64, tile);
+    bool allWritten = true;
+    for (int p = 0; p < 64 * 64; ++p) allWritten = allWritten && tile.id[p] == 7;
+    const bool claims = raster::tiled::coversRectangle(t, 64, 64, 127, 127);
+    ASSERT_TRUE(!claims || allWritten) << "grazing triangle " << i;
+    claimed += claims;
+    nearMiss += !allWritten && raster::tiled::EdgeRanges(t, 64, 64, 127, 127).coversAll();
+  }
+  EXPECT_GT(claimed, 1000);
+  EXPECT_GT(nearMiss, 1000);  // covered, but some pixel at or beyond the far plane
 }
 
 // Whole scenes: the coverage of every object is identical (an emission-only scene paints every covered
@@ -533,13 +598,17 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
         }
         ++lanes;
       }
-      // At the light both loops give the same bytes, and so does double precision (|LV| = 0·inf there, whatever
-      // 1/|LV| is: rsqrtFinite need not return inf).
+      // At the light both loops give the same bytes, and so does double precision: |LV| = 0·(1/|LV|) is NaN
+      // there, whether 1/|LV| is inf (double) or NaN (rsqrtFinite may give it).
       if (trial == 0) {
         for (int l = 0; l < Float::kLanes; ++l) {
           const Vec3<double> d = doubleTotal(M, lights, m, Ga, p[l], n[l], e[l]);
-          EXPECT_EQ(lighting::quantize(known.x[l]), lighting::quantize(general.x[l])) << "at the light, lane " << l;
-          EXPECT_EQ(lighting::quantize(known.y[l]), lighting::quantize(d.y)) << "at the light, lane " << l;
+          const float k[3] = {known.x[l], known.y[l], known.z[l]}, g[3] = {general.x[l], general.y[l], general.z[l]};
+          const double r[3] = {d.x, d.y, d.z};
+          for (int c = 0; c < 3; ++c) {
+            EXPECT_EQ(lighting::quantize(k[c]), lighting::quantize(g[c])) << "at the light, lane " << l;
+            EXPECT_EQ(lighting::quantize(k[c]), lighting::quantize(r[c])) << "at the light, lane " << l;
+          }
         }
       }
     }
@@ -740,6 +809,7 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
       if (v >= 0.0f || std::isnan(v)) expectClose(q[l], 1.0f / std::sqrt(v), 1e-6f, "1/sqrt");
       // Without the fix-up for 0 and inf: the same for every finite x > 0, denormals included.
       if (v > 0.0f && std::isfinite(v)) expectClose(qFinite[l], 1.0f / std::sqrt(v), 1e-6f, "rsqrtFinite");
+      if (v == 0.0f || std::isinf(v)) EXPECT_TRUE(!(qFinite[l] > 0.0f && qFinite[l] < 1e30f)) << "rsqrtFinite(" << v << ")";
     }
   }
 }
