@@ -20,6 +20,7 @@
 #endif
 
 #include "pipeline/viewport.h"
+#include "raster/tiled/tile_raster.h"
 
 namespace phong::render {
 
@@ -27,24 +28,7 @@ using pipeline::ScreenVertex;
 
 enum class PlaneSet { Phong = 7, Gouraud = 4 };
 
-// The triangle's edge vectors from vertex 0 and the inverse of its determinant, in double.
-struct PlaneSetup {
-  double ax, ay, bx, by, invDet;
-  PlaneSetup(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2) {
-    ax = static_cast<double>(s1.x) - s0.x;
-    ay = static_cast<double>(s1.y) - s0.y;
-    bx = static_cast<double>(s2.x) - s0.x;
-    by = static_cast<double>(s2.y) - s0.y;
-    invDet = 1.0 / (ax * by - bx * ay);
-  }
-  // The plane of values f0, f1, f2 at the vertices: out = {f0, d/dx, d/dy}.
-  void plane(float f0, float f1, float f2, float* out) const {
-    const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
-    out[0] = f0;
-    out[1] = static_cast<float>((d1 * by - d2 * ay) * invDet);
-    out[2] = static_cast<float>((d2 * ax - d1 * bx) * invDet);
-  }
-};
+using raster::tiled::PlaneSetup;
 
 // Attribute k of a vertex as the planes take it (already multiplied by the vertex's 1/w, or by 1).
 inline float planeAttribute(PlaneSet set, const ScreenVertex& s, int k, float sign, bool perspective) {
@@ -55,7 +39,7 @@ inline float planeAttribute(PlaneSet set, const ScreenVertex& s, int k, float si
 }
 
 // The reference: one plane at a time, into out[3k .. 3k + 2] for attribute k, and the plane of window depth
-// (not divided by w) into depth[0 .. 2], as raster::tiled::setDepthPlane computes it.
+// (not divided by w) into depth[0 .. 2], as raster::tiled::setDepthPlane does.
 inline void planesReference(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
                             float sign, bool perspective, float* out, float* depth) {
   const PlaneSetup p(s0, s1, s2);

@@ -404,19 +404,25 @@ class TiledFrame final : public FrameRenderer {
     static_assert(kAttr == kW + 3);  // the planes of 1/w and the attributes are one run (attribute_planes.h)
     f[kXRef] = s0.x;
     f[kYRef] = s0.y;
-    rt.xRef = s0.x;
-    rt.yRef = s0.y;
     float depth[3];
+    auto setDepth = [&] {
+      rt.xRef = s0.x;
+      rt.yRef = s0.y;
+      rt.z = depth[0];
+      rt.dzdx = depth[1];
+      rt.dzdy = depth[2];
+    };
     switch (part.shading) {
       case Shading::Phong:
         planes(PlaneSet::Phong, s0, s1, s2, k.normalSign, perspective, &f[kW], depth);
+        setDepth();
         break;
       case Shading::Gouraud:
         planes(PlaneSet::Gouraud, s0, s1, s2, 1.0f, perspective, &f[kW], depth);
+        setDepth();
         break;
       case Shading::Flat:
         raster::tiled::setDepthPlane(s0, s1, s2, rt);
-        depth[0] = rt.z, depth[1] = rt.dzdx, depth[2] = rt.dzdy;
         // A constant: value 1·colour, no gradient, over a constant 1/w of 1, exactly the flat colour.
         f[kW] = 1.0f;
         f[kW + 1] = f[kW + 2] = 0.0f;
@@ -426,9 +432,6 @@ class TiledFrame final : public FrameRenderer {
         }
         break;
     }
-    rt.z = depth[0];
-    rt.dzdx = depth[1];
-    rt.dzdy = depth[2];
     if (part.shading != Shading::Phong) return;  // a colour record
     for (int i = 0; i < 3; ++i) f[kNGeometric + i] = k.faceCross[i];  // normalised where it is used
     f[kNormalSign] = k.normalSign;

@@ -109,19 +109,36 @@ inline bool setupRasterCoverage(const pipeline::ScreenVertex& a, const pipeline:
   return true;
 }
 
-// The depth plane through the three snapped vertices (window depth is affine in screen space), from vertex a,
-// in double: z, dz/dx, dz/dy.
+// Planes through three snapped vertices: the edge vectors from vertex 0 and the inverse of the determinant,
+// in double (a plane is evaluated hundreds of pixels from its vertex), once for all of a triangle's planes.
+struct PlaneSetup {
+  double ax, ay, bx, by, invDet;
+  PlaneSetup(const pipeline::ScreenVertex& s0, const pipeline::ScreenVertex& s1, const pipeline::ScreenVertex& s2) {
+    ax = static_cast<double>(s1.x) - s0.x;
+    ay = static_cast<double>(s1.y) - s0.y;
+    bx = static_cast<double>(s2.x) - s0.x;
+    by = static_cast<double>(s2.y) - s0.y;
+    invDet = 1.0 / (ax * by - bx * ay);
+  }
+  // The plane of values f0, f1, f2 at the vertices: out = {f0, d/dx, d/dy}.
+  void plane(float f0, float f1, float f2, float* out) const {
+    const double d1 = static_cast<double>(f1) - f0, d2 = static_cast<double>(f2) - f0;
+    out[0] = f0;
+    out[1] = static_cast<float>((d1 * by - d2 * ay) * invDet);
+    out[2] = static_cast<float>((d2 * ax - d1 * bx) * invDet);
+  }
+};
+
+// The depth plane through the three snapped vertices (window depth is affine in screen space), from vertex a.
 inline void setDepthPlane(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
                           const pipeline::ScreenVertex& c, RasterTriangle& t) {
-  const double x0 = a.x, y0 = a.y, x1 = b.x, y1 = b.y, x2 = c.x, y2 = c.y;
-  const double det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
-  const double dz1 = static_cast<double>(b.z) - a.z, dz2 = static_cast<double>(c.z) - a.z;
+  float plane[3];
+  PlaneSetup(a, b, c).plane(a.z, b.z, c.z, plane);
   t.xRef = a.x;
   t.yRef = a.y;
-  t.z = a.z;
-  const double invDet = 1.0 / det;  // one division for both gradients
-  t.dzdx = static_cast<float>((dz1 * (y2 - y0) - dz2 * (y1 - y0)) * invDet);
-  t.dzdy = static_cast<float>((dz2 * (x1 - x0) - dz1 * (x2 - x0)) * invDet);
+  t.z = plane[0];
+  t.dzdx = plane[1];
+  t.dzdy = plane[2];
 }
 
 // The whole raster record: setupRasterCoverage, then setDepthPlane.
@@ -131,6 +148,11 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
   setDepthPlane(a, b, c, t);
   return true;
 }
+
+// The top-left rule for edge (dX, dY) of a triangle whose interior is on the positive side: a pixel centre is
+// inside when E > bias, so one exactly on the edge (E = 0) only for a top or left edge, in raster space with
+// y down: dY < 0, or dY = 0 with dX > 0.
+inline std::int64_t topLeftBias(std::int64_t dX, std::int64_t dY) { return (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0; }
 
 // The range of each edge function of `t` over the pixel centres of the rectangle [x0, x1] × [y0, y1]
 // (image pixels), from its four corners (the functions are affine), against the top-left rule's bias:
@@ -145,7 +167,7 @@ struct EdgeRanges {
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3;
       const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
-      bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+      bias[i] = topLeftBias(dX, dY);
       const std::int64_t a = dX * (Y0 - t.Y[i]), b = dX * (Y1 - t.Y[i]), c = dY * (X0 - t.X[i]), d = dY * (X1 - t.X[i]);
       lo[i] = std::min(a, b) - std::max(c, d);
       hi[i] = std::max(a, b) - std::min(c, d);
@@ -195,9 +217,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   if (x0 > x1 || y0 > y1) return 0;
 
   // Edge i: E(p) = dX·(Py − Yi) − dY·(Px − Xi), 0 on the edge; its value at the centre of pixel (x0, y0),
-  // its steps per pixel in x and y, and the bias of the top-left rule (inside when E > bias: a centre
-  // exactly on an edge is inside only for a top or left edge, in raster space with y down: dY < 0, or
-  // dY = 0 with dX > 0).
+  // its steps per pixel in x and y, and the bias of the top-left rule (inside when E > bias: topLeftBias).
   std::int64_t eOrigin[3], stepX[3], stepY[3], bias[3];
   {
     const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel;
@@ -208,7 +228,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
       stepX[i] = -dY * kSubpixelScale;
       stepY[i] = dX * kSubpixelScale;
       eOrigin[i] = dX * (py - t.Y[i]) - dY * (px - t.X[i]);
-      bias[i] = (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0;
+      bias[i] = topLeftBias(dX, dY);
     }
   }
 
