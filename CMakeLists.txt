@@ -10,12 +10,23 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(PHONG_WERROR "Treat warnings as errors" OFF)
-# The tiled renderer's SIMD width follows the target: AVX-512 (16 lanes), AVX2 (8), SSE2 (4). Built for the
-# host by default; -DPHONG_NATIVE=OFF gives a portable x86-64 build of the same source.
-option(PHONG_NATIVE "Optimise for the building machine (-march=native)" ON)
+# The fast path is compiled once per SIMD target (cmake/PhongSimd.cmake) and the processor's best is chosen
+# when the library starts, so one build runs everywhere. PHONG_NATIVE=ON builds everything for this machine
+# alone (-march=native, one target), as people who build for their own machine may want.
+option(PHONG_NATIVE "Optimise for the building machine only (-march=native, no runtime dispatch)" OFF)
+include(cmake/PhongSimd.cmake)
 if(PHONG_NATIVE)
   add_compile_options(-march=native)
+  set(PHONG_SIMD_DEFAULT_TARGETS native)
+else()
+  set(PHONG_SIMD_DEFAULT_TARGETS ${PHONG_SIMD_ALL_TARGETS})
 endif()
+set(PHONG_SIMD_TARGETS "${PHONG_SIMD_DEFAULT_TARGETS}" CACHE STRING
+    "The SIMD targets the fast path is compiled for, best first (of: ${PHONG_SIMD_ALL_TARGETS}; native)")
+if(PHONG_NATIVE AND NOT PHONG_SIMD_TARGETS STREQUAL "native")
+  message(FATAL_ERROR "PHONG_NATIVE=ON compiles the one target 'native'; leave PHONG_SIMD_TARGETS unset")
+endif()
+message(STATUS "phong: SIMD targets ${PHONG_SIMD_TARGETS}")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # Sanitizer and fuzzing builds (issue 7), each in its own build directory (make test / make fuzz set them up):
@@ -52,11 +63,25 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PHONG_DEMO_JSON
 file(READ ${PHONG_DEMO_JSON} PHONG_DEMO_JSON_TEXT)
 configure_file(src/io/demo_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp @ONLY)
 
-file(GLOB_RECURSE PHONG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-add_library(phong_lib STATIC ${PHONG_SOURCES} ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp)
-set_target_properties(phong_lib PROPERTIES OUTPUT_NAME phong)
-target_include_directories(phong_lib PUBLIC include PRIVATE src)
+# The fast path: compiled once per SIMD target (cmake/PhongSimd.cmake); everything else once, for the
+# baseline of the architecture.
+set(PHONG_SIMD_SOURCES src/render/tiled_frame.cpp src/render/triangle_cull.cpp src/pipeline/vertex_batch.cpp)
+list(TRANSFORM PHONG_SIMD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(PHONG_SIMD_TARGET_LIST "")
+foreach(t IN LISTS PHONG_SIMD_TARGETS)
+  string(APPEND PHONG_SIMD_TARGET_LIST " X(${t})")
+endforeach()
+configure_file(src/core/simd_targets.h.in ${CMAKE_BINARY_DIR}/generated/simd_targets.h @ONLY)
 find_package(Threads REQUIRED)
+phong_simd_objects(PHONG_SIMD_OBJECTS TARGETS ${PHONG_SIMD_TARGETS} SOURCES ${PHONG_SIMD_SOURCES}
+                   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                   LIBRARIES glm::glm phong_lib)
+
+file(GLOB_RECURSE PHONG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(REMOVE_ITEM PHONG_SOURCES ${PHONG_SIMD_SOURCES})
+add_library(phong_lib STATIC ${PHONG_SOURCES} ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp ${PHONG_SIMD_OBJECTS})
+set_target_properties(phong_lib PROPERTIES OUTPUT_NAME phong POSITION_INDEPENDENT_CODE ON)
+target_include_directories(phong_lib PUBLIC include PRIVATE src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(phong_lib PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json assimp::assimp PkgConfig::STB)
 target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
                                             GLM_ENABLE_EXPERIMENTAL)

@@ -14,6 +14,9 @@ add_dependencies(phong_tests phong)
 include(GoogleTest)
 gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
 
+# The SIMD kernels, once per target (kernels/CMakeLists.txt).
+add_subdirectory(kernels)
+
 # The GL reference (Mesa through EGL) and the conformance suite against it (issue 3).
 add_subdirectory(oracle)
 add_subdirectory(conformance)

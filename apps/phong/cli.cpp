@@ -43,6 +43,26 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
           {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline}}));
   cmd.add_option("--threads", o.options.threads, "Threads for the tiled rasterizer (default: one per core)")
       ->check(CLI::Range(1, 256));
+  addSimdOption(cmd, o.options.simd);
+}
+
+void addSimdOption(CLI::App& cmd, std::optional<SimdTarget>& simd) {
+  cmd.add_option_function<std::string>(
+         "--simd", [&simd](const std::string& name) { simd = simdTargetFromName(name); },
+         "The tiled rasterizer's SIMD target, " + simdTargetNameList() +
+             " (default: $PHONG_SIMD, else the best this processor runs)")
+      ->check(CLI::Validator(
+          [](const std::string& name) -> std::string {
+            const std::optional<SimdTarget> t = simdTargetFromName(name);
+            if (!t) return "unknown SIMD target '" + name + "' (" + simdTargetNameList() + ")";
+            try {
+              checkedSimdTarget(*t, "--simd");
+            } catch (const Error& e) {
+              return e.message();
+            }
+            return "";
+          },
+          "TARGET", "simd"));
 }
 
 void applyOverrides(const Overrides& o, Scene& scene) {

@@ -41,6 +41,9 @@ struct Overrides {
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o);
 
+// --simd TARGET into `simd`: a target this build carries and this processor runs, else a usage error.
+void addSimdOption(CLI::App& cmd, std::optional<SimdTarget>& simd);
+
 // A command-line value wins over the scene's render key and over the objects' own overrides of it.
 // Throws phong::Error (Usage) for a --width or --height beyond the image-size limit.
 void applyOverrides(const Overrides& o, Scene& scene);

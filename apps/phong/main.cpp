@@ -77,10 +77,10 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     }
     std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"max_ms\":%.3f,\"triangles\":%zu,"
-                "\"width\":%d,\"height\":%d}\n",
+                "\"width\":%d,\"height\":%d,\"simd\":\"%s\"}\n",
                 frames, median(ms), *std::min_element(ms.begin(), ms.end()),
                 *std::max_element(ms.begin(), ms.end()), renderer.triangleCount(), scene.image.width,
-                scene.image.height);
+                scene.image.height, phong::simdTargetName(renderer.stats().simd));
   } else {
     image = &renderer.render();
   }
@@ -105,8 +105,11 @@ int main(int argc, char** argv) {
                "Renders a scene file (JSON, docs/scene-format.md) or a bare mesh (OBJ, PLY, STL, glTF, GLB)\n"
                "to a PNG with flat, Gouraud or Phong shading and the Phong, Blinn-Phong or Lambert model.",
                "phong"};
-  app.set_version_flag("--version", std::string("phong ") + PHONG_VERSION);
-  app.require_subcommand(1);
+  bool version = false;
+  app.add_flag("--version", version, "Print the version and the SIMD target in use, and exit");
+  std::optional<phong::SimdTarget> versionSimd;
+  phong::cli::addSimdOption(app, versionSimd);
+  app.require_subcommand(0, 1);
   app.footer(
       "Examples:\n"
       "  phong demo -o out/demo.png\n"
@@ -166,6 +169,17 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (version) {
+      // The target a render would use: PHONG_SIMD's if set (an error if this processor lacks it), else the best.
+      std::printf("phong %s\nsimd: %s (compiled: %s; this processor runs: %s)\n", PHONG_VERSION,
+                  phong::simdTargetName(versionSimd ? *versionSimd : phong::defaultSimdTarget()), phong::simdTargetNameList().c_str(),
+                  phong::simdTargetNameList(true, ", ").c_str());
+      return 0;
+    }
+    if (app.get_subcommands().empty()) {
+      std::fprintf(stderr, "A subcommand is required\nRun with --help for more information.\n");
+      return 2;
+    }
     if (*render) {
       const std::vector<AovRequest> aovs = parseAovRequests(aovSpecs);
       if (output.empty() && frames == 0 && aovs.empty()) {

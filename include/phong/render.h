@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -19,6 +20,7 @@
 #include "phong/image.h"
 #include "phong/lighting.h"
 #include "phong/scene.h"
+#include "phong/simd.h"
 
 namespace phong {
 
@@ -65,6 +67,7 @@ struct RenderStats {
   // Tiled only: wall time of the frame's phases, in milliseconds (vertex stage, setup and binning, tiles),
   // and the time the tiles' shading loops took (after their rasterization), summed over the threads.
   double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0;
+  SimdTarget simd = SimdTarget::Scalar;  // the instruction set the frame was drawn with (scanline: scalar)
 };
 
 enum class Rasterizer {
@@ -75,6 +78,9 @@ enum class Rasterizer {
 struct RenderOptions {
   Rasterizer rasterizer = Rasterizer::Tiled;
   int threads = 0;  // tiled: worker threads including the caller; 0 = one per core
+  // Tiled: the SIMD target (phong/simd.h); empty = defaultSimdTarget() (PHONG_SIMD, else the best). The
+  // Renderer throws phong::Error (Usage) for one this build or processor lacks.
+  std::optional<SimdTarget> simd;
 };
 
 class Renderer {

@@ -172,7 +172,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   const std::uint8_t* written = image.pixel(x, y);
   e.rgb8 = {written[0], written[1], written[2]};
   {
-    Renderer fast(scene, RenderOptions{Rasterizer::Tiled, 0});
+    Renderer fast(scene, RenderOptions{Rasterizer::Tiled, 0, std::nullopt});
     const std::uint8_t* p = fast.render().pixel(x, y);
     e.rgb8Tiled = {p[0], p[1], p[2]};
   }

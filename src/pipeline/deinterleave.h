@@ -2,6 +2,10 @@
 // registers of 16 lanes, with two permutations per component (AVX-512).
 #pragma once
 
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
 #if defined(__AVX512F__)
 #include <immintrin.h>
 

@@ -1,12 +1,15 @@
 // The vertex stage, 16 vertices at a time (see vertex_batch.h).
 #include "pipeline/vertex_batch.h"
 
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#endif
 
 #include "pipeline/clip.h"
 #include "pipeline/deinterleave.h"
 
 namespace phong::pipeline {
+inline namespace PHONG_SIMD_NAMESPACE {
 
 namespace {
 
@@ -128,4 +131,5 @@ void transformAndProject(const VertexTransform& t, std::span<const glm::vec3> po
     referenceVertex(t, positions[i], normals[i], width, height, guardBand, out[i], screen[i], inside[i]);
 }
 
+}  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::pipeline

@@ -14,7 +14,12 @@
 #include "pipeline/vertex_stage.h"
 #include "pipeline/viewport.h"
 
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
 namespace phong::pipeline {
+inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 
 // Vertices i of [0, positions.size()): out[i] = transformVertex(t, positions[i], normals[i]);
 // inside[i] = insideClipVolume(out[i].pClip, guardBand); screen[i] = project(out[i].pClip, width, height)
@@ -24,4 +29,5 @@ void transformAndProject(const VertexTransform& t, std::span<const glm::vec3> po
                          std::span<ClipVertex> out, std::span<ScreenPosition> screen,
                          std::span<std::uint8_t> inside);
 
+}  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::pipeline

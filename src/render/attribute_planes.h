@@ -13,6 +13,10 @@
 // from behind (two-sided lighting), so the planes of −n are exactly the negated planes of n.
 #pragma once
 
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
 #include <cstddef>
 
 #if defined(__AVX512F__)

@@ -6,6 +6,7 @@
 
 #include "phong/image.h"
 #include "phong/render.h"
+#include "phong/simd.h"
 #include "render/prepared_scene.h"
 
 namespace phong::render {
@@ -18,6 +19,7 @@ class FrameRenderer {
 };
 
 std::unique_ptr<FrameRenderer> makeScanlineRenderer();
-std::unique_ptr<FrameRenderer> makeTiledRenderer(int threads);
+// The tiled renderer compiled for `target`, which this build must carry (render/tiled_dispatch.cpp).
+std::unique_ptr<FrameRenderer> makeTiledRenderer(int threads, SimdTarget target);
 
 }  // namespace phong::render

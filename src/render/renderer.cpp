@@ -20,12 +20,17 @@ struct Renderer::Impl {
   std::unique_ptr<render::FrameRenderer> frame;
   Image image;
   RenderStats stats;
+  SimdTarget simd = SimdTarget::Scalar;
 };
 
 Renderer::Renderer(const Scene& scene, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->scene = render::prepareScene(scene);
-  impl_->frame = options.rasterizer == Rasterizer::Scanline ? render::makeScanlineRenderer()
-                                                            : render::makeTiledRenderer(options.threads);
+  if (options.rasterizer == Rasterizer::Scanline) {
+    impl_->frame = render::makeScanlineRenderer();
+  } else {
+    impl_->simd = options.simd ? checkedSimdTarget(*options.simd, "simd") : defaultSimdTarget();
+    impl_->frame = render::makeTiledRenderer(options.threads, impl_->simd);
+  }
 }
 
 Renderer::~Renderer() = default;
@@ -41,6 +46,7 @@ const Image& Renderer::render() {
   const int w = r.scene.image.width, h = r.scene.image.height;
   if (r.image.width != w || r.image.height != h) r.image.resize(w, h);
   r.stats = RenderStats{};
+  r.stats.simd = r.simd;
   r.frame->render(r.scene, r.image, r.stats);
   return r.image;
 }

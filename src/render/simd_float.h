@@ -2,8 +2,8 @@
 // renderer, so the fast path evaluates the very same equation as the reference.
 //
 // Built on std::experimental::simd (the Parallelism TS 2, shipped with GCC): native_simd<float> is 16 lanes
-// when compiled for AVX-512, 8 for AVX2, 4 for SSE2 — the portable fallback is the same source compiled for
-// another target. A batch is kRegisters native registers side by side, to give the out-of-order core
+// when compiled for AVX-512, 8 for AVX2, 4 for SSE4 and NEON, and one lane (simd_abi::scalar) for the scalar
+// target — every target is this same source compiled with its own flags (cmake/PhongSimd.cmake). A batch is kRegisters native registers side by side, to give the out-of-order core
 // independent work when the model's dependency chain (dot, rsqrt, dot, the power) is the limit. Measured on
 // this machine (AVX-512, 1920×1080 plane, 8 lights, one thread, 2026-12-14): 1 register 21.9 ms,
 // 2 registers 23.3 ms (register pressure), so 1 it is; std::experimental::fixed_size_simd<float, 32> compiled its bit casts to scalar code and was slower
@@ -17,9 +17,15 @@
 // the TS's pow is a scalar loop.
 #pragma once
 
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
 #include <cstdint>
 #include <experimental/simd>
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#endif
 
 // The wrappers must disappear into the code that uses them: without this GCC keeps some as calls.
 #define PHONG_SIMD_INLINE [[gnu::always_inline]] inline
@@ -30,7 +36,11 @@ namespace phong::simd {
 
 namespace stdx = std::experimental;
 
-using NativeFloat = stdx::native_simd<float>;
+#if defined(PHONG_SIMD_SCALAR)
+using NativeFloat = stdx::simd<float, stdx::simd_abi::scalar>;  // the scalar target: one lane
+#else
+using NativeFloat = stdx::native_simd<float>;  // the widest the target's flags allow
+#endif
 using NativeInt = stdx::rebind_simd_t<std::int32_t, NativeFloat>;
 using NativeMask = NativeFloat::mask_type;
 inline constexpr int kRegisters = 1;

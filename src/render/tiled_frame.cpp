@@ -19,7 +19,9 @@
 #include <cstring>
 #include <utility>
 
+#if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#endif
 
 #include "core/thread_pool.h"
 #include "pipeline/vertex_batch.h"
@@ -759,6 +761,8 @@ class TiledFrame final : public FrameRenderer {
 
 }  // namespace
 
+namespace PHONG_SIMD_NAMESPACE {
 std::unique_ptr<FrameRenderer> makeTiledRenderer(int threads) { return std::make_unique<TiledFrame>(threads); }
+}  // namespace PHONG_SIMD_NAMESPACE
 
 }  // namespace phong::render

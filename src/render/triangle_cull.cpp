@@ -9,6 +9,7 @@
 #include "render/triangle_setup.h"
 
 namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {
 
 namespace {
 
@@ -119,4 +120,5 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
   return d;
 }
 
+}  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render

@@ -10,7 +10,12 @@
 #include "phong/scene.h"
 #include "pipeline/viewport.h"
 
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
 namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 
 struct DroppedTriangles {
   std::uint32_t mask = 0;  // bit l: triangle l is dropped
@@ -33,4 +38,5 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
 int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                     const std::uint8_t* inside, CullMode cull, int width, int height);
 
+}  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render

@@ -6,7 +6,8 @@ add_executable(phong_conformance
   scenes.cpp
   test_conformance.cpp
   test_analytic.cpp
-  test_determinism.cpp)
+  test_determinism.cpp
+  test_simd_targets.cpp)
 target_link_libraries(phong_conformance PRIVATE phong_gl_oracle phong_lib GTest::gtest_main)
 target_compile_definitions(phong_conformance PRIVATE
   PHONG_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
