@@ -5,11 +5,14 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev \
             libgtest-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
-            clang-14 libclang-rt-14-dev libsdl2-dev libimgui-dev xvfb
+            clang-14 libclang-rt-14-dev libsdl2-dev libimgui-dev xvfb ccache qemu-user
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+# ccache (a Debian package make deps installs) makes rebuilds after a one-file change or a fresh clone cheap.
+CCACHE := $(shell command -v ccache 2>/dev/null)
+LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
 
-.PHONY: all deps build demo course test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course check test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -25,7 +28,7 @@ deps:
 	fi
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER)
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
@@ -38,6 +41,10 @@ demo: build
 # flat/Gouraud/Phong, N_X normalised or not, screen vs perspective interpolation.
 course: build
 	scenes/course/render.sh $(BUILD)/phong out/course
+
+# The quick loop: the Release build and its ctest suite, no sanitizers.
+check: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The whole suite, then (issue 7) a short fuzz pass, the unit suite again under ASan + UBSan, and the render
 # tests (both rasterizers, the tiled one threaded) under TSan, each in its own build directory.
@@ -56,7 +63,7 @@ TSAN_TESTS   := ThreadPool*:Tiled*:RenderReference*:PipelineRender*:Shading*:Sca
 
 $(FUZZ_BUILD)/CMakeCache.txt: | deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_FUZZ=ON \
-	  -DBUILD_TESTING=OFF
+	  -DBUILD_TESTING=OFF -DPHONG_NATIVE=ON $(LAUNCHER)
 
 fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
@@ -69,16 +76,22 @@ test-fuzz: fuzz-build
 	tests/fuzz/run.sh $(FUZZ_BUILD) ci 50000
 
 $(ASAN_BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=address,undefined
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=address,undefined \
+	  -DPHONG_NATIVE=ON $(LAUNCHER)
 
-# No suppressions. detect_leaks: the library must not leak either.
+# The sanitizer builds compile one SIMD target, this machine's (PHONG_NATIVE): the kernels' code is the same
+# source for every target, and the dispatch itself is tested by the main build's suite.
+# No suppressions. detect_leaks: the library must not leak either. The unit suite runs as two shards, one
+# per core, beside the kernels.
+ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1
 test-asan: deps $(ASAN_BUILD)/CMakeCache.txt
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target phong phong_tests
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  $(ASAN_BUILD)/tests/phong_tests --gtest_brief=1
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target phong phong_tests phong_kernel_tests_native
+	$(ASAN_ENV) $(ASAN_BUILD)/tests/kernels/phong_kernel_tests_native --gtest_brief=1
+	tests/run_shards.sh 2 env $(ASAN_ENV) $(ASAN_BUILD)/tests/phong_tests --gtest_brief=1
 
 $(TSAN_BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=thread
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=thread -DPHONG_NATIVE=ON \
+	  $(LAUNCHER)
 
 # No suppressions. halt_on_error: the first data race fails the stage.
 test-tsan: deps $(TSAN_BUILD)/CMakeCache.txt

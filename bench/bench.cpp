@@ -116,7 +116,12 @@ struct Options {
 };
 
 json benchScene(const std::string& name, phong::Scene scene, const Options& opt, phong::oracle::GlReference* gl) {
-  phong::Renderer renderer(scene, {phong::Rasterizer::Tiled, opt.threads});
+  phong::Renderer renderer(scene, {phong::Rasterizer::Tiled, opt.threads, std::nullopt});
+  // Where the default target is AVX-512, the same frames with AVX2 too (most users' processors), alternating.
+  std::unique_ptr<phong::Renderer> avx2;
+  if (phong::defaultSimdTarget() == phong::SimdTarget::Avx512 && phong::simdTargetSupported(phong::SimdTarget::Avx2))
+    avx2 = std::make_unique<phong::Renderer>(scene,
+                                             phong::RenderOptions{phong::Rasterizer::Tiled, opt.threads, phong::SimdTarget::Avx2});
   std::unique_ptr<phong::oracle::GlScene> glScene, glGeneral;
   std::string glWhy;
   if (gl) {
@@ -130,17 +135,23 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   }
   // Warm-up: first-touch page faults and caches, for all.
   renderer.render();
+  if (avx2) avx2->render();
   if (glScene) {
     glScene->timeFrames(1);
     glGeneral->timeFrames(1);
   }
 
-  std::vector<double> ours, theirs, general, shading;
+  std::vector<double> ours, theirs, general, shading, oursAvx2;
   for (int f = 0; f < opt.frames; ++f) {
     const double t0 = nowMs();
     renderer.render();
     ours.push_back(nowMs() - t0);
     shading.push_back(renderer.stats().msShadingAllThreads);
+    if (avx2) {
+      const double t1 = nowMs();
+      avx2->render();
+      oursAvx2.push_back(nowMs() - t1);
+    }
     if (glScene) {
       theirs.push_back(glScene->timeFrames(1).at(0));
       general.push_back(glGeneral->timeFrames(1).at(0));
@@ -159,6 +170,12 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   j["threads"] = threads;
   j["triangles"] = renderer.triangleCount();
   j["phong_ms"] = {{"median", a.median}, {"min", a.min}, {"max", a.max}};
+  j["simd"] = phong::simdTargetName(renderer.stats().simd);
+  if (avx2) {
+    const Timing t = summarize(oursAvx2);
+    j["phong_avx2_ms"] = {{"median", t.median}, {"min", t.min}, {"max", t.max}};
+    if (!theirs.empty()) j["ratio_avx2"] = b.median / t.median;
+  }
   if (glScene) {
     j["llvmpipe_ms"] = {{"median", b.median}, {"min", b.min}, {"max", b.max}};
     j["llvmpipe_general_ms"] = {{"median", g.median}, {"min", g.min}, {"max", g.max}};
@@ -207,14 +224,18 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
 
 void printRow(const json& j) {
   const double ours = j["phong_ms"]["median"];
-  std::printf("%-32s %5dx%-5d %8zu tri %2zu L  phong %8.2f ms", j["scene"].get<std::string>().c_str(),
+  std::printf("%-32s %5dx%-5d %8zu tri %2zu L  phong (%s) %8.2f ms", j["scene"].get<std::string>().c_str(),
               j["width"].get<int>(), j["height"].get<int>(), j["triangles"].get<std::size_t>(),
-              j["lights"].get<std::size_t>(), ours);
+              j["lights"].get<std::size_t>(), j["simd"].get<std::string>().c_str(), ours);
   if (!j["llvmpipe_ms"].is_null())
     std::printf("  llvmpipe %8.2f ms  x%5.2f  (general program %7.2f ms x%5.2f)  image: %5.3f%% px > 1/255",
                 j["llvmpipe_ms"]["median"].get<double>(), j["ratio"].get<double>(),
                 j["llvmpipe_general_ms"]["median"].get<double>(), j["ratio_general"].get<double>(),
                 100.0 * j["image_vs_llvmpipe"]["fraction_over_1"].get<double>());
+  if (j.contains("phong_avx2_ms")) {
+    std::printf("  avx2 %8.2f ms", j["phong_avx2_ms"]["median"].get<double>());
+    if (j.contains("ratio_avx2")) std::printf(" x%5.2f", j["ratio_avx2"].get<double>());
+  }
   std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
               j["mtriangles_per_s"].get<double>());
   if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
@@ -325,7 +346,7 @@ int main(int argc, char** argv) {
       // best two threads can do is both processors' rates added: 1/(1/t0 + 1/t1).
       {
         const phong::Scene s = planeScene(1920, 1080, 8);
-        phong::Renderer one(s, {phong::Rasterizer::Tiled, 1}), two(s, {phong::Rasterizer::Tiled, 2});  // unpinned
+        phong::Renderer one(s, {phong::Rasterizer::Tiled, 1, std::nullopt}), two(s, {phong::Rasterizer::Tiled, 2, std::nullopt});  // unpinned
         one.render();
         two.render();
         allowedProcessors();  // the process's own set, read before any pinning

@@ -16,6 +16,7 @@ gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
 
 # The SIMD kernels, once per target (kernels/CMakeLists.txt).
 add_subdirectory(kernels)
+add_subdirectory(portability)  # the same binary under qemu-x86_64 as an AVX2, an SSE4 and a baseline processor
 
 # The GL reference (Mesa through EGL) and the conformance suite against it (issue 3).
 add_subdirectory(oracle)

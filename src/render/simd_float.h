@@ -178,17 +178,12 @@ PHONG_SIMD_INLINE __m512 rsqrtStep(__m512 xv, __m512 y) {
 }
 #endif
 
-#if defined(__AVX__) && !defined(__AVX512F__)
-// AVX's rsqrt reads a denormal x as 0: those lanes (rare) take 1/√x exactly.
-PHONG_SIMD_INLINE NativeFloat denormalsExactly(const NativeFloat& x, NativeFloat r) {
-  const NativeMask tiny = x > 0.0f && x < 1.17549435e-38f;
-  if (stdx::any_of(tiny)) stdx::where(tiny, r) = 1.0f / stdx::sqrt(x);
-  return r;
-}
-#endif
-
-// 1/√x: the hardware estimate (AVX-512 rsqrt14, AVX rsqrt: 14 and 12 bits) refined by one Newton–Raphson
-// step to within 2 ulp of the correctly rounded value, instead of a square root and a division.
+// 1/√x. AVX-512: the hardware estimate rsqrt14 refined by one Newton–Raphson step to within 2 ulp of the
+// correctly rounded value, instead of a square root and a division. Every other target: 1/sqrt(x), both
+// correctly rounded (IEEE 754), so that the image is the same on every processor of the target: AVX's
+// 12-bit rsqrt estimate is not specified to the bit, and AMD's, Intel's and QEMU's differ (the same AVX2
+// build drew 6 of the demo's 518 400 pixels 1/255 apart on this machine and under qemu-x86_64 -cpu max).
+// The exact form also measured no slower on the AVX2 plane (docs/performance.md).
 // The step turns the estimate's exact 0 (x = +inf) and ±inf (x = ±0) into NaN (0·inf); those lanes keep the
 // estimate, which is then the scalar 1/√x. With AVX-512DQ they are found by classifying the estimate
 // (vfpclassps, beside the step rather than after it: the light loop's dependency chain is the limit).
@@ -203,11 +198,6 @@ PHONG_SIMD_INLINE NativeFloat rsqrt(const NativeFloat& x) {
   const __mmask16 keep = _mm512_cmp_ps_mask(step, step, _CMP_UNORD_Q);  // the step's NaN
 #endif
   return NativeFloat(_mm512_mask_mov_ps(step, keep, y));
-#elif defined(__AVX__)    // one __m256
-  const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
-  NativeFloat r = y * (1.5f - 0.5f * ((x * y) * y));
-  stdx::where(r != r, r) = y;  // NaN: one unordered compare
-  return denormalsExactly(x, r);
 #else
   return 1.0f / stdx::sqrt(x);
 #endif
@@ -222,9 +212,6 @@ PHONG_SIMD_INLINE NativeFloat rsqrtFinite(const NativeFloat& x) {
 #if defined(__AVX512F__)
   const __m512 xv = static_cast<__m512>(x);
   return NativeFloat(rsqrtStep(xv, _mm512_rsqrt14_ps(xv)));
-#elif defined(__AVX__)
-  const NativeFloat y(_mm256_rsqrt_ps(static_cast<__m256>(x)));
-  return denormalsExactly(x, y * (1.5f - 0.5f * ((x * y) * y)));
 #else
   return rsqrt(x);
 #endif

@@ -146,7 +146,9 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)
             << "triangle " << i << " set " << static_cast<int>(set) << " float " << j << ": " << a << " vs " << b;
       }
-      if (floats < 21) ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: set " << static_cast<int>(set) << " triangle " << i;
+      if (floats < 21) {
+        ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: set " << static_cast<int>(set) << " triangle " << i;
+      }
       ++compared;
     }
   }
@@ -535,7 +537,9 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
       if (v >= 0.0f || std::isnan(v)) expectClose(q[l], 1.0f / std::sqrt(v), 1e-6f, "1/sqrt");
       // Without the fix-up for 0 and inf: the same for every finite x > 0, denormals included.
       if (v > 0.0f && std::isfinite(v)) expectClose(qFinite[l], 1.0f / std::sqrt(v), 1e-6f, "rsqrtFinite");
-      if (v == 0.0f || std::isinf(v)) EXPECT_TRUE(!(qFinite[l] > 0.0f && qFinite[l] < 1e30f)) << "rsqrtFinite(" << v << ")";
+      if (v == 0.0f || std::isinf(v)) {
+        EXPECT_TRUE(!(qFinite[l] > 0.0f && qFinite[l] < 1e30f)) << "rsqrtFinite(" << v << ")";
+      }
     }
   }
 }
