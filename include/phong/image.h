@@ -1,11 +1,25 @@
 // phong/image.h — 8-bit RGB images and PNG output.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace phong {
+
+// Pixels someone else owns: `height` rows of `width` RGB8 pixels, row 0 the top row, rows `rowBytes` apart
+// (at least 3·width). What a renderer draws into (Renderer::renderInto).
+struct ImageView {
+  std::uint8_t* rgb = nullptr;
+  int width = 0;
+  int height = 0;
+  std::size_t rowBytes = 0;
+
+  std::uint8_t* pixel(int x, int y) const {
+    return rgb + static_cast<std::size_t>(y) * rowBytes + static_cast<std::size_t>(x) * 3;
+  }
+};
 
 // Row 0 is the top row; 3 bytes per pixel, rows packed without padding.
 struct Image {
@@ -22,6 +36,7 @@ struct Image {
   const std::uint8_t* pixel(int x, int y) const {
     return &rgb[(static_cast<std::size_t>(y) * width + x) * 3];
   }
+  ImageView view() { return {rgb.data(), width, height, static_cast<std::size_t>(width) * 3}; }
 };
 
 // Writes `image` as an RGB8 PNG, atomically: the PNG goes to a temporary file in the same folder, which is

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -98,8 +99,18 @@ class Renderer {
   // Renderer then keeps its previous scene.
   void setScene(const Scene& scene);
 
+  // Moves the camera of the prepared scene (the scene's `camera` key, as CameraSettings; unspecified =
+  // framing the scene's bounding box) and prepares nothing else: normals, materials and meshes are kept,
+  // so a camera move costs nothing per vertex. The headlight of a scene without lights moves with the eye.
+  void setCamera(const CameraSettings& camera);
+
   // Renders one frame. The returned image stays valid until the next call or the Renderer's end.
   const Image& render();
+
+  // Renders one frame into the caller's pixels: `rgb` holds height rows of width RGB8 pixels (the scene's
+  // image size), row 0 the top one, rows `rowBytes` apart (0: packed, 3·width). Nothing is copied. Throws
+  // phong::Error (Usage) if `rgb` is too small for that or rowBytes < 3·width; `rgb` is then untouched.
+  void renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes = 0);
 
   const RenderStats& stats() const;  // of the last frame
   const CameraMatrices& camera() const;

@@ -237,7 +237,7 @@ AovBuffers renderAovs(const Scene& scene) {
   render::ScanlineBuffers buffers;
   RenderStats stats;
   AovObserver observer(prepared, out);
-  render::drawScanlineFrame(prepared, image, buffers, stats, observer);
+  render::drawScanlineFrame(prepared, image.view(), buffers, stats, observer);
   return out;
 }
 

@@ -168,7 +168,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   render::ScanlineBuffers buffers;
   RenderStats stats;
   PixelObserver observer{x, y, {}, 0, 0, {}};
-  render::drawScanlineFrame(prepared, image, buffers, stats, observer);
+  render::drawScanlineFrame(prepared, image.view(), buffers, stats, observer);
   const std::uint8_t* written = image.pixel(x, y);
   e.rgb8 = {written[0], written[1], written[2]};
   {

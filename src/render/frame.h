@@ -14,8 +14,8 @@ namespace phong::render {
 class FrameRenderer {
  public:
   virtual ~FrameRenderer() = default;
-  // Draws one frame into `image` (already sized to the scene's image) and fills `stats`.
-  virtual void render(const PreparedScene& scene, Image& image, RenderStats& stats) = 0;
+  // Draws one frame into `image` (of the scene's image size) and fills `stats`.
+  virtual void render(const PreparedScene& scene, const ImageView& image, RenderStats& stats) = 0;
 };
 
 std::unique_ptr<FrameRenderer> makeScanlineRenderer();

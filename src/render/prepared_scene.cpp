@@ -19,13 +19,19 @@ std::vector<glm::vec3> resolveVertexNormals(const Mesh& mesh, NormalMode mode) {
 
 namespace render {
 
+void prepareCamera(const Scene& scene, PreparedScene& prepared) {
+  prepared.camera = resolveCamera(scene);
+  prepared.lights.clear();
+  for (const Light& light : resolveLights(scene, prepared.camera))
+    prepared.lights.push_back(lighting::prepareLight(light));
+}
+
 PreparedScene prepareScene(const Scene& scene) {
   PreparedScene r;
   r.image = scene.image;
   r.settings = scene.render;
-  r.camera = resolveCamera(scene);
+  prepareCamera(scene, r);
   r.Ga = scene.globalAmbient;
-  for (const Light& light : resolveLights(scene, r.camera)) r.lights.push_back(lighting::prepareLight(light));
 
   const int materialCount = static_cast<int>(scene.materials.size());
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {

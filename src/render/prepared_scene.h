@@ -56,4 +56,8 @@ struct PreparedScene {
 // Throws phong::Error for an object whose normal mode cannot be honoured.
 PreparedScene prepareScene(const Scene& scene);
 
+// What depends on the camera only: the camera's matrices and the lights (a scene without lights has a
+// headlight at the eye), from `scene` into `prepared`. prepareScene calls it; Renderer::setCamera alone.
+void prepareCamera(const Scene& scene, PreparedScene& prepared);
+
 }  // namespace phong::render

@@ -10,12 +10,16 @@
 //   7. per pixel        depth test LESS, then the pixel's colour (Phong: the model) render/shading
 #include "phong/render.h"
 
+#include <string>
+
+#include "phong/error.h"
 #include "render/frame.h"
 #include "render/prepared_scene.h"
 
 namespace phong {
 
 struct Renderer::Impl {
+  Scene source;  // what the scene was prepared from (meshes shared): setCamera re-resolves its camera
   render::PreparedScene scene;
   std::unique_ptr<render::FrameRenderer> frame;
   Image image;
@@ -25,6 +29,7 @@ struct Renderer::Impl {
 
 Renderer::Renderer(const Scene& scene, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->scene = render::prepareScene(scene);
+  impl_->source = scene;
   if (options.rasterizer == Rasterizer::Scanline) {
     impl_->frame = render::makeScanlineRenderer();
   } else {
@@ -35,7 +40,16 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : impl_(std
 
 Renderer::~Renderer() = default;
 
-void Renderer::setScene(const Scene& scene) { impl_->scene = render::prepareScene(scene); }
+void Renderer::setScene(const Scene& scene) {
+  impl_->scene = render::prepareScene(scene);
+  impl_->source = scene;
+}
+
+void Renderer::setCamera(const CameraSettings& camera) {
+  Impl& r = *impl_;
+  r.source.camera = camera;
+  render::prepareCamera(r.source, r.scene);
+}
 
 const RenderStats& Renderer::stats() const { return impl_->stats; }
 const CameraMatrices& Renderer::camera() const { return impl_->scene.camera; }
@@ -47,8 +61,26 @@ const Image& Renderer::render() {
   if (r.image.width != w || r.image.height != h) r.image.resize(w, h);
   r.stats = RenderStats{};
   r.stats.simd = r.simd;
-  r.frame->render(r.scene, r.image, r.stats);
+  r.frame->render(r.scene, r.image.view(), r.stats);
   return r.image;
+}
+
+void Renderer::renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes) {
+  Impl& r = *impl_;
+  const int w = r.scene.image.width, h = r.scene.image.height;
+  const std::size_t packed = static_cast<std::size_t>(w) * 3;
+  if (rowBytes == 0) rowBytes = packed;
+  if (rowBytes < packed)
+    throw Error(ErrorCode::Usage, "", "renderInto",
+                "rows of " + std::to_string(rowBytes) + " bytes cannot hold " + std::to_string(w) + " RGB8 pixels");
+  const std::size_t needed = h > 0 ? rowBytes * static_cast<std::size_t>(h - 1) + packed : 0;
+  if (rgb.size() < needed)
+    throw Error(ErrorCode::Usage, "", "renderInto",
+                "a buffer of " + std::to_string(rgb.size()) + " bytes is too small for " + std::to_string(w) + "x" +
+                    std::to_string(h) + " RGB8 pixels (" + std::to_string(needed) + " bytes)");
+  r.stats = RenderStats{};
+  r.stats.simd = r.simd;
+  r.frame->render(r.scene, ImageView{rgb.data(), w, h, rowBytes}, r.stats);
 }
 
 Image renderScene(const Scene& scene, RenderStats* stats, const RenderOptions& options) {

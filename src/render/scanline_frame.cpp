@@ -10,7 +10,7 @@ namespace {
 
 class ScanlineFrame final : public FrameRenderer {
  public:
-  void render(const PreparedScene& scene, Image& image, RenderStats& stats) override {
+  void render(const PreparedScene& scene, const ImageView& image, RenderStats& stats) override {
     NullObserver none;
     drawScanlineFrame(scene, image, buffers_, stats, none);
   }

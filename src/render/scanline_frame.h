@@ -55,7 +55,7 @@ namespace detail {
 // Receives the rasterizer's pixels: the depth test, then the shading mode's colour.
 template <class Observer>
 struct PixelSink {
-  Image& image;
+  const ImageView& image;
   std::vector<float>& depth;
   RenderStats& stats;
   Observer& observer;
@@ -99,15 +99,16 @@ struct PixelSink {
 
 }  // namespace detail
 
-// Draws one frame of `scene` into `image` (sized to the scene's image), reporting to `observer`.
+// Draws one frame of `scene` into `image` (of the scene's image size), reporting to `observer`.
 template <class Observer>
-void drawScanlineFrame(const PreparedScene& scene, Image& image, ScanlineBuffers& buffers, RenderStats& stats,
-                       Observer& observer) {
+void drawScanlineFrame(const PreparedScene& scene, const ImageView& image, ScanlineBuffers& buffers,
+                       RenderStats& stats, Observer& observer) {
   const int w = scene.image.width, h = scene.image.height;
   const std::uint8_t bg[3] = {lighting::quantize(scene.image.background.r),
                               lighting::quantize(scene.image.background.g),
                               lighting::quantize(scene.image.background.b)};
-  for (std::size_t i = 0; i < image.rgb.size(); i += 3) std::copy(bg, bg + 3, &image.rgb[i]);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) std::copy(bg, bg + 3, image.pixel(x, y));
   buffers.depth.assign(static_cast<std::size_t>(w) * h, 1.0f);  // the far plane: glClearDepth(1)
   const float guardBand = pipeline::guardBandFor(w, h);
   SetupStats setup;

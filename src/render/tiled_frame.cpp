@@ -121,7 +121,7 @@ class TiledFrame final : public FrameRenderer {
  public:
   explicit TiledFrame(int threads) : pool_(threads), scratch_(pool_.size()) {}
 
-  void render(const PreparedScene& scene, Image& image, RenderStats& stats) override {
+  void render(const PreparedScene& scene, const ImageView& image, RenderStats& stats) override {
     width_ = scene.image.width;
     height_ = scene.image.height;
     tilesX_ = (width_ + kTileSize - 1) / kTileSize;
@@ -446,7 +446,7 @@ class TiledFrame final : public FrameRenderer {
   }
   std::uint32_t group(std::uint32_t id) const { return chunks_[id >> kLocalBits].groups[id & kLocalMask]; }
 
-  void drawTile(const PreparedScene& scene, Image& image, std::size_t tile, WorkerScratch& s) const {
+  void drawTile(const PreparedScene& scene, const ImageView& image, std::size_t tile, WorkerScratch& s) const {
     const int tx = static_cast<int>(tile % tilesX_) * kTileSize, ty = static_cast<int>(tile / tilesX_) * kTileSize;
     const int tw = std::min(kTileSize, width_ - tx), th = std::min(kTileSize, height_ - ty);
 
