@@ -61,8 +61,6 @@ std::optional<Aov> aovOf(ViewMode mode) {
   }
 }
 
-std::optional<Shading> shadingFromName(const std::string& name) { return fromName<Shading>(name); }
-
 // Copies columns [x0, x1) of `from` into `to` (same size).
 void copyColumns(const Image& from, Image& to, int x0, int x1) {
   x0 = std::clamp(x0, 0, from.width);
@@ -664,7 +662,8 @@ void App::runStep(const ScriptStep& step) {
     frameDirty_ = true;
     if (picked_) explainPicked();
   } else if (c == "wipe") {
-    const std::optional<Shading> left = shadingFromName(step.args[0]), right = shadingFromName(step.args[1]);
+    const std::optional<Shading> left = fromName<Shading>(step.args[0]),
+                                 right = fromName<Shading>(step.args[1]);
     if (!left || !right) throw Error(ErrorCode::Usage, "", "", "expected flat, gouraud or phong");
     wipeLeft_ = *left;
     wipeRight_ = *right;

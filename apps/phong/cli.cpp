@@ -6,13 +6,6 @@
 
 namespace phong::cli {
 
-const std::map<std::string, Shading> kShading = nameMap<Shading>();
-const std::map<std::string, LightingModel> kLighting = nameMap<LightingModel>();
-const std::map<std::string, Interpolation> kInterpolation = nameMap<Interpolation>();
-const std::map<std::string, Viewer> kViewer = nameMap<Viewer>();
-const std::map<std::string, CullMode> kCull = nameMap<CullMode>();
-const std::map<std::string, NormalMode> kNormals = nameMap<NormalMode>();
-
 void addOverrideOptions(CLI::App& cmd, Overrides& o) {
   cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
       ->check(CLI::Range(1, kMaxImageSideCeiling));
@@ -24,23 +17,22 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
       ->check(CLI::Range(1, kMaxImageSideCeiling))
       ->capture_default_str();
   cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
-      ->transform(CLI::CheckedTransformer(kShading));
+      ->transform(CLI::CheckedTransformer(nameMap<Shading>()));
   cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
-      ->transform(CLI::CheckedTransformer(kLighting));
+      ->transform(CLI::CheckedTransformer(nameMap<LightingModel>()));
   cmd.add_option("--interpolation", o.interpolation, "perspective | screen: how attributes are interpolated")
-      ->transform(CLI::CheckedTransformer(kInterpolation));
+      ->transform(CLI::CheckedTransformer(nameMap<Interpolation>()));
   cmd.add_option("--viewer", o.viewer, "local | infinite: E toward the eye or along the view axis")
-      ->transform(CLI::CheckedTransformer(kViewer));
+      ->transform(CLI::CheckedTransformer(nameMap<Viewer>()));
   cmd.add_option("--cull", o.cull, "back | front | none: which faces are culled")
-      ->transform(CLI::CheckedTransformer(kCull));
+      ->transform(CLI::CheckedTransformer(nameMap<CullMode>()));
   cmd.add_option("--normals", o.normals, "auto | file | average | area | angle: vertex normals")
-      ->transform(CLI::CheckedTransformer(kNormals));
+      ->transform(CLI::CheckedTransformer(nameMap<NormalMode>()));
   cmd.add_flag("--no-normalize", o.noNormalize,
                "Phong shading: light with N_X as interpolated, not renormalised (shows the artefact)");
   cmd.add_option("--rasterizer", o.options.rasterizer,
                  "tiled (default: binned, SIMD, all cores) | scanline (the single-threaded reference)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, Rasterizer>{
-          {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline}}));
+      ->transform(CLI::CheckedTransformer(nameMap<Rasterizer>()));
   cmd.add_option("--threads", o.options.threads, "Threads for the tiled rasterizer (default: one per core)")
       ->check(CLI::Range(1, 256));
 }

@@ -1,8 +1,7 @@
-// The CLI's shared pieces: the names of the render settings on the command line, the options that
-// override a scene's image and render keys, and the subcommand interface (one file per subcommand).
+// The CLI's shared pieces: the options that override a scene's image and render keys (their values by
+// phong/names.h's names), and the subcommand interface (one file per subcommand).
 #pragma once
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,14 +13,6 @@
 #include "phong/scene_io.h"
 
 namespace phong::cli {
-
-// The format's names (phong/names.h) as CLI11 wants them.
-extern const std::map<std::string, Shading> kShading;
-extern const std::map<std::string, LightingModel> kLighting;
-extern const std::map<std::string, Interpolation> kInterpolation;
-extern const std::map<std::string, Viewer> kViewer;
-extern const std::map<std::string, CullMode> kCull;
-extern const std::map<std::string, NormalMode> kNormals;
 
 // Command-line values that override the scene's `image` and `render` keys.
 struct Overrides {

@@ -38,9 +38,11 @@ std::vector<glm::vec3> generateVertexNormals(const Mesh& mesh, NormalWeighting w
 // Drops triangles that have a repeated index or zero (or non-finite) area. Returns how many were dropped.
 std::size_t dropDegenerateTriangles(Mesh& mesh);
 
-// The primitives, each with exact analytic normals and counter-clockwise front faces seen from outside.
-// Arguments are validated by the scene parser; these functions assume positive sizes and counts >= 3
-// (segments), >= 2 (rings), >= 1 (subdivisions).
+// The primitives (a scene file names them by phong/names.h: `{"primitive": "sphere"}`), each with exact
+// analytic normals and counter-clockwise front faces seen from outside. Arguments are validated by the
+// scene parser; these functions assume positive sizes and counts >= 3 (segments), >= 2 (rings), >= 1
+// (subdivisions).
+enum class PrimitiveKind { Sphere, Cube, Plane, Torus };
 Mesh makeSphere(float radius, int segments, int rings);   // centred at the origin, poles on ±Y
 Mesh makeCube(float size);                                // axis-aligned, centred, 24 vertices (flat faces)
 Mesh makePlane(float size, int subdivisions);             // in XZ at y = 0, facing +Y

@@ -1,5 +1,6 @@
-// phong/names.h — the names the scene format gives the enumerated settings (docs/scene-format.md), in one
-// place: the parser reads them, the scene writer, the CLI, explain and the viewer write or offer them.
+// phong/names.h — the names the scene format gives the enumerated settings and the primitives
+// (docs/scene-format.md), and the rasterizers' (`--rasterizer`), in one place: the parser reads them, the
+// scene writer, the CLI, explain and the viewer write or offer them.
 #pragma once
 
 #include <map>
@@ -8,6 +9,8 @@
 #include <string_view>
 #include <utility>
 
+#include "phong/mesh.h"
+#include "phong/render.h"
 #include "phong/scene.h"
 
 namespace phong {
@@ -38,6 +41,9 @@ PHONG_ENUM_NAMES(Projection, "projection", {"perspective", Projection::Perspecti
                  {"orthographic", Projection::Orthographic});
 PHONG_ENUM_NAMES(LightType, "light type", {"point", LightType::Point}, {"directional", LightType::Directional},
                  {"spot", LightType::Spot});
+PHONG_ENUM_NAMES(PrimitiveKind, "primitive", {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube},
+                 {"plane", PrimitiveKind::Plane}, {"torus", PrimitiveKind::Torus});
+PHONG_ENUM_NAMES(Rasterizer, "rasterizer", {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline});
 
 #undef PHONG_ENUM_NAMES
 

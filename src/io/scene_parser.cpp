@@ -129,29 +129,6 @@ std::string lineColumn(const std::string& text, std::size_t offset) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-// ---- enumerations -------------------------------------------------------------------------------------
-
-enum class PrimitiveKind { Sphere, Cube, Plane, Torus };
-
-// The public enumerations' names are phong/names.h's; the primitives' are the parser's own.
-template <class E>
-struct EnumInfo : EnumNames<E> {};
-
-template <>
-struct EnumInfo<PrimitiveKind> {
-  static constexpr std::string_view kind = "primitive";
-  static constexpr std::pair<std::string_view, PrimitiveKind> names[] = {
-      {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube}, {"plane", PrimitiveKind::Plane},
-      {"torus", PrimitiveKind::Torus}};
-};
-
-template <class E>
-std::string_view enumName(E value) {
-  for (const auto& [name, v] : EnumInfo<E>::names)
-    if (v == value) return name;
-  return "?";
-}
-
 // ---- JSON text → Json ---------------------------------------------------------------------------------
 
 struct NestingTooDeep {};
@@ -320,7 +297,7 @@ class Reader {
     std::string name;
     read(j, path, name);
     std::vector<std::string_view> allowed;
-    for (const auto& [n, value] : EnumInfo<E>::names) {
+    for (const auto& [n, value] : EnumNames<E>::names) {
       if (n == name) {
         out = value;
         return;
@@ -328,7 +305,7 @@ class Reader {
       allowed.push_back(n);
     }
     fail(ErrorCode::InvalidValue, path,
-         "unknown " + std::string(EnumInfo<E>::kind) + " " + inQuotes(name) + " (expected " +
+         "unknown " + std::string(EnumNames<E>::kind) + " " + inQuotes(name) + " (expected " +
              alternatives(allowed) + ")");
   }
 
@@ -545,7 +522,7 @@ class SceneParser : public Reader {
                                    "constantAttenuation", "linearAttenuation", "quadraticAttenuation"})
       if (j.contains(std::string(other)) && std::find(keys.begin(), keys.end(), other) == keys.end())
         fail(ErrorCode::UnknownKey, childPath(path, other),
-             "does not apply to a " + std::string(enumName(l.type)) + " light");
+             "does not apply to a " + std::string(nameOf(l.type)) + " light");
     Fields f(*this, j, path, keys);
 
     f.read("ambient", l.ambient);
@@ -673,7 +650,7 @@ class SceneParser : public Reader {
            "a primitive needs a \"primitive\" key (sphere, cube, plane or torus)");
     PrimitiveKind kind{};
     read(j.at("primitive"), childPath(path, "primitive"), kind);
-    spec.object.name = std::string(enumName(kind));
+    spec.object.name = std::string(nameOf(kind));
 
     double quads = 6;
     std::ostringstream key;

@@ -16,20 +16,14 @@
 
 #include "phong/error.h"
 #include "phong/image.h"
-#include "phong/scene_writer.h"
-
 #include "phong/names.h"
+#include "phong/scene_writer.h"
 
 namespace phong {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-template <class E>
-std::string_view name(E v) {
-  return nameOf(v);  // phong/names.h
-}
 
 // ---- values ---------------------------------------------------------------------------------------------
 
@@ -103,7 +97,7 @@ std::string cameraLine(const CameraSettings& c) {
       .add("position", c.position)
       .add("target", c.target)
       .add("up", c.up)
-      .add("projection", name(c.projection))
+      .add("projection", nameOf(c.projection))
       .add("fovy", c.fovy)
       .add("height", c.height)
       .add("near", c.near)
@@ -113,12 +107,12 @@ std::string cameraLine(const CameraSettings& c) {
 
 std::string renderLine(const RenderSettings& r) {
   return Line()
-      .add("shading", name(r.shading))
-      .add("lighting", name(r.lighting))
-      .add("interpolation", name(r.interpolation))
-      .add("viewer", name(r.viewer))
-      .add("cull", name(r.cull))
-      .add("normals", name(r.normals))
+      .add("shading", nameOf(r.shading))
+      .add("lighting", nameOf(r.lighting))
+      .add("interpolation", nameOf(r.interpolation))
+      .add("viewer", nameOf(r.viewer))
+      .add("cull", nameOf(r.cull))
+      .add("normals", nameOf(r.normals))
       .add("twoSided", r.twoSided)
       .add("normalize", r.normalize)
       .str();
@@ -127,7 +121,7 @@ std::string renderLine(const RenderSettings& r) {
 // Only the keys of the light's type: the parser rejects the others (docs/scene-format.md, lights).
 std::string lightLine(const Light& l) {
   Line line;
-  line.add("type", name(l.type));
+  line.add("type", nameOf(l.type));
   if (l.type == LightType::Directional) {
     line.add("direction", l.direction);
   } else {
@@ -179,9 +173,9 @@ std::string objectLine(const Scene& scene, std::size_t i, int sceneMaterials, co
   if (o.backMaterial && defined(*o.backMaterial)) line.add("backMaterial", scene.materials[*o.backMaterial].name);
   const std::string transform = transformLine(o.transform);
   if (transform != "{}") line.raw("transform", transform);
-  if (o.shading) line.add("shading", name(*o.shading));
-  if (o.lighting) line.add("lighting", name(*o.lighting));
-  if (o.normals) line.add("normals", name(*o.normals));
+  if (o.shading) line.add("shading", nameOf(*o.shading));
+  if (o.lighting) line.add("lighting", nameOf(*o.lighting));
+  if (o.normals) line.add("normals", nameOf(*o.normals));
   return line.str();
 }
 
