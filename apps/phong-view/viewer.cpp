@@ -326,8 +326,7 @@ void App::pruneNormals() {
 
 Scene App::variantWithShading(const Scene& scene, Shading shading) const {
   Scene variant = scene;
-  variant.render.shading = shading;
-  for (Object& object : variant.objects) object.shading.reset();  // as `phong render --shading` does
+  setForEveryObject(variant, shading);  // as `phong render --shading` does
   return variant;
 }
 

@@ -3,6 +3,7 @@
 
 #include "phong/error.h"
 #include "phong/names.h"
+#include "phong/scene_edit.h"
 
 namespace phong::cli {
 
@@ -48,15 +49,10 @@ void applyOverrides(const Overrides& o, Scene& scene) {
   if (o.interpolation) scene.render.interpolation = *o.interpolation;
   if (o.viewer) scene.render.viewer = *o.viewer;
   if (o.cull) scene.render.cull = *o.cull;
-  if (o.shading) scene.render.shading = *o.shading;
-  if (o.lighting) scene.render.lighting = *o.lighting;
-  if (o.normals) scene.render.normals = *o.normals;
+  if (o.shading) setForEveryObject(scene, *o.shading);
+  if (o.lighting) setForEveryObject(scene, *o.lighting);
+  if (o.normals) setForEveryObject(scene, *o.normals);
   if (o.noNormalize) scene.render.normalize = false;
-  for (Object& object : scene.objects) {
-    if (o.shading) object.shading.reset();
-    if (o.lighting) object.lighting.reset();
-    if (o.normals) object.normals.reset();
-  }
 }
 
 }  // namespace phong::cli

@@ -32,7 +32,8 @@ struct Overrides {
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o);
 
-// A command-line value wins over the scene's render key and over the objects' own overrides of it.
+// A command-line value wins over the scene's render key and over the objects' own overrides of it
+// (setForEveryObject, phong/scene_edit.h).
 // Throws phong::Error (Usage) for a --width or --height beyond the image-size limit.
 void applyOverrides(const Overrides& o, Scene& scene);
 

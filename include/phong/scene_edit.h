@@ -57,6 +57,14 @@ std::string editSceneJson(const std::string& jsonText, const std::string& path,
 std::string editSceneJson(const std::string& jsonText, const std::string& path, const std::string& key,
                           const std::string& valueText);
 
+// A value for the whole scene of a render key an object may override (shading, lighting, normals):
+// render.<key> is set and every object's own value removed, so that it applies to every object. The
+// command-line options (`--shading flat`), the shorthand edits (`shading=flat`, above; editSceneJson does
+// the same to the file's JSON) and the viewer's split and wipe views all mean this.
+void setForEveryObject(Scene& scene, Shading shading);
+void setForEveryObject(Scene& scene, LightingModel lighting);
+void setForEveryObject(Scene& scene, NormalMode normals);
+
 // A scene file or a bare mesh file, read once, from which edited variants are made.
 //
 // A scene file (.json) is kept as text and each variant is the edited text parsed again (mesh files the

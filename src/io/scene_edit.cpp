@@ -115,9 +115,15 @@ std::vector<Step> parseKeyPath(const std::string& key) {
 }
 
 // The render keys an object may override, whose shorthands (like the command-line options) set them for
-// every object.
+// every object: the JSON form of setForEveryObject, whose overloads are these keys.
 bool overridesObjects(const std::string& shorthand) {
   return shorthand == "shading" || shorthand == "lighting" || shorthand == "normals";
+}
+
+template <class E>
+void setForEveryObject(Scene& scene, E RenderSettings::*setting, std::optional<E> Object::*own, E value) {
+  scene.render.*setting = value;
+  for (Object& object : scene.objects) (object.*own).reset();
 }
 
 // ---- JSON text ------------------------------------------------------------------------------------------
@@ -277,6 +283,16 @@ std::string editSceneJson(const std::string& jsonText, const std::string& path,
 std::string editSceneJson(const std::string& jsonText, const std::string& path, const std::string& key,
                           const std::string& valueText) {
   return editSceneJson(jsonText, path, {SceneEdit{key, valueText}});
+}
+
+void setForEveryObject(Scene& scene, Shading shading) {
+  setForEveryObject(scene, &RenderSettings::shading, &Object::shading, shading);
+}
+void setForEveryObject(Scene& scene, LightingModel lighting) {
+  setForEveryObject(scene, &RenderSettings::lighting, &Object::lighting, lighting);
+}
+void setForEveryObject(Scene& scene, NormalMode normals) {
+  setForEveryObject(scene, &RenderSettings::normals, &Object::normals, normals);
 }
 
 EditableScene::EditableScene(const std::string& path, const SceneLimits& limits) : path_(path), limits_(limits) {

@@ -135,6 +135,46 @@ TEST(SceneEdit, ShorthandsOverrideTheObjectsOwnKeysFullPathsDoNot) {
   EXPECT_EQ(*s.objects[0].shading, Shading::Gouraud);
 }
 
+// setForEveryObject, what the command line and the viewer call, is the shorthand edit on a Scene: the same
+// render keys and the same objects' overrides, for each of the three keys an object may override.
+TEST(SceneEdit, SetForEveryObjectIsTheShorthandEdit) {
+  const std::string withOverrides = replaceAll(kScene, R"("shading": "gouraud")",
+                                               R"("shading": "gouraud", "lighting": "lambert", "normals": "area")");
+  Scene parsed;
+  editSceneJson(withOverrides, "scene.json", {}, &parsed);
+  ASSERT_TRUE(parsed.objects[0].shading && parsed.objects[0].lighting && parsed.objects[0].normals);
+  const auto expectSame = [](const Scene& a, const Scene& b) {
+    EXPECT_EQ(a.render.shading, b.render.shading);
+    EXPECT_EQ(a.render.lighting, b.render.lighting);
+    EXPECT_EQ(a.render.normals, b.render.normals);
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+      EXPECT_EQ(a.objects[i].shading, b.objects[i].shading) << i;
+      EXPECT_EQ(a.objects[i].lighting, b.objects[i].lighting) << i;
+      EXPECT_EQ(a.objects[i].normals, b.objects[i].normals) << i;
+    }
+  };
+  Scene edited, set = parsed;
+  editSceneJson(withOverrides, "scene.json", {{"shading", "flat"}}, &edited);
+  setForEveryObject(set, Shading::Flat);
+  expectSame(edited, set);
+  EXPECT_FALSE(set.objects[0].shading);
+  EXPECT_EQ(set.objects[0].lighting, LightingModel::Lambert);  // the other keys keep the object's own
+
+  set = parsed;
+  editSceneJson(withOverrides, "scene.json", {{"lighting", "blinn-phong"}}, &edited);
+  setForEveryObject(set, LightingModel::BlinnPhong);
+  expectSame(edited, set);
+  EXPECT_FALSE(set.objects[0].lighting);
+
+  set = parsed;
+  editSceneJson(withOverrides, "scene.json", {{"normals", "angle"}}, &edited);
+  setForEveryObject(set, NormalMode::Angle);
+  expectSame(edited, set);
+  EXPECT_FALSE(set.objects[0].normals);
+  EXPECT_EQ(set.objects[0].shading, Shading::Gouraud);
+}
+
 TEST(SceneEdit, PathsReachMaterialsLightsCameraAndTopLevelKeys) {
   Scene s;
   editSceneJson(kScene, "scene.json", {{"materials.plastic.shininess", "4"}}, &s);
