@@ -21,6 +21,7 @@
 #include "phong/scene_edit.h"
 #include "phong/scene_io.h"
 #include "phong/scene_writer.h"
+#include "phong/timing.h"
 
 namespace phong::view {
 namespace {
@@ -68,13 +69,6 @@ void copyColumns(const Image& from, Image& to, int x0, int x1) {
   if (x1 <= x0) return;
   for (int y = 0; y < from.height; ++y)
     std::copy_n(from.pixel(x0, y), static_cast<std::size_t>(x1 - x0) * 3, to.pixel(x0, y));
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 int toInt(const ScriptStep& step, std::size_t i) {
@@ -746,16 +740,16 @@ void App::benchFrameDone(double ms) {
   const double phases[] = {ms, prepareMs_, renderMs_ - prepareMs_, uploadMs_, drawMs_};
   for (std::size_t i = 0; i < benchMs_.size(); ++i) benchMs_[i].push_back(phases[i]);
   if (--benchLeft_ > 0) return;
-  const std::vector<double>& frames = benchMs_[0];
-  const double frame = median(frames);
+  const Timing frames = summarizeTimes(benchMs_[0]);
+  const double frame = frames.median;
+  const auto median = [&](int phase) { return summarizeTimes(benchMs_[phase]).median; };
   // The frame period and its parts: preparing the edited scene (Renderer::setScene), rendering, uploading
   // the texture, and the panel with the window's drawing and presentation (OpenGL through Mesa).
   std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"fps\":%.1f,\"min_ms\":%.3f,\"max_ms\":%.3f,"
               "\"prepare_ms\":%.3f,\"render_ms\":%.3f,\"upload_ms\":%.3f,\"draw_ms\":%.3f,"
               "\"triangles\":%zu,\"lights\":%zu,\"width\":%d,\"height\":%d,\"view\":\"%s\"}\n",
-              benchTotal_, frame, frame > 0 ? 1000.0 / frame : 0.0, *std::min_element(frames.begin(), frames.end()),
-              *std::max_element(frames.begin(), frames.end()), median(benchMs_[1]), median(benchMs_[2]),
-              median(benchMs_[3]), median(benchMs_[4]), renderer_->triangleCount(),
+              benchTotal_, frame, frame > 0 ? 1000.0 / frame : 0.0, frames.min, frames.max, median(1), median(2),
+              median(3), median(4), renderer_->triangleCount(),
               scene_.lights.size(), viewWidth_, viewHeight_, viewModeName(mode_));
   std::fflush(stdout);
 }

@@ -1,6 +1,5 @@
 // phong: the command-line program. A thin client of the library: parse the command line, load, override,
 // render, write. Exit codes: 0 success, 1 bad input (a scene, a mesh, an output path), 2 usage errors.
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -20,18 +19,13 @@
 #include "phong/image.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
+#include "phong/timing.h"
 
 namespace {
 
 using phong::cli::Overrides;
 using phong::cli::addOverrideOptions;
 using phong::cli::applyOverrides;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // One --aov NAME=FILE, checked before anything is rendered.
 struct AovRequest {
@@ -76,11 +70,10 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
       const auto t1 = std::chrono::steady_clock::now();
       ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     }
+    const phong::Timing t = phong::summarizeTimes(std::move(ms));
     std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"max_ms\":%.3f,\"triangles\":%zu,"
                 "\"width\":%d,\"height\":%d}\n",
-                frames, median(ms), *std::min_element(ms.begin(), ms.end()),
-                *std::max_element(ms.begin(), ms.end()), renderer.triangleCount(), scene.image.width,
-                scene.image.height);
+                frames, t.median, t.min, t.max, renderer.triangleCount(), scene.image.width, scene.image.height);
   } else {
     image = &renderer.render();
   }
