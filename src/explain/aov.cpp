@@ -55,7 +55,8 @@ struct AovObserver {
 
   std::size_t part = 0, index = 0;  // the triangle being drawn
   TriangleConstants k;
-  Terms flat;
+  Terms flat;              // flat: the terms at the triangle's flat point,
+  glm::vec3 flatNormal{};  // and its normal
   // Gouraud: the terms at every vertex of the current part, front and back.
   std::size_t gouraudPart = SIZE_MAX;
   std::vector<pipeline::ClipVertex> vertices;
@@ -88,9 +89,10 @@ struct AovObserver {
     }
     if (pp.shading == Shading::Flat) {
       const std::uint32_t* idx = &pp.mesh->indices[3 * t];
-      const glm::vec3 centroid =
-          render::centroidWorld(vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld, vertices[idx[2]].v.pWorld);
-      flat = termsAt(context(k.back), centroid, k.normalSign * k.nGeometric);
+      const render::FlatPoint f = render::flatPoint(vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld,
+                                                    vertices[idx[2]].v.pWorld, k.normalSign);
+      flat = termsAt(context(k.back), f.pWorld, f.nWorld);
+      flatNormal = f.nWorld;
     }
   }
 
@@ -109,7 +111,7 @@ struct AovObserver {
         break;
       case Shading::Flat:
         t = flat;
-        normal = k.normalSign * k.nGeometric;
+        normal = flatNormal;
         break;
       case Shading::Gouraud: {
         const std::uint32_t* idx = &pp.mesh->indices[3 * index];

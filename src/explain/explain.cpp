@@ -252,9 +252,10 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   switch (part.shading) {
     case Shading::Phong: e.point = explainPoint(prepared, ctx, c.v.pWorld, c.N); break;
     case Shading::Flat: {
-      e.centroid = render::centroidWorld(vertices[meshIndex[0]].v.pWorld, vertices[meshIndex[1]].v.pWorld,
-                                         vertices[meshIndex[2]].v.pWorld);
-      e.faceNormal = c.k.normalSign * c.k.nGeometric;
+      const render::FlatPoint f = render::flatPoint(vertices[meshIndex[0]].v.pWorld, vertices[meshIndex[1]].v.pWorld,
+                                                    vertices[meshIndex[2]].v.pWorld, c.k.normalSign);
+      e.centroid = f.pWorld;
+      e.faceNormal = f.nWorld;
       e.point = explainPoint(prepared, ctx, e.centroid, e.faceNormal);
       break;
     }

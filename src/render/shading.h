@@ -40,9 +40,19 @@ inline glm::vec3 eyeDirection(const ShadeContext& c, const glm::vec3& pWorld) {
 lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 
-// Flat shading's point and normal: the centroid of the triangle (a, b, c) and its unit geometric normal
-// (counter-clockwise winding; (0, 0, 1) when degenerate), world space. Not inline, for the same reason.
+// The centroid of the triangle (a, b, c) and its unit geometric normal (counter-clockwise winding;
+// (0, 0, 1) when degenerate), world space. Not inline, for the same reason.
 glm::vec3 centroidWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
 glm::vec3 faceNormalWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
+// Where flat shading evaluates the model for the triangle (a, b, c) of world-space vertices: at its
+// centroid, with its unit geometric normal, negated (normalSign −1) for a back face lit from behind. The
+// renderers' flat colour, explain's and the AOVs' flat terms are all computed here.
+struct FlatPoint {
+  glm::vec3 pWorld, nWorld;
+};
+inline FlatPoint flatPoint(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float normalSign = 1.0f) {
+  return {centroidWorld(a, b, c), normalSign * faceNormalWorld(a, b, c)};
+}
 
 }  // namespace phong::render

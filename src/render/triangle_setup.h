@@ -175,8 +175,8 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   if (part.shading == Shading::Flat && flatColors) {
     k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
   } else if (part.shading == Shading::Flat) {
-    k.flatColor = shadePoint(k.back ? back : front, centroidWorld(va.v.pWorld, vb.v.pWorld, vc.v.pWorld),
-                             k.normalSign * k.nGeometric);
+    const FlatPoint f = flatPoint(va.v.pWorld, vb.v.pWorld, vc.v.pWorld, k.normalSign);
+    k.flatColor = shadePoint(k.back ? back : front, f.pWorld, f.nWorld);
   }
 
   // A triangle inside the view volume: no clipping.
