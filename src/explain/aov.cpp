@@ -57,8 +57,9 @@ struct AovObserver {
   TriangleConstants k;
   Terms flat;              // flat: the terms at the triangle's flat point,
   glm::vec3 flatNormal{};  // and its normal
-  // Gouraud: the terms at every vertex of the current part, front and back.
-  std::size_t gouraudPart = SIZE_MAX;
+  // Flat and Gouraud: the world-space vertices of part `verticesPart` (none yet: SIZE_MAX) and, for
+  // Gouraud, the terms at every one of them, front and back.
+  std::size_t verticesPart = SIZE_MAX;
   std::vector<pipeline::ClipVertex> vertices;
   std::vector<Terms> vertexTerms[2];
   std::vector<glm::vec3> noBackColors;
@@ -73,8 +74,8 @@ struct AovObserver {
     k = constants;
     const PreparedPart& pp = prepared.parts[p];
     if (pp.shading == Shading::Phong) return;
-    if (gouraudPart != p) {  // the part's world-space vertices (and, for Gouraud, the terms at each)
-      gouraudPart = p;
+    if (verticesPart != p) {
+      verticesPart = p;
       vertices.resize(pp.mesh->positions.size());
       render::processVertices(prepared, pp, 0, vertices.size(), vertices, noBackColors, false);
       if (pp.shading == Shading::Gouraud) {
