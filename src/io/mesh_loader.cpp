@@ -1,7 +1,7 @@
 // Loading mesh files (include/phong/mesh_io.h): the checks before any reader sees a file, the dispatch to
 // phong's own readers (OBJ+MTL, PLY, STL: src/io/obj_reader.cpp, ply_reader.cpp, stl_reader.cpp) or to
 // Assimp (glTF, GLB and every other format), the finishing steps every mesh goes through (finishMesh), and
-// Assimp's isolation in a child process.
+// Assimp's isolation in a child process (whose answer comes back through a pipe: src/io/mesh_wire.h).
 //
 // Why two paths: Debian's Assimp 5.2.5 segfaults on a fuzzed PLY header (../shared/data/meshes/06_nasty/
 // ply/assimp_fuzz_crash.ply), loads 1 triangle of a triangle-strip PLY (igea.ply, 268 686 triangles), and
@@ -53,6 +53,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/mesh_readers.h"
+#include "io/mesh_wire.h"
 #include "phong/error.h"
 #include "phong/mesh.h"
 #include "phong/mesh_io.h"
@@ -401,99 +402,6 @@ std::optional<std::string> readSibling(const std::string& objPath, const std::st
 
 constexpr int kAssimpTimeoutSeconds = 60;  // Assimp reads a 100 MB glTF in a few seconds
 
-// The child's answer, written to a pipe: a MeshFile, or an Error's code and message.
-class Wire {
- public:
-  std::string bytes;
-  void u64(std::uint64_t v) { bytes.append(reinterpret_cast<const char*>(&v), 8); }
-  void str(const std::string& s) {
-    u64(s.size());
-    bytes += s;
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    u64(v.size());
-    if (!v.empty()) bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-  void f3(const glm::vec3& v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); }
-};
-
-class Unwire {
- public:
-  explicit Unwire(std::string_view b) : b_(b) {}
-  std::uint64_t u64() {
-    need(8);
-    std::uint64_t v;
-    std::memcpy(&v, b_.data() + at_, 8);
-    at_ += 8;
-    return v;
-  }
-  std::string str() {
-    const std::uint64_t n = u64();
-    need(n);
-    std::string s(b_.substr(at_, n));
-    at_ += n;
-    return s;
-  }
-  template <class T>
-  std::vector<T> vec() {
-    const std::uint64_t n = u64();
-    if (n > (b_.size() - at_) / sizeof(T)) throw std::runtime_error("truncated");
-    std::vector<T> v(n);
-    if (n > 0) std::memcpy(v.data(), b_.data() + at_, n * sizeof(T));  // an empty vector's data() may be null
-    at_ += n * sizeof(T);
-    return v;
-  }
-  glm::vec3 f3() {
-    need(sizeof(glm::vec3));
-    glm::vec3 v;
-    std::memcpy(&v, b_.data() + at_, sizeof v);
-    at_ += sizeof v;
-    return v;
-  }
-
- private:
-  void need(std::uint64_t n) const {
-    if (n > b_.size() - at_) throw std::runtime_error("truncated");
-  }
-  std::string_view b_;
-  std::size_t at_ = 0;
-};
-
-std::string encode(const MeshFile& f) {
-  Wire w;
-  w.u64(0);
-  w.u64(f.materials.size());
-  for (const Material& m : f.materials) {
-    w.str(m.name);
-    w.f3(m.ambient);
-    w.f3(m.diffuse);
-    w.f3(m.specular);
-    w.f3(m.emission);
-    w.f3(glm::vec3(m.shininess, 0, 0));
-  }
-  for (std::size_t s : {f.stats.trianglesLoaded, f.stats.degenerateDropped, f.stats.nonTriangleSkipped,
-                        f.stats.duplicateTriangles, f.stats.normalsRepaired})
-    w.u64(s);
-  w.u64(f.meshes.size());
-  for (const Mesh& m : f.meshes) {
-    w.str(m.name);
-    w.u64(static_cast<std::uint64_t>(static_cast<std::int64_t>(m.materialIndex)));
-    w.vec(m.positions);
-    w.vec(m.normals);
-    w.vec(m.indices);
-  }
-  return std::move(w.bytes);
-}
-
-std::string encodeError(ErrorCode code, const std::string& message) {
-  Wire w;
-  w.u64(1);
-  w.u64(static_cast<std::uint64_t>(code));
-  w.str(message);
-  return std::move(w.bytes);
-}
-
 void writeAll(int fd, const std::string& bytes) {
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -534,15 +442,15 @@ MeshFile loadWithAssimpIsolated(const std::string& path) {
 #endif
     std::string answer;
     try {
-      answer = encode(loadWithAssimp(path));
+      answer = io::encodeMeshAnswer(loadWithAssimp(path));
     } catch (const Error& e) {
-      answer = encodeError(e.code(), e.message());
+      answer = io::encodeMeshError(e.code(), e.message());
     } catch (const std::bad_alloc&) {
-      answer = encodeError(ErrorCode::MeshLoad, "out of memory while importing");
+      answer = io::encodeMeshError(ErrorCode::MeshLoad, "out of memory while importing");
     } catch (const std::exception& e) {
-      answer = encodeError(ErrorCode::MeshLoad, std::string("the importer failed: ") + e.what());
+      answer = io::encodeMeshError(ErrorCode::MeshLoad, std::string("the importer failed: ") + e.what());
     } catch (...) {
-      answer = encodeError(ErrorCode::MeshLoad, "the importer failed");
+      answer = io::encodeMeshError(ErrorCode::MeshLoad, "the importer failed");
     }
     writeAll(fds[1], answer);
     ::_exit(0);  // no atexit handlers, no flushing of the parent's stdio buffers
@@ -580,46 +488,7 @@ MeshFile loadWithAssimpIsolated(const std::string& path) {
          std::string("the importer (Assimp) crashed on this file (") + strsignal(WTERMSIG(status)) + ")");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
     fail(ErrorCode::MeshLoad, path, "the importer (Assimp) failed without an answer");
-  try {
-    Unwire r(bytes);
-    if (r.u64() != 0) {
-      const auto code = static_cast<ErrorCode>(r.u64());
-      const std::string message = r.str();
-      throw Error(code, path, "", message);
-    }
-    MeshFile f;
-    const std::uint64_t materials = r.u64();
-    for (std::uint64_t i = 0; i < materials; ++i) {
-      Material m;
-      m.name = r.str();
-      m.ambient = r.f3();
-      m.diffuse = r.f3();
-      m.specular = r.f3();
-      m.emission = r.f3();
-      m.shininess = r.f3().x;
-      f.materials.push_back(std::move(m));
-    }
-    f.stats.trianglesLoaded = r.u64();
-    f.stats.degenerateDropped = r.u64();
-    f.stats.nonTriangleSkipped = r.u64();
-    f.stats.duplicateTriangles = r.u64();
-    f.stats.normalsRepaired = r.u64();
-    const std::uint64_t meshes = r.u64();
-    for (std::uint64_t i = 0; i < meshes; ++i) {
-      Mesh m;
-      m.name = r.str();
-      m.materialIndex = static_cast<int>(static_cast<std::int64_t>(r.u64()));
-      m.positions = r.vec<glm::vec3>();
-      m.normals = r.vec<glm::vec3>();
-      m.indices = r.vec<std::uint32_t>();
-      f.meshes.push_back(std::move(m));
-    }
-    return f;
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception&) {
-    fail(ErrorCode::MeshLoad, path, "the importer (Assimp) gave a malformed answer");
-  }
+  return io::decodeMeshAnswer(bytes, path);
 }
 
 // What is cheap to check before Assimp sees a glTF file: that a .gltf is JSON at all (nlohmann's accept()
