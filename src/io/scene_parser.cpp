@@ -758,13 +758,20 @@ class SceneParser : public Reader {
     return (fs::path(file()).parent_path() / p).lexically_normal().string();
   }
 
+  // The mesh file's own errors name it; a path that names no file (missing, or a directory) is the
+  // scene's fault, so those name the scene file and the key.
   MeshFile loadMesh(const std::string& resolved, const ObjectSpec& spec) const {
+    const std::string where = childPath(spec.where, "mesh");
+    std::error_code ec;
+    if (fs::is_directory(resolved, ec))
+      fail(ErrorCode::FileUnreadable, where,
+           Json(spec.meshPath).dump(-1, ' ', false, Json::error_handler_t::replace) +
+               " is a directory, not a mesh file");
     try {
       return loadMeshFile(resolved);
     } catch (const Error& e) {
-      // The mesh file's own errors name it; a missing one is the scene's fault, so say where it is named.
       if (e.code() != ErrorCode::FileNotFound) throw;
-      fail(ErrorCode::FileNotFound, childPath(spec.where, "mesh"), "mesh file not found: " + resolved);
+      fail(ErrorCode::FileNotFound, where, "mesh file not found: " + resolved);
     }
   }
 

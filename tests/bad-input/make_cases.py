@@ -68,7 +68,8 @@ case("scene_invalid_utf8.json", b'{"objects": [{"mesh": "\xff\xfe.obj"}]}', ":1:
 case("scene_binary.json", bytes(range(256)), ":1:")
 helper("meshes/bad_index.obj", TRI + "f 1 2 9\n")
 case("scene_bad_mesh.json", '{"objects": [{"mesh": "meshes/bad_index.obj"}]}', "bad_index.obj:4: vertex index 9 out of range")
-case("scene_mesh_is_directory.json", '{"objects": [{"mesh": "meshes"}]}', "cases/meshes: is a directory")
+case("scene_mesh_is_directory.json", '{"objects": [{"mesh": "meshes"}]}',
+     'objects[0].mesh: "meshes" is a directory, not a mesh file')
 
 # ---- OBJ ---------------------------------------------------------------------------------------------------
 case("obj_empty.obj", "", "empty file")

@@ -727,6 +727,27 @@ TEST_F(SceneFiles, MissingMeshNamesTheSceneAndTheObject) {
   }
 }
 
+// Issue 15: a mesh path that names a directory is the scene's mistake, reported like every other one.
+TEST_F(SceneFiles, AMeshPathThatIsADirectoryNamesTheSceneAndTheKey) {
+  const std::string scene = write("scene.json", R"({"objects": [{"mesh": {"primitive": "cube"}}, {"mesh": "."}]})");
+  try {
+    loadSceneFile(scene);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::FileUnreadable);
+    EXPECT_EQ(e.file(), scene);
+    EXPECT_EQ(e.where(), "objects[1].mesh");
+    EXPECT_EQ(std::string(e.what()), scene + ": objects[1].mesh: \".\" is a directory, not a mesh file");
+  }
+  const std::string nested = write("nested.json", R"({"objects": [{"mesh": "meshes"}]})");
+  try {
+    loadSceneFile(nested);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), nested + ": objects[0].mesh: \"meshes\" is a directory, not a mesh file");
+  }
+}
+
 TEST_F(SceneFiles, ABrokenMeshFileReportsItself) {
   const std::string mesh = write("meshes/empty.obj", "v 0 0 0\n");  // no triangles
   const std::string scene = write("scene.json", R"({"objects": [{"mesh": "meshes/empty.obj"}]})");
