@@ -289,10 +289,11 @@ bool App::interacting() const {
 }
 
 // Renderer::setScene generates the vertex normals of every mesh that has none on each call, and a camera
-// move is a call: 10 ms per frame for a 50 000-vertex scan. So the renderer is given meshes that carry the
-// normals resolveVertexNormals makes for their mode (the very ones it would generate, made once) with the
-// normal mode `file`: the same pixels, without the per-frame cost. The document, and with it what is
-// saved, explained and drawn as terms, keeps the meshes as loaded.
+// move is a call: for a scan, a large part of the frame (docs/performance.md, "The viewer's prepared
+// normals"). So the renderer is given meshes that carry the normals resolveVertexNormals makes for their
+// mode (the very ones it would generate, made once) with the normal mode `file`: the same pixels, without
+// the per-frame cost. The document, and with it what is saved, explained and drawn as terms, keeps the
+// meshes as loaded.
 Scene App::withPreparedNormals(const Scene& scene) {
   Scene prepared = scene;
   for (Object& object : prepared.objects) {

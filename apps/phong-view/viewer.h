@@ -147,8 +147,8 @@ class App {
   std::optional<PixelExplanation> explanation_;
   bool explanationStale_ = false;
   std::chrono::steady_clock::time_point lastChange_;
-  bool showPixelTab_ = false;
-  float vectorLength_ = 1.0f;  // of the drawn vectors, world units  // select the panel's Pixel tab on the next frame
+  bool showPixelTab_ = false;  // select the panel's Pixel tab on the next frame
+  float vectorLength_ = 1.0f;  // of the drawn vectors, world units
 
   Drag drag_ = Drag::None;
   int dragLight_ = -1;

@@ -4,9 +4,15 @@
 // and then renders frames into an image it owns, reusing every buffer: rendering a frame allocates nothing
 // once the first frame has sized the buffers.
 //
-// The pipeline (docs/architecture.md): vertex stage (src/pipeline/vertex_stage) → homogeneous clipping
-// (src/pipeline/clip) → viewport and culling (src/pipeline/viewport) → rasterization
-// (src/raster/scanline) → shading (src/render/shading) → the RGB8 image.
+// The pipeline (docs/architecture.md): vertex stage (src/pipeline/vertex_stage) → per-triangle setup
+// (src/render/triangle_setup.h: facing and culling, the flat colour, homogeneous clipping, the viewport
+// transform) → rasterization and shading by one of two rasterizers, which cover exactly the same pixels
+// (RenderOptions::rasterizer):
+//   tiled     the default: triangles binned into 64×64 tiles on all cores, coverage by edge functions
+//             (src/raster/tiled), each visible pixel shaded once with SIMD (src/render/tiled_frame.cpp);
+//   scanline  the reference, single-threaded: the text's edge walk (src/raster/scanline), each pixel shaded
+//             as it passes the depth test (src/render/scanline_frame.h)
+// → the RGB8 image. Both evaluate the model with include/phong/lighting.h.
 #pragma once
 
 #include <cstdint>
