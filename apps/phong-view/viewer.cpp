@@ -21,6 +21,7 @@
 #include "phong/scene_edit.h"
 #include "phong/scene_io.h"
 #include "phong/scene_writer.h"
+#include "phong/timing.h"
 
 namespace phong::view {
 namespace {
@@ -61,8 +62,6 @@ std::optional<Aov> aovOf(ViewMode mode) {
   }
 }
 
-std::optional<Shading> shadingFromName(const std::string& name) { return fromName<Shading>(name); }
-
 // Copies columns [x0, x1) of `from` into `to` (same size).
 void copyColumns(const Image& from, Image& to, int x0, int x1) {
   x0 = std::clamp(x0, 0, from.width);
@@ -70,13 +69,6 @@ void copyColumns(const Image& from, Image& to, int x0, int x1) {
   if (x1 <= x0) return;
   for (int y = 0; y < from.height; ++y)
     std::copy_n(from.pixel(x0, y), static_cast<std::size_t>(x1 - x0) * 3, to.pixel(x0, y));
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 int toInt(const ScriptStep& step, std::size_t i) {
@@ -297,10 +289,11 @@ bool App::interacting() const {
 }
 
 // Renderer::setScene generates the vertex normals of every mesh that has none on each call, and a camera
-// move is a call: 10 ms per frame for a 50 000-vertex scan. So the renderer is given meshes that carry the
-// normals resolveVertexNormals makes for their mode (the very ones it would generate, made once) with the
-// normal mode `file`: the same pixels, without the per-frame cost. The document, and with it what is
-// saved, explained and drawn as terms, keeps the meshes as loaded.
+// move is a call: for a scan, a large part of the frame (docs/performance.md, "The viewer's prepared
+// normals"). So the renderer is given meshes that carry the normals resolveVertexNormals makes for their
+// mode (the very ones it would generate, made once) with the normal mode `file`: the same pixels, without
+// the per-frame cost. The document, and with it what is saved, explained and drawn as terms, keeps the
+// meshes as loaded.
 Scene App::withPreparedNormals(const Scene& scene) {
   Scene prepared = scene;
   for (Object& object : prepared.objects) {
@@ -328,8 +321,7 @@ void App::pruneNormals() {
 
 Scene App::variantWithShading(const Scene& scene, Shading shading) const {
   Scene variant = scene;
-  variant.render.shading = shading;
-  for (Object& object : variant.objects) object.shading.reset();  // as `phong render --shading` does
+  setForEveryObject(variant, shading);  // as `phong render --shading` does
   return variant;
 }
 
@@ -664,7 +656,8 @@ void App::runStep(const ScriptStep& step) {
     frameDirty_ = true;
     if (picked_) explainPicked();
   } else if (c == "wipe") {
-    const std::optional<Shading> left = shadingFromName(step.args[0]), right = shadingFromName(step.args[1]);
+    const std::optional<Shading> left = fromName<Shading>(step.args[0]),
+                                 right = fromName<Shading>(step.args[1]);
     if (!left || !right) throw Error(ErrorCode::Usage, "", "", "expected flat, gouraud or phong");
     wipeLeft_ = *left;
     wipeRight_ = *right;
@@ -748,16 +741,16 @@ void App::benchFrameDone(double ms) {
   const double phases[] = {ms, prepareMs_, renderMs_ - prepareMs_, uploadMs_, drawMs_};
   for (std::size_t i = 0; i < benchMs_.size(); ++i) benchMs_[i].push_back(phases[i]);
   if (--benchLeft_ > 0) return;
-  const std::vector<double>& frames = benchMs_[0];
-  const double frame = median(frames);
+  const Timing frames = summarizeTimes(benchMs_[0]);
+  const double frame = frames.median;
+  const auto median = [&](int phase) { return summarizeTimes(benchMs_[phase]).median; };
   // The frame period and its parts: preparing the edited scene (Renderer::setScene), rendering, uploading
   // the texture, and the panel with the window's drawing and presentation (OpenGL through Mesa).
   std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"fps\":%.1f,\"min_ms\":%.3f,\"max_ms\":%.3f,"
               "\"prepare_ms\":%.3f,\"render_ms\":%.3f,\"upload_ms\":%.3f,\"draw_ms\":%.3f,"
               "\"triangles\":%zu,\"lights\":%zu,\"width\":%d,\"height\":%d,\"view\":\"%s\"}\n",
-              benchTotal_, frame, frame > 0 ? 1000.0 / frame : 0.0, *std::min_element(frames.begin(), frames.end()),
-              *std::max_element(frames.begin(), frames.end()), median(benchMs_[1]), median(benchMs_[2]),
-              median(benchMs_[3]), median(benchMs_[4]), renderer_->triangleCount(),
+              benchTotal_, frame, frame > 0 ? 1000.0 / frame : 0.0, frames.min, frames.max, median(1), median(2),
+              median(3), median(4), renderer_->triangleCount(),
               scene_.lights.size(), viewWidth_, viewHeight_, viewModeName(mode_));
   std::fflush(stdout);
 }

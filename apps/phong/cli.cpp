@@ -3,15 +3,9 @@
 
 #include "phong/error.h"
 #include "phong/names.h"
+#include "phong/scene_edit.h"
 
 namespace phong::cli {
-
-const std::map<std::string, Shading> kShading = nameMap<Shading>();
-const std::map<std::string, LightingModel> kLighting = nameMap<LightingModel>();
-const std::map<std::string, Interpolation> kInterpolation = nameMap<Interpolation>();
-const std::map<std::string, Viewer> kViewer = nameMap<Viewer>();
-const std::map<std::string, CullMode> kCull = nameMap<CullMode>();
-const std::map<std::string, NormalMode> kNormals = nameMap<NormalMode>();
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o) {
   cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
@@ -24,23 +18,22 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
       ->check(CLI::Range(1, kMaxImageSideCeiling))
       ->capture_default_str();
   cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
-      ->transform(CLI::CheckedTransformer(kShading));
+      ->transform(CLI::CheckedTransformer(nameMap<Shading>()));
   cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
-      ->transform(CLI::CheckedTransformer(kLighting));
+      ->transform(CLI::CheckedTransformer(nameMap<LightingModel>()));
   cmd.add_option("--interpolation", o.interpolation, "perspective | screen: how attributes are interpolated")
-      ->transform(CLI::CheckedTransformer(kInterpolation));
+      ->transform(CLI::CheckedTransformer(nameMap<Interpolation>()));
   cmd.add_option("--viewer", o.viewer, "local | infinite: E toward the eye or along the view axis")
-      ->transform(CLI::CheckedTransformer(kViewer));
+      ->transform(CLI::CheckedTransformer(nameMap<Viewer>()));
   cmd.add_option("--cull", o.cull, "back | front | none: which faces are culled")
-      ->transform(CLI::CheckedTransformer(kCull));
+      ->transform(CLI::CheckedTransformer(nameMap<CullMode>()));
   cmd.add_option("--normals", o.normals, "auto | file | average | area | angle: vertex normals")
-      ->transform(CLI::CheckedTransformer(kNormals));
+      ->transform(CLI::CheckedTransformer(nameMap<NormalMode>()));
   cmd.add_flag("--no-normalize", o.noNormalize,
                "Phong shading: light with N_X as interpolated, not renormalised (shows the artefact)");
   cmd.add_option("--rasterizer", o.options.rasterizer,
                  "tiled (default: binned, SIMD, all cores) | scanline (the single-threaded reference)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, Rasterizer>{
-          {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline}}));
+      ->transform(CLI::CheckedTransformer(nameMap<Rasterizer>()));
   cmd.add_option("--threads", o.options.threads, "Threads for the tiled rasterizer (default: one per core)")
       ->check(CLI::Range(1, 256));
   addSimdOption(cmd, o.options.simd);
@@ -76,15 +69,10 @@ void applyOverrides(const Overrides& o, Scene& scene) {
   if (o.interpolation) scene.render.interpolation = *o.interpolation;
   if (o.viewer) scene.render.viewer = *o.viewer;
   if (o.cull) scene.render.cull = *o.cull;
-  if (o.shading) scene.render.shading = *o.shading;
-  if (o.lighting) scene.render.lighting = *o.lighting;
-  if (o.normals) scene.render.normals = *o.normals;
+  if (o.shading) setForEveryObject(scene, *o.shading);
+  if (o.lighting) setForEveryObject(scene, *o.lighting);
+  if (o.normals) setForEveryObject(scene, *o.normals);
   if (o.noNormalize) scene.render.normalize = false;
-  for (Object& object : scene.objects) {
-    if (o.shading) object.shading.reset();
-    if (o.lighting) object.lighting.reset();
-    if (o.normals) object.normals.reset();
-  }
 }
 
 }  // namespace phong::cli

@@ -1,8 +1,7 @@
-// The CLI's shared pieces: the names of the render settings on the command line, the options that
-// override a scene's image and render keys, and the subcommand interface (one file per subcommand).
+// The CLI's shared pieces: the options that override a scene's image and render keys (their values by
+// phong/names.h's names), and the subcommand interface (one file per subcommand).
 #pragma once
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,14 +13,6 @@
 #include "phong/scene_io.h"
 
 namespace phong::cli {
-
-// The format's names (phong/names.h) as CLI11 wants them.
-extern const std::map<std::string, Shading> kShading;
-extern const std::map<std::string, LightingModel> kLighting;
-extern const std::map<std::string, Interpolation> kInterpolation;
-extern const std::map<std::string, Viewer> kViewer;
-extern const std::map<std::string, CullMode> kCull;
-extern const std::map<std::string, NormalMode> kNormals;
 
 // Command-line values that override the scene's `image` and `render` keys.
 struct Overrides {
@@ -44,7 +35,8 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o);
 // --simd TARGET into `simd`: a target this build carries and this processor runs, else a usage error.
 void addSimdOption(CLI::App& cmd, std::optional<SimdTarget>& simd);
 
-// A command-line value wins over the scene's render key and over the objects' own overrides of it.
+// A command-line value wins over the scene's render key and over the objects' own overrides of it
+// (setForEveryObject, phong/scene_edit.h).
 // Throws phong::Error (Usage) for a --width or --height beyond the image-size limit.
 void applyOverrides(const Overrides& o, Scene& scene);
 

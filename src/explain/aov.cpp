@@ -55,9 +55,11 @@ struct AovObserver {
 
   std::size_t part = 0, index = 0;  // the triangle being drawn
   TriangleConstants k;
-  Terms flat;
-  // Gouraud: the terms at every vertex of the current part, front and back.
-  std::size_t gouraudPart = SIZE_MAX;
+  Terms flat;              // flat: the terms at the triangle's flat point,
+  glm::vec3 flatNormal{};  // and its normal
+  // Flat and Gouraud: the world-space vertices of part `verticesPart` (none yet: SIZE_MAX) and, for
+  // Gouraud, the terms at every one of them, front and back.
+  std::size_t verticesPart = SIZE_MAX;
   std::vector<pipeline::ClipVertex> vertices;
   std::vector<Terms> vertexTerms[2];
   std::vector<glm::vec3> noBackColors;
@@ -72,8 +74,8 @@ struct AovObserver {
     k = constants;
     const PreparedPart& pp = prepared.parts[p];
     if (pp.shading == Shading::Phong) return;
-    if (gouraudPart != p) {  // the part's world-space vertices (and, for Gouraud, the terms at each)
-      gouraudPart = p;
+    if (verticesPart != p) {
+      verticesPart = p;
       vertices.resize(pp.mesh->positions.size());
       render::processVertices(prepared, pp, 0, vertices.size(), vertices, noBackColors, false);
       if (pp.shading == Shading::Gouraud) {
@@ -88,9 +90,10 @@ struct AovObserver {
     }
     if (pp.shading == Shading::Flat) {
       const std::uint32_t* idx = &pp.mesh->indices[3 * t];
-      const glm::vec3 centroid =
-          render::centroidWorld(vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld, vertices[idx[2]].v.pWorld);
-      flat = termsAt(context(k.back), centroid, k.normalSign * k.nGeometric);
+      const render::FlatPoint f = render::flatPoint(vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld,
+                                                    vertices[idx[2]].v.pWorld, k.normalSign);
+      flat = termsAt(context(k.back), f.pWorld, f.nWorld);
+      flatNormal = f.nWorld;
     }
   }
 
@@ -109,7 +112,7 @@ struct AovObserver {
         break;
       case Shading::Flat:
         t = flat;
-        normal = k.normalSign * k.nGeometric;
+        normal = flatNormal;
         break;
       case Shading::Gouraud: {
         const std::uint32_t* idx = &pp.mesh->indices[3 * index];

@@ -1,5 +1,5 @@
 // Scene files, format version 1 (docs/scene-format.md): JSON text → phong::Scene, the scene for a bare
-// mesh file, and the .json-or-mesh dispatch (include/phong/scene_io.h).
+// mesh file (lit by src/io/bare_mesh_rig.h), and the .json-or-mesh dispatch (include/phong/scene_io.h).
 //
 // Nothing here falls back to a default silently: a key no reader asks for is an error (the idea of
 // pbrt-v4's ReportUnused), and every error carries the JSON path of the value it is about. Parsing runs in
@@ -33,6 +33,7 @@
 #include "phong/error.h"
 #include "phong/mesh.h"
 #include "phong/mesh_io.h"
+#include "io/bare_mesh_rig.h"
 #include "io/json_text.h"
 #include "phong/names.h"
 #include "phong/scene_io.h"
@@ -127,29 +128,6 @@ std::string lineColumn(const std::string& text, std::size_t offset) {
     }
   }
   return std::to_string(line) + ":" + std::to_string(column);
-}
-
-// ---- enumerations -------------------------------------------------------------------------------------
-
-enum class PrimitiveKind { Sphere, Cube, Plane, Torus };
-
-// The public enumerations' names are phong/names.h's; the primitives' are the parser's own.
-template <class E>
-struct EnumInfo : EnumNames<E> {};
-
-template <>
-struct EnumInfo<PrimitiveKind> {
-  static constexpr std::string_view kind = "primitive";
-  static constexpr std::pair<std::string_view, PrimitiveKind> names[] = {
-      {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube}, {"plane", PrimitiveKind::Plane},
-      {"torus", PrimitiveKind::Torus}};
-};
-
-template <class E>
-std::string_view enumName(E value) {
-  for (const auto& [name, v] : EnumInfo<E>::names)
-    if (v == value) return name;
-  return "?";
 }
 
 // ---- JSON text → Json ---------------------------------------------------------------------------------
@@ -320,7 +298,7 @@ class Reader {
     std::string name;
     read(j, path, name);
     std::vector<std::string_view> allowed;
-    for (const auto& [n, value] : EnumInfo<E>::names) {
+    for (const auto& [n, value] : EnumNames<E>::names) {
       if (n == name) {
         out = value;
         return;
@@ -328,7 +306,7 @@ class Reader {
       allowed.push_back(n);
     }
     fail(ErrorCode::InvalidValue, path,
-         "unknown " + std::string(EnumInfo<E>::kind) + " " + inQuotes(name) + " (expected " +
+         "unknown " + std::string(EnumNames<E>::kind) + " " + inQuotes(name) + " (expected " +
              alternatives(allowed) + ")");
   }
 
@@ -545,7 +523,7 @@ class SceneParser : public Reader {
                                    "constantAttenuation", "linearAttenuation", "quadraticAttenuation"})
       if (j.contains(std::string(other)) && std::find(keys.begin(), keys.end(), other) == keys.end())
         fail(ErrorCode::UnknownKey, childPath(path, other),
-             "does not apply to a " + std::string(enumName(l.type)) + " light");
+             "does not apply to a " + std::string(nameOf(l.type)) + " light");
     Fields f(*this, j, path, keys);
 
     f.read("ambient", l.ambient);
@@ -673,7 +651,7 @@ class SceneParser : public Reader {
            "a primitive needs a \"primitive\" key (sphere, cube, plane or torus)");
     PrimitiveKind kind{};
     read(j.at("primitive"), childPath(path, "primitive"), kind);
-    spec.object.name = std::string(enumName(kind));
+    spec.object.name = std::string(nameOf(kind));
 
     double quads = 6;
     std::ostringstream key;
@@ -780,13 +758,20 @@ class SceneParser : public Reader {
     return (fs::path(file()).parent_path() / p).lexically_normal().string();
   }
 
+  // The mesh file's own errors name it; a path that names no file (missing, or a directory) is the
+  // scene's fault, so those name the scene file and the key.
   MeshFile loadMesh(const std::string& resolved, const ObjectSpec& spec) const {
+    const std::string where = childPath(spec.where, "mesh");
+    std::error_code ec;
+    if (fs::is_directory(resolved, ec))
+      fail(ErrorCode::FileUnreadable, where,
+           Json(spec.meshPath).dump(-1, ' ', false, Json::error_handler_t::replace) +
+               " is a directory, not a mesh file");
     try {
       return loadMeshFile(resolved);
     } catch (const Error& e) {
-      // The mesh file's own errors name it; a missing one is the scene's fault, so say where it is named.
       if (e.code() != ErrorCode::FileNotFound) throw;
-      fail(ErrorCode::FileNotFound, childPath(spec.where, "mesh"), "mesh file not found: " + resolved);
+      fail(ErrorCode::FileNotFound, where, "mesh file not found: " + resolved);
     }
   }
 
@@ -795,56 +780,6 @@ class SceneParser : public Reader {
   std::set<std::string> primitiveKeys_;
   double primitiveQuads_ = 0;
 };
-
-// ---- bare mesh files ----------------------------------------------------------------------------------
-
-Material greyPlastic() {
-  Material m;
-  m.name = "grey-plastic";
-  m.ambient = glm::vec3(0.2f);
-  m.diffuse = glm::vec3(0.7f);
-  m.specular = glm::vec3(0.35f);
-  m.shininess = 32.0f;
-  return m;
-}
-
-Light rigLight(glm::vec3 position, glm::vec3 diffuse, glm::vec3 specular) {
-  Light l;
-  l.type = LightType::Point;
-  l.position = position;
-  l.diffuse = diffuse;
-  l.specular = specular;
-  return l;  // kc = 1, kl = kq = 0: no attenuation
-}
-
-// The classic three-point rig, placed in the frame of the camera the renderer chooses for a scene
-// without one (on +Z, looking at the centre c of the bounding box): positions are c + R·offset, with R the
-// box's bounding-sphere radius, so every light stays outside the mesh whatever its size. Without
-// attenuation only the directions matter for the shading, and they are the same for any mesh.
-std::vector<Light> threePointRig(const std::vector<MeshPart>& parts) {
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
-  for (const MeshPart& part : parts)
-    for (const glm::vec3& p : part.mesh->positions)
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-  glm::vec3 c(0.0f);
-  float R = 1.0f;
-  if (lo.x <= hi.x) {
-    c = 0.5f * (lo + hi);
-    const float half = 0.5f * glm::length(hi - lo);
-    if (half > 0 && std::isfinite(half)) R = half;
-  }
-  return {
-      // key: front-left-above, warm, the main light
-      rigLight(c + R * glm::vec3(-2.0f, 2.0f, 3.0f), {1.0f, 0.92f, 0.8f}, {1.0f, 0.95f, 0.88f}),
-      // fill: front-right, lower, cool and about a third of the key, so the key's shadow side is not black
-      rigLight(c + R * glm::vec3(3.0f, 0.5f, 2.0f), {0.3f, 0.33f, 0.4f}, {0.15f, 0.16f, 0.2f}),
-      // back (rim): behind and above, brightens the silhouette's edge to separate it from the background
-      rigLight(c + R * glm::vec3(0.0f, 2.5f, -3.0f), {0.45f, 0.45f, 0.5f}, {0.6f, 0.6f, 0.65f}),
-  };
-}
 
 }  // namespace
 
@@ -882,7 +817,7 @@ Scene sceneForMeshFile(const std::string& path) {
   });
   if (needsFallback) {
     fallback = static_cast<int>(scene.materials.size());
-    scene.materials.push_back(greyPlastic());
+    scene.materials.push_back(io::greyPlastic());
   }
 
   Object object;
@@ -890,7 +825,7 @@ Scene sceneForMeshFile(const std::string& path) {
   object.meshSource = Json(path).dump(-1, ' ', false, Json::error_handler_t::replace);
   object.meshFile = absolutePath(path);
   object.parts = adoptMeshFile(std::move(file), path, scene, fallback);
-  scene.lights = threePointRig(object.parts);
+  scene.lights = io::threePointRig(object.parts);
   scene.objects.push_back(std::move(object));
   return scene;
 }

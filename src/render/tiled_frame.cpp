@@ -282,9 +282,9 @@ class TiledFrame final : public FrameRenderer {
         if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
             droppedTriangle(&idx[3 * tri], screen_[p], inside_[p].data(), scene.settings.cull, width_, height_) != 0)
           continue;
-        const glm::vec3 &a = v[i0].v.pWorld, &b = v[i1].v.pWorld, &c = v[i2].v.pWorld;
-        C[n] = centroidWorld(a, b, c);
-        N[n] = faceNormalWorld(a, b, c);
+        const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatch signs N
+        C[n] = f.pWorld;
+        N[n] = f.nWorld;
         slot[n++] = t;
         if (n == L) flush();
       }
