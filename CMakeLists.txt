@@ -65,7 +65,8 @@ configure_file(src/io/demo_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/demo_scene
 
 # The fast path: compiled once per SIMD target (cmake/PhongSimd.cmake); everything else once, for the
 # baseline of the architecture.
-set(PHONG_SIMD_SOURCES src/render/tiled_frame.cpp src/render/triangle_cull.cpp src/pipeline/vertex_batch.cpp)
+set(PHONG_SIMD_SOURCES src/render/tiled_frame.cpp src/render/light_loops.cpp src/render/light_loops_phong.cpp
+                       src/render/light_loops_blinn.cpp src/render/triangle_cull.cpp src/pipeline/vertex_batch.cpp)
 list(TRANSFORM PHONG_SIMD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(PHONG_SIMD_TARGET_LIST "")
 foreach(t IN LISTS PHONG_SIMD_TARGETS)

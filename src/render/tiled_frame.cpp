@@ -28,6 +28,7 @@
 #include "raster/tiled/tile_raster.h"
 #include "render/attribute_planes.h"
 #include "render/frame.h"
+#include "render/light_loops.h"
 #include "render/simd_float.h"
 #include "render/triangle_cull.h"
 #include "render/triangle_setup.h"
@@ -89,33 +90,6 @@ struct alignas(64) WorkerScratch {
   std::uint64_t fragments = 0, shaded = 0, oneTriangleTiles = 0;
   std::chrono::steady_clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
 };
-
-// The model's sum over the lights at a batch of points, unclamped. Instantiated with what a context lets
-// be known when compiling (lighting::KnownFacts: the model, point lights only, a power-of-two shininess)
-// so that the light loop runs without branches; chosen once per frame and context (totalFor).
-template <class Facts>
-V3 reflectedTotal(const ShadeContext& ctx, const V3& P, const V3& N, const V3& E) {
-  return lighting::evaluate<Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
-}
-using TotalFn = V3 (*)(const ShadeContext&, const V3&, const V3&, const V3&);
-
-template <LightingModel M, int... K>
-constexpr std::array<TotalFn, sizeof...(K)> knownTotals(std::integer_sequence<int, K...>) {
-  return {&reflectedTotal<lighting::KnownFacts<M, K>>...};
-}
-
-TotalFn totalFor(const ShadeContext& ctx) {
-  constexpr auto kPowers = std::make_integer_sequence<int, lighting::kMaxSquarings + 1>();
-  static constexpr auto kPhong = knownTotals<LightingModel::Phong>(kPowers);
-  static constexpr auto kBlinn = knownTotals<LightingModel::BlinnPhong>(kPowers);
-  const int k = lighting::powerOfTwoExponent(ctx.material.Msh);
-  if (lighting::allPointLights(ctx.lights)) {
-    if (ctx.model == LightingModel::Lambert) return &reflectedTotal<lighting::KnownFacts<LightingModel::Lambert, 0>>;
-    if (ctx.model == LightingModel::Phong && k >= 0) return kPhong[static_cast<std::size_t>(k)];
-    if (ctx.model == LightingModel::BlinnPhong && k >= 0) return kBlinn[static_cast<std::size_t>(k)];
-  }
-  return &reflectedTotal<lighting::RuntimeFacts>;
-}
 
 class TiledFrame final : public FrameRenderer {
  public:

@@ -1,0 +1,48 @@
+// The tiled renderer's light loops: the model's sum over the lights at a batch of points
+// (lighting::evaluate on simd::Float), instantiated for what a shading context lets be known when compiling
+// (lighting::KnownFacts: the model, point lights only, a power-of-two shininess) so that the loop runs
+// without branches, and chosen once per frame and context (totalFor).
+//
+// Each model's instantiations are compiled in a translation unit of their own (light_loops_phong.cpp,
+// light_loops_blinn.cpp, light_loops.cpp for Lambert and the general loop): they are the costliest code to
+// compile, and so the build spreads them over the cores. They are called through TotalFn, never inlined,
+// so where they are compiled changes no instruction.
+#pragma once
+
+#include <array>
+#include <span>
+#include <utility>
+
+#include "phong/lighting.h"
+#include "render/shading.h"
+#include "render/simd_float.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {
+
+using SimdVec3 = lighting::Vec3<simd::Float>;
+
+// The model's sum over the lights at the batch's points P with unit normals N and unit E, unclamped.
+using TotalFn = SimdVec3 (*)(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E);
+
+// The light loop for ctx: the branch-free instantiation its model, lights and shininess allow, else the
+// general one.
+TotalFn totalFor(const ShadeContext& ctx);
+
+// Every power of two up to 2^kMaxSquarings, for Phong and for Blinn-Phong (index K: Msh = 2^K).
+using KnownPowerTotals = std::array<TotalFn, lighting::kMaxSquarings + 1>;
+const KnownPowerTotals& phongKnownPowerTotals();
+const KnownPowerTotals& blinnKnownPowerTotals();
+
+template <class Facts>
+SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E) {
+  return lighting::evaluate<simd::Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+}
+
+template <LightingModel M, int... K>
+constexpr KnownPowerTotals knownPowerTotals(std::integer_sequence<int, K...>) {
+  return {&reflectedTotal<lighting::KnownFacts<M, K>>...};
+}
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render
