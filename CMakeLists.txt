@@ -1,12 +1,31 @@
-cmake_minimum_required(VERSION 3.20)
-project(phong VERSION 0.1.0 LANGUAGES CXX)
+cmake_minimum_required(VERSION 3.21)
+project(phong VERSION 0.2.0 LANGUAGES CXX)
+
+# phong builds as the top-level project or inside another one (add_subdirectory(phong)): everything here is
+# relative to PROJECT_SOURCE_DIR / PROJECT_BINARY_DIR, and what only phong's own developers need (the tests,
+# the benchmark, the viewer, the command line) is built by default only at the top level.
+option(PHONG_BUILD_CLI "Build the phong command line (needs CLI11)" ${PROJECT_IS_TOP_LEVEL})
+option(PHONG_BUILD_TESTS "Build the test suite and the benchmark (needs PHONG_BUILD_CLI, GoogleTest, EGL)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(PHONG_BUILD_VIEWER "Build phong-view where SDL2, Dear ImGui and OpenGL are found" ${PROJECT_IS_TOP_LEVEL})
+option(PHONG_BUILD_PYTHON "Build the Python module (there is none yet: this option builds nothing)" OFF)
+# phong::phong is the shared library unless this is ON (the same variable chooses for find_package(phong)).
+option(phong_USE_STATIC_LIBS "Make phong::phong the static library instead of the shared one" OFF)
+if(PHONG_BUILD_TESTS AND NOT PHONG_BUILD_CLI)
+  message(FATAL_ERROR "PHONG_BUILD_TESTS=ON needs PHONG_BUILD_CLI=ON: the tests run the command line")
+endif()
+if(PHONG_BUILD_PYTHON)
+  message(WARNING "PHONG_BUILD_PYTHON: phong has no Python module yet; nothing is built for it")
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
 endif()
 
 option(PHONG_WERROR "Treat warnings as errors" OFF)
@@ -14,7 +33,7 @@ option(PHONG_WERROR "Treat warnings as errors" OFF)
 # when the library starts, so one build runs everywhere. PHONG_NATIVE=ON builds everything for this machine
 # alone (-march=native, one target), as people who build for their own machine may want.
 option(PHONG_NATIVE "Optimise for the building machine only (-march=native, no runtime dispatch)" OFF)
-include(cmake/PhongSimd.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/PhongSimd.cmake)
 if(PHONG_NATIVE)
   add_compile_options(-march=native)
   set(PHONG_SIMD_DEFAULT_TARGETS native)
@@ -51,54 +70,143 @@ if(PHONG_WERROR)
 endif()
 
 find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# stb_image and stb_image_write are compiled into the library (src/io/png.cpp): only their headers are needed.
+find_path(PHONG_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
+if(NOT PHONG_STB_INCLUDE_DIR)
+  message(FATAL_ERROR "stb_image.h and stb_image_write.h not found (Debian: libstb-dev)")
+endif()
 
 # The built-in demo scene is compiled in from scenes/demo.json.
-set(PHONG_DEMO_JSON ${CMAKE_SOURCE_DIR}/scenes/demo.json)
+set(PHONG_DEMO_JSON ${PROJECT_SOURCE_DIR}/scenes/demo.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PHONG_DEMO_JSON})
 file(READ ${PHONG_DEMO_JSON} PHONG_DEMO_JSON_TEXT)
-configure_file(src/io/demo_scene.cpp.in ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp @ONLY)
+configure_file(src/io/demo_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scene.cpp @ONLY)
 
 # The fast path: compiled once per SIMD target (cmake/PhongSimd.cmake); everything else once, for the
 # baseline of the architecture.
 set(PHONG_SIMD_SOURCES src/render/tiled_frame.cpp src/render/triangle_cull.cpp src/pipeline/vertex_batch.cpp)
-list(TRANSFORM PHONG_SIMD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(TRANSFORM PHONG_SIMD_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 set(PHONG_SIMD_TARGET_LIST "")
 foreach(t IN LISTS PHONG_SIMD_TARGETS)
   string(APPEND PHONG_SIMD_TARGET_LIST " X(${t})")
 endforeach()
-configure_file(src/core/simd_targets.h.in ${CMAKE_BINARY_DIR}/generated/simd_targets.h @ONLY)
-find_package(Threads REQUIRED)
-phong_simd_objects(PHONG_SIMD_OBJECTS TARGETS ${PHONG_SIMD_TARGETS} SOURCES ${PHONG_SIMD_SOURCES}
-                   INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-                   LIBRARIES glm::glm phong_lib)
+configure_file(src/core/simd_targets.h.in ${PROJECT_BINARY_DIR}/generated/simd_targets.h @ONLY)
 
-file(GLOB_RECURSE PHONG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# ---- the library -----------------------------------------------------------------------------------------
+# Compiled once, position-independent (phong_objects), and linked twice: libphong.a (phong_static) and
+# libphong.so (phong_shared). phong_lib is the name the project's own programs and tests link: the static
+# one, as they also call internal functions.
+file(GLOB_RECURSE PHONG_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM PHONG_SOURCES ${PHONG_SIMD_SOURCES})
-add_library(phong_lib STATIC ${PHONG_SOURCES} ${CMAKE_BINARY_DIR}/generated/demo_scene.cpp ${PHONG_SIMD_OBJECTS})
-set_target_properties(phong_lib PROPERTIES OUTPUT_NAME phong POSITION_INDEPENDENT_CODE ON)
-target_include_directories(phong_lib PUBLIC include PRIVATE src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(phong_lib PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json assimp::assimp PkgConfig::STB)
-target_compile_definitions(phong_lib PUBLIC PHONG_VERSION="${PROJECT_VERSION}"
-                                            GLM_ENABLE_EXPERIMENTAL)
+add_library(phong_objects OBJECT ${PHONG_SOURCES} ${PROJECT_BINARY_DIR}/generated/demo_scene.cpp)
+set_target_properties(phong_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# PHONG_VERSION and GLM_ENABLE_EXPERIMENTAL are for the project's own programs (the public headers need
+# neither): not part of the installed interface.
+target_compile_definitions(phong_objects PUBLIC $<BUILD_INTERFACE:PHONG_VERSION="${PROJECT_VERSION}">
+                                                $<BUILD_INTERFACE:GLM_ENABLE_EXPERIMENTAL>)
+target_include_directories(phong_objects PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                           PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(phong_objects SYSTEM PRIVATE ${PHONG_STB_INCLUDE_DIR})
+target_link_libraries(phong_objects PUBLIC glm::glm Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
 
-file(GLOB PHONG_CLI_SOURCES CONFIGURE_DEPENDS apps/phong/*.cpp)
-add_executable(phong ${PHONG_CLI_SOURCES})
-target_include_directories(phong PRIVATE apps/phong)
-target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)
+phong_simd_objects(PHONG_SIMD_OBJECTS TARGETS ${PHONG_SIMD_TARGETS} SOURCES ${PHONG_SIMD_SOURCES}
+                   INCLUDES ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
+                   LIBRARIES glm::glm phong_objects)
+# Both libraries list the isolated SIMD objects; with the Makefile generator each would run their commands
+# (at the same time, under -j) unless one target builds them first, after the objects they join.
+list(LENGTH PHONG_SIMD_TARGETS PHONG_SIMD_TARGET_COUNT)
+if(PHONG_SIMD_TARGET_COUNT GREATER 1)
+  add_custom_target(phong_simd_isolated DEPENDS ${PHONG_SIMD_OBJECTS})
+  foreach(t IN LISTS PHONG_SIMD_TARGETS)
+    add_dependencies(phong_simd_isolated phong_simd_${t})
+  endforeach()
+endif()
 
-add_subdirectory(apps/phong-view)  # the viewer: only where SDL2 and Dear ImGui are found (its CMakeLists.txt)
+include(GNUInstallDirs)
+add_library(phong_static STATIC $<TARGET_OBJECTS:phong_objects> ${PHONG_SIMD_OBJECTS})
+add_library(phong_shared SHARED $<TARGET_OBJECTS:phong_objects> ${PHONG_SIMD_OBJECTS})
+# 0.x: a minor version may change the ABI, so the soname carries it (libphong.so.0.2).
+set_target_properties(phong_shared PROPERTIES VERSION ${PROJECT_VERSION}
+                                              SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+foreach(lib phong_static phong_shared)
+  if(TARGET phong_simd_isolated)
+    add_dependencies(${lib} phong_simd_isolated)
+  endif()
+  set_target_properties(${lib} PROPERTIES OUTPUT_NAME phong LINKER_LANGUAGE CXX)
+  target_compile_features(${lib} PUBLIC cxx_std_20)
+  target_compile_definitions(${lib} INTERFACE $<BUILD_INTERFACE:PHONG_VERSION="${PROJECT_VERSION}">
+                                              $<BUILD_INTERFACE:GLM_ENABLE_EXPERIMENTAL>)
+  target_include_directories(${lib} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  # glm is in the public headers; Threads is a link need of both. Assimp is private: the static library's
+  # users link it too ($<LINK_ONLY:> in the export), the shared one carries it.
+  target_link_libraries(${lib} PUBLIC glm::glm Threads::Threads PRIVATE assimp::assimp)
+endforeach()
+add_library(phong_lib ALIAS phong_static)
+add_library(phong::phong_static ALIAS phong_static)
+add_library(phong::phong_shared ALIAS phong_shared)
+if(phong_USE_STATIC_LIBS)
+  add_library(phong::phong ALIAS phong_static)
+else()
+  add_library(phong::phong ALIAS phong_shared)
+endif()
+
+# ---- the programs ----------------------------------------------------------------------------------------
+if(PHONG_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  file(GLOB PHONG_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/phong/*.cpp)
+  add_executable(phong ${PHONG_CLI_SOURCES})
+  target_include_directories(phong PRIVATE ${PROJECT_SOURCE_DIR}/apps/phong)
+  target_link_libraries(phong PRIVATE phong_lib CLI11::CLI11)
+endif()
+
+if(PHONG_BUILD_VIEWER)
+  add_subdirectory(apps/phong-view)  # the viewer: only where SDL2 and Dear ImGui are found (its CMakeLists.txt)
+endif()
 
 if(PHONG_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-include(CTest)
-if(BUILD_TESTING)
-  add_subdirectory(tests)
-  add_subdirectory(bench)  # uses the GL reference of tests/oracle
+if(PHONG_BUILD_TESTS)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+    add_subdirectory(bench)  # uses the GL reference of tests/oracle
+  endif()
 endif()
+
+# ---- installing (cmake --install build --prefix DIR; make install PREFIX=DIR) ------------------------------
+include(CMakePackageConfigHelpers)
+set(PHONG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/phong)
+install(DIRECTORY include/phong DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS phong_static phong_shared EXPORT phongTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(TARGET phong)
+  install(TARGETS phong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+if(TARGET phong-view)
+  install(TARGETS phong-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(EXPORT phongTargets NAMESPACE phong:: DESTINATION ${PHONG_CMAKE_DIR})
+configure_package_config_file(cmake/phongConfig.cmake.in ${PROJECT_BINARY_DIR}/phongConfig.cmake
+                              INSTALL_DESTINATION ${PHONG_CMAKE_DIR})
+# While the version is 0.x, any minor version may break the API: find_package(phong 0.2) accepts 0.2.x only.
+# From 1.0 on this becomes SameMajorVersion.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/phongConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/phongConfig.cmake ${PROJECT_BINARY_DIR}/phongConfigVersion.cmake
+        DESTINATION ${PHONG_CMAKE_DIR})
+# phong.pc is written when installing, for the prefix installed to (cmake --install --prefix may differ from
+# the configured CMAKE_INSTALL_PREFIX): cmake/WritePkgConfig.cmake.
+install(CODE "set(PHONG_PC_TEMPLATE \"${PROJECT_SOURCE_DIR}/cmake/phong.pc.in\")
+              set(PHONG_PC_OUTPUT \"${PROJECT_BINARY_DIR}/phong.pc\")
+              set(PHONG_PC_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+              set(PHONG_PC_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+              set(PHONG_PC_VERSION \"${PROJECT_VERSION}\")
+              include(\"${PROJECT_SOURCE_DIR}/cmake/WritePkgConfig.cmake\")")
+install(FILES ${PROJECT_BINARY_DIR}/phong.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -9,7 +9,7 @@ DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all deps build demo course test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course test install clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -38,6 +38,12 @@ demo: build
 # flat/Gouraud/Phong, N_X normalised or not, screen vs perspective interpolation.
 course: build
 	scenes/course/render.sh $(BUILD)/phong out/course
+
+# The library (static and shared), its headers, CMake package and phong.pc, and the programs, under PREFIX
+# (docs/library.md): make install PREFIX=$HOME/.local
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The whole suite, then (issue 7) a short fuzz pass, the unit suite again under ASan + UBSan, and the render
 # tests (both rasterizers, the tiled one threaded) under TSan, each in its own build directory.

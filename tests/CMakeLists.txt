@@ -2,11 +2,11 @@ find_package(GTest REQUIRED)
 
 file(GLOB PHONG_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
-target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(phong_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(phong_tests PRIVATE
-  PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PHONG_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PHONG_ASSIMP_MODELS="/usr/share/assimp/models"
   PHONG_CLI="$<TARGET_FILE:phong>")
 add_dependencies(phong_tests phong)
@@ -16,6 +16,9 @@ gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
 
 # The SIMD kernels, once per target (kernels/CMakeLists.txt).
 add_subdirectory(kernels)
+
+# Issue 15: phong installed and used as a library (find_package, pkg-config), and inside another project.
+add_subdirectory(install)
 
 # The GL reference (Mesa through EGL) and the conformance suite against it (issue 3).
 add_subdirectory(oracle)

@@ -2,11 +2,16 @@
 # OpenGL 2 backends, as Debian's libimgui-dev ships them) and OpenGL are found. The library, the CLI and the
 # tests never depend on them.
 find_package(SDL2 CONFIG QUIET)
-pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+endif()
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL QUIET)
-if(NOT SDL2_FOUND OR NOT IMGUI_FOUND OR NOT OPENGL_FOUND)
-  message(STATUS "phong-view: not built (needs SDL2, Dear ImGui and OpenGL: Debian's libsdl2-dev libimgui-dev libgl-dev)")
+find_package(CLI11 QUIET)
+if(NOT SDL2_FOUND OR NOT IMGUI_FOUND OR NOT OPENGL_FOUND OR NOT CLI11_FOUND)
+  message(STATUS "phong-view: not built (needs SDL2, Dear ImGui, OpenGL and CLI11: Debian's libsdl2-dev libimgui-dev "
+                 "libgl-dev libcli11-dev, and pkg-config)")
   return()
 endif()
 if(NOT EXISTS "${IMGUI_INCLUDEDIR}/backends/imgui_impl_sdl.h" OR NOT EXISTS "${IMGUI_INCLUDEDIR}/backends/imgui_impl_opengl2.h")

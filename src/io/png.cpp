@@ -1,5 +1,9 @@
 // PNG output and input through stb_image_write / stb_image (include/phong/image.h).
 //
+// Both are compiled here, with internal linkage (STB_IMAGE_STATIC, STB_IMAGE_WRITE_STATIC): the library
+// links no stb library of its own, so its static form's users need none either, and a program that has its
+// own copy of stb links with phong without two definitions of stbi_load.
+//
 // Output is atomic: encode to memory, write a temporary file in the destination's folder, flush it to the
 // disk, then rename it over the destination (rename(2) is atomic within a file system). Whatever fails,
 // the destination is either the complete new image or untouched.
@@ -11,8 +15,18 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+// stb's code is not ours to warn about (the functions this file does not call are unused statics; the
+// build includes stb as a system header too).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
 #include <stb_image.h>
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
+#pragma GCC diagnostic pop
 
 #include "phong/error.h"
 #include "phong/image.h"

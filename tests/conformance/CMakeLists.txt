@@ -1,6 +1,6 @@
 # The conformance suite against Mesa's OpenGL (issue 3): our images vs llvmpipe's, and vs an independent
 # double-precision evaluation of the equation. Failing scenes leave ours.png, mesa.png and diff.png in
-# ${CMAKE_BINARY_DIR}/conformance-failures/<scene>_<mode>/.
+# ${PROJECT_BINARY_DIR}/conformance-failures/<scene>_<mode>/.
 add_executable(phong_conformance
   image_compare.cpp
   scenes.cpp
@@ -10,6 +10,6 @@ add_executable(phong_conformance
   test_simd_targets.cpp)
 target_link_libraries(phong_conformance PRIVATE phong_gl_oracle phong_lib GTest::gtest_main)
 target_compile_definitions(phong_conformance PRIVATE
-  PHONG_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
-  PHONG_CONFORMANCE_OUT="${CMAKE_BINARY_DIR}/conformance-failures")
+  PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  PHONG_CONFORMANCE_OUT="${PROJECT_BINARY_DIR}/conformance-failures")
 gtest_discover_tests(phong_conformance DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)

@@ -4,7 +4,7 @@
 # -fsanitize=fuzzer. See tests/fuzz/README.md.
 foreach(format obj ply stl)
   add_executable(fuzz_${format} fuzz_mesh_readers.cpp)
-  target_include_directories(fuzz_${format} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_include_directories(fuzz_${format} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(fuzz_${format} PRIVATE phong_lib)
   target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
 endforeach()
