@@ -3,7 +3,7 @@
 // explainPixel re-runs the reference renderer (the scanline algorithm, src/raster/scanline) and captures,
 // at one pixel, the fragment that is finally visible there: its triangle, the edge values at the row
 // (N_A-B, N_A-C), the span position, N_X, and every term of the reflection model for every light, computed
-// by the very functions that rendered the pixel (include/phong/lighting.h, src/render/shading.h). So `rgb8`
+// by the very functions that rendered the pixel (src/lighting/lighting.h, src/render/shading.h). So `rgb8`
 // is exactly the byte triple `phong render --rasterizer scanline` writes at that pixel; the fast renderer
 // (the default, `--rasterizer tiled`) writes the same bytes or differs by at most one unit
 // (tests/unit/test_tiled.cpp); `rgb8Tiled` reports what it writes.

@@ -18,7 +18,6 @@
 #include <glm/vec3.hpp>
 
 #include "phong/image.h"
-#include "phong/lighting.h"
 #include "phong/scene.h"
 #include "phong/simd.h"
 

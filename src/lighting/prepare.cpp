@@ -1,11 +1,11 @@
 // From the scene's lights and materials (OpenGL's parameter names) to the equation's symbols
-// (include/phong/lighting.h): directions normalised and the spot cone's cosine taken once per frame.
+// (src/lighting/lighting.h): directions normalised and the spot cone's cosine taken once per frame.
 #include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "phong/lighting.h"
+#include "lighting/lighting.h"
 
 namespace phong::lighting {
 

@@ -8,7 +8,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include "phong/lighting.h"
+#include "lighting/lighting.h"
 #include "phong/render.h"
 #include "phong/scene.h"
 #include "render/shading.h"

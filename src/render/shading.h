@@ -11,7 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "phong/lighting.h"
+#include "lighting/lighting.h"
 #include "phong/scene.h"
 
 namespace phong::render {

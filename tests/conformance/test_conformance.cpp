@@ -17,7 +17,7 @@
 
 #include "gl_reference.h"
 #include "image_compare.h"
-#include "phong/lighting.h"
+#include "lighting/lighting.h"
 #include "phong/render.h"
 #include "scenes.h"
 

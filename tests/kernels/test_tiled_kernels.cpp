@@ -15,6 +15,7 @@
 #include "phong/render.h"
 #include "phong/mesh.h"
 #include "phong/scene_io.h"
+#include "lighting/lighting.h"
 #include "raster/tiled/tile_raster.h"
 #include "render/attribute_planes.h"
 #include "render/simd_float.h"

@@ -1,7 +1,7 @@
 // tests/oracle/gl_reference.cpp — the GL reference renderer (gl_reference.h): EGL surfaceless set-up, the
 // fixed-function path (OpenGL 2.1 section 2.14.1) and the GLSL 3.30 path that evaluates phong's equation.
 //
-// Nothing here calls phong's lighting code (include/phong/lighting.h, src/lighting): the GLSL equation is
+// Nothing here calls phong's lighting code (src/lighting): the GLSL equation is
 // written from docs/lighting.md, and the light preparation (normalised directions, the cone's cosine) is done
 // again here in double precision. What is shared with phong on purpose is the *input*: the camera, the lights,
 // the vertex normals and the transforms come from phong's public API, so a difference in the images is a

@@ -12,7 +12,7 @@
 //                        so it can only draw what fixed function has: Gouraud shading with Blinn-Phong (or
 //                        Lambert, as Blinn-Phong with a black specular material), perspective-correct
 //                        interpolation, at most 8 lights, shininess and spot exponent in [0, 128].
-//   Mode::Glsl           a GLSL 3.30 program that evaluates phong's equation (include/phong/lighting.h) in
+//   Mode::Glsl           a GLSL 3.30 program that evaluates phong's equation (src/lighting/lighting.h) in
 //                        world space, written independently of lighting.h: flat (per triangle in a geometry
 //                        shader, at the centroid with the geometric normal), Gouraud (per vertex), Phong (per
 //                        fragment, the interpolated normal renormalised), `smooth` or `noperspective`

@@ -17,6 +17,8 @@
 #include "phong/render.h"
 #include "phong/scene_io.h"
 
+#include "lighting/lighting.h"
+
 using namespace phong;
 namespace fs = std::filesystem;
 

@@ -14,6 +14,8 @@
 #include "phong/render.h"
 #include "phong/scene_io.h"
 
+#include "lighting/lighting.h"
+
 using namespace phong;
 
 namespace {

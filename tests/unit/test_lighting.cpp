@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "phong/lighting.h"
+#include "lighting/lighting.h"
 
 using namespace phong;
 using namespace phong::lighting;

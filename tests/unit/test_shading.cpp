@@ -7,6 +7,8 @@
 
 #include "phong/render.h"
 
+#include "lighting/lighting.h"
+
 using namespace phong;
 
 namespace {

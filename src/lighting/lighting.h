@@ -1,6 +1,8 @@
-// phong/lighting.h — the reflection models, written once.
+// lighting/lighting.h — the reflection models, written once.
 //
-// This is the single source of truth for the lighting equation. Flat shading evaluates it once per
+// This is the single source of truth for the lighting equation. It is private to the library (the public
+// headers expose results, not the machinery: phong/explain.h reports every term of a pixel, phong/aov.h
+// each term's image): the light loop's compile-time facts and its forced inlining are the fast renderer's. Flat shading evaluates it once per
 // triangle, Gouraud once per vertex, Phong once per pixel; the reference uses double, the renderers float,
 // and the fast renderer a SIMD batch type: all of them instantiate the templates below.
 //
