@@ -5,7 +5,7 @@ project(phong VERSION 0.2.0 LANGUAGES CXX)
 # relative to PROJECT_SOURCE_DIR / PROJECT_BINARY_DIR, and what only phong's own developers need (the tests,
 # the benchmark, the viewer, the command line) is built by default only at the top level.
 option(PHONG_BUILD_CLI "Build the phong command line (needs CLI11)" ${PROJECT_IS_TOP_LEVEL})
-option(PHONG_BUILD_TESTS "Build the test suite and the benchmark (needs PHONG_BUILD_CLI, GoogleTest, EGL)"
+option(PHONG_BUILD_TESTS "Build the test suite and the benchmark (needs PHONG_BUILD_CLI and GoogleTest)"
        ${PROJECT_IS_TOP_LEVEL})
 option(PHONG_BUILD_VIEWER "Build phong-view where SDL2, Dear ImGui and OpenGL are found" ${PROJECT_IS_TOP_LEVEL})
 option(PHONG_BUILD_PYTHON "Build the Python module (there is none yet: this option builds nothing)" OFF)
