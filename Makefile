@@ -12,7 +12,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
 
-.PHONY: all deps build demo course check test clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course check test install clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -45,6 +45,12 @@ course: build
 # The quick loop: the Release build and its ctest suite, no sanitizers.
 check: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The library (static and shared), its headers, CMake package and phong.pc, and the programs, under PREFIX
+# (docs/library.md): make install PREFIX=$HOME/.local
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The whole suite, then (issue 7) a short fuzz pass, the unit suite again under ASan + UBSan, and the render
 # tests (both rasterizers, the tiled one threaded) under TSan, each in its own build directory.

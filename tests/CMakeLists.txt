@@ -1,14 +1,24 @@
 find_package(GTest REQUIRED)
 
 file(GLOB PHONG_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
+# The CLI the tests run: the built phong, or in a cross build (cmake/toolchains/) a script that runs it
+# under the emulator.
+set(PHONG_TEST_CLI "$<TARGET_FILE:phong>")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/phong-emulated
+       CONTENT "#!/bin/sh\nexec ${emulator} '$<TARGET_FILE:phong>' \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(PHONG_TEST_CLI ${CMAKE_CURRENT_BINARY_DIR}/phong-emulated)
+endif()
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
-target_include_directories(phong_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(phong_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(phong_tests PRIVATE
-  PHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  PHONG_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+  PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PHONG_ASSIMP_MODELS="/usr/share/assimp/models"
-  PHONG_CLI="$<TARGET_FILE:phong>")
+  PHONG_CLI="${PHONG_TEST_CLI}")
 add_dependencies(phong_tests phong)
 
 include(GoogleTest)
@@ -17,6 +27,9 @@ gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
 # The SIMD kernels, once per target (kernels/CMakeLists.txt).
 add_subdirectory(kernels)
 add_subdirectory(portability)  # the same binary under qemu-x86_64 as an AVX2, an SSE4 and a baseline processor
+
+# Issue 15: phong installed and used as a library (find_package, pkg-config), and inside another project.
+add_subdirectory(install)
 
 # The GL reference (Mesa through EGL) and the conformance suite against it (issue 3).
 add_subdirectory(oracle)

@@ -12,7 +12,7 @@
 //             (src/raster/tiled), each visible pixel shaded once with SIMD (src/render/tiled_frame.cpp);
 //   scanline  the reference, single-threaded: the text's edge walk (src/raster/scanline), each pixel shaded
 //             as it passes the depth test (src/render/scanline_frame.h)
-// → the RGB8 image. Both evaluate the model with include/phong/lighting.h.
+// → the RGB8 image. Both evaluate the model with src/lighting/lighting.h.
 #pragma once
 
 #include <cstdint>
@@ -25,7 +25,6 @@
 #include <glm/vec3.hpp>
 
 #include "phong/image.h"
-#include "phong/lighting.h"
 #include "phong/scene.h"
 #include "phong/simd.h"
 

@@ -13,7 +13,7 @@
 #include <span>
 #include <utility>
 
-#include "phong/lighting.h"
+#include "lighting/lighting.h"
 #include "render/shading.h"
 #include "render/simd_float.h"
 
