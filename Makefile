@@ -12,7 +12,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
 
-.PHONY: all deps build demo course check test install clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course check test install test-aarch64 clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -112,3 +112,32 @@ clean:
 bench: build
 	@mkdir -p out
 	$(BUILD)/bench/phong_bench --frames 15 --scaling --json out/bench.json
+
+# ---- the aarch64 cross build (issue 15; cmake/toolchains/aarch64-linux-gnu.cmake) -------------------------
+# Debian's cross compiler and the arm64 libraries of its multiarch; the unit suite and the kernels of both
+# aarch64 targets (neon, scalar) run under qemu-aarch64. Not part of `make test` (a second full build, and the
+# suite runs ~10x slower emulated): run it after changing the fast path or the build.
+ARM_BUILD ?= build-aarch64
+ARM_PKGS  := g++-aarch64-linux-gnu qemu-user libassimp-dev:arm64 libgtest-dev:arm64 libstb-dev:arm64 \
+             zlib1g-dev:arm64 libegl-dev:arm64 libopengl-dev:arm64 libgl-dev:arm64
+ARM_QEMU  := qemu-aarch64 -L /usr/aarch64-linux-gnu
+
+deps-aarch64: deps
+	@dpkg --print-foreign-architectures | grep -qx arm64 || { $(SUDO) dpkg --add-architecture arm64 && $(SUDO) apt-get update -qq; }
+	@missing=""; for p in $(ARM_PKGS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+
+$(ARM_BUILD)/CMakeCache.txt: | deps-aarch64
+	cmake -S . -B $(ARM_BUILD) -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/aarch64-linux-gnu.cmake \
+	  -DCMAKE_BUILD_TYPE=Release $(LAUNCHER)
+
+test-aarch64: deps-aarch64 $(ARM_BUILD)/CMakeCache.txt
+	cmake --build $(ARM_BUILD) -j $(JOBS) --target phong phong_tests phong_kernel_tests_neon phong_kernel_tests_scalar
+	$(ARM_QEMU) $(ARM_BUILD)/phong --version
+	ctest --test-dir $(ARM_BUILD) -L kernels --output-on-failure
+	tests/run_shards.sh 2 $(ARM_QEMU) $(ARM_BUILD)/tests/phong_tests --gtest_brief=1

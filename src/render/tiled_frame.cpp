@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -43,6 +44,8 @@ using raster::tiled::RasterTriangle;
 using raster::tiled::TileBuffers;
 using simd::Float;
 using V3 = lighting::Vec3<Float>;
+// Pixels of a shading segment, and vertices or triangles of a lighting batch: one SIMD batch.
+constexpr int kLanes = Float::kLanes;
 
 // A triangle's shading data: screen-space planes value + d/dx·(x − xRef) + d/dy·(y − yRef) of 1/w and of
 // each attribute divided by w (perspective), or of 1 and the attributes themselves (screen interpolation),
@@ -187,11 +190,10 @@ class TiledFrame final : public FrameRenderer {
                                     std::span(inside_[t.part]).subspan(t.begin, n));
       if (part.shading == Shading::Gouraud) {
         // The model at every vertex, kLanes vertices at a time (front, and back for two-sided lighting).
-        constexpr int L = Float::kLanes;
-        glm::vec3 P[L], N[L], color[L];
-        for (std::size_t i = t.begin; i < t.end; i += L) {
-          const int n = static_cast<int>(std::min<std::size_t>(L, t.end - i));
-          for (int l = 0; l < L; ++l) {
+        glm::vec3 P[kLanes], N[kLanes], color[kLanes];
+        for (std::size_t i = t.begin; i < t.end; i += kLanes) {
+          const int n = static_cast<int>(std::min<std::size_t>(kLanes, t.end - i));
+          for (int l = 0; l < kLanes; ++l) {
             P[l] = v[i + std::min(l, n - 1)].v.pWorld;
             N[l] = v[i + std::min(l, n - 1)].v.nWorld;
           }
@@ -222,7 +224,6 @@ class TiledFrame final : public FrameRenderer {
   // Flat shading's colours for the chunk's triangles of flat parts, kLanes triangles at a time: the model
   // at the centroid with the geometric normal, {front, back} per triangle.
   void flatColorsForChunk(const PreparedScene& scene, Chunk& chunk) {
-    constexpr int L = Float::kLanes;
     chunk.flat.resize(2 * (chunk.end - chunk.begin));
     std::size_t p = std::upper_bound(partStart_.begin(), partStart_.end(), chunk.begin) - partStart_.begin() - 1;
     for (std::size_t t = chunk.begin; t < chunk.end;) {
@@ -236,12 +237,12 @@ class TiledFrame final : public FrameRenderer {
       const std::vector<ClipVertex>& v = vertices_[p];
       // The triangles the setup will certainly drop (setupTriangle's decision, droppedTriangle) need no
       // colour: batches of kLanes of the others.
-      glm::vec3 C[L], N[L], color[L];
-      std::size_t slot[L];  // the batch's triangles (frame indices)
+      glm::vec3 C[kLanes], N[kLanes], color[kLanes];
+      std::size_t slot[kLanes];  // the batch's triangles (frame indices)
       int n = 0;
       auto flush = [&] {
         if (n == 0) return;
-        for (int l = n; l < L; ++l) C[l] = C[0], N[l] = N[0];
+        for (int l = n; l < kLanes; ++l) C[l] = C[0], N[l] = N[0];
         shadeBatch(fronts_[p], frontTotals_[p], C, N, 1.0f, color);
         for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin)] = color[l];
         if (scene.settings.twoSided) {
@@ -254,13 +255,14 @@ class TiledFrame final : public FrameRenderer {
         const std::size_t tri = t - partStart_[p];
         const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
         if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
-            droppedTriangle(&idx[3 * tri], screen_[p], inside_[p].data(), scene.settings.cull, width_, height_) != 0)
+            droppedTriangle(&idx[3 * tri], screen_[p], inside_[p].data(), scene.settings.cull, width_, height_) !=
+                Drop::Kept)
           continue;
         const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatch signs N
         C[n] = f.pWorld;
         N[n] = f.nWorld;
         slot[n++] = t;
-        if (n == L) flush();
+        if (n == kLanes) flush();
       }
       flush();
     }
@@ -282,12 +284,12 @@ class TiledFrame final : public FrameRenderer {
       setupChunk(scene, chunk, tiles);
     });
     // One material group in the whole frame (the common case): mixed segments need no grouping.
-    oneGroup_ = kNoTriangle;
+    oneGroup_.reset();
     for (std::size_t c = 0; c < chunkCount_; ++c) {
       const Chunk& chunk = chunks_[c];
       if (chunk.groups.empty()) continue;
-      if (!chunk.oneGroup || (oneGroup_ != kNoTriangle && oneGroup_ != chunk.groups[0])) {
-        oneGroup_ = kNoTriangle;
+      if (!chunk.oneGroup || (oneGroup_ && *oneGroup_ != chunk.groups[0])) {
+        oneGroup_.reset();
         break;
       }
       oneGroup_ = chunk.groups[0];
@@ -426,7 +428,6 @@ class TiledFrame final : public FrameRenderer {
 
     // The rectangle the tile's triangles can cover (tile coordinates; columns widened to whole shading
     // segments): only it is cleared, rasterized and shaded, the rest of the tile is background.
-    constexpr int L = Float::kLanes;
     int bx0 = tw, bx1 = 0, by0 = th, by1 = 0;
     std::size_t binned = 0, lastChunk = 0;
     for (std::size_t c = 0; c < chunkCount_; ++c) {
@@ -447,8 +448,8 @@ class TiledFrame final : public FrameRenderer {
     const std::uint32_t onlyLocal = binned == 1 ? chunks_[lastChunk].binTriangles[chunks_[lastChunk].binOffsets[tile]] : 0;
     if (binned == 1 && raster::tiled::coversRectangle(chunks_[lastChunk].tris[onlyLocal], tx, ty, tx + tw - 1, ty + th - 1)) {
       const std::uint32_t lastId = static_cast<std::uint32_t>(lastChunk) << kLocalBits | onlyLocal;
-      std::uint32_t ids[L];
-      std::fill(ids, ids + L, lastId);
+      std::uint32_t ids[kLanes];
+      std::fill(ids, ids + kLanes, lastId);
       const auto shadingStart = std::chrono::steady_clock::now();
       const std::uint32_t g = group(lastId);
       for (int y = 0; y < th; ++y) {
@@ -456,7 +457,7 @@ class TiledFrame final : public FrameRenderer {
         // The image's lines are first touched here (no background is written under such a tile): ask for
         // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
         if (y + 1 < th) prefetchRowForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
-        for (int x0 = 0; x0 < tw; x0 += L) shadeLanes(scene, g, ids, lanesBelow(std::min(L, tw - x0)), tx + x0, ty + y, row + 3 * x0);
+        for (int x0 = 0; x0 < tw; x0 += kLanes) shadeLanes(scene, g, ids, lanesBelow(std::min(kLanes, tw - x0)), tx + x0, ty + y, row + 3 * x0);
       }
       s.shading += std::chrono::steady_clock::now() - shadingStart;
       s.fragments += static_cast<std::uint64_t>(tw) * th;
@@ -464,8 +465,8 @@ class TiledFrame final : public FrameRenderer {
       ++s.oneTriangleTiles;
       return;
     }
-    bx0 = std::max(bx0, 0) / L * L;
-    bx1 = std::min((std::min(bx1, tw) + L - 1) / L * L, kTileSize);
+    bx0 = std::max(bx0, 0) / kLanes * kLanes;
+    bx1 = std::min((std::min(bx1, tw) + kLanes - 1) / kLanes * kLanes, kTileSize);
     by0 = std::max(by0, 0);
     by1 = std::min(by1, th);
     for (int y = 0; y < th; ++y) {  // shading overwrites what it covers
@@ -500,24 +501,24 @@ class TiledFrame final : public FrameRenderer {
     const auto shadingStart = std::chrono::steady_clock::now();
     for (int y = by0; y < by1; ++y) {
       std::uint8_t* row = image.pixel(tx, ty + y);
-      for (int x0 = bx0; x0 < std::min(bx1, tw); x0 += L) {
-        const int n = std::min(L, tw - x0);
+      for (int x0 = bx0; x0 < std::min(bx1, tw); x0 += kLanes) {
+        const int n = std::min(kLanes, tw - x0);
         const std::uint32_t* ids = &s.tile.id[y * kTileSize + x0];
         // The common case, a whole segment of one triangle: one comparison, one record lookup.
-        if (n == L && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(L)) {
-          s.shaded += L;
-          shadeLanes(scene, group(ids[0]), ids, lanesBelow(L), tx + x0, ty + y, row + 3 * x0);
+        if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
+          s.shaded += kLanes;
+          shadeLanes(scene, group(ids[0]), ids, lanesBelow(kLanes), tx + x0, ty + y, row + 3 * x0);
           continue;
         }
-        if (oneGroup_ != kNoTriangle) {
+        if (oneGroup_) {
           const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
           if (lanes) {
             s.shaded += static_cast<std::uint64_t>(__builtin_popcount(lanes));
-            shadeLanes(scene, oneGroup_, ids, lanes, tx + x0, ty + y, row + 3 * x0);
+            shadeLanes(scene, *oneGroup_, ids, lanes, tx + x0, ty + y, row + 3 * x0);
           }
           continue;
         }
-        std::uint32_t group[L];
+        std::uint32_t group[kLanes];
         std::uint32_t pending = 0;  // lanes still to shade
         for (int l = 0; l < n; ++l) {
           if (ids[l] == kNoTriangle) continue;
@@ -555,11 +556,10 @@ class TiledFrame final : public FrameRenderer {
 
   // The lanes l of a segment whose id is `id` (a bit mask).
   static std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
-    constexpr int L = Float::kLanes;
 #if defined(__AVX512F__)
-    if constexpr (L % 16 == 0) {
+    if constexpr (kLanes % 16 == 0) {
       std::uint32_t m = 0;
-      for (int r = 0; r < L / 16; ++r)
+      for (int r = 0; r < kLanes / 16; ++r)
         m |= static_cast<std::uint32_t>(_mm512_cmpeq_epi32_mask(_mm512_loadu_si512(ids + 16 * r),
                                                                 _mm512_set1_epi32(static_cast<int>(id))))
              << (16 * r);
@@ -567,7 +567,7 @@ class TiledFrame final : public FrameRenderer {
     }
 #endif
     std::uint32_t m = 0;
-    for (int l = 0; l < L; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
+    for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
     return m;
   }
 
@@ -729,8 +729,8 @@ class TiledFrame final : public FrameRenderer {
   std::vector<VertexTask> vertexTasks_;
   std::vector<Chunk> chunks_;
   std::size_t chunkCount_ = 0;
-  std::uint32_t oneGroup_ = kNoTriangle;
-  std::size_t recordFloats_ = kRecordFloats;  // the frame's shading record size  // the frame's only material group, if it has one
+  std::optional<std::uint32_t> oneGroup_;     // the frame's only material group, if it has one
+  std::size_t recordFloats_ = kRecordFloats;  // the frame's shading record size
 };
 
 }  // namespace

@@ -13,26 +13,25 @@ inline namespace PHONG_SIMD_NAMESPACE {
 
 namespace {
 
-// A projected triangle: 1 degenerate (zero snapped area), 2 culled by its facing, 3 no pixel centre in its
-// bounding box, 0 kept.
-int dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
+// A projected triangle's fate in the setup.
+Drop dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
              CullMode cull, int width, int height) {
   const int facing = pipeline::snappedFacing(a, b, c);
-  if (facing == 0) return 1;
-  if (culls(cull, facing)) return 2;
+  if (facing == 0) return Drop::Degenerate;
+  if (culls(cull, facing)) return Drop::Culled;
   const raster::tiled::PixelBounds box =
       raster::tiled::centreBounds(std::min({a.X, b.X, c.X}), std::max({a.X, b.X, c.X}), std::min({a.Y, b.Y, c.Y}),
                                   std::max({a.Y, b.Y, c.Y}), width, height);
-  return box.empty() ? 3 : 0;
+  return box.empty() ? Drop::NoPixelCentre : Drop::Kept;
 }
 
 }  // namespace
 
-int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                    const std::uint8_t* inside, CullMode cull, int width, int height) {
+Drop droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                     const std::uint8_t* inside, CullMode cull, int width, int height) {
   const std::uint32_t i0 = indices[0], i1 = indices[1], i2 = indices[2];
-  if (i0 >= screen.size() || i1 >= screen.size() || i2 >= screen.size()) return 0;
-  if (!inside[i0] || !inside[i1] || !inside[i2]) return 0;
+  if (i0 >= screen.size() || i1 >= screen.size() || i2 >= screen.size()) return Drop::Kept;
+  if (!inside[i0] || !inside[i1] || !inside[i2]) return Drop::Kept;
   return dropKind(screen[i0], screen[i1], screen[i2], cull, width, height);
 }
 
@@ -110,11 +109,11 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
     bool projected = true;
     for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
     if (!projected) continue;
-    const int r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height);
-    d.mask |= static_cast<std::uint32_t>(r != 0) << l;
-    d.degenerate += r == 1;
-    d.culled += r == 2;
-    d.noCentre += r == 3;
+    const Drop r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height);
+    d.mask |= static_cast<std::uint32_t>(r != Drop::Kept) << l;
+    d.degenerate += r == Drop::Degenerate;
+    d.culled += r == Drop::Culled;
+    d.noCentre += r == Drop::NoPixelCentre;
   }
 #endif
   return d;

@@ -32,11 +32,19 @@ struct DroppedTriangles {
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                                     CullMode cull, int width, int height);
 
+// Why the setup drops a triangle at once, or Kept.
+enum class Drop {
+  Kept,
+  Degenerate,     // zero snapped area
+  Culled,         // by the cull mode
+  NoPixelCentre,  // no pixel centre of the image in its bounding box (counted rasterized, as emitPiece does)
+};
+
 // The same decision for one triangle, as setupTriangle makes it (from the inside flags of
-// pipeline::transformAndProject) and its raster record (raster::tiled::setupRasterTriangle) make it: 0 kept,
-// 1 degenerate, 2 culled, 3 no pixel centre of the width × height image in its bounding box.
-int droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                    const std::uint8_t* inside, CullMode cull, int width, int height);
+// pipeline::transformAndProject) and its raster record (raster::tiled::setupRasterTriangle) make it, for a
+// width × height image.
+Drop droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                     const std::uint8_t* inside, CullMode cull, int width, int height);
 
 }  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render

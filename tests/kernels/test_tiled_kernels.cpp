@@ -487,12 +487,14 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
       const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull, width, height);
       int expectDegenerate = 0, expectCulled = 0, expectNoCentre = 0;
       for (int l = 0; l < 16; ++l) {
-        const int r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull, width, height);
-        ASSERT_EQ((d.mask >> l) & 1, r != 0 ? 1u : 0u) << "batch " << batch << " lane " << l << " kind " << r;
-        expectDegenerate += r == 1;
-        expectCulled += r == 2;
-        expectNoCentre += r == 3;
-        if (r == 3) {  // what the raster record says of it (its facing is the snapped area's)
+        using render::Drop;
+        const Drop r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull, width, height);
+        ASSERT_EQ((d.mask >> l) & 1, r != Drop::Kept ? 1u : 0u)
+            << "batch " << batch << " lane " << l << " kind " << static_cast<int>(r);
+        expectDegenerate += r == Drop::Degenerate;
+        expectCulled += r == Drop::Culled;
+        expectNoCentre += r == Drop::NoPixelCentre;
+        if (r == Drop::NoPixelCentre) {  // what the raster record says of it (its facing is the snapped area's)
           ScreenVertex v[3];
           for (int k = 0; k < 3; ++k) v[k] = fixedAt(screen[indices[3 * l + k]].X, screen[indices[3 * l + k]].Y);
           raster::tiled::RasterTriangle t;
