@@ -146,7 +146,7 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
     const double t0 = nowMs();
     renderer.render();
     ours.push_back(nowMs() - t0);
-    shading.push_back(renderer.stats().msShadingAllThreads);
+    shading.push_back(renderer.stats().tiled.msShadingAllThreads);
     if (avx2) {
       const double t1 = nowMs();
       avx2->render();
@@ -215,10 +215,10 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
                    {"clipped", st.trianglesClipped},         {"clipped_away", st.trianglesClippedAway},
                    {"degenerate", st.trianglesDegenerate},   {"binned", st.trianglesRasterized},
                    {"fragments", st.fragments},              {"pixels_shaded", st.pixelsShaded}};
-  j["phases_ms_last_frame"] = {{"vertex", st.msVertex},
-                               {"setup_and_binning", st.msSetup},
-                               {"tiles", st.msTiles},
-                               {"shading_all_threads", st.msShadingAllThreads}};
+  j["phases_ms_last_frame"] = {{"vertex", st.tiled.msVertex},
+                               {"setup_and_binning", st.tiled.msSetup},
+                               {"tiles", st.tiled.msTiles},
+                               {"shading_all_threads", st.tiled.msShadingAllThreads}};
   return j;
 }
 

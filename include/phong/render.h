@@ -59,6 +59,14 @@ std::vector<Light> resolveLights(const Scene& scene, const CameraMatrices& camer
 // `file` is asked of a mesh without normals (the Renderer reports that as an error).
 std::vector<glm::vec3> resolveVertexNormals(const Mesh& mesh, NormalMode mode);
 
+// What only the tiled renderer measures.
+struct TiledStats {
+  std::uint64_t tilesOneTriangle = 0;  // tiles shown by one triangle, shaded without rasterizing
+  // Wall time of the frame's phases, in milliseconds (vertex stage, setup and binning, tiles), and the time
+  // the tiles' shading loops took (after their rasterization), summed over the threads.
+  double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0;
+};
+
 struct RenderStats {
   std::uint64_t trianglesIn = 0;        // triangles submitted (all objects, all parts)
   std::uint64_t trianglesCulled = 0;    // removed by back/front-face culling
@@ -69,11 +77,8 @@ struct RenderStats {
   std::uint64_t fragments = 0;          // pixels covered (before the depth test)
   std::uint64_t pixelsShaded = 0;       // scanline: fragments that passed the depth test and were shaded;
                                         // tiled (deferred): visible pixels, each shaded once
-  std::uint64_t tilesOneTriangle = 0;   // tiled: tiles shown by one triangle, shaded without rasterizing
-  // Tiled only: wall time of the frame's phases, in milliseconds (vertex stage, setup and binning, tiles),
-  // and the time the tiles' shading loops took (after their rasterization), summed over the threads.
-  double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0;
   SimdTarget simd = SimdTarget::Scalar;  // the instruction set the frame was drawn with (scanline: scalar)
+  TiledStats tiled;                      // the tiled renderer's own; zero for the scanline one
 };
 
 enum class Rasterizer {

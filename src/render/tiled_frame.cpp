@@ -128,16 +128,16 @@ class TiledFrame final : public FrameRenderer {
       drawTile(scene, image, tile, scratch_[worker]);
     });
     auto t3 = std::chrono::steady_clock::now();
-    stats.msVertex = std::chrono::duration<double, std::milli>(t1 - t0).count();
-    stats.msSetup = std::chrono::duration<double, std::milli>(t2 - t1).count();
-    stats.msTiles = std::chrono::duration<double, std::milli>(t3 - t2).count();
+    stats.tiled.msVertex = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    stats.tiled.msSetup = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    stats.tiled.msTiles = std::chrono::duration<double, std::milli>(t3 - t2).count();
     for (std::size_t c = 0; c < chunkCount_; ++c) addSetupStats(chunks_[c].stats, stats);
-    stats.msShadingAllThreads = 0;
+    stats.tiled.msShadingAllThreads = 0;
     for (const WorkerScratch& s : scratch_) {
       stats.fragments += s.fragments;
       stats.pixelsShaded += s.shaded;
-      stats.tilesOneTriangle += s.oneTriangleTiles;
-      stats.msShadingAllThreads += std::chrono::duration<double, std::milli>(s.shading).count();
+      stats.tiled.tilesOneTriangle += s.oneTriangleTiles;
+      stats.tiled.msShadingAllThreads += std::chrono::duration<double, std::milli>(s.shading).count();
     }
   }
 

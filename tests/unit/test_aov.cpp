@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const RenderOptions kScanline{Rasterizer::Scanline, 1};
+const RenderOptions kScanline{Rasterizer::Scanline, 1, std::nullopt};
 
 Scene demoAt(int w, int h) {
   Scene s = demoScene();

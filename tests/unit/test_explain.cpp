@@ -20,7 +20,7 @@ using namespace phong;
 
 namespace {
 
-const RenderOptions kScanline{Rasterizer::Scanline, 1};
+const RenderOptions kScanline{Rasterizer::Scanline, 1, std::nullopt};
 
 void expectNear(const glm::vec3& a, const glm::dvec3& b, double tol, const char* what) {
   EXPECT_NEAR(a.x, b.x, tol) << what;

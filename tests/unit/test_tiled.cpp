@@ -43,7 +43,7 @@ Scene testScene() {
   return s;
 }
 
-const RenderOptions kScanline{Rasterizer::Scanline, 1};
+const RenderOptions kScanline{Rasterizer::Scanline, 1, std::nullopt};
 
 }  // namespace
 
@@ -62,12 +62,12 @@ TEST(Tiled, LargeTrianglesMatchTheReference) {
   s.objects.push_back(ball);
   RenderStats fast, reference;
   const Image a = renderScene(s, &fast), b = renderScene(s, &reference, kScanline);
-  EXPECT_GT(fast.tilesOneTriangle, 60u);
+  EXPECT_GT(fast.tiled.tilesOneTriangle, 60u);
   EXPECT_EQ(fast.fragments, reference.fragments);  // covered pixels, before the depth test
   EXPECT_EQ(fast.pixelsShaded, 1001u * 703u);      // each visible pixel once: the plane covers the image
   const Diff d = compareImages(b, a);
   EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
-  for (int threads : {2, 7}) EXPECT_EQ(renderScene(s, nullptr, {Rasterizer::Tiled, threads}).rgb, a.rgb) << threads;
+  for (int threads : {2, 7}) EXPECT_EQ(renderScene(s, nullptr, {Rasterizer::Tiled, threads, std::nullopt}).rgb, a.rgb) << threads;
   for (Material& m : s.materials) {
     m.ambient = m.diffuse = m.specular = glm::vec3(0.0f);
     m.emission = {1.0f, 0.0f, 0.0f};
@@ -216,9 +216,9 @@ TEST(Tiled, InfiniteAttenuationAndALightOnTheSurfaceMatchTheReference) {
 
 TEST(Tiled, IdenticalBytesForAnyThreadCount) {
   const Scene s = testScene();
-  const Image one = renderScene(s, nullptr, {Rasterizer::Tiled, 1});
+  const Image one = renderScene(s, nullptr, {Rasterizer::Tiled, 1, std::nullopt});
   for (int threads : {2, 7}) {
-    Renderer r(s, {Rasterizer::Tiled, threads});
+    Renderer r(s, {Rasterizer::Tiled, threads, std::nullopt});
     for (int frame = 0; frame < 3; ++frame) EXPECT_EQ(r.render().rgb, one.rgb) << threads << " threads";
   }
 }
