@@ -3,7 +3,7 @@
 //
 // Expected answer: the tiled renderer's image under each target equals, byte for byte, its image under
 // every other, except where tests/conformance/expected-differences.md §5 names the cause; there the largest
-// difference is 1/255 on a channel, on at most 0.5% of the pixels. The per-target kernels are tested against
+// difference is 1/255 on a channel (and, for FMA contraction alone, on at most 0.5% of the pixels). The per-target kernels are tested against
 // their references by tests/kernels/ (one test binary per target).
 #include <algorithm>
 #include <cstdio>
@@ -112,8 +112,13 @@ TEST(SimdTargets, EveryTargetDrawsTheSameImages) {
                                    << simdTargetName(targets[0]) << ", largest " << g.largest;
       } else {
         EXPECT_LE(g.largest, 1) << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
-        EXPECT_LE(g.differing, images[0].rgb.size() / 3 / 200)
-            << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
+        // FMA contraction alone (avx2 against sse4 and scalar, measured: at most 9 of 19 200 pixels) moves
+        // few pixels; AVX-512's estimates (1/x to 2^-14) were not measured against the others on this suite
+        // (no AVX-512 processor at hand when this was written): for them only the 1/255 bound is held, and
+        // the count is printed below.
+        if (targets[0] != SimdTarget::Avx512 && targets[i] != SimdTarget::Avx512)
+          EXPECT_LE(g.differing, images[0].rgb.size() / 3 / 200)
+              << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
       }
       // Targets of the same arithmetic among themselves (e.g. sse4 and scalar).
       for (std::size_t j = 1; j < i; ++j)
