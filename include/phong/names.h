@@ -1,5 +1,5 @@
 // phong/names.h — the names the scene format gives the enumerated settings and the primitives
-// (docs/scene-format.md), and the rasterizers' (`--rasterizer`), in one place: the parser reads them, the
+// (docs/scene-format.md), and the rasterizers' and SIMD targets' (`--rasterizer`, `--simd`), in one place: the parser reads them, the
 // scene writer, the CLI, explain and the viewer write or offer them.
 #pragma once
 
@@ -44,6 +44,9 @@ PHONG_ENUM_NAMES(LightType, "light type", {"point", LightType::Point}, {"directi
 PHONG_ENUM_NAMES(PrimitiveKind, "primitive", {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube},
                  {"plane", PrimitiveKind::Plane}, {"torus", PrimitiveKind::Torus});
 PHONG_ENUM_NAMES(Rasterizer, "rasterizer", {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline});
+PHONG_ENUM_NAMES(SimdTarget, "SIMD target", {"scalar", SimdTarget::Scalar}, {"sse4", SimdTarget::Sse4},
+                 {"avx2", SimdTarget::Avx2}, {"avx512", SimdTarget::Avx512}, {"neon", SimdTarget::Neon},
+                 {"native", SimdTarget::Native});
 
 #undef PHONG_ENUM_NAMES
 

@@ -1,28 +1,25 @@
-// The SIMD targets (phong/simd.h): their names, which of them this build carries (generated from
-// cmake/PhongSimd.cmake's list) and the processor features each one needs — the features its compiler
-// flags in cmake/PhongSimd.cmake enable, checked here and nowhere else.
+// The SIMD targets (phong/simd.h; their names are in phong/names.h): which of them this build carries
+// (generated from cmake/PhongSimd.cmake's list) and the processor features each one needs — the features
+// its compiler flags in cmake/PhongSimd.cmake enable, checked here and nowhere else.
 #include "phong/simd.h"
 
-#include <array>
 #include <cstdlib>
 
 #include "phong/error.h"
+#include "phong/names.h"
 #include "simd_targets.h"
 
 namespace phong {
 
 namespace {
 
-constexpr std::array kNames = {
-    std::pair{SimdTarget::Scalar, "scalar"}, std::pair{SimdTarget::Sse4, "sse4"},
-    std::pair{SimdTarget::Avx2, "avx2"},     std::pair{SimdTarget::Avx512, "avx512"},
-    std::pair{SimdTarget::Neon, "neon"},     std::pair{SimdTarget::Native, "native"},
-};
-
-// The X-macro's names as enumerators: X(avx2) → SimdTarget::Avx2.
-constexpr SimdTarget scalar = SimdTarget::Scalar, sse4 = SimdTarget::Sse4, avx2 = SimdTarget::Avx2,
-                     avx512 = SimdTarget::Avx512, neon = SimdTarget::Neon, native = SimdTarget::Native;
-#define PHONG_TARGET_ENUMERATOR(t) t,
+// The X-macro's names as enumerators: X(avx2) → SimdTarget::Avx2 (phong/names.h).
+constexpr SimdTarget named(std::string_view name) {
+  for (const auto& [n, t] : EnumNames<SimdTarget>::names)
+    if (n == name) return t;
+  throw "a SIMD target names.h does not name";  // in a constant expression: a compile error
+}
+#define PHONG_TARGET_ENUMERATOR(t) named(#t),
 constexpr SimdTarget kCompiled[] = {PHONG_FOR_EACH_SIMD_TARGET(PHONG_TARGET_ENUMERATOR)};
 #undef PHONG_TARGET_ENUMERATOR
 
@@ -56,17 +53,9 @@ bool processorRuns(SimdTarget target) {
 
 }  // namespace
 
-const char* simdTargetName(SimdTarget target) {
-  for (const auto& [t, name] : kNames)
-    if (t == target) return name;
-  return "?";
-}
+const char* simdTargetName(SimdTarget target) { return nameOf(target).data(); }  // literals: NUL-terminated
 
-std::optional<SimdTarget> simdTargetFromName(std::string_view name) {
-  for (const auto& [t, n] : kNames)
-    if (name == n) return t;
-  return std::nullopt;
-}
+std::optional<SimdTarget> simdTargetFromName(std::string_view name) { return fromName<SimdTarget>(name); }
 
 std::string simdTargetNameList(bool supportedOnly, const char* separator) {
   std::string list;

@@ -25,6 +25,13 @@ struct Renderer::Impl {
   Image image;
   RenderStats stats;
   SimdTarget simd = SimdTarget::Scalar;
+
+  // One frame into `view` (the scene's image size), with fresh stats.
+  void draw(const ImageView& view) {
+    stats = RenderStats{};
+    stats.simd = simd;
+    frame->render(scene, view, stats);
+  }
 };
 
 Renderer::Renderer(const Scene& scene, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -59,9 +66,7 @@ const Image& Renderer::render() {
   Impl& r = *impl_;
   const int w = r.scene.image.width, h = r.scene.image.height;
   if (r.image.width != w || r.image.height != h) r.image.resize(w, h);
-  r.stats = RenderStats{};
-  r.stats.simd = r.simd;
-  r.frame->render(r.scene, r.image.view(), r.stats);
+  r.draw(r.image.view());
   return r.image;
 }
 
@@ -78,9 +83,7 @@ void Renderer::renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes) {
     throw Error(ErrorCode::Usage, "", "renderInto",
                 "a buffer of " + std::to_string(rgb.size()) + " bytes is too small for " + std::to_string(w) + "x" +
                     std::to_string(h) + " RGB8 pixels (" + std::to_string(needed) + " bytes)");
-  r.stats = RenderStats{};
-  r.stats.simd = r.simd;
-  r.frame->render(r.scene, ImageView{rgb.data(), w, h, rowBytes}, r.stats);
+  r.draw(ImageView{rgb.data(), w, h, rowBytes});
 }
 
 Image renderScene(const Scene& scene, RenderStats* stats, const RenderOptions& options) {
