@@ -85,10 +85,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PHONG_DEMO_JSON
 file(READ ${PHONG_DEMO_JSON} PHONG_DEMO_JSON_TEXT)
 configure_file(src/io/demo_scene.cpp.in ${PROJECT_BINARY_DIR}/generated/demo_scene.cpp @ONLY)
 
-# The fast path: compiled once per SIMD target (cmake/PhongSimd.cmake); everything else once, for the
-# baseline of the architecture.
-set(PHONG_SIMD_SOURCES src/render/tiled_frame.cpp src/render/light_loops.cpp src/render/light_loops_phong.cpp
-                       src/render/light_loops_blinn.cpp src/render/triangle_cull.cpp src/pipeline/vertex_batch.cpp)
+# The fast path: compiled once per SIMD target (cmake/PhongSimd.cmake) — the tiled frame's folder and the
+# batched vertex stage; everything else once, for the baseline of the architecture.
+file(GLOB PHONG_SIMD_SOURCES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/render/tiled/*.cpp)
+list(APPEND PHONG_SIMD_SOURCES src/pipeline/vertex_batch.cpp)
 list(TRANSFORM PHONG_SIMD_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 set(PHONG_SIMD_TARGET_LIST "")
 foreach(t IN LISTS PHONG_SIMD_TARGETS)

@@ -36,10 +36,10 @@ struct NullObserver {
 // differing vertex normals), or as interpolated when render.normalize is off; where the interpolated
 // normals cancel, the face normal. Then the back-face sign of two-sided lighting.
 inline glm::vec3 phongPixelNormal(const glm::vec3& nInterpolated, bool normalize, const TriangleConstants& k) {
-  const float len = glm::length(nInterpolated);
-  const glm::vec3 n = !(len > 0.0f && std::isfinite(len)) ? k.nGeometric
-                      : normalize                         ? nInterpolated / len
-                                                          : nInterpolated;
+  const float len2 = glm::dot(nInterpolated, nInterpolated);
+  const glm::vec3 n = !normalizable(len2) ? k.nGeometric
+                      : normalize         ? nInterpolated / std::sqrt(len2)
+                                          : nInterpolated;
   return k.normalSign * n;
 }
 

@@ -1,6 +1,8 @@
 // The scalar evaluation of the model for the reference renderer and the tools (render/shading.h).
 #include "render/shading.h"
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 
 namespace phong::render {
@@ -20,8 +22,8 @@ glm::vec3 centroidWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3&
 
 glm::vec3 faceNormalWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::vec3 n = glm::cross(b - a, c - a);
-  const float len = glm::length(n);
-  return len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+  const float len2 = glm::dot(n, n);
+  return normalizable(len2) ? n / std::sqrt(len2) : glm::vec3(0.0f, 0.0f, 1.0f);
 }
 
 }  // namespace phong::render

@@ -40,6 +40,15 @@ inline glm::vec3 eyeDirection(const ShadeContext& c, const glm::vec3& pWorld) {
 lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 
+// Whether a normal of squared length len2 can be normalised: not where it vanishes (interpolated normals
+// that cancel, a degenerate face) nor where its square overflows. For float and for a SIMD batch: every
+// renderer decides its fallbacks here.
+inline constexpr float kMaxNormalLength2 = 3.0e38f;
+template <class T>
+auto normalizable(const T& len2) {
+  return len2 > T(0.0f) && len2 < T(kMaxNormalLength2);
+}
+
 // The centroid of the triangle (a, b, c) and its unit geometric normal (counter-clockwise winding;
 // (0, 0, 1) when degenerate), world space. Not inline, for the same reason.
 glm::vec3 centroidWorld(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);

@@ -17,9 +17,9 @@
 #include "phong/scene_io.h"
 #include "lighting/lighting.h"
 #include "raster/tiled/tile_raster.h"
-#include "render/attribute_planes.h"
-#include "render/simd_float.h"
-#include "render/triangle_cull.h"
+#include "render/tiled/attribute_planes.h"
+#include "render/tiled/simd_float.h"
+#include "render/tiled/triangle_cull.h"
 
 using namespace phong;
 using phong::pipeline::ScreenVertex;
@@ -125,13 +125,14 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       x.z = 0.5f + 0.5f * u(rng);
     }
     if (pipeline::signedArea2(v[0], v[1], v[2]) == 0) continue;
-    for (render::PlaneSet set : {render::PlaneSet::Phong, render::PlaneSet::Gouraud}) {
+    auto compare = [&]<const render::AttributeSet& Set>() {
+      const int floats = 3 * Set.components();
       const float sign = i % 2 ? -1.0f : 1.0f;
       const bool perspective = i % 3 != 0;
       float fast[24], reference[24];
       std::fill(fast, fast + 24, -7.0f);
-      render::planes(set, v[0], v[1], v[2], sign, perspective, fast, &fast[21]);
-      render::planesReference(set, v[0], v[1], v[2], sign, perspective, reference, &reference[21]);
+      render::planes<Set>(v[0], v[1], v[2], sign, perspective, fast, &fast[21]);
+      render::planesReference(Set, v[0], v[1], v[2], sign, perspective, reference, &reference[21]);
       // The depth plane as the raster record's own setup computes it.
       raster::tiled::RasterTriangle t;
       raster::tiled::setDepthPlane(v[0], v[1], v[2], t);
@@ -141,17 +142,20 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
         ASSERT_LE(std::abs(c - b), 2e-7 * std::max(std::abs(c), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
       }
-      const int floats = 3 * static_cast<int>(set);
       for (int j = 0; j < floats; ++j) {
         const double a = fast[j], b = reference[j];
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)
-            << "triangle " << i << " set " << static_cast<int>(set) << " float " << j << ": " << a << " vs " << b;
+            << "triangle " << i << " set of " << Set.components() << " components, float " << j << ": " << a << " vs " << b;
       }
       if (floats < 21) {
-        ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: set " << static_cast<int>(set) << " triangle " << i;
+        ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: " << Set.components() << " components, triangle " << i;
       }
       ++compared;
-    }
+    };
+    compare.template operator()<render::kPhongAttributes>();
+    if (HasFatalFailure()) return;
+    compare.template operator()<render::kColorAttributes>();
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(compared, 7000);
 }

@@ -1,5 +1,5 @@
 // Which triangles the setup drops at once, 16 at a time (see triangle_cull.h).
-#include "render/triangle_cull.h"
+#include "render/tiled/triangle_cull.h"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,5 +1,5 @@
 // The Phong light loops for a shininess 2^K, every K (light_loops.h).
-#include "render/light_loops.h"
+#include "render/tiled/light_loops.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {

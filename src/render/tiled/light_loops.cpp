@@ -1,5 +1,5 @@
 // The choice of light loop (light_loops.h), and the loops of Lambert and of the general case.
-#include "render/light_loops.h"
+#include "render/tiled/light_loops.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {

@@ -1,16 +1,15 @@
-// The tiled renderer's attribute planes: for a triangle's three snapped vertices, each attribute's value at
-// vertex 0 and its gradient per pixel, so that a pixel's attribute is value + d/dx·(x − x0) + d/dy·(y − y0)
-// (divided by the plane of 1/w under perspective: Heckbert and Moreton 1991). Set up in double: a plane is
-// evaluated hundreds of pixels from its vertex.
+// The tiled renderer's attribute planes: for a triangle's three snapped vertices, each component of its
+// attribute set (shading_record.h) as a plane — its value at vertex 0 and its gradient per pixel, so that a
+// pixel's component is value + d/dx·(x − x0) + d/dy·(y − y0) (divided by the plane of 1/w under
+// perspective: Heckbert and Moreton 1991). Set up in double: a plane is evaluated hundreds of pixels from
+// its vertex.
 //
-// Written once plainly (planesReference: one attribute at a time) and once for AVX-512 (planes: all of a
-// triangle's attributes in one register of 8 doubles); tests/unit/test_tiled.cpp holds that they agree.
-// With them, the plane of window depth for the raster record (raster/tiled/tile_raster.h), in a spare lane.
-// The attributes, in the shading record's order (render/tiled_frame.cpp):
-//   Phong:          1/w, pWorld xyz/w, sign·nWorld xyz/w   (7 planes, 21 floats)
-//   Gouraud:        1/w, colour rgb/w                      (4 planes, 12 floats)
-// with 1/w replaced by 1 for screen-space (non-perspective) interpolation. sign is −1 for back faces lit
-// from behind (two-sided lighting), so the planes of −n are exactly the negated planes of n.
+// Written once plainly (planesReference: one component at a time, for any attribute set) and once for
+// AVX-512 (planes: all of a triangle's components in one register of 8 doubles, for the two sets the
+// renderer has, whose components sit side by side in a ScreenVertex); tests/kernels/test_tiled_kernels.cpp
+// holds that they agree. With them, the plane of window depth for the raster record
+// (raster/tiled/tile_raster.h), in a spare lane. A set planes has no register layout for is set up by the
+// reference.
 #pragma once
 
 #ifndef PHONG_SIMD_NAMESPACE
@@ -25,51 +24,51 @@
 
 #include "pipeline/viewport.h"
 #include "raster/tiled/tile_raster.h"
+#include "render/tiled/shading_record.h"
 
 namespace phong::render {
 
-using pipeline::ScreenVertex;
-
-enum class PlaneSet { Phong = 7, Gouraud = 4 };
+inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 
 using raster::tiled::PlaneSetup;
 
-// Attribute k of a vertex as the planes take it (already multiplied by the vertex's 1/w, or by 1).
-inline float planeAttribute(PlaneSet set, const ScreenVertex& s, int k, float sign, bool perspective) {
-  const float w = perspective ? s.invW : 1.0f;
-  if (k == 0) return w;
-  if (set == PlaneSet::Gouraud) return s.v.color[k - 1] * w;
-  return k <= 3 ? s.v.pWorld[k - 1] * w : (sign * s.v.nWorld[k - 4]) * w;
-}
-
-// The reference: one plane at a time, into out[3k .. 3k + 2] for attribute k, and the plane of window depth
-// (not divided by w) into depth[0 .. 2], as raster::tiled::setDepthPlane does.
-inline void planesReference(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
-                            float sign, bool perspective, float* out, float* depth) {
+// The reference: one plane at a time, into out[3k .. 3k + 2] for component k of the set, and the plane of
+// window depth (not divided by w) into depth[0 .. 2], as raster::tiled::setDepthPlane does.
+inline void planesReference(const AttributeSet& set, const ScreenVertex& s0, const ScreenVertex& s1,
+                            const ScreenVertex& s2, float sign, bool perspective, float* out, float* depth) {
   const PlaneSetup p(s0, s1, s2);
-  for (int k = 0; k < static_cast<int>(set); ++k)
-    p.plane(planeAttribute(set, s0, k, sign, perspective), planeAttribute(set, s1, k, sign, perspective),
-            planeAttribute(set, s2, k, sign, perspective), &out[3 * k]);
+  float* plane = out;
+  for (int i = 0; i < set.count; ++i)
+    for (int c = 0; c < componentCount(set.attributes[i]); ++c, plane += 3) {
+      const Attribute a = set.attributes[i];
+      p.plane(component(s0, a, c, sign, perspective), component(s1, a, c, sign, perspective),
+              component(s2, a, c, sign, perspective), plane);
+    }
   p.plane(s0.z, s1.z, s2.z, depth);
 }
 
 // The same planes, all attributes and the depth at once where AVX-512 is there: ~35 instructions instead
 // of ~160 per visible triangle (the setup of a dense mesh's small triangles).
-inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign,
-                   bool perspective, float* out, float* depth) {
+template <const AttributeSet& Set>
+inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign, bool perspective,
+                   float* out, float* depth) {
 #if defined(__AVX512F__)
+  if constexpr (Set == kPhongAttributes || Set == kColorAttributes) {
   // A vertex's attributes straight from memory: invW, pWorld and nWorld are 7 consecutive floats
   // (Gouraud: the colour's 3), lane 0 then replaced by 1 and everything multiplied by w (sign·w for the
   // normal: n·(sign·w) is the reference's (sign·n)·w exactly, as sign is ±1); the depth in lane 7, as it is.
   static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
   static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
   static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
-  const int n = static_cast<int>(set);
+  static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
+                kColorAttributes.components() == 4);  // the lanes below
+  constexpr bool phong = Set == kPhongAttributes;
+  const int n = Set.components();
   auto attributes = [&](const ScreenVertex& s) {
     const float w = perspective ? s.invW : 1.0f;
     __m256 a;
     __m256 scale = _mm256_set1_ps(w);
-    if (set == PlaneSet::Phong) {
+    if (phong) {
       a = _mm256_maskz_loadu_ps(0x7E, &s.invW);  // lanes 1–6: pWorld, nWorld
       scale = _mm256_mask_mov_ps(scale, 0x70, _mm256_set1_ps(sign * w));
     } else {
@@ -102,9 +101,11 @@ inline void planes(PlaneSet set, const ScreenVertex& s0, const ScreenVertex& s1,
   depth[0] = s0.z;
   depth[1] = lane7(gx);
   depth[2] = lane7(gy);
-#else
-  planesReference(set, s0, s1, s2, sign, perspective, out, depth);
+  return;
+  }
 #endif
+  planesReference(Set, s0, s1, s2, sign, perspective, out, depth);
 }
 
+}  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render

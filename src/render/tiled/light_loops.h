@@ -15,7 +15,7 @@
 
 #include "lighting/lighting.h"
 #include "render/shading.h"
-#include "render/simd_float.h"
+#include "render/tiled/simd_float.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {

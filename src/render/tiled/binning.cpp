@@ -1,0 +1,230 @@
+// The tiled frame's setup and binning (binning.h).
+#include "render/tiled/binning.h"
+
+#include <algorithm>
+
+#include "render/tiled/attribute_planes.h"
+#include "render/tiled/batch_lighting.h"
+#include "render/tiled/lanes.h"
+#include "render/tiled/shading_record.h"
+#include "render/tiled/triangle_cull.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {
+
+namespace {
+
+using raster::tiled::kTileSize;
+using raster::tiled::RasterTriangle;
+
+constexpr std::size_t kMaxPiecesPerTriangle = pipeline::kMaxClipVertices - 2;
+
+// Flat shading's colours for the chunk's triangles of flat parts, kLanes triangles at a time: the model
+// at the centroid with the geometric normal, {front, back} per triangle. The triangles the setup will
+// certainly drop (droppedTriangle: setupTriangle's decision) need no colour.
+void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, Chunk& chunk) {
+  chunk.flat.resize(2 * (chunk.end - chunk.begin));
+  std::size_t p = parts.partOf(chunk.begin);
+  for (std::size_t t = chunk.begin; t < chunk.end;) {
+    while (t >= parts.start[p + 1]) ++p;
+    const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
+    if (scene.parts[p].shading != Shading::Flat) {
+      t = partEnd;
+      continue;
+    }
+    const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
+    const std::vector<pipeline::ClipVertex>& v = parts.vertices[p];
+    glm::vec3 C[kLanes], N[kLanes], color[kLanes];
+    std::size_t slot[kLanes];  // the batch's triangles (frame indices)
+    int n = 0;
+    auto flush = [&] {
+      if (n == 0) return;
+      for (int l = n; l < kLanes; ++l) C[l] = C[0], N[l] = N[0];
+      shadeBatch(parts.fronts[p], parts.frontTotals[p], C, N, 1.0f, color);
+      for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin)] = color[l];
+      if (scene.settings.twoSided) {
+        shadeBatch(parts.backs[p], parts.backTotals[p], C, N, -1.0f, color);
+        for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin) + 1] = color[l];
+      }
+      n = 0;
+    };
+    for (; t < partEnd; ++t) {
+      const std::size_t tri = t - parts.start[p];
+      const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
+      if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
+          droppedTriangle(&idx[3 * tri], parts.screen[p], parts.inside[p].data(), scene.settings.cull, grid.width,
+                          grid.height) != Drop::Kept)
+        continue;
+      const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatch signs N
+      C[n] = f.pWorld;
+      N[n] = f.nWorld;
+      slot[n++] = t;
+      if (n == kLanes) flush();
+    }
+    flush();
+  }
+}
+
+// The shading record f of a piece (its layout: shading_record.h), and the depth plane of its raster record
+// rt (computed with the attribute planes).
+void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
+                const TriangleConstants& k, bool perspective, float* f, RasterTriangle& rt) {
+  f[RecordLayout::kXRef] = s0.x;
+  f[RecordLayout::kYRef] = s0.y;
+  float* planes = &f[RecordLayout::kPlanes];
+  if (part.shading == Shading::Flat) {
+    raster::tiled::setDepthPlane(s0, s1, s2, rt);
+    // Constant planes: value 1·colour, no gradient, over a constant 1/w of 1: exactly the flat colour.
+    for (int c = 0; c < kColorAttributes.components(); ++c) {
+      planes[3 * c] = c == 0 ? 1.0f : k.flatColor[c - 1];
+      planes[3 * c + 1] = planes[3 * c + 2] = 0.0f;
+    }
+    return;
+  }
+  float depth[3];
+  if (part.shading == Shading::Phong)
+    render::planes<kPhongAttributes>(s0, s1, s2, k.normalSign, perspective, planes, depth);
+  else
+    render::planes<kColorAttributes>(s0, s1, s2, 1.0f, perspective, planes, depth);
+  rt.xRef = s0.x;
+  rt.yRef = s0.y;
+  rt.z = depth[0];
+  rt.dzdx = depth[1];
+  rt.dzdy = depth[2];
+  if (part.shading != Shading::Phong) return;
+  for (int i = 0; i < 3; ++i) f[kPhongRecord.faceCross + i] = k.faceCross[i];  // normalised where it is used
+  f[kPhongRecord.normalSign] = k.normalSign;
+}
+
+// One bin entry per tile of rt's bounding box, but for a triangle larger than a tile those it covers no
+// pixel of (its box is mostly outside it). Not for the small ones of dense meshes: the test cost more there
+// than the rasterizer calls it saved (2–4%).
+void binTriangle(const RasterTriangle& rt, std::uint32_t local, const TileGrid& grid, Chunk& chunk) {
+  const int tx0 = rt.minX / kTileSize, tx1 = rt.maxX / kTileSize;
+  const int ty0 = rt.minY / kTileSize, ty1 = rt.maxY / kTileSize;
+  const bool large = rt.maxX - rt.minX >= kTileSize || rt.maxY - rt.minY >= kTileSize;
+  for (int ty = ty0; ty <= ty1; ++ty)
+    for (int tx = tx0; tx <= tx1; ++tx) {
+      if (large && raster::tiled::missesRectangle(rt, tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize - 1,
+                                                  (ty + 1) * kTileSize - 1))
+        continue;
+      chunk.bins.push_back(static_cast<std::uint64_t>(ty * grid.tilesX + tx) << 32 | local);
+    }
+}
+
+// A stable counting sort of the chunk's bin entries by tile: each tile then walks its triangles in order.
+void sortBins(std::size_t tiles, Chunk& chunk) {
+  chunk.binOffsets.assign(tiles + 1, 0);
+  for (std::uint64_t b : chunk.bins) ++chunk.binOffsets[(b >> 32) + 1];
+  for (std::size_t i = 0; i < tiles; ++i) chunk.binOffsets[i + 1] += chunk.binOffsets[i];
+  chunk.binTriangles.resize(chunk.bins.size());
+  // binOffsets[tile] is used as the insertion cursor, then restored from the next tile's start.
+  for (std::uint64_t b : chunk.bins)
+    chunk.binTriangles[chunk.binOffsets[b >> 32]++] = static_cast<std::uint32_t>(b & 0xFFFFFFFFu);
+  for (std::size_t i = tiles; i > 0; --i) chunk.binOffsets[i] = chunk.binOffsets[i - 1];
+  chunk.binOffsets[0] = 0;
+}
+
+// What every triangle of a chunk is set up with.
+struct ChunkSetup {
+  const PreparedScene& scene;
+  const FrameParts& parts;
+  const TileGrid& grid;
+  std::size_t recordFloats;
+  float guardBand;
+  bool perspective;
+};
+
+// Triangle t of the frame (of part p) through the setup, each of its pieces into the chunk's records
+// and bins.
+void setupOneTriangle(const ChunkSetup& c, std::size_t p, std::size_t t, Chunk& chunk) {
+  const PreparedScene& scene = c.scene;
+  const FrameParts& parts = c.parts;
+  const std::size_t recordFloats = c.recordFloats;
+  const PreparedPart& part = scene.parts[p];
+  auto emit = [&](const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, const TriangleConstants& k) {
+    // Records are written in place: built on the stack and copied, their small stores stalled the copy's
+    // wide loads (store forwarding). The vectors only grow (value-initialising new elements once, not per
+    // frame).
+    if (chunk.count == chunk.tris.size()) {
+      chunk.tris.resize(std::max<std::size_t>(256, 2 * chunk.count));
+      chunk.records.resize(chunk.tris.size() * recordFloats);
+    }
+    RasterTriangle& rt = chunk.tris[chunk.count];
+    if (!raster::tiled::setupRasterCoverage(s0, s1, s2, c.grid.width, c.grid.height, rt)) return;
+    const auto local = static_cast<std::uint32_t>(chunk.count++);
+    makeRecord(part, s0, s1, s2, k, c.perspective, &chunk.records[local * recordFloats], rt);
+    const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
+    chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
+    chunk.groups.push_back(group);
+    binTriangle(rt, local, c.grid, chunk);
+  };
+  setupTriangle(scene, part, parts.fronts[p], parts.backs[p], parts.vertices[p], parts.backColors[p],
+                t - parts.start[p], c.guardBand, chunk.stats, emit,
+                parts.screen[p], parts.inside[p],
+                part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
+                /*unitFaceNormal=*/false);
+}
+
+}  // namespace
+
+std::size_t planChunks(std::size_t triangles, FrameBins& bins) {
+  // Each chunk holds at most 2^kLocalBits pieces.
+  const std::size_t chunkSize =
+      std::clamp<std::size_t>(triangles / 64 + 1, 1024, (std::size_t{1} << kLocalBits) / kMaxPiecesPerTriangle);
+  bins.count = (triangles + chunkSize - 1) / chunkSize;
+  if (bins.chunks.size() < bins.count) bins.chunks.resize(bins.count);
+  for (std::size_t c = 0; c < bins.count; ++c) {
+    bins.chunks[c].begin = c * chunkSize;
+    bins.chunks[c].end = std::min(triangles, bins.chunks[c].begin + chunkSize);
+  }
+  return bins.count;
+}
+
+void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, std::size_t recordFloats,
+                Chunk& chunk) {
+  chunk.count = 0;
+  if (chunk.records.size() < chunk.tris.size() * recordFloats) chunk.records.resize(chunk.tris.size() * recordFloats);
+  chunk.groups.clear();
+  chunk.oneGroup = true;
+  chunk.bins.clear();
+  chunk.stats = SetupStats{};
+  flatColorsForChunk(scene, parts, grid, chunk);
+  const ChunkSetup setup{scene, parts, grid, recordFloats, pipeline::guardBandFor(grid.width, grid.height),
+                         scene.settings.interpolation == Interpolation::Perspective};
+  std::size_t p = parts.partOf(chunk.begin);
+  for (std::size_t t = chunk.begin; t < chunk.end;) {
+    while (t >= parts.start[p + 1]) ++p;
+    const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
+    const std::uint32_t* indices = scene.parts[p].mesh->indices.data();
+    // 16 at a time, the triangles the setup would drop at once (culled, of zero area, or covering no pixel
+    // centre: most of a dense mesh's smallest triangles) are counted and skipped: the setup runs for the
+    // others only.
+    for (; t + 16 <= partEnd; t += 16) {
+      const DroppedTriangles d = droppedTriangles16(&indices[3 * (t - parts.start[p])], parts.screen[p],
+                                                    scene.settings.cull, grid.width, grid.height);
+      chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
+      chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
+      chunk.stats.culled += static_cast<std::uint64_t>(d.culled);
+      chunk.stats.rasterized += static_cast<std::uint64_t>(d.noCentre);  // as emitPiece counts them
+      for (std::uint32_t keep = ~d.mask & 0xFFFFu; keep; keep &= keep - 1)
+        setupOneTriangle(setup, p, t + __builtin_ctz(keep), chunk);
+    }
+    for (; t < partEnd; ++t) setupOneTriangle(setup, p, t, chunk);
+  }
+  sortBins(grid.tiles(), chunk);
+}
+
+std::optional<std::uint32_t> onlyGroup(const FrameBins& bins) {
+  std::optional<std::uint32_t> group;
+  for (std::size_t c = 0; c < bins.count; ++c) {
+    const Chunk& chunk = bins.chunks[c];
+    if (chunk.groups.empty()) continue;
+    if (!chunk.oneGroup || (group && *group != chunk.groups[0])) return std::nullopt;
+    group = chunk.groups[0];
+  }
+  return group;
+}
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render

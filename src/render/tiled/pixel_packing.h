@@ -1,0 +1,93 @@
+// The shading stage's output: a batch's colours as RGB8 into the image, for the lanes of a mask. Written
+// once plainly (writePixelsReference: lane by lane with lighting::quantize) and once for AVX-512 with VBMI
+// (one byte permutation and one masked store per 16 lanes); tests/kernels/test_tiled_kernels.cpp holds
+// that they write the same bytes.
+#pragma once
+
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
+#include <cstdint>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+#include "lighting/lighting.h"
+#include "render/tiled/lanes.h"
+#include "render/tiled/simd_float.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
+
+using SimdColor = lighting::Vec3<simd::Float>;
+
+// Clamps to [0,1] (NaN to 0), then round(255·c), as lighting::quantize; writes lane l's bytes to
+// out[3l .. 3l + 2] for the lanes in the mask only.
+inline void writePixelsReference(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+  using simd::Float;
+  auto toBytes = [](const Float& c, std::int32_t* bytes) {
+    for (int l = 0; l < Float::kLanes; ++l) bytes[l] = lighting::quantize(c[l]);
+  };
+  std::int32_t r[Float::kLanes], g[Float::kLanes], b[Float::kLanes];
+  toBytes(color.x, r);
+  toBytes(color.y, g);
+  toBytes(color.z, b);
+  if (lanes == lanesBelow(Float::kLanes)) {
+    for (int l = 0; l < Float::kLanes; ++l) {
+      out[3 * l] = static_cast<std::uint8_t>(r[l]);
+      out[3 * l + 1] = static_cast<std::uint8_t>(g[l]);
+      out[3 * l + 2] = static_cast<std::uint8_t>(b[l]);
+    }
+    return;
+  }
+  for (; lanes; lanes &= lanes - 1) {
+    const int l = __builtin_ctz(lanes);
+    out[3 * l] = static_cast<std::uint8_t>(r[l]);
+    out[3 * l + 1] = static_cast<std::uint8_t>(g[l]);
+    out[3 * l + 2] = static_cast<std::uint8_t>(b[l]);
+  }
+}
+
+// The same bytes.
+inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+#if defined(__AVX512F__) && defined(__AVX512VBMI__) && defined(__BMI2__)
+  if constexpr (simd::kNativeLanes == 16) {
+    // Pack r, g, b of 16 lanes into 48 interleaved bytes with one byte permutation, and store the lanes
+    // in the mask (3 bytes each) with one masked store.
+    // vmaxps returns its second operand when the first is NaN, so NaN becomes 0, and the conversion is
+    // the instruction's, defined for every input (a C++ float-to-int cast of NaN or ±inf is not).
+    for (int reg = 0; reg < simd::kRegisters; ++reg) {
+      auto quantized = [&](const simd::Float& c) PHONG_SIMD_LAMBDA {
+        __m512 v = _mm512_max_ps(static_cast<__m512>(c.v[reg]), _mm512_setzero_ps());
+        v = _mm512_min_ps(v, _mm512_set1_ps(1.0f));
+        return _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
+      };
+      const __m512i packed = _mm512_or_si512(
+          quantized(color.x),
+          _mm512_or_si512(_mm512_slli_epi32(quantized(color.y), 8), _mm512_slli_epi32(quantized(color.z), 16)));
+      alignas(64) static constexpr std::uint8_t kInterleave[64] = {
+          0,  1,  2,  4,  5,  6,  8,  9,  10, 12, 13, 14, 16, 17, 18, 20, 21, 22, 24, 25, 26, 28, 29, 30,
+          32, 33, 34, 36, 37, 38, 40, 41, 42, 44, 45, 46, 48, 49, 50, 52, 53, 54, 56, 57, 58, 60, 61, 62};
+      const __m512i bytes = _mm512_permutexvar_epi8(_mm512_load_si512(kInterleave), packed);
+      // Lane l → bytes 3l .. 3l + 2.
+      const __mmask64 byteMask = _pdep_u64((lanes >> (16 * reg)) & 0xFFFF, 0x249249249249ULL) * 7;
+      _mm512_mask_storeu_epi8(out + 48 * reg, byteMask, bytes);
+    }
+    return;
+  }
+#endif
+  writePixelsReference(color, lanes, out);
+}
+
+// Asks for the cache lines of bytes [p, p + bytes) of the image, for writing: the first write of a tile's
+// image lines in a frame is otherwise a read miss per line.
+inline void prefetchForWriting(const std::uint8_t* p, int bytes) {
+  const auto end = reinterpret_cast<std::uintptr_t>(p) + static_cast<std::uintptr_t>(bytes);
+  for (std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p) & ~std::uintptr_t{63}; a < end; a += 64)
+    __builtin_prefetch(reinterpret_cast<const void*>(a), 1);
+}
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render

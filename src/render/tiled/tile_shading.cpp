@@ -1,0 +1,175 @@
+// The tiled frame's shading stage (tile_shading.h).
+#include "render/tiled/tile_shading.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "lighting/lighting.h"
+#include "render/shading.h"
+#include "render/tiled/lanes.h"
+#include "render/tiled/light_loops.h"
+#include "render/tiled/pixel_packing.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {
+
+namespace {
+
+using raster::tiled::kNoTriangle;
+using raster::tiled::kTileSize;
+using simd::Float;
+using V3 = lighting::Vec3<Float>;
+
+// Phong shading's normal at the lanes: N_X renormalised (unless render.normalize is off); where the
+// interpolated normals cancel, the triangle's geometric normal, normalised here (not per triangle in the
+// setup; (0, 0, 1) when degenerate) with its sign — render/scanline_frame.h's phongPixelNormal on lanes.
+// `field(f)` reads float f of each lane's record (rare: lane by lane).
+template <class Field>
+V3 phongNormal(const V3& n, bool normalize, Field&& field) {
+  const Float len2 = lighting::dot(n, n);
+  const simd::Mask usable = normalizable(len2);
+  const Float inv = normalize ? rsqrtFinite(len2) : Float(1.0f);  // lanes not usable are replaced
+  const V3 N(n.x * inv, n.y * inv, n.z * inv);
+  if (simd::all(usable)) return N;
+  const V3 g(field(kPhongRecord.faceCross), field(kPhongRecord.faceCross + 1), field(kPhongRecord.faceCross + 2));
+  const Float sign = field(kPhongRecord.normalSign);
+  const Float g2 = lighting::dot(g, g);
+  const simd::Mask gUsable = normalizable(g2);
+  const Float gInv = rsqrt(g2);
+  const V3 nGeometric(simd::select(gUsable, g.x * gInv, Float(0.0f)), simd::select(gUsable, g.y * gInv, Float(0.0f)),
+                      simd::select(gUsable, g.z * gInv, Float(1.0f)));
+  return V3(simd::select(usable, N.x, nGeometric.x * sign), simd::select(usable, N.y, nGeometric.y * sign),
+            simd::select(usable, N.z, nGeometric.z * sign));
+}
+
+}  // namespace
+
+// A segment's interpolated components of the set but 1/w (Phong: P xyz, the signed n xyz; Gouraud and
+// flat: the colour rgb), into out[0 .. components − 2]. They are evaluated with the record's fields
+// broadcast: once when one triangle covers every lane, otherwise once per distinct triangle of the
+// segment (a few) and blended into its lanes, rather than loading every field lane by lane. Each lane gets
+// exactly the arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle
+// (finite math).
+template <const AttributeSet& Set>
+void TileShader::interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
+  constexpr int kValues = Set.components() - 1;
+  constexpr int kW = RecordLayout::kPlanes;  // the plane of 1/w, then the others'
+  const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
+  const Float cy(static_cast<float>(py) + 0.5f);
+  auto evaluate = [&](const float* rec, Float* values) PHONG_SIMD_LAMBDA {
+    const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
+    auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
+    const Float invW = Float(1.0f) / planeAt(kW);
+    for (int c = 0; c < kValues; ++c) values[c] = planeAt(kW + 3 * (c + 1)) * invW;
+  };
+  const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
+  evaluate(bins_.record(firstId), out);
+  std::uint32_t remaining = lanes & ~sameId(ids, firstId);
+  while (remaining) {
+    const std::uint32_t id = ids[__builtin_ctz(remaining)];
+    const std::uint32_t m = sameId(ids, id) & remaining;
+    remaining &= ~m;
+    Float values[kValues];
+    evaluate(bins_.record(id), values);
+#if defined(__AVX512F__)
+    if constexpr (simd::kNativeLanes == 16) {
+      for (int i = 0; i < kValues; ++i)
+        for (int r = 0; r < simd::kRegisters; ++r)
+          out[i].v[r] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(out[i].v[r]),
+                                                             static_cast<__mmask16>(m >> (16 * r)),
+                                                             static_cast<__m512>(values[i].v[r])));
+      continue;
+    }
+#endif
+    const simd::Mask mask = laneMask(m);
+    for (int i = 0; i < kValues; ++i) out[i] = simd::select(mask, values[i], out[i]);
+  }
+}
+
+// Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material
+// group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
+void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+                            std::uint8_t* out) const {
+  const std::size_t partIndex = group / 2;
+  const PreparedPart& part = scene_.parts[partIndex];
+  if (part.shading != Shading::Phong) {
+    Float a[kColorAttributes.components() - 1];
+    interpolate<kColorAttributes>(ids, lanes, px, py, a);
+    return writePixels(V3(a[0], a[1], a[2]), lanes, out);
+  }
+  const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
+  Float a[kPhongAttributes.components() - 1];
+  interpolate<kPhongAttributes>(ids, lanes, px, py, a);
+  constexpr int kP = kPhongAttributes.first(Attribute::Position) - 1, kN = kPhongAttributes.first(Attribute::Normal) - 1;
+  const V3 P(a[kP], a[kP + 1], a[kP + 2]);
+  const V3 N = phongNormal(V3(a[kN], a[kN + 1], a[kN + 2]), scene_.settings.normalize, [&](int f) {
+    const int first = __builtin_ctz(lanes);
+    return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
+  });
+  const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
+  writePixels(((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E), lanes, out);
+}
+
+// A segment of n pixels that shows more than one triangle, of several material groups: each group's lanes
+// shaded on their own.
+void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const {
+  std::uint32_t group[kLanes];
+  std::uint32_t pending = 0;  // lanes still to shade
+  for (int l = 0; l < n; ++l) {
+    if (ids[l] == kNoTriangle) continue;
+    group[l] = (l > 0 && ids[l] == ids[l - 1] && (pending >> (l - 1) & 1)) ? group[l - 1] : bins_.group(ids[l]);
+    pending |= 1u << l;
+  }
+  while (pending) {
+    const std::uint32_t g = group[__builtin_ctz(pending)];
+    std::uint32_t lanes = 0;
+    for (int l = 0; l < n; ++l)
+      if ((pending >> l & 1) && group[l] == g) lanes |= 1u << l;
+    pending &= ~lanes;
+    shadeLanes(g, ids, lanes, px, py, out);
+  }
+}
+
+void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, const ImageView& image) const {
+  std::uint32_t ids[kLanes];
+  std::fill(ids, ids + kLanes, id);
+  const std::uint32_t g = bins_.group(id);
+  for (int y = 0; y < th; ++y) {
+    std::uint8_t* row = image.pixel(tx, ty + y);
+    // The image's lines are first touched here (no background is written under such a tile): ask for
+    // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
+    if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
+    for (int x0 = 0; x0 < tw; x0 += kLanes)
+      shadeLanes(g, ids, lanesBelow(std::min(kLanes, tw - x0)), tx + x0, ty + y, row + 3 * x0);
+  }
+}
+
+std::uint64_t TileShader::shadeVisible(const raster::tiled::TileBuffers& tile, const TileRect& rect, int tx, int ty,
+                                       int tw, const ImageView& image) const {
+  std::uint64_t shaded = 0;
+  for (int y = rect.y0; y < rect.y1; ++y) {
+    std::uint8_t* row = image.pixel(tx, ty + y);
+    for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes) {
+      const int n = std::min(kLanes, tw - x0);
+      const std::uint32_t* ids = &tile.id[y * kTileSize + x0];
+      std::uint8_t* out = row + 3 * x0;
+      // The common case, a whole segment of one triangle: one comparison, one record lookup.
+      if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
+        shaded += kLanes;
+        shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), tx + x0, ty + y, out);
+        continue;
+      }
+      const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
+      shaded += static_cast<std::uint64_t>(__builtin_popcount(lanes));
+      if (!lanes) continue;
+      if (bins_.oneGroup)
+        shadeLanes(*bins_.oneGroup, ids, lanes, tx + x0, ty + y, out);
+      else
+        shadeMixedSegment(ids, n, tx + x0, ty + y, out);
+    }
+  }
+  return shaded;
+}
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render

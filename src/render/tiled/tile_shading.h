@@ -1,0 +1,56 @@
+// The tiled frame's shading stage: after a tile's visibility pass, each visible pixel shaded exactly once,
+// row by row in segments of kLanes pixels (one SIMD batch), grouped by material: a segment usually shows one
+// material (and often one triangle); where it shows several, each is shaded on its own lanes. A pixel's
+// attributes are its triangle's planes (shading_record.h) evaluated at its centre; Phong shading then
+// evaluates the model there (light_loops.h), Gouraud and flat take the interpolated colour; the bytes are
+// written by pixel_packing.h.
+#pragma once
+
+#ifndef PHONG_SIMD_NAMESPACE
+#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
+#endif
+
+#include <cstdint>
+
+#include "phong/image.h"
+#include "raster/tiled/tile_raster.h"
+#include "render/prepared_scene.h"
+#include "render/tiled/binning.h"
+#include "render/tiled/shading_record.h"
+#include "render/tiled/simd_float.h"
+#include "render/tiled/vertex_phase.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
+
+// A rectangle of a tile, in tile coordinates: columns [x0, x1), rows [y0, y1).
+struct TileRect {
+  int x0, x1, y0, y1;
+};
+
+class TileShader {
+ public:
+  TileShader(const PreparedScene& scene, const FrameParts& parts, const FrameBins& bins)
+      : scene_(scene), parts_(parts), bins_(bins) {}
+
+  // The tile of width tw and height th at image pixel (tx, ty), every pixel of which shows triangle id.
+  void shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, const ImageView& image) const;
+  // The visible pixels of `rect` of the tile at (tx, ty) of width tw, as its visibility buffer has them;
+  // returns how many were shaded.
+  std::uint64_t shadeVisible(const raster::tiled::TileBuffers& tile, const TileRect& rect, int tx, int ty, int tw,
+                             const ImageView& image) const;
+
+ private:
+  template <const AttributeSet& Set>
+  void interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, simd::Float* out) const;
+  void shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+                  std::uint8_t* out) const;
+  void shadeMixedSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
+
+  const PreparedScene& scene_;
+  const FrameParts& parts_;
+  const FrameBins& bins_;
+};
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render

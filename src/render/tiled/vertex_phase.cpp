@@ -1,0 +1,83 @@
+// The tiled frame's vertex stage (vertex_phase.h).
+#include "render/tiled/vertex_phase.h"
+
+#include <algorithm>
+#include <span>
+
+#include "pipeline/vertex_batch.h"
+#include "render/tiled/batch_lighting.h"
+#include "render/tiled/lanes.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {
+
+void FrameParts::prepare(const PreparedScene& scene) {
+  const std::size_t n = scene.parts.size();
+  vertices.resize(n);
+  backColors.resize(n);
+  screen.resize(n);
+  inside.resize(n);
+  fronts.clear();
+  backs.clear();
+  frontTotals.clear();
+  backTotals.clear();
+  start.assign(n + 1, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const PreparedPart& part = scene.parts[p];
+    const std::size_t vertexCount = part.mesh->positions.size();
+    vertices[p].resize(vertexCount);
+    screen[p].resize(vertexCount);
+    inside[p].resize(vertexCount);
+    backColors[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
+    fronts.push_back(scene.shadeContext(part, false));
+    backs.push_back(scene.shadeContext(part, true));
+    frontTotals.push_back(totalFor(fronts.back()));
+    backTotals.push_back(totalFor(backs.back()));
+    start[p + 1] = start[p] + part.mesh->triangleCount();
+  }
+}
+
+std::size_t FrameParts::partOf(std::size_t t) const {
+  return static_cast<std::size_t>(std::upper_bound(start.begin(), start.end(), t) - start.begin() - 1);
+}
+
+void vertexTasks(const FrameParts& parts, std::vector<VertexTask>& tasks) {
+  constexpr std::size_t kBlock = 8192;
+  tasks.clear();
+  for (std::size_t p = 0; p < parts.vertices.size(); ++p)
+    for (std::size_t b = 0; b < parts.vertices[p].size(); b += kBlock)
+      tasks.push_back({p, b, std::min(b + kBlock, parts.vertices[p].size())});
+}
+
+void runVertexTask(const PreparedScene& scene, const VertexTask& t, int width, int height, FrameParts& parts) {
+  const PreparedPart& part = scene.parts[t.part];
+  std::vector<pipeline::ClipVertex>& v = parts.vertices[t.part];
+  // Transformed and projected 16 at a time, with the reference's arithmetic (pipeline/vertex_batch.h).
+  const std::size_t count = t.end - t.begin;
+  pipeline::transformAndProject(pipeline::makeVertexTransform(part.worldFromObject, scene.camera.clipFromWorld),
+                                std::span(part.mesh->positions).subspan(t.begin, count),
+                                std::span(part.normalsObject).subspan(t.begin, count), width, height,
+                                pipeline::guardBandFor(width, height), std::span(v).subspan(t.begin, count),
+                                std::span(parts.screen[t.part]).subspan(t.begin, count),
+                                std::span(parts.inside[t.part]).subspan(t.begin, count));
+  if (part.shading != Shading::Gouraud) return;
+  // The model at every vertex, kLanes vertices at a time (front, and back for two-sided lighting), as the
+  // reference's processVertices (render/triangle_setup.h) computes it one vertex at a time.
+  glm::vec3 P[kLanes], N[kLanes], color[kLanes];
+  for (std::size_t i = t.begin; i < t.end; i += kLanes) {
+    const int n = static_cast<int>(std::min<std::size_t>(kLanes, t.end - i));
+    for (int l = 0; l < kLanes; ++l) {
+      P[l] = v[i + std::min(l, n - 1)].v.pWorld;
+      N[l] = v[i + std::min(l, n - 1)].v.nWorld;
+    }
+    shadeBatch(parts.fronts[t.part], parts.frontTotals[t.part], P, N, 1.0f, color);
+    for (int l = 0; l < n; ++l) v[i + l].v.color = color[l];
+    if (scene.settings.twoSided) {
+      shadeBatch(parts.backs[t.part], parts.backTotals[t.part], P, N, -1.0f, color);
+      for (int l = 0; l < n; ++l) parts.backColors[t.part][i + l] = color[l];
+    }
+  }
+}
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render
