@@ -51,9 +51,21 @@ inline void processVertices(const PreparedScene& scene, const PreparedPart& part
     backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
 }
 
-// Whether the cull mode discards a triangle of this facing (+1 front, −1 back).
-inline bool culls(CullMode cull, int facing) {
-  return (cull == CullMode::Back && facing < 0) || (cull == CullMode::Front && facing > 0);
+// Why the setup drops a triangle at once, or Kept.
+enum class Drop {
+  Kept,
+  Degenerate,     // zero snapped area
+  Culled,         // by the cull mode
+  NoPixelCentre,  // no pixel centre of the image in its bounding box (counted rasterized, as emitPiece does)
+};
+
+// The decision by facing (+1 front, −1 back, 0 for zero area): Degenerate, Culled by the cull mode, or Kept.
+// Every path that drops triangles decides here (setupTriangle, the tiled renderer's first look in
+// render/tiled/triangle_cull.cpp; its AVX-512 form is tested against this).
+inline Drop facingDecision(int facing, CullMode cull) {
+  if (facing == 0) return Drop::Degenerate;
+  const bool culled = (cull == CullMode::Back && facing < 0) || (cull == CullMode::Front && facing > 0);
+  return culled ? Drop::Culled : Drop::Kept;
 }
 
 // Per-triangle counters, summed into RenderStats.
@@ -152,13 +164,10 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   } else {
     facing = pipeline::clipSpaceFacing(va.pClip, vb.pClip, vc.pClip);
   }
-  if (facing == 0) {
-    ++stats.degenerate;
-    return;
-  }
-  if (culls(scene.settings.cull, facing)) {
-    ++stats.culled;
-    return;
+  switch (facingDecision(facing, scene.settings.cull)) {
+    case Drop::Degenerate: ++stats.degenerate; return;
+    case Drop::Culled: ++stats.culled; return;
+    default: break;
   }
 
   // Two-sided lighting: a back face is lit from its other side, with the back material.

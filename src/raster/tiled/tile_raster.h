@@ -158,6 +158,21 @@ inline bool setupRasterTriangle(const pipeline::ScreenVertex& a, const pipeline:
 // y down: dY < 0, or dY = 0 with dX > 0.
 inline std::int64_t topLeftBias(std::int64_t dX, std::int64_t dY) { return (dY < 0 || (dY == 0 && dX > 0)) ? -1 : 0; }
 
+// The edge functions of a raster record, from which every coverage decision is taken: edge i runs from
+// vertex i to vertex i+1, E_i(X, Y) = dX_i·(Y − Y_i) − dY_i·(X − X_i) is 0 on it and positive inside, and a
+// pixel centre is covered where E_i > bias_i for all three (topLeftBias).
+struct EdgeFunctions {
+  std::int64_t dX[3], dY[3], bias[3];
+  explicit EdgeFunctions(const RasterTriangle& t) {
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      dX[i] = std::int64_t{t.X[j]} - t.X[i];
+      dY[i] = std::int64_t{t.Y[j]} - t.Y[i];
+      bias[i] = topLeftBias(dX[i], dY[i]);
+    }
+  }
+};
+
 // The range of each edge function of `t` over the pixel centres of the rectangle [x0, x1] × [y0, y1]
 // (image pixels), from its four corners (the functions are affine), against the top-left rule's bias:
 // covered where E > bias, as rasterizeInTile decides.
@@ -168,10 +183,10 @@ struct EdgeRanges {
     using pipeline::kSubpixelScale;
     const std::int64_t X0 = std::int64_t{x0} * kSubpixelScale + kHalfPixel, X1 = std::int64_t{x1} * kSubpixelScale + kHalfPixel;
     const std::int64_t Y0 = std::int64_t{y0} * kSubpixelScale + kHalfPixel, Y1 = std::int64_t{y1} * kSubpixelScale + kHalfPixel;
+    const EdgeFunctions edges(t);
     for (int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3;
-      const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
-      bias[i] = topLeftBias(dX, dY);
+      const std::int64_t dX = edges.dX[i], dY = edges.dY[i];
+      bias[i] = edges.bias[i];
       const std::int64_t a = dX * (Y0 - t.Y[i]), b = dX * (Y1 - t.Y[i]), c = dY * (X0 - t.X[i]), d = dY * (X1 - t.X[i]);
       lo[i] = std::min(a, b) - std::max(c, d);
       hi[i] = std::max(a, b) - std::min(c, d);
@@ -210,6 +225,90 @@ inline bool coversRectangle(const RasterTriangle& t, int x0, int y0, int x1, int
   return zMax + magnitude * 0x1p-20 < 1.0;
 }
 
+// rasterizeInTile's rows: one row of up to 8 pixels of a triangle in a tile, the coverage as a bit mask (a
+// branch-free loop the compiler vectorizes), then the depth test LESS for the covered pixels only, writing
+// depth and id where it passes.
+class TileRowRasterizer {
+ public:
+  TileRowRasterizer(const RasterTriangle& t, std::uint32_t id, int tx, int ty, const std::int64_t* stepX,
+                    const std::int64_t* bias, TileBuffers& tile)
+      : t_(t), id_(id), tx_(tx), ty_(ty), stepX_(stepX), bias_(bias), tile_(tile) {
+#if defined(__AVX512F__)
+    // Eight 64-bit lanes: the three edges' values along the row and their comparison, as one mask.
+    const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+    for (int i = 0; i < 3; ++i) {
+      off_[i] = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[i]));
+      biasV_[i] = _mm512_set1_epi64(bias[i]);
+    }
+#endif
+  }
+
+  // The row of n pixels starting at (rx0, y), whose edge functions at its first centre are e; `all`: the
+  // block test found every centre inside, only the depth test remains.
+  [[gnu::always_inline]] void operator()(int rx0, int n, int y, const std::int64_t* e, bool all) {
+    std::uint32_t bits = ~0u;
+    if (!all) bits = coverage(e);
+    bits &= (1u << n) - 1;
+    covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
+    float* depthRow = &tile_.depth[(y - ty_) * kTileSize + (rx0 - tx_)];
+    std::uint32_t* idRow = &tile_.id[(y - ty_) * kTileSize + (rx0 - tx_)];
+    const float zRow = t_.z + t_.dzdy * (static_cast<float>(y) + 0.5f - t_.yRef);
+    const float xStart = static_cast<float>(rx0) + 0.5f - t_.xRef;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    // The depth test of the row's covered pixels at once: masked loads, compares and stores.
+    // z = zRow + dzdx·(xStart + k), rounded exactly as the scalar loop below (no fused multiply-add).
+    const __m256 z = _mm256_add_ps(
+        _mm256_set1_ps(zRow),
+        _mm256_mul_ps(_mm256_set1_ps(t_.dzdx),
+                      _mm256_add_ps(_mm256_set1_ps(xStart), _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7))));
+    const __mmask8 m = static_cast<__mmask8>(bits);
+    const __m256 old = _mm256_mask_loadu_ps(_mm256_set1_ps(0.0f), m, depthRow);
+    const __mmask8 pass = _mm256_mask_cmp_ps_mask(m, z, old, _CMP_LT_OQ);  // GL_LESS
+    _mm256_mask_storeu_ps(depthRow, pass, z);
+    _mm256_mask_storeu_epi32(idRow, pass, _mm256_set1_epi32(static_cast<int>(id_)));
+    bits = 0;
+#endif
+    for (; bits; bits &= bits - 1) {
+      const int k = __builtin_ctz(bits);
+      const float z = zRow + t_.dzdx * (xStart + static_cast<float>(k));
+      if (z < depthRow[k]) {  // GL_LESS
+        depthRow[k] = z;
+        idRow[k] = id_;
+      }
+    }
+  }
+
+  std::uint32_t covered = 0;  // pixels covered so far
+
+ private:
+  // Bit k: the centre k pixels right of the one whose edge functions are e is inside all three edges.
+  [[gnu::always_inline]] std::uint32_t coverage(const std::int64_t* e) const {
+#if defined(__AVX512F__)
+    const __mmask8 m0 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[0]), off_[0]), biasV_[0]);
+    const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off_[1]), biasV_[1]);
+    const __mmask8 m2 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[2]), off_[2]), biasV_[2]);
+    return static_cast<std::uint32_t>(m0 & m1 & m2);
+#else
+    std::uint32_t bits = 0;
+    for (int k = 0; k < kBlockSize; ++k)
+      bits |= static_cast<std::uint32_t>((e[0] + k * stepX_[0] > bias_[0]) & (e[1] + k * stepX_[1] > bias_[1]) &
+                                         (e[2] + k * stepX_[2] > bias_[2]))
+              << k;
+    return bits;
+#endif
+  }
+
+  const RasterTriangle& t_;
+  std::uint32_t id_;
+  int tx_, ty_;
+  const std::int64_t* stepX_;
+  const std::int64_t* bias_;
+  TileBuffers& tile_;
+#if defined(__AVX512F__)
+  __m512i off_[3], biasV_[3];
+#endif
+};
+
 // Rasterizes `t` into the tile whose top-left pixel is (tx, ty): for each covered pixel, the depth test
 // LESS against the tile's depth, then depth and `id` are written. Returns the number of covered pixels.
 inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, int tx, int ty,
@@ -220,80 +319,20 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
   if (x0 > x1 || y0 > y1) return 0;
 
-  // Edge i: E(p) = dX·(Py − Yi) − dY·(Px − Xi), 0 on the edge; its value at the centre of pixel (x0, y0),
-  // its steps per pixel in x and y, and the bias of the top-left rule (inside when E > bias: topLeftBias).
-  std::int64_t eOrigin[3], stepX[3], stepY[3], bias[3];
+  // Edge i's value at the centre of pixel (x0, y0) and its steps per pixel in x and y.
+  const EdgeFunctions edges(t);
+  std::int64_t eOrigin[3], stepX[3], stepY[3];
   {
     const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel;
     const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel;
     for (int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3;
-      const std::int64_t dX = std::int64_t{t.X[j]} - t.X[i], dY = std::int64_t{t.Y[j]} - t.Y[i];
-      stepX[i] = -dY * kSubpixelScale;
-      stepY[i] = dX * kSubpixelScale;
-      eOrigin[i] = dX * (py - t.Y[i]) - dY * (px - t.X[i]);
-      bias[i] = topLeftBias(dX, dY);
+      stepX[i] = -edges.dY[i] * kSubpixelScale;
+      stepY[i] = edges.dX[i] * kSubpixelScale;
+      eOrigin[i] = edges.dX[i] * (py - t.Y[i]) - edges.dY[i] * (px - t.X[i]);
     }
   }
-
-  std::uint32_t covered = 0;
-  // One row of up to 8 pixels starting at (rx0, y) of the rectangle [x0, x1] × [y0, y1]: the coverage as a
-  // bit mask (a branch-free loop the compiler vectorizes), then the depth test for the covered pixels only.
-#if defined(__AVX512F__)
-  // Eight 64-bit lanes: the three edges' values along the row and their comparison, as one mask.
-  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-  const __m512i off0 = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[0]));
-  const __m512i off1 = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[1]));
-  const __m512i off2 = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[2]));
-  const __m512i bias0 = _mm512_set1_epi64(bias[0]), bias1 = _mm512_set1_epi64(bias[1]),
-                bias2 = _mm512_set1_epi64(bias[2]);
-#endif
-  // `all`: the block test found every centre inside, only the depth test remains.
-  auto row = [&](int rx0, int n, int y, const std::int64_t* e, bool all) {
-    std::uint32_t bits = ~0u;
-    if (!all) {
-#if defined(__AVX512F__)
-      const __mmask8 m0 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[0]), off0), bias0);
-      const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off1), bias1);
-      const __mmask8 m2 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[2]), off2), bias2);
-      bits = static_cast<std::uint32_t>(m0 & m1 & m2);
-#else
-      bits = 0;
-      for (int k = 0; k < kBlockSize; ++k)
-        bits |= static_cast<std::uint32_t>((e[0] + k * stepX[0] > bias[0]) & (e[1] + k * stepX[1] > bias[1]) &
-                                           (e[2] + k * stepX[2] > bias[2]))
-                << k;
-#endif
-    }
-    bits &= (1u << n) - 1;
-    covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
-    float* depthRow = &tile.depth[(y - ty) * kTileSize + (rx0 - tx)];
-    std::uint32_t* idRow = &tile.id[(y - ty) * kTileSize + (rx0 - tx)];
-    const float zRow = t.z + t.dzdy * (static_cast<float>(y) + 0.5f - t.yRef);
-    const float xStart = static_cast<float>(rx0) + 0.5f - t.xRef;
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-    // The depth test of the row's covered pixels at once: masked loads, compares and stores.
-    // z = zRow + dzdx·(xStart + k), rounded exactly as the scalar loop below (no fused multiply-add).
-    const __m256 z = _mm256_add_ps(
-        _mm256_set1_ps(zRow),
-        _mm256_mul_ps(_mm256_set1_ps(t.dzdx),
-                      _mm256_add_ps(_mm256_set1_ps(xStart), _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7))));
-    const __mmask8 m = static_cast<__mmask8>(bits);
-    const __m256 old = _mm256_mask_loadu_ps(_mm256_set1_ps(0.0f), m, depthRow);
-    const __mmask8 pass = _mm256_mask_cmp_ps_mask(m, z, old, _CMP_LT_OQ);  // GL_LESS
-    _mm256_mask_storeu_ps(depthRow, pass, z);
-    _mm256_mask_storeu_epi32(idRow, pass, _mm256_set1_epi32(static_cast<int>(id)));
-    bits = 0;
-#endif
-    for (; bits; bits &= bits - 1) {
-      const int k = __builtin_ctz(bits);
-      const float z = zRow + t.dzdx * (xStart + static_cast<float>(k));
-      if (z < depthRow[k]) {  // GL_LESS
-        depthRow[k] = z;
-        idRow[k] = id;
-      }
-    }
-  };
+  const std::int64_t* bias = edges.bias;
+  TileRowRasterizer row(t, id, tx, ty, stepX, bias, tile);
 
   // A small triangle (the common case in dense meshes): its rectangle row by row, no block hierarchy.
   if (x1 - x0 < kBlockSize && y1 - y0 < 2 * kBlockSize) {
@@ -302,7 +341,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
       row(x0, x1 - x0 + 1, y, e, false);
       for (int i = 0; i < 3; ++i) e[i] += stepY[i];
     }
-    return covered;
+    return row.covered;
   }
 
   for (int by = y0 - ((y0 - ty) % kBlockSize); by <= y1; by += kBlockSize) {
@@ -330,7 +369,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
       }
     }
   }
-  return covered;
+  return row.covered;
 }
 
 }  // namespace phong::raster::tiled

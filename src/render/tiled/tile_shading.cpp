@@ -25,7 +25,7 @@ using V3 = lighting::Vec3<Float>;
 // setup; (0, 0, 1) when degenerate) with its sign — render/scanline_frame.h's phongPixelNormal on lanes.
 // `field(f)` reads float f of each lane's record (rare: lane by lane).
 template <class Field>
-V3 phongNormal(const V3& n, bool normalize, Field&& field) {
+[[gnu::always_inline]] inline V3 phongNormal(const V3& n, bool normalize, Field&& field) {
   const Float len2 = lighting::dot(n, n);
   const simd::Mask usable = normalizable(len2);
   const Float inv = normalize ? rsqrtFinite(len2) : Float(1.0f);  // lanes not usable are replaced
@@ -51,7 +51,7 @@ V3 phongNormal(const V3& n, bool normalize, Field&& field) {
 // exactly the arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle
 // (finite math).
 template <const AttributeSet& Set>
-void TileShader::interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
+[[gnu::always_inline]] inline void TileShader::interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
   constexpr int kValues = Set.components() - 1;
   constexpr int kW = RecordLayout::kPlanes;  // the plane of 1/w, then the others'
   const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });

@@ -16,9 +16,8 @@ namespace {
 // A projected triangle's fate in the setup.
 Drop dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
              CullMode cull, int width, int height) {
-  const int facing = pipeline::snappedFacing(a, b, c);
-  if (facing == 0) return Drop::Degenerate;
-  if (culls(cull, facing)) return Drop::Culled;
+  const Drop byFacing = facingDecision(pipeline::snappedFacing(a, b, c), cull);
+  if (byFacing != Drop::Kept) return byFacing;
   const raster::tiled::PixelBounds box =
       raster::tiled::centreBounds(std::min({a.X, b.X, c.X}), std::max({a.X, b.X, c.X}), std::min({a.Y, b.Y, c.Y}),
                                   std::max({a.Y, b.Y, c.Y}), width, height);

@@ -9,6 +9,7 @@
 
 #include "phong/scene.h"
 #include "pipeline/viewport.h"
+#include "render/triangle_setup.h"
 
 #ifndef PHONG_SIMD_NAMESPACE
 #error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
@@ -31,14 +32,6 @@ struct DroppedTriangles {
 // decides.
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                                     CullMode cull, int width, int height);
-
-// Why the setup drops a triangle at once, or Kept.
-enum class Drop {
-  Kept,
-  Degenerate,     // zero snapped area
-  Culled,         // by the cull mode
-  NoPixelCentre,  // no pixel centre of the image in its bounding box (counted rasterized, as emitPiece does)
-};
 
 // The same decision for one triangle, as setupTriangle makes it (from the inside flags of
 // pipeline::transformAndProject) and its raster record (raster::tiled::setupRasterTriangle) make it, for a
