@@ -143,6 +143,76 @@ EdgeExplanation explainEdge(int from, int to, const raster::detail::SpanEnd& end
   return e;
 }
 
+// The pixel's barycentric weights of A, B, C (perspective-corrected in perspective mode), from the pixel
+// centre and the snapped raster positions, in double.
+glm::vec3 barycentricAt(const pipeline::ScreenVertex* sorted, int x, int y, Interpolation interpolation) {
+  const double px = x + 0.5, py = y + 0.5;
+  const pipeline::ScreenVertex &a = sorted[0], &b = sorted[1], &cc = sorted[2];
+  auto edge = [](double x0, double y0, double x1, double y1, double qx, double qy) {
+    return (x1 - x0) * (qy - y0) - (y1 - y0) * (qx - x0);
+  };
+  const double area = edge(a.x, a.y, b.x, b.y, cc.x, cc.y);
+  double l[3] = {edge(b.x, b.y, cc.x, cc.y, px, py) / area, edge(cc.x, cc.y, a.x, a.y, px, py) / area,
+                 edge(a.x, a.y, b.x, b.y, px, py) / area};
+  if (interpolation == Interpolation::Perspective) {
+    const double wa = l[0] * a.invW, wb = l[1] * b.invW, wc = l[2] * cc.invW, sum = wa + wb + wc;
+    l[0] = wa / sum;
+    l[1] = wb / sum;
+    l[2] = wc / sum;
+  }
+  return glm::vec3(static_cast<float>(l[0]), static_cast<float>(l[1]), static_cast<float>(l[2]));
+}
+
+// The piece's vertices A, B, C as the walk sorted them, each with its mesh index where it is one of the
+// triangle's (a clipped piece's new vertices are not).
+void explainVertices(const Captured& c, const std::vector<pipeline::ClipVertex>& vertices,
+                     const std::uint32_t* meshIndex, std::array<VertexExplanation, 3>& out) {
+  for (int i = 0; i < 3; ++i) {
+    const pipeline::ScreenVertex& s = c.sorted[i];
+    VertexExplanation& v = out[i];
+    v.name = kVertexNames[i];
+    v.P = s.v.pWorld;
+    v.N = s.v.nWorld;
+    v.color = s.v.color;
+    v.X = s.x;
+    v.Y = s.y;
+    v.z = s.z;
+    v.invW = s.invW;
+    for (int m = 0; m < 3; ++m)
+      if (vertices[meshIndex[m]].v.pWorld == s.v.pWorld) v.meshIndex = meshIndex[m];
+  }
+}
+
+// The evaluation(s) of the model that made the pixel's colour: Phong at the pixel, flat at the centroid,
+// Gouraud at the three vertices. `vertices`: the part's, world space; meshIndex: the triangle's.
+void explainShading(const PreparedScene& prepared, const PreparedPart& part, const Captured& c,
+                    const std::vector<pipeline::ClipVertex>& vertices, const std::uint32_t* meshIndex,
+                    PixelExplanation& e) {
+  const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
+  switch (part.shading) {
+    case Shading::Phong: e.point = explainPoint(prepared, ctx, c.v.pWorld, c.N); break;
+    case Shading::Flat: {
+      const render::FlatPoint f = render::flatPoint(vertices[meshIndex[0]].v.pWorld, vertices[meshIndex[1]].v.pWorld,
+                                                    vertices[meshIndex[2]].v.pWorld, c.k.normalSign);
+      e.centroid = f.pWorld;
+      e.faceNormal = f.nWorld;
+      e.point = explainPoint(prepared, ctx, e.centroid, e.faceNormal);
+      break;
+    }
+    case Shading::Gouraud: {
+      // In the order A, B, C (as `vertices` and `barycentric`) when the piece's vertices are the mesh's;
+      // a clipped piece's are not, then in the triangle's own order.
+      const bool sorted = e.vertices[0].meshIndex >= 0 && e.vertices[1].meshIndex >= 0 && e.vertices[2].meshIndex >= 0;
+      for (int m = 0; m < 3; ++m) {
+        const std::uint32_t v = sorted ? static_cast<std::uint32_t>(e.vertices[m].meshIndex) : meshIndex[m];
+        e.vertexShading[m] = explainPoint(prepared, ctx, vertices[v].v.pWorld, c.k.normalSign * vertices[v].v.nWorld);
+        e.vertexShading[m].meshVertex = v;
+      }
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 PixelExplanation explainPixel(const Scene& scene, int x, int y) {
@@ -204,20 +274,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   std::vector<glm::vec3> noBackColors;
   render::processVertices(prepared, part, 0, vertices.size(), vertices, noBackColors, false);
 
-  for (int i = 0; i < 3; ++i) {
-    const pipeline::ScreenVertex& s = c.sorted[i];
-    VertexExplanation& v = e.vertices[i];
-    v.name = kVertexNames[i];
-    v.P = s.v.pWorld;
-    v.N = s.v.nWorld;
-    v.color = s.v.color;
-    v.X = s.x;
-    v.Y = s.y;
-    v.z = s.z;
-    v.invW = s.invW;
-    for (int m = 0; m < 3; ++m)
-      if (vertices[meshIndex[m]].v.pWorld == s.v.pWorld) v.meshIndex = meshIndex[m];
-  }
+  explainVertices(c, vertices, meshIndex, e.vertices);
 
   // The walk: the two edges at the row, the position across the span, N_X.
   e.left = explainEdge(c.leftFrom, c.leftTo, c.l);
@@ -228,49 +285,9 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   e.NXlength = glm::length(c.v.nWorld);
   e.NXunit = e.NXlength > 0.0f ? c.v.nWorld / e.NXlength : glm::vec3(0.0f);
 
-  // The pixel's barycentric weights of A, B, C (perspective-corrected in perspective mode), from the pixel
-  // centre and the snapped raster positions, in double.
-  {
-    const double px = x + 0.5, py = y + 0.5;
-    const pipeline::ScreenVertex &a = c.sorted[0], &b = c.sorted[1], &cc = c.sorted[2];
-    auto edge = [](double x0, double y0, double x1, double y1, double qx, double qy) {
-      return (x1 - x0) * (qy - y0) - (y1 - y0) * (qx - x0);
-    };
-    const double area = edge(a.x, a.y, b.x, b.y, cc.x, cc.y);
-    double l[3] = {edge(b.x, b.y, cc.x, cc.y, px, py) / area, edge(cc.x, cc.y, a.x, a.y, px, py) / area,
-                   edge(a.x, a.y, b.x, b.y, px, py) / area};
-    if (e.interpolation == Interpolation::Perspective) {
-      const double wa = l[0] * a.invW, wb = l[1] * b.invW, wc = l[2] * cc.invW, sum = wa + wb + wc;
-      l[0] = wa / sum;
-      l[1] = wb / sum;
-      l[2] = wc / sum;
-    }
-    e.barycentric = glm::vec3(static_cast<float>(l[0]), static_cast<float>(l[1]), static_cast<float>(l[2]));
-  }
+  e.barycentric = barycentricAt(c.sorted, x, y, e.interpolation);
 
-  const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
-  switch (part.shading) {
-    case Shading::Phong: e.point = explainPoint(prepared, ctx, c.v.pWorld, c.N); break;
-    case Shading::Flat: {
-      const render::FlatPoint f = render::flatPoint(vertices[meshIndex[0]].v.pWorld, vertices[meshIndex[1]].v.pWorld,
-                                                    vertices[meshIndex[2]].v.pWorld, c.k.normalSign);
-      e.centroid = f.pWorld;
-      e.faceNormal = f.nWorld;
-      e.point = explainPoint(prepared, ctx, e.centroid, e.faceNormal);
-      break;
-    }
-    case Shading::Gouraud: {
-      // In the order A, B, C (as `vertices` and `barycentric`) when the piece's vertices are the mesh's;
-      // a clipped piece's are not, then in the triangle's own order.
-      const bool sorted = e.vertices[0].meshIndex >= 0 && e.vertices[1].meshIndex >= 0 && e.vertices[2].meshIndex >= 0;
-      for (int m = 0; m < 3; ++m) {
-        const std::uint32_t v = sorted ? static_cast<std::uint32_t>(e.vertices[m].meshIndex) : meshIndex[m];
-        e.vertexShading[m] = explainPoint(prepared, ctx, vertices[v].v.pWorld, c.k.normalSign * vertices[v].v.nWorld);
-        e.vertexShading[m].meshVertex = v;
-      }
-      break;
-    }
-  }
+  explainShading(prepared, part, c, vertices, meshIndex, e);
   e.color = c.color;
   return e;
 }

@@ -19,7 +19,10 @@
 #include "raster/tiled/tile_raster.h"
 #include "render/tiled/attribute_planes.h"
 #include "render/tiled/simd_float.h"
+#include "render/tiled/batch_lighting.h"
+#include "render/tiled/pixel_packing.h"
 #include "render/tiled/triangle_cull.h"
+#include "render/prepared_scene.h"
 
 using namespace phong;
 using phong::pipeline::ScreenVertex;
@@ -549,4 +552,102 @@ TEST(Tiled, FastReciprocalsMatchTheScalarOnesAtTheEdges) {
       }
     }
   }
+}
+
+// The output packing against the definition of an 8-bit channel (lighting::quantize: clamp to [0, 1], NaN to
+// 0, round(255·c)): colours at and around every rounding tie, out of range, ±inf and NaN, under random lane
+// masks; the lanes outside the mask keep their bytes. Both the target's writePixels (AVX-512: one byte
+// permutation and a masked store) and the plain reference.
+TEST(Tiled, PixelPackingWritesQuantizedBytesOfTheMaskedLanesOnly) {
+  constexpr int kLanes = simd::Float::kLanes;
+  std::mt19937 rng(8);
+  std::uniform_int_distribution<int> step(0, 255);
+  std::uniform_real_distribution<float> u(-0.5f, 1.5f);
+  const float special[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                           -std::numeric_limits<float>::infinity(), -0.0f, 1.0f, 0.5f / 255.0f, 254.5f / 255.0f};
+  auto value = [&](int pick) {
+    if (pick % 5 == 0) return special[static_cast<std::size_t>(pick / 5) % std::size(special)];
+    if (pick % 5 == 1) return (step(rng) + 0.5f) / 255.0f;  // a tie, as float
+    if (pick % 5 == 2) return std::nextafter((step(rng) + 0.5f) / 255.0f, 2.0f);
+    return u(rng);
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    float c[3][kLanes];
+    for (auto& channel : c)
+      for (float& x : channel) x = value(step(rng));
+    const auto batch = [&](int k) { return simd::Float::generate([&](int l) { return c[k][l]; }); };
+    const render::SimdColor color(batch(0), batch(1), batch(2));
+    const std::uint32_t lanes =
+        trial % 3 == 0 ? render::lanesBelow(kLanes) : static_cast<std::uint32_t>(rng()) & render::lanesBelow(kLanes);
+    std::uint8_t fast[3 * kLanes], reference[3 * kLanes], expected[3 * kLanes];
+    std::fill(std::begin(fast), std::end(fast), 0xA5);
+    std::fill(std::begin(reference), std::end(reference), 0xA5);
+    for (int l = 0; l < kLanes; ++l)
+      for (int k = 0; k < 3; ++k) expected[3 * l + k] = (lanes >> l & 1) ? lighting::quantize(c[k][l]) : 0xA5;
+    render::writePixels(color, lanes, fast);
+    render::writePixelsReference(color, lanes, reference);
+    for (int i = 0; i < 3 * kLanes; ++i) {
+      ASSERT_EQ(fast[i], expected[i]) << "trial " << trial << " byte " << i << " value " << c[i % 3][i / 3];
+      ASSERT_EQ(reference[i], expected[i]) << "trial " << trial << " byte " << i;
+    }
+  }
+}
+
+// The batched lighting of Gouraud vertices and flat triangles (render/tiled/batch_lighting.h) against the
+// reference's one point at a time (shadePoint), through a prepared scene's own shading contexts and light
+// loops: every model, shininess values the branch-free loops know and others, a spot, a directional and a
+// point light, local and infinite viewer, front and back sides: within one 8-bit step (the SIMD power and
+// reciprocal square root are approximations far below it).
+TEST(Tiled, BatchLightingMatchesThePointByPointReference) {
+  constexpr int kLanes = simd::Float::kLanes;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int worst = 0, compared = 0;
+  for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert})
+    for (float shininess : {1.0f, 12.5f, 32.0f, 100.0f})
+      for (Viewer viewer : {Viewer::Local, Viewer::Infinite}) {
+        Scene scene;
+        scene.image.width = scene.image.height = 64;
+        scene.render.lighting = model;
+        scene.render.viewer = viewer;
+        for (int i = 0; i < 3; ++i) {
+          Light l;
+          l.type = static_cast<LightType>(i);
+          l.position = {2.0f * i - 2.0f, 3.0f, 4.0f};
+          l.direction = {0.3f, -1.0f, -0.5f};
+          l.spotDirection = -l.position;
+          l.spotCutoff = 50;
+          l.spotExponent = 4;
+          l.quadraticAttenuation = 0.02f;
+          scene.lights.push_back(l);
+        }
+        Material m;
+        m.specular = glm::vec3(0.7f);
+        m.shininess = shininess;
+        scene.materials.push_back(m);
+        Object o;
+        o.parts.push_back({std::make_shared<Mesh>(makeSphere(1.0f, 8, 4)), 0});
+        scene.objects.push_back(o);
+        const render::PreparedScene prepared = render::prepareScene(scene);
+        for (bool back : {false, true}) {
+          const render::ShadeContext ctx = prepared.shadeContext(prepared.parts[0], back);
+          const float sign = back ? -1.0f : 1.0f;
+          for (int trial = 0; trial < 20; ++trial) {
+            glm::vec3 P[kLanes], N[kLanes], out[kLanes];
+            for (int l = 0; l < kLanes; ++l) {
+              P[l] = glm::vec3(u(rng), u(rng), u(rng)) * 1.5f;
+              N[l] = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0.0f, 0.0f, 1e-3f));
+            }
+            render::shadeBatch(ctx, render::totalFor(ctx), P, N, sign, out);
+            for (int l = 0; l < kLanes; ++l) {
+              const glm::vec3 expected = render::shadePoint(ctx, P[l], sign * N[l]);
+              for (int k = 0; k < 3; ++k)
+                worst = std::max(worst, std::abs(lighting::quantize(out[l][k]) - lighting::quantize(expected[k])));
+              ++compared;
+            }
+          }
+        }
+      }
+  EXPECT_LE(worst, 1);
+  EXPECT_EQ(compared, 3 * 4 * 2 * 2 * 20 * kLanes);
 }

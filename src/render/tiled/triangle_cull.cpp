@@ -34,10 +34,35 @@ Drop droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::Scr
   return dropKind(screen[i0], screen[i1], screen[i2], cull, width, height);
 }
 
-DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    CullMode cull, int width, int height) {
+namespace {
+
+// One triangle at a time, as the setup decides (dropKind): the reference, and the code of every target
+// without AVX-512.
+[[maybe_unused]] DroppedTriangles droppedTriangles16Reference(const std::uint32_t* indices,
+                                                              std::span<const pipeline::ScreenPosition> screen,
+                                                              CullMode cull, int width, int height) {
   DroppedTriangles d;
+  for (int l = 0; l < 16; ++l) {
+    const std::uint32_t* v = &indices[3 * l];
+    bool projected = true;
+    for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
+    if (!projected) continue;
+    const Drop r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height);
+    d.mask |= static_cast<std::uint32_t>(r != Drop::Kept) << l;
+    d.degenerate += r == Drop::Degenerate;
+    d.culled += r == Drop::Culled;
+    d.noCentre += r == Drop::NoPixelCentre;
+  }
+  return d;
+}
+
 #if defined(__AVX512F__)
+// Sixteen at once: the vertices' positions by 64-bit gathers, the snapped areas and the bounding boxes'
+// pixel centres on 8 lanes of int64 per half. One function: its registers (the gathered positions) are
+// used by every step.
+DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                                          CullMode cull, int width, int height) {
+  DroppedTriangles d;
   static_assert(sizeof(pipeline::ScreenPosition) == 16 && offsetof(pipeline::ScreenPosition, X) == 0 &&
                 offsetof(pipeline::ScreenPosition, Y) == 4);
   const __m512i a = _mm512_loadu_si512(indices), b = _mm512_loadu_si512(indices + 16),
@@ -102,21 +127,21 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
   d.degenerate = __builtin_popcount(degenerate);
   d.culled = __builtin_popcount(culled);
   d.noCentre = __builtin_popcount(empty);
-#else
-  for (int l = 0; l < 16; ++l) {
-    const std::uint32_t* v = &indices[3 * l];
-    bool projected = true;
-    for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
-    if (!projected) continue;
-    const Drop r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height);
-    d.mask |= static_cast<std::uint32_t>(r != Drop::Kept) << l;
-    d.degenerate += r == Drop::Degenerate;
-    d.culled += r == Drop::Culled;
-    d.noCentre += r == Drop::NoPixelCentre;
-  }
-#endif
   return d;
 }
+#endif
+
+}  // namespace
+
+DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                                    CullMode cull, int width, int height) {
+#if defined(__AVX512F__)
+  return droppedTriangles16Avx512(indices, screen, cull, width, height);
+#else
+  return droppedTriangles16Reference(indices, screen, cull, width, height);
+#endif
+}
+
 
 }  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render
