@@ -2,9 +2,7 @@
 // registers of 16 lanes, with two permutations per component (AVX-512).
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>

@@ -14,9 +14,7 @@
 #include "pipeline/vertex_stage.h"
 #include "pipeline/viewport.h"
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 namespace phong::pipeline {
 inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target

@@ -12,9 +12,7 @@
 // wrote it. Shading happens afterwards, once per visible pixel (render/tiled_frame.cpp).
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,9 +12,7 @@
 // reference.
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <cstddef>
 

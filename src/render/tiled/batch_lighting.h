@@ -5,9 +5,7 @@
 // holds that they agree within one step of 1/255.
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <glm/vec3.hpp>
 

@@ -2,9 +2,7 @@
 // its pixels a step concerns is a bit mask (bit l: pixel l of the segment).
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <cstdint>
 

@@ -14,9 +14,7 @@
 //   normals cancel, normalised only where it is used (rarely).
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <array>
 #include <cstdint>

@@ -17,9 +17,7 @@
 // the TS's pow is a scalar loop.
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <cstdint>
 #include <experimental/simd>

@@ -11,9 +11,7 @@
 #include "pipeline/viewport.h"
 #include "render/triangle_setup.h"
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target

@@ -3,9 +3,7 @@
 // at every vertex, kLanes at a time (batch_lighting.h). What the later stages read of the parts lives here.
 #pragma once
 
-#ifndef PHONG_SIMD_NAMESPACE
-#error "a fast-path header: include it only from sources compiled once per SIMD target (cmake/PhongSimd.cmake)"
-#endif
+#include "core/fast_path.h"
 
 #include <cstddef>
 #include <cstdint>
