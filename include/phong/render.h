@@ -9,7 +9,7 @@
 // transform) → rasterization and shading by one of two rasterizers, which cover exactly the same pixels
 // (RenderOptions::rasterizer):
 //   tiled     the default: triangles binned into 64×64 tiles on all cores, coverage by edge functions
-//             (src/raster/tiled), each visible pixel shaded once with SIMD (src/render/tiled_frame.cpp);
+//             (src/raster/tiled), each visible pixel shaded once with SIMD (src/render/tiled/);
 //   scanline  the reference, single-threaded: the text's edge walk (src/raster/scanline), each pixel shaded
 //             as it passes the depth test (src/render/scanline_frame.h)
 // → the RGB8 image. Both evaluate the model with src/lighting/lighting.h.

@@ -151,7 +151,7 @@ struct RuntimeFacts {
 
 // KnownFacts<M, K>: the model is M, every light is a point light or a spot light without a cone
 // (LightSource::hasCone false; directional lights excluded), and Msh = 2^K, so the power is K squarings,
-// which is how the SIMD pow computes a power-of-two exponent (render/simd_float.h, up to 2^10). For such
+// which is how the SIMD pow computes a power-of-two exponent (render/tiled/simd_float.h, up to 2^10). For such
 // lights and materials evaluate<T, KnownFacts<...>> performs the operations of evaluate<T> on the SIMD type
 // (where the branches are gone the compiler may fuse a multiply-add differently: last-bit differences);
 // allPointLights and powerOfTwoExponent tell whether they apply.

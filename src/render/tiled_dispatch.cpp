@@ -1,5 +1,5 @@
 // The tiled renderer of each SIMD target this build carries (cmake/PhongSimd.cmake compiles
-// render/tiled_frame.cpp once per target, in namespace phong::render::<target>), chosen by target.
+// render/tiled/ once per target, in namespace phong::render::<target>), chosen by target.
 #include <stdexcept>
 
 #include "render/frame.h"

@@ -9,7 +9,7 @@
 // 2^30 and a product of two below 2^61 (EdgeRanges' differences of two products included: 2^62).
 //
 // The tile keeps a visibility buffer: per pixel the nearest depth so far and the id of the triangle that
-// wrote it. Shading happens afterwards, once per visible pixel (render/tiled_frame.cpp).
+// wrote it. Shading happens afterwards, once per visible pixel (render/tiled/tile_shading.h).
 #pragma once
 
 #include "core/fast_path.h"
