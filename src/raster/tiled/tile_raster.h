@@ -4,7 +4,7 @@
 //
 // Coverage is decided on exactly the same integers as the scanline reference (pipeline/viewport.h: 1/256
 // pixel, pixel centres at +128) with the same top-left rule, so both rasterizers draw exactly the same
-// pixels; tests/unit/test_tiled.cpp holds that on random triangles. Edge functions are evaluated in int64:
+// pixels; tests/kernels/test_tiled_kernels.cpp holds that on random triangles. Edge functions are evaluated in int64:
 // with window coordinates bounded as pipeline/viewport.h does (|X|, |Y| <= 2^29) an edge's deltas are below
 // 2^30 and a product of two below 2^61 (EdgeRanges' differences of two products included: 2^62).
 //

@@ -3,17 +3,17 @@
 //
 // Built on std::experimental::simd (the Parallelism TS 2, shipped with GCC): native_simd<float> is 16 lanes
 // when compiled for AVX-512, 8 for AVX2, 4 for SSE4 and NEON, and one lane (simd_abi::scalar) for the scalar
-// target — every target is this same source compiled with its own flags (cmake/PhongSimd.cmake). A batch is kRegisters native registers side by side, to give the out-of-order core
-// independent work when the model's dependency chain (dot, rsqrt, dot, the power) is the limit. Measured on
-// this machine (AVX-512, 1920×1080 plane, 8 lights, one thread, 2026-12-14): 1 register 21.9 ms,
-// 2 registers 23.3 ms (register pressure), so 1 it is; std::experimental::fixed_size_simd<float, 32> compiled its bit casts to scalar code and was slower
-// still.
+// target — every target is this same source compiled with its own flags (cmake/PhongSimd.cmake). A batch is
+// kRegisters native registers side by side, to give the out-of-order core independent work when the
+// model's dependency chain (dot, rsqrt, dot, the power) is the limit; one register measured fastest (two:
+// register pressure; std::experimental::fixed_size_simd<float, 32> compiled its bit casts to scalar code),
+// docs/performance.md.
 //
 // The wrapper lives in phong::simd so that the unqualified calls in lighting.h (sqrt, pow, max, min,
 // select) find these overloads by argument-dependent lookup.
 //
 // pow is exp2(y·log2(x)) with polynomial approximations (absolute error below 2e-5 over x in [0,1] and
-// y in [0,128], far inside the 1/255 of an 8-bit channel; tests/unit/test_tiled.cpp holds that), because
+// y in [0,128], far inside the 1/255 of an 8-bit channel; tests/kernels/test_tiled_kernels.cpp holds that), because
 // the TS's pow is a scalar loop.
 #pragma once
 
@@ -180,7 +180,7 @@ PHONG_SIMD_INLINE __m512 rsqrtStep(__m512 xv, __m512 y) {
 // correctly rounded value, instead of a square root and a division. Every other target: 1/sqrt(x), both
 // correctly rounded (IEEE 754), so that the image is the same on every processor of the target: AVX's
 // 12-bit rsqrt estimate is not specified to the bit, and AMD's, Intel's and QEMU's differ (the same AVX2
-// build drew 6 of the demo's 518 400 pixels 1/255 apart on this machine and under qemu-x86_64 -cpu max).
+// build drew 6 of the demo's 518 400 pixels 1/255 apart on an AMD processor and under qemu-x86_64 -cpu max).
 // The exact form also measured no slower on the AVX2 plane (docs/performance.md).
 // The step turns the estimate's exact 0 (x = +inf) and ±inf (x = ±0) into NaN (0·inf); those lanes keep the
 // estimate, which is then the scalar 1/√x. With AVX-512DQ they are found by classifying the estimate
@@ -220,7 +220,7 @@ PHONG_SIMD_INLINE Float rsqrtFinite(const Float& a) {
 
 // 1/x for the attenuation, 1/(kc + kl·|LV| + kq·|LV|²), once per light and pixel: the hardware estimate
 // (AVX-512 rcp14) as it is, relative error below 2^-14. The attenuation scales a light's colour linearly,
-// so this moves an 8-bit channel by at most 255·2^-14 ≈ 0.016 of a step (tests/unit/test_tiled.cpp holds
+// so this moves an 8-bit channel by at most 255·2^-14 ≈ 0.016 of a step (tests/kernels/test_tiled_kernels.cpp holds
 // the model within one step of double precision); a Newton–Raphson step (to 2^-27) cost 8% of the 8-light
 // plane, on the light loop's dependency chain. rcp14 is exact where it matters: 1/±0 = ±inf, 1/±inf = ±0.
 PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
