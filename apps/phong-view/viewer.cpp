@@ -171,12 +171,20 @@ void App::screenshot(const std::string& path) {
 }
 
 void App::changed() {
+  cameraOnly_ = false;
   ++version_;
   frameDirty_ = true;
   explanationStale_ = picked_.has_value();
   lastChange_ = Clock::now();
   bounds_ = sceneBounds(scene_);
   camera_ = resolveCamera(scene_);
+}
+
+void App::cameraChanged() {
+  // Still only camera moves since the renderer last had the document: the next frame moves its camera.
+  const bool onlyCamera = rendererVersion_ == version_ || cameraOnly_;
+  changed();
+  cameraOnly_ = onlyCamera;
 }
 
 bool App::accept(const Scene& before) {
@@ -258,12 +266,12 @@ CameraSettings& App::cameraForEditing() {
 
 void App::resetCamera() {
   scene_.camera = loadedCamera_;
-  changed();
+  cameraChanged();
 }
 
 void App::frameAllObjects() {
   frameAll(cameraForEditing(), bounds_, float(viewWidth_) / float(viewHeight_));
-  changed();
+  cameraChanged();
 }
 
 void App::addLight() {
@@ -288,12 +296,12 @@ bool App::interacting() const {
   return drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Light || ImGui::IsAnyItemActive();
 }
 
-// Renderer::setScene generates the vertex normals of every mesh that has none on each call, and a camera
-// move is a call: for a scan, a large part of the frame (docs/performance.md, "The viewer's prepared
-// normals"). So the renderer is given meshes that carry the normals resolveVertexNormals makes for their
-// mode (the very ones it would generate, made once) with the normal mode `file`: the same pixels, without
-// the per-frame cost. The document, and with it what is saved, explained and drawn as terms, keeps the
-// meshes as loaded.
+// Renderer::setScene generates the vertex normals of every mesh that has none on each call. A camera move
+// does not call it (Renderer::setCamera), but a light dragged or a material edited does, every frame: for a
+// scan, a large part of the frame (docs/performance.md, "The viewer's prepared normals"). So the renderer is
+// given meshes that carry the normals resolveVertexNormals makes for their mode (the very ones it would
+// generate, made once) with the normal mode `file`: the same pixels, without the per-frame cost. The
+// document, and with it what is saved, explained and drawn as terms, keeps the meshes as loaded.
 Scene App::withPreparedNormals(const Scene& scene) {
   Scene prepared = scene;
   for (Object& object : prepared.objects) {
@@ -363,7 +371,13 @@ void App::produceFrame() {
       shown_ = &composite_;
     } else if (mode_ == ViewMode::Beauty) {
       const auto tPrepare = Clock::now();
-      if (reduce || rendererVersion_ != version_) renderer_->setScene(withPreparedNormals(*scene));
+      // A camera move prepares nothing else (Renderer::setCamera); any other edit, or the half-size
+      // frame, the scene anew.
+      if (!reduce && rendererVersion_ != version_ && cameraOnly_)
+        renderer_->setCamera(scene->camera);
+      else if (reduce || rendererVersion_ != version_)
+        renderer_->setScene(withPreparedNormals(*scene));
+      cameraOnly_ = false;
       prepareMs_ = msSince(tPrepare);
       rendererVersion_ = reduce ? ~0ull : version_;
       shown_ = &renderer_->render();
@@ -457,7 +471,7 @@ void App::handleEvent(const SDL_Event& event) {
         SDL_GetMouseState(&x, &y);
         if (x < viewWidth_ && event.wheel.y != 0) {
           zoom(cameraForEditing(), static_cast<float>(event.wheel.y));
-          changed();
+          cameraChanged();
         }
       }
       break;
@@ -492,11 +506,11 @@ void App::motion(int x, int y, int dx, int dy) {
   switch (drag_) {
     case Drag::Orbit:
       orbit(cameraForEditing(), static_cast<float>(dx), static_cast<float>(dy));
-      changed();
+      cameraChanged();
       break;
     case Drag::Pan:
       pan(cameraForEditing(), static_cast<float>(dx), static_cast<float>(dy), viewHeight_);
-      changed();
+      cameraChanged();
       break;
     case Drag::Wipe:
       wipeX_ = std::clamp(x, 0, viewWidth_ - 1);
@@ -563,7 +577,7 @@ int App::run() {
 
     if (benchLeft_ > 0) {
       orbit(cameraForEditing(), 2.0f, 0.0f);
-      changed();
+      cameraChanged();
     } else {
       runScriptStep();
     }
@@ -679,7 +693,7 @@ void App::runStep(const ScriptStep& step) {
       orbit(cameraForEditing(), dx, dy);
     else
       pan(cameraForEditing(), dx, dy, viewHeight_);
-    changed();
+    cameraChanged();
   } else if (c == "drag") {
     const std::string& b = step.args[0];
     const int button = b == "left" || b == "shift-left" ? SDL_BUTTON_LEFT
@@ -700,7 +714,7 @@ void App::runStep(const ScriptStep& step) {
     release(x1, y1);
   } else if (c == "zoom") {
     zoom(cameraForEditing(), toFloat(step, 0));
-    changed();
+    cameraChanged();
   } else if (c == "key") {
     const std::string& k = step.args[0];
     if (k.size() != 1 || std::string("RFSrfs").find(k[0]) == std::string::npos)
