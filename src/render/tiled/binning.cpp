@@ -66,8 +66,9 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
 }
 
 // The shading record f of a piece (its layout: shading_record.h), and the depth plane of its raster record
-// rt (computed with the attribute planes).
-void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
+// rt (computed with the attribute planes). Inlined, as binTriangle, into the piece's emission: as calls they
+// cost the dense meshes' setup 2-3% of the frame (docs/performance.md).
+[[gnu::always_inline]] inline void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
                 const TriangleConstants& k, bool perspective, float* f, RasterTriangle& rt) {
   f[RecordLayout::kXRef] = s0.x;
   f[RecordLayout::kYRef] = s0.y;
@@ -99,7 +100,7 @@ void makeRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVe
 // One bin entry per tile of rt's bounding box, but for a triangle larger than a tile those it covers no
 // pixel of (its box is mostly outside it). Not for the small ones of dense meshes: the test cost more there
 // than the rasterizer calls it saved (2–4%).
-void binTriangle(const RasterTriangle& rt, std::uint32_t local, const TileGrid& grid, Chunk& chunk) {
+[[gnu::always_inline]] inline void binTriangle(const RasterTriangle& rt, std::uint32_t local, const TileGrid& grid, Chunk& chunk) {
   const int tx0 = rt.minX / kTileSize, tx1 = rt.maxX / kTileSize;
   const int ty0 = rt.minY / kTileSize, ty1 = rt.maxY / kTileSize;
   const bool large = rt.maxX - rt.minX >= kTileSize || rt.maxY - rt.minY >= kTileSize;
