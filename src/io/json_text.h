@@ -1,10 +1,13 @@
 // Small helpers on scene-file JSON shared by the parser (scene_parser.cpp), the key-path editor
-// (scene_edit.cpp) and `compare`'s value lists (tools/compare.cpp): the type names their messages use and
-// a scanner of the raw text (strings and bracket depth).
+// (scene_edit.cpp) and `compare`'s value lists (tools/compare.cpp): the type names their messages use, the
+// spelling of a value's JSON path, and a scanner of the raw text (strings and bracket depth).
 #pragma once
 
+#include <algorithm>
+#include <cctype>
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +26,23 @@ inline std::string typeName(const nlohmann::ordered_json& j) {
     default: return "a binary value";
   }
 }
+
+// A character of a key written bare in a path: letters, digits, `_` and `-`.
+inline bool isIdentifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; }
+
+// The spelling of a path in every message: "camera" + "fovy" → "camera.fovy", "objects" + 2 → "objects[2]",
+// and a key not made of identifier characters bracketed: materials["a b"].
+inline std::string childPath(const std::string& path, std::string_view key) {
+  if (!key.empty() && std::all_of(key.begin(), key.end(), isIdentifierChar))
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+  std::string escaped;
+  for (char c : key) {
+    if (c == '"' || c == '\\') escaped += '\\';
+    escaped += c;
+  }
+  return path + "[\"" + escaped + "\"]";
+}
+inline std::string indexPath(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 // Where JSON text is, character by character: inside a string or not, and how deeply brackets nest
 // outside strings. feed() each character in order.

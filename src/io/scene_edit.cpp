@@ -28,6 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using io::offsetBeyondDepth;
+using io::childPath;
+using io::indexPath;
+using io::isIdentifierChar;
 using io::typeName;
 
 // The scene parser's limit; deeper text is refused before it is built (dump() and the parser recurse).
@@ -41,26 +44,8 @@ struct Step {
   std::size_t index = 0;  // an array step
 };
 
-bool isIdentifierChar(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-}
-
-// The parser's spelling of a path (scene_parser.cpp): `a.b`, `a[2]`, and `a["b c"]` for a key that is not
-// made of letters, digits, `_` and `-`, so that an edit's message names a value exactly as a parse error
-// about the same value would.
-std::string childPath(const std::string& path, const std::string& key) {
-  if (!key.empty() && std::all_of(key.begin(), key.end(), isIdentifierChar))
-    return path.empty() ? key : path + "." + key;
-  std::string escaped;
-  for (char c : key) {
-    if (c == '"' || c == '\\') escaped += '\\';
-    escaped += c;
-  }
-  return path + "[\"" + escaped + "\"]";
-}
-
-std::string indexPath(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
-
+// Paths are spelt as the parser spells them (json_text.h), so that an edit's message names a value exactly
+// as a parse error about the same value would.
 std::string stepPath(const std::string& path, const Step& s) {
   return s.isIndex ? indexPath(path, s.index) : childPath(path, s.key);
 }

@@ -46,6 +46,8 @@ namespace fs = std::filesystem;
 // ordered_json keeps the file's key order, so scene materials are numbered in the order they are written.
 using Json = nlohmann::ordered_json;
 using io::offsetBeyondDepth;
+using io::childPath;
+using io::indexPath;
 using io::typeName;
 
 constexpr int kFormatVersion = 1;
@@ -70,24 +72,6 @@ std::string num(double v) {
 }
 
 std::string inQuotes(std::string_view s) { return "'" + std::string(s) + "'"; }
-
-bool isIdentifier(std::string_view key) {
-  return !key.empty() && std::all_of(key.begin(), key.end(),
-                                     [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
-}
-
-// "camera" + "fovy" → "camera.fovy"; a key that is not identifier-like is bracketed: materials["a b"].
-std::string childPath(const std::string& path, std::string_view key) {
-  if (isIdentifier(key)) return path.empty() ? std::string(key) : path + "." + std::string(key);
-  std::string escaped;
-  for (char c : key) {
-    if (c == '"' || c == '\\') escaped += '\\';
-    escaped += c;
-  }
-  return path + "[\"" + escaped + "\"]";
-}
-
-std::string indexPath(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 // "a, b or c"
 std::string alternatives(const std::vector<std::string_view>& names) {
