@@ -571,10 +571,19 @@ TEST(Tiled, PixelPackingWritesQuantizedBytesOfTheMaskedLanesOnly) {
     if (pick % 5 == 2) return std::nextafter((step(rng) + 0.5f) / 255.0f, 2.0f);
     return u(rng);
   };
+  // Around every rounding tie: the floats c whose 255·c is nearest k + 0.5, and 255·c = 0.5 − 2^-25 (where
+  // 255·c + 0.5 rounds up to 1: lround gives 0).
+  std::vector<float> nearTies = {0.0019607842f};
+  for (int k = 0; k < 255; ++k) {
+    float t = (k + 0.5f) / 255.0f;
+    for (int i = 0; i < 4; ++i) t = std::nextafter(t, 0.0f);
+    for (int i = 0; i < 9; ++i, t = std::nextafter(t, 2.0f)) nearTies.push_back(t);
+  }
+  std::size_t nextTie = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     float c[3][kLanes];
     for (auto& channel : c)
-      for (float& x : channel) x = value(step(rng));
+      for (float& x : channel) x = trial % 2 ? nearTies[nextTie++ % nearTies.size()] : value(step(rng));
     const auto batch = [&](int k) { return simd::Float::generate([&](int l) { return c[k][l]; }); };
     const render::SimdColor color(batch(0), batch(1), batch(2));
     const std::uint32_t lanes =

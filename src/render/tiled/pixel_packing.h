@@ -1,7 +1,12 @@
 // The shading stage's output: a batch's colours as RGB8 into the image, for the lanes of a mask. Written
-// once plainly (writePixelsReference: lane by lane with lighting::quantize) and once for AVX-512 with VBMI
-// (one byte permutation and one masked store per 16 lanes); tests/kernels/test_tiled_kernels.cpp holds
-// that they write the same bytes.
+// once plainly (writePixelsReference: lane by lane with lighting::quantize) and once on SIMD lanes
+// (writePixels: the quantization on whole registers, then for AVX-512 with VBMI one byte permutation and one
+// masked store per 16 lanes); tests/kernels/test_tiled_kernels.cpp holds that they write the same bytes.
+//
+// lighting::quantize is round(255·clamp(c)) with lround, half away from zero. On lanes it is
+// trunc(255·c + 0.5), less one where that sum rounded up to the next integer — which happens for one float
+// alone, 255·c = 0.5 − 2^-25, whose sum rounds (to even) to 1. Checked against lroundf on all 2^32 floats,
+// with the sum as one rounding (a fused multiply-add, which the compiler may contract it to) and as two.
 #pragma once
 
 #include "core/fast_path.h"
@@ -21,19 +26,24 @@ inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 
 using SimdColor = lighting::Vec3<simd::Float>;
 
-// Clamps to [0,1] (NaN to 0), then round(255·c), as lighting::quantize; writes lane l's bytes to
-// out[3l .. 3l + 2] for the lanes in the mask only.
-inline void writePixelsReference(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
-  using simd::Float;
-  auto toBytes = [](const Float& c, std::int32_t* bytes) {
-    for (int l = 0; l < Float::kLanes; ++l) bytes[l] = lighting::quantize(c[l]);
-  };
-  std::int32_t r[Float::kLanes], g[Float::kLanes], b[Float::kLanes];
-  toBytes(color.x, r);
-  toBytes(color.y, g);
-  toBytes(color.z, b);
-  if (lanes == lanesBelow(Float::kLanes)) {
-    for (int l = 0; l < Float::kLanes; ++l) {
+// lighting::quantize on every lane of a register, as a float holding the integer 0..255.
+PHONG_SIMD_INLINE simd::NativeFloat quantizeLanes(const simd::NativeFloat& c) {
+  using simd::NativeFloat;
+  namespace stdx = simd::stdx;
+  NativeFloat v = c;
+  stdx::where(!(c > 0.0f), v) = NativeFloat(0.0f);  // NaN too
+  stdx::where(c > 1.0f, v) = NativeFloat(1.0f);
+  const NativeFloat x = v * 255.0f;
+  NativeFloat r = stdx::static_simd_cast<NativeFloat>(stdx::static_simd_cast<simd::NativeInt>(x + 0.5f));  // trunc
+  stdx::where(x < r - 0.5f, r) -= 1.0f;
+  return r;
+}
+
+// Lane l's r[l], g[l], b[l] to out[3l .. 3l + 2], for the lanes in the mask.
+inline void interleaveLanes(const std::int32_t* r, const std::int32_t* g, const std::int32_t* b, std::uint32_t lanes,
+                            std::uint8_t* out) {
+  if (lanes == lanesBelow(simd::Float::kLanes)) {
+    for (int l = 0; l < simd::Float::kLanes; ++l) {
       out[3 * l] = static_cast<std::uint8_t>(r[l]);
       out[3 * l + 1] = static_cast<std::uint8_t>(g[l]);
       out[3 * l + 2] = static_cast<std::uint8_t>(b[l]);
@@ -48,6 +58,20 @@ inline void writePixelsReference(const SimdColor& color, std::uint32_t lanes, st
   }
 }
 
+// Clamps to [0,1] (NaN to 0), then round(255·c), as lighting::quantize; writes lane l's bytes to
+// out[3l .. 3l + 2] for the lanes in the mask only.
+inline void writePixelsReference(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+  using simd::Float;
+  auto toBytes = [](const Float& c, std::int32_t* bytes) {
+    for (int l = 0; l < Float::kLanes; ++l) bytes[l] = lighting::quantize(c[l]);
+  };
+  std::int32_t r[Float::kLanes], g[Float::kLanes], b[Float::kLanes];
+  toBytes(color.x, r);
+  toBytes(color.y, g);
+  toBytes(color.z, b);
+  interleaveLanes(r, g, b, lanes, out);
+}
+
 // The same bytes.
 inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
 #if defined(__AVX512F__) && defined(__AVX512VBMI__) && defined(__BMI2__)
@@ -60,7 +84,12 @@ inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_
       auto quantized = [&](const simd::Float& c) PHONG_SIMD_LAMBDA {
         __m512 v = _mm512_max_ps(static_cast<__m512>(c.v[reg]), _mm512_setzero_ps());
         v = _mm512_min_ps(v, _mm512_set1_ps(1.0f));
-        return _mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(v, _mm512_set1_ps(255.0f)), _mm512_set1_ps(0.5f)));
+        const __m512 x = _mm512_mul_ps(v, _mm512_set1_ps(255.0f));
+        const __m512i r = _mm512_cvttps_epi32(_mm512_add_ps(x, _mm512_set1_ps(0.5f)));
+        // Less one where the sum rounded up to the next integer (above).
+        const __mmask16 up =
+            _mm512_cmp_ps_mask(x, _mm512_sub_ps(_mm512_cvtepi32_ps(r), _mm512_set1_ps(0.5f)), _CMP_LT_OQ);
+        return _mm512_mask_sub_epi32(r, up, r, _mm512_set1_epi32(1));
       };
       const __m512i packed = _mm512_or_si512(
           quantized(color.x),
@@ -76,7 +105,17 @@ inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_
     return;
   }
 #endif
-  writePixelsReference(color, lanes, out);
+  std::int32_t r[simd::Float::kLanes], g[simd::Float::kLanes], b[simd::Float::kLanes];
+  for (int reg = 0; reg < simd::kRegisters; ++reg) {
+    auto store = [&](const simd::Float& c, std::int32_t* bytes) {
+      simd::stdx::static_simd_cast<simd::NativeInt>(quantizeLanes(c.v[reg]))
+          .copy_to(bytes + reg * simd::kNativeLanes, simd::stdx::element_aligned);
+    };
+    store(color.x, r);
+    store(color.y, g);
+    store(color.z, b);
+  }
+  interleaveLanes(r, g, b, lanes, out);
 }
 
 // Asks for the cache lines of bytes [p, p + bytes) of the image, for writing: the first write of a tile's
