@@ -8,14 +8,29 @@ option(PHONG_BUILD_CLI "Build the phong command line (needs CLI11)" ${PROJECT_IS
 option(PHONG_BUILD_TESTS "Build the test suite and the benchmark (needs PHONG_BUILD_CLI and GoogleTest)"
        ${PROJECT_IS_TOP_LEVEL})
 option(PHONG_BUILD_VIEWER "Build phong-view where SDL2, Dear ImGui and OpenGL are found" ${PROJECT_IS_TOP_LEVEL})
-option(PHONG_BUILD_PYTHON "Build the Python module (there is none yet: this option builds nothing)" OFF)
+# The Python module (python/, issue 17) needs pybind11 and Python's headers: ON by default where they are found.
+# The interpreter is Debian's /usr/bin/python3 where it exists (the one python3-numpy serves), else the
+# first python3; -DPython_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(PHONG_PYTHON_DEFAULT OFF)
+if(PROJECT_IS_TOP_LEVEL AND pybind11_FOUND AND NOT CMAKE_CROSSCOMPILING)
+  set(PHONG_PYTHON_DEFAULT ON)
+endif()
+option(PHONG_BUILD_PYTHON "Build the Python module (needs pybind11 and Python's headers)" ${PHONG_PYTHON_DEFAULT})
 # phong::phong is the shared library unless this is ON (the same variable chooses for find_package(phong)).
 option(phong_USE_STATIC_LIBS "Make phong::phong the static library instead of the shared one" OFF)
 if(PHONG_BUILD_TESTS AND NOT PHONG_BUILD_CLI)
   message(FATAL_ERROR "PHONG_BUILD_TESTS=ON needs PHONG_BUILD_CLI=ON: the tests run the command line")
 endif()
-if(PHONG_BUILD_PYTHON)
-  message(WARNING "PHONG_BUILD_PYTHON: phong has no Python module yet; nothing is built for it")
+if(PHONG_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "PHONG_BUILD_PYTHON=ON needs pybind11 and Python's headers (Debian: pybind11-dev python3-dev)")
 endif()
 
 set(CMAKE_CXX_STANDARD 20)
@@ -179,6 +194,10 @@ if(PHONG_BUILD_TESTS)
     add_subdirectory(tests)
     add_subdirectory(bench)  # uses the GL reference of tests/oracle
   endif()
+endif()
+
+if(PHONG_BUILD_PYTHON)
+  add_subdirectory(python)  # after the tests: it adds its pytest suite to them
 endif()
 
 # ---- installing (cmake --install build --prefix DIR; make install PREFIX=DIR) ------------------------------

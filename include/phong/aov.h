@@ -51,6 +51,9 @@ struct AovBuffers {
   // ids kNoId, coverage 0.
   std::vector<glm::vec3> ambient, diffuse, specular, emission, normal;
   std::vector<float> depth;
+  // The distance along the camera's viewing axis of the visible point (world units, viewDepth in
+  // phong/render.h): depth as a camera's depth image gives it; +infinity for background.
+  std::vector<float> viewDepth;
   std::vector<std::uint32_t> objectId, triangleId, coverage;
   std::vector<std::uint8_t> covered;  // 1 where a surface is visible
 };

@@ -3,6 +3,7 @@
 // scene writer, the CLI, explain and the viewer write or offer them.
 #pragma once
 
+#include <iterator>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,6 +40,8 @@ PHONG_ENUM_NAMES(NormalMode, "normal mode", {"auto", NormalMode::Auto}, {"file",
                  {"average", NormalMode::Average}, {"area", NormalMode::Area}, {"angle", NormalMode::Angle});
 PHONG_ENUM_NAMES(Projection, "projection", {"perspective", Projection::Perspective},
                  {"orthographic", Projection::Orthographic});
+PHONG_ENUM_NAMES(CameraConvention, "camera convention", {"opengl", CameraConvention::OpenGL},
+                 {"opencv", CameraConvention::OpenCV});
 PHONG_ENUM_NAMES(LightType, "light type", {"point", LightType::Point}, {"directional", LightType::Directional},
                  {"spot", LightType::Spot});
 PHONG_ENUM_NAMES(PrimitiveKind, "primitive", {"sphere", PrimitiveKind::Sphere}, {"cube", PrimitiveKind::Cube},
@@ -64,6 +67,18 @@ std::optional<E> fromName(std::string_view name) {
   for (const auto& [n, v] : EnumNames<E>::names)
     if (n == name) return v;
   return std::nullopt;
+}
+
+// "unknown shading 'x' (expected flat, gouraud or phong)": what a name that is none of E's gets.
+template <class E>
+std::string unknownNameMessage(std::string_view name) {
+  std::string expected;
+  constexpr std::size_t n = std::size(EnumNames<E>::names);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) expected += i + 1 == n ? " or " : ", ";
+    expected += EnumNames<E>::names[i].first;
+  }
+  return "unknown " + std::string(EnumNames<E>::kind) + " '" + std::string(name) + "' (expected " + expected + ")";
 }
 
 // Name → value, e.g. for a command-line parser's checked transformer.

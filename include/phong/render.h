@@ -51,6 +51,17 @@ Bounds sceneBounds(const Scene& scene);
 // that frames the bounding box from +Z (fovy 45, the whole bounding sphere in view).
 CameraMatrices resolveCamera(const Scene& scene);
 
+// The OpenGL projection (clip from view) of a pinhole camera K (phong/scene.h) for a width × height image:
+// a point K projects to (u, v) lands on raster (u + 0.5, v + 0.5). Depth as gluPerspective's.
+glm::mat4 clipFromViewOfIntrinsics(const CameraIntrinsics& K, int width, int height, float near, float far);
+
+// viewFromWorld of a camera pose given as worldFromCamera in `convention`'s axes.
+glm::mat4 viewFromWorldOfPose(const glm::mat4& worldFromCamera, CameraConvention convention);
+
+// The distance of `pWorld` from the eye along the viewing axis (positive in front of the camera), in
+// world units: what a depth image in metres holds.
+double viewDepth(const CameraMatrices& camera, const glm::vec3& pWorld);
+
 // The scene's lights, or one white point light at the eye when it has none.
 std::vector<Light> resolveLights(const Scene& scene, const CameraMatrices& camera);
 
@@ -113,6 +124,13 @@ class Renderer {
   // framing the scene's bounding box) and prepares nothing else: normals, materials and meshes are kept,
   // so a camera move costs nothing per vertex. The headlight of a scene without lights moves with the eye.
   void setCamera(const CameraSettings& camera);
+
+  // Prepares `scene` only as far as it differs from the scene prepared (Scene's ==, meshes by identity):
+  // nothing when they are equal, the camera alone (as setCamera) when only the camera differs, else all of
+  // it (as setScene, after checkScene: a scene built in code may hold any value). What a client that edits
+  // one scene between frames calls before each frame (the Python module does). Throws phong::Error; the
+  // Renderer then keeps its previous scene.
+  void update(const Scene& scene);
 
   // Renders one frame. The returned image stays valid until the next call or the Renderer's end.
   const Image& render();

@@ -25,11 +25,23 @@ enum class CullMode { Back, Front, None };
 enum class NormalMode { Auto, File, Average, Area, Angle };
 enum class Projection { Perspective, Orthographic };
 enum class LightType { Point, Directional, Spot };
+// The axes of the camera space a pose (CameraSettings::worldFromCamera) is given in: OpenGL's x right, y up,
+// looking down −Z (phong's view space), or OpenCV's x right, y down, looking down +Z.
+enum class CameraConvention { OpenGL, OpenCV };
+
+// A pinhole camera's matrix K in pixels, as calibration tools give it: u = fx·x/z + cx, v = fy·y/z + cy
+// for a point (x, y, z) in OpenCV camera space, with (u, v) = (0, 0) the centre of the top-left pixel
+// (OpenCV's pixel coordinates: the pixel (i, j) covers [i − 0.5, i + 0.5) × [j − 0.5, j + 0.5)).
+struct CameraIntrinsics {
+  float fx = 1.0f, fy = 1.0f, cx = 0.0f, cy = 0.0f;
+  bool operator==(const CameraIntrinsics&) const = default;
+};
 
 struct ImageSettings {
   int width = 640;
   int height = 480;
   glm::vec3 background{0.0f};
+  bool operator==(const ImageSettings&) const = default;
 };
 
 struct CameraSettings {
@@ -42,6 +54,13 @@ struct CameraSettings {
   float height = 2.0f;   // world units visible vertically, orthographic only
   float near = 0.1f;
   float far = 100.0f;
+  // When set, the projection is K's (perspective; fovy, height and projection are not used).
+  std::optional<CameraIntrinsics> intrinsics;
+  // When set, the camera's pose (camera space → world, in `convention`'s axes; a rigid transform):
+  // position, target and up are not used.
+  std::optional<glm::mat4> worldFromCamera;
+  CameraConvention convention = CameraConvention::OpenGL;
+  bool operator==(const CameraSettings&) const = default;
 };
 
 struct RenderSettings {
@@ -57,6 +76,7 @@ struct RenderSettings {
   // Phong shading renormalises the interpolated normal N_X before lighting (the text's step). false skips
   // it, to show the classic artefact: between differing vertex normals |N_X| < 1 and the highlight dims.
   bool normalize = true;
+  bool operator==(const RenderSettings&) const = default;
 };
 
 // OpenGL's glLight parameters (OpenGL 2.1 section 2.14.1), with its defaults except that diffuse and
@@ -74,6 +94,7 @@ struct Light {
   float constantAttenuation = 1.0f;            // kc
   float linearAttenuation = 0.0f;              // kl
   float quadraticAttenuation = 0.0f;           // kq
+  bool operator==(const Light&) const = default;
 };
 
 // glMaterial's parameters with OpenGL's defaults.
@@ -84,6 +105,7 @@ struct Material {
   glm::vec3 specular{0.0f};  // Ms
   glm::vec3 emission{0.0f};  // Me
   float shininess = 0.0f;    // Msh, [0,128] in OpenGL; any value >= 0 here
+  bool operator==(const Material&) const = default;
 };
 
 // scale, then rotate about X, then Y, then Z (degrees), then translate.
@@ -91,14 +113,18 @@ struct Transform {
   glm::vec3 scale{1.0f};
   glm::vec3 rotateDegrees{0.0f};
   glm::vec3 translate{0.0f};
+  // When set, worldFromObject() is this matrix and scale, rotate and translate are not used.
+  std::optional<glm::mat4> matrix;
 
   glm::mat4 worldFromObject() const;
+  bool operator==(const Transform&) const = default;
 };
 
 // One mesh of an object with the material it is drawn with (an index into Scene::materials).
 struct MeshPart {
   std::shared_ptr<const Mesh> mesh;
   int material = 0;
+  bool operator==(const MeshPart&) const = default;
 };
 
 struct Object {
@@ -115,6 +141,7 @@ struct Object {
   // and for a file its path resolved (absolute). Both "" when built in code.
   std::string meshSource;
   std::string meshFile;
+  bool operator==(const Object&) const = default;
 };
 
 struct Scene {
@@ -129,6 +156,9 @@ struct Scene {
   // What loading dropped or repaired without failing (degenerate triangles, point and line primitives),
   // one line each, naming the file. Clients show them; the library never prints.
   std::vector<std::string> warnings;
+
+  // Member by member; meshes by identity (they are immutable and shared). Renderer::update uses it.
+  bool operator==(const Scene&) const = default;
 };
 
 // The material an object gets when neither the scene nor the mesh file gives one (OpenGL's defaults).

@@ -29,6 +29,13 @@ Scene sceneForMeshFile(const std::string& path);
 // Loads `path` as a scene when it ends in .json, otherwise as a bare mesh.
 Scene loadSceneOrMesh(const std::string& path, const SceneLimits& limits = {});
 
+// Checks a scene built in code (the Python module's) as parseScene checks a file, so that it gets the same
+// messages: its image, camera, render settings, lights and scene materials are written as a scene file
+// (phong/scene_writer.h) and parsed ("camera.fovy: must be between 0 and 180 degrees ..."); its objects
+// are checked for what a file cannot get wrong (a mesh in every part, material indices in range, a finite,
+// invertible transform), named "objects[i]". Throws phong::Error.
+void checkScene(const Scene& scene, const SceneLimits& limits = {});
+
 // The built-in demo scene (scenes/demo.json, compiled in): it needs no file at all.
 Scene demoScene();
 const char* demoSceneJson();

@@ -6,6 +6,7 @@
 namespace phong {
 
 glm::mat4 Transform::worldFromObject() const {
+  if (matrix) return *matrix;
   // Applied to a point in this order: scale, rotate X, rotate Y, rotate Z, translate.
   glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
   m = glm::rotate(m, glm::radians(rotateDegrees.z), glm::vec3(0, 0, 1));

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -134,6 +135,7 @@ struct AovObserver {
     out.specular[i] = t.specular;
     out.normal[i] = normal;
     out.depth[i] = z;
+    out.viewDepth[i] = static_cast<float>(viewDepth(prepared.camera, v.pWorld));
     out.objectId[i] = static_cast<std::uint32_t>(pp.object);
     out.triangleId[i] = pp.firstTriangle + static_cast<std::uint32_t>(index);
     out.covered[i] = 1;
@@ -231,6 +233,7 @@ AovBuffers renderAovs(const Scene& scene) {
   const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
   for (auto* v : {&out.ambient, &out.diffuse, &out.specular, &out.emission, &out.normal}) v->assign(n, glm::vec3(0.0f));
   out.depth.assign(n, 1.0f);
+  out.viewDepth.assign(n, std::numeric_limits<float>::infinity());
   out.objectId.assign(n, kNoId);
   out.triangleId.assign(n, kNoId);
   out.coverage.assign(n, 0);

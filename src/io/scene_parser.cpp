@@ -28,6 +28,8 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <nlohmann/json.hpp>
 
 #include "phong/error.h"
@@ -292,22 +294,27 @@ class Reader {
     for (std::size_t i = 0; i < 3; ++i) read(j[i], indexPath(path, i), out[static_cast<int>(i)]);
   }
 
+  // 16 numbers, row by row (as matrices are written on paper), into glm's column-major matrix.
+  void read(const Json& j, const std::string& path, glm::mat4& out) const {
+    expect(j.is_array(), j, path, "an array of 16 numbers (a 4×4 matrix, row by row)");
+    if (j.size() != 16)
+      fail(ErrorCode::JsonType, path,
+           "expected an array of 16 numbers (a 4×4 matrix, row by row), got " + std::to_string(j.size()) +
+               (j.size() == 1 ? " element" : " elements"));
+    for (int row = 0; row < 4; ++row)
+      for (int column = 0; column < 4; ++column)
+        read(j[static_cast<std::size_t>(4 * row + column)], indexPath(path, static_cast<std::size_t>(4 * row + column)),
+             out[column][row]);
+  }
+
   template <class E>
   requires std::is_enum_v<E>
   void read(const Json& j, const std::string& path, E& out) const {
     std::string name;
     read(j, path, name);
-    std::vector<std::string_view> allowed;
-    for (const auto& [n, value] : EnumNames<E>::names) {
-      if (n == name) {
-        out = value;
-        return;
-      }
-      allowed.push_back(n);
-    }
-    fail(ErrorCode::InvalidValue, path,
-         "unknown " + std::string(EnumNames<E>::kind) + " " + inQuotes(name) + " (expected " +
-             alternatives(allowed) + ")");
+    const std::optional<E> value = fromName<E>(name);
+    if (!value) fail(ErrorCode::InvalidValue, path, unknownNameMessage<E>(name));
+    out = *value;
   }
 
   template <class T>
@@ -458,7 +465,9 @@ class SceneParser : public Reader {
 
   void readCamera(const Json& j, CameraSettings& c) const {
     // fovy and height may both be given: the projection may be switched later (the CLI can override it).
-    Fields f(*this, j, "camera", {"position", "target", "up", "projection", "fovy", "height", "near", "far"});
+    Fields f(*this, j, "camera",
+             {"position", "target", "up", "projection", "fovy", "height", "near", "far", "intrinsics",
+              "worldFromCamera", "convention"});
     c.specified = true;
     f.read("position", c.position);
     f.read("target", c.target);
@@ -475,6 +484,15 @@ class SceneParser : public Reader {
     if (!(c.near < c.far))
       fail(ErrorCode::InvalidValue, f.path(f.has("near") ? "near" : "far"),
            "near (" + num(c.near) + ") must be less than far (" + num(c.far) + ")");
+    f.read("convention", c.convention);
+    if (f.has("intrinsics")) c.intrinsics = readIntrinsics(f, c);
+    if (f.has("worldFromCamera")) {
+      c.worldFromCamera = readPose(f);
+      return;  // the pose replaces position, target and up
+    }
+    if (f.has("convention"))
+      fail(ErrorCode::InvalidValue, f.path("convention"),
+           "names the axes of worldFromCamera, which the camera does not have");
 
     // A camera defaulted in part may still be degenerate, so blame the key the user wrote.
     const glm::vec3 view = c.target - c.position;
@@ -485,6 +503,47 @@ class SceneParser : public Reader {
     if (!(glm::length(c.up) > 0)) fail(ErrorCode::InvalidValue, upPath, "the up vector is zero");
     if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) > 1e-6f))
       fail(ErrorCode::InvalidValue, upPath, "the up vector is parallel to the view direction");
+  }
+
+  // camera.intrinsics {fx, fy, cx, cy}: K in pixels; a perspective projection, so the keys of the others
+  // would be ignored, which the format never does silently.
+  CameraIntrinsics readIntrinsics(const Fields& camera, const CameraSettings& c) const {
+    for (std::string_view key : {"fovy", "height"})
+      if (camera.has(key))
+        fail(ErrorCode::InvalidValue, camera.path(key), "not used with intrinsics (K gives the field of view)");
+    if (c.projection != Projection::Perspective)
+      fail(ErrorCode::InvalidValue, camera.path("projection"), "intrinsics are a perspective camera's");
+    Fields f(*this, camera.at("intrinsics"), camera.path("intrinsics"), {"fx", "fy", "cx", "cy"});
+    CameraIntrinsics K;
+    for (auto [key, value] : {std::pair{"fx", &K.fx}, std::pair{"fy", &K.fy}, std::pair{"cx", &K.cx},
+                              std::pair{"cy", &K.cy}}) {
+      if (!f.read(key, *value)) fail(ErrorCode::InvalidValue, f.path(key), "missing (intrinsics need fx, fy, cx and cy)");
+    }
+    for (auto [key, value] : {std::pair{"fx", K.fx}, std::pair{"fy", K.fy}})
+      if (!(value > 0)) fail(ErrorCode::InvalidValue, f.path(key), "must be positive, got " + num(value));
+    return K;
+  }
+
+  // camera.worldFromCamera: a rigid transform (rotation and translation), row by row.
+  glm::mat4 readPose(const Fields& camera) const {
+    for (std::string_view key : {"position", "target", "up"})
+      if (camera.has(key))
+        fail(ErrorCode::InvalidValue, camera.path(key), "not used with worldFromCamera (the pose gives it)");
+    glm::mat4 T;
+    read(camera.at("worldFromCamera"), camera.path("worldFromCamera"), T);
+    const std::string path = camera.path("worldFromCamera");
+    if (T[0][3] != 0 || T[1][3] != 0 || T[2][3] != 0 || T[3][3] != 1)
+      fail(ErrorCode::InvalidValue, path, "the last row must be 0, 0, 0, 1");
+    // Rigid: the columns of the 3×3 part orthonormal and right-handed, to float precision.
+    const glm::mat3 R(T);
+    const glm::mat3 RtR = glm::transpose(R) * R;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        if (std::abs(RtR[a][b] - (a == b ? 1.0f : 0.0f)) > 1e-4f)
+          fail(ErrorCode::InvalidValue, path, "the 3×3 part must be a rotation (orthonormal columns)");
+    if (glm::determinant(R) < 0)
+      fail(ErrorCode::InvalidValue, path, "the 3×3 part must be a rotation, not a reflection (determinant −1)");
+    return T;
   }
 
   void readRender(const Json& j, RenderSettings& r) const {
@@ -625,8 +684,18 @@ class SceneParser : public Reader {
   }
 
   Transform readTransform(const Json& j, const std::string& path) const {
-    Fields f(*this, j, path, {"scale", "rotate", "translate"});
+    Fields f(*this, j, path, {"scale", "rotate", "translate", "matrix"});
     Transform t;
+    if (f.has("matrix")) {
+      for (std::string_view key : {"scale", "rotate", "translate"})
+        if (f.has(key)) fail(ErrorCode::InvalidValue, f.path(key), "not used with matrix (the matrix gives it)");
+      glm::mat4 m;
+      f.read("matrix", m);
+      if (!(std::abs(glm::determinant(m)) > 0))
+        fail(ErrorCode::InvalidValue, f.path("matrix"), "must be invertible (it would flatten the object)");
+      t.matrix = m;
+      return t;
+    }
     if (f.has("scale")) {
       const Json& s = f.at("scale");
       if (s.is_number()) {

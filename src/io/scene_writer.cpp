@@ -5,6 +5,7 @@
 // layout follows docs/scene-format.md's examples: one line per light, material and object.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -28,9 +29,20 @@ using Json = nlohmann::ordered_json;
 // ---- values ---------------------------------------------------------------------------------------------
 
 std::string number(float v) {
+  // JSON has no NaN nor infinity: such a value (a scene built in code) is written as a string, which the
+  // parser refuses at its key (checkScene relies on it), rather than as text that is not JSON at all.
+  if (!std::isfinite(v)) return std::isnan(v) ? "\"nan\"" : v > 0 ? "\"inf\"" : "\"-inf\"";
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
   return std::string(buffer, result.ptr);
+}
+
+// Row by row, as the parser reads it.
+std::string matrix(const glm::mat4& m) {
+  std::string s = "[";
+  for (int row = 0; row < 4; ++row)
+    for (int column = 0; column < 4; ++column) s += (row + column ? ", " : "") + number(m[column][row]);
+  return s + "]";
 }
 
 std::string vec(glm::vec3 v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
@@ -92,17 +104,21 @@ std::string meshPathToWrite(const Object& object, const fs::path& saveFolder) {
   return object.meshFile;
 }
 
+// The parser refuses the keys a pose or intrinsics replace: only the ones in use are written.
 std::string cameraLine(const CameraSettings& c) {
-  return Line()
-      .add("position", c.position)
-      .add("target", c.target)
-      .add("up", c.up)
-      .add("projection", nameOf(c.projection))
-      .add("fovy", c.fovy)
-      .add("height", c.height)
-      .add("near", c.near)
-      .add("far", c.far)
-      .str();
+  Line line;
+  if (c.worldFromCamera)
+    line.raw("worldFromCamera", matrix(*c.worldFromCamera)).add("convention", nameOf(c.convention));
+  else
+    line.add("position", c.position).add("target", c.target).add("up", c.up);
+  line.add("projection", nameOf(c.projection));
+  if (c.intrinsics) {
+    const CameraIntrinsics& K = *c.intrinsics;
+    line.raw("intrinsics", Line().add("fx", K.fx).add("fy", K.fy).add("cx", K.cx).add("cy", K.cy).str());
+  } else {
+    line.add("fovy", c.fovy).add("height", c.height);
+  }
+  return line.add("near", c.near).add("far", c.far).str();
 }
 
 std::string renderLine(const RenderSettings& r) {
@@ -149,6 +165,7 @@ std::string materialLine(const Material& m) {
 
 std::string transformLine(const Transform& t) {
   Line line;
+  if (t.matrix) return line.raw("matrix", matrix(*t.matrix)).str();
   if (t.scale != glm::vec3(1.0f))
     line.raw("scale", t.scale.x == t.scale.y && t.scale.y == t.scale.z ? number(t.scale.x) : vec(t.scale));
   if (t.rotateDegrees != glm::vec3(0.0f)) line.add("rotate", t.rotateDegrees);

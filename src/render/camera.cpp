@@ -28,6 +28,33 @@ Bounds sceneBounds(const Scene& scene) {
   return b;
 }
 
+glm::mat4 clipFromViewOfIntrinsics(const CameraIntrinsics& K, int width, int height, float near, float far) {
+  // The projection takes view space (OpenGL axes: y up, looking down −Z, d = −z the distance along the
+  // axis) to clip space so that after the divide by w = d, raster x = u + 0.5 and raster y = v + 0.5 with
+  // u = fx·x/d + cx, v = −fy·y/d + cy (K's pixel coordinates put pixel centres on integers, raster space at
+  // half-integers: src/pipeline/viewport.h). Solving NDC x = 2(u + 0.5)/W − 1 and NDC y = 1 − 2(v + 0.5)/H
+  // for the rows gives the off-centre terms in the third column; depth is gluPerspective's.
+  const double W = width, H = height, n = near, f = far;
+  glm::dmat4 m(0.0);
+  m[0][0] = 2.0 * K.fx / W;
+  m[2][0] = (W - 2.0 * K.cx - 1.0) / W;
+  m[1][1] = 2.0 * K.fy / H;
+  m[2][1] = (2.0 * K.cy + 1.0 - H) / H;
+  m[2][2] = -(f + n) / (f - n);
+  m[3][2] = -2.0 * f * n / (f - n);
+  m[2][3] = -1.0;
+  return glm::mat4(m);
+}
+
+glm::mat4 viewFromWorldOfPose(const glm::mat4& worldFromCamera, CameraConvention convention) {
+  // OpenCV's camera space is OpenGL's turned half a turn about x: y and z flip.
+  const glm::dmat4 viewFromCamera =
+      convention == CameraConvention::OpenCV ? glm::dmat4(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0),
+                                                           glm::dvec4(0, 0, -1, 0), glm::dvec4(0, 0, 0, 1))
+                                             : glm::dmat4(1.0);
+  return glm::mat4(viewFromCamera * glm::inverse(glm::dmat4(worldFromCamera)));
+}
+
 CameraMatrices resolveCamera(const Scene& scene) {
   CameraSettings cam = scene.camera;
   const float aspect = static_cast<float>(scene.image.width) / static_cast<float>(scene.image.height);
@@ -52,12 +79,22 @@ CameraMatrices resolveCamera(const Scene& scene) {
   }
 
   CameraMatrices m;
-  m.eyeWorld = cam.position;
-  m.backwardWorld = glm::normalize(cam.position - cam.target);
   m.near = cam.near;
   m.far = cam.far;
-  m.viewFromWorld = glm::lookAt(cam.position, cam.target, cam.up);
-  if (cam.projection == Projection::Perspective) {
+  if (cam.worldFromCamera) {
+    m.viewFromWorld = viewFromWorldOfPose(*cam.worldFromCamera, cam.convention);
+    const glm::dmat4 worldFromView = glm::inverse(glm::dmat4(m.viewFromWorld));
+    m.eyeWorld = glm::vec3(worldFromView[3]);
+    m.backwardWorld = glm::vec3(glm::normalize(glm::dvec3(worldFromView[2])));  // view space's +Z
+  } else {
+    m.eyeWorld = cam.position;
+    m.backwardWorld = glm::normalize(cam.position - cam.target);
+    m.viewFromWorld = glm::lookAt(cam.position, cam.target, cam.up);
+  }
+  if (cam.intrinsics) {
+    m.clipFromView =
+        clipFromViewOfIntrinsics(*cam.intrinsics, scene.image.width, scene.image.height, cam.near, cam.far);
+  } else if (cam.projection == Projection::Perspective) {
     m.clipFromView = glm::perspective(glm::radians(cam.fovy), aspect, cam.near, cam.far);
   } else {
     const float halfH = 0.5f * cam.height, halfW = halfH * aspect;
@@ -65,6 +102,11 @@ CameraMatrices resolveCamera(const Scene& scene) {
   }
   m.clipFromWorld = m.clipFromView * m.viewFromWorld;
   return m;
+}
+
+double viewDepth(const CameraMatrices& camera, const glm::vec3& pWorld) {
+  // In double: the difference of two nearby floats and the dot product keep their 24 bits.
+  return -glm::dot(glm::dvec3(pWorld) - glm::dvec3(camera.eyeWorld), glm::dvec3(camera.backwardWorld));
 }
 
 std::vector<Light> resolveLights(const Scene& scene, const CameraMatrices& camera) {

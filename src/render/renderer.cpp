@@ -13,6 +13,7 @@
 #include <string>
 
 #include "phong/error.h"
+#include "phong/scene_io.h"
 #include "render/frame.h"
 #include "render/prepared_scene.h"
 
@@ -56,6 +57,23 @@ void Renderer::setCamera(const CameraSettings& camera) {
   Impl& r = *impl_;
   r.source.camera = camera;
   render::prepareCamera(r.source, r.scene);
+}
+
+void Renderer::update(const Scene& scene) {
+  Impl& r = *impl_;
+  if (scene == r.source) return;
+  Scene sameCamera = scene;  // meshes shared: a copy of the small parts only
+  sameCamera.camera = r.source.camera;
+  if (sameCamera == r.source) {
+    Scene cameraOnly;  // checkScene of the camera alone: the objects were checked when they were prepared
+    cameraOnly.image = scene.image;
+    cameraOnly.camera = scene.camera;
+    checkScene(cameraOnly);
+    setCamera(scene.camera);
+    return;
+  }
+  checkScene(scene);
+  setScene(scene);
 }
 
 const RenderStats& Renderer::stats() const { return impl_->stats; }

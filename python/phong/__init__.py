@@ -1,0 +1,30 @@
+"""phong: the Phong reflection model and Phong shading on the CPU, exact to 1/255, from Python.
+
+    import phong, numpy as np
+    scene = phong.load("scene.json")          # a scene file, or a mesh file framed and lit like `phong render`
+    out = phong.Renderer().render(scene, aovs=("color", "depth", "object_id"))
+    out["color"]                              # (H, W, 3) uint8, the bytes `phong render` writes
+
+docs/python.md walks through it; help(phong.Renderer) lists every output.
+"""
+import json as _json
+
+from . import _core
+from ._core import Error, FileError, Mesh, Renderer, __version__
+from ._scene import (Camera, DirectionalLight, Image, Light, Material, Object, PointLight, Scene,
+                     SpotLight)
+
+__all__ = ["Error", "FileError", "Mesh", "Renderer", "Camera", "DirectionalLight", "Image", "Light",
+           "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "__version__"]
+
+
+def load(path: str) -> Scene:
+    """Loads a scene file (.json) or a bare mesh file (OBJ, PLY, STL, glTF, ...) framed and lit as
+    `phong render` does. Raises phong.FileError for a missing or unreadable file, phong.Error for bad
+    content, with the command line's message."""
+    return _core._load(str(path))
+
+
+def explain(scene: Scene, x: int, y: int) -> dict:
+    """Why pixel (x, y) has its colour: the fields of `phong explain --json` (docs/explain.md)."""
+    return _json.loads(_core._explain(scene, x, y))

@@ -1,0 +1,36 @@
+// The Python module's C++ side (phong._core): plain wrappers of the library, declared here, one file each
+// (errors.cpp, mesh.cpp, scene_convert.cpp, renderer.cpp, module.cpp). python/phong/ is the Python side.
+#pragma once
+
+#include <memory>
+
+#include <pybind11/pybind11.h>
+
+#include "phong/mesh.h"
+#include "phong/scene.h"
+
+namespace phong::python {
+
+namespace py = pybind11;
+
+// phong.Error (a ValueError) and phong.FileError (phong.Error and OSError) carry the library's
+// phong::Error: its message as str(e), and code, file, where, message as attributes.
+void bindErrors(py::module_& m);
+
+// phong.Mesh: an immutable mesh (its arrays checked by checkMesh), shared by the objects that draw it.
+struct PyMesh {
+  std::shared_ptr<const Mesh> mesh;
+};
+void bindMesh(py::module_& m);
+
+// The Python scene (python/phong/_scene.py's dataclasses) to a phong::Scene and back. Values of the wrong
+// type raise phong.Error naming their place ("lights[1].diffuse"); ranges are checked later, by
+// checkScene, with the scene file's messages.
+Scene sceneFromPython(py::handle scene);
+py::object sceneToPython(const Scene& scene);
+void bindScenes(py::module_& m);
+
+// phong.Renderer and phong.explain.
+void bindRenderer(py::module_& m);
+
+}  // namespace phong::python
