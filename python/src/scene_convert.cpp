@@ -1,5 +1,6 @@
 // The Python scene (python/phong/_scene.py) ↔ phong::Scene (bindings.h). Plain copying, field by field:
 // the values' ranges are the library's to check (checkScene, when the Renderer prepares the scene).
+#include <optional>
 #include <string>
 
 #include <pybind11/numpy.h>
@@ -313,9 +314,29 @@ py::object sceneToPython(const Scene& scene) {
 }
 
 void bindScenes(py::module_& m) {
-  m.def("_load", [](const std::string& path) { return sceneToPython(loadSceneOrMesh(path)); }, py::arg("path"));
-  m.def("_parse", [](const std::string& text, const std::string& path) { return sceneToPython(parseScene(text, path)); },
-        py::arg("text"), py::arg("path"));
+  // Reading files and meshes touches nothing of Python: other threads run meanwhile.
+  m.def(
+      "_load",
+      [](const std::string& path) {
+        std::optional<Scene> scene;
+        {
+          py::gil_scoped_release release;
+          scene = loadSceneOrMesh(path);
+        }
+        return sceneToPython(*scene);
+      },
+      py::arg("path"));
+  m.def(
+      "_parse",
+      [](const std::string& text, const std::string& path) {
+        std::optional<Scene> scene;
+        {
+          py::gil_scoped_release release;
+          scene = parseScene(text, path);
+        }
+        return sceneToPython(*scene);
+      },
+      py::arg("text"), py::arg("path"));
   m.def("_to_json", [](py::handle scene, const std::string& savePath) {
     return sceneToJson(sceneFromPython(scene), savePath);
   });

@@ -1,10 +1,13 @@
 """render releases the GIL: threads give serial bytes, two 1-thread renderers in two threads run in parallel,
 and loading meshes in a threaded interpreter never forks (the own OBJ/PLY/STL readers serve)."""
 import os
+import pathlib
 import threading
 import time
+import zlib
 
 import numpy as np
+import pytest
 
 import phong
 from conftest import quad
@@ -65,37 +68,48 @@ def test_a_shared_renderer_is_safe():
     assert not failures
 
 
+def best_speedup(run, workers, rounds=5):
+    """The best over `rounds` of (time of run(w) for each worker one after the other) / (time of all at once,
+    one thread each): the machine is shared, so the best round is the one least disturbed."""
+    best = 0.0
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        for w in workers:
+            run(w)
+        serial = time.perf_counter() - t0
+        threads = [threading.Thread(target=run, args=(w,)) for w in workers]
+        t0 = time.perf_counter()
+        [t.start() for t in threads]
+        [t.join() for t in threads]
+        best = max(best, serial / (time.perf_counter() - t0))
+        if best >= 1.8:
+            break
+    return best
+
+
 def test_two_renderers_in_two_threads_run_in_parallel():
     if (os.cpu_count() or 1) < 2:
-        import pytest
         pytest.skip("one core")
     scene = scene_for(0)
     scene.image = phong.Image(width=384, height=288)
-    frames = 40
 
     def run(r):
         buf = np.zeros((288, 384, 3), np.uint8)
-        for _ in range(frames):
+        for _ in range(40):
             r.render_into(scene, color=buf)
 
     renderers = [phong.Renderer(threads=1), phong.Renderer(threads=1)]
     for r in renderers:
         run(r)  # warm: buffers sized, scene prepared
-    best = 0.0
-    for _ in range(5):  # the machine is shared: the best of several
-        t0 = time.perf_counter()
-        run(renderers[0])
-        run(renderers[1])
-        serial = time.perf_counter() - t0
-        threads = [threading.Thread(target=run, args=(r,)) for r in renderers]
-        t0 = time.perf_counter()
-        [t.start() for t in threads]
-        [t.join() for t in threads]
-        best = max(best, serial / (time.perf_counter() - t0))
-        if best >= 1.6:
-            break
-    print(f"two 1-thread renderers in two threads: {best:.2f}x faster than serial")
-    assert best >= 1.6
+    ours = best_speedup(run, renderers)
+    # The control: zlib, which releases the GIL too, in the same two threads. When even it cannot reach
+    # 1.6x, two cores are not free now (another job is running) and the measurement says nothing.
+    data = np.random.default_rng(0).integers(0, 4, 1 << 21, dtype=np.uint8).tobytes()
+    control = best_speedup(lambda level: zlib.compress(data, level), [6, 6])
+    print(f"two 1-thread renderers in two threads: {ours:.2f}x faster than serial (zlib control {control:.2f}x)")
+    if ours < 1.6 and control < 1.6:
+        pytest.skip(f"two cores are not free: the control reached {control:.2f}x (phong {ours:.2f}x)")
+    assert ours >= 1.6
 
 
 def test_loading_meshes_from_threads_while_rendering(tmp_path):
@@ -118,13 +132,16 @@ def test_loading_meshes_from_threads_while_rendering(tmp_path):
 
     def load_loop(path):
         try:
-            for _ in range(30):
-                assert phong.load(str(path)).objects[0].mesh.triangle_count == 2
+            for _ in range(30 if path.suffix != ".glb" else 5):
+                assert phong.load(str(path)).objects[0].mesh.triangle_count == (2 if path.suffix != ".glb" else 12)
         except Exception as e:  # noqa: BLE001 - reported below
             errors.append(e)
 
+    # A glTF binary goes to Assimp, in a child process: from a threaded interpreter too.
+    glb = pathlib.Path("/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")
+    paths = [obj, ply, stl] + ([glb] if glb.exists() else [])
     renderers = [threading.Thread(target=render_loop) for _ in range(2)]
-    loaders = [threading.Thread(target=load_loop, args=(p,)) for p in (obj, ply, stl)]
+    loaders = [threading.Thread(target=load_loop, args=(p,)) for p in paths]
     [t.start() for t in renderers + loaders]
     for t in loaders:
         t.join(timeout=60)
