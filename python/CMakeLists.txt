@@ -22,5 +22,6 @@ if(PHONG_BUILD_TESTS AND BUILD_TESTING)
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
                    PHONG_CLI=$<TARGET_FILE:phong> PHONG_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data
                    ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 300)
+  # Alone (RUN_SERIAL): its parallel-speed test needs two free cores.
+  set_tests_properties(python_tests PROPERTIES LABELS python TIMEOUT 300 RUN_SERIAL ON)
 endif()

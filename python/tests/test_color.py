@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import phong
-from conftest import REPO, quad, read_png_rgb
+from conftest import REPO, SHARED_DATA, quad, read_png_rgb
 
 SCENES = [REPO / "scenes" / "demo.json", REPO / "scenes" / "course" / "shading.json",
           REPO / "scenes" / "course" / "phong-vs-blinn.json", REPO / "scenes" / "course" / "attenuation.json"]
@@ -26,6 +26,19 @@ def test_scene_file_color_equals_cli_png(cli, tmp_path, path):
 
 def test_bunny_mesh_color_equals_cli_png(cli, tmp_path, bunny):
     assert np.array_equal(phong.Renderer().render(phong.load(bunny))["color"], cli_png(cli, tmp_path, bunny))
+
+
+# Every reader and a file of several materials (parts): OBJ+MTL, binary PLY, binary STL, glTF (Assimp).
+MESHES = ["01_tiny/cube_tinyobj/cube.obj", "01_tiny/cube_binary.ply", "02_small/Spider_binary.stl",
+          "01_tiny/BoxTextured.glb", "02_small/suzanne.obj"]
+
+
+@pytest.mark.parametrize("name", MESHES)
+def test_mesh_files_color_equals_cli_png(cli, tmp_path, name):
+    path = SHARED_DATA / "meshes" / name
+    if not path.exists():
+        pytest.skip(f"test data absent: {path}")
+    assert np.array_equal(phong.Renderer().render(phong.load(str(path)))["color"], cli_png(cli, tmp_path, path))
 
 
 def test_numpy_scene_equals_cli_of_its_saved_file(cli, tmp_path):

@@ -68,23 +68,17 @@ def test_a_shared_renderer_is_safe():
     assert not failures
 
 
-def best_speedup(run, workers, rounds=5):
-    """The best over `rounds` of (time of run(w) for each worker one after the other) / (time of all at once,
-    one thread each): the machine is shared, so the best round is the one least disturbed."""
-    best = 0.0
-    for _ in range(rounds):
-        t0 = time.perf_counter()
-        for w in workers:
-            run(w)
-        serial = time.perf_counter() - t0
-        threads = [threading.Thread(target=run, args=(w,)) for w in workers]
-        t0 = time.perf_counter()
-        [t.start() for t in threads]
-        [t.join() for t in threads]
-        best = max(best, serial / (time.perf_counter() - t0))
-        if best >= 1.8:
-            break
-    return best
+def speedup(run, workers):
+    """(Time of run(w) for each worker one after the other) / (time of all at once, one thread each)."""
+    t0 = time.perf_counter()
+    for w in workers:
+        run(w)
+    serial = time.perf_counter() - t0
+    threads = [threading.Thread(target=run, args=(w,)) for w in workers]
+    t0 = time.perf_counter()
+    [t.start() for t in threads]
+    [t.join() for t in threads]
+    return serial / (time.perf_counter() - t0)
 
 
 def test_two_renderers_in_two_threads_run_in_parallel():
@@ -101,14 +95,21 @@ def test_two_renderers_in_two_threads_run_in_parallel():
     renderers = [phong.Renderer(threads=1), phong.Renderer(threads=1)]
     for r in renderers:
         run(r)  # warm: buffers sized, scene prepared
-    ours = best_speedup(run, renderers)
-    # The control: zlib, which releases the GIL too, in the same two threads. When even it cannot reach
-    # 1.6x, two cores are not free now (another job is running) and the measurement says nothing.
+    # The control: zlib, which releases the GIL too, in the same two threads, measured beside ours in each
+    # round. The machine is shared: a round in which even the control is slow says nothing about phong.
     data = np.random.default_rng(0).integers(0, 4, 1 << 21, dtype=np.uint8).tobytes()
-    control = best_speedup(lambda level: zlib.compress(data, level), [6, 6])
-    print(f"two 1-thread renderers in two threads: {ours:.2f}x faster than serial (zlib control {control:.2f}x)")
-    if ours < 1.6 and control < 1.6:
-        pytest.skip(f"two cores are not free: the control reached {control:.2f}x (phong {ours:.2f}x)")
+    rounds = []
+    for _ in range(10):
+        before = speedup(run, renderers)
+        control = speedup(lambda level: zlib.compress(data, level), [6, 6])
+        rounds.append((max(before, speedup(run, renderers) if before < 1.6 else before), control))
+        if rounds[-1][0] >= 1.6:
+            break
+    ours, control = max(rounds)
+    print(f"two 1-thread renderers in two threads: {ours:.2f}x faster than serial (zlib control {control:.2f}x); "
+          f"rounds {[(round(a, 2), round(b, 2)) for a, b in rounds]}")
+    if ours < 1.6 and all(c < 1.6 for _, c in rounds):
+        pytest.skip(f"two cores were never free: the control reached {max(c for _, c in rounds):.2f}x")
     assert ours >= 1.6
 
 
