@@ -2,7 +2,9 @@
 the C++ API (the CLI's `render --benchmark`, a loop over Renderer::render), in alternating rounds so both
 see the same machine load; per round the median and the best frame.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py build/phong BUNNY.obj [rounds] [frames]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py build/phong BUNNY.obj [rounds] [frames] [threads]
+
+threads: the tiled renderer's threads in both (0, the default: one per core; 1 is steadier on a busy machine).
 """
 import json
 import statistics
@@ -32,19 +34,22 @@ def main():
     cli, mesh = sys.argv[1], sys.argv[2]
     rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 5
     frames = int(sys.argv[4]) if len(sys.argv) > 4 else 100
+    threads = int(sys.argv[5]) if len(sys.argv) > 5 else 0
     scene = phong.load(mesh)
     scene.image.width = scene.image.height = 512
-    renderer = phong.Renderer()
+    renderer = phong.Renderer(threads=threads)
     renderer.render(scene)  # prepared and sized
     rows = {"cpp": [], "render_into": [], "render": []}
     for _ in range(rounds):
-        out = subprocess.run([cli, "render", mesh, "--width", "512", "--height", "512", "--benchmark", str(frames)],
+        command = [cli, "render", mesh, "--width", "512", "--height", "512", "--benchmark", str(frames)]
+        out = subprocess.run(command + (["--threads", str(threads)] if threads else []),
                              check=True, capture_output=True, text=True).stdout
         j = json.loads(out)
         rows["cpp"].append((j["median_ms"], j["min_ms"]))
         rows["render_into"].append(python_frames(renderer, scene, frames, True))
         rows["render"].append(python_frames(renderer, scene, frames, False))
-    print(f"512x512 bunny, {rounds} rounds x {frames} frames, simd {renderer.stats['simd']}")
+    print(f"512x512 bunny, {rounds} rounds x {frames} frames, threads {threads or 'one per core'}, "
+          f"simd {renderer.stats['simd']}")
     best = {k: min(m for m, _ in v) for k, v in rows.items()}
     fastest = {k: min(b for _, b in v) for k, v in rows.items()}
     for k in rows:
