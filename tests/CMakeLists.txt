@@ -11,6 +11,9 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
        FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
   set(PHONG_TEST_CLI ${CMAKE_CURRENT_BINARY_DIR}/phong-emulated)
 endif()
+# The importer helper the loader's tests start instead of forking (setAssimpHelper).
+add_executable(phong_assimp_helper helpers/assimp_helper.cpp)
+target_link_libraries(phong_assimp_helper PRIVATE phong_lib)
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
 target_include_directories(phong_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -18,8 +21,9 @@ target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PHONG_ASSIMP_MODELS="/usr/share/assimp/models"
-  PHONG_CLI="${PHONG_TEST_CLI}")
-add_dependencies(phong_tests phong)
+  PHONG_CLI="${PHONG_TEST_CLI}"
+  PHONG_ASSIMP_HELPER="$<TARGET_FILE:phong_assimp_helper>")
+add_dependencies(phong_tests phong phong_assimp_helper)
 
 include(GoogleTest)
 gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)

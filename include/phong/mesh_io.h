@@ -28,4 +28,16 @@ struct MeshFile {
 // (FileNotFound, FileUnreadable, MeshLoad) naming `path`; a file with no triangles is a MeshLoad error.
 MeshFile loadMeshFile(const std::string& path);
 
+// Assimp, which reads the formats phong's own readers do not (glTF, GLB, ...), runs in a child process so
+// that a crash of an importer is an error message. By default the child is forked. A program in which fork
+// is unsafe — a multi-threaded interpreter, whose other threads may hold locks the child would inherit
+// locked — names a helper program instead: `helper` (argv, argv[0] a path) with the mesh path appended,
+// started with posix_spawn, which must call runAssimpHelper(path) and exit with its result (the Python
+// module does: docs/python.md). Empty: fork again. Applies to the loads that start after the call.
+void setAssimpHelper(std::vector<std::string> helper);
+
+// The helper's side: loads `path` with Assimp (its address space capped) and writes the answer to standard
+// output for the loader that started it. Returns the exit status.
+int runAssimpHelper(const std::string& path);
+
 }  // namespace phong

@@ -8,6 +8,8 @@
 docs/python.md walks through it; help(phong.Renderer) lists every output.
 """
 import json as _json
+import os as _os
+import sys as _sys
 
 from . import _core
 from ._core import Error, FileError, Mesh, Renderer, __version__
@@ -16,6 +18,15 @@ from ._scene import (Camera, DirectionalLight, Image, Light, Material, Object, P
 
 __all__ = ["Error", "FileError", "Mesh", "Renderer", "Camera", "DirectionalLight", "Image", "Light",
            "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "__version__"]
+
+# Formats only Assimp reads (glTF, GLB, ...) are imported in a child process; in an interpreter, which may
+# run threads, that child is this interpreter started afresh (posix_spawn, not fork), importing only this
+# package from where it is now. The OBJ, PLY and STL readers run in-process and need no child.
+if _sys.executable:
+    _core._set_assimp_helper([
+        _sys.executable, "-c",
+        "import os, sys; sys.path.insert(0, %r); from phong import _core; os._exit(_core._assimp_helper(sys.argv[1]))"
+        % _os.path.dirname(_os.path.dirname(_os.path.abspath(__file__)))])
 
 
 def load(path: str) -> Scene:

@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "phong/error.h"
+#include "phong/mesh_io.h"
 #include "phong/names.h"
 #include "phong/scene_io.h"
 #include "phong/scene_writer.h"
@@ -337,6 +338,10 @@ void bindScenes(py::module_& m) {
         return sceneToPython(*scene);
       },
       py::arg("text"), py::arg("path"));
+  // The importer for formats only Assimp reads runs as a helper process started with posix_spawn: fork in
+  // a multi-threaded interpreter could copy locks other threads hold (phong/mesh_io.h, setAssimpHelper).
+  m.def("_set_assimp_helper", [](std::vector<std::string> argv) { setAssimpHelper(std::move(argv)); });
+  m.def("_assimp_helper", [](const std::string& path) { return runAssimpHelper(path); });
   m.def("_to_json", [](py::handle scene, const std::string& savePath) {
     return sceneToJson(sceneFromPython(scene), savePath);
   });

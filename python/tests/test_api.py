@@ -67,3 +67,12 @@ def test_loaded_bunny_has_depth_and_ids(bunny):
     hit = out["object_id"] == 0
     assert hit.sum() > 1000 and np.isfinite(out["depth"][hit]).all() and np.isinf(out["depth"][~hit]).all()
     assert out["triangle_id"][hit].max() < scene.objects[0].mesh.triangle_count
+
+
+def test_copy_is_independent():
+    scene = phong.load(str(REPO / "scenes" / "demo.json"))
+    other = scene.copy()
+    other.lights[0].diffuse = (0, 0, 0)
+    other.image.width = 10
+    assert scene.lights[0].diffuse != (0, 0, 0) and scene.image.width != 10
+    assert other.objects[0].mesh is scene.objects[0].mesh

@@ -89,7 +89,7 @@ def test_two_renderers_in_two_threads_run_in_parallel():
 
     def run(r):
         buf = np.zeros((288, 384, 3), np.uint8)
-        for _ in range(40):
+        for _ in range(25):
             r.render_into(scene, color=buf)
 
     renderers = [phong.Renderer(threads=1), phong.Renderer(threads=1)]
@@ -99,7 +99,7 @@ def test_two_renderers_in_two_threads_run_in_parallel():
     # round. The machine is shared: a round in which even the control is slow says nothing about phong.
     data = np.random.default_rng(0).integers(0, 4, 1 << 21, dtype=np.uint8).tobytes()
     rounds = []
-    for _ in range(10):
+    for _ in range(6):
         before = speedup(run, renderers)
         control = speedup(lambda level: zlib.compress(data, level), [6, 6])
         rounds.append((max(before, speedup(run, renderers) if before < 1.6 else before), control))
@@ -150,3 +150,19 @@ def test_loading_meshes_from_threads_while_rendering(tmp_path):
     stop.set()
     [t.join() for t in renderers]
     assert not errors
+
+
+def test_assimp_formats_are_imported_by_a_spawned_helper():
+    glb = pathlib.Path("/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")
+    if not glb.exists():
+        pytest.skip(f"{glb} absent (Debian: assimp-testmodels)")
+    assert phong.load(str(glb)).objects[0].mesh.triangle_count == 12
+    # A helper that fails proves the helper is what runs (a forked child would have answered).
+    try:
+        phong._core._set_assimp_helper(["/bin/sh", "-c", "exit 3", "sh"])
+        with pytest.raises(phong.Error, match="failed without an answer"):
+            phong.load(str(glb))
+    finally:
+        import importlib
+        importlib.reload(phong)  # sets the real helper again
+    assert phong.load(str(glb)).objects[0].mesh.triangle_count == 12

@@ -8,7 +8,7 @@
 // allocates whatever a header claims. The simple formats are read by our own bounded readers, which are
 // also faster (tests/fuzz/README.md has the measurements). Assimp stays for glTF/GLB and the formats
 // nobody here reads, but its importers have known crash bugs we cannot validate away for 40 formats, so it
-// runs in a forked child: a crash (signal) or a hang (kAssimpTimeoutSeconds) of the importer becomes a
+// runs in a child process (forked, or a helper program: setAssimpHelper): a crash (signal) or a hang (kAssimpTimeoutSeconds) of the importer becomes a
 // MeshLoad error instead of taking the process down. Cheap checks come first (glTF must be JSON, GLB's
 // header must match the file size) so that the common mistakes get a precise message.
 //
@@ -18,6 +18,7 @@
 // dropDegenerateTriangles removes and counts them instead.
 #include <fcntl.h>
 #include <poll.h>
+#include <spawn.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
@@ -36,6 +37,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -412,19 +414,8 @@ void writeAll(int fd, const std::string& bytes) {
   }
 }
 
-// Runs loadWithAssimp in a forked child and reads its answer. The child shares nothing with us but the
-// pipe: whatever Assimp does to its memory, the worst outcome here is an error message.
-MeshFile loadWithAssimpIsolated(const std::string& path) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) fail(ErrorCode::MeshLoad, path, "cannot start the importer: pipe failed");
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    fail(ErrorCode::MeshLoad, path, "cannot start the importer: fork failed");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
+// The importer's side, in the child: Assimp's answer for `path` as mesh-wire bytes; never throws.
+std::string assimpAnswer(const std::string& path) {
 #if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #if defined(__has_feature)
 #if !__has_feature(address_sanitizer) && !__has_feature(thread_sanitizer) && !__has_feature(memory_sanitizer)
@@ -435,27 +426,27 @@ MeshFile loadWithAssimpIsolated(const std::string& path) {
 #endif
 #endif
 #ifdef PHONG_LIMIT_CHILD_MEMORY
-    // A header claiming billions of elements makes Assimp allocate accordingly: cap the child's address
-    // space (the sanitizers reserve terabytes of shadow memory, so not under them).
-    const rlimit cap{std::uint64_t{16} << 30, std::uint64_t{16} << 30};
-    ::setrlimit(RLIMIT_AS, &cap);
+  // A header claiming billions of elements makes Assimp allocate accordingly: cap the child's address
+  // space (the sanitizers reserve terabytes of shadow memory, so not under them).
+  const rlimit cap{std::uint64_t{16} << 30, std::uint64_t{16} << 30};
+  ::setrlimit(RLIMIT_AS, &cap);
 #endif
-    std::string answer;
-    try {
-      answer = io::encodeMeshAnswer(loadWithAssimp(path));
-    } catch (const Error& e) {
-      answer = io::encodeMeshError(e.code(), e.message());
-    } catch (const std::bad_alloc&) {
-      answer = io::encodeMeshError(ErrorCode::MeshLoad, "out of memory while importing");
-    } catch (const std::exception& e) {
-      answer = io::encodeMeshError(ErrorCode::MeshLoad, std::string("the importer failed: ") + e.what());
-    } catch (...) {
-      answer = io::encodeMeshError(ErrorCode::MeshLoad, "the importer failed");
-    }
-    writeAll(fds[1], answer);
-    ::_exit(0);  // no atexit handlers, no flushing of the parent's stdio buffers
+  try {
+    return io::encodeMeshAnswer(loadWithAssimp(path));
+  } catch (const Error& e) {
+    return io::encodeMeshError(e.code(), e.message());
+  } catch (const std::bad_alloc&) {
+    return io::encodeMeshError(ErrorCode::MeshLoad, "out of memory while importing");
+  } catch (const std::exception& e) {
+    return io::encodeMeshError(ErrorCode::MeshLoad, std::string("the importer failed: ") + e.what());
+  } catch (...) {
+    return io::encodeMeshError(ErrorCode::MeshLoad, "the importer failed");
   }
-  ::close(fds[1]);
+}
+
+// The parent's side: reads the child's answer from `fd` (closing it) until the child closes its end or
+// the time is up (then the child is killed), reaps the child, and decodes.
+MeshFile awaitAssimpAnswer(pid_t pid, int fd, const std::string& path) {
   std::string bytes;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kAssimpTimeoutSeconds);
   bool timedOut = false;
@@ -466,16 +457,16 @@ MeshFile loadWithAssimpIsolated(const std::string& path) {
       timedOut = true;
       break;
     }
-    pollfd p{fds[0], POLLIN, 0};
+    pollfd p{fd, POLLIN, 0};
     const int r = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
     if (r < 0 && errno == EINTR) continue;
     if (r <= 0) continue;
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    const ssize_t n = ::read(fd, buf, sizeof buf);
     if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
     if (n <= 0) break;
     bytes.append(buf, static_cast<std::size_t>(n));
   }
-  ::close(fds[0]);
+  ::close(fd);
   if (timedOut) ::kill(pid, SIGKILL);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -489,6 +480,55 @@ MeshFile loadWithAssimpIsolated(const std::string& path) {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
     fail(ErrorCode::MeshLoad, path, "the importer (Assimp) failed without an answer");
   return io::decodeMeshAnswer(bytes, path);
+}
+
+// setAssimpHelper's program; empty: fork.
+std::mutex helperMutex;
+std::vector<std::string> helperCommand;
+
+// Runs loadWithAssimp in a child and reads its answer. The child shares nothing with us but the pipe:
+// whatever Assimp does to its memory, the worst outcome here is an error message. The child is forked,
+// or, when a helper is set, started with posix_spawn (a vfork-and-exec: no fork handlers, no copy of the
+// locks other threads hold).
+MeshFile loadWithAssimpIsolated(const std::string& path) {
+  std::vector<std::string> helper;
+  {
+    std::lock_guard lock(helperMutex);
+    helper = helperCommand;
+  }
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) fail(ErrorCode::MeshLoad, path, "cannot start the importer: pipe failed");
+  pid_t pid = -1;
+  if (!helper.empty()) {
+    helper.push_back(path);
+    std::vector<char*> argv;
+    for (std::string& a : helper) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);  // the copy loses O_CLOEXEC
+    const int error = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      fail(ErrorCode::MeshLoad, path, "cannot start the importer " + helper.front() + ": " + std::strerror(error));
+    }
+  } else {
+    pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      fail(ErrorCode::MeshLoad, path, "cannot start the importer: fork failed");
+    }
+    if (pid == 0) {
+      ::close(fds[0]);
+      writeAll(fds[1], assimpAnswer(path));
+      ::_exit(0);  // no atexit handlers, no flushing of the parent's stdio buffers
+    }
+  }
+  ::close(fds[1]);
+  return awaitAssimpAnswer(pid, fds[0], path);
 }
 
 // What is cheap to check before Assimp sees a glTF file: that a .gltf is JSON at all (nlohmann's accept()
@@ -539,6 +579,16 @@ void checkOff(std::string_view bytes, const std::string& path) {
 }
 
 }  // namespace
+
+void setAssimpHelper(std::vector<std::string> helper) {
+  std::lock_guard lock(helperMutex);
+  helperCommand = std::move(helper);
+}
+
+int runAssimpHelper(const std::string& path) {
+  writeAll(STDOUT_FILENO, assimpAnswer(path));
+  return 0;
+}
 
 MeshFile loadMeshFile(const std::string& path) {
   checkFile(path);

@@ -759,4 +759,38 @@ TEST(MeshLoader, SharedCornellBoxCrlfNegativeIndices) {
   EXPECT_NEAR(hi.y - lo.y, 2.0f, 0.1f);
 }
 
+// A program that cannot fork (the Python module) names a helper, started with posix_spawn: the same
+// meshes come back, and a helper that fails is an error, not a hang.
+TEST(MeshLoader, AssimpInASpawnedHelper) {
+  const std::string p = kModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  REQUIRE_FILE(p);
+  const MeshFile forked = phong::loadMeshFile(p);
+  struct Restore {
+    ~Restore() { phong::setAssimpHelper({}); }
+  } restore;
+  phong::setAssimpHelper({PHONG_ASSIMP_HELPER});
+  MeshFile spawned;
+  try {
+    spawned = phong::loadMeshFile(p);
+  } catch (const phong::Error& e) {
+    // Under a user-mode emulator (the aarch64 build's qemu) the helper cannot be executed directly.
+    if (std::string(e.what()).find("cannot start the importer") != std::string::npos) GTEST_SKIP() << e.what();
+    throw;
+  }
+  ASSERT_EQ(spawned.meshes.size(), forked.meshes.size());
+  for (std::size_t i = 0; i < forked.meshes.size(); ++i) {
+    EXPECT_EQ(spawned.meshes[i].positions, forked.meshes[i].positions);
+    EXPECT_EQ(spawned.meshes[i].indices, forked.meshes[i].indices);
+  }
+  phong::setAssimpHelper({"/bin/sh", "-c", "exit 3", "sh"});
+  try {
+    phong::loadMeshFile(p);
+    ADD_FAILURE() << "a failing helper gave a mesh";
+  } catch (const phong::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("failed without an answer"), std::string::npos) << e.what();
+  }
+  phong::setAssimpHelper({"/nonexistent/helper"});
+  EXPECT_THROW(phong::loadMeshFile(p), phong::Error);
+}
+
 }  // namespace
