@@ -63,13 +63,8 @@ class Camera:
         (4×4, default identity) is the camera's pose in `convention`'s axes: "opencv" (x right, y down,
         z forward) or "opengl" (x right, y up, −z forward). K must have no skew.
         """
-        K = np.asarray(K, dtype=np.float64)
-        if K.shape != (3, 3):
-            raise _core.Error(f"camera: K must be 3×3, got shape {K.shape}")
-        if K[0, 1] != 0 or K[1, 0] != 0 or K[2, 0] != 0 or K[2, 1] != 0 or K[2, 2] != 1:
-            raise _core.Error("camera: K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew)")
         T = np.eye(4) if world_from_camera is None else np.asarray(world_from_camera, dtype=np.float64)
-        return cls(intrinsics=(float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2])),
+        return cls(intrinsics=_core._intrinsics_of_K(K),
                    world_from_camera=T, convention=convention, near=near, far=far,
                    image_size=(int(width), int(height)))
 

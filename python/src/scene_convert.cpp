@@ -40,7 +40,8 @@ int toInt(py::handle h, const std::string& where) {
 }
 
 bool toBool(py::handle h, const std::string& where) {
-  if (!PyBool_Check(h.ptr()) && !py::isinstance<py::array>(h)) fail(where, "expected True or False, got " + typeName(h));
+  if (!PyBool_Check(h.ptr()) && typeName(h) != "bool_")  // bool_: numpy's
+    fail(where, "expected True or False, got " + typeName(h));
   return py::cast<bool>(py::bool_(py::reinterpret_borrow<py::object>(h)));
 }
 
@@ -161,7 +162,8 @@ Material materialFrom(py::handle h, const std::string& name, const std::string& 
 int materialIndex(const Scene& scene, py::handle name, const std::string& where) {
   if (name.is_none()) return 0;
   const std::string n = toString(name, where);
-  for (std::size_t i = 0; i < scene.materials.size(); ++i)
+  // From the end: a material of the scene's own called "default" is meant, not the implicit one at 0.
+  for (std::size_t i = scene.materials.size(); i-- > 0;)
     if (scene.materials[i].name == n) return static_cast<int>(i);
   std::string defined;
   for (std::size_t i = 1; i < scene.materials.size(); ++i) defined += (i > 1 ? ", " : "") + scene.materials[i].name;
@@ -314,7 +316,20 @@ py::object sceneToPython(const Scene& scene) {
       "warnings"_a = py::cast(scene.warnings), "source_path"_a = scene.sourcePath);
 }
 
+// A pinhole camera matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] as (fx, fy, cx, cy).
+py::tuple intrinsicsOfK(py::handle K) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(K);
+  if (!a || a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3) {
+    PyErr_Clear();
+    fail("camera.K", "expected a 3×3 matrix, got " + typeName(K));
+  }
+  if (a.at(0, 1) != 0 || a.at(1, 0) != 0 || a.at(2, 0) != 0 || a.at(2, 1) != 0 || a.at(2, 2) != 1)
+    fail("camera.K", "expected [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew, last row 0, 0, 1)");
+  return py::make_tuple(a.at(0, 0), a.at(1, 1), a.at(0, 2), a.at(1, 2));
+}
+
 void bindScenes(py::module_& m) {
+  m.def("_intrinsics_of_K", &intrinsicsOfK, py::arg("K"));
   // Reading files and meshes touches nothing of Python: other threads run meanwhile.
   m.def(
       "_load",

@@ -22,7 +22,7 @@ def test_hierarchy():
 def test_missing_file(tmp_path, cli):
     with pytest.raises(phong.FileError) as e:
         phong.load(str(tmp_path / "nope.json"))
-    assert e.value.code == "file-not-found" or "not" in str(e.value)
+    assert e.value.code == "file-not-found"
     assert str(e.value) in cli_message(cli, tmp_path / "nope.json")
 
 
@@ -114,6 +114,14 @@ def test_a_renderer_keeps_working_after_an_error():
         r.render(scene)
     scene.camera = None
     assert np.array_equal(r.render(scene)["color"], good)
+
+
+def test_bad_intrinsics():
+    with pytest.raises(phong.Error) as e:
+        phong.Camera.from_intrinsics(np.eye(4), 10, 10)
+    assert e.value.where == "camera.K" and e.value.code == "invalid-value"
+    with pytest.raises(phong.Error, match="no skew"):
+        phong.Camera.from_intrinsics([[100, 1, 5], [0, 100, 5], [0, 0, 1]], 10, 10)
 
 
 def test_explain_out_of_image():
