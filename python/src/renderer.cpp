@@ -49,6 +49,8 @@ py::array_t<T> imageArray(int width, int height, int channels) {
 class PyRenderer {
  public:
   explicit PyRenderer(int threads, std::optional<std::string> rasterizer) {
+    if (threads < 0)
+      throw Error(ErrorCode::Usage, "", "threads", "must be 0 (one per core) or more, got " + std::to_string(threads));
     options_.threads = threads;
     if (rasterizer) {
       const auto r = fromName<Rasterizer>(*rasterizer);

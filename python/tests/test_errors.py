@@ -95,6 +95,13 @@ def test_bad_scene_values(edit, where):
     assert e.value.where == where, str(e.value)
 
 
+def test_bad_renderer_options():
+    with pytest.raises(phong.Error, match="threads"):
+        phong.Renderer(threads=-1)
+    with pytest.raises(phong.Error, match="unknown rasterizer 'fast'"):
+        phong.Renderer(rasterizer="fast")
+
+
 def test_unknown_aov_and_bad_buffer():
     scene = simple_scene()
     with pytest.raises(phong.Error, match="unknown AOV 'albedo'"):
