@@ -285,26 +285,25 @@ class Reader {
     out = j.get<std::string>();
   }
 
-  void read(const Json& j, const std::string& path, glm::vec3& out) const {
-    expect(j.is_array(), j, path, "an array of 3 numbers");
-    if (j.size() != 3)
+  // An array of exactly n numbers, the i-th read into at(i); `what` ("an array of 3 numbers") for messages.
+  template <class At>
+  void readNumbers(const Json& j, const std::string& path, std::size_t n, const std::string& what, At at) const {
+    expect(j.is_array(), j, path, what.c_str());
+    if (j.size() != n)
       fail(ErrorCode::JsonType, path,
-           "expected an array of 3 numbers, got " + std::to_string(j.size()) +
-               (j.size() == 1 ? " element" : " elements"));
-    for (std::size_t i = 0; i < 3; ++i) read(j[i], indexPath(path, i), out[static_cast<int>(i)]);
+           "expected " + what + ", got " + std::to_string(j.size()) + (j.size() == 1 ? " element" : " elements"));
+    for (std::size_t i = 0; i < n; ++i) read(j[i], indexPath(path, i), at(i));
+  }
+
+  void read(const Json& j, const std::string& path, glm::vec3& out) const {
+    readNumbers(j, path, 3, "an array of 3 numbers", [&](std::size_t i) -> float& { return out[static_cast<int>(i)]; });
   }
 
   // 16 numbers, row by row (as matrices are written on paper), into glm's column-major matrix.
   void read(const Json& j, const std::string& path, glm::mat4& out) const {
-    expect(j.is_array(), j, path, "an array of 16 numbers (a 4×4 matrix, row by row)");
-    if (j.size() != 16)
-      fail(ErrorCode::JsonType, path,
-           "expected an array of 16 numbers (a 4×4 matrix, row by row), got " + std::to_string(j.size()) +
-               (j.size() == 1 ? " element" : " elements"));
-    for (int row = 0; row < 4; ++row)
-      for (int column = 0; column < 4; ++column)
-        read(j[static_cast<std::size_t>(4 * row + column)], indexPath(path, static_cast<std::size_t>(4 * row + column)),
-             out[column][row]);
+    readNumbers(j, path, 16, "an array of 16 numbers (a 4×4 matrix, row by row)", [&](std::size_t i) -> float& {
+      return out[static_cast<int>(i % 4)][static_cast<int>(i / 4)];
+    });
   }
 
   template <class E>
