@@ -1,6 +1,7 @@
 // The Renderer's calls for interactive and embedding clients: setCamera (equals preparing the scene anew
-// with that camera, the headlight of a scene without lights included) and renderInto (the same pixels as
-// render(), into the caller's rows, padding untouched; a buffer too small is an error that writes nothing).
+// with that camera, the headlight of a scene without lights included), renderInto (the same pixels as
+// render(), into the caller's rows, padding untouched; a buffer too small is an error that writes nothing) and
+// update (prepares only what changed).
 #include <cstdint>
 #include <vector>
 
@@ -100,6 +101,28 @@ TEST(RendererApi, RenderIntoATooSmallBufferIsAnErrorAndWritesNothing) {
     EXPECT_NE(e.message().find("cannot hold"), std::string::npos) << e.message();
   }
   EXPECT_EQ(enough, std::vector<std::uint8_t>(enough.size(), 0x11));
+}
+
+// update: prepares what changed since the last frame (nothing, the camera, or all), checking a changed scene.
+TEST(RendererUpdate, PreparesWhatChangedAndDrawsWhatAFreshRendererDraws) {
+  Scene s = demoScene();
+  s.image.width = 97;
+  s.image.height = 61;
+  Renderer r(s);
+  const Image first = r.render();
+  r.update(s);  // unchanged
+  EXPECT_EQ(r.render().rgb, first.rgb);
+  s.camera.specified = true;
+  s.camera.position = {2.5f, 1.5f, 4.0f};
+  r.update(s);  // the camera alone
+  EXPECT_EQ(r.render().rgb, Renderer(s).render().rgb);
+  s.materials[1].diffuse = {0.1f, 0.9f, 0.1f};
+  r.update(s);  // everything
+  EXPECT_EQ(r.render().rgb, Renderer(s).render().rgb);
+  Scene bad = s;
+  bad.camera.near = -1;
+  EXPECT_THROW(r.update(bad), Error);
+  EXPECT_EQ(r.render().rgb, Renderer(s).render().rgb);  // the previous scene is kept
 }
 
 }  // namespace
