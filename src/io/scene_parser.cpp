@@ -28,6 +28,8 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 #include <nlohmann/json.hpp>
 
 #include "phong/error.h"
@@ -267,13 +269,25 @@ class Reader {
     out = j.get<std::string>();
   }
 
-  void read(const Json& j, const std::string& path, glm::vec3& out) const {
-    expect(j.is_array(), j, path, "an array of 3 numbers");
-    if (j.size() != 3)
+  // An array of exactly n numbers, the i-th read into at(i); `what` ("an array of 3 numbers") for messages.
+  template <class At>
+  void readNumbers(const Json& j, const std::string& path, std::size_t n, const std::string& what, At at) const {
+    expect(j.is_array(), j, path, what.c_str());
+    if (j.size() != n)
       fail(ErrorCode::JsonType, path,
-           "expected an array of 3 numbers, got " + std::to_string(j.size()) +
-               (j.size() == 1 ? " element" : " elements"));
-    for (std::size_t i = 0; i < 3; ++i) read(j[i], indexPath(path, i), out[static_cast<int>(i)]);
+           "expected " + what + ", got " + std::to_string(j.size()) + (j.size() == 1 ? " element" : " elements"));
+    for (std::size_t i = 0; i < n; ++i) read(j[i], indexPath(path, i), at(i));
+  }
+
+  void read(const Json& j, const std::string& path, glm::vec3& out) const {
+    readNumbers(j, path, 3, "an array of 3 numbers", [&](std::size_t i) -> float& { return out[static_cast<int>(i)]; });
+  }
+
+  // 16 numbers, row by row (as matrices are written on paper), into glm's column-major matrix.
+  void read(const Json& j, const std::string& path, glm::mat4& out) const {
+    readNumbers(j, path, 16, "an array of 16 numbers (a 4×4 matrix, row by row)", [&](std::size_t i) -> float& {
+      return out[static_cast<int>(i % 4)][static_cast<int>(i / 4)];
+    });
   }
 
   template <class E>
@@ -281,17 +295,9 @@ class Reader {
   void read(const Json& j, const std::string& path, E& out) const {
     std::string name;
     read(j, path, name);
-    std::vector<std::string_view> allowed;
-    for (const auto& [n, value] : EnumNames<E>::names) {
-      if (n == name) {
-        out = value;
-        return;
-      }
-      allowed.push_back(n);
-    }
-    fail(ErrorCode::InvalidValue, path,
-         "unknown " + std::string(EnumNames<E>::kind) + " " + inQuotes(name) + " (expected " +
-             alternatives(allowed) + ")");
+    const std::optional<E> value = fromName<E>(name);
+    if (!value) fail(ErrorCode::InvalidValue, path, unknownNameMessage<E>(name));
+    out = *value;
   }
 
   template <class T>
@@ -442,7 +448,9 @@ class SceneParser : public Reader {
 
   void readCamera(const Json& j, CameraSettings& c) const {
     // fovy and height may both be given: the projection may be switched later (the CLI can override it).
-    Fields f(*this, j, "camera", {"position", "target", "up", "projection", "fovy", "height", "near", "far"});
+    Fields f(*this, j, "camera",
+             {"position", "target", "up", "projection", "fovy", "height", "near", "far", "intrinsics",
+              "worldFromCamera", "convention"});
     c.specified = true;
     f.read("position", c.position);
     f.read("target", c.target);
@@ -459,6 +467,15 @@ class SceneParser : public Reader {
     if (!(c.near < c.far))
       fail(ErrorCode::InvalidValue, f.path(f.has("near") ? "near" : "far"),
            "near (" + num(c.near) + ") must be less than far (" + num(c.far) + ")");
+    f.read("convention", c.convention);
+    if (f.has("intrinsics")) c.intrinsics = readIntrinsics(f, c);
+    if (f.has("worldFromCamera")) {
+      c.worldFromCamera = readPose(f);
+      return;  // the pose replaces position, target and up
+    }
+    if (f.has("convention"))
+      fail(ErrorCode::InvalidValue, f.path("convention"),
+           "names the axes of worldFromCamera, which the camera does not have");
 
     // A camera defaulted in part may still be degenerate, so blame the key the user wrote.
     const glm::vec3 view = c.target - c.position;
@@ -469,6 +486,47 @@ class SceneParser : public Reader {
     if (!(glm::length(c.up) > 0)) fail(ErrorCode::InvalidValue, upPath, "the up vector is zero");
     if (!(glm::length(glm::cross(glm::normalize(view), glm::normalize(c.up))) > 1e-6f))
       fail(ErrorCode::InvalidValue, upPath, "the up vector is parallel to the view direction");
+  }
+
+  // camera.intrinsics {fx, fy, cx, cy}: K in pixels; a perspective projection, so the keys of the others
+  // would be ignored, which the format never does silently.
+  CameraIntrinsics readIntrinsics(const Fields& camera, const CameraSettings& c) const {
+    for (std::string_view key : {"fovy", "height"})
+      if (camera.has(key))
+        fail(ErrorCode::InvalidValue, camera.path(key), "not used with intrinsics (K gives the field of view)");
+    if (c.projection != Projection::Perspective)
+      fail(ErrorCode::InvalidValue, camera.path("projection"), "intrinsics are a perspective camera's");
+    Fields f(*this, camera.at("intrinsics"), camera.path("intrinsics"), {"fx", "fy", "cx", "cy"});
+    CameraIntrinsics K;
+    for (auto [key, value] : {std::pair{"fx", &K.fx}, std::pair{"fy", &K.fy}, std::pair{"cx", &K.cx},
+                              std::pair{"cy", &K.cy}}) {
+      if (!f.read(key, *value)) fail(ErrorCode::InvalidValue, f.path(key), "missing (intrinsics need fx, fy, cx and cy)");
+    }
+    for (auto [key, value] : {std::pair{"fx", K.fx}, std::pair{"fy", K.fy}})
+      if (!(value > 0)) fail(ErrorCode::InvalidValue, f.path(key), "must be positive, got " + num(value));
+    return K;
+  }
+
+  // camera.worldFromCamera: a rigid transform (rotation and translation), row by row.
+  glm::mat4 readPose(const Fields& camera) const {
+    for (std::string_view key : {"position", "target", "up"})
+      if (camera.has(key))
+        fail(ErrorCode::InvalidValue, camera.path(key), "not used with worldFromCamera (the pose gives it)");
+    glm::mat4 T;
+    read(camera.at("worldFromCamera"), camera.path("worldFromCamera"), T);
+    const std::string path = camera.path("worldFromCamera");
+    if (T[0][3] != 0 || T[1][3] != 0 || T[2][3] != 0 || T[3][3] != 1)
+      fail(ErrorCode::InvalidValue, path, "the last row must be 0, 0, 0, 1");
+    // Rigid: the columns of the 3×3 part orthonormal and right-handed, to float precision.
+    const glm::mat3 R(T);
+    const glm::mat3 RtR = glm::transpose(R) * R;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        if (std::abs(RtR[a][b] - (a == b ? 1.0f : 0.0f)) > 1e-4f)
+          fail(ErrorCode::InvalidValue, path, "the 3×3 part must be a rotation (orthonormal columns)");
+    if (glm::determinant(R) < 0)
+      fail(ErrorCode::InvalidValue, path, "the 3×3 part must be a rotation, not a reflection (determinant −1)");
+    return T;
   }
 
   void readRender(const Json& j, RenderSettings& r) const {
@@ -609,8 +667,18 @@ class SceneParser : public Reader {
   }
 
   Transform readTransform(const Json& j, const std::string& path) const {
-    Fields f(*this, j, path, {"scale", "rotate", "translate"});
+    Fields f(*this, j, path, {"scale", "rotate", "translate", "matrix"});
     Transform t;
+    if (f.has("matrix")) {
+      for (std::string_view key : {"scale", "rotate", "translate"})
+        if (f.has(key)) fail(ErrorCode::InvalidValue, f.path(key), "not used with matrix (the matrix gives it)");
+      glm::mat4 m;
+      f.read("matrix", m);
+      if (!(std::abs(glm::determinant(m)) > 0))
+        fail(ErrorCode::InvalidValue, f.path("matrix"), "must be invertible (it would flatten the object)");
+      t.matrix = m;
+      return t;
+    }
     if (f.has("scale")) {
       const Json& s = f.at("scale");
       if (s.is_number()) {
