@@ -45,7 +45,12 @@ std::string matrix(const glm::mat4& m) {
   return s + "]";
 }
 
-std::string vec(glm::vec3 v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
+std::string vec(glm::vec3 v) {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on the chain of operator+.
+  std::string s = "[";
+  for (int i = 0; i < 3; ++i) (s += i ? ", " : "") += number(v[i]);
+  return s + "]";
+}
 
 std::string jsonString(std::string_view s) {
   return Json(std::string(s)).dump(-1, ' ', false, Json::error_handler_t::replace);

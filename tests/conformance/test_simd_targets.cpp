@@ -55,7 +55,9 @@ TEST(SimdTargets, TheBestTargetIsTheDefault) {
     if (t == best) break;
     EXPECT_FALSE(simdTargetSupported(t)) << simdTargetName(t) << " is better than the best, and runs here";
   }
-  if (!std::getenv("PHONG_SIMD")) EXPECT_EQ(defaultSimdTarget(), best);
+  if (!std::getenv("PHONG_SIMD")) {
+    EXPECT_EQ(defaultSimdTarget(), best);
+  }
   RenderStats stats;
   renderScene(conformance::baseScene(), &stats);
   EXPECT_EQ(stats.simd, defaultSimdTarget());
@@ -116,15 +118,18 @@ TEST(SimdTargets, EveryTargetDrawsTheSameImages) {
         // few pixels; AVX-512's estimates (1/x to 2^-14) were not measured against the others on this suite
         // (no AVX-512 processor at hand when this was written): for them only the 1/255 bound is held, and
         // the count is printed below.
-        if (targets[0] != SimdTarget::Avx512 && targets[i] != SimdTarget::Avx512)
+        if (targets[0] != SimdTarget::Avx512 && targets[i] != SimdTarget::Avx512) {
           EXPECT_LE(g.differing, images[0].rgb.size() / 3 / 200)
               << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
+        }
       }
       // Targets of the same arithmetic among themselves (e.g. sse4 and scalar).
-      for (std::size_t j = 1; j < i; ++j)
-        if (sameArithmetic(targets[i], targets[j]))
+      for (std::size_t j = 1; j < i; ++j) {
+        if (sameArithmetic(targets[i], targets[j])) {
           EXPECT_EQ(images[i].rgb, images[j].rgb)
               << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[j]);
+        }
+      }
     }
     identical += allSame;
   }
