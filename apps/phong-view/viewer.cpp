@@ -171,20 +171,12 @@ void App::screenshot(const std::string& path) {
 }
 
 void App::changed() {
-  cameraOnly_ = false;
   ++version_;
   frameDirty_ = true;
   explanationStale_ = picked_.has_value();
   lastChange_ = Clock::now();
   bounds_ = sceneBounds(scene_);
   camera_ = resolveCamera(scene_);
-}
-
-void App::cameraChanged() {
-  // Still only camera moves since the renderer last had the document: the next frame moves its camera.
-  const bool onlyCamera = rendererVersion_ == version_ || cameraOnly_;
-  changed();
-  cameraOnly_ = onlyCamera;
 }
 
 bool App::accept(const Scene& before) {
@@ -266,12 +258,12 @@ CameraSettings& App::cameraForEditing() {
 
 void App::resetCamera() {
   scene_.camera = loadedCamera_;
-  cameraChanged();
+  changed();
 }
 
 void App::frameAllObjects() {
   frameAll(cameraForEditing(), bounds_, float(viewWidth_) / float(viewHeight_));
-  cameraChanged();
+  changed();
 }
 
 void App::addLight() {
@@ -297,7 +289,8 @@ bool App::interacting() const {
 }
 
 // Renderer::setScene generates the vertex normals of every mesh that has none on each call. A camera move
-// does not call it (Renderer::setCamera), but a light dragged or a material edited does, every frame: for a
+// does not call it (Renderer::update moves the camera alone), but a light dragged or a material edited does,
+// every frame: for a
 // scan, a large part of the frame (docs/performance.md, "The viewer's prepared normals"). So the renderer is
 // given meshes that carry the normals resolveVertexNormals makes for their mode (the very ones it would
 // generate, made once) with the normal mode `file`: the same pixels, without the per-frame cost. The
@@ -371,13 +364,9 @@ void App::produceFrame() {
       shown_ = &composite_;
     } else if (mode_ == ViewMode::Beauty) {
       const auto tPrepare = Clock::now();
-      // A camera move prepares nothing else (Renderer::setCamera); any other edit, or the half-size
-      // frame, the scene anew.
-      if (!reduce && rendererVersion_ != version_ && cameraOnly_)
-        renderer_->setCamera(scene->camera);
-      else if (reduce || rendererVersion_ != version_)
-        renderer_->setScene(withPreparedNormals(*scene));
-      cameraOnly_ = false;
+      // Only what differs from the renderer's scene is prepared (Renderer::update): a camera move, the
+      // camera alone.
+      if (reduce || rendererVersion_ != version_) renderer_->update(withPreparedNormals(*scene));
       prepareMs_ = msSince(tPrepare);
       rendererVersion_ = reduce ? ~0ull : version_;
       shown_ = &renderer_->render();
@@ -471,7 +460,7 @@ void App::handleEvent(const SDL_Event& event) {
         SDL_GetMouseState(&x, &y);
         if (x < viewWidth_ && event.wheel.y != 0) {
           zoom(cameraForEditing(), static_cast<float>(event.wheel.y));
-          cameraChanged();
+          changed();
         }
       }
       break;
@@ -506,11 +495,11 @@ void App::motion(int x, int y, int dx, int dy) {
   switch (drag_) {
     case Drag::Orbit:
       orbit(cameraForEditing(), static_cast<float>(dx), static_cast<float>(dy));
-      cameraChanged();
+      changed();
       break;
     case Drag::Pan:
       pan(cameraForEditing(), static_cast<float>(dx), static_cast<float>(dy), viewHeight_);
-      cameraChanged();
+      changed();
       break;
     case Drag::Wipe:
       wipeX_ = std::clamp(x, 0, viewWidth_ - 1);
@@ -577,7 +566,7 @@ int App::run() {
 
     if (benchLeft_ > 0) {
       orbit(cameraForEditing(), 2.0f, 0.0f);
-      cameraChanged();
+      changed();
     } else {
       runScriptStep();
     }
@@ -693,7 +682,7 @@ void App::runStep(const ScriptStep& step) {
       orbit(cameraForEditing(), dx, dy);
     else
       pan(cameraForEditing(), dx, dy, viewHeight_);
-    cameraChanged();
+    changed();
   } else if (c == "drag") {
     const std::string& b = step.args[0];
     const int button = b == "left" || b == "shift-left" ? SDL_BUTTON_LEFT
@@ -714,7 +703,7 @@ void App::runStep(const ScriptStep& step) {
     release(x1, y1);
   } else if (c == "zoom") {
     zoom(cameraForEditing(), toFloat(step, 0));
-    cameraChanged();
+    changed();
   } else if (c == "key") {
     const std::string& k = step.args[0];
     if (k.size() != 1 || std::string("RFSrfs").find(k[0]) == std::string::npos)

@@ -63,7 +63,6 @@ class App {
   void screenshot(const std::string& path);
   // Everything that edits the scene calls this: the frame, the term images and the explanation are redone.
   void changed();
-  void cameraChanged();  // changed(), by a camera move alone (the renderer then only moves its camera)
   // Checks an edited scene as the scene parser and the renderer would; on failure restores `before` and
   // shows the message. Returns whether the edit stands.
   bool accept(const Scene& before);
@@ -120,7 +119,6 @@ class App {
   Bounds bounds_;
   std::uint64_t version_ = 0;          // bumped by every edit
   std::uint64_t rendererVersion_ = ~0ull;  // the version the renderer holds at full size, or ~0
-  bool cameraOnly_ = false;  // every change since rendererVersion_ was a camera move
 
   int viewWidth_ = 640, viewHeight_ = 480;
   ViewMode mode_ = ViewMode::Beauty;
