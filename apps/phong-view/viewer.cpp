@@ -291,9 +291,10 @@ bool App::interacting() const {
 // Renderer::setScene generates the vertex normals of every mesh that has none on each call. A camera move
 // does not call it (Renderer::update moves the camera alone), but a light dragged or a material edited does,
 // every frame: for a scan, a large part of the frame (docs/performance.md, "The viewer's prepared normals").
-// So the renderer is given meshes that carry the normals resolveVertexNormals makes for their mode (the very ones it would
-// generate, made once) with the normal mode `file`: the same pixels, without the per-frame cost. The
-// document, and with it what is saved, explained and drawn as terms, keeps the meshes as loaded.
+// So the renderer is given meshes that carry the normals resolveVertexNormals makes for their mode (the
+// very ones it would generate, made once) with the normal mode `file`: the same pixels, without the
+// per-frame cost. The document, and with it what is saved, explained and drawn as terms, keeps the meshes
+// as loaded.
 Scene App::withPreparedNormals(const Scene& scene) {
   Scene prepared = scene;
   for (Object& object : prepared.objects) {
