@@ -32,8 +32,10 @@ endef
 deps:
 	$(call install-missing,$(DEB_PKGS))
 
+# The Python module asked for, not only built where pybind11 is found: without its packages the configure
+# fails with the reason, instead of the suite passing without its Python tests.
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(LAUNCHER)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_PYTHON=ON $(LAUNCHER)
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
