@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace phong {
@@ -16,11 +17,15 @@ struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;  // object space
   std::vector<glm::vec3> normals;    // object space, unit; empty, or positions.size() entries
+  // Texture coordinates, empty or positions.size() entries: (0, 0) the image's top-left corner, v down
+  // (phong/texture.h; the OBJ and PLY readers flip their v-up coordinates).
+  std::vector<glm::vec2> uvs;
   std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise front faces
   int materialIndex = -1;            // into MeshFile::materials; -1 = the file gave none
 
   std::size_t triangleCount() const { return indices.size() / 3; }
   bool hasNormals() const { return !normals.empty() && normals.size() == positions.size(); }
+  bool hasUvs() const { return !uvs.empty() && uvs.size() == positions.size(); }
 };
 
 // How vertex normals are generated from face normals. All three treat vertices at the same position as one

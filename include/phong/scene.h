@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "phong/mesh.h"
+#include "phong/texture.h"
 
 namespace phong {
 
@@ -76,6 +77,9 @@ struct RenderSettings {
   // Phong shading renormalises the interpolated normal N_X before lighting (the text's step). false skips
   // it, to show the classic artefact: between differing vertex normals |N_X| < 1 and the highlight dims.
   bool normalize = true;
+  // How texels are read and colours written (phong/texture.h). Scenes without textures look the same under
+  // both except that srgb encodes the written colour.
+  ColorSpace colorSpace = ColorSpace::Linear;
   bool operator==(const RenderSettings&) const = default;
 };
 
@@ -97,7 +101,9 @@ struct Light {
   bool operator==(const Light&) const = default;
 };
 
-// glMaterial's parameters with OpenGL's defaults.
+// glMaterial's parameters with OpenGL's defaults, and the maps that modulate them per point (docs/lighting.md,
+// "Textures"): with kd, ka, ks, ke the maps' texels (1 where a map is absent; ka = kd when only the diffuse
+// map is given),  I = Me·ke + Ga·Ma·ka + Σ att·spot·(La·Ma·ka + Ld·Md·kd·max(N·L,0) + Ls·Ms·ks·f).
 struct Material {
   std::string name;
   glm::vec3 ambient{0.2f};   // Ma
@@ -105,6 +111,13 @@ struct Material {
   glm::vec3 specular{0.0f};  // Ms
   glm::vec3 emission{0.0f};  // Me
   float shininess = 0.0f;    // Msh, [0,128] in OpenGL; any value >= 0 here
+  TextureMap diffuseMap, ambientMap, specularMap, emissionMap;  // kd, ka, ks, ke
+  TextureWrap textureWrap = TextureWrap::Repeat;
+  TextureFilter textureFilter = TextureFilter::Trilinear;
+
+  bool textured() const {
+    return diffuseMap.present() || ambientMap.present() || specularMap.present() || emissionMap.present();
+  }
   bool operator==(const Material&) const = default;
 };
 

@@ -28,6 +28,7 @@
 #include <stb_image_write.h>
 #pragma GCC diagnostic pop
 
+#include "io/image_decode.h"
 #include "phong/error.h"
 #include "phong/image.h"
 
@@ -128,5 +129,34 @@ Image readPng(const std::string& path) {
   stbi_image_free(data);
   return image;
 }
+
+namespace io {
+
+DecodedImage decodeImage(std::span<const std::uint8_t> bytes, const std::string& name, int maxSide) {
+  if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
+    throw Error(ErrorCode::FileUnreadable, name, "", "image file too large (" + std::to_string(bytes.size()) + " bytes)");
+  const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+  const int size = static_cast<int>(bytes.size());
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(data, size, &w, &h, &channels))
+    throw Error(ErrorCode::FileUnreadable, name, "",
+                std::string("not a readable image (PNG, JPEG, TGA or BMP): ") + stbi_failure_reason());
+  if (w <= 0 || h <= 0 || w > maxSide || h > maxSide)
+    throw Error(ErrorCode::FileUnreadable, name, "",
+                "image is " + std::to_string(w) + "×" + std::to_string(h) + ", larger than the limit of " +
+                    std::to_string(maxSide) + " on a side");
+  unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
+  if (!pixels)
+    throw Error(ErrorCode::FileUnreadable, name, "", std::string("cannot decode the image: ") + stbi_failure_reason());
+  DecodedImage image;
+  image.width = w;
+  image.height = h;
+  image.rgba.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  std::memcpy(image.rgba.data(), pixels, image.rgba.size() * 4);  // bytes r, g, b, a = little-endian words
+  stbi_image_free(pixels);
+  return image;
+}
+
+}  // namespace io
 
 }  // namespace phong
