@@ -17,6 +17,7 @@
 #include "phong/aov.h"
 #include "phong/error.h"
 #include "phong/image.h"
+#include "phong/names.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
 #include "phong/timing.h"
@@ -72,9 +73,10 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
     }
     const phong::Timing t = phong::summarizeTimes(std::move(ms));
     std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"max_ms\":%.3f,\"triangles\":%zu,"
-                "\"width\":%d,\"height\":%d,\"simd\":\"%s\"}\n",
+                "\"width\":%d,\"height\":%d,\"simd\":\"%s\",\"rasterizer\":\"%s\"}\n",
                 frames, t.median, t.min, t.max, renderer.triangleCount(), scene.image.width, scene.image.height,
-                phong::simdTargetName(renderer.stats().simd));
+                phong::simdTargetName(renderer.stats().simd),
+                std::string(phong::nameOf(renderer.stats().rasterizer)).c_str());
   } else {
     image = &renderer.render();
   }

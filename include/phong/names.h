@@ -50,6 +50,11 @@ PHONG_ENUM_NAMES(Rasterizer, "rasterizer", {"tiled", Rasterizer::Tiled}, {"scanl
 PHONG_ENUM_NAMES(SimdTarget, "SIMD target", {"scalar", SimdTarget::Scalar}, {"sse4", SimdTarget::Sse4},
                  {"avx2", SimdTarget::Avx2}, {"avx512", SimdTarget::Avx512}, {"neon", SimdTarget::Neon},
                  {"native", SimdTarget::Native});
+PHONG_ENUM_NAMES(TextureWrap, "texture wrap", {"repeat", TextureWrap::Repeat}, {"clamp", TextureWrap::Clamp},
+                 {"mirror", TextureWrap::Mirror});
+PHONG_ENUM_NAMES(TextureFilter, "texture filter", {"trilinear", TextureFilter::Trilinear},
+                 {"bilinear", TextureFilter::Bilinear}, {"nearest", TextureFilter::Nearest});
+PHONG_ENUM_NAMES(ColorSpace, "colour space", {"linear", ColorSpace::Linear}, {"srgb", ColorSpace::Srgb});
 
 #undef PHONG_ENUM_NAMES
 

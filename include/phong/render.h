@@ -78,6 +78,11 @@ struct TiledStats {
   double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0;
 };
 
+enum class Rasterizer {
+  Scanline,  // the reference: the source text's scanline algorithm, single-threaded (src/raster/scanline)
+  Tiled,     // the fast one: binned 64×64 tiles, SIMD, all cores; the same coverage (src/raster/tiled)
+};
+
 struct RenderStats {
   std::uint64_t trianglesIn = 0;        // triangles submitted (all objects, all parts)
   std::uint64_t trianglesCulled = 0;    // removed by back/front-face culling
@@ -89,12 +94,10 @@ struct RenderStats {
   std::uint64_t pixelsShaded = 0;       // scanline: fragments that passed the depth test and were shaded;
                                         // tiled (deferred): visible pixels, each shaded once
   SimdTarget simd = SimdTarget::Scalar;  // the instruction set the frame was drawn with (scanline: scalar)
+  // Which rasterizer drew the frame: the one asked for, except that the tiled renderer hands frames with
+  // texture maps or the srgb colour space to the scanline one (for now).
+  Rasterizer rasterizer = Rasterizer::Scanline;
   TiledStats tiled;                      // the tiled renderer's own; zero for the scanline one
-};
-
-enum class Rasterizer {
-  Scanline,  // the reference: the source text's scanline algorithm, single-threaded (src/raster/scanline)
-  Tiled,     // the fast one: binned 64×64 tiles, SIMD, all cores; the same coverage (src/raster/tiled)
 };
 
 struct RenderOptions {

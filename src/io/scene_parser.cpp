@@ -7,6 +7,7 @@
 // only then are mesh files loaded and primitives built, so a typo at the end of a file is reported before
 // any slow I/O.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -39,6 +40,7 @@
 #include "io/json_text.h"
 #include "phong/names.h"
 #include "phong/scene_io.h"
+#include "phong/texture.h"
 
 namespace phong {
 namespace {
@@ -390,6 +392,64 @@ std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Sce
   return parts;
 }
 
+// Decodes the materials' maps, each image file once per scene however many materials use it.
+class TextureLoader {
+ public:
+  explicit TextureLoader(std::string sceneFile) : sceneFile_(std::move(sceneFile)) {}
+
+  // The maps of a material the scene file defines: paths relative to the scene file; an error names the
+  // map's key (materials.NAME.diffuseMap) and the file.
+  void loadSceneMaterial(Material& m, const std::string& where) {
+    const std::string folder = fs::path(sceneFile_).parent_path().string();
+    for (auto [key, map] : maps(m))
+      if (map->present() && !map->texture) {
+        const fs::path p(map->path);
+        const std::string resolved = (p.is_absolute() ? p : fs::path(folder) / p).lexically_normal().string();
+        map->texture = load(resolved, nullptr, [&](const Error& e) {
+          throw Error(e.code(), sceneFile_, childPath(where, key), mapProblem(e, resolved));
+        });
+      }
+  }
+
+  // The maps of a mesh file's material (paths resolved by the reader, or embedded images): an error names
+  // the object's mesh key, the material and the image.
+  void loadFileMaterial(Material& m, const std::string& file, const std::string& where) {
+    for (auto [key, map] : maps(m))
+      if (map->present() && !map->texture)
+        map->texture = load(map->path, map->embedded.get(), [&](const Error& e) {
+          throw Error(e.code(), file, where,
+                      "material \"" + m.name + "\": " + std::string(key) + ": " + mapProblem(e, map->path));
+        });
+  }
+
+ private:
+  static std::array<std::pair<std::string_view, TextureMap*>, 4> maps(Material& m) {
+    return {{{"diffuseMap", &m.diffuseMap}, {"ambientMap", &m.ambientMap}, {"specularMap", &m.specularMap},
+             {"emissionMap", &m.emissionMap}}};
+  }
+
+  static std::string mapProblem(const Error& e, const std::string& path) {
+    return e.code() == ErrorCode::FileNotFound ? "image file not found: " + path : path + ": " + e.message();
+  }
+
+  template <class OnError>
+  std::shared_ptr<const Texture> load(const std::string& key, const std::vector<std::uint8_t>* embedded,
+                                      OnError&& onError) {
+    auto it = cache_.find(key);
+    if (it != cache_.end()) return it->second;
+    try {
+      std::shared_ptr<const Texture> t = embedded ? decodeTexture(*embedded, key) : loadTexture(key);
+      return cache_.emplace(key, std::move(t)).first->second;
+    } catch (const Error& e) {
+      onError(e);
+      throw;
+    }
+  }
+
+  std::string sceneFile_;
+  std::map<std::string, std::shared_ptr<const Texture>> cache_;
+};
+
 // An object as validated in the first pass: everything but its mesh parts.
 struct ObjectSpec {
   std::string where;         // "objects[3]"
@@ -426,7 +486,10 @@ class SceneParser : public Reader {
     std::vector<ObjectSpec> specs;
     if (top.has("objects")) specs = readObjects(top.at("objects"));
 
-    buildObjects(specs, scene);
+    TextureLoader textures(file());
+    for (std::size_t i = 1; i < scene.materials.size(); ++i)  // 0: the default material, which has no maps
+      textures.loadSceneMaterial(scene.materials[i], childPath("materials", scene.materials[i].name));
+    buildObjects(specs, scene, textures);
     return scene;
   }
 
@@ -531,7 +594,7 @@ class SceneParser : public Reader {
 
   void readRender(const Json& j, RenderSettings& r) const {
     Fields f(*this, j, "render",
-             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided", "normalize"});
+             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided", "normalize", "colorSpace"});
     f.read("shading", r.shading);
     f.read("lighting", r.lighting);
     f.read("interpolation", r.interpolation);
@@ -540,6 +603,7 @@ class SceneParser : public Reader {
     f.read("normals", r.normals);
     f.read("twoSided", r.twoSided);
     f.read("normalize", r.normalize);
+    f.read("colorSpace", r.colorSpace);
   }
 
   void readLights(const Json& j, std::vector<Light>& lights) const {
@@ -600,16 +664,30 @@ class SceneParser : public Reader {
       Material m;
       m.name = item.key();
       Fields f(*this, item.value(), childPath("materials", m.name),
-               {"ambient", "diffuse", "specular", "emission", "shininess"});
+               {"ambient", "diffuse", "specular", "emission", "shininess", "diffuseMap", "ambientMap", "specularMap",
+                "emissionMap", "textureWrap", "textureFilter"});
       f.read("ambient", m.ambient);
       f.read("diffuse", m.diffuse);
       f.read("specular", m.specular);
       f.read("emission", m.emission);
       if (f.read("shininess", m.shininess) && m.shininess < 0)
         fail(ErrorCode::InvalidValue, f.path("shininess"), "must not be negative, got " + num(m.shininess));
+      readMap(f, "diffuseMap", m.diffuseMap);
+      readMap(f, "ambientMap", m.ambientMap);
+      readMap(f, "specularMap", m.specularMap);
+      readMap(f, "emissionMap", m.emissionMap);
+      f.read("textureWrap", m.textureWrap);
+      f.read("textureFilter", m.textureFilter);
       materialIndex_[m.name] = static_cast<int>(materials.size());
       materials.push_back(std::move(m));
     }
+  }
+
+  // A map's image is a path relative to the scene file; it is decoded once the objects have brought their
+  // files' materials too (TextureLoader), so that every image file is decoded once.
+  void readMap(const Fields& f, std::string_view key, TextureMap& map) const {
+    if (f.read(key, map.path) && map.path.empty())
+      fail(ErrorCode::InvalidValue, f.path(key), "must name an image file, got \"\"");
   }
 
   std::vector<ObjectSpec> readObjects(const Json& j) {
@@ -778,7 +856,7 @@ class SceneParser : public Reader {
 
   // ---- second pass: meshes ----
 
-  void buildObjects(std::vector<ObjectSpec>& specs, Scene& scene) {
+  void buildObjects(std::vector<ObjectSpec>& specs, Scene& scene, TextureLoader& textures) {
     std::map<std::string, std::vector<MeshPart>> files;  // by resolved path: each file loads once
     std::map<std::string, std::shared_ptr<const Mesh>> primitives;
     for (ObjectSpec& spec : specs) {
@@ -792,7 +870,10 @@ class SceneParser : public Reader {
         const std::string resolved = resolveMeshPath(spec.meshPath);
         auto it = files.find(resolved);
         if (it == files.end()) {
+          const std::size_t firstFileMaterial = scene.materials.size();
           std::vector<MeshPart> parts = adoptMeshFile(loadMesh(resolved, spec), spec.meshPath, scene, 0);
+          for (std::size_t m = firstFileMaterial; m < scene.materials.size(); ++m)
+            textures.loadFileMaterial(scene.materials[m], file(), childPath(spec.where, "mesh"));
           it = files.emplace(resolved, std::move(parts)).first;
         }
         object.parts = it->second;
@@ -877,6 +958,8 @@ Scene sceneForMeshFile(const std::string& path) {
   object.meshSource = Json(path).dump(-1, ' ', false, Json::error_handler_t::replace);
   object.meshFile = absolutePath(path);
   object.parts = adoptMeshFile(std::move(file), path, scene, fallback);
+  TextureLoader textures(path);
+  for (Material& m : scene.materials) textures.loadFileMaterial(m, path, "");
   scene.lights = io::threePointRig(object.parts);
   scene.objects.push_back(std::move(object));
   return scene;

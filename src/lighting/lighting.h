@@ -290,6 +290,16 @@ struct Reflection {
   Vec3<T> specular;       // Σ att·spot·Ls·Ms·f
 
   Vec3<T> total() const { return emission + globalAmbient + ambient + diffuse + specular; }
+  // The equation with a material's texels ke, ka, kd, ks (phong/scene.h, Material): each term times its
+  // factor, summed in total()'s order, so that factors of 1 give total()'s bits. The model is linear in
+  // the material colours: Ld·(Md·kd)·w = kd·(Ld·Md·w), and each term is evaluated with the untextured
+  // material and scaled here, once per point whatever the number of lights.
+  Vec3<T> modulated(const Vec3<T>& ke, const Vec3<T>& ka, const Vec3<T>& kd, const Vec3<T>& ks) const {
+    return emission * ke + globalAmbient * ka + ambient * ka + diffuse * kd + specular * ks;
+  }
+  // OpenGL's separate specular colour (GL_SEPARATE_SPECULAR_COLOR, OpenGL 2.1 section 2.14.1): the primary
+  // colour without emission (which takes its own map) and the secondary, the specular term.
+  Vec3<T> primary() const { return globalAmbient + ambient + diffuse; }
 };
 
 // I at the world-space point P with unit normal N and unit eye direction E.

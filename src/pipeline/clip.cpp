@@ -32,6 +32,8 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
   r.v.pWorld = a.v.pWorld + t * (b.v.pWorld - a.v.pWorld);
   r.v.nWorld = a.v.nWorld + t * (b.v.nWorld - a.v.nWorld);
   r.v.color = a.v.color + t * (b.v.color - a.v.color);
+  r.v.secondary = a.v.secondary + t * (b.v.secondary - a.v.secondary);
+  r.v.uv = a.v.uv + t * (b.v.uv - a.v.uv);
   return r;
 }
 

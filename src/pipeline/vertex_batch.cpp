@@ -107,7 +107,8 @@ void batch16(const VertexTransform& t, const glm::vec3* positions, const glm::ve
     o.pClip = glm::vec4(f[0][l], f[1][l], f[2][l], f[3][l]);
     o.v.pWorld = glm::vec3(f[4][l], f[5][l], f[6][l]);
     o.v.nWorld = glm::vec3(f[7][l], f[8][l], f[9][l]);
-    o.v.color = glm::vec3(0.0f);
+    o.v.color = o.v.secondary = glm::vec3(0.0f);
+    o.v.uv = glm::vec2(0.0f);
     const bool laneInside = (in >> l) & 1;
     inside[l] = laneInside ? 1 : 0;
     screen[l] = laneInside ? ScreenPosition{xy[0][l], xy[1][l], f[10][l], f[11][l]} : kNotProjected;

@@ -11,19 +11,23 @@
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 namespace phong::pipeline {
 
 // What the rasterizer interpolates across a triangle (in this order, as floats): the world position, the
-// world normal and the Gouraud colour. Flat and Phong shading leave `color` unused.
+// world normal, the Gouraud colour, the secondary (specular) colour of Gouraud with maps, and the texture
+// coordinates. Flat and Phong shading leave `color` unused; untextured parts leave `secondary` and `uv` 0.
 struct Varyings {
   glm::vec3 pWorld;
   glm::vec3 nWorld;
   glm::vec3 color;
+  glm::vec3 secondary;
+  glm::vec2 uv;
 };
-inline constexpr int kVaryingFloats = 9;
+inline constexpr int kVaryingFloats = 14;
 static_assert(sizeof(Varyings) == kVaryingFloats * sizeof(float));
 
 struct ClipVertex {
@@ -64,7 +68,7 @@ inline ClipVertex transformVertex(const VertexTransform& t, const glm::vec3& p, 
   for (int r = 0; r < 3; ++r) nw[r] = std::fma(N[2][r], n.z, std::fma(N[1][r], n.y, N[0][r] * n.x));
   const float len = std::sqrt(std::fma(nw.z, nw.z, std::fma(nw.y, nw.y, nw.x * nw.x)));
   const float d = len > 0.0f ? len : 1.0f;  // x/1 = x: the normal unchanged
-  out.v = Varyings{glm::vec3(w), glm::vec3(nw.x / d, nw.y / d, nw.z / d), glm::vec3(0.0f)};
+  out.v = Varyings{glm::vec3(w), glm::vec3(nw.x / d, nw.y / d, nw.z / d), glm::vec3(0.0f), glm::vec3(0.0f), glm::vec2(0.0f)};
   return out;
 }
 
@@ -85,12 +89,14 @@ namespace phong::pipeline {
 
 // Varyings form a vector space: the rasterizer and the clipper interpolate them with these.
 inline Varyings operator+(const Varyings& a, const Varyings& b) {
-  return {a.pWorld + b.pWorld, a.nWorld + b.nWorld, a.color + b.color};
+  return {a.pWorld + b.pWorld, a.nWorld + b.nWorld, a.color + b.color, a.secondary + b.secondary, a.uv + b.uv};
 }
 inline Varyings operator-(const Varyings& a, const Varyings& b) {
-  return {a.pWorld - b.pWorld, a.nWorld - b.nWorld, a.color - b.color};
+  return {a.pWorld - b.pWorld, a.nWorld - b.nWorld, a.color - b.color, a.secondary - b.secondary, a.uv - b.uv};
 }
-inline Varyings operator*(const Varyings& a, float s) { return {a.pWorld * s, a.nWorld * s, a.color * s}; }
+inline Varyings operator*(const Varyings& a, float s) {
+  return {a.pWorld * s, a.nWorld * s, a.color * s, a.secondary * s, a.uv * s};
+}
 inline Varyings lerp(const Varyings& a, const Varyings& b, float t) { return a + (b - a) * t; }
 
 }  // namespace phong::pipeline

@@ -26,8 +26,33 @@ void prepareCamera(const Scene& scene, PreparedScene& prepared) {
     prepared.lights.push_back(lighting::prepareLight(light));
 }
 
+namespace {
+
+std::string objectPath(const Scene& scene, std::size_t o) {
+  const Object& object = scene.objects[o];
+  return object.where.empty() ? "objects[" + std::to_string(o) + "]" : object.where;
+}
+
+// A material's maps need texture coordinates on the mesh, and loaded images (the scene parser loads
+// them; a scene built in code must give Texture objects).
+const Material& checkedMaps(const Scene& scene, std::size_t o, const Mesh& mesh, const Material& material) {
+  if (!material.textured()) return material;
+  if (!mesh.hasUvs())
+    throw Error(ErrorCode::InvalidValue, scene.sourcePath, objectPath(scene, o),
+                "material " + std::string("\"") + material.name + "\" has texture maps but " + scene.objects[o].name +
+                    " has no texture coordinates");
+  for (const TextureMap* map : {&material.diffuseMap, &material.ambientMap, &material.specularMap, &material.emissionMap})
+    if (map->present() && !map->texture)
+      throw Error(ErrorCode::InvalidValue, scene.sourcePath, objectPath(scene, o),
+                  "material \"" + material.name + "\": the map \"" + map->path + "\" is not loaded");
+  return material;
+}
+
+}  // namespace
+
 PreparedScene prepareScene(const Scene& scene) {
   PreparedScene r;
+  const Material fallback = defaultMaterial();
   r.image = scene.image;
   r.settings = scene.render;
   prepareCamera(scene, r);
@@ -49,19 +74,27 @@ PreparedScene prepareScene(const Scene& scene) {
       const NormalMode mode = object.normals.value_or(scene.render.normals);
       if (mode == NormalMode::File && !meshPart.mesh->hasNormals()) {
         // Blame the key that asked for the normals: the object's own, or render.normals.
-        const std::string objectPath = object.where.empty() ? "objects[" + std::to_string(o) + "]" : object.where;
+        const std::string where = objectPath(scene, o);
         throw Error(ErrorCode::InvalidValue, scene.sourcePath,
-                    object.normals ? objectPath + ".normals" : "render.normals (" + objectPath + ")",
+                    object.normals ? where + ".normals" : "render.normals (" + where + ")",
                     "normals \"file\" requested but " + object.name +
                         " has no normals (use auto, average, area or angle)");
       }
       part.normalsObject = resolveVertexNormals(*meshPart.mesh, mode);
       const int m = meshPart.material;
-      part.material =
-          lighting::prepareMaterial(m >= 0 && m < materialCount ? scene.materials[m] : defaultMaterial());
+      const Material& front = m >= 0 && m < materialCount ? scene.materials[m] : fallback;
       const int back = object.backMaterial.value_or(-1);
-      part.backMaterial = back >= 0 && back < materialCount ? lighting::prepareMaterial(scene.materials[back])
-                                                            : part.material;
+      const Material& backMaterial = back >= 0 && back < materialCount ? scene.materials[back] : front;
+      part.material = lighting::prepareMaterial(front);
+      part.backMaterial = lighting::prepareMaterial(backMaterial);
+      part.maps = texture::prepareMaps(checkedMaps(scene, o, *meshPart.mesh, front), scene.render.colorSpace);
+      // Back faces take the back material only under two-sided lighting.
+      part.backMaps = scene.render.twoSided
+                          ? texture::prepareMaps(checkedMaps(scene, o, *meshPart.mesh, backMaterial), scene.render.colorSpace)
+                          : part.maps;
+      for (const Material* material : {&front, &backMaterial})
+        for (const TextureMap* map : {&material->diffuseMap, &material->ambientMap, &material->specularMap, &material->emissionMap})
+          if (map->texture) part.textures.push_back(map->texture);
       part.shading = object.shading.value_or(scene.render.shading);
       part.lighting = object.lighting.value_or(scene.render.lighting);
       r.triangles += meshPart.mesh->triangleCount();

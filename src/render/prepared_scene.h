@@ -22,12 +22,16 @@ struct PreparedPart {
   glm::mat4 worldFromObject{1.0f};
   lighting::SurfaceMaterial material;
   lighting::SurfaceMaterial backMaterial;  // two-sided lighting's back faces
+  texture::MaterialMaps maps, backMaps;     // their maps (texture/sampling.h)
+  std::vector<std::shared_ptr<const Texture>> textures;  // what the maps point into, kept alive
   Shading shading = Shading::Phong;
   LightingModel lighting = LightingModel::Phong;
   // Where it came from: Scene::objects[object].parts[partInObject]; its triangle t is triangle
   // firstTriangle + t of the object (the object's parts counted in order).
   std::size_t object = 0, partInObject = 0;
   std::uint32_t firstTriangle = 0;
+
+  bool textured() const { return maps.any() || backMaps.any(); }
 };
 
 struct PreparedScene {
@@ -44,6 +48,7 @@ struct PreparedScene {
     ShadeContext c;
     c.lights = lights;
     c.material = back ? part.backMaterial : part.material;
+    c.maps = back ? part.backMaps : part.maps;
     c.Ga = Ga;
     c.model = part.lighting;
     c.viewer = settings.viewer;

@@ -50,6 +50,15 @@ struct ScanlineBuffers {
   std::vector<glm::vec3> backColors;
 };
 
+// The planes of u/w, v/w and 1/w (1 under screen interpolation) of a piece, in pixels.
+inline texture::UvPlanes screenUvPlanes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
+                                        bool perspective) {
+  const glm::vec2 positions[3] = {{s0.x, s0.y}, {s1.x, s1.y}, {s2.x, s2.y}};
+  const float invW[3] = {perspective ? s0.invW : 1.0f, perspective ? s1.invW : 1.0f, perspective ? s2.invW : 1.0f};
+  const glm::vec2 uv[3] = {s0.v.uv, s1.v.uv, s2.v.uv};
+  return texture::uvPlanes(positions, invW, uv);
+}
+
 namespace detail {
 
 // Receives the rasterizer's pixels: the depth test, then the shading mode's colour.
@@ -62,7 +71,9 @@ struct PixelSink {
   Shading shading = Shading::Phong;
   bool normalize = true;
   const ShadeContext* shade = nullptr;  // the front or, for two-sided back faces, the back material
+  ColorSpace colorSpace = ColorSpace::Linear;
   TriangleConstants tri;
+  texture::UvPlanes uvPlanes;  // a textured piece's planes, for the texture's level of detail
   raster::SpanState span_{};  // the walk's state at the pixel being written (explaining observers only)
 
   bool test(int x, int y, float z) {
@@ -81,18 +92,22 @@ struct PixelSink {
     ++stats.pixelsShaded;
     depth[static_cast<std::size_t>(y) * image.width + x] = z;
     glm::vec3 color(0.0f), N(0.0f);
+    const bool textured = shade->maps.any();
+    texture::Texels k;
+    if (textured)
+      k = texture::sampleMaps(shade->maps, v.uv, texture::derivativesAt(uvPlanes, float(x) + 0.5f, float(y) + 0.5f));
     switch (shading) {
-      case Shading::Flat: color = tri.flatColor; break;
-      case Shading::Gouraud: color = v.color; break;
+      case Shading::Flat: color = textured ? modulateSeparate(*shade, k, tri.flatColor, tri.flatSecondary) : tri.flatColor; break;
+      case Shading::Gouraud: color = textured ? modulateSeparate(*shade, k, v.color, v.secondary) : v.color; break;
       case Shading::Phong:
         N = phongPixelNormal(v.nWorld, normalize, tri);
-        color = shadePoint(*shade, v.pWorld, N);
+        color = textured ? shadePoint(*shade, v.pWorld, N, k) : shadePoint(*shade, v.pWorld, N);
         break;
     }
     std::uint8_t* p = image.pixel(x, y);
-    p[0] = lighting::quantize(color.r);
-    p[1] = lighting::quantize(color.g);
-    p[2] = lighting::quantize(color.b);
+    p[0] = outputByte(color.r, colorSpace);
+    p[1] = outputByte(color.g, colorSpace);
+    p[2] = outputByte(color.b, colorSpace);
     observer.write(x, y, z, v, N, color, span_);
   }
 };
@@ -116,11 +131,12 @@ void drawScanlineFrame(const PreparedScene& scene, const ImageView& image, Scanl
     const PreparedPart& part = scene.parts[p];
     const std::size_t n = part.mesh->positions.size();
     buffers.vertices.resize(n);
-    buffers.backColors.resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? n : 0);
+    buffers.backColors.resize(backColorCount(scene, part, n));
     processVertices(scene, part, 0, n, buffers.vertices, buffers.backColors);
     const ShadeContext front = scene.shadeContext(part, false), back = scene.shadeContext(part, true);
-    detail::PixelSink<Observer> sink{image, buffers.depth, stats, observer, part.shading, scene.settings.normalize,
-                                     &front, {}};
+    detail::PixelSink<Observer> sink{image,   buffers.depth, stats, observer, part.shading, scene.settings.normalize,
+                                     &front,  scene.settings.colorSpace, {}, {}};
+    const bool perspective = scene.settings.interpolation == Interpolation::Perspective;
     const std::size_t triangles = part.mesh->triangleCount();
     for (std::size_t t = 0; t < triangles; ++t) {
       bool announced = false;
@@ -131,6 +147,7 @@ void drawScanlineFrame(const PreparedScene& scene, const ImageView& image, Scanl
                       announced = true;
                       sink.tri = k;
                       sink.shade = k.back ? &back : &front;
+                      if (sink.shade->maps.any()) sink.uvPlanes = screenUvPlanes(s0, s1, s2, perspective);
                       raster::rasterizeScanline(s0, s1, s2, scene.settings.interpolation, w, h, sink);
                     });
     }

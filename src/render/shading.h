@@ -13,6 +13,7 @@
 
 #include "lighting/lighting.h"
 #include "phong/scene.h"
+#include "texture/sampling.h"
 
 namespace phong::render {
 
@@ -24,6 +25,7 @@ struct ShadeContext {
   Viewer viewer = Viewer::Local;
   glm::vec3 eyeWorld{0.0f};
   glm::vec3 backwardWorld{0.0f, 0.0f, 1.0f};
+  texture::MaterialMaps maps;  // the material's maps; none: the equation as without textures
 };
 
 inline lighting::Vec3<float> toLighting(const glm::vec3& v) { return {v.x, v.y, v.z}; }
@@ -39,6 +41,23 @@ inline glm::vec3 eyeDirection(const ShadeContext& c, const glm::vec3& pWorld) {
 // the last bit (compiled inline into different callers, floating-point contraction may round differently).
 lighting::Reflection<float> reflectionAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
 glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
+// The same with the material's texels at the point (Phong shading with maps).
+glm::vec3 shadePoint(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld, const texture::Texels& k);
+
+// Gouraud and flat shading with maps light without the texels and apply them per pixel, as OpenGL's
+// GL_MODULATE with GL_SEPARATE_SPECULAR_COLOR: the primary colour P = Ga·Ma + Σ att·spot·(La·Ma + Ld·Md·N·L)
+// and the secondary S = Σ att·spot·Ls·Ms·f, each clamped where lit (vertex or centroid); the pixel is
+// clamp(Me·ke + kd·P + ks·S). An ambient map cannot be told apart from the diffuse one inside P: kd
+// scales all of it (docs/lighting.md).
+struct SeparateColors {
+  glm::vec3 primary{0.0f}, secondary{0.0f};
+};
+SeparateColors separateColorsAt(const ShadeContext& c, const glm::vec3& pWorld, const glm::vec3& nWorld);
+glm::vec3 modulateSeparate(const ShadeContext& c, const texture::Texels& k, const glm::vec3& primary,
+                           const glm::vec3& secondary);
+
+// The byte written for a clamped colour channel: round(255·c), or its sRGB encoding under srgb.
+std::uint8_t outputByte(float c, ColorSpace space);
 
 // Whether a normal of squared length len2 can be normalised: not where it vanishes (interpolated normals
 // that cancel, a degenerate face) nor where its square overflows. For float and for a SIMD batch: every

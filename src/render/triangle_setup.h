@@ -22,7 +22,8 @@ using pipeline::ScreenVertex;
 
 // What a pixel needs from its triangle, besides the interpolated varyings.
 struct TriangleConstants {
-  glm::vec3 flatColor{0.0f};               // flat: the colour at the centroid, clamped
+  glm::vec3 flatColor{0.0f};               // flat: the colour at the centroid, clamped (with maps: P)
+  glm::vec3 flatSecondary{0.0f};           // flat with maps: S at the centroid
   glm::vec3 nGeometric{0.0f, 0.0f, 1.0f};  // world, unit: a fallback where interpolated normals cancel
   glm::vec3 faceCross{0.0f};               // world: (b − a) × (c − a), nGeometric before normalising
   float normalSign = 1.0f;                 // −1 for back faces under two-sided lighting: lit with −N
@@ -30,10 +31,17 @@ struct TriangleConstants {
   bool clipped = false;                    // cut by a clip plane: the pieces' vertices are the polygon's
 };
 
-// The vertex stage for vertices [begin, end) of a part: clip and world space, and (when `light`) for
-// Gouraud the model at each vertex, clamped, also for the back side under two-sided lighting, as OpenGL
-// computes both colours per vertex and lets the facing choose. `vertices` and `backColors` are sized by the
-// caller.
+// The vertex stage for vertices [begin, end) of a part: clip and world space, texture coordinates for a
+// textured part, and (when `light`) for Gouraud the model at each vertex, clamped, also for the back side
+// under two-sided lighting, as OpenGL computes both colours per vertex and lets the facing choose. With
+// maps the vertex keeps the primary and secondary colours (shading.h, SeparateColors): `color` and
+// `secondary`, and backColors holds the back primaries in [0, n) and the back secondaries in [n, 2n).
+// `vertices` and `backColors` are sized by the caller (backColorCount).
+inline std::size_t backColorCount(const PreparedScene& scene, const PreparedPart& part, std::size_t n) {
+  if (part.shading != Shading::Gouraud || !scene.settings.twoSided) return 0;
+  return part.textured() ? 2 * n : n;
+}
+
 inline void processVertices(const PreparedScene& scene, const PreparedPart& part, std::size_t begin,
                             std::size_t end, std::span<ClipVertex> vertices, std::span<glm::vec3> backColors,
                             bool light = true) {
@@ -41,14 +49,32 @@ inline void processVertices(const PreparedScene& scene, const PreparedPart& part
   pipeline::transformVertices(std::span(mesh.positions).subspan(begin, end - begin),
                               std::span(part.normalsObject).subspan(begin, end - begin), part.worldFromObject,
                               scene.camera.clipFromWorld, vertices.subspan(begin, end - begin));
+  const bool textured = part.textured();
+  if (textured)
+    for (std::size_t i = begin; i < end; ++i) vertices[i].v.uv = mesh.uvs[i];
   if (!light || part.shading != Shading::Gouraud) return;
   const ShadeContext front = scene.shadeContext(part, false);
-  for (std::size_t i = begin; i < end; ++i)
-    vertices[i].v.color = shadePoint(front, vertices[i].v.pWorld, vertices[i].v.nWorld);
+  for (std::size_t i = begin; i < end; ++i) {
+    if (!textured) {
+      vertices[i].v.color = shadePoint(front, vertices[i].v.pWorld, vertices[i].v.nWorld);
+      continue;
+    }
+    const SeparateColors c = separateColorsAt(front, vertices[i].v.pWorld, vertices[i].v.nWorld);
+    vertices[i].v.color = c.primary;
+    vertices[i].v.secondary = c.secondary;
+  }
   if (!scene.settings.twoSided) return;
   const ShadeContext back = scene.shadeContext(part, true);
-  for (std::size_t i = begin; i < end; ++i)
-    backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
+  const std::size_t n = vertices.size();
+  for (std::size_t i = begin; i < end; ++i) {
+    if (!textured) {
+      backColors[i] = shadePoint(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
+      continue;
+    }
+    const SeparateColors c = separateColorsAt(back, vertices[i].v.pWorld, -vertices[i].v.nWorld);
+    backColors[i] = c.primary;
+    backColors[n + i] = c.secondary;
+  }
 }
 
 // Why the setup drops a triangle at once, or Kept.
@@ -93,7 +119,7 @@ inline void emitPiece(const ScreenVertex& s0, const ScreenVertex& s1, const Scre
 // path's stack frame.
 template <class Emit>
 [[gnu::noinline]] void setupClippedTriangle(const ClipVertex& va, const ClipVertex& vb, const ClipVertex& vc,
-                                            const glm::vec3* backColors, std::uint32_t i0, std::uint32_t i1,
+                                            const glm::vec3* backColors, const glm::vec3* backSecondaries, std::uint32_t i0, std::uint32_t i1,
                                             std::uint32_t i2, float guardBand, int w, int h, int facing,
                                             TriangleConstants k, SetupStats& stats, Emit& emit) {
   ClipVertex a = va, b = vb, c = vc;
@@ -101,6 +127,11 @@ template <class Emit>
     a.v.color = backColors[i0];
     b.v.color = backColors[i1];
     c.v.color = backColors[i2];
+  }
+  if (backSecondaries) {
+    a.v.secondary = backSecondaries[i0];
+    b.v.secondary = backSecondaries[i1];
+    c.v.secondary = backSecondaries[i2];
   }
   pipeline::ClippedPolygon polygon;
   const pipeline::ClipResult clip = pipeline::clipTriangle(a, b, c, guardBand, polygon);
@@ -175,6 +206,9 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
   k.back = scene.settings.twoSided && facing < 0;
   k.normalSign = k.back ? -1.0f : 1.0f;
   const bool backColorsUsed = k.back && part.shading == Shading::Gouraud;
+  // With maps the back secondaries follow the primaries (processVertices).
+  const glm::vec3* backSecondaries =
+      backColorsUsed && backColors.size() == 2 * vertices.size() ? backColors.data() + vertices.size() : nullptr;
   // Gouraud colours are per vertex: no use for the face normal.
   if (part.shading != Shading::Gouraud) {
     k.faceCross = glm::cross(vb.v.pWorld - va.v.pWorld, vc.v.pWorld - va.v.pWorld);
@@ -185,7 +219,14 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
     k.flatColor = flatColors[k.back ? 1 : 0];  // computed in advance: {front, back}
   } else if (part.shading == Shading::Flat) {
     const FlatPoint f = flatPoint(va.v.pWorld, vb.v.pWorld, vc.v.pWorld, k.normalSign);
-    k.flatColor = shadePoint(k.back ? back : front, f.pWorld, f.nWorld);
+    const ShadeContext& c = k.back ? back : front;
+    if (c.maps.any()) {
+      const SeparateColors colors = separateColorsAt(c, f.pWorld, f.nWorld);
+      k.flatColor = colors.primary;
+      k.flatSecondary = colors.secondary;
+    } else {
+      k.flatColor = shadePoint(c, f.pWorld, f.nWorld);
+    }
   }
 
   // A triangle inside the view volume: no clipping.
@@ -197,10 +238,15 @@ void setupTriangle(const PreparedScene& scene, const PreparedPart& part, const S
       s1.v.color = backColors[i1];
       s2.v.color = backColors[i2];
     }
+    if (backSecondaries) {
+      s0.v.secondary = backSecondaries[i0];
+      s1.v.secondary = backSecondaries[i1];
+      s2.v.secondary = backSecondaries[i2];
+    }
     return emitPiece(s0, s1, s2, facing, k, stats, emit);
   }
-  setupClippedTriangle(va, vb, vc, backColorsUsed ? backColors.data() : nullptr, i0, i1, i2, guardBand, w, h, facing,
-                       k, stats, emit);
+  setupClippedTriangle(va, vb, vc, backColorsUsed ? backColors.data() : nullptr, backSecondaries, i0, i1, i2, guardBand,
+                       w, h, facing, k, stats, emit);
 }
 
 inline void addSetupStats(const SetupStats& s, RenderStats& r) {

@@ -61,6 +61,7 @@ struct SrgbEncoder {
     }
   }
   std::uint8_t encode(float c) const {
+    if (!(c > 0.0f)) return 0;  // and NaN, as lighting::quantize
     // The number of thresholds at or below c, less one: a binary search over 255 floats.
     const auto it = std::upper_bound(threshold.begin() + 1, threshold.end(), c);
     return static_cast<std::uint8_t>(it - threshold.begin() - 1);
