@@ -94,9 +94,7 @@ struct RenderStats {
   std::uint64_t pixelsShaded = 0;       // scanline: fragments that passed the depth test and were shaded;
                                         // tiled (deferred): visible pixels, each shaded once
   SimdTarget simd = SimdTarget::Scalar;  // the instruction set the frame was drawn with (scanline: scalar)
-  // Which rasterizer drew the frame: the one asked for, except that the tiled renderer hands frames with
-  // texture maps or the srgb colour space to the scanline one (for now).
-  Rasterizer rasterizer = Rasterizer::Scanline;
+  Rasterizer rasterizer = Rasterizer::Scanline;  // which rasterizer drew the frame
   TiledStats tiled;                      // the tiled renderer's own; zero for the scanline one
 };
 

@@ -22,13 +22,4 @@ std::unique_ptr<FrameRenderer> makeScanlineRenderer();
 // The tiled renderer compiled for `target`, which this build must carry (render/tiled_dispatch.cpp).
 std::unique_ptr<FrameRenderer> makeTiledRenderer(int threads, SimdTarget target);
 
-// Whether the tiled renderer draws `scene`: not yet with texture maps or the srgb colour space (the
-// Renderer hands those frames to the scanline one).
-inline bool tiledDraws(const PreparedScene& scene) {
-  if (scene.settings.colorSpace != ColorSpace::Linear) return false;
-  for (const PreparedPart& part : scene.parts)
-    if (part.textured()) return false;
-  return true;
-}
-
 }  // namespace phong::render

@@ -23,9 +23,6 @@ struct Renderer::Impl {
   Scene source;  // what the scene was prepared from (meshes shared): setCamera re-resolves its camera
   render::PreparedScene scene;
   std::unique_ptr<render::FrameRenderer> frame;
-  // The tiled renderer does not draw textures or encode sRGB yet (issue 19): such frames are drawn by the
-  // reference, made when first needed, and RenderStats::rasterizer says so.
-  std::unique_ptr<render::FrameRenderer> reference;
   bool tiled = false;
   Image image;
   RenderStats stats;
@@ -34,11 +31,9 @@ struct Renderer::Impl {
   // One frame into `view` (the scene's image size), with fresh stats.
   void draw(const ImageView& view) {
     stats = RenderStats{};
-    const bool fallback = tiled && !render::tiledDraws(scene);
-    stats.simd = fallback ? SimdTarget::Scalar : simd;
-    stats.rasterizer = tiled && !fallback ? Rasterizer::Tiled : Rasterizer::Scanline;
-    if (fallback && !reference) reference = render::makeScanlineRenderer();
-    (fallback ? reference : frame)->render(scene, view, stats);
+    stats.simd = simd;
+    stats.rasterizer = tiled ? Rasterizer::Tiled : Rasterizer::Scanline;
+    frame->render(scene, view, stats);
   }
 };
 

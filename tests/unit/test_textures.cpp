@@ -422,3 +422,61 @@ TEST(Textures, MapsOnAMeshWithoutTextureCoordinatesAreAnError) {
     EXPECT_NE(e.message().find("no texture coordinates"), std::string::npos) << e.what();
   }
 }
+
+// The tiled renderer against the reference on a receding textured floor under perspective (magnified
+// near the camera, minified far away), each shading mode, two-sided, both colour spaces. The two compute
+// (u, v) differently (planes against the scanline walk) by a few ulps, which moves a bilinear sample by a
+// fraction of a byte: at most 1/255 apart.
+TEST(Textures, TiledMatchesTheReferenceUnderPerspective) {
+  const int n = 64;
+  Scene s;
+  s.image.width = 160;
+  s.image.height = 120;
+  s.camera.specified = true;
+  s.camera.position = {0, 1.0f, 3.0f};
+  s.camera.target = {0, 0, -4};
+  s.render.twoSided = true;
+  auto mesh = std::make_shared<Mesh>();
+  mesh->positions = {{-3, 0, 3}, {3, 0, 3}, {3, 0, -12}, {-3, 0, -12}};
+  mesh->normals.assign(4, glm::vec3(0, 1, 0));
+  mesh->uvs = {{0, 0}, {2, 0}, {2, 5}, {0, 5}};
+  mesh->indices = {0, 1, 2, 0, 2, 3};
+  Material m;
+  m.name = "floor";
+  m.specular = glm::vec3(0.5f);
+  m.shininess = 16;
+  m.emission = glm::vec3(0.05f);
+  m.diffuseMap.path = "kd";
+  m.diffuseMap.texture = std::make_shared<Texture>("kd", n, n, noise(n, n, 20));
+  m.specularMap.path = "ks";
+  m.specularMap.texture = std::make_shared<Texture>("ks", n / 2, n / 2, noise(n / 2, n / 2, 21));
+  m.emissionMap = m.diffuseMap;
+  s.materials = {m};
+  Light l;
+  l.position = {1, 2, 0};
+  l.quadraticAttenuation = 0.05f;
+  s.lights = {l};
+  Object o;
+  o.name = "floor";
+  o.parts = {{mesh, 0}};
+  s.objects = {o};
+  for (ColorSpace space : {ColorSpace::Linear, ColorSpace::Srgb})
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+      for (TextureFilter filter : {TextureFilter::Trilinear, TextureFilter::Bilinear}) {
+        s.render.colorSpace = space;
+        s.render.shading = shading;
+        s.materials[0].textureFilter = filter;
+        const Image a = render(s, Rasterizer::Scanline), b = render(s, Rasterizer::Tiled);
+        int maxDiff = 0, over1 = 0, lit = 0;
+        for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+          const int d = std::abs(a.rgb[i] - b.rgb[i]);
+          maxDiff = std::max(maxDiff, d);
+          over1 += d > 1;
+          lit += a.rgb[i] != 0;
+        }
+        const std::string what = "space " + std::to_string(int(space)) + " shading " + std::to_string(int(shading)) +
+                                 " filter " + std::to_string(int(filter));
+        EXPECT_GT(lit, 10000) << what;  // the floor fills most of the image
+        EXPECT_LE(maxDiff, 1) << what << ": " << over1 << " channels differ by more";
+      }
+}

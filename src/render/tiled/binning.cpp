@@ -28,7 +28,7 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
   for (std::size_t t = chunk.begin; t < chunk.end;) {
     while (t >= parts.start[p + 1]) ++p;
     const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
-    if (scene.parts[p].shading != Shading::Flat) {
+    if (scene.parts[p].shading != Shading::Flat || scene.parts[p].textured()) {  // textured: the setup's own
       t = partEnd;
       continue;
     }
@@ -65,6 +65,33 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
   }
 }
 
+// makeRecord for a textured part: the planes of its textured set; flat's primary and secondary colours
+// are the same at the three vertices.
+[[gnu::noinline]] void makeTexturedRecord(const PreparedPart& part, const ScreenVertex& s0, const ScreenVertex& s1,
+                                          const ScreenVertex& s2, const TriangleConstants& k, bool perspective, float* f,
+                                          RasterTriangle& rt) {
+  float depth[3];
+  if (part.shading == Shading::Phong) {
+    render::planes<kPhongTexturedAttributes>(s0, s1, s2, k.normalSign, perspective, &f[RecordLayout::kPlanes], depth);
+    for (int i = 0; i < 3; ++i) f[kPhongTexturedRecord.faceCross + i] = k.faceCross[i];
+    f[kPhongTexturedRecord.normalSign] = k.normalSign;
+  } else if (part.shading == Shading::Gouraud) {
+    render::planes<kColorTexturedAttributes>(s0, s1, s2, 1.0f, perspective, &f[RecordLayout::kPlanes], depth);
+  } else {
+    ScreenVertex v[3] = {s0, s1, s2};
+    for (ScreenVertex& s : v) {
+      s.v.color = k.flatColor;
+      s.v.secondary = k.flatSecondary;
+    }
+    render::planes<kColorTexturedAttributes>(v[0], v[1], v[2], 1.0f, perspective, &f[RecordLayout::kPlanes], depth);
+  }
+  rt.xRef = s0.x;
+  rt.yRef = s0.y;
+  rt.z = depth[0];
+  rt.dzdx = depth[1];
+  rt.dzdy = depth[2];
+}
+
 // The shading record f of a piece (its layout: shading_record.h), and the depth plane of its raster record
 // rt (computed with the attribute planes). Inlined, as binTriangle, into the piece's emission: as calls they
 // cost the dense meshes' setup 2-3% of the frame (docs/performance.md).
@@ -73,6 +100,7 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
   f[RecordLayout::kXRef] = s0.x;
   f[RecordLayout::kYRef] = s0.y;
   float* planes = &f[RecordLayout::kPlanes];
+  if (part.textured()) return makeTexturedRecord(part, s0, s1, s2, k, perspective, f, rt);
   if (part.shading == Shading::Flat) {
     raster::tiled::setDepthPlane(s0, s1, s2, rt);
     // Constant planes: value 1·colour, no gradient, over a constant 1/w of 1: exactly the flat colour.
@@ -163,7 +191,7 @@ void setupOneTriangle(const ChunkSetup& c, std::size_t p, std::size_t t, Chunk& 
   setupTriangle(scene, part, parts.fronts[p], parts.backs[p], parts.vertices[p], parts.backColors[p],
                 t - parts.start[p], c.guardBand, chunk.stats, emit,
                 parts.screen[p], parts.inside[p],
-                part.shading == Shading::Flat ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
+                part.shading == Shading::Flat && !part.textured() ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
                 /*unitFaceNormal=*/false);
 }
 

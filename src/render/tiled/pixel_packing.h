@@ -2,6 +2,7 @@
 // once plainly (writePixelsReference: lane by lane with lighting::quantize) and once on SIMD lanes
 // (writePixels: the quantization on whole registers, then for AVX-512 with VBMI one byte permutation and one
 // masked store per 16 lanes); tests/kernels/test_tiled_kernels.cpp holds that they write the same bytes.
+// Under the srgb colour space, writePixelsSrgb encodes lane by lane.
 //
 // lighting::quantize is round(255·clamp(c)) with lround, half away from zero. On lanes it is
 // trunc(255·c + 0.5), less one where that sum rounded up to the next integer — which happens for one float
@@ -20,6 +21,7 @@
 #include "lighting/lighting.h"
 #include "render/tiled/lanes.h"
 #include "render/tiled/simd_float.h"
+#include "texture/color_space.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
@@ -119,6 +121,27 @@ inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_
 }
 
 // Asks for the cache lines of bytes [p, p + bytes) of the image, for writing: the first write of a tile's
+// Under the srgb colour space: each lane's sRGB encoding (texture/color_space.h, which clamps; NaN to 0),
+// lane by lane, for the lanes in the mask.
+inline void writePixelsSrgb(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+  using simd::Float;
+  const SrgbEncoder& encoder = srgbEncoder();
+  auto toBytes = [&](const Float& c, std::int32_t* bytes) {
+    for (int l = 0; l < Float::kLanes; ++l) bytes[l] = encoder.encode(c[l]);
+  };
+  std::int32_t r[Float::kLanes], g[Float::kLanes], b[Float::kLanes];
+  toBytes(color.x, r);
+  toBytes(color.y, g);
+  toBytes(color.z, b);
+  interleaveLanes(r, g, b, lanes, out);
+}
+
+// The bytes of the frame's colour space.
+inline void writePixelsIn(ColorSpace space, const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+  if (space == ColorSpace::Srgb) return writePixelsSrgb(color, lanes, out);
+  writePixels(color, lanes, out);
+}
+
 // image lines in a frame is otherwise a read miss per line.
 inline void prefetchForWriting(const std::uint8_t* p, int bytes) {
   const auto end = reinterpret_cast<std::uintptr_t>(p) + static_cast<std::uintptr_t>(bytes);

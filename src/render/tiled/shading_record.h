@@ -30,10 +30,14 @@ enum class Attribute : std::uint8_t {
   InvW,      // 1/w under perspective, 1 for screen-space interpolation: the divisor of every other plane
   Position,  // pWorld
   Normal,    // sign·nWorld (sign −1 for a back face lit from behind: the planes of −n are those of n negated)
-  Color,     // Gouraud's clamped vertex colour
+  Color,     // Gouraud's clamped vertex colour (with maps: the primary colour)
+  Secondary, // with maps: Gouraud's and flat's clamped secondary (specular) colour
+  TexCoord,  // (u, v)
 };
 
-constexpr int componentCount(Attribute a) { return a == Attribute::InvW ? 1 : 3; }
+constexpr int componentCount(Attribute a) {
+  return a == Attribute::InvW ? 1 : a == Attribute::TexCoord ? 2 : 3;
+}
 
 // Component c of attribute a at vertex s, as the planes take it: already multiplied by the vertex's 1/w
 // (perspective) or by 1.
@@ -44,6 +48,8 @@ inline float component(const ScreenVertex& s, Attribute a, int c, float sign, bo
     case Attribute::Position: return s.v.pWorld[c] * w;
     case Attribute::Normal: return (sign * s.v.nWorld[c]) * w;
     case Attribute::Color: return s.v.color[c] * w;
+    case Attribute::Secondary: return s.v.secondary[c] * w;
+    case Attribute::TexCoord: return s.v.uv[c] * w;
   }
   return 0.0f;
 }
@@ -75,6 +81,13 @@ struct AttributeSet {
 inline constexpr AttributeSet kPhongAttributes{{Attribute::InvW, Attribute::Position, Attribute::Normal}, 3, true};
 // Gouraud, and flat (whose colour is a constant plane over a constant 1/w of 1): the colour.
 inline constexpr AttributeSet kColorAttributes{{Attribute::InvW, Attribute::Color}, 2, false};
+// With texture maps, the same and the texture coordinates; Gouraud and flat keep OpenGL's primary and
+// secondary colours apart (render/shading.h, SeparateColors); flat's are constant over the true 1/w, which
+// the coordinates need.
+inline constexpr AttributeSet kPhongTexturedAttributes{
+    {Attribute::InvW, Attribute::Position, Attribute::Normal, Attribute::TexCoord}, 4, true};
+inline constexpr AttributeSet kColorTexturedAttributes{
+    {Attribute::InvW, Attribute::Color, Attribute::Secondary, Attribute::TexCoord}, 4, false};
 
 // Where things are in a record of attribute set `set`.
 struct RecordLayout {
@@ -98,12 +111,17 @@ struct RecordLayout {
 
 inline constexpr RecordLayout kPhongRecord = RecordLayout::of(kPhongAttributes);
 inline constexpr RecordLayout kColorRecord = RecordLayout::of(kColorAttributes);
+inline constexpr RecordLayout kPhongTexturedRecord = RecordLayout::of(kPhongTexturedAttributes);
+inline constexpr RecordLayout kColorTexturedRecord = RecordLayout::of(kColorTexturedAttributes);
 
 // A frame whose parts are all Gouraud or flat keeps its records this size, a Phong-shaded part makes every
-// record kPhongRecord.floats: a colour record in one cache line moves half the memory.
+// record kPhongRecord.floats, a textured part kTexturedRecordFloats: a colour record in one cache line moves
+// half the memory.
 inline constexpr int kColorRecordFloats = 16;
 static_assert(kColorRecord.floats <= kColorRecordFloats && kColorRecordFloats * sizeof(float) == 64);
 inline constexpr int kMaxRecordFloats = kPhongRecord.floats > kColorRecordFloats ? kPhongRecord.floats : kColorRecordFloats;
+inline constexpr int kTexturedRecordFloats =
+    kPhongTexturedRecord.floats > kColorTexturedRecord.floats ? kPhongTexturedRecord.floats : kColorTexturedRecord.floats;
 
 }  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render

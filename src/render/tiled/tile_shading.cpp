@@ -24,15 +24,15 @@ using V3 = lighting::Vec3<Float>;
 // interpolated normals cancel, the triangle's geometric normal, normalised here (not per triangle in the
 // setup; (0, 0, 1) when degenerate) with its sign — render/scanline_frame.h's phongPixelNormal on lanes.
 // `field(f)` reads float f of each lane's record (rare: lane by lane).
-template <class Field>
+template <const RecordLayout& Layout = kPhongRecord, class Field>
 [[gnu::always_inline]] inline V3 phongNormal(const V3& n, bool normalize, Field&& field) {
   const Float len2 = lighting::dot(n, n);
   const simd::Mask usable = normalizable(len2);
   const Float inv = normalize ? rsqrtFinite(len2) : Float(1.0f);  // lanes not usable are replaced
   const V3 N(n.x * inv, n.y * inv, n.z * inv);
   if (simd::all(usable)) return N;
-  const V3 g(field(kPhongRecord.faceCross), field(kPhongRecord.faceCross + 1), field(kPhongRecord.faceCross + 2));
-  const Float sign = field(kPhongRecord.normalSign);
+  const V3 g(field(Layout.faceCross), field(Layout.faceCross + 1), field(Layout.faceCross + 2));
+  const Float sign = field(Layout.normalSign);
   const Float g2 = lighting::dot(g, g);
   const simd::Mask gUsable = normalizable(g2);
   const Float gInv = rsqrt(g2);
@@ -92,10 +92,12 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
                             std::uint8_t* out) const {
   const std::size_t partIndex = group / 2;
   const PreparedPart& part = scene_.parts[partIndex];
+  if (part.textured()) return shadeTexturedLanes(group, ids, lanes, px, py, out);
+  const ColorSpace space = scene_.settings.colorSpace;
   if (part.shading != Shading::Phong) {
     Float a[kColorAttributes.components() - 1];
     interpolate<kColorAttributes>(ids, lanes, px, py, a);
-    return writePixels(V3(a[0], a[1], a[2]), lanes, out);
+    return writePixelsIn(space, V3(a[0], a[1], a[2]), lanes, out);
   }
   const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
   Float a[kPhongAttributes.components() - 1];
@@ -107,7 +109,79 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
     return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
   });
   const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
-  writePixels(((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E), lanes, out);
+  writePixelsIn(space, ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E), lanes, out);
+}
+
+// The texels of the lanes, lane by lane with the reference sampler (texture/sampling.h): each lane's
+// (u, v) and its derivatives from its record's planes of u/w, v/w and 1/w, in double as the reference's.
+template <const AttributeSet& Set>
+void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px,
+                             int py, V3 (&k)[4]) const {
+  constexpr int kUv = RecordLayout::kPlanes + 3 * Set.first(Attribute::TexCoord);
+  constexpr int kW = RecordLayout::kPlanes;
+  glm::vec3 t[4][kLanes];
+  const int first = __builtin_ctz(lanes);
+  for (int l = 0; l < kLanes; ++l) {
+    if (!(lanes >> l & 1)) {
+      for (auto& channel : t) channel[l] = glm::vec3(0.0f);
+      continue;
+    }
+    const float* rec = bins_.record(ids[(lanes >> l & 1) ? l : first]);
+    texture::UvPlanes p;
+    p.x0 = rec[RecordLayout::kXRef];
+    p.y0 = rec[RecordLayout::kYRef];
+    for (int i = 0; i < 3; ++i) {
+      p.W[i] = rec[kW + i];
+      p.U[i] = rec[kUv + i];
+      p.V[i] = rec[kUv + 3 + i];
+    }
+    const float x = static_cast<float>(px + l) + 0.5f, y = static_cast<float>(py) + 0.5f;
+    const double dx = double(x) - p.x0, dy = double(y) - p.y0;
+    const double W = p.W[0] + p.W[1] * dx + p.W[2] * dy;
+    const glm::vec2 uv(static_cast<float>((p.U[0] + p.U[1] * dx + p.U[2] * dy) / W),
+                       static_cast<float>((p.V[0] + p.V[1] * dx + p.V[2] * dy) / W));
+    const texture::Texels texels = texture::sampleMaps(maps, uv, texture::derivativesAt(p, x, y));
+    t[0][l] = texels.ke;
+    t[1][l] = texels.ka;
+    t[2][l] = texels.kd;
+    t[3][l] = texels.ks;
+  }
+  for (int m = 0; m < 4; ++m)
+    k[m] = V3(Float::generate([&](int l) { return t[m][l].x; }), Float::generate([&](int l) { return t[m][l].y; }),
+              Float::generate([&](int l) { return t[m][l].z; }));
+}
+
+// shadeLanes for a textured part: Phong's model per pixel with the texels applied to its terms
+// (lighting::Reflection::modulated); Gouraud's and flat's primary and secondary colours modulated as
+// render/shading.h's modulateSeparate.
+void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+                                    std::uint8_t* out) const {
+  const std::size_t partIndex = group / 2;
+  const PreparedPart& part = scene_.parts[partIndex];
+  const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
+  const ColorSpace space = scene_.settings.colorSpace;
+  V3 k[4];  // ke, ka, kd, ks
+  if (part.shading != Shading::Phong) {
+    sampleLanes<kColorTexturedAttributes>(ctx.maps, ids, lanes, px, py, k);
+    Float a[kColorTexturedAttributes.components() - 1];
+    interpolate<kColorTexturedAttributes>(ids, lanes, px, py, a);
+    const V3 P(a[0], a[1], a[2]), S(a[3], a[4], a[5]);
+    const V3 I = V3::from(ctx.material.Me) * k[0] + k[2] * P + k[3] * S;
+    return writePixelsIn(space, lighting::clampColor(I), lanes, out);
+  }
+  sampleLanes<kPhongTexturedAttributes>(ctx.maps, ids, lanes, px, py, k);
+  Float a[kPhongTexturedAttributes.components() - 1];
+  interpolate<kPhongTexturedAttributes>(ids, lanes, px, py, a);
+  constexpr int kP = kPhongTexturedAttributes.first(Attribute::Position) - 1;
+  constexpr int kN = kPhongTexturedAttributes.first(Attribute::Normal) - 1;
+  const V3 P(a[kP], a[kP + 1], a[kP + 2]);
+  const V3 N = phongNormal<kPhongTexturedRecord>(V3(a[kN], a[kN + 1], a[kN + 2]), scene_.settings.normalize, [&](int f) {
+    const int first = __builtin_ctz(lanes);
+    return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
+  });
+  const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
+  const lighting::Reflection<Float> r = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E);
+  writePixelsIn(space, lighting::clampColor(r.modulated(k[0], k[1], k[2], k[3])), lanes, out);
 }
 
 // A segment of n pixels that shows more than one triangle, of several material groups: each group's lanes

@@ -43,6 +43,11 @@ class TileShader {
   void interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, simd::Float* out) const;
   void shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
                   std::uint8_t* out) const;
+  void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+                          std::uint8_t* out) const;
+  template <const AttributeSet& Set>
+  void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+                   lighting::Vec3<simd::Float> (&k)[4]) const;
   void shadeMixedSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
 
   const PreparedScene& scene_;

@@ -75,7 +75,9 @@ class TiledFrame final : public FrameRenderer {
     const auto t1 = Clock::now();
     bins_.recordFloats = kColorRecordFloats;
     for (const PreparedPart& part : scene.parts)
-      if (part.shading == Shading::Phong) bins_.recordFloats = kMaxRecordFloats;
+      if (part.shading == Shading::Phong) bins_.recordFloats = std::max<std::size_t>(bins_.recordFloats, kMaxRecordFloats);
+    for (const PreparedPart& part : scene.parts)
+      if (part.textured()) bins_.recordFloats = kTexturedRecordFloats;
     pool_.run(planChunks(parts_.triangles(), bins_), [&](std::size_t c, int) {
       setupChunk(scene, parts_, grid_, bins_.recordFloats, bins_.chunks[c]);
     });
@@ -141,6 +143,7 @@ class TiledFrame final : public FrameRenderer {
         const char* r = reinterpret_cast<const char*>(&chunk.records[local * bins_.recordFloats]);
         __builtin_prefetch(r);
         if (bins_.recordFloats > kColorRecordFloats) __builtin_prefetch(r + 64);
+        if (bins_.recordFloats > 32) __builtin_prefetch(r + 128);
         s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], static_cast<std::uint32_t>(c) << kLocalBits | local,
                                                       tx, ty, s.tile);
       }

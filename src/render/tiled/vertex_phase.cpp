@@ -7,6 +7,7 @@
 #include "pipeline/vertex_batch.h"
 #include "render/tiled/batch_lighting.h"
 #include "render/tiled/lanes.h"
+#include "render/triangle_setup.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {
@@ -28,7 +29,7 @@ void FrameParts::prepare(const PreparedScene& scene) {
     vertices[p].resize(vertexCount);
     screen[p].resize(vertexCount);
     inside[p].resize(vertexCount);
-    backColors[p].resize(part.shading == Shading::Gouraud && scene.settings.twoSided ? vertexCount : 0);
+    backColors[p].resize(backColorCount(scene, part, vertexCount));
     fronts.push_back(scene.shadeContext(part, false));
     backs.push_back(scene.shadeContext(part, true));
     frontTotals.push_back(totalFor(fronts.back()));
@@ -49,6 +50,27 @@ void vertexTasks(const FrameParts& parts, std::vector<VertexTask>& tasks) {
       tasks.push_back({p, b, std::min(b + kBlock, parts.vertices[p].size())});
 }
 
+namespace {
+
+void lightTexturedVertices(const PreparedScene& scene, const PreparedPart& part, const VertexTask& t, FrameParts& parts) {
+  std::vector<pipeline::ClipVertex>& v = parts.vertices[t.part];
+  for (std::size_t i = t.begin; i < t.end; ++i) {
+    const SeparateColors c = separateColorsAt(parts.fronts[t.part], v[i].v.pWorld, v[i].v.nWorld);
+    v[i].v.color = c.primary;
+    v[i].v.secondary = c.secondary;
+  }
+  if (!scene.settings.twoSided) return;
+  std::vector<glm::vec3>& back = parts.backColors[t.part];
+  const std::size_t n = v.size();
+  for (std::size_t i = t.begin; i < t.end; ++i) {
+    const SeparateColors c = separateColorsAt(parts.backs[t.part], v[i].v.pWorld, -v[i].v.nWorld);
+    back[i] = c.primary;
+    back[n + i] = c.secondary;
+  }
+}
+
+}  // namespace
+
 void runVertexTask(const PreparedScene& scene, const VertexTask& t, int width, int height, FrameParts& parts) {
   const PreparedPart& part = scene.parts[t.part];
   std::vector<pipeline::ClipVertex>& v = parts.vertices[t.part];
@@ -60,6 +82,12 @@ void runVertexTask(const PreparedScene& scene, const VertexTask& t, int width, i
                                 pipeline::guardBandFor(width, height), std::span(v).subspan(t.begin, count),
                                 std::span(parts.screen[t.part]).subspan(t.begin, count),
                                 std::span(parts.inside[t.part]).subspan(t.begin, count));
+  if (part.textured()) {
+    for (std::size_t i = t.begin; i < t.end; ++i) v[i].v.uv = part.mesh->uvs[i];
+    // Gouraud's primary and secondary colours, one vertex at a time (the reference's processVertices).
+    if (part.shading == Shading::Gouraud) lightTexturedVertices(scene, part, t, parts);
+    return;
+  }
   if (part.shading != Shading::Gouraud) return;
   // The model at every vertex, kLanes vertices at a time (front, and back for two-sided lighting), as the
   // reference's processVertices (render/triangle_setup.h) computes it one vertex at a time.
