@@ -236,8 +236,8 @@ std::string lowerExtension(const std::string& path) {
 }  // namespace
 
 std::string sceneKeyPath(const std::string& key) {
-  static const char* const kRender[] = {"shading", "lighting", "interpolation", "viewer",
-                                        "cull",    "normals",  "twoSided",      "normalize"};
+  static const char* const kRender[] = {"shading", "lighting", "interpolation", "viewer",    "cull",
+                                        "normals", "twoSided", "normalize",     "colorSpace"};
   for (const char* k : kRender)
     if (key == k) return "render." + key;
   if (key == "width" || key == "height") return "image." + key;

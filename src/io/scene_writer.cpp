@@ -136,6 +136,7 @@ std::string renderLine(const RenderSettings& r) {
       .add("normals", nameOf(r.normals))
       .add("twoSided", r.twoSided)
       .add("normalize", r.normalize)
+      .add("colorSpace", nameOf(r.colorSpace))
       .str();
 }
 
@@ -158,14 +159,31 @@ std::string lightLine(const Light& l) {
   return line.str();
 }
 
-std::string materialLine(const Material& m) {
-  return Line()
-      .add("ambient", m.ambient)
+// A map's image as written when it still names the same file from the folder the scene is saved in, else
+// the file it was loaded from (the texture's name, an absolute or scene-relative path).
+std::string mapPathToWrite(const TextureMap& map, const fs::path& saveFolder, const std::string& savePath,
+                           const std::string& where) {
+  if (!map.texture) return map.path;
+  std::error_code ec;
+  if (!fs::is_regular_file(map.texture->name(), ec))
+    throw Error(ErrorCode::Output, savePath, where, "built in code: its image has no file to write");
+  const fs::path asWritten(map.path);
+  if (sameFile(asWritten.is_absolute() ? asWritten : saveFolder / asWritten, map.texture->name())) return map.path;
+  return fs::absolute(map.texture->name()).lexically_normal().string();
+}
+
+std::string materialLine(const Material& m, const fs::path& saveFolder, const std::string& savePath) {
+  Line line;
+  line.add("ambient", m.ambient)
       .add("diffuse", m.diffuse)
       .add("specular", m.specular)
       .add("emission", m.emission)
-      .add("shininess", m.shininess)
-      .str();
+      .add("shininess", m.shininess);
+  for (auto [key, map] : {std::pair{"diffuseMap", &m.diffuseMap}, std::pair{"ambientMap", &m.ambientMap},
+                          std::pair{"specularMap", &m.specularMap}, std::pair{"emissionMap", &m.emissionMap}})
+    if (map->present())
+      line.add(key, mapPathToWrite(*map, saveFolder, savePath, "materials." + m.name + "." + key));
+  return line.add("textureWrap", nameOf(m.textureWrap)).add("textureFilter", nameOf(m.textureFilter)).str();
 }
 
 std::string transformLine(const Transform& t) {
@@ -234,7 +252,7 @@ std::string sceneToJson(const Scene& scene, const std::string& savePath) {
   std::vector<std::string> lights, materials, objects;
   for (const Light& l : scene.lights) lights.push_back(lightLine(l));
   for (int m = 1; m < sceneMaterials; ++m)
-    materials.push_back(jsonString(scene.materials[m].name) + ": " + materialLine(scene.materials[m]));
+    materials.push_back(jsonString(scene.materials[m].name) + ": " + materialLine(scene.materials[m], saveFolder, savePath));
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     objects.push_back(objectLine(scene, i, sceneMaterials, saveFolder, savePath));
 

@@ -185,7 +185,7 @@ TEST(SceneWriter, ShortestNumbersThatReadBackToTheSameFloat) {
   const std::string text = sceneToJson(parseScene(kEverything, "e.json"), "e.json");
   // 0.1f is 0.100000001490116...; the shortest text giving that float back is "0.1".
   EXPECT_NE(text.find(R"("background": [0.1, 0.2, 0.3])"), std::string::npos) << text;
-  EXPECT_NE(text.find(R"("shininess": 77.7})"), std::string::npos) << text;
+  EXPECT_NE(text.find(R"("shininess": 77.7,)"), std::string::npos) << text;
   // A directional light gets only its own keys (the parser rejects position or attenuation on it).
   EXPECT_NE(text.find(R"({"type": "directional", "direction": [-1, -1, -1], "ambient": [0, 0, 0], )"
                       R"("diffuse": [0.3, 0.3, 0.4], "specular": [0, 0, 0]})"),

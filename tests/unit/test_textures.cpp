@@ -15,6 +15,7 @@
 #include "phong/image.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
+#include "phong/scene_writer.h"
 #include "phong/texture.h"
 
 using namespace phong;
@@ -479,4 +480,31 @@ TEST(Textures, TiledMatchesTheReferenceUnderPerspective) {
         EXPECT_GT(lit, 10000) << what;  // the floor fills most of the image
         EXPECT_LE(maxDiff, 1) << what << ": " << over1 << " channels differ by more";
       }
+}
+
+// Saving a scene keeps its maps, filter and wrap: as written where the path still names the image from
+// the folder the scene is saved in, else by the image's absolute path; parsing the text gives the same
+// images back.
+TEST(Textures, SavedScenesKeepTheirMaps) {
+  TempDir dir;
+  fs::create_directories(dir.path / "textures");
+  fs::create_directories(dir.path / "elsewhere");
+  writeTexturePng(dir.file("textures/a.png"), 4, 4, noise(4, 4, 14));
+  const std::string text = R"({"materials": {"m": {"diffuseMap": "textures/a.png", "textureFilter": "bilinear"}},
+                               "render": {"colorSpace": "srgb"}})";
+  const Scene s = parseScene(text, dir.file("scene.json"));
+  const std::string same = sceneToJson(s, dir.file("copy.json"));
+  EXPECT_NE(same.find(R"("diffuseMap": "textures/a.png")"), std::string::npos) << same;
+  EXPECT_NE(same.find(R"("textureFilter": "bilinear")"), std::string::npos) << same;
+  EXPECT_NE(same.find(R"("colorSpace": "srgb")"), std::string::npos) << same;
+  const std::string moved = sceneToJson(s, dir.file("elsewhere/copy.json"));
+  const Scene back = parseScene(moved, dir.file("elsewhere/copy.json"));
+  ASSERT_TRUE(back.materials[1].diffuseMap.texture);
+  EXPECT_EQ(fs::path(back.materials[1].diffuseMap.path), fs::absolute(dir.file("textures/a.png")).lexically_normal());
+  EXPECT_EQ(back.materials[1].diffuseMap.texture->levels(ColorSpace::Linear)[0].texels,
+            s.materials[1].diffuseMap.texture->levels(ColorSpace::Linear)[0].texels);
+  // An image made in code has no file: saving says so.
+  Scene inCode = s;
+  inCode.materials[1].diffuseMap.texture = std::make_shared<Texture>("made in code", 1, 1, std::vector<std::uint32_t>{0});
+  EXPECT_THROW(sceneToJson(inCode, dir.file("x.json")), Error);
 }
