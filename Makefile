@@ -70,7 +70,7 @@ FUZZ_BUILD   ?= build-fuzz
 ASAN_BUILD   ?= build-asan
 TSAN_BUILD   ?= build-tsan
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_render
+FUZZ_TARGETS := fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_render fuzz_texture
 # The unit suite's render tests: whole frames through both rasterizers, the tiled one on several threads.
 TSAN_TESTS   := ThreadPool*:Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*
 

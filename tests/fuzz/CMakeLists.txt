@@ -19,3 +19,8 @@ target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_render fuzz_render.cpp)
 target_link_libraries(fuzz_render PRIVATE phong_lib)
 target_link_options(fuzz_render PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_texture fuzz_texture.cpp)
+target_include_directories(fuzz_texture PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fuzz_texture PRIVATE phong_lib)
+target_link_options(fuzz_texture PRIVATE -fsanitize=fuzzer)

@@ -11,7 +11,7 @@
 # the script exit 1 after the remaining targets have run.
 set -u
 build=$1; mode=$2; n=$3; shift 3
-targets=${*:-scene obj ply stl render}
+targets=${*:-scene obj ply stl render texture}
 here=$(cd "$(dirname "$0")" && pwd)
 status=0
 mkdir -p "$build/artifacts"
