@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> aovSpecs;
   render->add_option("--aov", aovSpecs,
                      "NAME=FILE: also write one term or buffer (repeatable): ambient, diffuse, specular, emission,\n"
-                     "normal, depth, object-id, triangle-id, coverage; FILE .png (8-bit), .pfm (floats),\n"
+                     "normal, depth, object-id, triangle-id, coverage, albedo, uv; FILE .png (8-bit), .pfm (floats),\n"
                      ".u32 (raw ids/counts); docs/aov.md")
       ->take_all();
   addOverrideOptions(*render, overrides);

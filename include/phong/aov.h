@@ -4,7 +4,8 @@
 // equation's terms before clamping and the geometry's identity. The colour terms add up to the beauty
 // image before clamping: emission + ambient + diffuse + specular = the unclamped I of every Phong- and
 // flat-shaded pixel (Gouraud interpolates clamped vertex colours, so there it holds where no vertex
-// colour was clamped). docs/aov.md documents every image and its file forms.
+// colour was clamped; with texture maps, Gouraud and flat clamp the primary and secondary colours, so
+// there it holds where neither was clamped). With maps each term is its texel times the untextured term. docs/aov.md documents every image and its file forms.
 #pragma once
 
 #include <cstdint>
@@ -29,10 +30,13 @@ enum class Aov {
   ObjectId,    // index in Scene::objects
   TriangleId,  // triangle index within its object
   Coverage,    // how many fragments were rasterized at the pixel (1 inside a closed, convex, culled mesh)
+  Albedo,      // the diffuse colour at the point: Md·kd (Md where the material has no diffuse map)
+  Uv,          // the texture coordinates (u, v) lit with, as (u, v, 0); 0 on meshes without them
 };
 
-inline constexpr Aov kAllAovs[] = {Aov::Ambient,  Aov::Diffuse,    Aov::Specular,   Aov::Emission, Aov::Normal,
-                                   Aov::Depth,    Aov::ObjectId,   Aov::TriangleId, Aov::Coverage};
+inline constexpr Aov kAllAovs[] = {Aov::Ambient,    Aov::Diffuse,  Aov::Specular, Aov::Emission,
+                                   Aov::Normal,     Aov::Depth,    Aov::ObjectId, Aov::TriangleId,
+                                   Aov::Coverage,   Aov::Albedo,   Aov::Uv};
 
 // "ambient", "diffuse", ... "object-id", "triangle-id", "coverage"; nullopt for an unknown name.
 std::optional<Aov> aovFromName(const std::string& name);
@@ -49,7 +53,7 @@ struct AovBuffers {
   int width = 0, height = 0;
   // Row-major, row 0 = top; one element per pixel. Background pixels: zero colours, zero normal, depth 1,
   // ids kNoId, coverage 0.
-  std::vector<glm::vec3> ambient, diffuse, specular, emission, normal;
+  std::vector<glm::vec3> ambient, diffuse, specular, emission, normal, albedo, uv;
   std::vector<float> depth;
   // The distance along the camera's viewing axis of the visible point (world units, viewDepth in
   // phong/render.h): depth as a camera's depth image gives it; +infinity for background.
@@ -63,7 +67,8 @@ AovBuffers renderAovs(const Scene& scene);
 
 // The 8-bit picture of one AOV: colours clamped and quantised as the beauty image; normal (N+1)/2; depth
 // normalised over the visible pixels (nearest white, farthest dark grey, background black); ids and
-// coverage colour-coded (background black).
+// coverage colour-coded (background black); uv as (u, v, 0) with each coordinate's fraction (a repeated
+// texture shows its tiles).
 Image aovImage(const AovBuffers& buffers, Aov aov);
 
 // Writes one AOV, atomically, in the form the file name asks for (its extension, in any case):

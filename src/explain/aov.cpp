@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "phong/error.h"
@@ -101,7 +102,7 @@ struct AovObserver {
   void fragment(int x, int y) { ++out.coverage[static_cast<std::size_t>(y) * out.width + x]; }
 
   void write(int x, int y, float z, const pipeline::Varyings& v, const glm::vec3& N, const glm::vec3&,
-             const raster::SpanState&) {
+             const raster::SpanState&, const texture::Texels& texels) {
     const std::size_t i = static_cast<std::size_t>(y) * out.width + x;
     const PreparedPart& pp = prepared.parts[part];
     Terms t;
@@ -129,10 +130,16 @@ struct AovObserver {
         break;
       }
     }
-    out.emission[i] = t.emission;
-    out.ambient[i] = t.ambient;
-    out.diffuse[i] = t.diffuse;
-    out.specular[i] = t.specular;
+    // With maps each term is scaled by its texel, as the colour is (lighting::Reflection::modulated;
+    // Gouraud and flat: kd for all of the primary colour).
+    const bool textured = context(k.back).maps.any();
+    const glm::vec3 ka = pp.shading == Shading::Phong ? texels.ka : texels.kd;
+    out.emission[i] = t.emission * texels.ke;
+    out.ambient[i] = t.ambient * ka;
+    out.diffuse[i] = t.diffuse * texels.kd;
+    out.specular[i] = t.specular * texels.ks;
+    out.albedo[i] = context(k.back).material.Md * texels.kd;
+    out.uv[i] = textured ? glm::vec3(v.uv, 0.0f) : glm::vec3(0.0f);
     out.normal[i] = normal;
     out.depth[i] = z;
     out.viewDepth[i] = static_cast<float>(viewDepth(prepared.camera, v.pWorld));
@@ -221,6 +228,8 @@ const char* aovName(Aov aov) {
     case Aov::ObjectId: return "object-id";
     case Aov::TriangleId: return "triangle-id";
     case Aov::Coverage: return "coverage";
+    case Aov::Albedo: return "albedo";
+    case Aov::Uv: return "uv";
   }
   return "?";
 }
@@ -231,7 +240,8 @@ AovBuffers renderAovs(const Scene& scene) {
   out.width = scene.image.width;
   out.height = scene.image.height;
   const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
-  for (auto* v : {&out.ambient, &out.diffuse, &out.specular, &out.emission, &out.normal}) v->assign(n, glm::vec3(0.0f));
+  for (auto* v : {&out.ambient, &out.diffuse, &out.specular, &out.emission, &out.normal, &out.albedo, &out.uv})
+    v->assign(n, glm::vec3(0.0f));
   out.depth.assign(n, 1.0f);
   out.viewDepth.assign(n, std::numeric_limits<float>::infinity());
   out.objectId.assign(n, kNoId);
@@ -278,6 +288,8 @@ Image aovImage(const AovBuffers& b, Aov aov) {
       case Aov::ObjectId: put(image, i, idColor(b.objectId[i])); break;
       case Aov::TriangleId: put(image, i, idColor(b.triangleId[i])); break;
       case Aov::Coverage: break;
+      case Aov::Albedo: put(image, i, b.albedo[i]); break;
+      case Aov::Uv: put(image, i, glm::vec3(glm::fract(glm::vec2(b.uv[i])), 0.0f)); break;
     }
   }
   return image;
@@ -305,11 +317,15 @@ void writeAov(const std::string& path, const AovBuffers& b, Aov aov) {
           case Aov::Diffuse:
           case Aov::Specular:
           case Aov::Emission:
-          case Aov::Normal: {
+          case Aov::Normal:
+          case Aov::Albedo:
+          case Aov::Uv: {
             const glm::vec3& c = aov == Aov::Ambient    ? b.ambient[i]
                                  : aov == Aov::Diffuse  ? b.diffuse[i]
                                  : aov == Aov::Specular ? b.specular[i]
                                  : aov == Aov::Emission ? b.emission[i]
+                                 : aov == Aov::Albedo   ? b.albedo[i]
+                                 : aov == Aov::Uv       ? b.uv[i]
                                                         : b.normal[i];
             appendFloat(bytes, c.r);
             appendFloat(bytes, c.g);

@@ -54,7 +54,7 @@ struct PixelObserver {
   }
   void fragment(int, int) {}
   void write(int px, int py, float z, const pipeline::Varyings& v, const glm::vec3& N, const glm::vec3& color,
-             const raster::SpanState& span) {
+             const raster::SpanState& span, const texture::Texels&) {
     if (px != x || py != y) return;
     Captured& c = captured;
     c.hit = true;

@@ -8,8 +8,10 @@
 //   void triangle(std::size_t part, std::size_t t, const TriangleConstants& k);  // before its pieces
 //   void fragment(int x, int y);                                                 // every covered pixel
 //   void write(int x, int y, float z, const Varyings& v, const glm::vec3& N, const glm::vec3& color,
-//              const raster::SpanState& span);  // a fragment that passed the depth test, as written
-// (N: the unit world normal phong shading lit the pixel with; unused for flat and gouraud).
+//              const raster::SpanState& span, const texture::Texels& k);  // a fragment that passed the
+//              depth test, as written
+// (N: the unit world normal phong shading lit the pixel with, unused for flat and gouraud; k: the texels
+// of the material's maps at the pixel, all 1 without maps).
 #pragma once
 
 #include <algorithm>
@@ -29,7 +31,7 @@ struct NullObserver {
   void triangle(std::size_t, std::size_t, const TriangleConstants&) {}
   void fragment(int, int) {}
   void write(int, int, float, const pipeline::Varyings&, const glm::vec3&, const glm::vec3&,
-             const raster::SpanState&) {}
+             const raster::SpanState&, const texture::Texels&) {}
 };
 
 // Phong shading's normal at a pixel: N_X renormalised (the interpolated normal is shorter than unit between
@@ -108,7 +110,7 @@ struct PixelSink {
     p[0] = outputByte(color.r, colorSpace);
     p[1] = outputByte(color.g, colorSpace);
     p[2] = outputByte(color.b, colorSpace);
-    observer.write(x, y, z, v, N, color, span_);
+    observer.write(x, y, z, v, N, color, span_, k);
   }
 };
 

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "phong/aov.h"
 #include "phong/error.h"
 #include "phong/image.h"
 #include "phong/render.h"
@@ -507,4 +508,45 @@ TEST(Textures, SavedScenesKeepTheirMaps) {
   Scene inCode = s;
   inCode.materials[1].diffuseMap.texture = std::make_shared<Texture>("made in code", 1, 1, std::vector<std::uint32_t>{0});
   EXPECT_THROW(sceneToJson(inCode, dir.file("x.json")), Error);
+}
+
+// The AOVs with maps: each colour term carries its texel, so they still add up to the image; albedo is
+// Md·kd and uv the interpolated coordinates (here affine: u = (x + ½)/w, v = (y + ½)/h).
+TEST(Textures, AovsCarryTheTexels) {
+  const int n = 16;
+  const std::vector<std::uint32_t> kd = noise(n, n, 30), ks = noise(n, n, 31), ke = noise(n, n, 32);
+  Scene s = quadScene(n, n, 0, 0, 1, 1);
+  Material& m = s.materials[0];
+  m.ambient = glm::vec3(0.2f);
+  m.diffuse = {0.5f, 0.4f, 0.3f};
+  m.specular = glm::vec3(0.3f);
+  m.emission = glm::vec3(0.1f);
+  m.shininess = 8;
+  m.textureFilter = TextureFilter::Nearest;
+  m.diffuseMap.texture = std::make_shared<Texture>("kd", n, n, kd);
+  m.specularMap.texture = std::make_shared<Texture>("ks", n, n, ks);
+  m.emissionMap.texture = std::make_shared<Texture>("ke", n, n, ke);
+  m.diffuseMap.path = "kd";
+  m.specularMap.path = "ks";
+  m.emissionMap.path = "ke";
+  s.globalAmbient = glm::vec3(0.1f);
+  Light l;
+  l.position = {0.2f, 0.3f, 1.5f};
+  s.lights = {l};
+  const AovBuffers b = renderAovs(s);
+  const Image image = render(s, Rasterizer::Scanline);
+  int worst = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      const glm::vec3 sum = b.emission[i] + b.ambient[i] + b.diffuse[i] + b.specular[i];
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(image.pixel(x, y)[c] - static_cast<int>(std::lround(255 * std::clamp(sum[c], 0.0f, 1.0f)))));
+        EXPECT_NEAR(b.albedo[i][c], m.diffuse[c] * channel(kd[i], c) / 255.0f, 1e-6f);
+        EXPECT_NEAR(b.emission[i][c], m.emission[c] * channel(ke[i], c) / 255.0f, 1e-6f);
+      }
+      EXPECT_NEAR(b.uv[i].x, (x + 0.5f) / n, 1e-5f);
+      EXPECT_NEAR(b.uv[i].y, (y + 0.5f) / n, 1e-5f);
+    }
+  EXPECT_LE(worst, 1);
 }
