@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "phong/scene.h"
@@ -84,6 +85,28 @@ struct EdgeExplanation {
   float weight = 1;     // perspective: 1/w on the edge (the attributes are interpolated as v/w); screen: 1
 };
 
+// One map's lookup at the pixel (docs/lighting.md, "Textures"): where it reads and with which weights.
+struct TexelExplanation {
+  std::string map;     // "diffuseMap", "ambientMap", "specularMap" or "emissionMap"
+  std::string image;   // the image it reads (a file path, or a name for an image made in code)
+  int width = 0, height = 0;  // level 0
+  TextureFilter filter = TextureFilter::Trilinear;
+  TextureWrap wrap = TextureWrap::Repeat;
+  float lod = 0;       // λ = log2 ρ (trilinear)
+  int levels = 1;      // the mip levels read: 1, or 2 blended
+  std::array<int, 2> level{};
+  float levelWeight = 0;  // the weight of level[1]
+  // Per level read: the texel columns x0, x1 and rows y0, y1 (wrapped), the bilinear weights of x1 and y1
+  // (0 for nearest), and the four texels τ00, τ10, τ01, τ11 (linear light under srgb).
+  struct Footprint {
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    float alpha = 0, beta = 0;
+    std::array<glm::vec3, 4> texels{};
+  };
+  std::array<Footprint, 2> footprint{};
+  glm::vec3 value{1.0f};  // the filtered texel: the map's factor at the pixel
+};
+
 struct PixelExplanation {
   int x = 0, y = 0;  // the pixel (row 0 = top)
   bool background = true;
@@ -124,6 +147,17 @@ struct PixelExplanation {
 
   // phong: the pixel; flat: the centroid; gouraud: unused (see vertexShading).
   ShadingPointExplanation point;
+
+  // Texture maps: the coordinates and their derivatives at the pixel, each map's lookup, and the factors
+  // (1 for a map the material lacks; ka = kd without an ambient map). Phong shading's terms in `point`
+  // are then each multiplied by its factor; gouraud and flat shading interpolate the primary and secondary
+  // colours (the model's terms at the vertices or the centroid are without the maps) and write
+  // clamp(Me·ke + kd·P + ks·S).
+  bool textured = false;
+  glm::vec2 uv{0.0f}, uvdx{0.0f}, uvdy{0.0f};  // (u, v), ∂(u, v)/∂x, ∂(u, v)/∂y
+  std::vector<TexelExplanation> texels;
+  glm::vec3 kd{1.0f}, ka{1.0f}, ks{1.0f}, ke{1.0f};
+  glm::vec3 primary{0.0f}, secondary{0.0f};  // textured gouraud and flat: P and S at the pixel
 
   glm::vec3 color{0.0f};                   // the clamped colour written
   std::array<std::uint8_t, 3> rgb8{};      // round(255·color): the reference renderer's bytes

@@ -12,6 +12,7 @@
 #include "phong/render.h"
 #include "render/prepared_scene.h"
 #include "render/scanline_frame.h"
+#include "texture/color_space.h"
 
 namespace phong {
 
@@ -39,6 +40,7 @@ struct Captured {
   raster::detail::SpanEnd l{}, r{};
   double s = 0;
   float w = 1;
+  texture::Texels texels;  // the maps' factors the renderer used
 };
 
 struct PixelObserver {
@@ -54,7 +56,7 @@ struct PixelObserver {
   }
   void fragment(int, int) {}
   void write(int px, int py, float z, const pipeline::Varyings& v, const glm::vec3& N, const glm::vec3& color,
-             const raster::SpanState& span, const texture::Texels&) {
+             const raster::SpanState& span, const texture::Texels& texels) {
     if (px != x || py != y) return;
     Captured& c = captured;
     c.hit = true;
@@ -74,6 +76,7 @@ struct PixelObserver {
     c.r = span.r;
     c.s = span.s;
     c.w = span.w;
+    c.texels = texels;
   }
 };
 
@@ -130,6 +133,87 @@ ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeCont
 }
 
 const char kVertexNames[3] = {'A', 'B', 'C'};
+
+// Each map's lookup at the pixel, by the renderer's sampler with its trace (texture/sampling.h); the
+// factors are the ones the renderer used (captured).
+void explainTexels(const ShadeContext& ctx, const Material& material, const Captured& c, Interpolation interpolation,
+                   PixelExplanation& e) {
+  e.textured = true;
+  e.uv = c.v.uv;
+  const texture::UvDerivatives d = texture::derivativesAt(
+      render::screenUvPlanes(c.sorted[0], c.sorted[1], c.sorted[2], interpolation == Interpolation::Perspective),
+      static_cast<float>(e.x) + 0.5f, static_cast<float>(e.y) + 0.5f);
+  e.uvdx = d.dx;
+  e.uvdy = d.dy;
+  e.kd = c.texels.kd;
+  e.ka = c.texels.ka;
+  e.ks = c.texels.ks;
+  e.ke = c.texels.ke;
+  const std::pair<const char*, const texture::Sampler*> maps[] = {
+      {"diffuseMap", &ctx.maps.kd}, {"ambientMap", &ctx.maps.ka}, {"specularMap", &ctx.maps.ks}, {"emissionMap", &ctx.maps.ke}};
+  const TextureMap* sources[] = {&material.diffuseMap, &material.ambientMap, &material.specularMap, &material.emissionMap};
+  const auto& values = texelValues().value[static_cast<std::size_t>(ctx.maps.kd ? ctx.maps.kd.space : ColorSpace::Linear)];
+  for (int m = 0; m < 4; ++m) {
+    const texture::Sampler& s = *maps[m].second;
+    if (!s) continue;
+    TexelExplanation t;
+    t.map = maps[m].first;
+    const TextureMap& source = m == 1 && !material.ambientMap.texture ? material.diffuseMap : *sources[m];
+    if (m == 1 && !material.ambientMap.texture) t.map = "ambientMap (the diffuse map)";
+    t.image = source.texture ? source.texture->name() : source.path;
+    t.width = (*s.levels)[0].width;
+    t.height = (*s.levels)[0].height;
+    t.filter = s.filter;
+    t.wrap = s.wrap;
+    texture::SampleTrace trace;
+    t.value = texture::sample(s, c.v.uv, d, &trace);
+    t.lod = trace.lod;
+    t.levels = trace.levels;
+    t.levelWeight = trace.levelWeight;
+    for (int l = 0; l < trace.levels; ++l) {
+      t.level[l] = trace.level[l];
+      TexelExplanation::Footprint& f = t.footprint[l];
+      f.x0 = trace.x[l][0];
+      f.x1 = trace.x[l][1];
+      f.y0 = trace.y[l][0];
+      f.y1 = trace.y[l][1];
+      f.alpha = trace.alpha[l];
+      f.beta = trace.beta[l];
+      const MipLevel& level = (*s.levels)[static_cast<std::size_t>(trace.level[l])];
+      const int xs[4] = {f.x0, f.x1, f.x0, f.x1}, ys[4] = {f.y0, f.y0, f.y1, f.y1};
+      for (int q = 0; q < 4; ++q) {
+        const std::uint32_t texel = level.at(xs[q], ys[q]);
+        f.texels[q] = glm::vec3(values[texel & 0xffu], values[(texel >> 8) & 0xffu], values[(texel >> 16) & 0xffu]);
+      }
+    }
+    e.texels.push_back(t);
+  }
+}
+
+// Phong shading with maps: each term times its factor, as the renderer sums them
+// (lighting::Reflection::modulated).
+void modulatePoint(ShadingPointExplanation& p, const PixelExplanation& e) {
+  for (LightExplanation& l : p.lights) {
+    l.ambient *= e.ka;
+    l.diffuse *= e.kd;
+    l.specular *= e.ks;
+  }
+  lighting::Reflection<float> r;
+  r.emission = render::toLighting(p.emission);
+  r.globalAmbient = render::toLighting(p.globalAmbient);
+  r.ambient = render::toLighting(p.ambient);
+  r.diffuse = render::toLighting(p.diffuse);
+  r.specular = render::toLighting(p.specular);
+  const Vec3<float> sum = r.modulated(render::toLighting(e.ke), render::toLighting(e.ka), render::toLighting(e.kd),
+                                      render::toLighting(e.ks));
+  p.emission *= e.ke;
+  p.globalAmbient *= e.ka;
+  p.ambient *= e.ka;
+  p.diffuse *= e.kd;
+  p.specular *= e.ks;
+  p.sum = toGlm(sum);
+  p.clamped = toGlm(lighting::clampColor(sum));
+}
 
 EdgeExplanation explainEdge(int from, int to, const raster::detail::SpanEnd& end) {
   EdgeExplanation e;
@@ -288,6 +372,18 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   e.barycentric = barycentricAt(c.sorted, x, y, e.interpolation);
 
   explainShading(prepared, part, c, vertices, meshIndex, e);
+  const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
+  if (ctx.maps.any()) {
+    const int m = scene.objects[part.object].parts[part.partInObject].material;
+    const int back = scene.objects[part.object].backMaterial.value_or(m);
+    const int used = c.k.back ? back : m;
+    const Material& material =
+        used >= 0 && used < static_cast<int>(scene.materials.size()) ? scene.materials[used] : scene.materials[0];
+    explainTexels(ctx, material, c, e.interpolation, e);
+    if (part.shading == Shading::Phong) modulatePoint(e.point, e);
+    e.primary = part.shading == Shading::Flat ? c.k.flatColor : c.v.color;
+    e.secondary = part.shading == Shading::Flat ? c.k.flatSecondary : c.v.secondary;
+  }
   e.color = c.color;
   return e;
 }

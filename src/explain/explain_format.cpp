@@ -26,6 +26,41 @@ const char* viewerName(Viewer v) { return nameText(v); }
 // ---- JSON --------------------------------------------------------------------------------------------
 
 Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
+Json vec2(const glm::vec2& v) { return Json::array({v.x, v.y}); }
+
+Json texturesJson(const PixelExplanation& e) {
+  Json maps = Json::array();
+  for (const TexelExplanation& t : e.texels) {
+    Json levels = Json::array();
+    for (int l = 0; l < t.levels; ++l) {
+      const TexelExplanation::Footprint& f = t.footprint[l];
+      Json texels = Json::array();
+      for (const glm::vec3& v : f.texels) texels.push_back(vec(v));
+      levels.push_back(Json{{"level", t.level[l]},
+                            {"x", Json::array({f.x0, f.x1})},
+                            {"y", Json::array({f.y0, f.y1})},
+                            {"alpha", f.alpha},
+                            {"beta", f.beta},
+                            {"texels", texels}});
+    }
+    maps.push_back(Json{{"map", t.map},
+                        {"image", t.image},
+                        {"size", Json::array({t.width, t.height})},
+                        {"filter", nameText(t.filter)},
+                        {"wrap", nameText(t.wrap)},
+                        {"lod", t.lod},
+                        {"levelWeight", t.levelWeight},
+                        {"levels", levels},
+                        {"value", vec(t.value)}});
+  }
+  Json j{{"uv", vec2(e.uv)}, {"dUVdx", vec2(e.uvdx)}, {"dUVdy", vec2(e.uvdy)}, {"maps", maps},
+         {"kd", vec(e.kd)}, {"ka", vec(e.ka)}, {"ks", vec(e.ks)}, {"ke", vec(e.ke)}};
+  if (e.shading != Shading::Phong) {
+    j["primary"] = vec(e.primary);
+    j["secondary"] = vec(e.secondary);
+  }
+  return j;
+}
 
 Json lightJson(const LightExplanation& l, LightingModel model) {
   Json j;
@@ -198,10 +233,37 @@ std::string explanationJson(const PixelExplanation& e) {
       break;
     }
   }
+  if (e.textured) j["textures"] = texturesJson(e);
   j["color"] = vec(e.color);
   j["rgb8"] = rgb8(e.rgb8);
   j["rgb8Tiled"] = rgb8(e.rgb8Tiled);
   return j.dump(2);
+}
+
+void texturesText(std::string& out, const PixelExplanation& e) {
+  out += "texture maps at (u, v) = (" + num(e.uv.x) + ", " + num(e.uv.y) + "), ∂(u,v)/∂x = (" + num(e.uvdx.x) + ", " +
+         num(e.uvdx.y) + "), ∂(u,v)/∂y = (" + num(e.uvdy.x) + ", " + num(e.uvdy.y) + "):\n";
+  for (const TexelExplanation& t : e.texels) {
+    out += "  " + t.map + " \"" + t.image + "\" " + std::to_string(t.width) + "×" + std::to_string(t.height) + ", " +
+           nameText(t.filter) + ", " + nameText(t.wrap) +
+           (t.filter == TextureFilter::Trilinear ? ", λ = " + num(t.lod) : std::string()) + "\n";
+    for (int l = 0; l < t.levels; ++l) {
+      const TexelExplanation::Footprint& f = t.footprint[l];
+      out += "    level " + std::to_string(t.level[l]) +
+             (t.levels == 2 ? " (weight " + num(l == 0 ? 1.0f - t.levelWeight : t.levelWeight) + ")" : std::string()) +
+             ": texels x " + std::to_string(f.x0) + "," + std::to_string(f.x1) + "  y " + std::to_string(f.y0) + "," +
+             std::to_string(f.y1) + "  α = " + num(f.alpha) + "  β = " + num(f.beta) + "\n      τ00 = " +
+             v3(f.texels[0]) + "  τ10 = " + v3(f.texels[1]) + "  τ01 = " + v3(f.texels[2]) + "  τ11 = " +
+             v3(f.texels[3]) + "\n";
+    }
+    out += "    = " + v3(t.value) + "\n";
+  }
+  out += "  kd = " + v3(e.kd) + "  ka = " + v3(e.ka) + "  ks = " + v3(e.ks) + "  ke = " + v3(e.ke) + "\n";
+  if (e.shading == Shading::Phong)
+    out += "  (the terms above are each multiplied by their map's factor: Me·ke, I_ga·ka, I_la·ka, I_ld·kd, I_ls·ks)\n";
+  else
+    out += "  P = " + v3(e.primary) + "  S = " + v3(e.secondary) + "  (clamped where lit, interpolated)\n" +
+           "  I = clamp(Me·ke + kd·P + ks·S)\n";
 }
 
 std::string explanationText(const PixelExplanation& e) {
@@ -262,6 +324,7 @@ std::string explanationText(const PixelExplanation& e) {
       out += "  interpolated colour of A, B, C at the pixel (the walk's value)\n";
       break;
   }
+  if (e.textured) texturesText(out, e);
   out += "colour written = " + v3(e.color) + "\n";
   out += "8-bit = round(255·colour) = " + bytes(e.rgb8) + "   (reference renderer; the fast renderer writes " +
          bytes(e.rgb8Tiled) + ")\n";

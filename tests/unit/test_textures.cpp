@@ -13,6 +13,7 @@
 
 #include "phong/aov.h"
 #include "phong/error.h"
+#include "phong/explain.h"
 #include "phong/image.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
@@ -549,4 +550,57 @@ TEST(Textures, AovsCarryTheTexels) {
       EXPECT_NEAR(b.uv[i].y, (y + 0.5f) / n, 1e-5f);
     }
   EXPECT_LE(worst, 1);
+}
+
+// explain with maps: the coordinates, each map's texels and weights, and terms that add up to the colour.
+TEST(Textures, ExplainShowsTheTexelsAndTheirWeights) {
+  const int n = 16;
+  const std::vector<std::uint32_t> kd = noise(n / 2, n / 2, 40), ks = noise(n, n, 41);
+  Scene s = quadScene(n, n, 0, 0, 1, 1);
+  Material& m = s.materials[0];
+  m.ambient = glm::vec3(0.2f);
+  m.diffuse = glm::vec3(0.6f);
+  m.specular = glm::vec3(0.4f);
+  m.emission = glm::vec3(0.0f);
+  m.shininess = 10;
+  m.diffuseMap.texture = std::make_shared<Texture>("kd", n / 2, n / 2, kd);  // magnified 2×: bilinear weights ¼, ¾
+  m.diffuseMap.path = "kd";
+  m.specularMap.texture = std::make_shared<Texture>("ks", n, n, ks);
+  m.specularMap.path = "ks";
+  Light l;
+  l.position = {0, 0, 2};
+  s.lights = {l};
+  const PixelExplanation e = explainPixel(s, 5, 6);
+  ASSERT_TRUE(e.textured);
+  EXPECT_NEAR(e.uv.x, 5.5f / n, 1e-6f);
+  EXPECT_NEAR(e.uv.y, 6.5f / n, 1e-6f);
+  EXPECT_NEAR(e.uvdx.x, 1.0f / n, 1e-6f);
+  EXPECT_NEAR(e.uvdy.y, 1.0f / n, 1e-6f);
+  ASSERT_EQ(e.texels.size(), 3u);  // diffuse, ambient (= diffuse), specular
+  const TexelExplanation& d = e.texels[0];
+  EXPECT_EQ(d.map, "diffuseMap");
+  EXPECT_EQ(d.levels, 1);  // λ = log2(1/2) < 0: magnified
+  EXPECT_FLOAT_EQ(d.lod, -1.0f);
+  // u·8 − ½ = 2.25, v·8 − ½ = 2.75: texels 2 and 3 across, 2 and 3 down, α = ¼, β = ¾.
+  EXPECT_EQ(d.footprint[0].x0, 2);
+  EXPECT_EQ(d.footprint[0].x1, 3);
+  EXPECT_EQ(d.footprint[0].y0, 2);
+  EXPECT_EQ(d.footprint[0].y1, 3);
+  EXPECT_FLOAT_EQ(d.footprint[0].alpha, 0.25f);
+  EXPECT_FLOAT_EQ(d.footprint[0].beta, 0.75f);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_FLOAT_EQ(d.footprint[0].texels[3][c], channel(kd[3 * (n / 2) + 3], c) / 255.0f);
+    const double expected = 0.75 * 0.25 * channel(kd[2 * 8 + 2], c) + 0.25 * 0.25 * channel(kd[2 * 8 + 3], c) +
+                            0.75 * 0.75 * channel(kd[3 * 8 + 2], c) + 0.25 * 0.75 * channel(kd[3 * 8 + 3], c);
+    EXPECT_NEAR(d.value[c], expected / 255.0, 1e-6);
+    EXPECT_FLOAT_EQ(e.kd[c], d.value[c]);
+    EXPECT_FLOAT_EQ(e.ka[c], e.kd[c]);
+    EXPECT_NEAR(e.point.sum[c], e.point.emission[c] + e.point.globalAmbient[c] + e.point.ambient[c] +
+                                    e.point.diffuse[c] + e.point.specular[c], 1e-6f);
+    EXPECT_FLOAT_EQ(e.point.clamped[c], e.color[c]);
+  }
+  EXPECT_EQ(e.texels[1].map, "ambientMap (the diffuse map)");
+  EXPECT_EQ(e.texels[2].map, "specularMap");
+  EXPECT_NE(explanationText(e).find("τ00"), std::string::npos);
+  EXPECT_NE(explanationJson(e).find("\"textures\""), std::string::npos);
 }
