@@ -47,6 +47,9 @@ void checkScene(const Scene& scene, const SceneLimits& limits) {
   // The objects' meshes have no source a file could name: the settings are written without them.
   Scene settings = scene;
   settings.objects.clear();
+  // Their maps are images already decoded (a file's, or made in code, which no file names): the parser
+  // would only read them again. What they need, texture coordinates, the renderer checks when it prepares.
+  for (Material& m : settings.materials) m.diffuseMap = m.ambientMap = m.specularMap = m.emissionMap = {};
   parseScene(sceneToJson(settings, ""), "", limits);
   const int materialCount = static_cast<int>(scene.materials.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) checkObject(scene.objects[i], i, materialCount);
