@@ -4,6 +4,7 @@
 // an edit that the scene format or the renderer refuses is undone and its message shown (App::accept).
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -190,6 +191,7 @@ void App::panelRender() {
   ImGui::Checkbox("two-sided", &r.twoSided);
   ImGui::SameLine();
   ImGui::Checkbox("normalize N_X", &r.normalize);
+  combo("colour space", r.colorSpace);
   colour("global ambient Ga", scene_.globalAmbient);
   colour("background", scene_.image.background);
 }
@@ -257,6 +259,39 @@ void App::panelLights() {
   if (ImGui::Button("Add light")) addLight();
 }
 
+// One map of a material: the image it reads (name and size), a path field to load another (relative to
+// the scene file) and a button that removes it. Loading errors go to the status line.
+void App::mapRow(const char* label, TextureMap& map, int id) {
+  ImGui::PushID(id);
+  std::string& field = mapFields_[id];
+  if (field.empty() && !map.path.empty()) field = map.path;
+  ImGui::TextUnformatted(label);
+  ImGui::SameLine();
+  if (map.texture)
+    ImGui::TextDisabled("%dx%d", map.texture->width(), map.texture->height());
+  else
+    ImGui::TextDisabled("none");
+  ImGui::InputText("##path", &field);
+  ImGui::SameLine();
+  if (ImGui::Button("load")) {
+    try {
+      const std::filesystem::path p(field);
+      const std::filesystem::path folder = std::filesystem::path(scene_.sourcePath).parent_path();
+      map.texture = loadTexture((p.is_absolute() || folder.empty() ? p : folder / p).lexically_normal().string());
+      map.path = field;
+      map.embedded.reset();
+    } catch (const Error& e) {
+      status_ = e.what();
+      statusIsError_ = true;
+    }
+  }
+  if (map.present()) {
+    ImGui::SameLine();
+    if (ImGui::Button("remove")) map = TextureMap{}, field.clear();
+  }
+  ImGui::PopID();
+}
+
 void App::panelMaterials() {
   const int own = sceneMaterialCount(scene_);
   for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
@@ -269,6 +304,14 @@ void App::panelMaterials() {
       colour("specular Ms", m.specular);
       colour("emission Me", m.emission);
       ImGui::DragFloat("shininess Msh", &m.shininess, 0.5f, 0.0f, 2048.0f, "%.1f");
+      int slot = 0;
+      for (auto [label, map] : {std::pair{"diffuse map kd", &m.diffuseMap}, std::pair{"ambient map ka", &m.ambientMap},
+                                std::pair{"specular map ks", &m.specularMap}, std::pair{"emission map ke", &m.emissionMap}})
+        mapRow(label, *map, 4 * static_cast<int>(i) + slot++);
+      if (m.textured()) {
+        combo("texture wrap", m.textureWrap);
+        combo("texture filter", m.textureFilter);
+      }
       ImGui::TreePop();
     }
     ImGui::PopID();

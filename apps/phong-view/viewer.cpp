@@ -152,6 +152,7 @@ void App::open(const std::string& path) {
   try {
     adopt(loadSceneOrMesh(path, SceneLimits{options_.maxImageSide}));
     openField_ = path;
+    mapFields_.clear();
     status_ = "opened " + path;
     statusIsError_ = false;
   } catch (const Error& e) {
@@ -211,7 +212,7 @@ bool App::sameSettings(const Scene& b) const {
   const auto sameRender = [](const RenderSettings& x, const RenderSettings& y) {
     return x.shading == y.shading && x.lighting == y.lighting && x.interpolation == y.interpolation &&
            x.viewer == y.viewer && x.cull == y.cull && x.normals == y.normals && x.twoSided == y.twoSided &&
-           x.normalize == y.normalize;
+           x.normalize == y.normalize && x.colorSpace == y.colorSpace;
   };
   const auto sameLight = [](const Light& x, const Light& y) {
     return x.type == y.type && x.position == y.position && x.direction == y.direction &&
@@ -222,7 +223,9 @@ bool App::sameSettings(const Scene& b) const {
   };
   const auto sameMaterial = [](const Material& x, const Material& y) {
     return x.ambient == y.ambient && x.diffuse == y.diffuse && x.specular == y.specular &&
-           x.emission == y.emission && x.shininess == y.shininess;
+           x.emission == y.emission && x.shininess == y.shininess && x.diffuseMap == y.diffuseMap &&
+           x.ambientMap == y.ambientMap && x.specularMap == y.specularMap && x.emissionMap == y.emissionMap &&
+           x.textureWrap == y.textureWrap && x.textureFilter == y.textureFilter;
   };
   const auto sameObject = [](const Object& x, const Object& y) {
     return x.transform.scale == y.transform.scale && x.transform.rotateDegrees == y.transform.rotateDegrees &&

@@ -100,6 +100,7 @@ class App {
   void panelCamera();
   void panelLights();
   void panelMaterials();
+  void mapRow(const char* label, TextureMap& map, int id);
   void panelObjects();
   void panelPixel();
   int lightHandleAt(int x, int y) const;  // the point or spot light whose handle is under (x, y), or −1
@@ -157,6 +158,7 @@ class App {
   std::string status_;
   bool statusIsError_ = false;
   std::string openField_, saveField_;
+  std::map<int, std::string> mapFields_;  // the materials' map path fields, by 4·material + map
   int screenshotCounter_ = 0;
 
   std::vector<ScriptStep> script_;
