@@ -16,11 +16,19 @@ struct MeshFileStats {
   std::size_t nonTriangleSkipped = 0;   // point and line primitives
   std::size_t duplicateTriangles = 0;   // the same corners in the same order as an earlier one; kept
   std::size_t normalsRepaired = 0;      // zero or non-finite normals in the file, replaced by generated ones
+  // Face corners without texture coordinates in a mesh whose other corners have them (an OBJ face written
+  // `v` or `v//vn` among `v/vt` faces): each such corner gets uv (0, 0).
+  std::size_t uvsMissing = 0;
 };
 
 struct MeshFile {
   std::vector<Mesh> meshes;          // node transforms applied: positions are in the file's root space
-  std::vector<Material> materials;   // the file's own (OBJ MTL Ka/Kd/Ks/Ns/Ke; glTF base colour as diffuse)
+  // The file's own: OBJ MTL Ka/Kd/Ks/Ns/Ke and map_Ka/Kd/Ks/Ke; glTF base colour and emission, their
+  // textures, and metallic-roughness mapped to Ms and Msh (docs/lighting.md, "Materials from glTF files").
+  // Maps name image files by their resolved path (texture left null: the scene loader decodes each file
+  // once), or carry the encoded bytes of an image embedded in the mesh file (`embedded`, with a unique
+  // descriptive `path` such as "model.glb#texture0").
+  std::vector<Material> materials;
   MeshFileStats stats;
 };
 

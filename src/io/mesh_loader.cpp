@@ -161,13 +161,16 @@ void compactVertices(Mesh& mesh) {
     if (identity) return;
   }
   std::vector<glm::vec3> positions(next), normals(mesh.hasNormals() ? next : 0);
+  std::vector<glm::vec2> uvs(mesh.hasUvs() ? next : 0);
   for (std::size_t v = 0; v < remap.size(); ++v) {
     if (remap[v] == kUnused) continue;
     positions[remap[v]] = mesh.positions[v];
     if (!normals.empty()) normals[remap[v]] = mesh.normals[v];
+    if (!uvs.empty()) uvs[remap[v]] = mesh.uvs[v];
   }
   mesh.positions = std::move(positions);
   mesh.normals = std::move(normals);
+  mesh.uvs = std::move(uvs);
 }
 
 struct Walker {
@@ -334,6 +337,7 @@ void finishMesh(Mesh mesh, std::vector<std::uint32_t> badNormals, MeshFile& out)
     mesh.normals.clear();  // a reader's inconsistency: let the renderer generate them all
     badNormals.clear();
   }
+  if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()) mesh.uvs.clear();  // likewise
   if (!badNormals.empty() && mesh.hasNormals()) {
     // A zero, non-finite or missing normal has no direction to keep: only those get a generated normal
     // (after the degenerate faces are gone, so they cannot vote); the file's others stay.

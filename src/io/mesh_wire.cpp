@@ -4,9 +4,11 @@
 #include <concepts>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace phong::io {
@@ -26,6 +28,14 @@ struct ErrorAnswer {
 template <class T>
 using Plain = std::remove_const_t<T>;
 
+// The child never decodes images: `texture` stays null and does not travel.
+template <class Io, class T>
+  requires std::same_as<Plain<T>, TextureMap>
+void fields(Io& io, T& t) {
+  io(t.path);
+  io(t.embedded);
+}
+
 template <class Io, class M>
   requires std::same_as<Plain<M>, Material>
 void fields(Io& io, M& m) {
@@ -35,6 +45,12 @@ void fields(Io& io, M& m) {
   io(m.specular);
   io(m.emission);
   io(m.shininess);
+  io(m.diffuseMap);
+  io(m.ambientMap);
+  io(m.specularMap);
+  io(m.emissionMap);
+  io(m.textureWrap);
+  io(m.textureFilter);
 }
 
 template <class Io, class S>
@@ -45,6 +61,7 @@ void fields(Io& io, S& s) {
   io(s.nonTriangleSkipped);
   io(s.duplicateTriangles);
   io(s.normalsRepaired);
+  io(s.uvsMissing);
 }
 
 template <class Io, class M>
@@ -53,6 +70,7 @@ void fields(Io& io, M& m) {
   io(m.name);
   io(m.positions);
   io(m.normals);
+  io(m.uvs);
   io(m.indices);
   io(m.materialIndex);
 }
@@ -72,13 +90,15 @@ void fields(Io& io, E& e) {
   io(e.message);
 }
 
-// Values copied as their bytes: numbers, enumerations, vectors of three floats.
+// Values copied as their bytes: numbers, enumerations, vectors of two or three floats.
 template <class T>
-concept Bytes = std::is_arithmetic_v<T> || std::is_enum_v<T> || std::same_as<T, glm::vec3>;
+concept Bytes = std::is_arithmetic_v<T> || std::is_enum_v<T> || std::same_as<T, glm::vec2> || std::same_as<T, glm::vec3>;
+
+using EmbeddedImage = std::shared_ptr<const std::vector<std::uint8_t>>;
 
 // The types with a field list above.
 template <class T>
-concept Described = std::same_as<T, Material> || std::same_as<T, MeshFileStats> || std::same_as<T, Mesh> ||
+concept Described = std::same_as<T, TextureMap> || std::same_as<T, Material> || std::same_as<T, MeshFileStats> || std::same_as<T, Mesh> ||
                     std::same_as<T, MeshFile> || std::same_as<T, ErrorAnswer>;
 
 // A string or a vector is its element count (64 bits), then its elements.
@@ -106,6 +126,11 @@ class Encoder {
   template <Described T>
   void operator()(const T& v) {
     fields(*this, v);
+  }
+  // An embedded image: a presence flag, then its bytes.
+  void operator()(const EmbeddedImage& image) {
+    (*this)(static_cast<std::uint8_t>(image != nullptr));
+    if (image) (*this)(*image);
   }
 
  private:
@@ -142,6 +167,15 @@ class Decoder {
   template <Described T>
   void operator()(T& v) {
     fields(*this, v);
+  }
+  void operator()(EmbeddedImage& image) {
+    std::uint8_t present = 0;
+    (*this)(present);
+    if (present > 1) throw Malformed{};
+    if (!present) return image.reset();
+    auto bytes = std::make_shared<std::vector<std::uint8_t>>();
+    (*this)(*bytes);
+    image = std::move(bytes);
   }
 
   bool atEnd() const { return at_ == bytes_.size(); }

@@ -1,10 +1,17 @@
 // src/io/obj_reader.cpp — phong's own Wavefront OBJ (+MTL) reader (src/io/mesh_readers.h).
 //
-// Reads v, vn, f (v, v/vt, v//vn, v/vt/vn corners; negative = relative; quads and n-gons fan-triangulated,
+// Reads v, vt, vn, f (v, v/vt, v//vn, v/vt/vn corners; negative = relative; quads and n-gons fan-triangulated,
 // which keeps their winding), p and l (counted and skipped), o and g (mesh names), usemtl and mtllib (MTL:
-// newmtl, Ka, Kd, Ks, Ke, Ns), comments, CRLF and a UTF-8 byte-order mark. Everything else (vt, s, free-form
-// curves, texture maps) is ignored. One mesh per material used, in the order of first use: splitting per
-// `o`/`g` as well would let a file with a `g` before every face make a million meshes.
+// newmtl, Ka, Kd, Ks, Ke, Ns, map_Ka, map_Kd, map_Ks, map_Ke), comments, CRLF and a UTF-8 byte-order mark.
+// Everything else (vp, s, free-form curves, other maps) is ignored. One mesh per material used, in the order
+// of first use: splitting per `o`/`g` as well would let a file with a `g` before every face make a million
+// meshes.
+//
+// Texture coordinates: OBJ's v points up (v = 0 is the image's bottom row), phong's down (phong/texture.h),
+// so `vt u v` is stored as (u, 1 - v). A vertex is one (position, texture coordinate, normal) triple. In a
+// file without any `vt` line, the vt indices of faces are ignored, as they always were (they index
+// nothing); otherwise they are checked like the others. Corners without vt in a mesh that has them get
+// (0, 0) and are counted (MeshFileStats::uvsMissing).
 //
 // Bounded: nothing is allocated beyond what the lines present need, every index is checked against the
 // vertices read so far (OBJ indices refer backwards), and no step is worse than linear in the file size (the
@@ -21,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "io/mesh_readers.h"
@@ -99,16 +107,22 @@ std::string quoted(std::string_view t) {
   return "'" + s + (t.size() > 40 ? "...'" : "'");
 }
 
-// An open-addressing map from a corner's (position, normal) pair to the mesh's vertex, for the corners whose
-// position already has a vertex with another normal (seams): linear probing in a power-of-two table that
+// A corner as the file writes it: position, texture coordinate and normal indices (kNone when absent).
+struct Corner {
+  std::uint32_t v, t, n;
+  bool operator==(const Corner&) const = default;
+};
+
+// An open-addressing map from a corner to the mesh's vertex, for the corners whose position already has a
+// vertex with another normal or texture coordinate (seams): linear probing in a power-of-two table that
 // doubles at half load, so each lookup is O(1) amortised whatever the file does.
 class CornerMap {
  public:
   // The value stored for `key`, inserting `fresh` when absent; sets `inserted`.
-  std::uint32_t find(std::uint64_t key, std::uint32_t fresh, bool& inserted) {
+  std::uint32_t find(const Corner& key, std::uint32_t fresh, bool& inserted) {
     if (2 * (used_ + 1) > keys_.size()) grow();
     std::size_t i = slot(key);
-    while (keys_[i] != kEmpty) {
+    while (keys_[i].v != kNone) {
       if (keys_[i] == key) {
         inserted = false;
         return values_[i];
@@ -123,38 +137,106 @@ class CornerMap {
   }
 
  private:
-  std::size_t slot(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & mask_;
+  std::size_t slot(const Corner& key) const {
+    const std::uint64_t h = ((std::uint64_t{key.v} << 32) | key.n) * 0x9E3779B97F4A7C15ull ^
+                            std::uint64_t{key.t} * 0xC2B2AE3D27D4EB4Full;
+    return static_cast<std::size_t>(h >> 20) & mask_;
   }
   void grow() {
-    std::vector<std::uint64_t> oldKeys = std::move(keys_);
+    std::vector<Corner> oldKeys = std::move(keys_);
     std::vector<std::uint32_t> oldValues = std::move(values_);
     const std::size_t size = std::max<std::size_t>(64, 2 * oldKeys.size());
     keys_.assign(size, kEmpty);
     values_.assign(size, 0);
     mask_ = size - 1;
     for (std::size_t j = 0; j < oldKeys.size(); ++j) {
-      if (oldKeys[j] == kEmpty) continue;
+      if (oldKeys[j].v == kNone) continue;
       std::size_t i = slot(oldKeys[j]);
-      while (keys_[i] != kEmpty) i = (i + 1) & mask_;
+      while (keys_[i].v != kNone) i = (i + 1) & mask_;
       keys_[i] = oldKeys[j];
       values_[i] = oldValues[j];
     }
   }
 
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};  // (kNone, kNone) is never a real corner
-  std::vector<std::uint64_t> keys_;
+  static constexpr Corner kEmpty{kNone, kNone, kNone};  // a real corner always has a position
+  std::vector<Corner> keys_;
   std::vector<std::uint32_t> values_;
   std::size_t mask_ = 0, used_ = 0;
 };
 
-// The faces of one `usemtl` name, as triples of (position index, normal index or kNone).
+// The faces of one `usemtl` name, as position, normal and texture-coordinate indices (kNone when absent).
 struct Group {
   std::string material;  // as `usemtl` named it; "" before any usemtl
   std::string name;      // the `o`/`g` in force at its first face
   std::vector<std::uint32_t> v, n;  // 3 per triangle
+  std::vector<std::uint32_t> t;     // empty until the group's first corner with a vt; then as v
   bool anyNormal = false;
+  std::size_t cornersWithoutUv = 0;  // as written in its faces (before fan triangulation)
 };
+
+// A map statement's image: its options (MTL spec, "Texture map statements") read past, the file name the
+// rest of the line (names may contain spaces; Windows exporters write backslashes), resolved against the
+// MTL file's folder. `-clamp on` makes the material's wrap mode clamp: phong has one wrap mode per material.
+void readMap(Tokens& tokens, std::string_view tag, const std::string& path, std::size_t lineNo, Material& m,
+             TextureMap& map) {
+  // The options, with the number of arguments each takes: on/off switches, required numbers, and up to
+  // three numbers (-o, -s, -t: u [v [w]]).
+  enum class Args { Switch, Numbers1, Numbers2, UpTo3, Channel };
+  static constexpr std::pair<std::string_view, Args> kOptions[] = {
+      {"-blendu", Args::Switch},  {"-blendv", Args::Switch},   {"-cc", Args::Switch},
+      {"-clamp", Args::Switch},   {"-bm", Args::Numbers1},     {"-boost", Args::Numbers1},
+      {"-texres", Args::Numbers1}, {"-mm", Args::Numbers2},    {"-o", Args::UpTo3},
+      {"-s", Args::UpTo3},        {"-t", Args::UpTo3},         {"-imfchan", Args::Channel}};
+  const std::string what(tag);
+  while (true) {
+    Tokens before = tokens;
+    std::string_view option;
+    if (!tokens.next(option) || option.size() < 2 || option[0] != '-' || (option[1] >= '0' && option[1] <= '9')) {
+      tokens = before;
+      break;
+    }
+    const auto* known = std::find_if(std::begin(kOptions), std::end(kOptions),
+                                     [&](const auto& o) { return o.first == option; });
+    if (known == std::end(kOptions)) failAt(path, lineNo, "unknown option " + quoted(option) + " in " + what);
+    std::string_view arg;
+    float number = 0;
+    switch (known->second) {
+      case Args::Switch:
+        if (!tokens.next(arg) || (arg != "on" && arg != "off"))
+          failAt(path, lineNo, std::string(option) + " in " + what + " needs 'on' or 'off'");
+        if (option == "-clamp" && arg == "on") m.textureWrap = TextureWrap::Clamp;
+        break;
+      case Args::Numbers1:
+      case Args::Numbers2:
+        for (int k = known->second == Args::Numbers1 ? 1 : 2; k > 0; --k)
+          if (!tokens.next(arg) || !parseFloat(arg, number))
+            failAt(path, lineNo, std::string(option) + " in " + what + " needs " +
+                                     (known->second == Args::Numbers1 ? "a number" : "2 numbers"));
+        break;
+      case Args::UpTo3: {
+        if (!tokens.next(arg) || !parseFloat(arg, number))
+          failAt(path, lineNo, std::string(option) + " in " + what + " needs 1 to 3 numbers");
+        for (int k = 0; k < 2; ++k) {
+          Tokens at = tokens;
+          if (!tokens.next(arg) || !parseFloat(arg, number)) {
+            tokens = at;
+            break;
+          }
+        }
+        break;
+      }
+      case Args::Channel:
+        if (!tokens.next(arg) || arg.size() != 1 || std::string_view("rgbmlz").find(arg[0]) == std::string_view::npos)
+          failAt(path, lineNo, "-imfchan in " + what + " needs one of r, g, b, m, l, z");
+        break;
+    }
+  }
+  std::string name(tokens.rest());
+  if (name.empty()) failAt(path, lineNo, what + " needs a file name");
+  std::replace(name.begin(), name.end(), '\\', '/');
+  const std::filesystem::path file(name);
+  map.path = (file.is_absolute() ? file : std::filesystem::path(path).parent_path() / file).lexically_normal().string();
+}
 
 void readMtl(std::string_view bytes, const std::string& path, std::vector<Material>& materials) {
   if (bytes.size() >= 3 && std::memcmp(bytes.data(), "\xEF\xBB\xBF", 3) == 0) bytes.remove_prefix(3);
@@ -197,6 +279,12 @@ void readMtl(std::string_view bytes, const std::string& path, std::vector<Materi
         for (int k = 0; k < 3; ++k)
           if (std::isfinite(c[k])) (*colour)[k] = c[k];
       if (n == 2) failAt(path, lineNo, std::string(tag) + " needs 1 or 3 numbers");
+    } else if (TextureMap* map = tag == "map_Kd"   ? &current->diffuseMap
+                                 : tag == "map_Ka" ? &current->ambientMap
+                                 : tag == "map_Ks" ? &current->specularMap
+                                 : tag == "map_Ke" ? &current->emissionMap
+                                                   : nullptr) {
+      readMap(tokens, tag, path, lineNo, *current, *map);
     } else if (tag == "Ns") {
       std::string_view t;
       float ns = 0;
@@ -224,15 +312,16 @@ class ObjReader {
   }
 
  private:
-  // One quick pass counting `v`, `vn` and `f` lines, so the big arrays are allocated once at their size
+  // One quick pass counting `v`, `vt`, `vn` and `f` lines, so the big arrays are allocated once at their size
   // (growing them by doubling costs copies and, on a virtual machine, expensive page faults). Bounded by
   // the file: every counted line is at least 2 bytes.
   void reserve(std::string_view bytes) {
-    std::size_t v = 0, vn = 0, f = 0;
+    std::size_t v = 0, vn = 0, vt = 0, f = 0;
     for (std::size_t at = 0; at + 2 < bytes.size();) {
       const char* p = bytes.data() + at;
       if (p[0] == 'v' && (p[1] == ' ' || p[1] == '\t')) ++v;
       else if (p[0] == 'v' && p[1] == 'n') ++vn;
+      else if (p[0] == 'v' && p[1] == 't') ++vt;
       else if (p[0] == 'f' && (p[1] == ' ' || p[1] == '\t')) ++f;
       const void* nl = std::memchr(p, '\n', bytes.size() - at);
       if (!nl) break;
@@ -240,6 +329,8 @@ class ObjReader {
     }
     positions_.reserve(v);
     normals_.reserve(vn);
+    uvs_.reserve(vt);
+    haveUvs_ = vt > 0;
     firstGroupCorners_ = 3 * f;
   }
 
@@ -252,7 +343,8 @@ class ObjReader {
       case 'v':
         if (tag.size() == 1) return vertex(tokens, positions_, "v");
         if (tag == "vn") return vertex(tokens, normals_, "vn");
-        return;  // vt, vp: not used
+        if (tag == "vt") return texcoord(tokens);
+        return;  // vp: not used
       case 'f':
         if (tag.size() == 1 || tag == "fo") return face(tokens);
         return;
@@ -291,6 +383,18 @@ class ObjReader {
     out.emplace_back(c[0], c[1], c[2]);  // a 4th number (w) or vertex colours are ignored
   }
 
+  // `vt u [v [w]]`: v defaults to 0 (the spec's default), w is ignored; stored with v flipped (top down).
+  void texcoord(Tokens& tokens) {
+    float c[2] = {0.0f, 0.0f};
+    std::string_view t;
+    if (!tokens.next(t)) failAt(path_, lineNo_, "vt needs 1 to 3 numbers");
+    if (!parseFloat(t, c[0])) failAt(path_, lineNo_, "expected a number in vt, got " + quoted(t));
+    if (tokens.next(t) && !parseFloat(t, c[1])) failAt(path_, lineNo_, "expected a number in vt, got " + quoted(t));
+    if (uvs_.size() >= kMaxElements) failAt(path_, lineNo_, "too many texture coordinates");
+    uvs_.emplace_back(c[0], 1.0f - c[1]);
+    haveUvs_ = true;  // also when the counting pass missed an indented `vt`
+  }
+
   // A 1-based index, or negative relative to the `count` read so far, as a 0-based index.
   std::uint32_t resolve(std::string_view t, std::size_t count, const char* what) {
     long long i = 0;
@@ -298,7 +402,8 @@ class ObjReader {
     if (ec != std::errc() || ptr != t.data() + t.size())
       failAt(path_, lineNo_, std::string("bad ") + what + " index " + quoted(t));
     const long long n = static_cast<long long>(count);
-    const std::string plural = std::string(what) == "vertex" ? (n == 1 ? "vertex" : "vertices") : (n == 1 ? "normal" : "normals");
+    const std::string w(what);
+    const std::string plural = w == "vertex" ? (n == 1 ? "vertex" : "vertices") : (n == 1 ? w : w + "s");
     if (i == 0) failAt(path_, lineNo_, std::string(what) + " index 0 is invalid (OBJ indices start at 1)");
     const long long r = i > 0 ? i - 1 : n + i;
     if (r < 0 || r >= n)
@@ -315,12 +420,14 @@ class ObjReader {
       // v, v/vt, v//vn or v/vt/vn
       const std::size_t s1 = t.find('/');
       const std::string_view v = t.substr(0, s1);
-      std::string_view vn;
+      std::string_view vt, vn;
       if (s1 != std::string_view::npos) {
         const std::size_t s2 = t.find('/', s1 + 1);
+        vt = t.substr(s1 + 1, s2 == std::string_view::npos ? std::string_view::npos : s2 - s1 - 1);
         if (s2 != std::string_view::npos) vn = t.substr(s2 + 1);
       }
-      Corner c{resolve(v, positions_.size(), "vertex"), kNone};
+      Corner c{resolve(v, positions_.size(), "vertex"), kNone, kNone};
+      if (!vt.empty() && haveUvs_) c.t = resolve(vt, uvs_.size(), "texture coordinate");
       if (!vn.empty()) c.n = resolve(vn, normals_.size(), "normal");
       corners_.push_back(c);
     }
@@ -329,10 +436,18 @@ class ObjReader {
       return;
     }
     Group& g = currentGroup();
+    std::size_t withoutUv = 0;
+    for (const Corner& c : corners_) withoutUv += c.t == kNone ? 1 : 0;
+    g.cornersWithoutUv += withoutUv;
+    if (withoutUv < corners_.size() && g.t.empty()) {
+      g.t.reserve(g.v.capacity());
+      g.t.assign(g.v.size(), kNone);  // the group's first corner with a vt: the earlier ones had none
+    }
     for (std::size_t k = 1; k + 1 < corners_.size(); ++k)
       for (const Corner& c : {corners_[0], corners_[k], corners_[k + 1]}) {
         g.v.push_back(c.v);
         g.n.push_back(c.n);
+        if (!g.t.empty()) g.t.push_back(c.t);
         g.anyNormal |= c.n != kNone;
       }
   }
@@ -403,21 +518,28 @@ class ObjReader {
       mesh.materialIndex = it == byName.end() ? -1 : it->second;
       CornerMap seams;
       std::vector<std::uint32_t> normalOf;  // per vertex: the file's normal index (or kNone)
+      std::vector<std::uint32_t> uvOf;      // per vertex: the file's texture-coordinate index (or kNone)
       std::vector<std::uint32_t> badNormals;
+      const bool anyUv = !g.t.empty();
+      if (anyUv) out.stats.uvsMissing += g.cornersWithoutUv;
       mesh.indices.reserve(g.v.size());
       for (std::size_t c = 0; c < g.v.size(); ++c) {
-        const std::uint32_t v = g.v[c], n = g.n[c];
+        const std::uint32_t v = g.v[c], n = g.n[c], t = anyUv ? g.t[c] : kNone;
         std::uint32_t vertex = first[v];
         bool inserted = false;
         if (vertex == kNone) {
           vertex = first[v] = static_cast<std::uint32_t>(mesh.positions.size());
           touched.push_back(v);
           inserted = true;
-        } else if (g.anyNormal && normalOf[vertex] != n) {
-          vertex = seams.find((std::uint64_t{v} << 32) | n, static_cast<std::uint32_t>(mesh.positions.size()), inserted);
+        } else if ((g.anyNormal && normalOf[vertex] != n) || (anyUv && uvOf[vertex] != t)) {
+          vertex = seams.find(Corner{v, t, n}, static_cast<std::uint32_t>(mesh.positions.size()), inserted);
         }
         if (inserted) {
           mesh.positions.push_back(positions_[v]);
+          if (anyUv) {
+            uvOf.push_back(t);
+            mesh.uvs.push_back(t == kNone ? glm::vec2(0.0f) : uvs_[t]);
+          }
           if (g.anyNormal) {
             normalOf.push_back(n);
             const bool ok = n != kNone && normalOk[n];
@@ -431,19 +553,18 @@ class ObjReader {
       touched.clear();
       std::vector<std::uint32_t>().swap(g.v);
       std::vector<std::uint32_t>().swap(g.n);
+      std::vector<std::uint32_t>().swap(g.t);
       finishMesh(std::move(mesh), std::move(badNormals), out);
     }
     return out;
   }
 
-  struct Corner {
-    std::uint32_t v, n;
-  };
-
   const std::string& path_;
   const SiblingReader& siblings_;
   std::size_t lineNo_ = 0;
   std::vector<glm::vec3> positions_, normals_;
+  std::vector<glm::vec2> uvs_;  // v already flipped
+  bool haveUvs_ = false;        // the file has a `vt` line: face vt indices are used
   std::vector<Corner> corners_;
   std::vector<Group> groups_;
   std::map<std::string, std::uint32_t> groupOf_;
