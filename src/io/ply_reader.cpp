@@ -1,7 +1,9 @@
 // src/io/ply_reader.cpp — phong's own PLY reader (src/io/mesh_readers.h).
 //
 // ascii, binary_little_endian and binary_big_endian; every scalar type (char/int8 … double/float64); the
-// `vertex` element's x, y, z (any numeric type) and nx, ny, nz when all three are present; the `face`
+// `vertex` element's x, y, z (any numeric type), nx, ny, nz when all three are present, and texture
+// coordinates as the first pair present of s t, u v, texture_u texture_v, texture_s texture_t (any numeric
+// type; PLY's v points up like OBJ's, so phong's is 1 - v: phong/texture.h); the `face`
 // element's `vertex_indices` (or `vertex_index`) list with any integer count and item types, fan-triangulated;
 // the `tristrips` element's lists, where -1 restarts a strip and every other triangle is flipped to keep the
 // winding. Other elements and properties are read past and ignored. Elements may come in any order.
@@ -16,11 +18,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "io/mesh_readers.h"
@@ -29,6 +33,10 @@ namespace phong::io {
 namespace {
 
 constexpr std::size_t kMaxHeader = 1 << 20;  // real headers are a few hundred bytes
+
+// The names writers give texture coordinates, in the order they are looked for (Blender and Assimp write
+// s t; others u v or texture_u texture_v).
+constexpr std::string_view kUvNames[][2] = {{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
 
 enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
@@ -300,6 +308,7 @@ class PlyReader {
     element_ = &e;
     const bool isVertex = e.name == "vertex", isFace = e.name == "face", isStrips = e.name == "tristrips";
     int x = -1, y = -1, z = -1, nx = -1, ny = -1, nz = -1, indices = -1;
+    int uvPair[std::size(kUvNames)][2] = {{-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}};
     for (std::size_t i = 0; i < e.properties.size(); ++i) {
       const Property& p = e.properties[i];
       const int k = static_cast<int>(i);
@@ -310,6 +319,9 @@ class PlyReader {
         if (p.name == "nx") nx = k;
         if (p.name == "ny") ny = k;
         if (p.name == "nz") nz = k;
+        for (std::size_t q = 0; q < std::size(kUvNames); ++q)
+          for (int c = 0; c < 2; ++c)
+            if (p.name == kUvNames[q][c] && uvPair[q][c] < 0) uvPair[q][c] = k;
       }
       if ((isFace || isStrips) && (p.name == "vertex_indices" || p.name == "vertex_index") && indices < 0) {
         if (!p.list) failAt(path_, e.headerLine, "'" + p.name + "' of element '" + e.name + "' must be a list");
@@ -323,16 +335,30 @@ class PlyReader {
       vertexCount_ = e.count;
       positions_.resize(e.count);
       if (nx >= 0 && ny >= 0 && nz >= 0) normals_.resize(e.count);
+      for (const auto& pair : uvPair)
+        if (pair[0] >= 0 && pair[1] >= 0) {
+          uProperty_ = pair[0];
+          vProperty_ = pair[1];
+          uvs_.resize(e.count);
+          break;
+        }
     }
     if ((isFace || isStrips) && indices < 0 && e.count > 0)
       failAt(path_, e.headerLine, "the " + e.name + " element has no vertex_indices list");
     if ((isFace || isStrips) && minBytes(e) >= 4) indices_.reserve(indices_.size() + 3 * e.count);
 
-    if (format_ == Format::LittleEndian && isVertex && fastVertices(e, x, y, z, nx, ny, nz)) return;
+    if (format_ == Format::LittleEndian && isVertex && fastVertices(e, x, y, z, nx, ny, nz, uProperty_, vProperty_)) return;
 
     const std::size_t nprops = e.properties.size();
     if (nprops == 0) return;  // nothing to read, however many it claims
-    double v[6] = {0, 0, 0, 0, 0, 0};
+    // Where each property of a vertex goes in v (x y z, nx ny nz, u v), or -1 when it is not read.
+    std::vector<int> slotOf(nprops, -1);
+    if (isVertex) {
+      const int used[8] = {x, y, z, nx, ny, nz, uProperty_, vProperty_};
+      for (int slot = 0; slot < 8; ++slot)
+        if (used[slot] >= 0) slotOf[static_cast<std::size_t>(used[slot])] = slot;
+    }
+    double v[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     for (instance_ = 0; instance_ < e.count; ++instance_) {
       for (std::size_t i = 0; i < nprops; ++i) {
         const Property& p = e.properties[i];
@@ -344,9 +370,8 @@ class PlyReader {
           } else {
             for (std::uint64_t j = 0; j < n; ++j) skip(p.type);
           }
-        } else if (isVertex && (k == x || k == y || k == z || k == nx || k == ny || k == nz)) {
-          const double d = value<double>(p.type);
-          v[k == x ? 0 : k == y ? 1 : k == z ? 2 : k == nx ? 3 : k == ny ? 4 : 5] = d;
+        } else if (slotOf[i] >= 0) {
+          v[slotOf[i]] = value<double>(p.type);
         } else {
           skip(p.type);
         }
@@ -354,13 +379,14 @@ class PlyReader {
       if (isVertex) {
         positions_[instance_] = glm::vec3(toFloat(v[0]), toFloat(v[1]), toFloat(v[2]));
         if (!normals_.empty()) normals_[instance_] = glm::vec3(toFloat(v[3]), toFloat(v[4]), toFloat(v[5]));
+        if (!uvs_.empty()) uvs_[instance_] = uvAt(v[6], v[7]);
       }
     }
     element_ = nullptr;
   }
 
   // Little-endian vertices of fixed-size scalar properties: the common big case, read at memory speed.
-  bool fastVertices(const Element& e, int x, int y, int z, int nx, int ny, int nz) {
+  bool fastVertices(const Element& e, int x, int y, int z, int nx, int ny, int nz, int u, int v) {
     std::size_t stride = 0;
     std::vector<std::size_t> offset(e.properties.size());
     for (std::size_t i = 0; i < e.properties.size(); ++i) {
@@ -390,11 +416,15 @@ class PlyReader {
       positions_[i] = glm::vec3(toFloat(fetch(rec, x)), toFloat(fetch(rec, y)), toFloat(fetch(rec, z)));
       if (!normals_.empty())
         normals_[i] = glm::vec3(toFloat(fetch(rec, nx)), toFloat(fetch(rec, ny)), toFloat(fetch(rec, nz)));
+      if (!uvs_.empty()) uvs_[i] = uvAt(fetch(rec, u), fetch(rec, v));
     }
     pos_ += stride * e.count;
     element_ = nullptr;
     return true;
   }
+
+  // v flipped in double, so that v = 1 - ε keeps its precision.
+  static glm::vec2 uvAt(double u, double v) { return glm::vec2(toFloat(u), toFloat(1.0 - v)); }
 
   static float toFloat(double d) {
     if (std::isfinite(d) && std::fabs(d) > std::numeric_limits<float>::max())
@@ -483,6 +513,7 @@ class PlyReader {
         if (!normaliseInPlace(normals_[i].x, normals_[i].y, normals_[i].z)) bad.push_back(static_cast<std::uint32_t>(i));
       mesh.normals = std::move(normals_);
     }
+    mesh.uvs = std::move(uvs_);
     finishMesh(std::move(mesh), std::move(bad), out);
     return out;
   }
@@ -498,6 +529,8 @@ class PlyReader {
   std::uint64_t vertexCount_ = 0, maxIndex_ = 0;
   std::string maxIndexAt_;
   std::vector<glm::vec3> positions_, normals_;
+  std::vector<glm::vec2> uvs_;  // v flipped; empty when the vertex element has no texture coordinates
+  int uProperty_ = -1, vProperty_ = -1;  // the vertex element's texture-coordinate properties
   std::vector<std::uint32_t> indices_;
   MeshFileStats stats_;
 };
