@@ -170,7 +170,7 @@ struct Group {
   std::string name;      // the `o`/`g` in force at its first face
   std::vector<std::uint32_t> v, n;  // 3 per triangle
   std::vector<std::uint32_t> t;     // empty until the group's first corner with a vt; then as v
-  bool anyNormal = false;
+  bool anyNormal = false, anyUv = false;
   std::size_t cornersWithoutUv = 0;  // as written in its faces (before fan triangulation)
 };
 
@@ -439,7 +439,8 @@ class ObjReader {
     std::size_t withoutUv = 0;
     for (const Corner& c : corners_) withoutUv += c.t == kNone ? 1 : 0;
     g.cornersWithoutUv += withoutUv;
-    if (withoutUv < corners_.size() && g.t.empty()) {
+    if (withoutUv < corners_.size() && !g.anyUv) {
+      g.anyUv = true;
       g.t.reserve(g.v.capacity());
       g.t.assign(g.v.size(), kNone);  // the group's first corner with a vt: the earlier ones had none
     }
@@ -447,7 +448,7 @@ class ObjReader {
       for (const Corner& c : {corners_[0], corners_[k], corners_[k + 1]}) {
         g.v.push_back(c.v);
         g.n.push_back(c.n);
-        if (!g.t.empty()) g.t.push_back(c.t);
+        if (g.anyUv) g.t.push_back(c.t);
         g.anyNormal |= c.n != kNone;
       }
   }
@@ -520,7 +521,7 @@ class ObjReader {
       std::vector<std::uint32_t> normalOf;  // per vertex: the file's normal index (or kNone)
       std::vector<std::uint32_t> uvOf;      // per vertex: the file's texture-coordinate index (or kNone)
       std::vector<std::uint32_t> badNormals;
-      const bool anyUv = !g.t.empty();
+      const bool anyUv = g.anyUv;
       if (anyUv) out.stats.uvsMissing += g.cornersWithoutUv;
       mesh.indices.reserve(g.v.size());
       for (std::size_t c = 0; c < g.v.size(); ++c) {
