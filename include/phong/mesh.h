@@ -54,10 +54,25 @@ std::size_t dropDegenerateTriangles(Mesh& mesh);
 // analytic normals and counter-clockwise front faces seen from outside. Arguments are validated by the
 // scene parser; these functions assume positive sizes and counts >= 3 (segments), >= 2 (rings), >= 1
 // (subdivisions).
+//
+// Texture coordinates (phong/texture.h: (0, 0) the image's top-left, v down), each picture upright and not
+// mirrored seen from outside. The plane and the cube always have them; the sphere and the torus only
+// with `withUvs`, which doubles their seam vertices (and gives the sphere one pole vertex per segment):
+// without it their vertices, triangles and every value are exactly as before textures existed.
+// - plane: u = (x + size/2) / size, v = (z + size/2) / size (u along +X, v along +Z: upright seen from
+//   +Y with -Z up).
+// - cube: the whole image on each face; the four sides with +Y up (u along -Z on +X, +Z on -X, +X on +Z,
+//   -X on -Z), the top (+Y) with -Z up (u along +X, v along +Z), the bottom (-Y) with +Z up (u along +X,
+//   v along -Z).
+// - sphere: u = longitude / 2π, longitude 0 at +Z growing toward +X (u = 0 and u = 1 on the seam at +Z);
+//   v = colatitude / π, 0 at the north pole (+Y) and 1 at the south pole. The pole vertex of segment j
+//   has u = (j + 1/2) / segments.
+// - torus: u = major angle / 2π (0 at +Z, growing toward +X), v = 1 - minor angle / 2π (the minor angle
+//   0 on the outer equator, growing toward +Y): both seams, u = 0|1 at +Z and v = 0|1 on the outer equator.
 enum class PrimitiveKind { Sphere, Cube, Plane, Torus };
-Mesh makeSphere(float radius, int segments, int rings);   // centred at the origin, poles on ±Y
-Mesh makeCube(float size);                                // axis-aligned, centred, 24 vertices (flat faces)
-Mesh makePlane(float size, int subdivisions);             // in XZ at y = 0, facing +Y
-Mesh makeTorus(float R, float r, int segments, int rings);  // around the Y axis; R major, r minor radius
+Mesh makeSphere(float radius, int segments, int rings, bool withUvs = false);  // centred, poles on ±Y
+Mesh makeCube(float size);                     // axis-aligned, centred, 24 vertices (flat faces)
+Mesh makePlane(float size, int subdivisions);  // in XZ at y = 0, facing +Y
+Mesh makeTorus(float R, float r, int segments, int rings, bool withUvs = false);  // around Y; R major, r minor
 
 }  // namespace phong
