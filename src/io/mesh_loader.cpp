@@ -44,16 +44,17 @@
 #include <vector>
 
 #include <assimp/Importer.hpp>
-#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include "io/assimp_material.h"
 #include "io/mesh_readers.h"
 #include "io/mesh_wire.h"
 #include "phong/error.h"
@@ -103,37 +104,6 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
                    m.a2, m.b2, m.c2, m.d2,   // column 1
                    m.a3, m.b3, m.c3, m.d3,   // column 2
                    m.a4, m.b4, m.c4, m.d4);  // column 3
-}
-
-bool getColor(const aiMaterial& m, const char* key, unsigned type, unsigned index, glm::vec3& out) {
-  aiColor4D c;
-  if (m.Get(key, type, index, c) != aiReturn_SUCCESS) return false;
-  out = glm::vec3(c.r, c.g, c.b);
-  return true;
-}
-
-Material convertMaterial(const aiMaterial& am, std::size_t index, bool gltf) {
-  Material m;  // OpenGL's defaults where the file says nothing: Ka 0.2, Kd 0.8, Ks 0, Ke 0, shininess 0
-  aiString name;
-  if (am.Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS && name.length > 0)
-    m.name = name.C_Str();
-  else
-    m.name = "material " + std::to_string(index);
-
-  getColor(am, AI_MATKEY_COLOR_AMBIENT, m.ambient);
-  glm::vec3 diffuse;
-  // glTF's base colour is the closest thing it has to Kd; Assimp copies it into the diffuse key too, but
-  // reading the base colour first keeps working if a later Assimp stops doing so.
-  if (gltf && getColor(am, AI_MATKEY_BASE_COLOR, diffuse))
-    m.diffuse = diffuse;
-  else if (getColor(am, AI_MATKEY_COLOR_DIFFUSE, diffuse))
-    m.diffuse = diffuse;
-  getColor(am, AI_MATKEY_COLOR_SPECULAR, m.specular);
-  getColor(am, AI_MATKEY_COLOR_EMISSIVE, m.emission);
-  float shininess;
-  if (am.Get(AI_MATKEY_SHININESS, shininess) == aiReturn_SUCCESS && std::isfinite(shininess))
-    m.shininess = std::max(shininess, 0.0f);
-  return m;
 }
 
 bool isGltf(const aiScene& scene, const std::string& path) {
@@ -221,6 +191,13 @@ struct Walker {
       const aiVector3D& p = am.mVertices[v];
       mesh.positions[v] = glm::vec3(world * glm::vec4(p.x, p.y, p.z, 1.0f));
     }
+    // Assimp's texture coordinates have v up (every importer, glTF's included: its reader flips glTF's
+    // top-down v); phong's point down (phong/texture.h). The third component (3D textures) is dropped.
+    if (am.HasTextureCoords(0)) {
+      mesh.uvs.resize(am.mNumVertices);
+      for (unsigned v = 0; v < am.mNumVertices; ++v)
+        mesh.uvs[v] = glm::vec2(am.mTextureCoords[0][v].x, 1.0f - am.mTextureCoords[0][v].y);
+    }
     std::vector<std::uint32_t> badNormals;
     if (am.HasNormals()) {
       mesh.normals.resize(am.mNumVertices);
@@ -258,8 +235,9 @@ static MeshFile loadWithAssimp(const std::string& path) {
   // Every material, in Assimp's order, so aiMesh::mMaterialIndex indexes our vector unchanged (including
   // the default material Assimp's OBJ reader puts first).
   out.materials.reserve(scene->mNumMaterials);
+  io::EmbeddedImages embedded;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m)
-    out.materials.push_back(scene->mMaterials[m] ? convertMaterial(*scene->mMaterials[m], m, gltf) : Material{});
+    out.materials.push_back(io::convertAssimpMaterial(*scene, m, path, gltf, embedded));
 
   Walker walker{*scene, out};
   if (scene->mRootNode) {
