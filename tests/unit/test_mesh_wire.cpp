@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -31,19 +33,34 @@ Material material(const std::string& name, float base) {
   return m;
 }
 
+std::shared_ptr<const std::vector<std::uint8_t>> bytes(std::initializer_list<std::uint8_t> b) {
+  return std::make_shared<const std::vector<std::uint8_t>>(b);
+}
+
 // Two materials (one name with a NUL byte and UTF-8), every stat distinct, a mesh with normals and a
 // material, one without either, and values a careless encoding would lose: -0, a denormal, the largest
 // float, an index above 2^31.
 MeshFile everyField() {
   MeshFile f;
   f.materials = {material("brass", 0.25f), material(std::string("gl\0ss \xC3\xA9", 8), 0.5f)};
-  f.stats = {11, 22, 33, 44, 55};
+  // Maps: a file path, an embedded image with a zero byte, an empty embedded image; wrap and filter not
+  // their defaults.
+  f.materials[0].diffuseMap.path = "/models/brass diffuse.png";
+  f.materials[0].emissionMap = {"model.glb#texture1", nullptr, bytes({0x89, 'P', 'N', 'G', 0x00, 0xFF})};
+  f.materials[0].textureWrap = phong::TextureWrap::Mirror;
+  f.materials[0].textureFilter = phong::TextureFilter::Nearest;
+  f.materials[1].ambientMap.path = "a.tga";
+  f.materials[1].specularMap = {"model.glb#texture0", nullptr, bytes({})};
+  f.materials[1].textureWrap = phong::TextureWrap::Clamp;
+  f.materials[1].textureFilter = phong::TextureFilter::Bilinear;
+  f.stats = {11, 22, 33, 44, 55, 66};
   Mesh a;
   a.name = "hull";
   a.positions = {{-0.0f, std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::max()},
                  {1.0f, 2.0f, 3.0f},
                  {4.0f, 5.0f, 6.0f}};
   a.normals = {{0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
+  a.uvs = {{-0.0f, 1.5f}, {std::numeric_limits<float>::denorm_min(), -2.0f}, {0.25f, 1e30f}};
   a.indices = {0, 1, 2, 2, 1, 0x80000001u};
   a.materialIndex = 1;
   Mesh b;
@@ -76,6 +93,14 @@ TEST(MeshWire, AMeshFileWithEveryFieldRoundTrips) {
     expectSameBits(g.specular, s.specular, "specular");
     expectSameBits(g.emission, s.emission, "emission");
     EXPECT_EQ(g.shininess, s.shininess);
+    EXPECT_EQ(g.textureWrap, s.textureWrap);
+    EXPECT_EQ(g.textureFilter, s.textureFilter);
+    for (auto map : {&Material::diffuseMap, &Material::ambientMap, &Material::specularMap, &Material::emissionMap}) {
+      EXPECT_EQ((g.*map).path, (s.*map).path);
+      EXPECT_EQ((g.*map).texture, nullptr);
+      ASSERT_EQ((g.*map).embedded == nullptr, (s.*map).embedded == nullptr) << (s.*map).path;
+      if ((s.*map).embedded) EXPECT_EQ(*(g.*map).embedded, *(s.*map).embedded) << (s.*map).path;
+    }
   }
   EXPECT_EQ(got.materials[1].name.size(), 8u);  // the NUL byte travelled
 
@@ -84,6 +109,7 @@ TEST(MeshWire, AMeshFileWithEveryFieldRoundTrips) {
   EXPECT_EQ(got.stats.nonTriangleSkipped, 33u);
   EXPECT_EQ(got.stats.duplicateTriangles, 44u);
   EXPECT_EQ(got.stats.normalsRepaired, 55u);
+  EXPECT_EQ(got.stats.uvsMissing, 66u);
 
   ASSERT_EQ(got.meshes.size(), sent.meshes.size());
   for (std::size_t m = 0; m < sent.meshes.size(); ++m) {
@@ -95,8 +121,15 @@ TEST(MeshWire, AMeshFileWithEveryFieldRoundTrips) {
     for (std::size_t v = 0; v < s.positions.size(); ++v) expectSameBits(g.positions[v], s.positions[v], "position");
     ASSERT_EQ(g.normals.size(), s.normals.size());
     for (std::size_t v = 0; v < s.normals.size(); ++v) expectSameBits(g.normals[v], s.normals[v], "normal");
+    ASSERT_EQ(g.uvs.size(), s.uvs.size());
+    for (std::size_t v = 0; v < s.uvs.size(); ++v) {
+      EXPECT_EQ(std::signbit(g.uvs[v].x), std::signbit(s.uvs[v].x));
+      EXPECT_EQ(g.uvs[v], s.uvs[v]);
+    }
   }
   EXPECT_FALSE(got.meshes[1].hasNormals());
+  EXPECT_FALSE(got.meshes[1].hasUvs());
+  EXPECT_TRUE(got.materials[1].specularMap.embedded->empty());
 }
 
 TEST(MeshWire, AnEmptyMeshFileRoundTrips) {
