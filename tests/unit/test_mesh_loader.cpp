@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <functional>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +23,9 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -210,6 +215,10 @@ std::vector<unsigned char> base64Decode(const std::string& s) {
   }
   return out;
 }
+
+// docs/lighting.md, "Materials from glTF files" (defined below, with the other glTF helpers).
+void expectPhongFromPbr(const phong::Material& mat, glm::vec3 base, float metallic, float roughness);
+glm::vec3 baseColorOf(const nlohmann::json& material);
 
 // ---- helpers ---------------------------------------------------------------------------------------------
 
@@ -680,14 +689,18 @@ TEST(MeshLoader, SharedBoxGltfRootRotation) {
     EXPECT_NEAR(glm::dot(q, n), 0.5f, 1e-5f);  // every normal points out of its own face
   }
 
-  // glTF material: base colour as diffuse, OpenGL's ambient, no specular.
+  // glTF material: metallic-roughness as Phong (docs/lighting.md): the file gives only baseColorFactor,
+  // so metallic and roughness are glTF's defaults, 1 and 1: all of the base colour is specular. OpenGL's
+  // ambient.
   ASSERT_GE(m.materialIndex, 0);
   const auto& mat = f.materials[static_cast<std::size_t>(m.materialIndex)];
-  EXPECT_NEAR(mat.diffuse.x, 0.8f, 1e-6f);
-  EXPECT_EQ(mat.diffuse.y, 0.0f);
-  EXPECT_EQ(mat.diffuse.z, 0.0f);
+  const auto& pbr = g["materials"][0]["pbrMetallicRoughness"];
+  ASSERT_FALSE(pbr.contains("metallicFactor"));
+  ASSERT_FALSE(pbr.contains("roughnessFactor"));
+  expectPhongFromPbr(mat, baseColorOf(g["materials"][0]), 1.0f, 1.0f);
   EXPECT_EQ(mat.ambient, glm::vec3(0.2f));
-  EXPECT_EQ(mat.specular, glm::vec3(0.0f));
+  EXPECT_FALSE(mat.textured());
+  EXPECT_TRUE(m.uvs.empty());  // the file has no TEXCOORD_0
 }
 
 TEST(MeshLoader, SharedTinyObjCubeMaterials) {
@@ -794,3 +807,373 @@ TEST(MeshLoader, AssimpInASpawnedHelper) {
 }
 
 }  // namespace
+
+// ---- texture coordinates and maps ------------------------------------------------------------------------
+
+namespace {
+
+// A glTF file's JSON and buffers, read here without Assimp: a GLB's BIN chunk, data URIs, or files beside it.
+struct GltfRaw {
+  nlohmann::json json;
+  std::vector<std::vector<unsigned char>> buffers;
+};
+
+GltfRaw gltfRaw(const std::string& path) {
+  GltfRaw g;
+  g.json = gltfJson(path);
+  const std::string data = readAll(path);
+  for (const auto& b : g.json["buffers"]) {
+    if (!b.contains("uri")) {  // a GLB's binary chunk: after the JSON chunk, padded to 4 bytes
+      std::uint32_t jsonLength, binLength;
+      std::memcpy(&jsonLength, data.data() + 12, 4);
+      const std::size_t at = 20 + jsonLength;
+      std::memcpy(&binLength, data.data() + at, 4);
+      g.buffers.emplace_back(data.begin() + static_cast<std::ptrdiff_t>(at + 8),
+                             data.begin() + static_cast<std::ptrdiff_t>(at + 8 + binLength));
+      continue;
+    }
+    const std::string uri = b["uri"].get<std::string>();
+    if (uri.rfind("data:", 0) == 0) {
+      g.buffers.push_back(base64Decode(uri.substr(uri.find(',') + 1)));
+    } else {
+      const std::string bytes = readAll((fs::path(path).parent_path() / uri).string());
+      g.buffers.emplace_back(bytes.begin(), bytes.end());
+    }
+  }
+  return g;
+}
+
+// The bytes of a buffer view.
+std::vector<unsigned char> viewBytes(const GltfRaw& g, int view) {
+  const auto& v = g.json["bufferViews"][view];
+  const auto& buffer = g.buffers[v["buffer"].get<std::size_t>()];
+  const std::size_t at = v.value("byteOffset", std::size_t{0}), n = v["byteLength"].get<std::size_t>();
+  return {buffer.begin() + static_cast<std::ptrdiff_t>(at), buffer.begin() + static_cast<std::ptrdiff_t>(at + n)};
+}
+
+// A float accessor's elements, `components` floats each, honouring byteStride.
+std::vector<float> accessorFloats(const GltfRaw& g, int accessor, int components) {
+  const auto& a = g.json["accessors"][accessor];
+  EXPECT_EQ(a["componentType"].get<int>(), 5126);
+  const auto& v = g.json["bufferViews"][a["bufferView"].get<int>()];
+  const auto& buffer = g.buffers[v["buffer"].get<std::size_t>()];
+  const std::size_t stride = v.value("byteStride", std::size_t{4} * components);
+  const std::size_t at = v.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0});
+  std::vector<float> out(a["count"].get<std::size_t>() * components);
+  for (std::size_t i = 0; i < a["count"].get<std::size_t>(); ++i)
+    std::memcpy(&out[i * components], buffer.data() + at + i * stride, 4 * components);
+  return out;
+}
+
+std::vector<std::uint32_t> accessorIndices(const GltfRaw& g, int accessor) {
+  const auto& a = g.json["accessors"][accessor];
+  const auto& v = g.json["bufferViews"][a["bufferView"].get<int>()];
+  const auto& buffer = g.buffers[v["buffer"].get<std::size_t>()];
+  const std::size_t at = v.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0});
+  const int type = a["componentType"].get<int>();
+  const std::size_t size = type == 5121 ? 1 : type == 5123 ? 2 : 4;
+  std::vector<std::uint32_t> out(a["count"].get<std::size_t>());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::uint32_t x = 0;
+    std::memcpy(&x, buffer.data() + at + i * size, size);  // little-endian, as glTF
+    out[i] = x;
+  }
+  return out;
+}
+
+// The world matrix of the node that instances mesh 0 (a node's column-major `matrix`, or its translation ·
+// rotation · scale), found by walking the scene's hierarchy.
+glm::mat4 meshWorld(const nlohmann::json& g) {
+  std::function<bool(int, const glm::mat4&, glm::mat4&)> walk = [&](int node, const glm::mat4& parent, glm::mat4& out) {
+    const auto& n = g["nodes"][node];
+    glm::mat4 m(1.0f);
+    if (n.contains("matrix")) {
+      for (int k = 0; k < 16; ++k) m[k / 4][k % 4] = n["matrix"][k].get<float>();
+    } else {
+      const auto t = n.value("translation", nlohmann::json::array({0.0, 0.0, 0.0}));
+      const auto r = n.value("rotation", nlohmann::json::array({0.0, 0.0, 0.0, 1.0}));  // x y z w
+      const auto s = n.value("scale", nlohmann::json::array({1.0, 1.0, 1.0}));
+      const glm::quat q(r[3].get<float>(), r[0].get<float>(), r[1].get<float>(), r[2].get<float>());
+      m = glm::translate(glm::mat4(1.0f), glm::vec3(t[0].get<float>(), t[1].get<float>(), t[2].get<float>())) *
+          glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), glm::vec3(s[0].get<float>(), s[1].get<float>(), s[2].get<float>()));
+    }
+    const glm::mat4 world = parent * m;
+    if (n.value("mesh", -1) == 0) {
+      out = world;
+      return true;
+    }
+    for (const auto& c : n.value("children", nlohmann::json::array()))
+      if (walk(c.get<int>(), world, out)) return true;
+    return false;
+  };
+  glm::mat4 out(1.0f);
+  for (const auto& root : g["scenes"][g.value("scene", 0)]["nodes"])
+    if (walk(root.get<int>(), glm::mat4(1.0f), out)) break;
+  return out;
+}
+
+// docs/lighting.md, "Materials from glTF files", restated: Md = base·(1 − m), Ms = mix(0.04, base, m),
+// Msh = clamp(2/α² − 2, 1, 1000) with α = r².
+void expectPhongFromPbr(const phong::Material& mat, glm::vec3 base, float metallic, float roughness) {
+  const float alpha = roughness * roughness;
+  const float shininess = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 1000.0f);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(mat.diffuse[k], base[k] * (1.0f - metallic), 1e-6f) << mat.name << " " << k;
+    EXPECT_NEAR(mat.specular[k], 0.04f * (1.0f - metallic) + base[k] * metallic, 1e-6f) << mat.name << " " << k;
+  }
+  EXPECT_NEAR(mat.shininess, shininess, 1e-3f * shininess) << mat.name;
+}
+
+glm::vec3 baseColorOf(const nlohmann::json& material) {
+  const auto pbr = material.value("pbrMetallicRoughness", nlohmann::json::object());
+  const auto c = pbr.value("baseColorFactor", nlohmann::json::array({1.0, 1.0, 1.0, 1.0}));
+  return {c[0].get<float>(), c[1].get<float>(), c[2].get<float>()};
+}
+
+// Every loaded corner against the file's own TEXCOORD_0 (Assimp keeps the triangle order of a primitive):
+// the same position (through the node's matrix) and the same (u, v) — glTF's v already points down.
+void expectGltfUvsPerCorner(const GltfRaw& g, const phong::Mesh& m, const nlohmann::json& primitive) {
+  const auto rawIndices = accessorIndices(g, primitive["indices"].get<int>());
+  const auto rawP = accessorFloats(g, primitive["attributes"]["POSITION"].get<int>(), 3);
+  const auto rawUv = accessorFloats(g, primitive["attributes"]["TEXCOORD_0"].get<int>(), 2);
+  const glm::mat4 world = meshWorld(g.json);
+  ASSERT_TRUE(m.hasUvs());
+  ASSERT_EQ(m.indices.size(), rawIndices.size());
+  for (std::size_t c = 0; c < rawIndices.size(); ++c) {
+    const std::uint32_t r = rawIndices[c], v = m.indices[c];
+    const glm::vec3 p = glm::vec3(world * glm::vec4(rawP[3 * r], rawP[3 * r + 1], rawP[3 * r + 2], 1.0f));
+    ASSERT_LT(glm::distance(m.positions[v], p), 1e-5f) << "corner " << c;
+    // Assimp's vertex joining (aiProcess_JoinIdenticalVertices) merges vertices whose attributes differ by
+    // less than its epsilon, 1e-5: a corner may carry a neighbour's nearly equal uv.
+    ASSERT_NEAR(m.uvs[v].x, rawUv[2 * r], 1e-5f) << "corner " << c;
+    ASSERT_NEAR(m.uvs[v].y, rawUv[2 * r + 1], 1e-5f) << "corner " << c;
+  }
+}
+
+phong::TextureWrap wrapOf(int glWrap) {
+  return glWrap == 33071 ? phong::TextureWrap::Clamp : glWrap == 33648 ? phong::TextureWrap::Mirror : phong::TextureWrap::Repeat;
+}
+
+}  // namespace
+
+TEST(MeshLoader, SharedBoxTexturedGlbUvsAndEmbeddedImage) {
+  const std::string p = kShared + "/meshes/01_tiny/BoxTextured.glb";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  const GltfRaw g = gltfRaw(p);
+  ASSERT_EQ(f.meshes.size(), 1u);
+  expectGltfUvsPerCorner(g, f.meshes[0], g.json["meshes"][0]["primitives"][0]);
+
+  // Its material: the base colour texture, the PNG inside the GLB, byte for byte; the sampler's wrapS.
+  const auto& jm = g.json["materials"][0];
+  const int texture = jm["pbrMetallicRoughness"]["baseColorTexture"]["index"].get<int>();
+  const int image = g.json["textures"][texture]["source"].get<int>();
+  const auto& mat = f.materials.at(static_cast<std::size_t>(f.meshes[0].materialIndex));
+  ASSERT_NE(mat.diffuseMap.embedded, nullptr);
+  EXPECT_EQ(*mat.diffuseMap.embedded, viewBytes(g, g.json["images"][image]["bufferView"].get<int>()));
+  EXPECT_EQ(mat.diffuseMap.path, p + "#texture0");
+  EXPECT_EQ(mat.diffuseMap.texture, nullptr);
+  EXPECT_FALSE(mat.emissionMap.present());
+  EXPECT_EQ(mat.textureWrap, wrapOf(g.json["samplers"][g.json["textures"][texture]["sampler"].get<int>()]["wrapS"].get<int>()));
+  const auto pbr = jm["pbrMetallicRoughness"];
+  expectPhongFromPbr(mat, baseColorOf(jm), pbr.value("metallicFactor", 1.0f), pbr.value("roughnessFactor", 1.0f));
+}
+
+TEST(MeshLoader, SharedDamagedHelmetUvsAndExternalMaps) {
+  const std::string p = kShared + "/meshes/03_medium/DamagedHelmet/DamagedHelmet.gltf";
+  REQUIRE_FILE(p);
+  const MeshFile f = phong::loadMeshFile(p);
+  const GltfRaw g = gltfRaw(p);
+  ASSERT_EQ(f.meshes.size(), 1u);
+  expectGltfUvsPerCorner(g, f.meshes[0], g.json["meshes"][0]["primitives"][0]);
+  const auto& jm = g.json["materials"][0];
+  auto imageOf = [&](const nlohmann::json& textureRef) {
+    const int image = g.json["textures"][textureRef["index"].get<int>()]["source"].get<int>();
+    return (fs::path(p).parent_path() / g.json["images"][image]["uri"].get<std::string>()).lexically_normal().string();
+  };
+  const auto& mat = f.materials.at(static_cast<std::size_t>(f.meshes[0].materialIndex));
+  EXPECT_EQ(mat.diffuseMap.path, imageOf(jm["pbrMetallicRoughness"]["baseColorTexture"]));
+  EXPECT_EQ(mat.emissionMap.path, imageOf(jm["emissiveTexture"]));
+  EXPECT_TRUE(fs::exists(mat.diffuseMap.path));
+  EXPECT_EQ(mat.diffuseMap.embedded, nullptr);
+  const auto& e = jm["emissiveFactor"];
+  EXPECT_EQ(mat.emission, glm::vec3(e[0].get<float>(), e[1].get<float>(), e[2].get<float>()));
+  EXPECT_FALSE(mat.ambientMap.present());
+  EXPECT_FALSE(mat.specularMap.present());
+}
+
+namespace {
+
+std::string base64Encode(const std::string& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t n = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) n |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) n |= static_cast<unsigned char>(bytes[i + 2]);
+    out += kDigits[(n >> 18) & 63];
+    out += kDigits[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[n & 63] : '=';
+  }
+  return out;
+}
+
+// A 2×1 uncompressed 24-bit TGA (b g r per texel).
+std::string tga2x1(std::array<unsigned char, 3> bgr0, std::array<unsigned char, 3> bgr1) {
+  std::string s(18, '\0');
+  s[2] = 2;
+  s[12] = 2;
+  s[14] = 1;
+  s[16] = 24;
+  for (unsigned char c : bgr0) s += static_cast<char>(c);
+  for (unsigned char c : bgr1) s += static_cast<char>(c);
+  return s;
+}
+
+}  // namespace
+
+TEST(MeshLoader, GltfSamplersDataUrisEscapedUrisAndTheMetallicRoughnessTexture) {
+  TempDir dir;
+  // One triangle, twice (two primitives, two materials); positions then uvs in one base64 buffer.
+  const float P[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const float T[6] = {0.25f, 0.125f, 0.75f, 0.5f, 1.0f, 0.875f};
+  std::string buffer(reinterpret_cast<const char*>(P), sizeof P);
+  buffer.append(reinterpret_cast<const char*>(T), sizeof T);
+  const std::string png = std::string("\x89PNG not really\0 an image", 25);  // passed on, never decoded here
+  // The metallic-roughness texture: green (roughness) 255 and 51, blue (metalness) 0 and 204.
+  dir.write("mr.tga", tga2x1({0, 255, 0}, {204, 51, 0}));
+  const float meanRoughness = (255.0f + 51.0f) / (2 * 255.0f), meanMetalness = 204.0f / (2 * 255.0f);
+  nlohmann::json g = {
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"mesh", 0}}}},
+      {"buffers", {{{"byteLength", buffer.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(buffer)}}}},
+      {"bufferViews", {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}}, {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 24}}}},
+      {"accessors", {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                     {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}}},
+      {"images", {{{"uri", "data:image/png;base64," + base64Encode(png)}}, {{"uri", "tex%20dir/glow%20map.png"}}, {{"uri", "mr.tga"}}}},
+      {"samplers", {{{"wrapS", 33071}, {"wrapT", 10497}}, {{"wrapS", 33648}, {"wrapT", 33071}}}},
+      {"textures", {{{"source", 0}, {"sampler", 0}}, {{"source", 1}, {"sampler", 1}}, {{"source", 2}}}},
+      {"materials",
+       {{{"name", "clamped"},
+         {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"baseColorFactor", {0.5, 0.25, 1.0, 1.0}},
+                                   {"metallicFactor", 0.25}, {"roughnessFactor", 0.5}}},
+         {"emissiveTexture", {{"index", 1}}},
+         {"emissiveFactor", {0.125, 0.25, 0.5}}},
+        {{"name", "mirrored"},
+         {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 1}}}, {"metallicFactor", 0.5},
+                                   {"metallicRoughnessTexture", {{"index", 2}}}}}}}},
+      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"material", 0}},
+                                   {{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"material", 1}}}}}}}};
+  const std::string path = dir.write("t.gltf", g.dump());
+  const MeshFile f = phong::loadMeshFile(path);
+  ASSERT_EQ(f.meshes.size(), 2u);
+  std::map<std::string, const phong::Material*> byName;
+  for (const auto& m : f.meshes) {
+    ASSERT_TRUE(m.hasUvs());
+    ASSERT_EQ(m.indices.size(), 3u);
+    for (std::size_t c = 0; c < 3; ++c) {
+      EXPECT_EQ(m.positions[m.indices[c]], glm::vec3(P[3 * c], P[3 * c + 1], P[3 * c + 2]));
+      EXPECT_NEAR(m.uvs[m.indices[c]].x, T[2 * c], 1e-6f);
+      EXPECT_NEAR(m.uvs[m.indices[c]].y, T[2 * c + 1], 1e-6f);
+    }
+    const auto& mat = f.materials.at(static_cast<std::size_t>(m.materialIndex));
+    byName[mat.name] = &mat;
+  }
+  ASSERT_EQ(byName.size(), 2u);
+  const phong::Material& clamped = *byName.at("clamped");
+  ASSERT_NE(clamped.diffuseMap.embedded, nullptr);
+  EXPECT_EQ(std::string(clamped.diffuseMap.embedded->begin(), clamped.diffuseMap.embedded->end()), png);
+  EXPECT_EQ(clamped.diffuseMap.path.rfind(path + "#texture", 0), 0u) << clamped.diffuseMap.path;
+  const std::string glow = (fs::path(dir.path()) / "tex dir" / "glow map.png").string();
+  EXPECT_EQ(clamped.emissionMap.path, glow);
+  EXPECT_EQ(clamped.emissionMap.embedded, nullptr);
+  EXPECT_EQ(clamped.emission, glm::vec3(0.125f, 0.25f, 0.5f));
+  EXPECT_EQ(clamped.textureWrap, phong::TextureWrap::Clamp);
+  expectPhongFromPbr(clamped, {0.5f, 0.25f, 1.0f}, 0.25f, 0.5f);
+
+  const phong::Material& mirrored = *byName.at("mirrored");
+  EXPECT_EQ(mirrored.diffuseMap.path, glow);
+  EXPECT_EQ(mirrored.textureWrap, phong::TextureWrap::Mirror);
+  EXPECT_FALSE(mirrored.emissionMap.present());
+  // The factors times the texture's means (roughness factor absent: 1).
+  expectPhongFromPbr(mirrored, glm::vec3(1.0f), 0.5f * meanMetalness, meanRoughness);
+}
+
+// OBJ files with vt: every corner of the file, parsed here, is a corner of the loaded mesh with (u, 1 − v).
+TEST(MeshLoader, SharedObjTexcoordsAsTheFileSays) {
+  for (const char* name : {"/meshes/02_small/african_head/african_head.obj", "/meshes/02_small/spot/spot_triangulated.obj",
+                           "/meshes/02_small/spot/spot_quadrangulated.obj"}) {
+    const std::string p = kShared + name;
+    REQUIRE_FILE(p);
+    SCOPED_TRACE(p);
+    std::vector<glm::vec3> v;
+    std::vector<glm::vec2> vt;
+    std::set<std::tuple<float, float, float, float, float>> expected;
+    std::istringstream in(readAll(p));
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream ls(line);
+      std::string tag;
+      ls >> tag;
+      if (tag == "v") {
+        glm::vec3 q;
+        ls >> q.x >> q.y >> q.z;
+        v.push_back(q);
+      } else if (tag == "vt") {
+        glm::vec2 t;
+        ls >> t.x >> t.y;
+        vt.push_back(t);
+      } else if (tag == "f") {
+        std::string corner;
+        while (ls >> corner) {
+          const int iv = std::stoi(corner), it = std::stoi(corner.substr(corner.find('/') + 1));
+          const glm::vec3 q = v[static_cast<std::size_t>(iv - 1)];
+          const glm::vec2 t = vt[static_cast<std::size_t>(it - 1)];
+          expected.insert({q.x, q.y, q.z, t.x, 1.0f - t.y});
+        }
+      }
+    }
+    const MeshFile f = phong::loadMeshFile(p);
+    EXPECT_EQ(f.stats.uvsMissing, 0u);
+    std::set<std::tuple<float, float, float, float, float>> loaded;
+    for (const auto& m : f.meshes) {
+      ASSERT_TRUE(m.hasUvs());
+      for (std::uint32_t i : m.indices) loaded.insert({m.positions[i].x, m.positions[i].y, m.positions[i].z, m.uvs[i].x, m.uvs[i].y});
+    }
+    EXPECT_GT(expected.size(), 1000u);
+    EXPECT_EQ(loaded, expected);
+  }
+}
+
+TEST(MeshLoader, SharedSpiderMtlBackslashMapsResolved) {
+  const std::string p = kShared + "/meshes/05_scenes/spider/spider.obj";
+  REQUIRE_FILE(p);
+  // The MTL's map_Kd lines, read here: each names a file beside the MTL, Windows-style.
+  std::map<std::string, std::string> expected;
+  std::istringstream in(readAll(kShared + "/meshes/05_scenes/spider/spider.mtl"));
+  std::string line, current;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "newmtl") ls >> current;
+    if (tag == "map_Kd") {
+      std::string file;
+      std::getline(ls >> std::ws, file);
+      std::replace(file.begin(), file.end(), '\\', '/');
+      expected[current] = (fs::path(p).parent_path() / file).lexically_normal().string();
+    }
+  }
+  ASSERT_FALSE(expected.empty());
+  const MeshFile f = phong::loadMeshFile(p);
+  for (const auto& [name, path] : expected) {
+    const auto it = std::find_if(f.materials.begin(), f.materials.end(), [&](const auto& m) { return m.name == name; });
+    ASSERT_NE(it, f.materials.end()) << name;
+    EXPECT_EQ(it->diffuseMap.path, path);
+    EXPECT_TRUE(fs::exists(path)) << path;
+  }
+}
