@@ -41,9 +41,10 @@ enum class NormalWeighting {
 std::vector<glm::vec3> generateVertexNormals(const Mesh& mesh, NormalWeighting weighting);
 
 // Checks a mesh built in code (the Python module's arrays) for what would make it meaningless: a position
-// that is not finite, an index not below positions.size(), normals neither absent nor one per position,
-// a normal that is zero or not finite. Normalises the normals. Throws phong::Error(InvalidValue) with
-// `name` as the file and the element as the location ("vertices[12]", "faces[3]", "normals[0]").
+// that is not finite, an index not below positions.size(), normals or uvs neither absent nor one per
+// position, a normal that is zero or not finite, a uv that is not finite. Normalises the normals. Throws
+// phong::Error(InvalidValue) with `name` as the file and the element as the location ("vertices[12]",
+// "faces[3]", "normals[0]", "uvs[5]").
 // Degenerate triangles are not an error (the renderer culls them).
 void checkMesh(Mesh& mesh, const std::string& name);
 

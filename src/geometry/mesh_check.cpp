@@ -31,6 +31,13 @@ void checkMesh(Mesh& mesh, const std::string& name) {
       fail("faces", i / 3,
            "index " + std::to_string(mesh.indices[i]) + " out of range (" + std::to_string(mesh.positions.size()) +
                " vertices)");
+  if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size())
+    throw Error(ErrorCode::InvalidValue, name, "uvs",
+                std::to_string(mesh.uvs.size()) + " texture coordinates for " + std::to_string(mesh.positions.size()) +
+                    " vertices (one per vertex, or none)");
+  for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
+    if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
+      fail("uvs", i, "not finite: (" + std::to_string(mesh.uvs[i].x) + ", " + std::to_string(mesh.uvs[i].y) + ")");
   if (mesh.normals.empty()) return;
   if (mesh.normals.size() != mesh.positions.size())
     throw Error(ErrorCode::InvalidValue, name, "normals",

@@ -72,6 +72,13 @@ TEST(CheckMesh, FindsNonFiniteVerticesBadIndicesAndNormals) {
   checkMesh(d, "d");
   EXPECT_EQ(d.normals[0], glm::vec3(0, 0, 1));
   EXPECT_EQ(d.normals[2], glm::vec3(0, 1, 0));
+  Mesh e = good;
+  e.uvs = {{0, 0}, {1, 0}};
+  EXPECT_EQ(whereOf(e), "uvs");
+  e.uvs.push_back({NAN, 0});
+  EXPECT_EQ(whereOf(e), "uvs[2]");
+  e.uvs[2] = {-3, 7};  // outside [0, 1] is what wrap modes are for
+  EXPECT_EQ(whereOf(e), "(no error)");
 }
 
 }  // namespace
