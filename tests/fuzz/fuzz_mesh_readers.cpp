@@ -4,7 +4,8 @@
 // The input is the file's bytes; the readers take bytes, so no file system is involved. For OBJ the same
 // bytes also serve as the MTL library any `mtllib` line names, so the MTL reader is fuzzed too. A reader may
 // throw phong::Error (bad input, the expected outcome) and nothing else; every mesh it returns must be
-// consistent (indices in range, normals absent or one per position and unit length, counts that add up).
+// consistent (indices in range, normals absent or one per position and unit length, uvs absent or one per
+// position, counts that add up).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -27,6 +28,7 @@ void checkMeshFile(const phong::MeshFile& f) {
     for (std::uint32_t i : m.indices) check(i < m.positions.size());
     check(m.normals.empty() || m.normals.size() == m.positions.size());
     for (const auto& n : m.normals) check(std::fabs(n.x * n.x + n.y * n.y + n.z * n.z - 1.0f) < 1e-3f);
+    check(m.uvs.empty() || m.uvs.size() == m.positions.size());
     check(m.materialIndex >= -1 && m.materialIndex < static_cast<int>(f.materials.size()));
     triangles += m.triangleCount();
   }
