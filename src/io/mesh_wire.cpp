@@ -4,6 +4,7 @@
 #include <concepts>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -28,12 +29,14 @@ struct ErrorAnswer {
 template <class T>
 using Plain = std::remove_const_t<T>;
 
-// The child never decodes images: `texture` stays null and does not travel.
+// The child never decodes images: `texture` stays null and does not travel. An embedded image travels
+// with every map that uses it; the decoder shares one copy between the maps of the same path.
 template <class Io, class T>
   requires std::same_as<Plain<T>, TextureMap>
 void fields(Io& io, T& t) {
   io(t.path);
   io(t.embedded);
+  io.shareEmbedded(t);
 }
 
 template <class Io, class M>
@@ -132,6 +135,7 @@ class Encoder {
     (*this)(static_cast<std::uint8_t>(image != nullptr));
     if (image) (*this)(*image);
   }
+  void shareEmbedded(const TextureMap&) {}
 
  private:
   void count(std::size_t n) { (*this)(static_cast<std::uint64_t>(n)); }
@@ -177,6 +181,11 @@ class Decoder {
     (*this)(*bytes);
     image = std::move(bytes);
   }
+  void shareEmbedded(TextureMap& map) {
+    if (!map.embedded) return;
+    const auto [it, inserted] = embedded_.try_emplace(map.path, map.embedded);
+    if (!inserted && *it->second == *map.embedded) map.embedded = it->second;
+  }
 
   bool atEnd() const { return at_ == bytes_.size(); }
 
@@ -196,6 +205,7 @@ class Decoder {
 
   std::string_view bytes_;
   std::size_t at_ = 0;
+  std::map<std::string, EmbeddedImage> embedded_;  // by map path
 };
 
 }  // namespace

@@ -132,6 +132,19 @@ TEST(MeshWire, AMeshFileWithEveryFieldRoundTrips) {
   EXPECT_TRUE(got.materials[1].specularMap.embedded->empty());
 }
 
+TEST(MeshWire, MapsOfTheSameEmbeddedImageShareOneCopy) {
+  MeshFile sent;
+  sent.materials.resize(2);
+  const auto image = bytes({1, 2, 3});
+  sent.materials[0].diffuseMap = {"m.glb#texture0", nullptr, image};
+  sent.materials[1].emissionMap = {"m.glb#texture0", nullptr, image};
+  sent.materials[1].diffuseMap = {"m.glb#texture1", nullptr, bytes({1, 2, 3})};
+  const MeshFile got = phong::io::decodeMeshAnswer(phong::io::encodeMeshAnswer(sent), "m.glb");
+  EXPECT_EQ(got.materials[0].diffuseMap.embedded, got.materials[1].emissionMap.embedded);  // the same pointer
+  EXPECT_NE(got.materials[0].diffuseMap.embedded, got.materials[1].diffuseMap.embedded);  // another image
+  EXPECT_EQ(*got.materials[1].diffuseMap.embedded, *image);
+}
+
 TEST(MeshWire, AnEmptyMeshFileRoundTrips) {
   const MeshFile got = phong::io::decodeMeshAnswer(phong::io::encodeMeshAnswer(MeshFile{}), "x.glb");
   EXPECT_TRUE(got.meshes.empty());
