@@ -26,8 +26,9 @@ namespace phong::io {
 // be read. The loader resolves names against the OBJ's folder; a fuzzer returns what it likes.
 using SiblingReader = std::function<std::optional<std::string>(const std::string& name)>;
 
-// Each reader returns the meshes with positions, optional normals and indices as the file has them,
-// already through finishMesh. `path` only names the file in errors. They throw phong::Error(MeshLoad).
+// Each reader returns the meshes with positions, optional normals, optional texture coordinates (v flipped
+// to phong's top-down convention, phong/texture.h) and indices as the file has them, already through
+// finishMesh. `path` only names the file in errors. They throw phong::Error(MeshLoad).
 MeshFile readObj(std::string_view bytes, const std::string& path, const SiblingReader& siblings);
 MeshFile readPly(std::string_view bytes, const std::string& path);
 MeshFile readStl(std::string_view bytes, const std::string& path);
@@ -37,7 +38,8 @@ bool looksLikePly(std::string_view bytes);
 
 // The common end of every loader: drops degenerate triangles (repeated index, zero or non-finite area,
 // which covers NaN and infinite positions), repairs the normals listed in `badNormals` (zero or non-finite
-// in the file) with generated ones, counts duplicate triangles, removes vertices no triangle uses, and
+// in the file) with generated ones, counts duplicate triangles, removes vertices no triangle uses (their
+// normals and uvs with them), and
 // appends the mesh to `out` (unless nothing is left). Normals, when present, must already be unit length
 // except for the bad ones.
 void finishMesh(Mesh mesh, std::vector<std::uint32_t> badNormals, MeshFile& out);
