@@ -370,6 +370,8 @@ std::vector<MeshPart> adoptMeshFile(MeshFile file, const std::string& label, Sce
     notes.push_back(std::to_string(st.nonTriangleSkipped) + " point and line primitives skipped");
   if (st.normalsRepaired > 0)
     notes.push_back(std::to_string(st.normalsRepaired) + " zero, non-finite or missing normals regenerated");
+  if (st.uvsMissing > 0)
+    notes.push_back(std::to_string(st.uvsMissing) + " face corners without texture coordinates (given (0, 0))");
   if (st.duplicateTriangles > 0)
     notes.push_back(std::to_string(st.duplicateTriangles) + " duplicate triangles (kept)");
   if (!notes.empty()) {
@@ -456,7 +458,7 @@ struct ObjectSpec {
   Object object;             // name, transform and overrides
   std::string meshPath;      // as written in the file; empty for a primitive
   std::string primitiveKey;  // equal for equal primitives, which then share one mesh
-  std::function<Mesh()> makePrimitive;
+  std::function<Mesh(bool withUvs)> makePrimitive;  // sphere and torus need seams for texture coordinates
   std::optional<int> material;  // the object's "material", an index into Scene::materials
 };
 
@@ -797,7 +799,7 @@ class SceneParser : public Reader {
         readCount(f, "rings", rings, 2);
         quads = double(segments) * rings;
         key << ' ' << radius << ' ' << segments << ' ' << rings;
-        spec.makePrimitive = [=] { return makeSphere(radius, segments, rings); };
+        spec.makePrimitive = [=](bool uvs) { return makeSphere(radius, segments, rings, uvs); };
         break;
       }
       case PrimitiveKind::Cube: {
@@ -805,7 +807,7 @@ class SceneParser : public Reader {
         float size = 1;
         readSize(f, "size", size);
         key << ' ' << size;
-        spec.makePrimitive = [=] { return makeCube(size); };
+        spec.makePrimitive = [=](bool) { return makeCube(size); };
         break;
       }
       case PrimitiveKind::Plane: {
@@ -816,7 +818,7 @@ class SceneParser : public Reader {
         readCount(f, "subdivisions", subdivisions, 1);
         quads = double(subdivisions) * subdivisions;
         key << ' ' << size << ' ' << subdivisions;
-        spec.makePrimitive = [=] { return makePlane(size, subdivisions); };
+        spec.makePrimitive = [=](bool) { return makePlane(size, subdivisions); };
         break;
       }
       case PrimitiveKind::Torus: {
@@ -829,7 +831,7 @@ class SceneParser : public Reader {
         readCount(f, "rings", rings, 3);
         quads = double(segments) * rings;
         key << ' ' << R << ' ' << r << ' ' << segments << ' ' << rings;
-        spec.makePrimitive = [=] { return makeTorus(R, r, segments, rings); };
+        spec.makePrimitive = [=](bool uvs) { return makeTorus(R, r, segments, rings, uvs); };
         break;
       }
     }
@@ -863,8 +865,11 @@ class SceneParser : public Reader {
       Object object = std::move(spec.object);
       object.where = spec.where;
       if (spec.meshPath.empty()) {
-        std::shared_ptr<const Mesh>& mesh = primitives[spec.primitiveKey];
-        if (!mesh) mesh = std::make_shared<const Mesh>(spec.makePrimitive());
+        // With maps, the primitive with its texture coordinates (and the seams they need); without, as ever.
+        const auto textured = [&](std::optional<int> m) { return m && scene.materials[*m].textured(); };
+        const bool uvs = textured(spec.material) || textured(object.backMaterial);
+        std::shared_ptr<const Mesh>& mesh = primitives[spec.primitiveKey + (uvs ? " uv" : "")];
+        if (!mesh) mesh = std::make_shared<const Mesh>(spec.makePrimitive(uvs));
         object.parts = {MeshPart{mesh, 0}};
       } else {
         const std::string resolved = resolveMeshPath(spec.meshPath);
