@@ -1,6 +1,7 @@
 // Textures (phong/texture.h): the mip chains, built once per colour space.
 #include "phong/texture.h"
 
+#include <array>
 #include <stdexcept>
 
 #include "texture/color_space.h"
@@ -15,6 +16,11 @@ std::uint32_t channel(std::uint32_t texel, int c) { return (texel >> (8 * c)) & 
 // linear light (the exact decode, in double) and the mean encoded again; under linear the 8-bit values
 // are averaged and rounded to nearest (ties up), which is (sum + 2) / 4.
 MipLevel halve(const MipLevel& src, ColorSpace space) {
+  static const std::array<double, 256> decoded = [] {
+    std::array<double, 256> d{};
+    for (std::uint32_t b = 0; b < 256; ++b) d[b] = srgbToLinear(b);
+    return d;
+  }();
   MipLevel dst;
   dst.width = std::max(1, src.width / 2);
   dst.height = std::max(1, src.height / 2);
@@ -24,17 +30,18 @@ MipLevel halve(const MipLevel& src, ColorSpace space) {
     for (int x = 0; x < dst.width; ++x) {
       std::uint32_t out = 0;
       for (int c = 0; c < 4; ++c) {
+        const bool srgb = space == ColorSpace::Srgb && c < 3;  // alpha stays linear
         std::uint32_t sum = 0;
         double linear = 0.0;
         for (int j = 0; j < sy; ++j)
           for (int i = 0; i < sx; ++i) {
             const std::uint32_t v = channel(src.at(sx * x + i, sy * y + j), c);
             sum += v;
-            linear += srgbToLinear(v);
+            if (srgb) linear += decoded[v];
           }
         const int n = sx * sy;
         std::uint32_t mean = (sum + static_cast<std::uint32_t>(n / 2)) / static_cast<std::uint32_t>(n);
-        if (space == ColorSpace::Srgb && c < 3) mean = linearToSrgb8(linear / n);  // alpha stays linear
+        if (srgb) mean = linearToSrgb8(linear / n);
         out |= mean << (8 * c);
       }
       dst.texels[static_cast<std::size_t>(y) * dst.width + x] = out;

@@ -22,8 +22,15 @@ inline namespace PHONG_SIMD_NAMESPACE {
 
 using SimdVec3 = lighting::Vec3<simd::Float>;
 
-// The model's sum over the lights at the batch's points P with unit normals N and unit E, unclamped.
-using TotalFn = SimdVec3 (*)(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E);
+// The texels of a material's maps at the batch's points (texture/sampling.h, Texels), lane by lane.
+struct SimdTexels {
+  SimdVec3 ke, ka, kd, ks;
+};
+
+// The model's sum over the lights at the batch's points P with unit normals N and unit E, unclamped; with
+// `texels`, each term times its texel (lighting::Reflection::modulated).
+using TotalFn = SimdVec3 (*)(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E,
+                             const SimdTexels* texels);
 
 // The light loop for ctx: the branch-free instantiation its model, lights and shininess allow, else the
 // general one.
@@ -35,8 +42,10 @@ const KnownPowerTotals& phongKnownPowerTotals();
 const KnownPowerTotals& blinnKnownPowerTotals();
 
 template <class Facts>
-SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E) {
-  return lighting::evaluate<simd::Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E,
+                        const SimdTexels* texels) {
+  const lighting::Reflection<simd::Float> r = lighting::evaluate<simd::Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E);
+  return texels ? r.modulated(texels->ke, texels->ka, texels->kd, texels->ks) : r.total();
 }
 
 template <LightingModel M, int... K>

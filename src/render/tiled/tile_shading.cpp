@@ -9,6 +9,7 @@
 #include "render/tiled/lanes.h"
 #include "render/tiled/light_loops.h"
 #include "render/tiled/pixel_packing.h"
+#include "render/tiled/texture_lanes.h"
 
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {
@@ -109,46 +110,57 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
     return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
   });
   const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
-  writePixelsIn(space, ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E), lanes, out);
+  writePixelsIn(space, ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E, nullptr), lanes, out);
 }
 
-// The texels of the lanes, lane by lane with the reference sampler (texture/sampling.h): each lane's
-// (u, v) and its derivatives from its record's planes of u/w, v/w and 1/w, in double as the reference's.
+// The lanes' (u, v) and derivatives from their records' planes of u/w, v/w and 1/w:
+// u = U/W and ∂u/∂x = (∂U/∂x − u·∂W/∂x)/W (texture/sampling.h), per distinct triangle of the segment as
+// interpolate does.
+template <const AttributeSet& Set>
+UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, int px, int py) const {
+  constexpr int kUv = RecordLayout::kPlanes + 3 * Set.first(Attribute::TexCoord);
+  constexpr int kW = RecordLayout::kPlanes;
+  const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
+  const Float cy(static_cast<float>(py) + 0.5f);
+  auto evaluate = [&](const float* rec) PHONG_SIMD_LAMBDA {
+    const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
+    auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
+    const Float invW = Float(1.0f) / planeAt(kW);
+    UvLanes r;
+    r.u = planeAt(kUv) * invW;
+    r.v = planeAt(kUv + 3) * invW;
+    r.dudx = (Float(rec[kUv + 1]) - r.u * Float(rec[kW + 1])) * invW;
+    r.dudy = (Float(rec[kUv + 2]) - r.u * Float(rec[kW + 2])) * invW;
+    r.dvdx = (Float(rec[kUv + 4]) - r.v * Float(rec[kW + 1])) * invW;
+    r.dvdy = (Float(rec[kUv + 5]) - r.v * Float(rec[kW + 2])) * invW;
+    return r;
+  };
+  const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
+  UvLanes out = evaluate(bins_.record(firstId));
+  std::uint32_t remaining = lanes & ~sameId(ids, firstId);
+  while (remaining) {
+    const std::uint32_t id = ids[__builtin_ctz(remaining)];
+    const std::uint32_t m = sameId(ids, id) & remaining;
+    remaining &= ~m;
+    const UvLanes other = evaluate(bins_.record(id));
+    const simd::Mask mask = laneMask(m);
+    for (auto f : {&UvLanes::u, &UvLanes::v, &UvLanes::dudx, &UvLanes::dvdx, &UvLanes::dudy, &UvLanes::dvdy})
+      out.*f = simd::select(mask, other.*f, out.*f);
+  }
+  return out;
+}
+
+// The texels of the lanes: the maps sampled on SIMD lanes (texture_lanes.h); 1 for a map the material
+// lacks, ka the diffuse map's when there is no ambient map.
 template <const AttributeSet& Set>
 void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px,
                              int py, V3 (&k)[4]) const {
-  constexpr int kUv = RecordLayout::kPlanes + 3 * Set.first(Attribute::TexCoord);
-  constexpr int kW = RecordLayout::kPlanes;
-  glm::vec3 t[4][kLanes];
-  const int first = __builtin_ctz(lanes);
-  for (int l = 0; l < kLanes; ++l) {
-    if (!(lanes >> l & 1)) {
-      for (auto& channel : t) channel[l] = glm::vec3(0.0f);
-      continue;
-    }
-    const float* rec = bins_.record(ids[(lanes >> l & 1) ? l : first]);
-    texture::UvPlanes p;
-    p.x0 = rec[RecordLayout::kXRef];
-    p.y0 = rec[RecordLayout::kYRef];
-    for (int i = 0; i < 3; ++i) {
-      p.W[i] = rec[kW + i];
-      p.U[i] = rec[kUv + i];
-      p.V[i] = rec[kUv + 3 + i];
-    }
-    const float x = static_cast<float>(px + l) + 0.5f, y = static_cast<float>(py) + 0.5f;
-    const double dx = double(x) - p.x0, dy = double(y) - p.y0;
-    const double W = p.W[0] + p.W[1] * dx + p.W[2] * dy;
-    const glm::vec2 uv(static_cast<float>((p.U[0] + p.U[1] * dx + p.U[2] * dy) / W),
-                       static_cast<float>((p.V[0] + p.V[1] * dx + p.V[2] * dy) / W));
-    const texture::Texels texels = texture::sampleMaps(maps, uv, texture::derivativesAt(p, x, y));
-    t[0][l] = texels.ke;
-    t[1][l] = texels.ka;
-    t[2][l] = texels.kd;
-    t[3][l] = texels.ks;
-  }
-  for (int m = 0; m < 4; ++m)
-    k[m] = V3(Float::generate([&](int l) { return t[m][l].x; }), Float::generate([&](int l) { return t[m][l].y; }),
-              Float::generate([&](int l) { return t[m][l].z; }));
+  const UvLanes uv = uvLanes<Set>(ids, lanes, px, py);
+  const V3 one(Float(1.0f), Float(1.0f), Float(1.0f));
+  k[2] = maps.kd ? render::sampleLanes(maps.kd, uv) : one;
+  k[1] = !maps.ka ? one : maps.ka.levels == maps.kd.levels ? k[2] : render::sampleLanes(maps.ka, uv);
+  k[3] = maps.ks ? render::sampleLanes(maps.ks, uv) : one;
+  k[0] = maps.ke ? render::sampleLanes(maps.ke, uv) : one;
 }
 
 // shadeLanes for a textured part: Phong's model per pixel with the texels applied to its terms
@@ -180,8 +192,9 @@ void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* id
     return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
   });
   const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
-  const lighting::Reflection<Float> r = lighting::evaluate<Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E);
-  writePixelsIn(space, lighting::clampColor(r.modulated(k[0], k[1], k[2], k[3])), lanes, out);
+  const SimdTexels texels{k[0], k[1], k[2], k[3]};
+  const TotalFn total = ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex];
+  writePixelsIn(space, lighting::clampColor(total(ctx, P, N, E, &texels)), lanes, out);
 }
 
 // A segment of n pixels that shows more than one triangle, of several material groups: each group's lanes

@@ -16,6 +16,7 @@
 #include "render/tiled/binning.h"
 #include "render/tiled/shading_record.h"
 #include "render/tiled/simd_float.h"
+#include "render/tiled/texture_lanes.h"
 #include "render/tiled/vertex_phase.h"
 
 namespace phong::render {
@@ -45,6 +46,8 @@ class TileShader {
                   std::uint8_t* out) const;
   void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
                           std::uint8_t* out) const;
+  template <const AttributeSet& Set>
+  UvLanes uvLanes(const std::uint32_t* ids, std::uint32_t lanes, int px, int py) const;
   template <const AttributeSet& Set>
   void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
                    lighting::Vec3<simd::Float> (&k)[4]) const;

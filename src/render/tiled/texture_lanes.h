@@ -1,0 +1,150 @@
+// The tiled renderer's texture sampler: texture/sampling.h's `sample` on a batch of pixels. The level of
+// detail, the texel coordinates, the wrap and the weights are computed on SIMD lanes; the texels are read
+// lane by lane (a gather). The same rules as the reference — OpenGL's wrap on integer texel indices, the
+// bilinear weights of the fractions, λ's levels — with one difference: log2 is simd::log2's series
+// (absolute error below 1e-6) instead of std::log2, so a trilinear blend weight may differ in its last
+// bits. tests/kernels/test_tiled_kernels.cpp holds the two within 1e-5 of each other.
+#pragma once
+
+#include "core/fast_path.h"
+
+#include <cstdint>
+#include <vector>
+
+#include "lighting/lighting.h"
+#include "render/tiled/simd_float.h"
+#include "texture/color_space.h"
+#include "texture/sampling.h"
+
+namespace phong::render {
+inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
+
+// (u, v) and their derivatives per pixel on a batch's lanes.
+struct UvLanes {
+  simd::Float u, v, dudx, dvdx, dudy, dvdy;
+};
+
+namespace texture_lanes {
+
+using simd::Float;
+
+// i mod n in [0, n) for integer-valued floats: the quotient's rounding can put i − n·floor(i/n) one period
+// off near 2^24, which the two selects take back.
+PHONG_SIMD_INLINE Float modulo(const Float& i, const Float& n) {
+  Float r = i - n * simd::floor(i / n);
+  r = simd::select(r < Float(0.0f), r + n, r);
+  return simd::select(r >= n, r - n, r);
+}
+
+// OpenGL 4.6 table 8.20 on lanes holding integer texel indices as floats (exact below 2^24), for level
+// sizes `size` per lane. The result is held inside the level whatever the input (a texel is read there).
+PHONG_SIMD_INLINE Float wrap(const Float& i, const Float& size, TextureWrap mode) {
+  Float r = i;
+  switch (mode) {
+    case TextureWrap::Repeat: r = modulo(i, size); break;
+    case TextureWrap::Clamp: break;
+    case TextureWrap::Mirror: {
+      const Float a = modulo(i, size + size) - size;
+      r = (size - Float(1.0f)) - simd::select(a >= Float(0.0f), a, Float(-1.0f) - a);
+      break;
+    }
+  }
+  return simd::min(simd::max(r, Float(0.0f)), size - Float(1.0f));
+}
+
+// floor(x) held to ±2^24 texels (where a float has no fraction left) and not-a-number to 0, as the
+// reference holds it to ±2^30 (both are past any texture).
+PHONG_SIMD_INLINE Float floorIndex(const Float& x) {
+  const Float held = simd::min(simd::max(x, Float(-16777216.0f)), Float(16777216.0f));
+  return simd::select(x == x, simd::floor(held), Float(0.0f));
+}
+
+// The texels at (x, y) of each lane's level, in the equation's values (texture/color_space.h).
+struct LevelLanes {
+  const std::uint32_t* texels[Float::kLanes];
+  int width[Float::kLanes];
+};
+
+PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Float& x, const Float& y, ColorSpace space) {
+  std::uint32_t word[Float::kLanes];
+  for (int l = 0; l < Float::kLanes; ++l)
+    word[l] = level.texels[l][static_cast<int>(y[l]) * level.width[l] + static_cast<int>(x[l])];
+  if (space == ColorSpace::Linear) {
+    // b/255 with a correctly rounded division: the reference table's values.
+    auto channel = [&](int c) PHONG_SIMD_LAMBDA {
+      return Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>((word[l] >> (8 * c)) & 0xffu); }) /
+             Float(255.0f);
+    };
+    return {channel(0), channel(1), channel(2)};
+  }
+  const auto& table = texelValues().value[1];
+  auto channel = [&](int c) PHONG_SIMD_LAMBDA {
+    return Float::generate([&](int l) PHONG_SIMD_LAMBDA { return table[(word[l] >> (8 * c)) & 0xffu]; });
+  };
+  return {channel(0), channel(1), channel(2)};
+}
+
+// GL_LINEAR (or GL_NEAREST) on each lane's level (sizes w, h per lane).
+PHONG_SIMD_INLINE lighting::Vec3<Float> filterLevel(const texture::Sampler& s, const LevelLanes& level, const Float& w,
+                                                    const Float& h, const UvLanes& uv, bool nearest) {
+  if (nearest) {
+    const Float x = wrap(floorIndex(uv.u * w), w, s.wrap), y = wrap(floorIndex(uv.v * h), h, s.wrap);
+    return fetch(level, x, y, s.space);
+  }
+  const Float xs = uv.u * w - Float(0.5f), ys = uv.v * h - Float(0.5f);
+  const Float xi = floorIndex(xs), yi = floorIndex(ys);
+  const Float fa = xs - simd::floor(xs), fb = ys - simd::floor(ys);
+  const Float a = simd::select(fa == fa, fa, Float(0.0f)), b = simd::select(fb == fb, fb, Float(0.0f));
+  const Float x0 = wrap(xi, w, s.wrap), x1 = wrap(xi + Float(1.0f), w, s.wrap);
+  const Float y0 = wrap(yi, h, s.wrap), y1 = wrap(yi + Float(1.0f), h, s.wrap);
+  const lighting::Vec3<Float> t00 = fetch(level, x0, y0, s.space), t10 = fetch(level, x1, y0, s.space);
+  const lighting::Vec3<Float> t01 = fetch(level, x0, y1, s.space), t11 = fetch(level, x1, y1, s.space);
+  const Float one(1.0f);
+  return t00 * ((one - a) * (one - b)) + t10 * (a * (one - b)) + t01 * ((one - a) * b) + t11 * (a * b);
+}
+
+}  // namespace texture_lanes
+
+// texture::sample at every lane.
+PHONG_SIMD_INLINE lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler& s, const UvLanes& uv) {
+  using simd::Float;
+  using namespace texture_lanes;
+  const std::vector<MipLevel>& levels = *s.levels;
+  texture_lanes::LevelLanes level;
+  auto levelAt = [&](const Float& index, Float& w, Float& h) PHONG_SIMD_LAMBDA {
+    int width[Float::kLanes], height[Float::kLanes];
+    for (int l = 0; l < Float::kLanes; ++l) {
+      const MipLevel& m = levels[static_cast<std::size_t>(index[l])];
+      level.texels[l] = m.texels.data();
+      level.width[l] = width[l] = m.width;
+      height[l] = m.height;
+    }
+    w = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(width[l]); });
+    h = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(height[l]); });
+  };
+  Float w, h;
+  if (s.filter != TextureFilter::Trilinear) {
+    levelAt(Float(0.0f), w, h);
+    return filterLevel(s, level, w, h, uv, s.filter == TextureFilter::Nearest);
+  }
+  // λ = log2 ρ = ½·log2 ρ² (texture::levelOfDetail); λ <= 0 magnifies, λ >= q reads level q alone.
+  const Float w0(static_cast<float>(levels[0].width)), h0(static_cast<float>(levels[0].height));
+  const Float ax = uv.dudx * w0, bx = uv.dvdx * h0, ay = uv.dudy * w0, by = uv.dvdy * h0;
+  const Float rho2 = simd::max(ax * ax + bx * bx, ay * ay + by * by);
+  const Float raw = simd::map([](auto x) PHONG_SIMD_LAMBDA { return simd::log2(x); }, rho2) * Float(0.5f);
+  const Float lod = simd::select(rho2 == rho2, raw, Float(0.0f));  // not a number: level 0, as the reference
+  const Float q(static_cast<float>(levels.size() - 1));
+  const Float clamped = simd::min(simd::max(lod, Float(0.0f)), q);
+  const Float d1 = simd::floor(clamped);
+  const Float f = simd::select(lod > Float(0.0f) && lod < q, clamped - d1, Float(0.0f));
+  levelAt(d1, w, h);
+  const lighting::Vec3<Float> t1 = filterLevel(s, level, w, h, uv, false);
+  if (simd::all(f == Float(0.0f))) return t1;
+  levelAt(simd::min(d1 + Float(1.0f), q), w, h);
+  const lighting::Vec3<Float> t2 = filterLevel(s, level, w, h, uv, false);
+  const Float one(1.0f);
+  return t1 * (one - f) + t2 * f;
+}
+
+}  // namespace PHONG_SIMD_NAMESPACE
+}  // namespace phong::render
