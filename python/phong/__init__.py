@@ -12,11 +12,11 @@ import os as _os
 import sys as _sys
 
 from . import _core
-from ._core import Error, FileError, Mesh, Renderer, __version__
+from ._core import Error, FileError, Mesh, Renderer, Texture, __version__
 from ._scene import (Camera, DirectionalLight, Image, Light, Material, Object, PointLight, Scene,
                      SpotLight)
 
-__all__ = ["Error", "FileError", "Mesh", "Renderer", "Camera", "DirectionalLight", "Image", "Light",
+__all__ = ["Error", "FileError", "Mesh", "Renderer", "Texture", "Camera", "DirectionalLight", "Image", "Light",
            "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "__version__"]
 
 # Formats only Assimp reads (glTF, GLB, ...) are imported in a child process; in an interpreter, which may

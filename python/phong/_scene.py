@@ -8,14 +8,18 @@ as printed (numpy), mapping column vectors.
 from __future__ import annotations
 
 import dataclasses
+import os
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _core
 
 Vec3 = Tuple[float, float, float]
+# A material's map: none, an image (phong.Texture), or an image file's path, read relative to the folder of
+# the scene's source_path (as a scene file's maps are), else to the current directory.
+Map = Union[None, _core.Texture, str, os.PathLike]
 
 
 @dataclass
@@ -107,12 +111,25 @@ class SpotLight(Light):
 
 @dataclass
 class Material:
-    """glMaterial's parameters (OpenGL's defaults)."""
+    """glMaterial's parameters (OpenGL's defaults), and the maps that modulate them per point.
+
+    Each map (None, a phong.Texture or an image file's path) multiplies its term by the texel at the
+    point's (u, v): diffuse_map kd, ambient_map ka (kd when only diffuse_map is given), specular_map ks,
+    emission_map ke (docs/scene-format.md, materials). A mesh drawn with maps needs uvs. A path is read
+    when the scene is drawn, relative to the folder of Scene.source_path if set, else to the current
+    directory; the same unchanged file is read once while its texture is in use.
+    """
     ambient: Vec3 = (0.2, 0.2, 0.2)
     diffuse: Vec3 = (0.8, 0.8, 0.8)
     specular: Vec3 = (0.0, 0.0, 0.0)
     emission: Vec3 = (0.0, 0.0, 0.0)
     shininess: float = 0.0
+    diffuse_map: Map = None
+    ambient_map: Map = None
+    specular_map: Map = None
+    emission_map: Map = None
+    texture_wrap: str = "repeat"       # outside [0, 1]: repeat, clamp (the edge texel), mirror
+    texture_filter: str = "trilinear"  # trilinear (mipmapped), bilinear, nearest
 
 
 @dataclass
@@ -153,9 +170,10 @@ class Scene:
     normals: str = "auto"
     two_sided: bool = False
     normalize: bool = True
+    color_space: str = "linear"       # linear; srgb: texels decoded from sRGB, the image encoded to it
     global_ambient: Vec3 = (0.2, 0.2, 0.2)
     warnings: List[str] = field(default_factory=list)   # what loading dropped or repaired
-    source_path: str = ""             # the file it was loaded from; the base of relative mesh paths
+    source_path: str = ""             # the file it was loaded from; the base of relative mesh and map paths
 
     @staticmethod
     def from_json(text: str, path: str = "<string>") -> "Scene":
@@ -163,8 +181,8 @@ class Scene:
         return _core._parse(text, path)
 
     def to_json(self, path: str = "") -> str:
-        """The scene as scene-file text (mesh paths relative to the folder of `path`). Objects built from
-        arrays have no file to name: phong.Error."""
+        """The scene as scene-file text (mesh and image paths relative to the folder of `path`). Objects
+        built from arrays and textures made from arrays have no file to name: phong.Error."""
         return _core._to_json(self, path)
 
     def save(self, path: str) -> None:

@@ -1,5 +1,6 @@
 // The Python module's C++ side (phong._core): plain wrappers of the library, declared here, one file each
-// (errors.cpp, mesh.cpp, scene_convert.cpp, renderer.cpp, module.cpp). python/phong/ is the Python side.
+// (errors.cpp, mesh.cpp, texture.cpp, scene_convert.cpp, renderer.cpp, module.cpp). python/phong/ is the
+// Python side.
 #pragma once
 
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "phong/mesh.h"
 #include "phong/scene.h"
+#include "phong/texture.h"
 
 namespace phong::python {
 
@@ -22,6 +24,19 @@ struct PyMesh {
   std::shared_ptr<const Mesh> mesh;
 };
 void bindMesh(py::module_& m);
+
+// phong.Texture: the library's Texture itself, held by std::shared_ptr, so that a texture shared by C++
+// materials is one Python object while Python holds it (pybind11 finds the live instance of a pointer).
+// Immutable: Texture has no mutating member, so the const the library puts on it is dropped only to suit
+// pybind11's holder.
+void bindTexture(py::module_& m);
+py::object textureToPython(const std::shared_ptr<const Texture>& texture);
+
+// The texture of `path`, read with the library's loadTexture (phong::Error as it throws them), or the one
+// already in use for that file when the file has not changed since (its size and modification time):
+// materials that name a file are converted every frame, and reading it again each time would both cost
+// the decoding and make the Renderer prepare the scene afresh (its textures would differ).
+std::shared_ptr<const Texture> loadTextureShared(const std::string& path);
 
 // The Python scene (python/phong/_scene.py's dataclasses) to a phong::Scene and back. Values of the wrong
 // type raise phong.Error naming their place ("lights[1].diffuse"); ranges are checked later, by

@@ -7,6 +7,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "phong's C++ side; use the package `phong`.";
   phong::python::bindErrors(m);
   phong::python::bindMesh(m);
+  phong::python::bindTexture(m);
   phong::python::bindScenes(m);
   phong::python::bindRenderer(m);
   m.attr("__version__") = PHONG_VERSION;

@@ -25,12 +25,14 @@ namespace {
 
 // The outputs render() may be asked for: the fast renderer's colour, and the reference renderer's per-pixel
 // images (phong/aov.h) in the forms a dataset pipeline wants.
-enum class Output { Color, Depth, ObjectId, TriangleId, Normal, Ambient, Diffuse, Specular, Emission, Coverage };
+enum class Output {
+  Color, Depth, ObjectId, TriangleId, Normal, Ambient, Diffuse, Specular, Emission, Coverage, Albedo, Uv
+};
 constexpr std::pair<const char*, Output> kOutputs[] = {
     {"color", Output::Color},       {"depth", Output::Depth},       {"object_id", Output::ObjectId},
     {"triangle_id", Output::TriangleId}, {"normal", Output::Normal}, {"ambient", Output::Ambient},
     {"diffuse", Output::Diffuse},   {"specular", Output::Specular}, {"emission", Output::Emission},
-    {"coverage", Output::Coverage}};
+    {"coverage", Output::Coverage}, {"albedo", Output::Albedo},     {"uv", Output::Uv}};
 
 Output outputFromName(const std::string& name) {
   for (const auto& [n, o] : kOutputs)
@@ -169,6 +171,8 @@ class PyRenderer {
       case Output::Diffuse: return vec3s(b.diffuse);
       case Output::Specular: return vec3s(b.specular);
       case Output::Emission: return vec3s(b.emission);
+      case Output::Albedo: return vec3s(b.albedo);
+      case Output::Uv: return vec3s(b.uv);
       case Output::Coverage: {
         py::array_t<std::uint32_t> a = imageArray<std::uint32_t>(b.width, b.height, 1);
         std::memcpy(a.mutable_data(), b.coverage.data(), n * sizeof(std::uint32_t));
@@ -203,6 +207,9 @@ safe, but its frames take turns.)")
   normal       (H, W, 3) float32: the world-space unit normal the pixel was lit with; 0 for background
   ambient, diffuse, specular, emission   (H, W, 3) float32: the equation's terms before clamping
   coverage     (H, W) uint32: fragments rasterized at the pixel
+  albedo       (H, W, 3) float32: the diffuse colour at the point, Md·kd (Md without a diffuse map)
+  uv           (H, W, 3) float32: the texture coordinates (u, v, 0) the pixel was shaded with, unwrapped
+               (a repeated texture's u goes past 1); 0 for background and meshes without them
 Every image but color comes from the reference renderer (phong/aov.h), which covers the same pixels; none
 of them is blended. Raises phong.Error for a bad scene or an unknown name.)")
       .def("render_into", &PyRenderer::renderInto, py::arg("scene"), py::kw_only(), py::arg("color"),

@@ -1,5 +1,6 @@
 // The Python scene (python/phong/_scene.py) ↔ phong::Scene (bindings.h). Plain copying, field by field:
 // the values' ranges are the library's to check (checkScene, when the Renderer prepares the scene).
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -147,7 +148,52 @@ Light lightFrom(py::handle h, const std::string& p) {
   return l;
 }
 
-Material materialFrom(py::handle h, const std::string& name, const std::string& p) {
+// The path a scene file would name `texture`'s image by: relative to the folder of the scene it was loaded
+// from where it can be (the scene file's own spelling, for maps loaded by the parser; the writer keeps it
+// when the scene is saved beside it), else its file as named. A texture made from an array has no file.
+std::string mapPathOf(const Texture& texture, const std::string& sourcePath) {
+  namespace fs = std::filesystem;
+  if (sourcePath.empty() || texture.name().empty()) return texture.name();
+  std::error_code ec;
+  const fs::path file = fs::absolute(texture.name(), ec).lexically_normal();
+  const fs::path parent = fs::path(sourcePath).parent_path();  // "" for "scene.json": the current directory
+  const fs::path folder = (parent.empty() ? fs::current_path(ec) : fs::absolute(parent, ec)).lexically_normal();
+  if (ec) return texture.name();
+  const fs::path relative = file.lexically_relative(folder);
+  return relative.empty() ? texture.name() : relative.string();
+}
+
+// A map: None, a phong.Texture, or a path (str or os.PathLike) read relative to the folder of the scene's
+// source_path (as the scene file's maps are), else to the current directory.
+TextureMap mapFrom(py::handle h, const std::string& sourcePath, const std::string& where) {
+  TextureMap map;
+  if (h.is_none()) return map;
+  if (py::isinstance<Texture>(h)) {
+    map.texture = py::cast<std::shared_ptr<Texture>>(h);
+    map.path = mapPathOf(*map.texture, sourcePath);
+    return map;
+  }
+  if (!py::isinstance<py::str>(h) && !py::hasattr(h, "__fspath__"))
+    fail(where, "expected None, a phong.Texture or an image file's path, got " + typeName(h));
+  namespace fs = std::filesystem;
+  map.path = py::cast<std::string>(py::module_::import("os").attr("fspath")(h));
+  if (map.path.empty()) fail(where, "expected an image file's path, got an empty string");
+  const fs::path p(map.path);
+  const std::string resolved = p.is_absolute() || sourcePath.empty()
+                                   ? map.path
+                                   : (fs::path(sourcePath).parent_path() / p).lexically_normal().string();
+  try {
+    map.texture = loadTextureShared(resolved);
+  } catch (const Error& e) {
+    // The scene file's message for its maps (scene_parser.cpp), at the material's field.
+    throw Error(e.code(), "", where,
+                e.code() == ErrorCode::FileNotFound ? "image file not found: " + resolved
+                                                    : resolved + ": " + e.message());
+  }
+  return map;
+}
+
+Material materialFrom(py::handle h, const std::string& name, const std::string& p, const std::string& sourcePath) {
   Material m;
   m.name = name;
   m.ambient = toVec3(attr(h, "ambient"), p + ".ambient");
@@ -155,6 +201,12 @@ Material materialFrom(py::handle h, const std::string& name, const std::string& 
   m.specular = toVec3(attr(h, "specular"), p + ".specular");
   m.emission = toVec3(attr(h, "emission"), p + ".emission");
   m.shininess = toFloat(attr(h, "shininess"), p + ".shininess");
+  m.diffuseMap = mapFrom(attr(h, "diffuse_map"), sourcePath, p + ".diffuse_map");
+  m.ambientMap = mapFrom(attr(h, "ambient_map"), sourcePath, p + ".ambient_map");
+  m.specularMap = mapFrom(attr(h, "specular_map"), sourcePath, p + ".specular_map");
+  m.emissionMap = mapFrom(attr(h, "emission_map"), sourcePath, p + ".emission_map");
+  m.textureWrap = toEnum<TextureWrap>(attr(h, "texture_wrap"), p + ".texture_wrap");
+  m.textureFilter = toEnum<TextureFilter>(attr(h, "texture_filter"), p + ".texture_filter");
   return m;
 }
 
@@ -223,6 +275,13 @@ py::object fromOptionalEnum(const std::optional<E>& v) {
 
 py::str name(auto v) { return py::str(std::string(nameOf(v))); }
 
+// A loaded map is its Texture (the same Python object for every material sharing the image); one not
+// loaded, only named, stays its path.
+py::object fromMap(const TextureMap& map) {
+  if (map.texture) return textureToPython(map.texture);
+  return map.path.empty() ? py::object(py::none()) : py::object(py::str(map.path));
+}
+
 }  // namespace
 
 Scene sceneFromPython(py::handle h) {
@@ -239,6 +298,7 @@ Scene sceneFromPython(py::handle h) {
   r.normals = toEnum<NormalMode>(attr(h, "normals"), "normals");
   r.twoSided = toBool(attr(h, "two_sided"), "two_sided");
   r.normalize = toBool(attr(h, "normalize"), "normalize");
+  r.colorSpace = toEnum<ColorSpace>(attr(h, "color_space"), "color_space");
   scene.globalAmbient = toVec3(attr(h, "global_ambient"), "global_ambient");
   std::size_t i = 0;
   for (py::handle light : attr(h, "lights")) scene.lights.push_back(lightFrom(light, indexed("lights", i++)));
@@ -246,7 +306,7 @@ Scene sceneFromPython(py::handle h) {
   const py::dict materials = py::cast<py::dict>(attr(h, "materials"));
   for (auto [key, value] : materials) {
     const std::string n = toString(key, "materials");
-    scene.materials.push_back(materialFrom(value, n, "materials['" + n + "']"));
+    scene.materials.push_back(materialFrom(value, n, "materials['" + n + "']", scene.sourcePath));
   }
   i = 0;
   for (py::handle object : attr(h, "objects")) scene.objects.push_back(objectFrom(object, scene, indexed("objects", i++)));
@@ -283,7 +343,10 @@ py::object sceneToPython(const Scene& scene) {
     const Material& mat = scene.materials[m];
     materials[py::str(mat.name)] = types.attr("Material")(
         "ambient"_a = fromVec3(mat.ambient), "diffuse"_a = fromVec3(mat.diffuse), "specular"_a = fromVec3(mat.specular),
-        "emission"_a = fromVec3(mat.emission), "shininess"_a = mat.shininess);
+        "emission"_a = fromVec3(mat.emission), "shininess"_a = mat.shininess,
+        "diffuse_map"_a = fromMap(mat.diffuseMap), "ambient_map"_a = fromMap(mat.ambientMap),
+        "specular_map"_a = fromMap(mat.specularMap), "emission_map"_a = fromMap(mat.emissionMap),
+        "texture_wrap"_a = name(mat.textureWrap), "texture_filter"_a = name(mat.textureFilter));
   }
   auto materialName = [&](int m) -> py::object {
     return m <= 0 || m >= static_cast<int>(scene.materials.size()) ? py::object(py::none())
@@ -312,7 +375,8 @@ py::object sceneToPython(const Scene& scene) {
       "image"_a = image, "camera"_a = camera, "lights"_a = lights, "materials"_a = materials, "objects"_a = objects,
       "shading"_a = name(r.shading), "lighting"_a = name(r.lighting), "interpolation"_a = name(r.interpolation),
       "viewer"_a = name(r.viewer), "cull"_a = name(r.cull), "normals"_a = name(r.normals),
-      "two_sided"_a = r.twoSided, "normalize"_a = r.normalize, "global_ambient"_a = fromVec3(scene.globalAmbient),
+      "two_sided"_a = r.twoSided, "normalize"_a = r.normalize, "color_space"_a = name(r.colorSpace),
+      "global_ambient"_a = fromVec3(scene.globalAmbient),
       "warnings"_a = py::cast(scene.warnings), "source_path"_a = scene.sourcePath);
 }
 
