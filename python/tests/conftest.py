@@ -93,3 +93,23 @@ def read_png_rgb(path):
         out[y] = cur
         prev = cur
     return out.reshape(height, width, channels)[:, :, :3]
+
+
+def write_png(path, pixels):
+    """An (H, W, 3) or (H, W, 4) uint8 array as an 8-bit RGB or RGBA PNG, by hand (no PIL in Debian's
+    interpreter here): rows with filter type 0 (none), one zlib stream, CRCs from zlib."""
+    pixels = np.ascontiguousarray(pixels, dtype=np.uint8)
+    height, width, channels = pixels.shape
+    raw = b"".join(b"\x00" + pixels[y].tobytes() for y in range(height))
+
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 6 if channels == 4 else 2, 0, 0, 0)
+    pathlib.Path(path).write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw))
+                                   + chunk(b"IEND", b""))
+
+
+def noise_image(height, width, channels, seed):
+    """Random bytes: every texel differs from its neighbours, so a texel read from the wrong place shows."""
+    return np.random.default_rng(seed).integers(0, 256, (height, width, channels), dtype=np.uint8)

@@ -104,8 +104,8 @@ def test_bad_renderer_options():
 
 def test_unknown_aov_and_bad_buffer():
     scene = simple_scene()
-    with pytest.raises(phong.Error, match="unknown AOV 'albedo'"):
-        phong.Renderer().render(scene, aovs=("color", "albedo"))
+    with pytest.raises(phong.Error, match="unknown AOV 'base_color'"):
+        phong.Renderer().render(scene, aovs=("color", "base_color"))
     with pytest.raises(phong.Error):
         phong.Renderer().render_into(scene, color=np.zeros((480, 640, 3), np.float32))
     with pytest.raises(phong.Error):
