@@ -194,7 +194,8 @@ class Scene:
         _core._check(self)
 
     def copy(self) -> "Scene":
-        """A copy whose lists, dicts and cameras may be edited apart (meshes are shared: immutable)."""
+        """A copy whose lists, dicts and cameras may be edited apart (meshes and textures are shared:
+        immutable)."""
         return dataclasses.replace(
             self, image=dataclasses.replace(self.image),
             camera=None if self.camera is None else dataclasses.replace(self.camera),

@@ -114,6 +114,9 @@ normal, or an index out of range. Degenerate triangles are allowed (the renderer
             return readOnlyCopy(&p.mesh->uvs.data()->x, p.mesh->uvs.size(), 2);
           },
           "(N, 2) float32 texture coordinates (u, v), or None")
+      // Immutable: a copy is the mesh itself (copy.deepcopy of a Scene shares its meshes, as Scene.copy does).
+      .def("__copy__", [](py::object self) { return self; })
+      .def("__deepcopy__", [](py::object self, py::handle) { return self; }, py::arg("memo"))
       .def_property_readonly("name", [](const PyMesh& p) { return p.mesh->name; })
       .def_property_readonly("triangle_count", [](const PyMesh& p) { return p.mesh->triangleCount(); })
       .def("__repr__", [](const PyMesh& p) {

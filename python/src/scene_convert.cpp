@@ -150,11 +150,12 @@ Light lightFrom(py::handle h, const std::string& p) {
 
 // The path a scene file would name `texture`'s image by: relative to the folder of the scene it was loaded
 // from where it can be (the scene file's own spelling, for maps loaded by the parser; the writer keeps it
-// when the scene is saved beside it), else its file as named. A texture made from an array has no file.
+// when the scene is saved beside it), else its file as named. A texture made from an array has no file
+// (the writer refuses it, whatever the path).
 std::string mapPathOf(const Texture& texture, const std::string& sourcePath) {
   namespace fs = std::filesystem;
-  if (sourcePath.empty() || texture.name().empty()) return texture.name();
   std::error_code ec;
+  if (sourcePath.empty() || !fs::is_regular_file(texture.name(), ec)) return texture.name();
   const fs::path file = fs::absolute(texture.name(), ec).lexically_normal();
   const fs::path parent = fs::path(sourcePath).parent_path();  // "" for "scene.json": the current directory
   const fs::path folder = (parent.empty() ? fs::current_path(ec) : fs::absolute(parent, ec)).lexically_normal();

@@ -135,6 +135,9 @@ uses the file; two Texture objects are equal when they are the same image (the s
       .def_property_readonly("shape", [](const Texture& t) { return py::make_tuple(t.height(), t.width(), 4); },
                              "(H, W, 4), the shape of pixels()")
       .def("pixels", &pixelsOf, "The image as an (H, W, 4) uint8 RGBA array (a read-only copy), row 0 the top row.")
+      // Immutable: a copy is the texture itself (copy.deepcopy of a Scene shares its images, as its meshes).
+      .def("__copy__", [](py::object self) { return self; })
+      .def("__deepcopy__", [](py::object self, py::handle) { return self; }, py::arg("memo"))
       .def("__eq__", [](const Texture& a, py::handle b) {
         return py::isinstance<Texture>(b) && &a == &py::cast<const Texture&>(b);
       })

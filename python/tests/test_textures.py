@@ -6,6 +6,7 @@ ke) exactly filling the image of an orthographic camera, every light black and n
 pixel is ke at its centre: a texture as large as the image is drawn back texel for texel, whatever the
 filter (1:1, every filter reads the texel under the pixel centre) and the colour space (decoding a byte
 from sRGB and encoding it again gives it back)."""
+import copy
 import json
 import pathlib
 import subprocess
@@ -321,6 +322,15 @@ def test_meshes_round_trip_with_their_uvs(textured_scene):
     scene.objects[0] = phong.Object(rebuilt, material="glow", transform=scene.objects[0].transform)
     scene.objects[1] = phong.Object(rebuilt, material="quad.obj:glow", transform=scene.objects[1].transform)
     assert np.array_equal(phong.Renderer().render(scene)["color"], expected)
+
+
+def test_deepcopy_shares_the_immutable_images_and_meshes(textured_scene):
+    path, image = textured_scene
+    scene = phong.load(str(path))
+    other = copy.deepcopy(scene)
+    assert other.materials["glow"].emission_map is scene.materials["glow"].emission_map
+    assert other.objects[0].mesh is scene.objects[0].mesh and other.materials is not scene.materials
+    assert np.array_equal(phong.Renderer().render(other)["color"], phong.Renderer().render(scene)["color"])
 
 
 def test_checkerboard_on_a_plane():
