@@ -209,7 +209,7 @@ safe, but its frames take turns.)")
   coverage     (H, W) uint32: fragments rasterized at the pixel
   albedo       (H, W, 3) float32: the diffuse colour at the point, Md·kd (Md without a diffuse map)
   uv           (H, W, 3) float32: the texture coordinates (u, v, 0) the pixel was shaded with, unwrapped
-               (a repeated texture's u goes past 1); 0 for background and meshes without them
+               (a repeated texture's u goes past 1); 0 for background and where the material has no maps
 Every image but color comes from the reference renderer (phong/aov.h), which covers the same pixels; none
 of them is blended. Raises phong.Error for a bad scene or an unknown name.)")
       .def("render_into", &PyRenderer::renderInto, py::arg("scene"), py::kw_only(), py::arg("color"),
