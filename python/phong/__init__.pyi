@@ -1,5 +1,6 @@
 # Type stubs of the phong package (the C++ side, phong._core, and the Python side, phong._scene).
-from typing import Dict, Iterable, List, Optional, Sequence, Tuple
+import os
+from typing import Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -36,7 +37,7 @@ class Mesh:
 class Texture:
     def __init__(self, array: np.ndarray, name: str = "") -> None: ...
     @staticmethod
-    def load(path: str) -> Texture: ...
+    def load(path: Union[str, os.PathLike]) -> Texture: ...
     @property
     def width(self) -> int: ...
     @property

@@ -125,7 +125,14 @@ The texture of a material loaded from a scene file is the same Python object for
 uses the file; two Texture objects are equal when they are the same image (the same C++ texture).)")
       .def(py::init(&textureFromArray), py::arg("array"), py::arg("name") = "")
       .def_static(
-          "load", [](const std::string& path) { return std::const_pointer_cast<Texture>(loadTextureShared(path)); },
+          "load",
+          [](py::handle path) {
+            if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__"))
+              fail("path", "expected an image file's path (str or os.PathLike), got " +
+                               std::string(py::str(py::type::of(path).attr("__name__"))));
+            const auto p = py::cast<std::string>(py::module_::import("os").attr("fspath")(path));
+            return std::const_pointer_cast<Texture>(loadTextureShared(p));
+          },
           py::arg("path"),
           "Reads an image file (PNG, JPEG, TGA, BMP). A file already loaded from Python and unchanged since "
           "gives the same Texture while that one is in use.")

@@ -68,6 +68,7 @@ def test_texture_load_and_identity(tmp_path):
     write_png(path, image)
     t = phong.Texture.load(str(path))
     assert t.name == str(path) and np.array_equal(t.pixels(), image)
+    assert phong.Texture.load(path) is t  # os.PathLike
     # The same unchanged file, while its texture lives, is the same texture.
     assert phong.Texture.load(str(path)) is t
     assert phong.Texture.load(str(path)) == t and hash(phong.Texture.load(str(path))) == hash(t)
