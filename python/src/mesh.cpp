@@ -121,7 +121,7 @@ normal, or an index out of range. Degenerate triangles are allowed (the renderer
       .def_property_readonly("triangle_count", [](const PyMesh& p) { return p.mesh->triangleCount(); })
       .def("__repr__", [](const PyMesh& p) {
         return "phong.Mesh(" + std::to_string(p.mesh->positions.size()) + " vertices, " +
-               std::to_string(p.mesh->triangleCount()) + " triangles" +
+               std::to_string(p.mesh->triangleCount()) + " triangles" + (p.mesh->hasUvs() ? ", uvs" : "") +
                (p.mesh->name.empty() ? "" : ", name='" + p.mesh->name + "'") + ")";
       });
 }

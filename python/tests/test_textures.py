@@ -10,6 +10,7 @@ import copy
 import json
 import pathlib
 import subprocess
+import threading
 
 import numpy as np
 import pytest
@@ -266,6 +267,37 @@ def test_loaded_scene_has_textures_and_draws_them(textured_scene, cli, tmp_path)
     # The command line draws the file to the same bytes.
     subprocess.run([cli, "render", str(path), "-o", str(tmp_path / "cli.png")], check=True, capture_output=True)
     assert np.array_equal(read_png_rgb(tmp_path / "cli.png"), color)
+
+
+def test_a_missing_map_of_a_scene_file_gets_the_cli_message(textured_scene, cli, tmp_path):
+    path, image = textured_scene
+    (tmp_path / "tex.png").unlink()
+    with pytest.raises(phong.FileError) as e:
+        phong.load(str(path))
+    assert e.value.where == "materials.glow.emissionMap" and str(tmp_path / "tex.png") in e.value.message
+    r = subprocess.run([cli, "render", str(path), "-o", str(tmp_path / "out.png")], capture_output=True, text=True)
+    assert r.returncode != 0 and str(e.value) in r.stderr
+
+
+def test_map_paths_in_threads(textured_scene):
+    # Materials naming one file, converted in four threads at once: each frame the same bytes.
+    path, image = textured_scene
+    scenes = [quad_scene(16, emissive(str(path.parent / "tex.png"), texture_filter="nearest")) for _ in range(4)]
+    results, errors = [], []
+
+    def draw(scene):
+        try:
+            renderer = phong.Renderer(threads=1)
+            results.extend(renderer.render(scene)["color"] for _ in range(20))
+        except Exception as e:  # reported below: an assertion in a thread would be lost
+            errors.append(e)
+
+    threads = [threading.Thread(target=draw, args=(s,)) for s in scenes]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors and len(results) == 80 and all(np.array_equal(c, image) for c in results)
 
 
 def test_to_json_writes_the_map_paths_and_reads_back(textured_scene, tmp_path):
