@@ -7,6 +7,7 @@
 //   _gouraud gouraud shading, blinn-phong lighting  (GLSL and fixed function)
 #include "scenes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -48,6 +49,83 @@ Object& addObject(Scene& scene, Mesh mesh, int material, const Transform& transf
   o.transform = transform;
   scene.objects.push_back(std::move(o));
   return scene.objects.back();
+}
+
+std::uint32_t rgba(int r, int g, int b) {
+  return static_cast<std::uint32_t>(r) | static_cast<std::uint32_t>(g) << 8 | static_cast<std::uint32_t>(b) << 16 |
+         0xff000000u;
+}
+
+std::shared_ptr<const Texture> noiseTexture(int width, int height, std::uint32_t seed) {
+  std::vector<std::uint32_t> texels(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      // A 32-bit integer hash (Wang's), one byte per channel.
+      std::uint32_t h = static_cast<std::uint32_t>(x) * 73856093u ^ static_cast<std::uint32_t>(y) * 19349663u ^ seed;
+      h = (h ^ 61u) ^ (h >> 16);
+      h *= 9u;
+      h ^= h >> 4;
+      h *= 0x27d4eb2du;
+      h ^= h >> 15;
+      texels[static_cast<std::size_t>(y) * width + x] = h | 0xff000000u;
+    }
+  return std::make_shared<Texture>("noise " + std::to_string(width) + "x" + std::to_string(height), width, height,
+                                   std::move(texels));
+}
+
+std::shared_ptr<const Texture> checkerTexture(int width, int height, int cell, std::uint32_t a, std::uint32_t b) {
+  std::vector<std::uint32_t> texels(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) texels[static_cast<std::size_t>(y) * width + x] = (x / cell + y / cell) % 2 ? b : a;
+  return std::make_shared<Texture>("checker " + std::to_string(width) + "x" + std::to_string(height), width, height,
+                                   std::move(texels));
+}
+
+std::shared_ptr<const Texture> gradientTexture(int width, int height) {
+  std::vector<std::uint32_t> texels(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const int r = 255 * x / std::max(1, width - 1), g = 255 * y / std::max(1, height - 1);
+      const int b = 255 - 255 * (x + y) / std::max(1, width + height - 2);
+      texels[static_cast<std::size_t>(y) * width + x] = rgba(r, g, b);
+    }
+  return std::make_shared<Texture>("gradient " + std::to_string(width) + "x" + std::to_string(height), width, height,
+                                   std::move(texels));
+}
+
+Mesh texturedQuad(float width, float height, glm::vec2 uvMin, glm::vec2 uvMax) {
+  Mesh m;
+  m.name = "textured quad";
+  const float x = 0.5f * width, y = 0.5f * height;
+  m.positions = {{-x, -y, 0.0f}, {x, -y, 0.0f}, {x, y, 0.0f}, {-x, y, 0.0f}};
+  m.normals.assign(4, glm::vec3(0.0f, 0.0f, 1.0f));
+  m.uvs = {{uvMin.x, uvMax.y}, {uvMax.x, uvMax.y}, {uvMax.x, uvMin.y}, {uvMin.x, uvMin.y}};
+  m.indices = {0, 1, 2, 0, 2, 3};
+  return m;
+}
+
+Scene pixelExactScene(int width, int height, int border) {
+  Scene s = baseScene(width + 2 * border, height + 2 * border);
+  s.camera.projection = Projection::Orthographic;
+  s.camera.height = static_cast<float>(height + 2 * border);
+  s.camera.position = {0.0f, 0.0f, 5.0f};
+  s.camera.target = {0.0f, 0.0f, 0.0f};
+  s.camera.near = 1.0f;
+  s.camera.far = 10.0f;
+  s.globalAmbient = glm::vec3(0.0f);
+  Light black;
+  black.type = LightType::Directional;
+  black.diffuse = black.specular = black.ambient = glm::vec3(0.0f);
+  s.lights = {black};
+  return s;
+}
+
+Material emissionOnly(glm::vec3 Me) {
+  Material m;
+  m.name = "emission only";
+  m.ambient = m.diffuse = m.specular = glm::vec3(0.0f);
+  m.emission = Me;
+  return m;
 }
 
 namespace {

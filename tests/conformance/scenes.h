@@ -9,7 +9,9 @@
 // Images are small (160×120) so the whole suite runs in seconds.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,5 +49,25 @@ const std::vector<SceneCase>& sceneCases();
 Scene baseScene(int width = 160, int height = 120);
 int addMaterial(Scene& scene, const Material& material);  // returns its index
 Object& addObject(Scene& scene, Mesh mesh, int material, const Transform& transform = {});
+
+// Textured building blocks (issue 19), made in code so that every expected value is independent of the
+// image decoders and of phong's primitives.
+// Texels as phong::MipLevel stores them: r in the low byte, alpha 255.
+std::uint32_t rgba(int r, int g, int b);
+// Each texel's channels from a hash of (x, y, seed): no two neighbours alike, so a texel off by one shows.
+std::shared_ptr<const Texture> noiseTexture(int width, int height, std::uint32_t seed);
+// Squares of `cell` texels alternating between colours a and b.
+std::shared_ptr<const Texture> checkerTexture(int width, int height, int cell, std::uint32_t a, std::uint32_t b);
+// r rising left to right, g top to bottom, b falling along the diagonal: smooth, so filtering errors are small.
+std::shared_ptr<const Texture> gradientTexture(int width, int height);
+// A width × height rectangle in the XY plane at z = 0, centred, facing +Z, two triangles; the corner
+// (−w/2, +h/2) (top-left as seen from +Z) has texture coordinate uvMin, (+w/2, −h/2) has uvMax.
+Mesh texturedQuad(float width, float height, glm::vec2 uvMin = {0.0f, 0.0f}, glm::vec2 uvMax = {1.0f, 1.0f});
+// The same rectangle seen exactly 1:1: an orthographic camera at +Z with one world unit per pixel, an image of
+// (width + 2·border) × (height + 2·border) pixels; the quad's edges lie on pixel boundaries, so pixel
+// (border + i, border + j) has its centre at texture coordinate uvMin + (uvMax − uvMin)·((i + ½)/w, (j + ½)/h).
+Scene pixelExactScene(int width, int height, int border);
+// A material with no light response at all: black Ma, Md, Ms, emission Me (the pixel is Me·ke).
+Material emissionOnly(glm::vec3 Me = glm::vec3(1.0f));
 
 }  // namespace phong::conformance

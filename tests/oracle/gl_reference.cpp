@@ -10,6 +10,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <utility>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -47,6 +50,13 @@ Shading shadingOf(const Scene& scene, const Object& object) { return object.shad
 LightingModel lightingOf(const Scene& scene, const Object& object) {
   return object.lighting.value_or(scene.render.lighting);
 }
+const Material* materialOf(const Scene& scene, int index) {
+  return index >= 0 && index < static_cast<int>(scene.materials.size()) ? &scene.materials[index] : nullptr;
+}
+bool sameMaps(const Material& a, const Material& b) {
+  return a.diffuseMap == b.diffuseMap && a.ambientMap == b.ambientMap && a.specularMap == b.specularMap &&
+         a.emissionMap == b.emissionMap && a.textureWrap == b.textureWrap && a.textureFilter == b.textureFilter;
+}
 
 }  // namespace
 
@@ -56,6 +66,18 @@ bool supports(const Scene& scene, Mode mode, std::string* why) {
     return false;
   };
   const std::size_t lightCount = scene.lights.empty() ? 1 : scene.lights.size();
+  bool textured = false;
+  for (const Object& object : scene.objects)
+    for (const MeshPart& part : object.parts) {
+      const Material* front = materialOf(scene, part.material);
+      if (!front || !front->textured()) continue;
+      textured = true;
+      // The program samples one set of maps per draw, the front material's; a two-sided back material with
+      // other maps would need a second set.
+      const Material* back = object.backMaterial ? materialOf(scene, *object.backMaterial) : nullptr;
+      if (scene.render.twoSided && back && !sameMaps(*front, *back))
+        return no("a back material with other texture maps than its front material");
+    }
   if (mode == Mode::Glsl || mode == Mode::GlslSpecialized) {
     if (lightCount > static_cast<std::size_t>(kMaxGlslLights))
       return no("more than " + std::to_string(kMaxGlslLights) + " lights");
@@ -63,6 +85,9 @@ bool supports(const Scene& scene, Mode mode, std::string* why) {
   }
   if (lightCount > static_cast<std::size_t>(kMaxFixedFunctionLights))
     return no("fixed function has at most 8 lights (GL_MAX_LIGHTS)");
+  if (textured)
+    return no("fixed function has one texture environment for the whole colour (GL_MODULATE): no emission, "
+              "ambient or specular maps");
   if (scene.render.interpolation != Interpolation::Perspective)
     return no("fixed function interpolates perspective-correctly only (no noperspective)");
   for (const Object& object : scene.objects) {
@@ -201,6 +226,23 @@ vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
   }
   return clamp(I, 0.0, 1.0);
 }
+
+#if TEXTURED
+// Gouraud and flat with maps: OpenGL's primary and secondary colours (OpenGL 2.1 section 2.14.1 with
+// GL_SEPARATE_SPECULAR_COLOR), each clamped where it is computed: P = Ga·Ma + Σ att·spot·(La·Ma + Ld·Md·N·L),
+// S = Σ att·spot·Ls·Ms·f. Both are shade() with the other terms' material zeroed.
+vec3 primaryColor(vec3 P, vec3 N, SurfaceMaterial m) {
+  m.Ms = vec3(0.0);
+  m.Me = vec3(0.0);
+  return shade(P, N, m);
+}
+vec3 secondaryColor(vec3 P, vec3 N, SurfaceMaterial m) {
+  m.Ma = vec3(0.0);
+  m.Md = vec3(0.0);
+  m.Me = vec3(0.0);
+  return shade(P, N, m);
+}
+#endif
 )";
 
 const char* kVertexGlsl = R"(
@@ -209,8 +251,21 @@ layout(location = 1) in vec3 aNObject;
 uniform mat4 uWorldFromObject;
 uniform mat3 uNormalWorldFromObject;
 uniform mat4 uClipFromWorld;
+#if TEXTURED
+layout(location = 2) in vec2 aUV;
+#if SHADING_FLAT
+out vec2 gUV;
+#else
+INTERP out vec2 vUV;
+#endif
+#endif
 #if SHADING_FLAT
 out vec3 gPWorld;
+#elif SHADING_GOURAUD && TEXTURED
+INTERP out vec3 vFrontP;
+INTERP out vec3 vFrontS;
+INTERP out vec3 vBackP;
+INTERP out vec3 vBackS;
 #elif SHADING_GOURAUD
 INTERP out vec3 vFront;
 INTERP out vec3 vBack;
@@ -224,8 +279,18 @@ void main() {
   float len = length(nWorld);
   nWorld = len > 0.0 ? nWorld / len : nWorld;
   gl_Position = uClipFromWorld * pWorld;
+#if TEXTURED && SHADING_FLAT
+  gUV = aUV;
+#elif TEXTURED
+  vUV = aUV;
+#endif
 #if SHADING_FLAT
   gPWorld = pWorld.xyz;
+#elif SHADING_GOURAUD && TEXTURED
+  vFrontP = primaryColor(pWorld.xyz, nWorld, uFront);
+  vFrontS = secondaryColor(pWorld.xyz, nWorld, uFront);
+  vBackP = uTwoSided ? primaryColor(pWorld.xyz, -nWorld, uBack) : vFrontP;
+  vBackS = uTwoSided ? secondaryColor(pWorld.xyz, -nWorld, uBack) : vFrontS;
 #elif SHADING_GOURAUD
   // Both sides' colours per vertex; the fragment's facing picks one (as GL_LIGHT_MODEL_TWO_SIDE).
   vFront = shade(pWorld.xyz, nWorld, uFront);
@@ -238,36 +303,74 @@ void main() {
 )";
 
 // Flat: once per triangle, at the centroid of the whole (unclipped) triangle, with the world-space geometric
-// normal of its counter-clockwise winding.
+// normal of its counter-clockwise winding. With maps, the face's primary and secondary colours, and the
+// vertices' texture coordinates passed on to be interpolated.
 const char* kGeometryGlsl = R"(
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 in vec3 gPWorld[];
+#if TEXTURED
+in vec2 gUV[];
+INTERP out vec2 vUV;
+flat out vec3 vFrontP;
+flat out vec3 vFrontS;
+flat out vec3 vBackP;
+flat out vec3 vBackS;
+#else
 flat out vec3 vFront;
 flat out vec3 vBack;
+#endif
 void main() {
   vec3 a = gPWorld[0], b = gPWorld[1], c = gPWorld[2];
   vec3 n = cross(b - a, c - a);
   float len = length(n);
   n = len > 0.0 ? n / len : vec3(0.0, 0.0, 1.0);
   vec3 pCentroid = (a + b + c) / 3.0;
+#if TEXTURED
+  vec3 frontP = primaryColor(pCentroid, n, uFront), frontS = secondaryColor(pCentroid, n, uFront);
+  vec3 backP = uTwoSided ? primaryColor(pCentroid, -n, uBack) : frontP;
+  vec3 backS = uTwoSided ? secondaryColor(pCentroid, -n, uBack) : frontS;
+#else
   vec3 front = shade(pCentroid, n, uFront);
   vec3 back = uTwoSided ? shade(pCentroid, -n, uBack) : front;
+#endif
   for (int i = 0; i < 3; ++i) {
     gl_Position = gl_in[i].gl_Position;
     gl_PrimitiveID = gl_PrimitiveIDIn;
+#if TEXTURED
+    vUV = gUV[i];
+    vFrontP = frontP;
+    vFrontS = frontS;
+    vBackP = backP;
+    vBackS = backS;
+#else
     vFront = front;
     vBack = back;
+#endif
     EmitVertex();
   }
   EndPrimitive();
 }
 )";
 
+// With maps, the four samplers are always read: upload() binds a white texel for an absent map and the
+// diffuse map as the ambient map when only the diffuse map is given, so kd, ka, ks, ke follow the contract
+// (docs/lighting.md, "Textures") without branches here. texture() takes its level of detail from the
+// implicit derivatives of vUV (OpenGL 4.6 section 8.14.1), which Mesa forms per 2×2 quad.
 const char* kFragmentGlsl = R"(
-#if SHADING_FLAT
+#if SHADING_FLAT && TEXTURED
+flat in vec3 vFrontP;
+flat in vec3 vFrontS;
+flat in vec3 vBackP;
+flat in vec3 vBackS;
+#elif SHADING_FLAT
 flat in vec3 vFront;
 flat in vec3 vBack;
+#elif SHADING_GOURAUD && TEXTURED
+INTERP in vec3 vFrontP;
+INTERP in vec3 vFrontS;
+INTERP in vec3 vBackP;
+INTERP in vec3 vBackS;
 #elif SHADING_GOURAUD
 INTERP in vec3 vFront;
 INTERP in vec3 vBack;
@@ -275,14 +378,42 @@ INTERP in vec3 vBack;
 INTERP in vec3 vPWorld;
 INTERP in vec3 vNWorld;
 #endif
+#if TEXTURED
+INTERP in vec2 vUV;
+uniform sampler2D uDiffuseMap, uAmbientMap, uSpecularMap, uEmissionMap;
+#endif
 out vec4 fragColor;
 void main() {
   bool litFromBehind = uTwoSided && !gl_FrontFacing;
+#if TEXTURED
+  vec3 kd = texture(uDiffuseMap, vUV).rgb;
+  vec3 ka = texture(uAmbientMap, vUV).rgb;
+  vec3 ks = texture(uSpecularMap, vUV).rgb;
+  vec3 ke = texture(uEmissionMap, vUV).rgb;
+#endif
 #if SHADING_PHONG
   // N_X renormalised: between differing vertex normals the interpolated one is shorter than unit.
   float len = length(vNWorld);
   vec3 N = len > 0.0 ? vNWorld / len : vec3(0.0, 0.0, 1.0);
+#if TEXTURED
+  // Per fragment the maps scale the material: Me·ke + Ga·Ma·ka + Σ att·spot·(La·Ma·ka + Ld·Md·kd·N·L +
+  // Ls·Ms·ks·f) is shade() of the material (Ma·ka, Md·kd, Ms·ks, Me·ke).
+  SurfaceMaterial m = litFromBehind ? uBack : uFront;
+  m.Ma *= ka;
+  m.Md *= kd;
+  m.Ms *= ks;
+  m.Me *= ke;
+  fragColor = vec4(shade(vPWorld, litFromBehind ? -N : N, m), 1.0);
+#else
   fragColor = vec4(shade(vPWorld, litFromBehind ? -N : N, litFromBehind ? uBack : uFront), 1.0);
+#endif
+#elif TEXTURED
+  // GL_MODULATE of the primary colour by kd, the secondary colour added after texturing
+  // (GL_SEPARATE_SPECULAR_COLOR, OpenGL 2.1 section 3.9), scaled by ks; the emission takes its own map.
+  vec3 Me = litFromBehind ? uBack.Me : uFront.Me;
+  vec3 P = litFromBehind ? vBackP : vFrontP;
+  vec3 S = litFromBehind ? vBackS : vFrontS;
+  fragColor = vec4(clamp(Me * ke + kd * P + ks * S, 0.0, 1.0), 1.0);
 #else
   fragColor = vec4(litFromBehind ? vBack : vFront, 1.0);
 #endif
@@ -335,8 +466,8 @@ GLuint linkProgram(const std::vector<GLuint>& shaders) {
 }
 
 // `specialized`: the scene's lights, whose count and kinds (and the model and viewer) are then compiled in.
-GLuint buildShadingProgram(Shading shading, Interpolation interpolation, const std::vector<Light>* specialized,
-                           LightingModel model, Viewer viewer) {
+GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool textured,
+                           const std::vector<Light>* specialized, LightingModel model, Viewer viewer) {
   std::string prefix = "#version 330 core\n";
   prefix += "#define MAX_LIGHTS " + std::to_string(kMaxGlslLights) + "\n";
   prefix += std::string("#define SPECIALIZED ") + (specialized ? "1" : "0") + "\n";
@@ -356,6 +487,7 @@ GLuint buildShadingProgram(Shading shading, Interpolation interpolation, const s
   prefix += std::string("#define SHADING_FLAT ") + (shading == Shading::Flat ? "1" : "0") + "\n";
   prefix += std::string("#define SHADING_GOURAUD ") + (shading == Shading::Gouraud ? "1" : "0") + "\n";
   prefix += std::string("#define SHADING_PHONG ") + (shading == Shading::Phong ? "1" : "0") + "\n";
+  prefix += std::string("#define TEXTURED ") + (textured ? "1" : "0") + "\n";
   // `screen` is the classic linear-in-screen-space interpolation: GLSL's noperspective.
   prefix += std::string("#define INTERP ") + (interpolation == Interpolation::Screen ? "noperspective" : "smooth") + "\n";
   std::vector<GLuint> shaders;
@@ -375,8 +507,14 @@ glm::mat3 normalMatrix(const glm::mat4& worldFromObject) {
   return glm::mat3(glm::transpose(glm::inverse(glm::dmat3(glm::dmat4(worldFromObject)))));
 }
 
+// Texture units of the four maps (the sampler uniforms of kFragmentGlsl).
+enum MapUnit { kDiffuseUnit, kAmbientUnit, kSpecularUnit, kEmissionUnit, kMapUnits };
+
 struct PartBuffers {
-  GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+  GLuint vao = 0, positions = 0, normals = 0, uvs = 0, indices = 0;
+  bool textured = false;
+  GLuint maps[kMapUnits] = {};  // the texture bound to each unit for this part's draw
+  GLuint sampler = 0;           // the material's wrap and filter
   GLsizei indexCount = 0;
   glm::mat4 worldFromObject{1.0f};
   Material front, back;
@@ -410,7 +548,13 @@ struct GlScene::Impl {
   std::size_t triangles = 0;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   GLuint idFbo = 0, idRb = 0, idDepthRb = 0;
-  GLuint programs[3][2][3] = {};  // [shading][interpolation][model], built when a part needs one
+  GLuint programs[3][2][3][2] = {};  // [shading][interpolation][model][textured], built when a part needs one
+  // One GL texture per phong::Texture and colour space, with every level of Texture::levels(space); one
+  // sampler object per wrap × filter; a 1×1 white texture for absent maps.
+  std::map<std::pair<const Texture*, ColorSpace>, GLuint> textures;
+  std::vector<std::shared_ptr<const Texture>> loadedTextures;  // maps the scene names by path only
+  GLuint samplers[3][3] = {};  // [wrap][filter]
+  GLuint white = 0;
   std::vector<std::uint8_t> readback;
 
   ~Impl();
@@ -419,19 +563,121 @@ struct GlScene::Impl {
   void drawGlsl();
   void setGlslUniforms(GLuint program, const PartBuffers& part) const;
   Image readColor();
+  GLuint textureFor(const TextureMap& map, const std::string& scenePath, const std::string& materialName);
+  GLuint samplerFor(TextureWrap wrap, TextureFilter filter);
+  GLuint whiteTexture();
+  void bindMaps(const Material& material, const std::string& scenePath, PartBuffers& part);
 };
+
+// Texel rows in phong's order, row 0 the image's top row, go to GL's t = 0 row, so that GL's (s, t) is
+// phong's (u, v) unchanged (phong/texture.h). Every level of phong's own chain is uploaded, none generated:
+// the comparison tests sampling and level selection, not mipmap generation (OpenGL 4.6 section 8.14.3,
+// mipmap completeness: levels base..max, here 0..levels − 1). GL_UNSIGNED_INT_8_8_8_8_REV reads r from the
+// low byte of each 32-bit texel, as phong stores them, on any byte order. Under srgb the internal format is
+// SRGB8_ALPHA8: texels are decoded to linear before filtering (section 8.24).
+GLuint GlScene::Impl::textureFor(const TextureMap& map, const std::string& scenePath, const std::string& materialName) {
+  std::shared_ptr<const Texture> texture = map.texture;
+  if (!texture) {
+    // A map named by the scene but not yet decoded: read it as the renderer would, relative to the scene file.
+    try {
+      if (map.embedded) {
+        texture = decodeTexture(*map.embedded, map.path);
+      } else {
+        std::filesystem::path path(map.path);
+        if (path.is_relative() && !scenePath.empty()) path = std::filesystem::path(scenePath).parent_path() / path;
+        texture = loadTexture(path.string());
+      }
+    } catch (const std::exception& e) {
+      throw std::runtime_error("material \"" + materialName + "\": " + e.what());
+    }
+    loadedTextures.push_back(texture);
+  }
+  const ColorSpace space = settings.colorSpace;
+  GLuint& name = textures[{texture.get(), space}];
+  if (name) return name;
+  const std::vector<MipLevel>& levels = texture->levels(space);
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  const GLint internalFormat = space == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(k), internalFormat, levels[k].width, levels[k].height, 0, GL_RGBA,
+                 GL_UNSIGNED_INT_8_8_8_8_REV, levels[k].texels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size()) - 1);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  checkGl("texture upload");
+  return name;
+}
+
+// The material's wrap and filter as a sampler object (OpenGL 4.6 section 8.2), on S and T alike.
+// trilinear: LINEAR_MIPMAP_LINEAR when minified, LINEAR when magnified (the switch at λ = 0, section 8.14.2,
+// since the magnification filter is LINEAR); bilinear and nearest: LINEAR or NEAREST both ways, and a
+// minification filter without MIPMAP reads level_base alone (section 8.14.2.1), level 0.
+GLuint GlScene::Impl::samplerFor(TextureWrap wrap, TextureFilter filter) {
+  GLuint& sampler = samplers[static_cast<int>(wrap)][static_cast<int>(filter)];
+  if (sampler) return sampler;
+  const GLint glWrap = wrap == TextureWrap::Repeat ? GL_REPEAT
+                       : wrap == TextureWrap::Clamp ? GL_CLAMP_TO_EDGE
+                                                    : GL_MIRRORED_REPEAT;
+  const GLint minFilter = filter == TextureFilter::Trilinear ? GL_LINEAR_MIPMAP_LINEAR
+                          : filter == TextureFilter::Bilinear ? GL_LINEAR
+                                                              : GL_NEAREST;
+  const GLint magFilter = filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+  glGenSamplers(1, &sampler);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, glWrap);
+  glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, glWrap);
+  glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, minFilter);
+  glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, magFilter);
+  return sampler;
+}
+
+// An absent map reads 1: a white texel (255 is exactly 1.0 in a normalised format, section 2.3.5.1), drawn
+// with its own NEAREST filter (bound without a sampler object), so it is complete without mipmaps.
+GLuint GlScene::Impl::whiteTexture() {
+  if (white) return white;
+  const std::uint32_t texel = 0xffffffffu;
+  glGenTextures(1, &white);
+  glBindTexture(GL_TEXTURE_2D, white);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, &texel);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return white;
+}
+
+// kd, ka, ks, ke: each map's texture, white where absent, and ka = kd when the ambient map is absent and the
+// diffuse map present (the contract: exporters write Ka with map_Kd alone).
+void GlScene::Impl::bindMaps(const Material& material, const std::string& scenePath, PartBuffers& part) {
+  auto mapTexture = [&](const TextureMap& map) {
+    return map.present() ? textureFor(map, scenePath, material.name) : whiteTexture();
+  };
+  part.maps[kDiffuseUnit] = mapTexture(material.diffuseMap);
+  part.maps[kAmbientUnit] = material.ambientMap.present() ? mapTexture(material.ambientMap) : part.maps[kDiffuseUnit];
+  part.maps[kSpecularUnit] = mapTexture(material.specularMap);
+  part.maps[kEmissionUnit] = mapTexture(material.emissionMap);
+  part.sampler = samplerFor(material.textureWrap, material.textureFilter);
+}
 
 GlScene::Impl::~Impl() {
   gl->makeCurrent();
   for (PartBuffers& p : parts) {
     glDeleteVertexArrays(1, &p.vao);
-    const GLuint buffers[3] = {p.positions, p.normals, p.indices};
-    glDeleteBuffers(3, buffers);
+    const GLuint buffers[4] = {p.positions, p.normals, p.uvs, p.indices};
+    glDeleteBuffers(4, buffers);
   }
   for (auto& byShading : programs)
     for (auto& byInterpolation : byShading)
-      for (GLuint p : byInterpolation)
-        if (p) glDeleteProgram(p);
+      for (auto& byModel : byInterpolation)
+        for (GLuint p : byModel)
+          if (p) glDeleteProgram(p);
+  for (const auto& [key, texture] : textures) glDeleteTextures(1, &texture);
+  if (white) glDeleteTextures(1, &white);
+  for (auto& byWrap : samplers)
+    for (GLuint sampler : byWrap)
+      if (sampler) glDeleteSamplers(1, &sampler);
   const GLuint rbs[4] = {colorRb, depthRb, idRb, idDepthRb};
   glDeleteRenderbuffers(4, rbs);
   const GLuint fbos[2] = {fbo, idFbo};
@@ -541,6 +787,14 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
       p.lighting = lightingOf(scene, object);
       p.indexCount = static_cast<GLsizei>(indices.size());
       s->triangles += indices.size() / 3;
+      p.textured = p.front.textured();
+      if (p.textured) {
+        if (!mesh.hasUvs())
+          throw Error(ErrorCode::InvalidValue, scene.sourcePath, "objects[" + std::to_string(o) + "]",
+                      object.name + " has no texture coordinates but its material \"" + p.front.name +
+                          "\" has texture maps");
+        s->bindMaps(p.front, scene.sourcePath, p);
+      }
 
       glGenVertexArrays(1, &p.vao);
       glBindVertexArray(p.vao);
@@ -566,6 +820,14 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
         glEnableVertexAttribArray(1);
         glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
       }
+      if (p.textured) {
+        glGenBuffers(1, &p.uvs);
+        glBindBuffer(GL_ARRAY_BUFFER, p.uvs);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.uvs.size() * sizeof(glm::vec2)), mesh.uvs.data(),
+                     GL_STATIC_DRAW);
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+      }
       glGenBuffers(1, &p.indices);
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, p.indices);
       glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
@@ -576,16 +838,19 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
       if (mode != Mode::FixedFunction) {
         // The general program serves every lighting model (a uniform); the specialised one is built per model.
         const int model = mode == Mode::GlslSpecialized ? static_cast<int>(p.lighting) : 0;
-        GLuint& program = s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)][model];
+        GLuint& program =
+            s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)][model][p.textured];
         if (!program)
-          program = buildShadingProgram(p.shading, scene.render.interpolation,
+          program = buildShadingProgram(p.shading, scene.render.interpolation, p.textured,
                                         mode == Mode::GlslSpecialized ? &s->lights : nullptr, p.lighting,
                                         s->settings.viewer);
       }
     }
   }
 
-  // The framebuffers: colour RGBA8 + depth 32F for the image, RG32UI + depth for the coverage pass.
+  // The framebuffers: colour RGBA8 + depth 32F for the image, RG32UI + depth for the coverage pass. Under
+  // srgb the colour buffer is SRGB8_ALPHA8, so that with FRAMEBUFFER_SRGB the shader's linear result is
+  // encoded when written (OpenGL 4.6 section 17.3.7).
   auto makeFbo = [&](GLuint& fbo, GLuint& color, GLuint& depth, GLenum colorFormat) {
     glGenFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -600,7 +865,7 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("incomplete framebuffer");
   };
-  makeFbo(s->fbo, s->colorRb, s->depthRb, GL_RGBA8);
+  makeFbo(s->fbo, s->colorRb, s->depthRb, s->settings.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8);
   makeFbo(s->idFbo, s->idRb, s->idDepthRb, GL_RG32UI);
   checkGl("upload");
   return std::unique_ptr<GlScene>(new GlScene(std::move(s)));
@@ -680,12 +945,29 @@ void GlScene::Impl::setGlslUniforms(GLuint program, const PartBuffers& part) con
 void GlScene::Impl::drawGlsl() {
   for (const PartBuffers& part : parts) {
     const int model = mode == Mode::GlslSpecialized ? static_cast<int>(part.lighting) : 0;
-    const GLuint program = programs[static_cast<int>(part.shading)][static_cast<int>(settings.interpolation)][model];
+    const GLuint program =
+        programs[static_cast<int>(part.shading)][static_cast<int>(settings.interpolation)][model][part.textured];
     glUseProgram(program);
     setGlslUniforms(program, part);
+    if (part.textured) {
+      // Each part's own maps, bound for its draw.
+      const char* uniforms[kMapUnits] = {"uDiffuseMap", "uAmbientMap", "uSpecularMap", "uEmissionMap"};
+      for (int unit = 0; unit < kMapUnits; ++unit) {
+        glUniform1i(glGetUniformLocation(program, uniforms[unit]), unit);
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, part.maps[unit]);
+        glBindSampler(unit, part.maps[unit] == white ? 0 : part.sampler);
+      }
+    }
     glBindVertexArray(part.vao);
     glDrawElements(GL_TRIANGLES, part.indexCount, GL_UNSIGNED_INT, nullptr);
   }
+  for (int unit = 0; unit < kMapUnits; ++unit) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindSampler(unit, 0);
+  }
+  glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(0);
   glUseProgram(0);
 }
@@ -778,13 +1060,18 @@ Image GlScene::render() {
   s.gl->makeCurrent();
   glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
   s.setCommonState();
+  // The background is given in the output space (docs/scene-format.md): cleared without sRGB encoding, which
+  // applies to the draws alone, and off again for the read-back, which then returns the stored bytes.
+  glDisable(GL_FRAMEBUFFER_SRGB);
   glClearColor(s.background.r, s.background.g, s.background.b, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (s.settings.colorSpace == ColorSpace::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
   if (s.mode == Mode::FixedFunction)
     s.drawFixedFunction();
   else
     s.drawGlsl();
+  glDisable(GL_FRAMEBUFFER_SRGB);
   glFinish();
   Image image = s.readColor();
   checkGl("render");
