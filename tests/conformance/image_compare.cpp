@@ -29,17 +29,19 @@ std::string Comparison::summary() const {
     std::snprintf(psnrText, sizeof psnrText, "%.1f", psnr);
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "max %d (interior %d) mean %.4f PSNR %s dB, over tolerance %ld of %ld (silhouette %ld, facet edge "
-                "%ld, interior %ld), coverage mismatch %ld",
+                "max %d (interior %d) mean %.4f PSNR %s dB, over tolerance %d: %ld of %ld (%.2f%%; silhouette %ld, "
+                "facet edge %ld, interior %ld), coverage mismatch %ld",
                 maxDiff, maxDiffInterior, meanDiff,
                 psnrText,
-                overTolerance, pixels, overOnSilhouette, overOnFacetEdge, overInterior, coverageMismatch);
+                criterion.tolerance, overTolerance, pixels, pixels ? 100.0 * overTolerance / pixels : 0.0, overOnSilhouette, overOnFacetEdge, overInterior, coverageMismatch);
   return buf;
 }
 
 Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
-                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background) {
+                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background,
+                         const Criterion& criterion) {
   Comparison c;
+  c.criterion = criterion;
   c.width = ours.width;
   c.height = ours.height;
   c.pixels = static_cast<long>(ours.width) * ours.height;
@@ -84,7 +86,7 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
       const unsigned char e = c.edgeClass[static_cast<std::size_t>(y) * w + x];
       c.maxDiff = std::max(c.maxDiff, d);
       if (e == 0) c.maxDiffInterior = std::max(c.maxDiffInterior, d);
-      if (d > kTolerance) {
+      if (d > criterion.tolerance) {
         ++c.overTolerance;
         if (e == 1) ++c.overOnSilhouette;
         else if (e == 2) ++c.overOnFacetEdge;
@@ -107,7 +109,8 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
 Image heatMap(const Image& ours, const Image& mesa, const Comparison& c) {
   Image out;
   out.resize(ours.width, ours.height);
-  const int span = std::max(c.maxDiff - kTolerance, 1);
+  const int tolerance = c.criterion.tolerance;
+  const int span = std::max(c.maxDiff - tolerance, 1);
   for (int y = 0; y < ours.height; ++y)
     for (int x = 0; x < ours.width; ++x) {
       const int d = channelDiff(ours, mesa, x, y);
@@ -115,14 +118,14 @@ Image heatMap(const Image& ours, const Image& mesa, const Comparison& c) {
       const unsigned char e = c.edgeClass[static_cast<std::size_t>(y) * ours.width + x];
       if (d == 0) {
         o[0] = o[1] = o[2] = 0;
-      } else if (d <= kTolerance) {
+      } else if (d <= tolerance) {
         o[0] = o[1] = o[2] = static_cast<std::uint8_t>(40 * d);
       } else if (e != 0) {
         o[0] = 0;
         o[1] = 80;
         o[2] = 255;
       } else {
-        const double t = static_cast<double>(d - kTolerance) / span;  // red → yellow
+        const double t = static_cast<double>(d - tolerance) / span;  // red → yellow
         o[0] = 255;
         o[1] = static_cast<std::uint8_t>(std::lround(255 * t));
         o[2] = 0;

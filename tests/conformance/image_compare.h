@@ -1,6 +1,7 @@
 // tests/conformance/image_compare.h — comparing phong's image with Mesa's, and where a difference is allowed.
 //
-// The pass criterion of issue 3: at least 99.9% of the pixels within kTolerance (2/255) on every channel, and
+// The pass criterion of issue 3 (Criterion below, with the textured scenes' variants): at least 99.9% of the
+// pixels within kTolerance (2/255) on every channel, and
 // every other pixel an edge pixel, where the two rasterizers may legitimately disagree on coverage:
 //   silhouette  the 3×3 neighbourhood (in Mesa's coverage image, oracle::IdImage) holds another part or the
 //               background: which surface covers a pixel centre near an outline depends on the last bit of
@@ -23,14 +24,31 @@ namespace phong::conformance {
 inline constexpr int kTolerance = 2;          // on every 8-bit channel
 inline constexpr double kMinFractionWithin = 0.999;
 
+// What a scene must meet. The default is issue 3's; textured scenes (issue 19) choose theirs by how the
+// texture is seen (SceneCase::texture):
+//   magnified or 1:1  within 1/255, interior pixels all of them: filtering is the same arithmetic in both;
+//   minified          within 2/255 on at least 99% of the pixels, interior ones included: the level of detail
+//                     is phong's per pixel from the analytic UV derivatives and Mesa's per 2×2 quad from
+//                     finite differences (OpenGL 4.6 section 8.14.1 allows both), so the mip blend differs
+//                     where λ changes fast.
+struct Criterion {
+  int tolerance = kTolerance;
+  double minFractionWithin = kMinFractionWithin;
+  bool interiorMustBeWithin = true;  // false: interior pixels count toward the fraction like any other
+};
+inline constexpr Criterion kUntextured{};
+inline constexpr Criterion kTexturedMagnified{1, kMinFractionWithin, true};
+inline constexpr Criterion kTexturedMinified{2, 0.99, false};
+
 struct Comparison {
+  Criterion criterion;
   int width = 0, height = 0;
   long pixels = 0;
   int maxDiff = 0;            // the largest channel difference anywhere
   int maxDiffInterior = 0;    // the same, off the edge pixels
   double meanDiff = 0.0;      // mean absolute channel difference, all pixels and channels (in 1/255)
   double psnr = 0.0;          // dB over RGB; +inf when identical
-  long overTolerance = 0;     // pixels with a channel difference > kTolerance
+  long overTolerance = 0;     // pixels with a channel difference > criterion.tolerance
   long overOnSilhouette = 0;
   long overOnFacetEdge = 0;
   long overInterior = 0;      // over tolerance and neither: a real disagreement
@@ -39,14 +57,16 @@ struct Comparison {
   std::vector<unsigned char> edgeClass;  // per pixel: 0 interior, 1 silhouette, 2 facet edge
 
   bool passes() const {
-    return overInterior == 0 && static_cast<double>(pixels - overTolerance) >= kMinFractionWithin * pixels;
+    return (overInterior == 0 || !criterion.interiorMustBeWithin) &&
+           static_cast<double>(pixels - overTolerance) >= criterion.minFractionWithin * static_cast<double>(pixels);
   }
   std::string summary() const;  // "max 2 (interior 1) mean 0.031 PSNR 58.2 dB over 3 (silhouette 3, ...)"
 };
 
 // `flatParts[i]` says whether part i (0-based, as IdImage::part − 1) is flat-shaded.
 Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
-                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background);
+                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background,
+                         const Criterion& criterion = kUntextured);
 
 // The difference as a heat map: black where equal, grey up to the tolerance, red to yellow beyond it (scaled
 // to the largest difference), and edge pixels over tolerance in blue, so real disagreements stand out.

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <glm/geometric.hpp>
+
 #include "phong/mesh.h"
 #include "phong/scene_io.h"
 
@@ -108,10 +110,11 @@ Scene pixelExactScene(int width, int height, int border) {
   Scene s = baseScene(width + 2 * border, height + 2 * border);
   s.camera.projection = Projection::Orthographic;
   s.camera.height = static_cast<float>(height + 2 * border);
-  s.camera.position = {0.0f, 0.0f, 5.0f};
+  // Far enough that a local viewer's E stays within a few degrees of +Z over the quad (world units are pixels).
+  s.camera.position = {0.0f, 0.0f, 1000.0f};
   s.camera.target = {0.0f, 0.0f, 0.0f};
-  s.camera.near = 1.0f;
-  s.camera.far = 10.0f;
+  s.camera.near = 500.0f;
+  s.camera.far = 1500.0f;
   s.globalAmbient = glm::vec3(0.0f);
   Light black;
   black.type = LightType::Directional;
@@ -323,6 +326,297 @@ Scene perspectiveScene(Shading shading, LightingModel lighting, Interpolation in
             at({0.0f, -0.2f, 0.0f}));
   addObject(s, makeCube(0.8f), addMaterial(s, glossyBlue()), at({-0.9f, 0.3f, 0.6f}, {0, 35, 0}));
   return s;
+}
+
+// ---- textured scenes (issue 19) --------------------------------------------------------------------------
+
+// A cube of side `size` with each face's texture coordinates 0..1, (0, 0) at the face's top-left corner as
+// seen from outside (the top face's "top" toward −Z, the bottom's toward +Z), 24 vertices.
+Mesh texturedCube(float size) {
+  Mesh m;
+  m.name = "textured cube";
+  const float h = 0.5f * size;
+  // Each face: its outward normal, and the directions of u (right) and v (down) seen from outside.
+  const glm::vec3 faces[6][3] = {{{0, 0, 1}, {1, 0, 0}, {0, -1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},
+                                 {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
+                                 {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},   {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}}};
+  for (const auto& f : faces) {
+    const glm::vec3 n = f[0], u = f[1], v = f[2];
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    const glm::vec2 corners[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // bottom-left, counter-clockwise from outside
+    for (const glm::vec2& c : corners) {
+      m.positions.push_back(h * n + (2.0f * c.x - 1.0f) * h * u + (2.0f * c.y - 1.0f) * h * v);
+      m.normals.push_back(n);
+      m.uvs.push_back(c);
+    }
+    m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  }
+  return m;
+}
+
+// A UV sphere by longitude and latitude: u = longitude / 360° with the seam at the back (−Z), v = 0 at the
+// north pole (+Y), v = 1 at the south; the seam's vertices are doubled, the poles' triangles that collapse
+// to a point are left out, and each triangle is wound counter-clockwise seen from outside.
+Mesh texturedSphere(float radius, int slices, int stacks) {
+  Mesh m;
+  m.name = "textured sphere";
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i <= stacks; ++i)
+    for (int j = 0; j <= slices; ++j) {
+      const double theta = pi * i / stacks, phi = 2.0 * pi * j / slices + pi;
+      const glm::vec3 n(static_cast<float>(std::sin(theta) * std::sin(phi)), static_cast<float>(std::cos(theta)),
+                        static_cast<float>(std::sin(theta) * std::cos(phi)));
+      m.positions.push_back(radius * n);
+      m.normals.push_back(n);
+      m.uvs.push_back({static_cast<float>(j) / slices, static_cast<float>(i) / stacks});
+    }
+  auto vertex = [&](int i, int j) { return static_cast<std::uint32_t>(i * (slices + 1) + j); };
+  auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    const glm::vec3 pa = m.positions[a], pb = m.positions[b], pc = m.positions[c];
+    const glm::vec3 n = glm::cross(pb - pa, pc - pa);
+    if (glm::dot(n, n) < 1e-12f) return;
+    if (glm::dot(n, pa + pb + pc) > 0.0f)
+      m.indices.insert(m.indices.end(), {a, b, c});
+    else
+      m.indices.insert(m.indices.end(), {a, c, b});
+  };
+  for (int i = 0; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      if (i > 0) triangle(vertex(i, j), vertex(i + 1, j), vertex(i, j + 1));
+      if (i < stacks - 1) triangle(vertex(i, j + 1), vertex(i + 1, j), vertex(i + 1, j + 1));
+    }
+  return m;
+}
+
+// The maps of the "all four maps" material: four different images, so a map read in another's place shows.
+struct FourMaps {
+  std::shared_ptr<const Texture> diffuse, ambient, specular, emission;
+};
+
+Material fourMapMaterial(const FourMaps& maps, TextureFilter filter = TextureFilter::Trilinear,
+                         TextureWrap wrap = TextureWrap::Repeat) {
+  Material m = material("four maps", {0.8f, 0.8f, 0.8f}, {0.6f, 0.6f, 0.6f}, 24.0f, {0.4f, 0.4f, 0.4f},
+                        {0.2f, 0.2f, 0.2f});
+  m.diffuseMap.texture = maps.diffuse;
+  m.ambientMap.texture = maps.ambient;
+  m.specularMap.texture = maps.specular;
+  m.emissionMap.texture = maps.emission;
+  m.textureFilter = filter;
+  m.textureWrap = wrap;
+  return m;
+}
+
+// Lights for the pixel-exact (orthographic, one world unit per pixel) scenes: a warm point light in front of
+// the quad's upper right, a cool directional fill, some ambient.
+void pixelExactLights(Scene& s) {
+  s.globalAmbient = {0.15f, 0.15f, 0.15f};
+  s.lights = {pointLight({50.0f, 60.0f, 160.0f}, {0.9f, 0.85f, 0.8f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.0f, 0.0f},
+                         {0.05f, 0.05f, 0.05f}),
+              directionalLight({0.3f, 0.2f, -1.0f}, {0.2f, 0.25f, 0.35f}, {0.2f, 0.2f, 0.2f})};
+}
+
+// Magnified, aligned: a 16 × 12 texture at exactly 4 × 4 pixels per texel over UVs −0.5..1.5, so every wrap
+// mode shows its copies and no pixel centre lies near a texel boundary (nearest is then exact too).
+Scene alignedMagnifiedScene(TextureFilter filter, TextureWrap wrap) {
+  Scene s = pixelExactScene(128, 96, 16);
+  s.render.shading = Shading::Phong;
+  pixelExactLights(s);
+  Material m = material("noise", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 16.0f, {0.3f, 0.3f, 0.3f});
+  m.diffuseMap.texture = noiseTexture(16, 12, 5u);  // the ambient term reads it too (ka = kd)
+  m.textureFilter = filter;
+  m.textureWrap = wrap;
+  addObject(s, texturedQuad(128.0f, 96.0f, {-0.5f, -0.5f}, {1.5f, 1.5f}), addMaterial(s, m));
+  return s;
+}
+
+// Magnified under perspective: a 3.2 × 2.4 quad tilted back 35°, about 8 pixels per texel near, 5 far.
+Scene perspectiveQuadScene(Shading shading, const Material& m, glm::vec2 uvMin = {0.0f, 0.0f},
+                           glm::vec2 uvMax = {1.0f, 1.0f}) {
+  Scene s = baseScene();
+  s.render.shading = shading;
+  s.render.lighting = LightingModel::Phong;
+  s.camera.position = {0.0f, 0.4f, 3.6f};
+  keyAndFill(s);
+  addObject(s, texturedQuad(3.2f, 2.4f, uvMin, uvMax), addMaterial(s, m), at({0.0f, 0.0f, 0.0f}, {-35, 10, 0}));
+  return s;
+}
+
+// Minified toward the horizon: a 24 × 24 floor with its UVs repeated `repeats` times, the camera low above it.
+Scene floorScene(Shading shading, const Material& m, float repeats, glm::vec2 uvOffset = {0.0f, 0.0f}) {
+  Scene s = baseScene();
+  s.render.shading = shading;
+  s.render.lighting = LightingModel::Phong;
+  s.camera.position = {0.0f, 0.8f, 3.0f};
+  s.camera.target = {0.0f, 0.0f, -3.0f};
+  s.camera.near = 0.3f;
+  s.camera.far = 40.0f;
+  s.lights = {pointLight({1.0f, 2.0f, 0.5f}, {0.9f, 0.85f, 0.8f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.1f, 0.02f},
+                         {0.05f, 0.05f, 0.05f}),
+              directionalLight({-0.5f, -1.0f, -0.6f}, {0.25f, 0.3f, 0.4f}, {0.3f, 0.3f, 0.3f})};
+  // A subdivided floor (8 × 8 quads): no triangle reaches far behind the eye, and Gouraud has vertices to light.
+  Mesh floor;
+  floor.name = "textured floor";
+  const int n = 8;
+  const float size = 24.0f;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float fx = static_cast<float>(i) / n, fz = static_cast<float>(j) / n;
+      floor.positions.push_back({size * (fx - 0.5f), 0.0f, size * (fz - 0.5f)});
+      floor.normals.push_back({0.0f, 1.0f, 0.0f});
+      floor.uvs.push_back(uvOffset + repeats * glm::vec2(fx, fz));
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * (n + 1) + i), b = a + 1, c = a + n + 1, d = c + 1;
+      floor.indices.insert(floor.indices.end(), {a, c, d, a, d, b});  // counter-clockwise seen from +Y
+    }
+  addObject(s, std::move(floor), addMaterial(s, m));
+  return s;
+}
+
+const char* filterLabel(TextureFilter f) {
+  return f == TextureFilter::Trilinear ? "trilinear" : f == TextureFilter::Bilinear ? "bilinear" : "nearest";
+}
+const char* wrapLabel(TextureWrap w) {
+  return w == TextureWrap::Repeat ? "repeat" : w == TextureWrap::Clamp ? "clamp" : "mirror";
+}
+
+void addTexturedCases(std::vector<SceneCase>& cases) {
+  const TextureFilter filters[] = {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear};
+  const TextureWrap wraps[] = {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror};
+
+  // Each filter × wrap mode, magnified on pixel-aligned texels.
+  for (TextureFilter filter : filters)
+    for (TextureWrap wrap : wraps)
+      cases.push_back({std::string("tex_") + filterLabel(filter) + "_" + wrapLabel(wrap) + "_magnified",
+                       [filter, wrap] { return alignedMagnifiedScene(filter, wrap); }, TextureScale::Magnified});
+
+  // Each colour space × shading × scale, with all four maps.
+  const std::pair<Shading, const char*> shadings[] = {
+      {Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
+  for (ColorSpace space : {ColorSpace::Linear, ColorSpace::Srgb})
+    for (auto [shading, sname] : shadings) {
+      const std::string suffix = std::string(space == ColorSpace::Srgb ? "_srgb_" : "_linear_") + sname;
+      cases.push_back({"tex_four_maps" + suffix + "_magnified", [space, shading] {
+                         const FourMaps maps{noiseTexture(16, 12, 1u), gradientTexture(13, 9),
+                                             checkerTexture(12, 12, 3, rgba(255, 230, 200), rgba(40, 60, 90)),
+                                             gradientTexture(8, 6)};
+                         Scene s = perspectiveQuadScene(shading, fourMapMaterial(maps));
+                         s.render.colorSpace = space;
+                         return s;
+                       }, TextureScale::Magnified});
+      cases.push_back({"tex_four_maps" + suffix + "_one_to_one", [space, shading] {
+                         const FourMaps maps{noiseTexture(144, 104, 2u), gradientTexture(144, 104),
+                                             checkerTexture(144, 104, 6, rgba(255, 255, 255), rgba(30, 30, 30)),
+                                             noiseTexture(144, 104, 3u)};
+                         Scene s = pixelExactScene(144, 104, 8);
+                         s.render.shading = shading;
+                         s.render.colorSpace = space;
+                         pixelExactLights(s);
+                         addObject(s, texturedQuad(144.0f, 104.0f), addMaterial(s, fourMapMaterial(maps)));
+                         return s;
+                       }, TextureScale::OneToOne});
+      cases.push_back({"tex_four_maps" + suffix + "_minified", [space, shading] {
+                         const FourMaps maps{checkerTexture(64, 64, 8, rgba(230, 220, 200), rgba(60, 40, 30)),
+                                             gradientTexture(64, 64), noiseTexture(32, 32, 4u), gradientTexture(16, 16)};
+                         Scene s = floorScene(shading, fourMapMaterial(maps), 10.0f);
+                         s.render.colorSpace = space;
+                         return s;
+                       }, TextureScale::Minified});
+    }
+
+  // Minified: each filter (nearest and bilinear read level 0 alone, and alias), and the other wrap modes
+  // where the floor's UVs leave [0, 1] on both sides.
+  for (TextureFilter filter : filters)
+    cases.push_back({std::string("tex_") + filterLabel(filter) + "_repeat_minified", [filter] {
+                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.4f, 0.4f, 0.4f}, 32.0f);
+                       m.diffuseMap.texture = checkerTexture(48, 40, 4, rgba(240, 240, 230), rgba(20, 40, 80));
+                       m.textureFilter = filter;
+                       return floorScene(Shading::Phong, m, 8.0f);
+                     }, TextureScale::Minified});
+  for (TextureWrap wrap : {TextureWrap::Clamp, TextureWrap::Mirror})
+    cases.push_back({std::string("tex_trilinear_") + wrapLabel(wrap) + "_minified", [wrap] {
+                       Material m = material("noise", {0.9f, 0.9f, 0.9f}, {0.4f, 0.4f, 0.4f}, 32.0f);
+                       m.diffuseMap.texture = noiseTexture(30, 22, 9u);
+                       m.textureWrap = wrap;
+                       return floorScene(Shading::Phong, m, 3.0f, {-1.0f, -1.0f});
+                     }, TextureScale::Minified});
+
+  // Perspective-correct and screen-space UVs, magnified under perspective; nearest and bilinear there too.
+  for (TextureFilter filter : filters)
+    cases.push_back({std::string("tex_") + filterLabel(filter) + "_perspective_magnified", [filter] {
+                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
+                       m.diffuseMap.texture = checkerTexture(20, 15, 2, rgba(250, 240, 220), rgba(30, 60, 120));
+                       m.textureFilter = filter;
+                       return perspectiveQuadScene(Shading::Phong, m);
+                     }, TextureScale::Magnified});
+  for (auto [shading, sname] : shadings)
+    cases.push_back({std::string("tex_screen_interpolation_") + sname, [shading] {
+                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
+                       m.diffuseMap.texture = checkerTexture(20, 15, 2, rgba(250, 240, 220), rgba(30, 60, 120));
+                       Scene s = perspectiveQuadScene(shading, m);
+                       s.render.interpolation = Interpolation::Screen;
+                       return s;
+                     }, TextureScale::Magnified});
+
+  // Closed meshes with hand-made UVs: a cube (8 × 8 checker per face, magnified on every face) and a sphere
+  // (compressed toward its outline: minified there), in each shading.
+  for (auto [shading, sname] : shadings) {
+    cases.push_back({std::string("tex_cube_") + sname, [shading] {
+                       Scene s = baseScene();
+                       s.render.shading = shading;
+                       keyAndFill(s);
+                       Material m = material("cube", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 32.0f);
+                       m.diffuseMap.texture = checkerTexture(8, 8, 1, rgba(250, 200, 60), rgba(40, 90, 160));
+                       m.specularMap.texture = gradientTexture(8, 8);
+                       addObject(s, texturedCube(1.8f), addMaterial(s, m), at({0, 0, 0}, {25, 35, 0}));
+                       return s;
+                     }, TextureScale::Magnified});
+    cases.push_back({std::string("tex_sphere_") + sname, [shading] {
+                       Scene s = baseScene();
+                       s.render.shading = shading;
+                       s.render.colorSpace = ColorSpace::Srgb;
+                       keyAndFill(s);
+                       Material m = material("globe", {0.9f, 0.9f, 0.9f}, {0.6f, 0.6f, 0.6f}, 40.0f);
+                       m.diffuseMap.texture = noiseTexture(64, 32, 17u);
+                       m.emissionMap.texture = checkerTexture(32, 16, 4, rgba(40, 0, 0), rgba(0, 0, 30));
+                       m.emission = glm::vec3(1.0f);
+                       addObject(s, texturedSphere(1.3f, 32, 16), addMaterial(s, m), at({0, 0, 0}, {0, 20, 0}));
+                       return s;
+                     }, TextureScale::Minified});
+  }
+
+  // One object, two parts with their own maps, wrap and filter: each draw binds its own.
+  cases.push_back({"tex_two_parts", [] {
+                     Scene s = perspectiveQuadScene(Shading::Phong, material("unused", {0.5f, 0.5f, 0.5f}, {0, 0, 0}, 1));
+                     Object& o = s.objects.back();
+                     Material left = material("left", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
+                     left.diffuseMap.texture = noiseTexture(10, 10, 31u);
+                     left.textureFilter = TextureFilter::Bilinear;
+                     left.textureWrap = TextureWrap::Mirror;
+                     Material right = material("right", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
+                     right.diffuseMap.texture = gradientTexture(12, 9);
+                     right.emissionMap.texture = checkerTexture(6, 6, 1, rgba(60, 0, 0), rgba(0, 0, 0));
+                     right.emission = glm::vec3(1.0f);
+                     Mesh a = texturedQuad(1.6f, 2.4f, {-0.5f, 0.0f}, {1.5f, 1.0f}), b = texturedQuad(1.6f, 2.4f);
+                     for (glm::vec3& p : a.positions) p.x -= 0.8f;
+                     for (glm::vec3& p : b.positions) p.x += 0.8f;
+                     o.parts = {{std::make_shared<Mesh>(std::move(a)), addMaterial(s, left)},
+                                {std::make_shared<Mesh>(std::move(b)), addMaterial(s, right)}};
+                     return s;
+                   }, TextureScale::Magnified});
+
+  // srgb without textures: only the output encoding differs (the default criterion).
+  cases.push_back({"srgb_untextured_phong", [] {
+                     Scene s = pairScene(Shading::Phong, LightingModel::Phong);
+                     s.render.colorSpace = ColorSpace::Srgb;
+                     return s;
+                   }});
+  cases.push_back({"srgb_untextured_gouraud", [] {
+                     Scene s = pairScene(Shading::Gouraud, LightingModel::BlinnPhong);
+                     s.render.colorSpace = ColorSpace::Srgb;
+                     return s;
+                   }, true});
 }
 
 using Builder = std::function<Scene(Shading, LightingModel)>;
@@ -553,6 +847,7 @@ std::vector<SceneCase> buildCases() {
                      s.image.height = 150;
                      return s;
                    }});
+  addTexturedCases(cases);
   return cases;
 }
 

@@ -25,9 +25,13 @@ struct SceneUnavailable {
   std::string why;
 };
 
+// How a textured scene sees its textures, which chooses its pass criterion (image_compare.h, Criterion).
+enum class TextureScale { None, Magnified, OneToOne, Minified };
+
 struct SceneCase {
   std::string name;             // also the test's name: letters, digits and '_'
   std::function<Scene()> build;
+  TextureScale texture = TextureScale::None;  // None: untextured, the default criterion
   bool fixedFunction = false;   // also compare with Mesa's fixed-function lighting (the test checks supports())
   // A deviation of Mesa's fixed-function lighting from OpenGL 2.1 section 2.14.1 that
   // tests/conformance/expected-differences.md documents with its measured numbers (our image agrees with the
@@ -41,6 +45,8 @@ struct SceneCase {
             std::string knownDeviation = {}, int knownMaxDiff = 0)
       : name(std::move(name_)), build(std::move(build_)), fixedFunction(fixedFunction_),
         knownFixedFunctionDeviation(std::move(knownDeviation)), knownDeviationMaxDiff(knownMaxDiff) {}
+  SceneCase(std::string name_, std::function<Scene()> build_, TextureScale texture_)
+      : name(std::move(name_)), build(std::move(build_)), texture(texture_) {}
 };
 
 const std::vector<SceneCase>& sceneCases();

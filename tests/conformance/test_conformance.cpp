@@ -53,6 +53,16 @@ std::string paramName(const testing::TestParamInfo<Param>& info) {
          (info.param.mode == Mode::Glsl ? "__glsl" : "__fixed_function");
 }
 
+conformance::Criterion criterionOf(conformance::TextureScale scale) {
+  switch (scale) {
+    case conformance::TextureScale::None: return conformance::kUntextured;
+    case conformance::TextureScale::Magnified:
+    case conformance::TextureScale::OneToOne: return conformance::kTexturedMagnified;
+    case conformance::TextureScale::Minified: return conformance::kTexturedMinified;
+  }
+  return conformance::kUntextured;
+}
+
 class Conformance : public testing::TestWithParam<Param> {};
 
 TEST_P(Conformance, MatchesMesa) {
@@ -94,7 +104,8 @@ TEST_P(Conformance, MatchesMesa) {
     options.rasterizer = rasterizer;
     Renderer renderer(scene, options);
     const Image ours = renderer.render();
-    const conformance::Comparison cmp = conformance::compareImages(ours, mesa, ids, flatParts, background);
+    const conformance::Comparison cmp =
+        conformance::compareImages(ours, mesa, ids, flatParts, background, criterionOf(c.texture));
     const std::string label = std::string(oracle::modeName(mode)) + "/" + rname;
     std::printf("[conformance] %-44s %-24s %s\n", c.name.c_str(), label.c_str(), cmp.summary().c_str());
     RecordProperty(std::string(rname) + "_max", cmp.maxDiff);
