@@ -9,10 +9,13 @@
 // maps enter the equation as the contract says (ka = kd with the diffuse map alone; Gouraud's P is scaled by
 // kd, never ka).
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "gl_reference.h"
@@ -137,6 +140,53 @@ TEST(GlReferenceTextures, WrapModesReadTheSpecsTexels) {
   }
 }
 
+// Bilinear filtering and its addressing, magnified 4× on aligned texels over UVs −0.5..1.5 (pixel centres at
+// texel fractions 1/8, 3/8, 5/8, 7/8): OpenGL 4.6 section 8.14.2.1, i0 = ⌊u·w − ½⌋, α = frac(u·w − ½),
+// both neighbours wrapped by Table 8.20, the four texels weighted in double here. Trilinear magnified is the
+// same (λ < 0: the magnification filter). Mesa weighs with 8-bit fractions, exact at these positions; its
+// fixed-point rounding of the sum may differ from the exact rounding by 1.
+TEST(GlReferenceTextures, BilinearWeightsAndWrapMagnified) {
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  const int tw = 16, th = 12, scale = 4, w = 2 * tw * scale, h = 2 * th * scale;
+  const auto texture = conformance::noiseTexture(tw, th, 5u);
+  const MipLevel& level = texture->levels(ColorSpace::Linear)[0];
+  for (TextureFilter filter : {TextureFilter::Bilinear, TextureFilter::Trilinear})
+    for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
+      Scene s = conformance::pixelExactScene(w, h, 0);
+      Material m = conformance::emissionOnly();
+      m.emissionMap.texture = texture;
+      m.textureFilter = filter;
+      m.textureWrap = wrap;
+      conformance::addObject(s, conformance::texturedQuad(w, h, {-0.5f, -0.5f}, {1.5f, 1.5f}),
+                             conformance::addMaterial(s, m));
+      const Image image = gl->render(s, Mode::Glsl);
+      int largest = 0;
+      long offByOne = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const double u = -0.5 + 2.0 * (x + 0.5) / w, v = -0.5 + 2.0 * (y + 0.5) / h;
+          const double us = u * tw - 0.5, vs = v * th - 0.5;
+          const int i0 = static_cast<int>(std::floor(us)), j0 = static_cast<int>(std::floor(vs));
+          const double a = us - i0, b = vs - j0;
+          for (int k = 0; k < 3; ++k) {
+            auto t = [&](int i, int j) {
+              return static_cast<double>(level.at(wrapTexel(wrap, i, tw), wrapTexel(wrap, j, th)) >> (8 * k) & 0xff);
+            };
+            const double want = (1 - a) * (1 - b) * t(i0, j0) + a * (1 - b) * t(i0 + 1, j0) +
+                                (1 - a) * b * t(i0, j0 + 1) + a * b * t(i0 + 1, j0 + 1);
+            const int d = static_cast<int>(std::abs(image.pixel(x, y)[k] - std::lround(want)));
+            largest = std::max(largest, d);
+            offByOne += d == 1;
+          }
+        }
+      EXPECT_LE(largest, 1) << filterName(filter) << " wrap " << static_cast<int>(wrap);
+      std::printf("[oracle] bilinear weights %s wrap %d: max %d, %ld of %d channels off by 1\n", filterName(filter),
+                  static_cast<int>(wrap), largest, offByOne, 3 * w * h);
+    }
+}
+
 // The maps in the equation, 1:1 with NEAREST and only the global ambient light (Ga = 1, Ma = 1, Md = Ms = 0,
 // lights black): Phong shading gives Ga·Ma·ka, Gouraud and flat give kd·P with P = Ga·Ma = 1.
 //   diffuse map alone             ka = kd: every shading shows the diffuse map;
@@ -205,6 +255,157 @@ TEST(GlReferenceTextures, SpecularMapScalesTheSpecularTerm) {
       EXPECT_EQ(got.pixels, 0) << shadingName(shading) << (withDiffuse ? " with" : " without")
                                << " a diffuse map: first " << got.first;
     }
+}
+
+// ---- minification: Mesa's level of detail against the spec's, in double --------------------------------
+
+// The texel value of one channel under LINEAR within one level, wrap repeat (section 8.14.2.1).
+double bilinear(const MipLevel& level, double u, double v, int channel) {
+  const double us = u * level.width - 0.5, vs = v * level.height - 0.5;
+  const double fi = std::floor(us), fj = std::floor(vs);
+  const double a = us - fi, b = vs - fj;
+  const int i0 = static_cast<int>(fi), j0 = static_cast<int>(fj);
+  auto t = [&](int i, int j) {
+    const int x = wrapTexel(TextureWrap::Repeat, i, level.width), y = wrapTexel(TextureWrap::Repeat, j, level.height);
+    return static_cast<double>(level.at(x, y) >> (8 * channel) & 0xff);
+  };
+  return (1 - a) * (1 - b) * t(i0, j0) + a * (1 - b) * t(i0 + 1, j0) + (1 - a) * b * t(i0, j0 + 1) +
+         a * b * t(i0 + 1, j0 + 1);
+}
+
+// llvmpipe's log₂ for the level of detail (gallivm's lp_build_fast_log2): x = m·2^e with m in [1, 2) gives
+// e + (m − 1), exact at powers of two and up to 0.086 low between them; applied to ρ², then halved.
+double mesaLambda(double rho) {
+  int e = 0;
+  const double m = 2.0 * std::frexp(rho * rho, &e);  // rho² = m·2^(e − 1)
+  return 0.5 * ((e - 1) + (m - 1.0));
+}
+
+// A receding floor (24 × 24 world units, its UVs repeated 48 times: 0.5 world units per copy of a 32 × 32
+// checker of 4-texel squares, whose levels 0 to 2 keep the full contrast and level 3 is grey: the value
+// moves by up to 220/255 per level of λ) drawn emission-only with LINEAR_MIPMAP_LINEAR, seen from 0.8
+// above it. The expected value at each pixel centre: the ray from the camera's settings, its hit on y = 0,
+// the UV there, the scale factor of OpenGL 4.6 section 8.14.1 from the exact derivatives (central
+// differences of the exact mapping, 10⁻³ pixel apart), ρ = max(‖∂(u·w, v·h)/∂x‖, ‖∂(u·w, v·h)/∂y‖); λ ≤ 0:
+// level 0 with LINEAR, else the levels ⌊λ⌋ and ⌊λ⌋ + 1 (clamped to the last) weighted by frac(λ).
+// Mesa differs from that in two ways, each worth about as much here: its derivatives are differences across
+// the 2×2 quad (one pixel apart, not at the centre), and its log₂ is mesaLambda's. Modelled both ways — ρ
+// from the differences of the exact UVs of the pixel's quad neighbours in its own row and column, and λ =
+// mesaLambda(ρ) — the expected value meets Mesa's image within 1/255 on 99.9% of the pixels and 2/255 on all;
+// with λ = log₂ρ of the same quad differences it meets UploadOptions::exactLod's image as well. Mesa's own
+// LOD against the spec's exact one is only printed (measured: 89.8% within 2/255, up to 8/255): that is
+// what phong, whose LOD is the exact one, is compared with.
+TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  Scene s = conformance::baseScene(160, 120);
+  s.camera.position = {0.0f, 0.8f, 3.0f};
+  s.camera.target = {0.0f, 0.0f, -3.0f};
+  s.camera.near = 0.3f;
+  s.camera.far = 40.0f;
+  s.globalAmbient = glm::vec3(0.0f);
+  s.lights = conformance::pixelExactScene(1, 1, 0).lights;  // one black light
+  const float size = 24.0f, repeats = 48.0f;
+  const auto texture = conformance::checkerTexture(32, 32, 4, conformance::rgba(240, 230, 210),
+                                                   conformance::rgba(20, 50, 90));
+  Material m = conformance::emissionOnly();
+  m.emissionMap.texture = texture;
+  m.textureFilter = TextureFilter::Trilinear;
+  // The quad lies in XZ after −90° about X: (x, y, 0) → (x, 0, −y), so u = (x + 12)/24·48, v = (z + 12)/24·48.
+  Transform t;
+  t.rotateDegrees = {-90.0f, 0.0f, 0.0f};
+  conformance::addObject(s, conformance::texturedQuad(size, size, {0.0f, 0.0f}, {repeats, repeats}),
+                         conformance::addMaterial(s, m), t);
+  const Image mesaLod = gl->render(s, Mode::Glsl);
+  oracle::UploadOptions exact;
+  exact.exactLod = true;
+  const Image exactLod = gl->render(s, Mode::Glsl, exact);
+  const std::vector<MipLevel>& levels = texture->levels(ColorSpace::Linear);
+
+  const double W = s.image.width, H = s.image.height;
+  const double tanHalf = std::tan(s.camera.fovy * M_PI / 360.0);
+  const glm::dvec3 eye(s.camera.position), forward = glm::normalize(glm::dvec3(s.camera.target) - eye);
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(s.camera.up))), up = glm::cross(right, forward);
+  // The UV at raster position (px, py) (pixel units, y down), if the ray hits the floor within its bounds.
+  auto uvAt = [&](double px, double py, glm::dvec2& uv) {
+    const glm::dvec3 dir = forward + right * (((px / W) * 2 - 1) * tanHalf * (W / H)) + up * ((1 - (py / H) * 2) * tanHalf);
+    if (dir.y >= 0) return false;
+    const glm::dvec3 P = eye + dir * (-eye.y / dir.y);
+    if (std::abs(P.x) >= 0.5 * size || std::abs(P.z) >= 0.5 * size) return false;
+    uv = {(P.x + 0.5 * size) / size * repeats, (P.z + 0.5 * size) / size * repeats};
+    return true;
+  };
+  auto trilinear = [&](glm::dvec2 uv, double lambda, int k) {
+    const glm::dvec2 inCopy = uv - glm::floor(uv);
+    if (lambda <= 0) return bilinear(levels[0], inCopy.x, inCopy.y, k);
+    const int q = static_cast<int>(levels.size()) - 1;
+    const int d1 = std::min(static_cast<int>(std::floor(lambda)), q), d2 = std::min(d1 + 1, q);
+    const double f = lambda - std::floor(lambda);
+    return (1 - f) * bilinear(levels[d1], inCopy.x, inCopy.y, k) + f * bilinear(levels[d2], inCopy.x, inCopy.y, k);
+  };
+  struct Tally {
+    long within1 = 0, within2 = 0;
+    int largest = 0;
+    void add(int d) {
+      within1 += d <= 1;
+      within2 += d <= 2;
+      largest = std::max(largest, d);
+    }
+  } mesaVsSpec, mesaVsModel, exactVsQuad, exactVsSpec;
+  long compared = 0;
+  const double e = 1e-3;
+  for (int y = 0; y < s.image.height; ++y)
+    for (int x = 0; x < s.image.width; ++x) {
+      const double px = x + 0.5, py = y + 0.5;
+      // Pixels whose neighbours one pixel away miss the floor are at its far edge, where Mesa's quads hold
+      // helper pixels off the triangle: not compared.
+      glm::dvec2 uv, n, ux0, ux1, uy0, uy1;
+      if (!uvAt(px, py, uv) || !uvAt(px - 1, py, n) || !uvAt(px + 1, py, n) || !uvAt(px, py - 1, n) ||
+          !uvAt(px, py + 1, n) || !uvAt(px - e, py, ux0) || !uvAt(px + e, py, ux1) || !uvAt(px, py - e, uy0) ||
+          !uvAt(px, py + e, uy1))
+        continue;
+      const glm::dvec2 texels(levels[0].width, levels[0].height);
+      const double rho = std::max(glm::length((ux1 - ux0) / (2 * e) * texels), glm::length((uy1 - uy0) / (2 * e) * texels));
+      // The quad's differences: GL's quads pair window rows 2k, 2k + 1 counted from the bottom, which for an
+      // even image height are the image's rows 2k, 2k + 1 from the top as well.
+      const int x0 = x & ~1, y0 = y & ~1;
+      glm::dvec2 q00, q10, q01;
+      uvAt(x0 + 0.5, py, q00);
+      uvAt(x0 + 1.5, py, q10);
+      uvAt(px, y0 + 0.5, n);
+      uvAt(px, y0 + 1.5, q01);
+      const double rhoQuad = std::max(glm::length((q10 - q00) * texels), glm::length((q01 - n) * texels));
+      ++compared;
+      int dSpec = 0, dModel = 0, dExactQuad = 0, dExactSpec = 0;
+      for (int k = 0; k < 3; ++k) {
+        const long spec = std::lround(trilinear(uv, std::log2(rho), k));
+        const long model = std::lround(trilinear(uv, mesaLambda(rhoQuad), k));
+        const long quad = std::lround(trilinear(uv, std::log2(rhoQuad), k));
+        const int mesa = mesaLod.pixel(x, y)[k], exactMesa = exactLod.pixel(x, y)[k];
+        dSpec = std::max(dSpec, static_cast<int>(std::abs(mesa - spec)));
+        dModel = std::max(dModel, static_cast<int>(std::abs(mesa - model)));
+        dExactQuad = std::max(dExactQuad, static_cast<int>(std::abs(exactMesa - quad)));
+        dExactSpec = std::max(dExactSpec, static_cast<int>(std::abs(exactMesa - spec)));
+      }
+      mesaVsSpec.add(dSpec);
+      mesaVsModel.add(dModel);
+      exactVsQuad.add(dExactQuad);
+      exactVsSpec.add(dExactSpec);
+    }
+  auto report = [&](const char* what, const Tally& t) {
+    std::printf("[oracle] receding floor, %-46s %ld pixels, within 1: %6.2f%%, within 2: %6.2f%%, max %d\n", what,
+                compared, 100.0 * t.within1 / compared, 100.0 * t.within2 / compared, t.largest);
+  };
+  report("Mesa's LOD vs the spec's:", mesaVsSpec);
+  report("Mesa's LOD vs quad differences, Mesa's log2:", mesaVsModel);
+  report("exactLod vs quad differences, log2:", exactVsQuad);
+  report("exactLod vs the spec's:", exactVsSpec);
+  EXPECT_GT(compared, 6000);
+  EXPECT_GE(static_cast<double>(mesaVsModel.within1), 0.999 * compared);
+  EXPECT_EQ(mesaVsModel.within2, compared);
+  EXPECT_GE(static_cast<double>(exactVsQuad.within1), 0.999 * compared);
+  EXPECT_EQ(exactVsQuad.within2, compared);
 }
 
 // A textured material on a mesh without texture coordinates is an error naming the object, as in phong.

@@ -112,7 +112,7 @@ GlReference::GlReference() = default;
 GlReference::~GlReference() = default;
 GlScene::GlScene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 GlScene::~GlScene() = default;
-std::unique_ptr<GlReference> GlReference::create(std::string* whyNot) {
+std::unique_ptr<GlReference> GlReference::create(std::string* whyNot, const GlOptions&) {
   if (whyNot) *whyNot = "built without EGL/OpenGL (install libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri)";
   return nullptr;
 }
@@ -120,8 +120,10 @@ const std::string& GlReference::description() const {
   static const std::string none = "none";
   return none;
 }
-std::unique_ptr<GlScene> GlReference::upload(const Scene&, Mode) { throw std::runtime_error("no GL"); }
-Image GlReference::render(const Scene&, Mode) { throw std::runtime_error("no GL"); }
+std::unique_ptr<GlScene> GlReference::upload(const Scene&, Mode, const UploadOptions&) {
+  throw std::runtime_error("no GL");
+}
+Image GlReference::render(const Scene&, Mode, const UploadOptions&) { throw std::runtime_error("no GL"); }
 Image GlScene::render() { throw std::runtime_error("no GL"); }
 IdImage GlScene::renderIds() { throw std::runtime_error("no GL"); }
 std::vector<double> GlScene::timeFrames(int) { throw std::runtime_error("no GL"); }
@@ -381,15 +383,27 @@ INTERP in vec3 vNWorld;
 #if TEXTURED
 INTERP in vec2 vUV;
 uniform sampler2D uDiffuseMap, uAmbientMap, uSpecularMap, uEmissionMap;
+// EXACT_LOD (GlOptions::exactLod): λ = log₂ max(‖∂(u·w, v·h)/∂x‖, ‖∂(u·w, v·h)/∂y‖) from the quad derivatives,
+// the spec's scale factor (OpenGL 4.6 equation 8.7) without Mesa's approximate log₂; textureLod then
+// selects magnification (λ ≤ 0) or the mip levels exactly as texture() would with that λ.
+vec4 sampleMap(sampler2D map, vec2 uv) {
+#if EXACT_LOD
+  vec2 size = vec2(textureSize(map, 0));
+  vec2 dx = dFdx(uv) * size, dy = dFdy(uv) * size;
+  return textureLod(map, uv, 0.5 * log2(max(dot(dx, dx), dot(dy, dy))));
+#else
+  return texture(map, uv);
+#endif
+}
 #endif
 out vec4 fragColor;
 void main() {
   bool litFromBehind = uTwoSided && !gl_FrontFacing;
 #if TEXTURED
-  vec3 kd = texture(uDiffuseMap, vUV).rgb;
-  vec3 ka = texture(uAmbientMap, vUV).rgb;
-  vec3 ks = texture(uSpecularMap, vUV).rgb;
-  vec3 ke = texture(uEmissionMap, vUV).rgb;
+  vec3 kd = sampleMap(uDiffuseMap, vUV).rgb;
+  vec3 ka = sampleMap(uAmbientMap, vUV).rgb;
+  vec3 ks = sampleMap(uSpecularMap, vUV).rgb;
+  vec3 ke = sampleMap(uEmissionMap, vUV).rgb;
 #endif
 #if SHADING_PHONG
   // N_X renormalised: between differing vertex normals the interpolated one is shorter than unit.
@@ -466,7 +480,7 @@ GLuint linkProgram(const std::vector<GLuint>& shaders) {
 }
 
 // `specialized`: the scene's lights, whose count and kinds (and the model and viewer) are then compiled in.
-GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool textured,
+GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool textured, bool exactLod,
                            const std::vector<Light>* specialized, LightingModel model, Viewer viewer) {
   std::string prefix = "#version 330 core\n";
   prefix += "#define MAX_LIGHTS " + std::to_string(kMaxGlslLights) + "\n";
@@ -488,6 +502,7 @@ GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool te
   prefix += std::string("#define SHADING_GOURAUD ") + (shading == Shading::Gouraud ? "1" : "0") + "\n";
   prefix += std::string("#define SHADING_PHONG ") + (shading == Shading::Phong ? "1" : "0") + "\n";
   prefix += std::string("#define TEXTURED ") + (textured ? "1" : "0") + "\n";
+  prefix += std::string("#define EXACT_LOD ") + (exactLod ? "1" : "0") + "\n";
   // `screen` is the classic linear-in-screen-space interpolation: GLSL's noperspective.
   prefix += std::string("#define INTERP ") + (interpolation == Interpolation::Screen ? "noperspective" : "smooth") + "\n";
   std::vector<GLuint> shaders;
@@ -525,6 +540,7 @@ struct PartBuffers {
 }  // namespace
 
 struct GlReference::Impl {
+  GlOptions options;
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   std::string description;
@@ -696,12 +712,18 @@ GlReference::~GlReference() {
 
 const std::string& GlReference::description() const { return impl_->description; }
 
-std::unique_ptr<GlReference> GlReference::create(std::string* whyNot) {
+std::unique_ptr<GlReference> GlReference::create(std::string* whyNot, const GlOptions& options) {
   auto fail = [&](const std::string& reason) -> std::unique_ptr<GlReference> {
     if (whyNot) *whyNot = reason;
     return nullptr;
   };
   setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);
+  if (options.floatSampling) {
+    const char* perf = std::getenv("GALLIVM_PERF");
+    const std::string current = perf ? perf : "";
+    if (current.find("no_aos_sampling") == std::string::npos)
+      setenv("GALLIVM_PERF", (current.empty() ? "" : current + ",").append("no_aos_sampling").c_str(), 1);
+  }
 
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!clientExtensions || std::string(clientExtensions).find("EGL_MESA_platform_surfaceless") == std::string::npos)
@@ -712,6 +734,7 @@ std::unique_ptr<GlReference> GlReference::create(std::string* whyNot) {
 
   std::unique_ptr<GlReference> ref(new GlReference());
   Impl& r = *ref->impl_;
+  r.options = options;
   r.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (r.display == EGL_NO_DISPLAY) return fail("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA) failed");
   EGLint major = 0, minor = 0;
@@ -742,9 +765,11 @@ std::unique_ptr<GlReference> GlReference::create(std::string* whyNot) {
   return ref;
 }
 
-Image GlReference::render(const Scene& scene, Mode mode) { return upload(scene, mode)->render(); }
+Image GlReference::render(const Scene& scene, Mode mode, const UploadOptions& options) {
+  return upload(scene, mode, options)->render();
+}
 
-std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
+std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode, const UploadOptions& options) {
   std::string why;
   if (!supports(scene, mode, &why)) throw std::runtime_error(std::string(modeName(mode)) + " cannot draw this scene: " + why);
   impl_->makeCurrent();
@@ -841,7 +866,7 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode) {
         GLuint& program =
             s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)][model][p.textured];
         if (!program)
-          program = buildShadingProgram(p.shading, scene.render.interpolation, p.textured,
+          program = buildShadingProgram(p.shading, scene.render.interpolation, p.textured, options.exactLod,
                                         mode == Mode::GlslSpecialized ? &s->lights : nullptr, p.lighting,
                                         s->settings.viewer);
       }

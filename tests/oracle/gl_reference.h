@@ -5,6 +5,12 @@
 // EGL_KHR_surfaceless_context) and a framebuffer object with an RGBA8 colour and a 32-bit float depth buffer,
 // read back with glReadPixels and flipped so that row 0 is the top row, as in phong::Image.
 //
+// Textures (issue 19): a material's maps are sampled as the contract of docs/lighting.md ("Textures") says,
+// with phong's own mip chains (Texture::levels) uploaded level by level, the material's wrap and filter as a
+// sampler object, SRGB8_ALPHA8 textures and colour buffer with GL_FRAMEBUFFER_SRGB under colorSpace srgb,
+// and the texture coordinates interpolated like the other varyings (smooth, or noperspective under
+// `interpolation: screen`); the level of detail is Mesa's, from derivatives per 2×2 quad. GLSL only.
+//
 // Two ways of evaluating the lighting (docs/lighting.md, "How conformance is tested"):
 //   Mode::FixedFunction  Mesa's own fixed-function lighting (OpenGL 2.1 section 2.14.1: glLightfv, glMaterialfv,
 //                        glLightModelfv with GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
@@ -86,13 +92,33 @@ class GlScene {
   std::unique_ptr<Impl> impl_;
 };
 
+struct GlOptions {
+  // llvmpipe samples RGBA8 textures with LINEAR filters on its fast "AoS" path, 8-bit fixed-point weights
+  // truncated from the float texel coordinate (off by 1/255 on about a fifth of the channels of a magnified
+  // noise texture under GL_REPEAT, tests/conformance/test_oracle_textures.cpp). true: its float "SoA" path
+  // instead (GALLIVM_PERF=no_aos_sampling), weights in float as the spec's equations (OpenGL 4.6 section
+  // 8.14.2.1). Read when the driver loads, so the first create() of a process decides for all of them.
+  bool floatSampling = false;
+};
+
+// How one scene is uploaded.
+struct UploadOptions {
+  // The level of detail of minified textures. false: Mesa's own (texture()): the scale factor ρ from its
+  // 2×2-quad derivatives, but λ = ½·log₂ρ² through llvmpipe's piecewise-linear log₂ (exponent + mantissa −
+  // 1), up to 0.043 of a level below log₂ρ between powers of two. true: λ = log₂ρ evaluated in the shader
+  // from the same quad derivatives (dFdx, dFdy), with GLSL's accurate log2, and passed to textureLod: OpenGL
+  // 4.6 section 8.14.1's λ with Mesa's derivatives, so that a difference from phong is the derivative rule
+  // alone. tests/conformance/test_oracle_textures.cpp measures both against the spec in double.
+  bool exactLod = false;
+};
+
 class GlReference {
  public:
   // Initialises EGL (surfaceless) and a compatibility-profile context. Returns nullptr when that is impossible
   // (no EGL, no Mesa, no surfaceless platform, no desktop GL), with the reason in `whyNot`.
   // Unless the environment already says otherwise it sets LIBGL_ALWAYS_SOFTWARE=1, so the reference is
   // llvmpipe even on a machine with a GPU: the accepted differences are measured against it.
-  static std::unique_ptr<GlReference> create(std::string* whyNot = nullptr);
+  static std::unique_ptr<GlReference> create(std::string* whyNot = nullptr, const GlOptions& options = {});
   ~GlReference();
   GlReference(const GlReference&) = delete;
   GlReference& operator=(const GlReference&) = delete;
@@ -103,10 +129,10 @@ class GlReference {
   // Uploads `scene` for `mode`. Throws std::runtime_error when !supports(scene, mode) or GL fails (with the
   // shader log or the GL error). Throws phong::Error as phong::Renderer does (`normals: file` on a mesh
   // without normals).
-  std::unique_ptr<GlScene> upload(const Scene& scene, Mode mode);
+  std::unique_ptr<GlScene> upload(const Scene& scene, Mode mode, const UploadOptions& options = {});
 
-  // upload(scene, mode)->render().
-  Image render(const Scene& scene, Mode mode);
+  // upload(scene, mode, options)->render().
+  Image render(const Scene& scene, Mode mode, const UploadOptions& options = {});
 
   struct Impl;
 
