@@ -6,6 +6,9 @@
 // lighting with a back material, meshes with and without normals under each normal mode, a mesh from
 // ../shared/data when present, triangles crossing the near plane, strong perspective with screen and
 // perspective interpolation, orthographic projection, non-uniform and mirroring transforms.
+// Textured scenes (issue 19, "tex_*"): each filter × wrap mode, linear and srgb × flat, Gouraud and Phong with
+// all four maps, each magnified, 1:1 and minified, perspective and screen UVs, a cube and a sphere with
+// hand-made UVs, two parts with their own maps; and srgb without textures.
 // Images are small (160×120) so the whole suite runs in seconds.
 #pragma once
 

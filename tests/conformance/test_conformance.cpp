@@ -6,6 +6,11 @@
 // equation itself may have a few interior pixels beyond that, on the discontinuity; expected-differences.md
 // lists them with their measured counts. Each scene prints one line:
 //   [conformance] NAME MODE: max M (interior I) mean A PSNR P dB, over tolerance ...
+// Textured scenes (issue 19, SceneCase::texture) are drawn by Mesa with the spec's exact level of detail
+// (oracle::Lod::Exact, the rule phong implements; test_oracle_textures.cpp checks it in double) and held to
+// their own criterion (image_compare.h): magnified and 1:1 within 1/255, minified within 2/255 on 99% of the
+// pixels. Minified scenes are also compared with Mesa's own level of detail (quad differences, approximate
+// log₂), printed as "mesa-lod" and recorded, not asserted: expected-differences.md gives the numbers.
 // Set PHONG_CONFORMANCE_WRITE_ALL=1 to keep the images of passing scenes too.
 #include <algorithm>
 #include <cstdio>
@@ -81,8 +86,11 @@ TEST_P(Conformance, MatchesMesa) {
   std::string unsupported;
   ASSERT_TRUE(oracle::supports(scene, mode, &unsupported)) << "the scene table says so, but: " << unsupported;
 
-  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, mode);
+  oracle::UploadOptions upload;
+  if (c.texture != conformance::TextureScale::None) upload.lod = oracle::Lod::Exact;
+  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, mode, upload);
   const Image mesa = glScene->render();
+  const Image mesaOwnLod = c.texture == conformance::TextureScale::Minified ? gl->render(scene, mode) : Image{};
   const oracle::IdImage ids = glScene->renderIds();
   // The oracle must really draw something: most scenes cover a large part of the image.
   long covered = 0;
@@ -129,6 +137,13 @@ TEST_P(Conformance, MatchesMesa) {
           mesa, cmp);
     EXPECT_TRUE(pass) << c.name << " (" << label << ", Mesa " << gl->description() << "): " << cmp.summary()
                       << "\n  images: " << where;
+    if (!mesaOwnLod.rgb.empty()) {
+      const conformance::Comparison own = conformance::compareImages(ours, mesaOwnLod, ids, flatParts, background,
+                                                                     criterionOf(c.texture));
+      std::printf("[conformance] %-44s %-24s mesa-lod: %s\n", c.name.c_str(), label.c_str(), own.summary().c_str());
+      RecordProperty(std::string(rname) + "_mesa_lod_max", own.maxDiff);
+      RecordProperty(std::string(rname) + "_mesa_lod_over_tolerance", static_cast<int>(own.overTolerance));
+    }
   }
 }
 

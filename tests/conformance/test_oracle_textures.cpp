@@ -292,9 +292,9 @@ double mesaLambda(double rho) {
 // the 2×2 quad (one pixel apart, not at the centre), and its log₂ is mesaLambda's. Modelled both ways — ρ
 // from the differences of the exact UVs of the pixel's quad neighbours in its own row and column, and λ =
 // mesaLambda(ρ) — the expected value meets Mesa's image within 1/255 on 99.9% of the pixels and 2/255 on all;
-// with λ = log₂ρ of the same quad differences it meets UploadOptions::exactLod's image as well. Mesa's own
-// LOD against the spec's exact one is only printed (measured: 89.8% within 2/255, up to 8/255): that is
-// what phong, whose LOD is the exact one, is compared with.
+// with λ = log₂ρ of the same quad differences it meets Lod::QuadDerivatives' image as well, and the exact
+// value meets Lod::Exact's. Mesa's own LOD against the spec's exact one is only printed (measured: 89.8%
+// within 2/255, up to 8/255): the level of detail phong computes is the exact one.
 TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
@@ -318,9 +318,11 @@ TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
   conformance::addObject(s, conformance::texturedQuad(size, size, {0.0f, 0.0f}, {repeats, repeats}),
                          conformance::addMaterial(s, m), t);
   const Image mesaLod = gl->render(s, Mode::Glsl);
-  oracle::UploadOptions exact;
-  exact.exactLod = true;
-  const Image exactLod = gl->render(s, Mode::Glsl, exact);
+  oracle::UploadOptions options;
+  options.lod = oracle::Lod::QuadDerivatives;
+  const Image quadLod = gl->render(s, Mode::Glsl, options);
+  options.lod = oracle::Lod::Exact;
+  const Image exactLod = gl->render(s, Mode::Glsl, options);
   const std::vector<MipLevel>& levels = texture->levels(ColorSpace::Linear);
 
   const double W = s.image.width, H = s.image.height;
@@ -352,7 +354,7 @@ TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
       within2 += d <= 2;
       largest = std::max(largest, d);
     }
-  } mesaVsSpec, mesaVsModel, exactVsQuad, exactVsSpec;
+  } mesaVsSpec, mesaVsModel, quadVsModel, quadVsSpec, exactVsSpec;
   long compared = 0;
   const double e = 1e-3;
   for (int y = 0; y < s.image.height; ++y)
@@ -377,35 +379,40 @@ TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
       uvAt(px, y0 + 1.5, q01);
       const double rhoQuad = std::max(glm::length((q10 - q00) * texels), glm::length((q01 - n) * texels));
       ++compared;
-      int dSpec = 0, dModel = 0, dExactQuad = 0, dExactSpec = 0;
+      int dSpec = 0, dModel = 0, dQuadModel = 0, dQuadSpec = 0, dExactSpec = 0;
       for (int k = 0; k < 3; ++k) {
         const long spec = std::lround(trilinear(uv, std::log2(rho), k));
         const long model = std::lround(trilinear(uv, mesaLambda(rhoQuad), k));
         const long quad = std::lround(trilinear(uv, std::log2(rhoQuad), k));
-        const int mesa = mesaLod.pixel(x, y)[k], exactMesa = exactLod.pixel(x, y)[k];
+        const int mesa = mesaLod.pixel(x, y)[k], byQuad = quadLod.pixel(x, y)[k], exactly = exactLod.pixel(x, y)[k];
         dSpec = std::max(dSpec, static_cast<int>(std::abs(mesa - spec)));
         dModel = std::max(dModel, static_cast<int>(std::abs(mesa - model)));
-        dExactQuad = std::max(dExactQuad, static_cast<int>(std::abs(exactMesa - quad)));
-        dExactSpec = std::max(dExactSpec, static_cast<int>(std::abs(exactMesa - spec)));
+        dQuadModel = std::max(dQuadModel, static_cast<int>(std::abs(byQuad - quad)));
+        dQuadSpec = std::max(dQuadSpec, static_cast<int>(std::abs(byQuad - spec)));
+        dExactSpec = std::max(dExactSpec, static_cast<int>(std::abs(exactly - spec)));
       }
       mesaVsSpec.add(dSpec);
       mesaVsModel.add(dModel);
-      exactVsQuad.add(dExactQuad);
+      quadVsModel.add(dQuadModel);
+      quadVsSpec.add(dQuadSpec);
       exactVsSpec.add(dExactSpec);
     }
   auto report = [&](const char* what, const Tally& t) {
     std::printf("[oracle] receding floor, %-46s %ld pixels, within 1: %6.2f%%, within 2: %6.2f%%, max %d\n", what,
                 compared, 100.0 * t.within1 / compared, 100.0 * t.within2 / compared, t.largest);
   };
-  report("Mesa's LOD vs the spec's:", mesaVsSpec);
-  report("Mesa's LOD vs quad differences, Mesa's log2:", mesaVsModel);
-  report("exactLod vs quad differences, log2:", exactVsQuad);
-  report("exactLod vs the spec's:", exactVsSpec);
+  report("Lod::Mesa vs the spec's:", mesaVsSpec);
+  report("Lod::Mesa vs quad differences, Mesa's log2:", mesaVsModel);
+  report("Lod::QuadDerivatives vs the spec's:", quadVsSpec);
+  report("Lod::QuadDerivatives vs quad differences, log2:", quadVsModel);
+  report("Lod::Exact vs the spec's:", exactVsSpec);
   EXPECT_GT(compared, 6000);
   EXPECT_GE(static_cast<double>(mesaVsModel.within1), 0.999 * compared);
   EXPECT_EQ(mesaVsModel.within2, compared);
-  EXPECT_GE(static_cast<double>(exactVsQuad.within1), 0.999 * compared);
-  EXPECT_EQ(exactVsQuad.within2, compared);
+  EXPECT_GE(static_cast<double>(quadVsModel.within1), 0.999 * compared);
+  EXPECT_EQ(quadVsModel.within2, compared);
+  EXPECT_GE(static_cast<double>(exactVsSpec.within1), 0.999 * compared);
+  EXPECT_EQ(exactVsSpec.within2, compared);
 }
 
 // A textured material on a mesh without texture coordinates is an error naming the object, as in phong.

@@ -383,16 +383,24 @@ INTERP in vec3 vNWorld;
 #if TEXTURED
 INTERP in vec2 vUV;
 uniform sampler2D uDiffuseMap, uAmbientMap, uSpecularMap, uEmissionMap;
-// EXACT_LOD (GlOptions::exactLod): λ = log₂ max(‖∂(u·w, v·h)/∂x‖, ‖∂(u·w, v·h)/∂y‖) from the quad derivatives,
-// the spec's scale factor (OpenGL 4.6 equation 8.7) without Mesa's approximate log₂; textureLod then
+// LOD (UploadOptions::lod; 0 Mesa, 1 quad derivatives, 2 exact): with 1 and 2, λ = log₂ max(‖∂(u·w, v·h)/∂x‖,
+// ‖∂(u·w, v·h)/∂y‖), the spec's scale factor (OpenGL 4.6 equation 8.7) with an accurate log₂, and textureLod
 // selects magnification (λ ≤ 0) or the mip levels exactly as texture() would with that λ.
 vec4 sampleMap(sampler2D map, vec2 uv) {
-#if EXACT_LOD
-  vec2 size = vec2(textureSize(map, 0));
-  vec2 dx = dFdx(uv) * size, dy = dFdy(uv) * size;
-  return textureLod(map, uv, 0.5 * log2(max(dot(dx, dx), dot(dy, dy))));
-#else
+#if LOD == 0
   return texture(map, uv);
+#else
+#if LOD == 1 || SCREEN_INTERPOLATION
+  vec2 dUVdx = dFdx(uv), dUVdy = dFdy(uv);
+#else
+  // uv/w and 1/w are linear in window space: their differences across the quad are their exact gradients.
+  float wInv = gl_FragCoord.w;
+  vec2 dUVdx = (dFdx(uv * wInv) - uv * dFdx(wInv)) / wInv;
+  vec2 dUVdy = (dFdy(uv * wInv) - uv * dFdy(wInv)) / wInv;
+#endif
+  vec2 size = vec2(textureSize(map, 0));
+  vec2 dx = dUVdx * size, dy = dUVdy * size;
+  return textureLod(map, uv, 0.5 * log2(max(dot(dx, dx), dot(dy, dy))));
 #endif
 }
 #endif
@@ -480,7 +488,7 @@ GLuint linkProgram(const std::vector<GLuint>& shaders) {
 }
 
 // `specialized`: the scene's lights, whose count and kinds (and the model and viewer) are then compiled in.
-GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool textured, bool exactLod,
+GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool textured, Lod lod,
                            const std::vector<Light>* specialized, LightingModel model, Viewer viewer) {
   std::string prefix = "#version 330 core\n";
   prefix += "#define MAX_LIGHTS " + std::to_string(kMaxGlslLights) + "\n";
@@ -502,7 +510,8 @@ GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool te
   prefix += std::string("#define SHADING_GOURAUD ") + (shading == Shading::Gouraud ? "1" : "0") + "\n";
   prefix += std::string("#define SHADING_PHONG ") + (shading == Shading::Phong ? "1" : "0") + "\n";
   prefix += std::string("#define TEXTURED ") + (textured ? "1" : "0") + "\n";
-  prefix += std::string("#define EXACT_LOD ") + (exactLod ? "1" : "0") + "\n";
+  prefix += "#define LOD " + std::to_string(static_cast<int>(lod)) + "\n";
+  prefix += std::string("#define SCREEN_INTERPOLATION ") + (interpolation == Interpolation::Screen ? "1" : "0") + "\n";
   // `screen` is the classic linear-in-screen-space interpolation: GLSL's noperspective.
   prefix += std::string("#define INTERP ") + (interpolation == Interpolation::Screen ? "noperspective" : "smooth") + "\n";
   std::vector<GLuint> shaders;
@@ -866,7 +875,7 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode, cons
         GLuint& program =
             s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)][model][p.textured];
         if (!program)
-          program = buildShadingProgram(p.shading, scene.render.interpolation, p.textured, options.exactLod,
+          program = buildShadingProgram(p.shading, scene.render.interpolation, p.textured, options.lod,
                                         mode == Mode::GlslSpecialized ? &s->lights : nullptr, p.lighting,
                                         s->settings.viewer);
       }

@@ -101,15 +101,23 @@ struct GlOptions {
   bool floatSampling = false;
 };
 
+// How a minified texture's level of detail λ is found (OpenGL 4.6 section 8.14.1).
+enum class Lod {
+  // Mesa's own, texture(): the scale factor ρ from its 2×2-quad differences, λ = ½·log₂ρ² through llvmpipe's
+  // piecewise-linear log₂ (exponent + mantissa − 1, up to 0.043 of a level below log₂ρ between powers of 2).
+  Mesa,
+  // λ = log₂ρ in the shader from the same quad differences (dFdx, dFdy) with GLSL's accurate log2, passed
+  // to textureLod: the derivative rule is Mesa's, the logarithm exact.
+  QuadDerivatives,
+  // The spec's λ with the exact derivatives at the pixel centre, as phong computes it: uv/w and 1/w
+  // (gl_FragCoord.w) are linear in window space, so their quad differences are their exact gradients, and
+  // ∂uv/∂x = (∂(uv/w)/∂x − uv·∂(1/w)/∂x)·w at the pixel itself (under noperspective uv is linear already).
+  Exact,
+};
+
 // How one scene is uploaded.
 struct UploadOptions {
-  // The level of detail of minified textures. false: Mesa's own (texture()): the scale factor ρ from its
-  // 2×2-quad derivatives, but λ = ½·log₂ρ² through llvmpipe's piecewise-linear log₂ (exponent + mantissa −
-  // 1), up to 0.043 of a level below log₂ρ between powers of two. true: λ = log₂ρ evaluated in the shader
-  // from the same quad derivatives (dFdx, dFdy), with GLSL's accurate log2, and passed to textureLod: OpenGL
-  // 4.6 section 8.14.1's λ with Mesa's derivatives, so that a difference from phong is the derivative rule
-  // alone. tests/conformance/test_oracle_textures.cpp measures both against the spec in double.
-  bool exactLod = false;
+  Lod lod = Lod::Mesa;
 };
 
 class GlReference {
