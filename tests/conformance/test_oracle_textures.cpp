@@ -144,7 +144,12 @@ TEST(GlReferenceTextures, WrapModesReadTheSpecsTexels) {
 // texel fractions 1/8, 3/8, 5/8, 7/8): OpenGL 4.6 section 8.14.2.1, i0 = ⌊u·w − ½⌋, α = frac(u·w − ½),
 // both neighbours wrapped by Table 8.20, the four texels weighted in double here. Trilinear magnified is the
 // same (λ < 0: the magnification filter). Mesa weighs with 8-bit fractions, exact at these positions; its
-// fixed-point rounding of the sum may differ from the exact rounding by 1.
+// fixed-point rounding of the sum may differ from the exact rounding by 1. Under srgb the texels are decoded
+// before filtering and the sum encoded when written (sections 8.24 and 17.3.7), both by the exact formulas
+// here: Mesa's decoding table and encoding approximation may differ from them by 1 as well.
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double linearToSrgb(double l) { return l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055; }
+
 TEST(GlReferenceTextures, BilinearWeightsAndWrapMagnified) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
@@ -152,9 +157,12 @@ TEST(GlReferenceTextures, BilinearWeightsAndWrapMagnified) {
   const int tw = 16, th = 12, scale = 4, w = 2 * tw * scale, h = 2 * th * scale;
   const auto texture = conformance::noiseTexture(tw, th, 5u);
   const MipLevel& level = texture->levels(ColorSpace::Linear)[0];
+  for (ColorSpace space : {ColorSpace::Linear, ColorSpace::Srgb})
   for (TextureFilter filter : {TextureFilter::Bilinear, TextureFilter::Trilinear})
     for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror}) {
       Scene s = conformance::pixelExactScene(w, h, 0);
+      s.render.colorSpace = space;
+      const bool srgb = space == ColorSpace::Srgb;
       Material m = conformance::emissionOnly();
       m.emissionMap.texture = texture;
       m.textureFilter = filter;
@@ -172,18 +180,20 @@ TEST(GlReferenceTextures, BilinearWeightsAndWrapMagnified) {
           const double a = us - i0, b = vs - j0;
           for (int k = 0; k < 3; ++k) {
             auto t = [&](int i, int j) {
-              return static_cast<double>(level.at(wrapTexel(wrap, i, tw), wrapTexel(wrap, j, th)) >> (8 * k) & 0xff);
+              const double c = (level.at(wrapTexel(wrap, i, tw), wrapTexel(wrap, j, th)) >> (8 * k) & 0xff) / 255.0;
+              return srgb ? srgbToLinear(c) : c;
             };
-            const double want = (1 - a) * (1 - b) * t(i0, j0) + a * (1 - b) * t(i0 + 1, j0) +
-                                (1 - a) * b * t(i0, j0 + 1) + a * b * t(i0 + 1, j0 + 1);
+            const double sum = (1 - a) * (1 - b) * t(i0, j0) + a * (1 - b) * t(i0 + 1, j0) +
+                               (1 - a) * b * t(i0, j0 + 1) + a * b * t(i0 + 1, j0 + 1);
+            const double want = 255.0 * (srgb ? linearToSrgb(sum) : sum);
             const int d = static_cast<int>(std::abs(image.pixel(x, y)[k] - std::lround(want)));
             largest = std::max(largest, d);
             offByOne += d == 1;
           }
         }
-      EXPECT_LE(largest, 1) << filterName(filter) << " wrap " << static_cast<int>(wrap);
-      std::printf("[oracle] bilinear weights %s wrap %d: max %d, %ld of %d channels off by 1\n", filterName(filter),
-                  static_cast<int>(wrap), largest, offByOne, 3 * w * h);
+      EXPECT_LE(largest, 1) << (srgb ? "srgb " : "linear ") << filterName(filter) << " wrap " << static_cast<int>(wrap);
+      std::printf("[oracle] bilinear weights %s %s wrap %d: max %d, %ld of %d channels off by 1\n",
+                  srgb ? "srgb" : "linear", filterName(filter), static_cast<int>(wrap), largest, offByOne, 3 * w * h);
     }
 }
 
