@@ -3,6 +3,7 @@
 # ${PROJECT_BINARY_DIR}/conformance-failures/<scene>_<mode>/.
 add_executable(phong_conformance
   image_compare.cpp
+  oracle_instance.cpp
   scenes.cpp
   test_conformance.cpp
   test_analytic.cpp

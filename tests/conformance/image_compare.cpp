@@ -90,7 +90,12 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
         ++c.overTolerance;
         if (e == 1) ++c.overOnSilhouette;
         else if (e == 2) ++c.overOnFacetEdge;
-        else ++c.overInterior;
+        else if (++c.overInterior <= 8) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "%s(%d, %d) ours %d %d %d mesa %d %d %d", c.interiorExamples.empty() ? "" : "; ",
+                        x, y, p[0], p[1], p[2], q[0], q[1], q[2]);
+          c.interiorExamples += buf;
+        }
       }
       const bool oursBackground = p[0] == background[0] && p[1] == background[1] && p[2] == background[2];
       const bool mesaCovered = ids.partAt(x, y) != 0;

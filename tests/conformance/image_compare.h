@@ -55,6 +55,8 @@ struct Comparison {
   long coverageMismatch = 0;  // background in one image, covered in the other (from colours and Mesa's ids)
   long silhouettePixels = 0, facetEdgePixels = 0;
   std::vector<unsigned char> edgeClass;  // per pixel: 0 interior, 1 silhouette, 2 facet edge
+  // The first interior pixels over tolerance (up to 8), "(x, y) ours r g b mesa r g b", for the message.
+  std::string interiorExamples;
 
   bool passes() const {
     return (overInterior == 0 || !criterion.interiorMustBeWithin) &&

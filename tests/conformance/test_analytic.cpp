@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_reference.h"
+#include "oracle_instance.h"
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -296,8 +297,8 @@ TEST_P(Analytic, OursAndMesaMatchTheEquationInDouble) {
     EXPECT_EQ(ours.over, 0) << who << ": max difference " << ours.maxDiff;
   }
 
-  static std::string why;
-  static std::unique_ptr<oracle::GlReference> gl = oracle::GlReference::create(&why);
+  std::string why;
+  oracle::GlReference* gl = conformance::glReference(&why);
   if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
   const Stats mesa = compareWithEquation(c.scene, c.surface, m, gl->render(c.scene, oracle::Mode::Glsl));
   std::printf("[analytic] %-40s mesa    : %d samples, max %d, mean %.3f, over %d\n", c.name, mesa.samples, mesa.maxDiff,
@@ -383,8 +384,8 @@ TEST_P(ScreenInterpolation, LinearInScreenSpaceOverTheWholeTriangle) {
     options.rasterizer = rasterizer;
     check(renderScene(s, nullptr, options), rasterizer == Rasterizer::Scanline ? "scanline" : "tiled", true);
   }
-  static std::string why;
-  static std::unique_ptr<oracle::GlReference> gl = oracle::GlReference::create(&why);
+  std::string why;
+  oracle::GlReference* gl = conformance::glReference(&why);
   if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
   check(gl->render(s, oracle::Mode::Glsl), "mesa", !mesaClips);
 }

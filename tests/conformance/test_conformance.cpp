@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_reference.h"
+#include "oracle_instance.h"
 #include "image_compare.h"
 #include "lighting/lighting.h"
 #include "phong/render.h"
@@ -31,12 +32,7 @@ using phong::oracle::Mode;
 
 namespace {
 
-oracle::GlReference* glReference(std::string* why) {
-  static std::string reason;
-  static std::unique_ptr<oracle::GlReference> ref = oracle::GlReference::create(&reason);
-  *why = reason;
-  return ref.get();
-}
+using conformance::glReference;
 
 struct Param {
   int caseIndex;
@@ -136,7 +132,7 @@ TEST_P(Conformance, MatchesMesa) {
           std::string(PHONG_CONFORMANCE_OUT) + "/" + c.name + "_" + oracle::modeName(mode) + "_" + rname, ours,
           mesa, cmp);
     EXPECT_TRUE(pass) << c.name << " (" << label << ", Mesa " << gl->description() << "): " << cmp.summary()
-                      << "\n  images: " << where;
+                      << "\n  interior: " << cmp.interiorExamples << "\n  images: " << where;
     if (!mesaOwnLod.rgb.empty()) {
       const conformance::Comparison own = conformance::compareImages(ours, mesaOwnLod, ids, flatParts, background,
                                                                      criterionOf(c.texture));

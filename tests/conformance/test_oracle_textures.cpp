@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_reference.h"
+#include "oracle_instance.h"
 #include "lighting/lighting.h"
 #include "scenes.h"
 
@@ -27,12 +28,7 @@ using phong::oracle::Mode;
 
 namespace {
 
-oracle::GlReference* glReference(std::string* why) {
-  static std::string reason;
-  static std::unique_ptr<oracle::GlReference> ref = oracle::GlReference::create(&reason);
-  *why = reason;
-  return ref.get();
-}
+using conformance::glReference;
 
 struct Mismatch {
   long pixels = 0;
