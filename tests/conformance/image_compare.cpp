@@ -30,15 +30,15 @@ std::string Comparison::summary() const {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "max %d (interior %d) mean %.4f PSNR %s dB, over tolerance %d: %ld of %ld (%.2f%%; silhouette %ld, "
-                "facet edge %ld, interior %ld), coverage mismatch %ld",
-                maxDiff, maxDiffInterior, meanDiff,
-                psnrText,
-                criterion.tolerance, overTolerance, pixels, pixels ? 100.0 * overTolerance / pixels : 0.0, overOnSilhouette, overOnFacetEdge, overInterior, coverageMismatch);
+                "facet edge %ld, texel edge %ld, interior %ld), coverage mismatch %ld",
+                maxDiff, maxDiffInterior, meanDiff, psnrText, criterion.tolerance, overTolerance, pixels,
+                pixels ? 100.0 * static_cast<double>(overTolerance) / static_cast<double>(pixels) : 0.0,
+                overOnSilhouette, overOnFacetEdge, overOnTexelEdge, overInterior, coverageMismatch);
   return buf;
 }
 
 Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
-                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background,
+                         const std::vector<PartTraits>& parts, const std::vector<std::uint8_t>& background,
                          const Criterion& criterion) {
   Comparison c;
   c.criterion = criterion;
@@ -63,13 +63,22 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
           const int nx = std::clamp(x + dx, 0, w - 1), ny = std::clamp(y + dy, 0, h - 1);
           const std::uint32_t np = ids.partAt(nx, ny);
           if (np != part) silhouette = true;
-          else if (part != 0 && ids.triangleAt(nx, ny) != tri && part - 1 < flatParts.size() && flatParts[part - 1])
+          else if (part != 0 && ids.triangleAt(nx, ny) != tri && part - 1 < parts.size() && parts[part - 1].flat)
             facetEdge = true;
         }
+      bool texelEdge = false;
+      if (part != 0 && part - 1 < parts.size() && !ids.u.empty()) {
+        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        auto nearBoundary = [](double t) { return std::abs(t - std::round(t)) < kTexelEdge; };
+        for (const auto& [tw, th] : parts[part - 1].nearestMapSizes)
+          texelEdge = texelEdge || nearBoundary(static_cast<double>(ids.u[i]) * tw) ||
+                      nearBoundary(static_cast<double>(ids.v[i]) * th);
+      }
       unsigned char& e = c.edgeClass[static_cast<std::size_t>(y) * w + x];
-      e = silhouette ? 1 : facetEdge ? 2 : 0;
+      e = silhouette ? 1 : facetEdge ? 2 : texelEdge ? 3 : 0;
       c.silhouettePixels += e == 1;
       c.facetEdgePixels += e == 2;
+      c.texelEdgePixels += e == 3;
     }
 
   double sumAbs = 0.0, sumSq = 0.0;
@@ -90,6 +99,7 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
         ++c.overTolerance;
         if (e == 1) ++c.overOnSilhouette;
         else if (e == 2) ++c.overOnFacetEdge;
+        else if (e == 3) ++c.overOnTexelEdge;
         else if (++c.overInterior <= 8) {
           char buf[96];
           std::snprintf(buf, sizeof buf, "%s(%d, %d) ours %d %d %d mesa %d %d %d", c.interiorExamples.empty() ? "" : "; ",

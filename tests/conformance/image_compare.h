@@ -9,11 +9,16 @@
 //               pipelines (GL computes clip positions in eye space, we in world space);
 //   facet edge  for flat-shaded parts only, the neighbourhood holds another triangle of the same part: a flat
 //               colour jumps at every triangle edge, so the same ±1/256-pixel uncertainty shows there.
+//   texel edge  for parts with a NEAREST-filtered map only, the pixel centre lies within kTexelEdge texels of a
+//               texel boundary of one of those maps (by Mesa's interpolated texture coordinate): NEAREST jumps
+//               from one texel to the next there, and which one a centre reads depends on the last bits of
+//               the interpolated coordinate (measured: 3·10⁻⁵ texels decided one pixel).
 // Everything else (the interior of every surface, Gouraud and Phong across internal edges, where the
 // interpolated quantities are continuous) must be within tolerance.
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gl_reference.h"
@@ -31,6 +36,14 @@ inline constexpr double kMinFractionWithin = 0.999;
 //                     is phong's per pixel from the analytic UV derivatives and Mesa's per 2×2 quad from
 //                     finite differences (OpenGL 4.6 section 8.14.1 allows both), so the mip blend differs
 //                     where λ changes fast.
+inline constexpr double kTexelEdge = 1e-3;  // texels
+
+// What the classification needs to know of each mesh part (in IdImage::part order, part − 1).
+struct PartTraits {
+  bool flat = false;
+  std::vector<std::pair<int, int>> nearestMapSizes;  // width × height of each NEAREST-filtered map
+};
+
 struct Criterion {
   int tolerance = kTolerance;
   double minFractionWithin = kMinFractionWithin;
@@ -51,10 +64,11 @@ struct Comparison {
   long overTolerance = 0;     // pixels with a channel difference > criterion.tolerance
   long overOnSilhouette = 0;
   long overOnFacetEdge = 0;
+  long overOnTexelEdge = 0;
   long overInterior = 0;      // over tolerance and neither: a real disagreement
   long coverageMismatch = 0;  // background in one image, covered in the other (from colours and Mesa's ids)
-  long silhouettePixels = 0, facetEdgePixels = 0;
-  std::vector<unsigned char> edgeClass;  // per pixel: 0 interior, 1 silhouette, 2 facet edge
+  long silhouettePixels = 0, facetEdgePixels = 0, texelEdgePixels = 0;
+  std::vector<unsigned char> edgeClass;  // per pixel: 0 interior, 1 silhouette, 2 facet edge, 3 texel edge
   // The first interior pixels over tolerance (up to 8), "(x, y) ours r g b mesa r g b", for the message.
   std::string interiorExamples;
 
@@ -65,9 +79,9 @@ struct Comparison {
   std::string summary() const;  // "max 2 (interior 1) mean 0.031 PSNR 58.2 dB over 3 (silhouette 3, ...)"
 };
 
-// `flatParts[i]` says whether part i (0-based, as IdImage::part − 1) is flat-shaded.
+// `parts[i]`: part i (0-based, as IdImage::part − 1).
 Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
-                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background,
+                         const std::vector<PartTraits>& parts, const std::vector<std::uint8_t>& background,
                          const Criterion& criterion = kUntextured);
 
 // The difference as a heat map: black where equal, grey up to the tolerance, red to yellow beyond it (scaled

@@ -93,10 +93,18 @@ TEST_P(Conformance, MatchesMesa) {
   for (std::uint32_t p : ids.part) covered += p != 0;
   EXPECT_GT(covered, static_cast<long>(ids.part.size()) / 20) << "Mesa drew almost nothing: is the oracle broken?";
 
-  std::vector<bool> flatParts;
+  std::vector<conformance::PartTraits> parts;
   for (const Object& object : scene.objects)
-    for (std::size_t p = 0; p < object.parts.size(); ++p)
-      flatParts.push_back(object.shading.value_or(scene.render.shading) == Shading::Flat);
+    for (const MeshPart& part : object.parts) {
+      conformance::PartTraits traits;
+      traits.flat = object.shading.value_or(scene.render.shading) == Shading::Flat;
+      const bool known = part.material >= 0 && part.material < static_cast<int>(scene.materials.size());
+      const Material& m = known ? scene.materials[part.material] : scene.materials[0];
+      if (m.textureFilter == TextureFilter::Nearest)
+        for (const TextureMap* map : {&m.diffuseMap, &m.ambientMap, &m.specularMap, &m.emissionMap})
+          if (map->texture) traits.nearestMapSizes.push_back({map->texture->width(), map->texture->height()});
+      parts.push_back(std::move(traits));
+    }
   const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
                                                 lighting::quantize(scene.image.background.g),
                                                 lighting::quantize(scene.image.background.b)};
@@ -109,9 +117,11 @@ TEST_P(Conformance, MatchesMesa) {
     Renderer renderer(scene, options);
     const Image ours = renderer.render();
     const conformance::Comparison cmp =
-        conformance::compareImages(ours, mesa, ids, flatParts, background, criterionOf(c.texture));
+        conformance::compareImages(ours, mesa, ids, parts, background, criterionOf(c.texture));
     const std::string label = std::string(oracle::modeName(mode)) + "/" + rname;
     std::printf("[conformance] %-44s %-24s %s\n", c.name.c_str(), label.c_str(), cmp.summary().c_str());
+    if (cmp.overInterior > 0)
+      std::printf("[conformance] %-44s %-24s interior: %s\n", c.name.c_str(), label.c_str(), cmp.interiorExamples.c_str());
     RecordProperty(std::string(rname) + "_max", cmp.maxDiff);
     RecordProperty(std::string(rname) + "_max_interior", cmp.maxDiffInterior);
     RecordProperty(std::string(rname) + "_mean", std::to_string(cmp.meanDiff));
@@ -134,7 +144,7 @@ TEST_P(Conformance, MatchesMesa) {
     EXPECT_TRUE(pass) << c.name << " (" << label << ", Mesa " << gl->description() << "): " << cmp.summary()
                       << "\n  interior: " << cmp.interiorExamples << "\n  images: " << where;
     if (!mesaOwnLod.rgb.empty()) {
-      const conformance::Comparison own = conformance::compareImages(ours, mesaOwnLod, ids, flatParts, background,
+      const conformance::Comparison own = conformance::compareImages(ours, mesaOwnLod, ids, parts, background,
                                                                      criterionOf(c.texture));
       std::printf("[conformance] %-44s %-24s mesa-lod: %s\n", c.name.c_str(), label.c_str(), own.summary().c_str());
       RecordProperty(std::string(rname) + "_mesa_lod_max", own.maxDiff);

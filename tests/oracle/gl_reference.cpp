@@ -442,17 +442,29 @@ void main() {
 }
 )";
 
-// The coverage pass: which part and which triangle won the depth test at each pixel.
-const char* kIdVertexGlsl = R"(#version 330 core
+// The coverage pass: which part and which triangle won the depth test at each pixel, and the texture
+// coordinate there, interpolated as the colour pass interpolates it (attribute 2 is disabled for untextured
+// parts, so it reads the current generic value (0, 0, 0, 1), OpenGL 4.6 section 10.2).
+const char* kIdVertexGlsl = R"(
 layout(location = 0) in vec3 aPObject;
+layout(location = 2) in vec2 aUV;
 uniform mat4 uWorldFromObject;
 uniform mat4 uClipFromWorld;
-void main() { gl_Position = uClipFromWorld * (uWorldFromObject * vec4(aPObject, 1.0)); }
+INTERP out vec2 vUV;
+void main() {
+  gl_Position = uClipFromWorld * (uWorldFromObject * vec4(aPObject, 1.0));
+  vUV = aUV;
+}
 )";
-const char* kIdFragmentGlsl = R"(#version 330 core
+const char* kIdFragmentGlsl = R"(
 uniform uint uPart;
-out uvec2 id;
-void main() { id = uvec2(uPart, uint(gl_PrimitiveID)); }
+INTERP in vec2 vUV;
+layout(location = 0) out uvec2 id;
+layout(location = 1) out vec2 uv;
+void main() {
+  id = uvec2(uPart, uint(gl_PrimitiveID));
+  uv = vUV;
+}
 )";
 
 GLuint compileShader(GLenum type, const std::string& source) {
@@ -553,7 +565,7 @@ struct GlReference::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   std::string description;
-  GLuint idProgram = 0;
+  GLuint idPrograms[2] = {};  // by Interpolation
 
   void makeCurrent() const {
     if (eglGetCurrentContext() != context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context);
@@ -572,7 +584,7 @@ struct GlScene::Impl {
   std::vector<PartBuffers> parts;
   std::size_t triangles = 0;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
-  GLuint idFbo = 0, idRb = 0, idDepthRb = 0;
+  GLuint idFbo = 0, idRb = 0, idDepthRb = 0, uvRb = 0;
   GLuint programs[3][2][3][2] = {};  // [shading][interpolation][model][textured], built when a part needs one
   // One GL texture per phong::Texture and colour space, with every level of Texture::levels(space); one
   // sampler object per wrap × filter; a 1×1 white texture for absent maps.
@@ -703,8 +715,8 @@ GlScene::Impl::~Impl() {
   for (auto& byWrap : samplers)
     for (GLuint sampler : byWrap)
       if (sampler) glDeleteSamplers(1, &sampler);
-  const GLuint rbs[4] = {colorRb, depthRb, idRb, idDepthRb};
-  glDeleteRenderbuffers(4, rbs);
+  const GLuint rbs[5] = {colorRb, depthRb, idRb, idDepthRb, uvRb};
+  glDeleteRenderbuffers(5, rbs);
   const GLuint fbos[2] = {fbo, idFbo};
   glDeleteFramebuffers(2, fbos);
 }
@@ -766,8 +778,13 @@ std::unique_ptr<GlReference> GlReference::create(std::string* whyNot, const GlOp
   r.description = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) + " / " +
                   reinterpret_cast<const char*>(glGetString(GL_VERSION));
   try {
-    r.idProgram = linkProgram({compileShader(GL_VERTEX_SHADER, kIdVertexGlsl),
-                               compileShader(GL_FRAGMENT_SHADER, kIdFragmentGlsl)});
+    for (Interpolation interpolation : {Interpolation::Perspective, Interpolation::Screen}) {
+      const std::string prefix = std::string("#version 330 core\n#define INTERP ") +
+                                 (interpolation == Interpolation::Screen ? "noperspective" : "smooth") + "\n";
+      r.idPrograms[static_cast<int>(interpolation)] =
+          linkProgram({compileShader(GL_VERTEX_SHADER, prefix + kIdVertexGlsl),
+                       compileShader(GL_FRAGMENT_SHADER, prefix + kIdFragmentGlsl)});
+    }
   } catch (const std::exception& e) {
     return fail(e.what());
   }
@@ -901,6 +918,14 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode, cons
   };
   makeFbo(s->fbo, s->colorRb, s->depthRb, s->settings.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8);
   makeFbo(s->idFbo, s->idRb, s->idDepthRb, GL_RG32UI);
+  glGenRenderbuffers(1, &s->uvRb);
+  glBindRenderbuffer(GL_RENDERBUFFER, s->uvRb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RG32F, s->width, s->height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, s->uvRb);
+  const GLenum idBuffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, idBuffers);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("incomplete framebuffer (ids and texture coordinates)");
   checkGl("upload");
   return std::unique_ptr<GlScene>(new GlScene(std::move(s)));
 }
@@ -1118,10 +1143,13 @@ IdImage GlScene::renderIds() {
   glBindFramebuffer(GL_FRAMEBUFFER, s.idFbo);
   s.setCommonState();
   const GLuint zero[4] = {0, 0, 0, 0};
+  const GLfloat zeroUv[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearBufferuiv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, zeroUv);
   glClearDepth(1.0);
   glClear(GL_DEPTH_BUFFER_BIT);
-  const GLuint program = s.gl->idProgram;
+  const GLuint program = s.gl->idPrograms[static_cast<int>(s.settings.interpolation)];
+  glVertexAttrib2f(2, 0.0f, 0.0f);
   glUseProgram(program);
   glUniformMatrix4fv(glGetUniformLocation(program, "uClipFromWorld"), 1, GL_FALSE,
                      glm::value_ptr(s.camera.clipFromWorld));
@@ -1136,18 +1164,27 @@ IdImage GlScene::renderIds() {
   glUseProgram(0);
   std::vector<GLuint> ids(static_cast<std::size_t>(s.width) * s.height * 2);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, s.width, s.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
+  std::vector<GLfloat> uvs(ids.size());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, s.width, s.height, GL_RG, GL_FLOAT, uvs.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
   checkGl("renderIds");
   IdImage out;
   out.width = s.width;
   out.height = s.height;
   out.part.resize(static_cast<std::size_t>(s.width) * s.height);
   out.triangle.resize(out.part.size());
+  out.u.resize(out.part.size());
+  out.v.resize(out.part.size());
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x) {
       const std::size_t src = (static_cast<std::size_t>(s.height - 1 - y) * s.width + x) * 2;
       const std::size_t dst = static_cast<std::size_t>(y) * s.width + x;
       out.part[dst] = ids[src];
+      out.u[dst] = uvs[src];
+      out.v[dst] = uvs[src + 1];
       out.triangle[dst] = ids[src + 1];
     }
   return out;

@@ -62,6 +62,9 @@ struct IdImage {
   std::vector<std::uint32_t> part;      // 0: background; else 1 + the index of the mesh part (objects' parts
                                         // in scene order)
   std::vector<std::uint32_t> triangle;  // the triangle's index within its part (gl_PrimitiveID)
+  // The texture coordinate at the pixel centre as GL interpolated it (perspective-correct, or noperspective
+  // under `interpolation: screen`); 0 on untextured parts and the background.
+  std::vector<float> u, v;
   std::uint32_t partAt(int x, int y) const { return part[static_cast<std::size_t>(y) * width + x]; }
   std::uint32_t triangleAt(int x, int y) const { return triangle[static_cast<std::size_t>(y) * width + x]; }
 };
