@@ -421,6 +421,60 @@ TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
   EXPECT_EQ(exactVsSpec.within2, compared);
 }
 
+// ---- multisampling (issue 19, "Anti-aliasing"): what Mesa's 4× framebuffer does ---------------------------
+
+// The standard 4× pattern (Direct3D 11's D3D11_STANDARD_MULTISAMPLE_PATTERN, Vulkan's standard sample
+// locations), offsets from the pixel centre in 1/16 pixel with y down.
+constexpr int kStandard4x[4][2] = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
+
+// A white square (emission only, on black) turned by 17° and drawn 1:1, 4× multisampled. Expected value of
+// each pixel: 255 times the fraction of its four samples inside the square — computed here in double — at
+// the standard positions taken in GL's window coordinates, y up (glGetMultisamplefv's positions are
+// relative to the pixel's lower-left corner, OpenGL 4.6 section 14.3.1): Mesa's resolve meets that within
+// 1/255 (its rounding of k/4) everywhere. In the image (row 0 on top, y down) the pattern is therefore
+// mirrored: (−2, +6), (6, +2), (−6, −2), (2, −6); the offsets as Direct3D and Vulkan give them in their
+// y-down framebuffers do not match. A renderer whose images are to equal Mesa's uses the mirrored ones.
+TEST(GlReferenceMultisample, FourSamplesAtTheStandardPositions) {
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  const int w = 64, h = 48;
+  Scene s = conformance::pixelExactScene(w, h, 0);
+  s.image.background = glm::vec3(0.0f);
+  Mesh square = conformance::texturedQuad(40.0f, 40.0f);
+  const double angle = 17.0 * M_PI / 180.0, c = std::cos(angle), sn = std::sin(angle);
+  for (glm::vec3& p : square.positions) p = glm::vec3(c * p.x - sn * p.y, sn * p.x + c * p.y, 0.0f);
+  conformance::addObject(s, std::move(square), conformance::addMaterial(s, conformance::emissionOnly()));
+  oracle::UploadOptions options;
+  options.samples = 4;
+  const Image image = gl->render(s, Mode::Glsl, options);
+  // Inside the square: the world point (x, y) = (px − w/2, h/2 − py) rotated back by −17° lies in ±20.
+  auto inside = [&](double px, double py) {
+    const double x = px - w / 2.0, y = h / 2.0 - py;
+    const double u = c * x + sn * y, v = -sn * x + c * y;
+    return std::abs(u) < 20.0 && std::abs(v) < 20.0;
+  };
+  long mismatchDown = 0, mismatchUp = 0, partial = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int down = 0, up = 0;
+      for (const auto& o : kStandard4x) {
+        down += inside(x + 0.5 + o[0] / 16.0, y + 0.5 + o[1] / 16.0);
+        up += inside(x + 0.5 + o[0] / 16.0, y + 0.5 - o[1] / 16.0);
+      }
+      partial += up % 4 != 0;
+      const int got = image.pixel(x, y)[0];
+      mismatchDown += std::abs(got - 255.0 * down / 4.0) > 1.0;
+      mismatchUp += std::abs(got - 255.0 * up / 4.0) > 1.0;
+    }
+  std::printf("[oracle] 4x: %ld partly covered pixels; off the pattern with y up (GL's window space) %ld, with y "
+              "down (in the image) %ld\n",
+              partial, mismatchUp, mismatchDown);
+  EXPECT_GT(partial, 80);
+  EXPECT_EQ(mismatchUp, 0);
+  EXPECT_GT(mismatchDown, 0);
+}
+
 // A textured material on a mesh without texture coordinates is an error naming the object, as in phong.
 TEST(GlReferenceTextures, MapWithoutUvsIsAnError) {
   std::string why;

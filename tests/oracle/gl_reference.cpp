@@ -584,6 +584,8 @@ struct GlScene::Impl {
   std::vector<PartBuffers> parts;
   std::size_t triangles = 0;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
+  int samples = 1;                            // UploadOptions::samples: > 1 draws into fbo multisampled
+  GLuint resolveFbo = 0, resolveRb = 0;       // then resolved here (glBlitFramebuffer) and read back
   GLuint idFbo = 0, idRb = 0, idDepthRb = 0, uvRb = 0;
   GLuint programs[3][2][3][2] = {};  // [shading][interpolation][model][textured], built when a part needs one
   // One GL texture per phong::Texture and colour space, with every level of Texture::levels(space); one
@@ -715,10 +717,10 @@ GlScene::Impl::~Impl() {
   for (auto& byWrap : samplers)
     for (GLuint sampler : byWrap)
       if (sampler) glDeleteSamplers(1, &sampler);
-  const GLuint rbs[5] = {colorRb, depthRb, idRb, idDepthRb, uvRb};
-  glDeleteRenderbuffers(5, rbs);
-  const GLuint fbos[2] = {fbo, idFbo};
-  glDeleteFramebuffers(2, fbos);
+  const GLuint rbs[6] = {colorRb, depthRb, idRb, idDepthRb, uvRb, resolveRb};
+  glDeleteRenderbuffers(6, rbs);
+  const GLuint fbos[3] = {fbo, idFbo, resolveFbo};
+  glDeleteFramebuffers(3, fbos);
 }
 
 GlReference::GlReference() : impl_(std::make_unique<Impl>()) {}
@@ -902,22 +904,44 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode, cons
   // The framebuffers: colour RGBA8 + depth 32F for the image, RG32UI + depth for the coverage pass. Under
   // srgb the colour buffer is SRGB8_ALPHA8, so that with FRAMEBUFFER_SRGB the shader's linear result is
   // encoded when written (OpenGL 4.6 section 17.3.7).
-  auto makeFbo = [&](GLuint& fbo, GLuint& color, GLuint& depth, GLenum colorFormat) {
+  // With UploadOptions::samples > 1 the image's colour and depth are multisampled (OpenGL 4.6 section 14.3.1)
+  // and resolved into a single-sampled colour buffer; the coverage pass stays single-sampled (the pixel
+  // centre's triangle, as phong's non-colour AOVs).
+  auto makeFbo = [&](GLuint& fbo, GLuint& color, GLuint& depth, GLenum colorFormat, int samples) {
     glGenFramebuffers(1, &fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glGenRenderbuffers(1, &color);
     glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorage(GL_RENDERBUFFER, colorFormat, s->width, s->height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, colorFormat, s->width, s->height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
     glGenRenderbuffers(1, &depth);
     glBindRenderbuffer(GL_RENDERBUFFER, depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, s->width, s->height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT32F, s->width,
+                                     s->height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("incomplete framebuffer");
   };
-  makeFbo(s->fbo, s->colorRb, s->depthRb, s->settings.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8);
-  makeFbo(s->idFbo, s->idRb, s->idDepthRb, GL_RG32UI);
+  const GLenum colorFormat = s->settings.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  s->samples = std::max(options.samples, 1);
+  makeFbo(s->fbo, s->colorRb, s->depthRb, colorFormat, s->samples);
+  if (s->samples > 1) {
+    GLint got = 0;
+    glBindRenderbuffer(GL_RENDERBUFFER, s->colorRb);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+    if (got != s->samples)
+      throw std::runtime_error("GL gives " + std::to_string(got) + " samples for " + std::to_string(s->samples) +
+                               " (llvmpipe has 4 only)");
+    glGenFramebuffers(1, &s->resolveFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, s->resolveFbo);
+    glGenRenderbuffers(1, &s->resolveRb);
+    glBindRenderbuffer(GL_RENDERBUFFER, s->resolveRb);
+    glRenderbufferStorage(GL_RENDERBUFFER, colorFormat, s->width, s->height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->resolveRb);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("incomplete resolve framebuffer");
+  }
+  makeFbo(s->idFbo, s->idRb, s->idDepthRb, GL_RG32UI, 1);
   glGenRenderbuffers(1, &s->uvRb);
   glBindRenderbuffer(GL_RENDERBUFFER, s->uvRb);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RG32F, s->width, s->height);
@@ -942,6 +966,9 @@ void GlScene::Impl::setCommonState() const {
   glDisable(GL_BLEND);
   glDisable(GL_DITHER);
   glDisable(GL_MULTISAMPLE);
+  glDisable(GL_SAMPLE_SHADING);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glDisable(GL_SAMPLE_COVERAGE);
   glDisable(GL_DEPTH_CLAMP);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -1126,11 +1153,24 @@ Image GlScene::render() {
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (s.settings.colorSpace == ColorSpace::Srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+  // Multisampled: coverage and depth per sample, the fragment shader once per pixel and primitive at the
+  // pixel centre (no sample shading, OpenGL 4.6 section 14.3.1.1, the centre even where it lies outside the
+  // primitive, as no varying is `centroid`).
+  if (s.samples > 1) glEnable(GL_MULTISAMPLE);
   if (s.mode == Mode::FixedFunction)
     s.drawFixedFunction();
   else
     s.drawGlsl();
+  glDisable(GL_MULTISAMPLE);
   glDisable(GL_FRAMEBUFFER_SRGB);
+  if (s.samples > 1) {
+    // The resolve: each pixel the mean of its samples (section 18.3.2, with FRAMEBUFFER_SRGB off the stored
+    // values are averaged as they are).
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolveFbo);
+    glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.resolveFbo);
+  }
   glFinish();
   Image image = s.readColor();
   checkGl("render");

@@ -27,7 +27,8 @@
 // Both draw exactly what phong::Renderer draws: the camera of phong::resolveCamera, the lights of
 // phong::resolveLights, the vertex normals of phong::resolveVertexNormals under each object's normal mode, the
 // same materials (back materials for two-sided lighting), object transforms, culling (glFrontFace(GL_CCW)),
-// depth test GL_LESS against a depth cleared to 1, no multisampling, parts drawn in the same order.
+// depth test GL_LESS against a depth cleared to 1, no multisampling (unless UploadOptions::samples asks),
+// parts drawn in the same order.
 //
 // Also used by bench/ to time llvmpipe: upload a scene once, then GlScene::timeFrames.
 #pragma once
@@ -121,6 +122,9 @@ enum class Lod {
 // How one scene is uploaded.
 struct UploadOptions {
   Lod lod = Lod::Mesa;
+  // Samples per pixel of the image (1: none). Mesa's llvmpipe has 4 only; upload() throws for a count GL does
+  // not give exactly. The coverage pass (renderIds) stays single-sampled.
+  int samples = 1;
 };
 
 class GlReference {
