@@ -475,6 +475,76 @@ TEST(GlReferenceMultisample, FourSamplesAtTheStandardPositions) {
   EXPECT_GT(mismatchDown, 0);
 }
 
+// Shading once per pixel at its centre, even where the centre lies outside the primitive: a square of 12
+// pixels turned by 17°, its u and v running 0.25..0.75 across it over a 256 × 256 texture whose texel (i, j)
+// has r = i, g = j (bilinear, so r = 256·u − ½ and g = 256·v − ½ exactly), 10.7 texels per pixel. An edge pixel with k of 4 samples covered
+// must resolve to k/4 of r at its centre's u (extrapolated past the edge); shaded at the centroid of its
+// covered samples instead (GLSL's `centroid`), it would be off by more than 1/255 on about a third of them.
+TEST(GlReferenceMultisample, ShadedOnceAtThePixelCentre) {
+  std::string why;
+  oracle::GlReference* gl = glReference(&why);
+  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  const int w = 64, h = 48;
+  Scene s = conformance::pixelExactScene(w, h, 0);
+  s.image.background = glm::vec3(0.0f);
+  const double half = 6.0;
+  Mesh square = conformance::texturedQuad(2 * half, 2 * half, {0.25f, 0.25f}, {0.75f, 0.75f});
+  const double angle = 17.0 * M_PI / 180.0, c = std::cos(angle), sn = std::sin(angle);
+  for (glm::vec3& p : square.positions) p = glm::vec3(c * p.x - sn * p.y, sn * p.x + c * p.y, 0.0f);
+  std::vector<std::uint32_t> ramp(256 * 256);
+  for (int j = 0; j < 256; ++j)
+    for (int i = 0; i < 256; ++i) ramp[j * 256 + i] = conformance::rgba(i, j, 0);
+  Material m = conformance::emissionOnly();
+  m.emissionMap.texture = std::make_shared<Texture>("ramps", 256, 256, std::move(ramp));
+  m.textureFilter = TextureFilter::Bilinear;
+  m.textureWrap = TextureWrap::Clamp;
+  conformance::addObject(s, std::move(square), conformance::addMaterial(s, m));
+  oracle::UploadOptions options;
+  options.samples = 4;
+  const Image image = gl->render(s, Mode::Glsl, options);
+  long edge = 0, off = 0, offCentroid = 0;
+  int largest = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      auto local = [&](double px, double py, double& u, double& v) {
+        const double X = px - w / 2.0, Y = h / 2.0 - py;
+        u = c * X + sn * Y;
+        v = -sn * X + c * Y;
+      };
+      int k = 0;
+      double uCovered = 0.0, vCovered = 0.0;
+      for (const auto& o : kStandard4x) {
+        double u, v;
+        local(x + 0.5 + o[0] / 16.0, y + 0.5 - o[1] / 16.0, u, v);  // y up: see the test above
+        const bool in = std::abs(u) < half && std::abs(v) < half;
+        k += in;
+        uCovered += in ? u : 0.0;
+        vCovered += in ? v : 0.0;
+      }
+      if (k == 0) continue;
+      double u, v;
+      local(x + 0.5, y + 0.5, u, v);
+      // The texture coordinate at local (u, v): across 0.25..0.75, with v = 0.25 at the top (local +v).
+      auto ramp = [&](double at) { return 256.0 * (0.25 + 0.5 * (at + half) / (2 * half)) - 0.5; };
+      auto channelOff = [&](double uAt, double vAt) {
+        const std::uint8_t* p = image.pixel(x, y);
+        return std::max(std::abs(p[0] - std::lround(k / 4.0 * ramp(uAt))),
+                        std::abs(p[1] - std::lround(k / 4.0 * ramp(-vAt))));
+      };
+      const int d = static_cast<int>(channelOff(u, v));
+      edge += k < 4;
+      off += d > 1;
+      offCentroid += k < 4 && channelOff(uCovered / k, vCovered / k) > 1;
+      largest = std::max(largest, d);
+    }
+  std::printf("[oracle] 4x, shaded at the centre: %ld edge pixels, %ld off by more than 1 (max %d); at the covered "
+              "samples' centroid %ld would be\n",
+              edge, off, largest, offCentroid);
+  EXPECT_GT(edge, 30);
+  EXPECT_EQ(off, 0);
+  EXPECT_GT(offCentroid, edge / 4);
+}
+
 // A textured material on a mesh without texture coordinates is an error naming the object, as in phong.
 TEST(GlReferenceTextures, MapWithoutUvsIsAnError) {
   std::string why;
