@@ -134,7 +134,8 @@ TEST(TexturePrecision, InterpolatedUvOnARecedingFloor) {
 // 1/256-pixel grid both phong and Mesa read the exact texel u = 0.7·(x + ½ − δ)/128 everywhere but where
 // the centre is within rounding of a texel boundary; with δ = 0.4/256 phong's vertices snap back to the
 // grid and its UV field moves with them by 0.4/256 pixel, 0.035 texels, while Mesa's does not. (Every fifth
-// column's centre lies 0.035 texels from a boundary then, 22.4·5 being whole: measured 172 of 1008 pixels.)
+// column's centre lies 0.035 texels from a boundary then, 22.4·5 being whole: measured 172 (scanline) and
+// 200 (tiled) of 1008 pixels.)
 TEST(TexturePrecision, SnappedVerticesShiftTheUvField) {
   std::string why;
   oracle::GlReference* gl = conformance::glReference(&why);
@@ -159,16 +160,21 @@ TEST(TexturePrecision, SnappedVerticesShiftTheUvField) {
         }
       return wrong;
     };
-    const long ours = wrongTexels(renderScene(s));
-    std::printf("[uv precision] quad moved by %.4f px: phong reads the wrong texel on %ld of %d pixels\n", delta, ours,
-                h * (w - 2));
-    if (delta * 256.0 == std::round(delta * 256.0)) {
-      EXPECT_EQ(ours, 0) << "on the grid, snapping moves nothing: delta " << delta;
+    for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
+      RenderOptions renderOptions;
+      renderOptions.rasterizer = rasterizer;
+      const long ours = wrongTexels(renderScene(s, nullptr, renderOptions));
+      const char* who = rasterizer == Rasterizer::Scanline ? "phong scanline" : "phong tiled";
+      std::printf("[uv precision] quad moved by %.4f px: %-14s reads the wrong texel on %ld of %d pixels\n", delta, who,
+                  ours, h * (w - 2));
+      if (delta * 256.0 == std::round(delta * 256.0)) {
+        EXPECT_EQ(ours, 0) << who << " on the grid, where snapping moves nothing: delta " << delta;
+      }
     }
     if (!gl) continue;
     const long mesa = wrongTexels(gl->render(s, oracle::Mode::Glsl));
-    std::printf("[uv precision] quad moved by %.4f px: Mesa reads the wrong texel on %ld of %d pixels\n", delta, mesa,
-                h * (w - 2));
+    std::printf("[uv precision] quad moved by %.4f px: %-14s reads the wrong texel on %ld of %d pixels\n", delta, "mesa",
+                mesa, h * (w - 2));
     EXPECT_EQ(mesa, 0) << "delta " << delta;
   }
   if (!gl) GTEST_SKIP() << "phong measured; no OpenGL reference: " << why;
