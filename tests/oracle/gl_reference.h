@@ -9,7 +9,10 @@
 // with phong's own mip chains (Texture::levels) uploaded level by level, the material's wrap and filter as a
 // sampler object, SRGB8_ALPHA8 textures and colour buffer with GL_FRAMEBUFFER_SRGB under colorSpace srgb,
 // and the texture coordinates interpolated like the other varyings (smooth, or noperspective under
-// `interpolation: screen`); the level of detail is Mesa's, from derivatives per 2×2 quad. GLSL only.
+// `interpolation: screen`); the level of detail is Mesa's own unless UploadOptions::lod asks for the spec's
+// exact one (see Lod). GLSL only: fixed function has no emission, ambient or specular maps.
+// Multisampling (UploadOptions::samples): coverage and depth per sample, shading once per pixel at its centre,
+// resolved with glBlitFramebuffer.
 //
 // Two ways of evaluating the lighting (docs/lighting.md, "How conformance is tested"):
 //   Mode::FixedFunction  Mesa's own fixed-function lighting (OpenGL 2.1 section 2.14.1: glLightfv, glMaterialfv,
