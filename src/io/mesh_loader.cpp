@@ -44,16 +44,17 @@
 #include <vector>
 
 #include <assimp/Importer.hpp>
-#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
+#include <glm/vec2.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include "io/assimp_material.h"
 #include "io/mesh_readers.h"
 #include "io/mesh_wire.h"
 #include "phong/error.h"
@@ -105,37 +106,6 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
                    m.a4, m.b4, m.c4, m.d4);  // column 3
 }
 
-bool getColor(const aiMaterial& m, const char* key, unsigned type, unsigned index, glm::vec3& out) {
-  aiColor4D c;
-  if (m.Get(key, type, index, c) != aiReturn_SUCCESS) return false;
-  out = glm::vec3(c.r, c.g, c.b);
-  return true;
-}
-
-Material convertMaterial(const aiMaterial& am, std::size_t index, bool gltf) {
-  Material m;  // OpenGL's defaults where the file says nothing: Ka 0.2, Kd 0.8, Ks 0, Ke 0, shininess 0
-  aiString name;
-  if (am.Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS && name.length > 0)
-    m.name = name.C_Str();
-  else
-    m.name = "material " + std::to_string(index);
-
-  getColor(am, AI_MATKEY_COLOR_AMBIENT, m.ambient);
-  glm::vec3 diffuse;
-  // glTF's base colour is the closest thing it has to Kd; Assimp copies it into the diffuse key too, but
-  // reading the base colour first keeps working if a later Assimp stops doing so.
-  if (gltf && getColor(am, AI_MATKEY_BASE_COLOR, diffuse))
-    m.diffuse = diffuse;
-  else if (getColor(am, AI_MATKEY_COLOR_DIFFUSE, diffuse))
-    m.diffuse = diffuse;
-  getColor(am, AI_MATKEY_COLOR_SPECULAR, m.specular);
-  getColor(am, AI_MATKEY_COLOR_EMISSIVE, m.emission);
-  float shininess;
-  if (am.Get(AI_MATKEY_SHININESS, shininess) == aiReturn_SUCCESS && std::isfinite(shininess))
-    m.shininess = std::max(shininess, 0.0f);
-  return m;
-}
-
 bool isGltf(const aiScene& scene, const std::string& path) {
   if (scene.mMetaData) {
     aiString format;
@@ -161,13 +131,16 @@ void compactVertices(Mesh& mesh) {
     if (identity) return;
   }
   std::vector<glm::vec3> positions(next), normals(mesh.hasNormals() ? next : 0);
+  std::vector<glm::vec2> uvs(mesh.hasUvs() ? next : 0);
   for (std::size_t v = 0; v < remap.size(); ++v) {
     if (remap[v] == kUnused) continue;
     positions[remap[v]] = mesh.positions[v];
     if (!normals.empty()) normals[remap[v]] = mesh.normals[v];
+    if (!uvs.empty()) uvs[remap[v]] = mesh.uvs[v];
   }
   mesh.positions = std::move(positions);
   mesh.normals = std::move(normals);
+  mesh.uvs = std::move(uvs);
 }
 
 struct Walker {
@@ -218,6 +191,13 @@ struct Walker {
       const aiVector3D& p = am.mVertices[v];
       mesh.positions[v] = glm::vec3(world * glm::vec4(p.x, p.y, p.z, 1.0f));
     }
+    // Assimp's texture coordinates have v up (every importer, glTF's included: its reader flips glTF's
+    // top-down v); phong's point down (phong/texture.h). The third component (3D textures) is dropped.
+    if (am.HasTextureCoords(0)) {
+      mesh.uvs.resize(am.mNumVertices);
+      for (unsigned v = 0; v < am.mNumVertices; ++v)
+        mesh.uvs[v] = glm::vec2(am.mTextureCoords[0][v].x, 1.0f - am.mTextureCoords[0][v].y);
+    }
     std::vector<std::uint32_t> badNormals;
     if (am.HasNormals()) {
       mesh.normals.resize(am.mNumVertices);
@@ -255,8 +235,9 @@ static MeshFile loadWithAssimp(const std::string& path) {
   // Every material, in Assimp's order, so aiMesh::mMaterialIndex indexes our vector unchanged (including
   // the default material Assimp's OBJ reader puts first).
   out.materials.reserve(scene->mNumMaterials);
+  io::EmbeddedImages embedded;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m)
-    out.materials.push_back(scene->mMaterials[m] ? convertMaterial(*scene->mMaterials[m], m, gltf) : Material{});
+    out.materials.push_back(io::convertAssimpMaterial(*scene, m, path, gltf, embedded));
 
   Walker walker{*scene, out};
   if (scene->mRootNode) {
@@ -334,6 +315,7 @@ void finishMesh(Mesh mesh, std::vector<std::uint32_t> badNormals, MeshFile& out)
     mesh.normals.clear();  // a reader's inconsistency: let the renderer generate them all
     badNormals.clear();
   }
+  if (!mesh.uvs.empty() && mesh.uvs.size() != mesh.positions.size()) mesh.uvs.clear();  // likewise
   if (!badNormals.empty() && mesh.hasNormals()) {
     // A zero, non-finite or missing normal has no direction to keep: only those get a generated normal
     // (after the degenerate faces are gone, so they cannot vote); the file's others stay.

@@ -11,7 +11,9 @@
 
 #include <gtest/gtest.h>
 
+#include "phong/aov.h"
 #include "phong/error.h"
+#include "phong/explain.h"
 #include "phong/image.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
@@ -507,4 +509,98 @@ TEST(Textures, SavedScenesKeepTheirMaps) {
   Scene inCode = s;
   inCode.materials[1].diffuseMap.texture = std::make_shared<Texture>("made in code", 1, 1, std::vector<std::uint32_t>{0});
   EXPECT_THROW(sceneToJson(inCode, dir.file("x.json")), Error);
+}
+
+// The AOVs with maps: each colour term carries its texel, so they still add up to the image; albedo is
+// Md·kd and uv the interpolated coordinates (here affine: u = (x + ½)/w, v = (y + ½)/h).
+TEST(Textures, AovsCarryTheTexels) {
+  const int n = 16;
+  const std::vector<std::uint32_t> kd = noise(n, n, 30), ks = noise(n, n, 31), ke = noise(n, n, 32);
+  Scene s = quadScene(n, n, 0, 0, 1, 1);
+  Material& m = s.materials[0];
+  m.ambient = glm::vec3(0.2f);
+  m.diffuse = {0.5f, 0.4f, 0.3f};
+  m.specular = glm::vec3(0.3f);
+  m.emission = glm::vec3(0.1f);
+  m.shininess = 8;
+  m.textureFilter = TextureFilter::Nearest;
+  m.diffuseMap.texture = std::make_shared<Texture>("kd", n, n, kd);
+  m.specularMap.texture = std::make_shared<Texture>("ks", n, n, ks);
+  m.emissionMap.texture = std::make_shared<Texture>("ke", n, n, ke);
+  m.diffuseMap.path = "kd";
+  m.specularMap.path = "ks";
+  m.emissionMap.path = "ke";
+  s.globalAmbient = glm::vec3(0.1f);
+  Light l;
+  l.position = {0.2f, 0.3f, 1.5f};
+  s.lights = {l};
+  const AovBuffers b = renderAovs(s);
+  const Image image = render(s, Rasterizer::Scanline);
+  int worst = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * n + x;
+      const glm::vec3 sum = b.emission[i] + b.ambient[i] + b.diffuse[i] + b.specular[i];
+      for (int c = 0; c < 3; ++c) {
+        worst = std::max(worst, std::abs(image.pixel(x, y)[c] - static_cast<int>(std::lround(255 * std::clamp(sum[c], 0.0f, 1.0f)))));
+        EXPECT_NEAR(b.albedo[i][c], m.diffuse[c] * channel(kd[i], c) / 255.0f, 1e-6f);
+        EXPECT_NEAR(b.emission[i][c], m.emission[c] * channel(ke[i], c) / 255.0f, 1e-6f);
+      }
+      EXPECT_NEAR(b.uv[i].x, (x + 0.5f) / n, 1e-5f);
+      EXPECT_NEAR(b.uv[i].y, (y + 0.5f) / n, 1e-5f);
+    }
+  EXPECT_LE(worst, 1);
+}
+
+// explain with maps: the coordinates, each map's texels and weights, and terms that add up to the colour.
+TEST(Textures, ExplainShowsTheTexelsAndTheirWeights) {
+  const int n = 16;
+  const std::vector<std::uint32_t> kd = noise(n / 2, n / 2, 40), ks = noise(n, n, 41);
+  Scene s = quadScene(n, n, 0, 0, 1, 1);
+  Material& m = s.materials[0];
+  m.ambient = glm::vec3(0.2f);
+  m.diffuse = glm::vec3(0.6f);
+  m.specular = glm::vec3(0.4f);
+  m.emission = glm::vec3(0.0f);
+  m.shininess = 10;
+  m.diffuseMap.texture = std::make_shared<Texture>("kd", n / 2, n / 2, kd);  // magnified 2×: bilinear weights ¼, ¾
+  m.diffuseMap.path = "kd";
+  m.specularMap.texture = std::make_shared<Texture>("ks", n, n, ks);
+  m.specularMap.path = "ks";
+  Light l;
+  l.position = {0, 0, 2};
+  s.lights = {l};
+  const PixelExplanation e = explainPixel(s, 5, 6);
+  ASSERT_TRUE(e.textured);
+  EXPECT_NEAR(e.uv.x, 5.5f / n, 1e-6f);
+  EXPECT_NEAR(e.uv.y, 6.5f / n, 1e-6f);
+  EXPECT_NEAR(e.uvdx.x, 1.0f / n, 1e-6f);
+  EXPECT_NEAR(e.uvdy.y, 1.0f / n, 1e-6f);
+  ASSERT_EQ(e.texels.size(), 3u);  // diffuse, ambient (= diffuse), specular
+  const TexelExplanation& d = e.texels[0];
+  EXPECT_EQ(d.map, "diffuseMap");
+  EXPECT_EQ(d.levels, 1);  // λ = log2(1/2) < 0: magnified
+  EXPECT_FLOAT_EQ(d.lod, -1.0f);
+  // u·8 − ½ = 2.25, v·8 − ½ = 2.75: texels 2 and 3 across, 2 and 3 down, α = ¼, β = ¾.
+  EXPECT_EQ(d.footprint[0].x0, 2);
+  EXPECT_EQ(d.footprint[0].x1, 3);
+  EXPECT_EQ(d.footprint[0].y0, 2);
+  EXPECT_EQ(d.footprint[0].y1, 3);
+  EXPECT_FLOAT_EQ(d.footprint[0].alpha, 0.25f);
+  EXPECT_FLOAT_EQ(d.footprint[0].beta, 0.75f);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_FLOAT_EQ(d.footprint[0].texels[3][c], channel(kd[3 * (n / 2) + 3], c) / 255.0f);
+    const double expected = 0.75 * 0.25 * channel(kd[2 * 8 + 2], c) + 0.25 * 0.25 * channel(kd[2 * 8 + 3], c) +
+                            0.75 * 0.75 * channel(kd[3 * 8 + 2], c) + 0.25 * 0.75 * channel(kd[3 * 8 + 3], c);
+    EXPECT_NEAR(d.value[c], expected / 255.0, 1e-6);
+    EXPECT_FLOAT_EQ(e.kd[c], d.value[c]);
+    EXPECT_FLOAT_EQ(e.ka[c], e.kd[c]);
+    EXPECT_NEAR(e.point.sum[c], e.point.emission[c] + e.point.globalAmbient[c] + e.point.ambient[c] +
+                                    e.point.diffuse[c] + e.point.specular[c], 1e-6f);
+    EXPECT_FLOAT_EQ(e.point.clamped[c], e.color[c]);
+  }
+  EXPECT_EQ(e.texels[1].map, "ambientMap (the diffuse map)");
+  EXPECT_EQ(e.texels[2].map, "specularMap");
+  EXPECT_NE(explanationText(e).find("τ00"), std::string::npos);
+  EXPECT_NE(explanationJson(e).find("\"textures\""), std::string::npos);
 }
