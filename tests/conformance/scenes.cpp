@@ -606,6 +606,44 @@ void addTexturedCases(std::vector<SceneCase>& cases) {
                      return s;
                    }, TextureScale::Magnified});
 
+  // Real models with their own maps (OBJ/MTL map_Kd, glTF baseColorTexture and emissiveTexture), as a user
+  // renders them: the bare-mesh scene (framing camera, three-point rig), trilinear. Their textures are far
+  // larger than their 160×120 images: minified.
+  // The OBJ files of spot and the African head name no MTL: their image is given as the objects' diffuse map,
+  // as a scene file would.
+  struct Model {
+    const char* label;
+    const char* path;
+    const char* diffuseImage;  // nullptr: the file's own maps
+  };
+  const Model models[] = {
+      {"spot", "meshes/02_small/spot/spot_triangulated.obj", "meshes/02_small/spot/spot_texture.png"},
+      {"african_head", "meshes/02_small/african_head/african_head.obj",
+       "meshes/02_small/african_head/african_head_diffuse.tga"},
+      {"box_textured", "meshes/01_tiny/BoxTextured.glb", nullptr},
+      {"damaged_helmet", "meshes/03_medium/DamagedHelmet/DamagedHelmet.gltf", nullptr}};
+  for (const Model& model : models)
+    for (auto [shading, sname] : shadings)
+      cases.push_back({std::string("tex_mesh_") + model.label + "_" + sname, [model, shading] {
+                         Scene s = sharedMeshScene(model.path, shading, LightingModel::Phong);
+                         if (model.diffuseImage) {
+                           Material m = plasticRed();
+                           m.diffuse = glm::vec3(0.9f);
+                           m.diffuseMap.texture = loadTexture(std::string(PHONG_SHARED_DATA) + "/" + model.diffuseImage);
+                           const int index = addMaterial(s, m);
+                           for (Object& o : s.objects)
+                             for (MeshPart& part : o.parts) part.material = index;
+                         }
+                         bool textured = false;
+                         for (const Material& m : s.materials) textured = textured || m.textured();
+                         for (const Object& o : s.objects)
+                           for (const MeshPart& part : o.parts)
+                             if (!part.mesh->hasUvs()) textured = false;
+                         if (!textured)
+                           throw SceneUnavailable{std::string(model.path) + ": no texture coordinates or maps in this build"};
+                         return s;
+                       }, TextureScale::Minified});
+
   // srgb without textures: only the output encoding differs (the default criterion).
   cases.push_back({"srgb_untextured_phong", [] {
                      Scene s = pairScene(Shading::Phong, LightingModel::Phong);

@@ -8,7 +8,8 @@
 // perspective interpolation, orthographic projection, non-uniform and mirroring transforms.
 // Textured scenes (issue 19, "tex_*"): each filter × wrap mode, linear and srgb × flat, Gouraud and Phong with
 // all four maps, each magnified, 1:1 and minified, perspective and screen UVs, a cube and a sphere with
-// hand-made UVs, two parts with their own maps; and srgb without textures.
+// hand-made UVs, two parts with their own maps, the textured models of ../shared/data (spot, the African
+// head, BoxTextured, DamagedHelmet) in each shading; and srgb without textures.
 // Images are small (160×120) so the whole suite runs in seconds.
 #pragma once
 
