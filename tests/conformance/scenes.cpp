@@ -623,7 +623,9 @@ void addTexturedCases(std::vector<SceneCase>& cases) {
       {"box_textured", "meshes/01_tiny/BoxTextured.glb", nullptr},
       {"damaged_helmet", "meshes/03_medium/DamagedHelmet/DamagedHelmet.gltf", nullptr}};
   for (const Model& model : models)
-    for (auto [shading, sname] : shadings)
+    for (auto [shading, sname] : shadings) {
+      // DamagedHelmet's five 2048² images take a second to decode and upload: Phong shading alone.
+      if (std::string(model.label) == "damaged_helmet" && shading != Shading::Phong) continue;
       cases.push_back({std::string("tex_mesh_") + model.label + "_" + sname, [model, shading] {
                          Scene s = sharedMeshScene(model.path, shading, LightingModel::Phong);
                          if (model.diffuseImage) {
@@ -643,6 +645,7 @@ void addTexturedCases(std::vector<SceneCase>& cases) {
                            throw SceneUnavailable{std::string(model.path) + ": no texture coordinates or maps in this build"};
                          return s;
                        }, TextureScale::Minified});
+    }
 
   // srgb without textures: only the output encoding differs (the default criterion).
   cases.push_back({"srgb_untextured_phong", [] {
