@@ -481,21 +481,58 @@ const char* wrapLabel(TextureWrap w) {
   return w == TextureWrap::Repeat ? "repeat" : w == TextureWrap::Clamp ? "clamp" : "mirror";
 }
 
-void addTexturedCases(std::vector<SceneCase>& cases) {
-  const TextureFilter filters[] = {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear};
-  const TextureWrap wraps[] = {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror};
+const TextureFilter kFilters[] = {TextureFilter::Nearest, TextureFilter::Bilinear, TextureFilter::Trilinear};
+const TextureWrap kWraps[] = {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror};
+const std::pair<Shading, const char*> kShadings[] = {
+    {Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
 
+// Each filter × wrap mode magnified on aligned texels, minified, and under perspective.
+void addFilterAndWrapCases(std::vector<SceneCase>& cases) {
   // Each filter × wrap mode, magnified on pixel-aligned texels.
-  for (TextureFilter filter : filters)
-    for (TextureWrap wrap : wraps)
+  for (TextureFilter filter : kFilters)
+    for (TextureWrap wrap : kWraps)
       cases.push_back({std::string("tex_") + filterLabel(filter) + "_" + wrapLabel(wrap) + "_magnified",
                        [filter, wrap] { return alignedMagnifiedScene(filter, wrap); }, TextureScale::Magnified});
 
-  // Each colour space × shading × scale, with all four maps.
-  const std::pair<Shading, const char*> shadings[] = {
-      {Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
+  // Minified: each filter (nearest and bilinear read level 0 alone, and alias), and the other wrap modes
+  // where the floor's UVs leave [0, 1] on both sides.
+  for (TextureFilter filter : kFilters)
+    cases.push_back({std::string("tex_") + filterLabel(filter) + "_repeat_minified", [filter] {
+                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.4f, 0.4f, 0.4f}, 32.0f);
+                       m.diffuseMap.texture = checkerTexture(48, 40, 4, rgba(240, 240, 230), rgba(20, 40, 80));
+                       m.textureFilter = filter;
+                       return floorScene(Shading::Phong, m, 8.0f);
+                     }, TextureScale::Minified});
+  for (TextureWrap wrap : {TextureWrap::Clamp, TextureWrap::Mirror})
+    cases.push_back({std::string("tex_trilinear_") + wrapLabel(wrap) + "_minified", [wrap] {
+                       Material m = material("noise", {0.9f, 0.9f, 0.9f}, {0.4f, 0.4f, 0.4f}, 32.0f);
+                       m.diffuseMap.texture = noiseTexture(30, 22, 9u);
+                       m.textureWrap = wrap;
+                       return floorScene(Shading::Phong, m, 3.0f, {-1.0f, -1.0f});
+                     }, TextureScale::Minified});
+
+  // Perspective-correct and screen-space UVs, magnified under perspective; nearest and bilinear there too.
+  for (TextureFilter filter : kFilters)
+    cases.push_back({std::string("tex_") + filterLabel(filter) + "_perspective_magnified", [filter] {
+                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
+                       m.diffuseMap.texture = checkerTexture(20, 15, 2, rgba(250, 240, 220), rgba(30, 60, 120));
+                       m.textureFilter = filter;
+                       return perspectiveQuadScene(Shading::Phong, m);
+                     }, TextureScale::Magnified});
+  for (auto [shading, sname] : kShadings)
+    cases.push_back({std::string("tex_screen_interpolation_") + sname, [shading] {
+                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
+                       m.diffuseMap.texture = checkerTexture(20, 15, 2, rgba(250, 240, 220), rgba(30, 60, 120));
+                       Scene s = perspectiveQuadScene(shading, m);
+                       s.render.interpolation = Interpolation::Screen;
+                       return s;
+                     }, TextureScale::Magnified});
+}
+
+// Each colour space × shading × scale, with all four maps.
+void addFourMapCases(std::vector<SceneCase>& cases) {
   for (ColorSpace space : {ColorSpace::Linear, ColorSpace::Srgb})
-    for (auto [shading, sname] : shadings) {
+    for (auto [shading, sname] : kShadings) {
       const std::string suffix = std::string(space == ColorSpace::Srgb ? "_srgb_" : "_linear_") + sname;
       cases.push_back({"tex_four_maps" + suffix + "_magnified", [space, shading] {
                          const FourMaps maps{noiseTexture(16, 12, 1u), gradientTexture(13, 9),
@@ -524,44 +561,13 @@ void addTexturedCases(std::vector<SceneCase>& cases) {
                          return s;
                        }, TextureScale::Minified});
     }
+}
 
-  // Minified: each filter (nearest and bilinear read level 0 alone, and alias), and the other wrap modes
-  // where the floor's UVs leave [0, 1] on both sides.
-  for (TextureFilter filter : filters)
-    cases.push_back({std::string("tex_") + filterLabel(filter) + "_repeat_minified", [filter] {
-                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.4f, 0.4f, 0.4f}, 32.0f);
-                       m.diffuseMap.texture = checkerTexture(48, 40, 4, rgba(240, 240, 230), rgba(20, 40, 80));
-                       m.textureFilter = filter;
-                       return floorScene(Shading::Phong, m, 8.0f);
-                     }, TextureScale::Minified});
-  for (TextureWrap wrap : {TextureWrap::Clamp, TextureWrap::Mirror})
-    cases.push_back({std::string("tex_trilinear_") + wrapLabel(wrap) + "_minified", [wrap] {
-                       Material m = material("noise", {0.9f, 0.9f, 0.9f}, {0.4f, 0.4f, 0.4f}, 32.0f);
-                       m.diffuseMap.texture = noiseTexture(30, 22, 9u);
-                       m.textureWrap = wrap;
-                       return floorScene(Shading::Phong, m, 3.0f, {-1.0f, -1.0f});
-                     }, TextureScale::Minified});
-
-  // Perspective-correct and screen-space UVs, magnified under perspective; nearest and bilinear there too.
-  for (TextureFilter filter : filters)
-    cases.push_back({std::string("tex_") + filterLabel(filter) + "_perspective_magnified", [filter] {
-                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
-                       m.diffuseMap.texture = checkerTexture(20, 15, 2, rgba(250, 240, 220), rgba(30, 60, 120));
-                       m.textureFilter = filter;
-                       return perspectiveQuadScene(Shading::Phong, m);
-                     }, TextureScale::Magnified});
-  for (auto [shading, sname] : shadings)
-    cases.push_back({std::string("tex_screen_interpolation_") + sname, [shading] {
-                       Material m = material("checker", {0.9f, 0.9f, 0.9f}, {0.5f, 0.5f, 0.5f}, 24.0f);
-                       m.diffuseMap.texture = checkerTexture(20, 15, 2, rgba(250, 240, 220), rgba(30, 60, 120));
-                       Scene s = perspectiveQuadScene(shading, m);
-                       s.render.interpolation = Interpolation::Screen;
-                       return s;
-                     }, TextureScale::Magnified});
-
+// Meshes: closed ones with hand-made UVs, one with two parts, and the models of ../shared/data.
+void addTexturedMeshCases(std::vector<SceneCase>& cases) {
   // Closed meshes with hand-made UVs: a cube (8 × 8 checker per face, magnified on every face) and a sphere
   // (compressed toward its outline: minified there), in each shading.
-  for (auto [shading, sname] : shadings) {
+  for (auto [shading, sname] : kShadings) {
     cases.push_back({std::string("tex_cube_") + sname, [shading] {
                        Scene s = baseScene();
                        s.render.shading = shading;
@@ -623,7 +629,7 @@ void addTexturedCases(std::vector<SceneCase>& cases) {
       {"box_textured", "meshes/01_tiny/BoxTextured.glb", nullptr},
       {"damaged_helmet", "meshes/03_medium/DamagedHelmet/DamagedHelmet.gltf", nullptr}};
   for (const Model& model : models)
-    for (auto [shading, sname] : shadings) {
+    for (auto [shading, sname] : kShadings) {
       // DamagedHelmet's five 2048² images take a second to decode and upload: Phong shading alone.
       if (std::string(model.label) == "damaged_helmet" && shading != Shading::Phong) continue;
       cases.push_back({std::string("tex_mesh_") + model.label + "_" + sname, [model, shading] {
@@ -646,7 +652,12 @@ void addTexturedCases(std::vector<SceneCase>& cases) {
                          return s;
                        }, TextureScale::Minified});
     }
+}
 
+void addTexturedCases(std::vector<SceneCase>& cases) {
+  addFilterAndWrapCases(cases);
+  addFourMapCases(cases);
+  addTexturedMeshCases(cases);
   // srgb without textures: only the output encoding differs (the default criterion).
   cases.push_back({"srgb_untextured_phong", [] {
                      Scene s = pairScene(Shading::Phong, LightingModel::Phong);
