@@ -86,8 +86,8 @@ bool supports(const Scene& scene, Mode mode, std::string* why) {
   if (lightCount > static_cast<std::size_t>(kMaxFixedFunctionLights))
     return no("fixed function has at most 8 lights (GL_MAX_LIGHTS)");
   if (textured)
-    return no("fixed function has one texture environment for the whole colour (GL_MODULATE): no emission, "
-              "ambient or specular maps");
+    return no("fixed function textures the lit colour as a whole (its texture environment, OpenGL 2.1 section "
+              "3.9): no separate emission, ambient or specular maps");
   if (scene.render.interpolation != Interpolation::Perspective)
     return no("fixed function interpolates perspective-correctly only (no noperspective)");
   for (const Object& object : scene.objects) {
