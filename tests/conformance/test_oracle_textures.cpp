@@ -1,5 +1,5 @@
-// tests/conformance/test_oracle_textures.cpp — the GL oracle's texturing checked on its own, before it judges
-// phong's (issue 19, "Parity with OpenGL").
+// tests/conformance/test_oracle_textures.cpp — the GL oracle's texturing and multisampling checked on their
+// own, before they judge phong's (issue 19, "Parity with OpenGL").
 //
 // Expected answers, none from phong's renderer: a quad drawn exactly 1:1 (one texel per pixel, pixel centres on
 // texel centres) with an emission-only material and black lights must reproduce the texture's bytes, row 0 on
@@ -7,7 +7,9 @@
 // spaces and all three shadings; outside [0, 1] each wrap mode must read the texel the formulas of OpenGL 4.6
 // section 8.14.2.1 (Table 8.20) give, computed here; the background is written unencoded under srgb; and the
 // maps enter the equation as the contract says (ka = kd with the diffuse map alone; Gouraud's P is scaled by
-// kd, never ka).
+// kd, never ka). Within 1/255 of values computed here in double: bilinear weights and wrapping (linear and
+// srgb), and the level of detail on a receding checkerboard under each oracle::Lod. Multisampling: Mesa's 4×
+// sample positions, and one shading per pixel at its centre.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
