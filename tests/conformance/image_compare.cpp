@@ -29,17 +29,19 @@ std::string Comparison::summary() const {
     std::snprintf(psnrText, sizeof psnrText, "%.1f", psnr);
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "max %d (interior %d) mean %.4f PSNR %s dB, over tolerance %ld of %ld (silhouette %ld, facet edge "
-                "%ld, interior %ld), coverage mismatch %ld",
-                maxDiff, maxDiffInterior, meanDiff,
-                psnrText,
-                overTolerance, pixels, overOnSilhouette, overOnFacetEdge, overInterior, coverageMismatch);
+                "max %d (interior %d) mean %.4f PSNR %s dB, over tolerance %d: %ld of %ld (%.2f%%; silhouette %ld, "
+                "facet edge %ld, texel edge %ld, interior %ld), coverage mismatch %ld",
+                maxDiff, maxDiffInterior, meanDiff, psnrText, criterion.tolerance, overTolerance, pixels,
+                pixels ? 100.0 * static_cast<double>(overTolerance) / static_cast<double>(pixels) : 0.0,
+                overOnSilhouette, overOnFacetEdge, overOnTexelEdge, overInterior, coverageMismatch);
   return buf;
 }
 
 Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdImage& ids,
-                         const std::vector<bool>& flatParts, const std::vector<std::uint8_t>& background) {
+                         const std::vector<PartTraits>& parts, const std::vector<std::uint8_t>& background,
+                         const Criterion& criterion) {
   Comparison c;
+  c.criterion = criterion;
   c.width = ours.width;
   c.height = ours.height;
   c.pixels = static_cast<long>(ours.width) * ours.height;
@@ -61,13 +63,22 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
           const int nx = std::clamp(x + dx, 0, w - 1), ny = std::clamp(y + dy, 0, h - 1);
           const std::uint32_t np = ids.partAt(nx, ny);
           if (np != part) silhouette = true;
-          else if (part != 0 && ids.triangleAt(nx, ny) != tri && part - 1 < flatParts.size() && flatParts[part - 1])
+          else if (part != 0 && ids.triangleAt(nx, ny) != tri && part - 1 < parts.size() && parts[part - 1].flat)
             facetEdge = true;
         }
+      bool texelEdge = false;
+      if (part != 0 && part - 1 < parts.size() && !ids.u.empty()) {
+        const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        auto nearBoundary = [](double t) { return std::abs(t - std::round(t)) < kTexelEdge; };
+        for (const auto& [tw, th] : parts[part - 1].nearestMapSizes)
+          texelEdge = texelEdge || nearBoundary(static_cast<double>(ids.u[i]) * tw) ||
+                      nearBoundary(static_cast<double>(ids.v[i]) * th);
+      }
       unsigned char& e = c.edgeClass[static_cast<std::size_t>(y) * w + x];
-      e = silhouette ? 1 : facetEdge ? 2 : 0;
+      e = silhouette ? 1 : facetEdge ? 2 : texelEdge ? 3 : 0;
       c.silhouettePixels += e == 1;
       c.facetEdgePixels += e == 2;
+      c.texelEdgePixels += e == 3;
     }
 
   double sumAbs = 0.0, sumSq = 0.0;
@@ -84,11 +95,17 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
       const unsigned char e = c.edgeClass[static_cast<std::size_t>(y) * w + x];
       c.maxDiff = std::max(c.maxDiff, d);
       if (e == 0) c.maxDiffInterior = std::max(c.maxDiffInterior, d);
-      if (d > kTolerance) {
+      if (d > criterion.tolerance) {
         ++c.overTolerance;
         if (e == 1) ++c.overOnSilhouette;
         else if (e == 2) ++c.overOnFacetEdge;
-        else ++c.overInterior;
+        else if (e == 3) ++c.overOnTexelEdge;
+        else if (++c.overInterior <= 8) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "%s(%d, %d) ours %d %d %d mesa %d %d %d", c.interiorExamples.empty() ? "" : "; ",
+                        x, y, p[0], p[1], p[2], q[0], q[1], q[2]);
+          c.interiorExamples += buf;
+        }
       }
       const bool oursBackground = p[0] == background[0] && p[1] == background[1] && p[2] == background[2];
       const bool mesaCovered = ids.partAt(x, y) != 0;
@@ -107,7 +124,8 @@ Comparison compareImages(const Image& ours, const Image& mesa, const oracle::IdI
 Image heatMap(const Image& ours, const Image& mesa, const Comparison& c) {
   Image out;
   out.resize(ours.width, ours.height);
-  const int span = std::max(c.maxDiff - kTolerance, 1);
+  const int tolerance = c.criterion.tolerance;
+  const int span = std::max(c.maxDiff - tolerance, 1);
   for (int y = 0; y < ours.height; ++y)
     for (int x = 0; x < ours.width; ++x) {
       const int d = channelDiff(ours, mesa, x, y);
@@ -115,14 +133,14 @@ Image heatMap(const Image& ours, const Image& mesa, const Comparison& c) {
       const unsigned char e = c.edgeClass[static_cast<std::size_t>(y) * ours.width + x];
       if (d == 0) {
         o[0] = o[1] = o[2] = 0;
-      } else if (d <= kTolerance) {
+      } else if (d <= tolerance) {
         o[0] = o[1] = o[2] = static_cast<std::uint8_t>(40 * d);
       } else if (e != 0) {
         o[0] = 0;
         o[1] = 80;
         o[2] = 255;
       } else {
-        const double t = static_cast<double>(d - kTolerance) / span;  // red → yellow
+        const double t = static_cast<double>(d - tolerance) / span;  // red → yellow
         o[0] = 255;
         o[1] = static_cast<std::uint8_t>(std::lround(255 * t));
         o[2] = 0;

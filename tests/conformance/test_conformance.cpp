@@ -6,6 +6,11 @@
 // equation itself may have a few interior pixels beyond that, on the discontinuity; expected-differences.md
 // lists them with their measured counts. Each scene prints one line:
 //   [conformance] NAME MODE: max M (interior I) mean A PSNR P dB, over tolerance ...
+// Textured scenes (issue 19, SceneCase::texture) are drawn by Mesa with the spec's exact level of detail
+// (oracle::Lod::Exact, the rule phong implements; test_oracle_textures.cpp checks it in double) and held to
+// their own criterion (image_compare.h): magnified and 1:1 within 1/255, minified within 2/255 on 99% of the
+// pixels. Minified scenes are also compared with Mesa's own level of detail (quad differences, approximate
+// log₂), printed as "mesa-lod" and recorded, not asserted: expected-differences.md gives the numbers.
 // Set PHONG_CONFORMANCE_WRITE_ALL=1 to keep the images of passing scenes too.
 #include <algorithm>
 #include <cstdio>
@@ -16,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "gl_reference.h"
+#include "oracle_instance.h"
 #include "image_compare.h"
 #include "lighting/lighting.h"
 #include "phong/render.h"
@@ -26,12 +32,7 @@ using phong::oracle::Mode;
 
 namespace {
 
-oracle::GlReference* glReference(std::string* why) {
-  static std::string reason;
-  static std::unique_ptr<oracle::GlReference> ref = oracle::GlReference::create(&reason);
-  *why = reason;
-  return ref.get();
-}
+using conformance::glReference;
 
 struct Param {
   int caseIndex;
@@ -53,6 +54,16 @@ std::string paramName(const testing::TestParamInfo<Param>& info) {
          (info.param.mode == Mode::Glsl ? "__glsl" : "__fixed_function");
 }
 
+conformance::Criterion criterionOf(conformance::TextureScale scale) {
+  switch (scale) {
+    case conformance::TextureScale::None: return conformance::kUntextured;
+    case conformance::TextureScale::Magnified:
+    case conformance::TextureScale::OneToOne: return conformance::kTexturedMagnified;
+    case conformance::TextureScale::Minified: return conformance::kTexturedMinified;
+  }
+  return conformance::kUntextured;
+}
+
 class Conformance : public testing::TestWithParam<Param> {};
 
 TEST_P(Conformance, MatchesMesa) {
@@ -71,18 +82,29 @@ TEST_P(Conformance, MatchesMesa) {
   std::string unsupported;
   ASSERT_TRUE(oracle::supports(scene, mode, &unsupported)) << "the scene table says so, but: " << unsupported;
 
-  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, mode);
+  oracle::UploadOptions upload;
+  if (c.texture != conformance::TextureScale::None) upload.lod = oracle::Lod::Exact;
+  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, mode, upload);
   const Image mesa = glScene->render();
+  const Image mesaOwnLod = c.texture == conformance::TextureScale::Minified ? gl->render(scene, mode) : Image{};
   const oracle::IdImage ids = glScene->renderIds();
   // The oracle must really draw something: most scenes cover a large part of the image.
   long covered = 0;
   for (std::uint32_t p : ids.part) covered += p != 0;
   EXPECT_GT(covered, static_cast<long>(ids.part.size()) / 20) << "Mesa drew almost nothing: is the oracle broken?";
 
-  std::vector<bool> flatParts;
+  std::vector<conformance::PartTraits> parts;
   for (const Object& object : scene.objects)
-    for (std::size_t p = 0; p < object.parts.size(); ++p)
-      flatParts.push_back(object.shading.value_or(scene.render.shading) == Shading::Flat);
+    for (const MeshPart& part : object.parts) {
+      conformance::PartTraits traits;
+      traits.flat = object.shading.value_or(scene.render.shading) == Shading::Flat;
+      const bool known = part.material >= 0 && part.material < static_cast<int>(scene.materials.size());
+      const Material& m = known ? scene.materials[part.material] : scene.materials[0];
+      if (m.textureFilter == TextureFilter::Nearest)
+        for (const TextureMap* map : {&m.diffuseMap, &m.ambientMap, &m.specularMap, &m.emissionMap})
+          if (map->texture) traits.nearestMapSizes.push_back({map->texture->width(), map->texture->height()});
+      parts.push_back(std::move(traits));
+    }
   const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
                                                 lighting::quantize(scene.image.background.g),
                                                 lighting::quantize(scene.image.background.b)};
@@ -94,9 +116,12 @@ TEST_P(Conformance, MatchesMesa) {
     options.rasterizer = rasterizer;
     Renderer renderer(scene, options);
     const Image ours = renderer.render();
-    const conformance::Comparison cmp = conformance::compareImages(ours, mesa, ids, flatParts, background);
+    const conformance::Comparison cmp =
+        conformance::compareImages(ours, mesa, ids, parts, background, criterionOf(c.texture));
     const std::string label = std::string(oracle::modeName(mode)) + "/" + rname;
     std::printf("[conformance] %-44s %-24s %s\n", c.name.c_str(), label.c_str(), cmp.summary().c_str());
+    if (cmp.overInterior > 0)
+      std::printf("[conformance] %-44s %-24s interior: %s\n", c.name.c_str(), label.c_str(), cmp.interiorExamples.c_str());
     RecordProperty(std::string(rname) + "_max", cmp.maxDiff);
     RecordProperty(std::string(rname) + "_max_interior", cmp.maxDiffInterior);
     RecordProperty(std::string(rname) + "_mean", std::to_string(cmp.meanDiff));
@@ -117,7 +142,14 @@ TEST_P(Conformance, MatchesMesa) {
           std::string(PHONG_CONFORMANCE_OUT) + "/" + c.name + "_" + oracle::modeName(mode) + "_" + rname, ours,
           mesa, cmp);
     EXPECT_TRUE(pass) << c.name << " (" << label << ", Mesa " << gl->description() << "): " << cmp.summary()
-                      << "\n  images: " << where;
+                      << "\n  interior: " << cmp.interiorExamples << "\n  images: " << where;
+    if (!mesaOwnLod.rgb.empty()) {
+      const conformance::Comparison own = conformance::compareImages(ours, mesaOwnLod, ids, parts, background,
+                                                                     criterionOf(c.texture));
+      std::printf("[conformance] %-44s %-24s mesa-lod: %s\n", c.name.c_str(), label.c_str(), own.summary().c_str());
+      RecordProperty(std::string(rname) + "_mesa_lod_max", own.maxDiff);
+      RecordProperty(std::string(rname) + "_mesa_lod_over_tolerance", static_cast<int>(own.overTolerance));
+    }
   }
 }
 

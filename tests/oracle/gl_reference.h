@@ -5,6 +5,15 @@
 // EGL_KHR_surfaceless_context) and a framebuffer object with an RGBA8 colour and a 32-bit float depth buffer,
 // read back with glReadPixels and flipped so that row 0 is the top row, as in phong::Image.
 //
+// Textures (issue 19): a material's maps are sampled as the contract of docs/lighting.md ("Textures") says,
+// with phong's own mip chains (Texture::levels) uploaded level by level, the material's wrap and filter as a
+// sampler object, SRGB8_ALPHA8 textures and colour buffer with GL_FRAMEBUFFER_SRGB under colorSpace srgb,
+// and the texture coordinates interpolated like the other varyings (smooth, or noperspective under
+// `interpolation: screen`); the level of detail is Mesa's own unless UploadOptions::lod asks for the spec's
+// exact one (see Lod). GLSL only: fixed function has no emission, ambient or specular maps.
+// Multisampling (UploadOptions::samples): coverage and depth per sample, shading once per pixel at its centre,
+// resolved with glBlitFramebuffer.
+//
 // Two ways of evaluating the lighting (docs/lighting.md, "How conformance is tested"):
 //   Mode::FixedFunction  Mesa's own fixed-function lighting (OpenGL 2.1 section 2.14.1: glLightfv, glMaterialfv,
 //                        glLightModelfv with GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
@@ -21,7 +30,8 @@
 // Both draw exactly what phong::Renderer draws: the camera of phong::resolveCamera, the lights of
 // phong::resolveLights, the vertex normals of phong::resolveVertexNormals under each object's normal mode, the
 // same materials (back materials for two-sided lighting), object transforms, culling (glFrontFace(GL_CCW)),
-// depth test GL_LESS against a depth cleared to 1, no multisampling, parts drawn in the same order.
+// depth test GL_LESS against a depth cleared to 1, no multisampling (unless UploadOptions::samples asks),
+// parts drawn in the same order.
 //
 // Also used by bench/ to time llvmpipe: upload a scene once, then GlScene::timeFrames.
 #pragma once
@@ -56,6 +66,9 @@ struct IdImage {
   std::vector<std::uint32_t> part;      // 0: background; else 1 + the index of the mesh part (objects' parts
                                         // in scene order)
   std::vector<std::uint32_t> triangle;  // the triangle's index within its part (gl_PrimitiveID)
+  // The texture coordinate at the pixel centre as GL interpolated it (perspective-correct, or noperspective
+  // under `interpolation: screen`); 0 on untextured parts and the background.
+  std::vector<float> u, v;
   std::uint32_t partAt(int x, int y) const { return part[static_cast<std::size_t>(y) * width + x]; }
   std::uint32_t triangleAt(int x, int y) const { return triangle[static_cast<std::size_t>(y) * width + x]; }
 };
@@ -86,13 +99,44 @@ class GlScene {
   std::unique_ptr<Impl> impl_;
 };
 
+struct GlOptions {
+  // llvmpipe samples RGBA8 textures with LINEAR filters on its fast "AoS" path, 8-bit fixed-point weights
+  // truncated from the float texel coordinate (off by 1/255 on about a fifth of the channels of a magnified
+  // noise texture under GL_REPEAT, tests/conformance/test_oracle_textures.cpp). true: its float "SoA" path
+  // instead (GALLIVM_PERF=no_aos_sampling), weights in float as the spec's equations (OpenGL 4.6 section
+  // 8.14.2.1). Read when the driver loads, so the first create() of a process decides for all of them.
+  bool floatSampling = false;
+};
+
+// How a minified texture's level of detail λ is found (OpenGL 4.6 section 8.14.1).
+enum class Lod {
+  // Mesa's own, texture(): the scale factor ρ from its 2×2-quad differences, λ = ½·log₂ρ² through llvmpipe's
+  // piecewise-linear log₂ (exponent + mantissa − 1, up to 0.043 of a level below log₂ρ between powers of 2).
+  Mesa,
+  // λ = log₂ρ in the shader from the same quad differences (dFdx, dFdy) with GLSL's accurate log2, passed
+  // to textureLod: the derivative rule is Mesa's, the logarithm exact.
+  QuadDerivatives,
+  // The spec's λ with the exact derivatives at the pixel centre, as phong computes it: uv/w and 1/w
+  // (gl_FragCoord.w) are linear in window space, so their quad differences are their exact gradients, and
+  // ∂uv/∂x = (∂(uv/w)/∂x − uv·∂(1/w)/∂x)·w at the pixel itself (under noperspective uv is linear already).
+  Exact,
+};
+
+// How one scene is uploaded.
+struct UploadOptions {
+  Lod lod = Lod::Mesa;
+  // Samples per pixel of the image (1: none). Mesa's llvmpipe has 4 only; upload() throws for a count GL does
+  // not give exactly. The coverage pass (renderIds) stays single-sampled.
+  int samples = 1;
+};
+
 class GlReference {
  public:
   // Initialises EGL (surfaceless) and a compatibility-profile context. Returns nullptr when that is impossible
   // (no EGL, no Mesa, no surfaceless platform, no desktop GL), with the reason in `whyNot`.
   // Unless the environment already says otherwise it sets LIBGL_ALWAYS_SOFTWARE=1, so the reference is
   // llvmpipe even on a machine with a GPU: the accepted differences are measured against it.
-  static std::unique_ptr<GlReference> create(std::string* whyNot = nullptr);
+  static std::unique_ptr<GlReference> create(std::string* whyNot = nullptr, const GlOptions& options = {});
   ~GlReference();
   GlReference(const GlReference&) = delete;
   GlReference& operator=(const GlReference&) = delete;
@@ -103,10 +147,10 @@ class GlReference {
   // Uploads `scene` for `mode`. Throws std::runtime_error when !supports(scene, mode) or GL fails (with the
   // shader log or the GL error). Throws phong::Error as phong::Renderer does (`normals: file` on a mesh
   // without normals).
-  std::unique_ptr<GlScene> upload(const Scene& scene, Mode mode);
+  std::unique_ptr<GlScene> upload(const Scene& scene, Mode mode, const UploadOptions& options = {});
 
-  // upload(scene, mode)->render().
-  Image render(const Scene& scene, Mode mode);
+  // upload(scene, mode, options)->render().
+  Image render(const Scene& scene, Mode mode, const UploadOptions& options = {});
 
   struct Impl;
 
