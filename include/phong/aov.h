@@ -31,7 +31,7 @@ enum class Aov {
   TriangleId,  // triangle index within its object
   Coverage,    // how many fragments were rasterized at the pixel (1 inside a closed, convex, culled mesh)
   Albedo,      // the diffuse colour at the point: Md·kd (Md where the material has no diffuse map)
-  Uv,          // the texture coordinates (u, v) lit with, as (u, v, 0); 0 on meshes without them
+  Uv,          // the mesh's texture coordinates at the point, as (u, v, 0) (maps or not); 0 on meshes without them
 };
 
 inline constexpr Aov kAllAovs[] = {Aov::Ambient,    Aov::Diffuse,  Aov::Specular, Aov::Emission,

@@ -44,6 +44,7 @@ class Texture {
   const std::string& name() const { return name_; }
   int width() const { return levels_[0][0].width; }
   int height() const { return levels_[0][0].height; }
+  const MipLevel& image() const { return levels_[0][0]; }  // level 0, without building any chain
 
   // The mip chain used under colour space `space`: level 0 is the image; level k + 1 halves level k
   // (each side max(1, floor(side / 2)), glGenerateMipmap's sizes), each texel the mean of the 2×2 texels

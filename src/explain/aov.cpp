@@ -132,14 +132,13 @@ struct AovObserver {
     }
     // With maps each term is scaled by its texel, as the colour is (lighting::Reflection::modulated;
     // Gouraud and flat: kd for all of the primary colour).
-    const bool textured = context(k.back).maps.any();
     const glm::vec3 ka = pp.shading == Shading::Phong ? texels.ka : texels.kd;
     out.emission[i] = t.emission * texels.ke;
     out.ambient[i] = t.ambient * ka;
     out.diffuse[i] = t.diffuse * texels.kd;
     out.specular[i] = t.specular * texels.ks;
     out.albedo[i] = context(k.back).material.Md * texels.kd;
-    out.uv[i] = textured ? glm::vec3(v.uv, 0.0f) : glm::vec3(0.0f);
+    out.uv[i] = glm::vec3(v.uv, 0.0f);  // 0 on a mesh without coordinates
     out.normal[i] = normal;
     out.depth[i] = z;
     out.viewDepth[i] = static_cast<float>(viewDepth(prepared.camera, v.pWorld));

@@ -8,6 +8,7 @@
 #include "phong/error.h"
 #include "phong/scene_io.h"
 #include "phong/scene_writer.h"
+#include "texture/sampling.h"
 
 namespace phong {
 
@@ -20,7 +21,7 @@ bool finite(const glm::mat4& m) {
   return true;
 }
 
-void checkObject(const Object& object, std::size_t i, int materialCount) {
+void checkObject(const Scene& scene, const Object& object, std::size_t i, int materialCount) {
   const std::string where = object.where.empty() ? "objects[" + std::to_string(i) + "]" : object.where;
   auto fail = [&](const std::string& key, const std::string& message) {
     throw Error(ErrorCode::InvalidValue, "", where + key, message);
@@ -36,6 +37,15 @@ void checkObject(const Object& object, std::size_t i, int materialCount) {
   }
   if (object.backMaterial && (*object.backMaterial < 0 || *object.backMaterial >= materialCount))
     fail(".backMaterial", "material index " + std::to_string(*object.backMaterial) + " out of range");
+  for (const MeshPart& part : object.parts) {
+    const std::string problem = texture::mapsProblem(scene.materials[static_cast<std::size_t>(part.material)], *part.mesh, object.name);
+    if (!problem.empty()) fail("", problem);
+    if (object.backMaterial && scene.render.twoSided)
+      if (const std::string back = texture::mapsProblem(scene.materials[static_cast<std::size_t>(*object.backMaterial)],
+                                                        *part.mesh, object.name);
+          !back.empty())
+        fail(".backMaterial", back);
+  }
   const glm::mat4 m = object.transform.worldFromObject();
   if (!finite(m)) fail(".transform", "must be finite");
   if (!(std::abs(glm::determinant(m)) > 0)) fail(".transform", "must be invertible (it would flatten the object)");
@@ -52,7 +62,7 @@ void checkScene(const Scene& scene, const SceneLimits& limits) {
   for (Material& m : settings.materials) m.diffuseMap = m.ambientMap = m.specularMap = m.emissionMap = {};
   parseScene(sceneToJson(settings, ""), "", limits);
   const int materialCount = static_cast<int>(scene.materials.size());
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) checkObject(scene.objects[i], i, materialCount);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) checkObject(scene, scene.objects[i], i, materialCount);
 }
 
 }  // namespace phong

@@ -168,7 +168,8 @@ std::string mapPathToWrite(const TextureMap& map, const fs::path& saveFolder, co
   if (!fs::is_regular_file(map.texture->name(), ec))
     throw Error(ErrorCode::Output, savePath, where, "built in code: its image has no file to write");
   const fs::path asWritten(map.path);
-  if (sameFile(asWritten.is_absolute() ? asWritten : saveFolder / asWritten, map.texture->name())) return map.path;
+  const std::string image = fs::absolute(map.texture->name()).lexically_normal().string();
+  if (sameFile(asWritten.is_absolute() ? asWritten : saveFolder / asWritten, image)) return map.path;
   return fs::absolute(map.texture->name()).lexically_normal().string();
 }
 

@@ -33,18 +33,10 @@ std::string objectPath(const Scene& scene, std::size_t o) {
   return object.where.empty() ? "objects[" + std::to_string(o) + "]" : object.where;
 }
 
-// A material's maps need texture coordinates on the mesh, and loaded images (the scene parser loads
-// them; a scene built in code must give Texture objects).
+// A material's maps need texture coordinates on the mesh, and loaded images (texture::mapsProblem).
 const Material& checkedMaps(const Scene& scene, std::size_t o, const Mesh& mesh, const Material& material) {
-  if (!material.textured()) return material;
-  if (!mesh.hasUvs())
-    throw Error(ErrorCode::InvalidValue, scene.sourcePath, objectPath(scene, o),
-                "material " + std::string("\"") + material.name + "\" has texture maps but " + scene.objects[o].name +
-                    " has no texture coordinates");
-  for (const TextureMap* map : {&material.diffuseMap, &material.ambientMap, &material.specularMap, &material.emissionMap})
-    if (map->present() && !map->texture)
-      throw Error(ErrorCode::InvalidValue, scene.sourcePath, objectPath(scene, o),
-                  "material \"" + material.name + "\": the map \"" + map->path + "\" is not loaded");
+  if (const std::string problem = texture::mapsProblem(material, mesh, scene.objects[o].name); !problem.empty())
+    throw Error(ErrorCode::InvalidValue, scene.sourcePath, objectPath(scene, o), problem);
   return material;
 }
 

@@ -50,7 +50,8 @@ inline void processVertices(const PreparedScene& scene, const PreparedPart& part
                               std::span(part.normalsObject).subspan(begin, end - begin), part.worldFromObject,
                               scene.camera.clipFromWorld, vertices.subspan(begin, end - begin));
   const bool textured = part.textured();
-  if (textured)
+  // The coordinates whenever the mesh has them: the textured shading reads them, the uv AOV shows them.
+  if (mesh.hasUvs())
     for (std::size_t i = begin; i < end; ++i) vertices[i].v.uv = mesh.uvs[i];
   if (!light || part.shading != Shading::Gouraud) return;
   const ShadeContext front = scene.shadeContext(part, false);

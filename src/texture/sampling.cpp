@@ -94,6 +94,17 @@ MaterialMaps prepareMaps(const Material& material, ColorSpace space) {
   return maps;
 }
 
+std::string mapsProblem(const Material& material, const Mesh& mesh, const std::string& meshName) {
+  if (!material.textured()) return {};
+  if (!mesh.hasUvs())
+    return "material \"" + material.name + "\" has texture maps but " + (meshName.empty() ? "the mesh" : meshName) +
+           " has no texture coordinates";
+  for (const TextureMap* map : {&material.diffuseMap, &material.ambientMap, &material.specularMap, &material.emissionMap})
+    if (map->present() && !map->texture)
+      return "material \"" + material.name + "\": the map \"" + map->path + "\" is not loaded";
+  return {};
+}
+
 float levelOfDetail(const MipLevel& base, const UvDerivatives& d) {
   const float w = static_cast<float>(base.width), h = static_cast<float>(base.height);
   const float rx = std::sqrt((d.dx.x * w) * (d.dx.x * w) + (d.dx.y * h) * (d.dx.y * h));

@@ -15,6 +15,7 @@
 // receding checkerboard).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -43,6 +44,10 @@ struct MaterialMaps {
 
 // The maps of `material` (whose TextureMaps are loaded) under `space`.
 MaterialMaps prepareMaps(const Material& material, ColorSpace space);
+
+// What keeps `material`'s maps from being drawn on `mesh` ("" when nothing): texture coordinates missing,
+// or a map whose image is not loaded. checkScene and the renderer's preparation both ask here.
+std::string mapsProblem(const Material& material, const Mesh& mesh, const std::string& meshName);
 
 // The derivatives of (u, v) with respect to the pixel's x and y.
 struct UvDerivatives {

@@ -55,15 +55,16 @@ Texture::Texture(std::string name, int width, int height, std::vector<std::uint3
   if (width <= 0 || height <= 0 || rgba.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
     throw std::invalid_argument("Texture: " + std::to_string(rgba.size()) + " texels for a " + std::to_string(width) +
                                 "×" + std::to_string(height) + " image");
-  MipLevel level0{width, height, std::move(rgba)};
-  levels_[1] = {level0};
-  levels_[0] = {std::move(level0)};
+  // Room for every level (16384² has 15): building a chain never moves level 0, which image() returns.
+  for (auto& chain : levels_) chain.reserve(32);
+  levels_[0].push_back(MipLevel{width, height, std::move(rgba)});
 }
 
 const std::vector<MipLevel>& Texture::levels(ColorSpace space) const {
   const auto s = static_cast<std::size_t>(space);
   std::call_once(built_[s], [&] {
     std::vector<MipLevel>& chain = levels_[s];
+    if (chain.empty()) chain.push_back(levels_[0][0]);  // srgb's level 0 is the image, copied when first asked for
     while (chain.back().width > 1 || chain.back().height > 1) chain.push_back(halve(chain.back(), space));
   });
   return levels_[s];
