@@ -53,8 +53,18 @@ struct Float {
   NativeFloat v[kRegisters];
 
   Float() = default;
+  // A broadcast. With the x86 targets' intrinsic: in a large function GCC 12 stops inlining the TS's
+  // broadcast, which then costs a call per lane (measured: half the time of the textured shading).
   PHONG_SIMD_INLINE explicit Float(float s) {
+#if defined(PHONG_SIMD_SCALAR) || !(defined(__x86_64__) || defined(__i386__))
     for (int r = 0; r < kRegisters; ++r) v[r] = NativeFloat(s);
+#elif defined(__AVX512F__)
+    for (int r = 0; r < kRegisters; ++r) v[r] = NativeFloat(_mm512_set1_ps(s));
+#elif defined(__AVX__)
+    for (int r = 0; r < kRegisters; ++r) v[r] = NativeFloat(_mm256_set1_ps(s));
+#else
+    for (int r = 0; r < kRegisters; ++r) v[r] = NativeFloat(_mm_set1_ps(s));
+#endif
   }
   template <class G>
   static Float generate(G&& g) {
@@ -64,6 +74,13 @@ struct Float {
     return f;
   }
   float operator[](int i) const { return v[i / kNativeLanes][i % kNativeLanes]; }
+  // kLanes floats from memory: a vector load, where generate's lane-by-lane construction is not always
+  // inlined (GCC 12 calls a generator per lane).
+  PHONG_SIMD_INLINE static Float load(const float* p) {
+    Float f;
+    for (int r = 0; r < kRegisters; ++r) f.v[r].copy_from(p + r * kNativeLanes, stdx::element_aligned);
+    return f;
+  }
 };
 
 // Applies a native operation register by register.

@@ -66,22 +66,22 @@ struct LevelLanes {
 };
 
 PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Float& x, const Float& y, ColorSpace space) {
-  std::uint32_t word[Float::kLanes];
-  for (int l = 0; l < Float::kLanes; ++l)
-    word[l] = level.texels[l][static_cast<int>(y[l]) * level.width[l] + static_cast<int>(x[l])];
+  float c[3][Float::kLanes];
   if (space == ColorSpace::Linear) {
+    for (int l = 0; l < Float::kLanes; ++l) {
+      const std::uint32_t word = level.texels[l][static_cast<int>(y[l]) * level.width[l] + static_cast<int>(x[l])];
+      for (int k = 0; k < 3; ++k) c[k][l] = static_cast<float>((word >> (8 * k)) & 0xffu);
+    }
     // b/255 with a correctly rounded division: the reference table's values.
-    auto channel = [&](int c) PHONG_SIMD_LAMBDA {
-      return Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>((word[l] >> (8 * c)) & 0xffu); }) /
-             Float(255.0f);
-    };
-    return {channel(0), channel(1), channel(2)};
+    const Float scale(255.0f);
+    return {Float::load(c[0]) / scale, Float::load(c[1]) / scale, Float::load(c[2]) / scale};
   }
   const auto& table = texelValues().value[1];
-  auto channel = [&](int c) PHONG_SIMD_LAMBDA {
-    return Float::generate([&](int l) PHONG_SIMD_LAMBDA { return table[(word[l] >> (8 * c)) & 0xffu]; });
-  };
-  return {channel(0), channel(1), channel(2)};
+  for (int l = 0; l < Float::kLanes; ++l) {
+    const std::uint32_t word = level.texels[l][static_cast<int>(y[l]) * level.width[l] + static_cast<int>(x[l])];
+    for (int k = 0; k < 3; ++k) c[k][l] = table[(word >> (8 * k)) & 0xffu];
+  }
+  return {Float::load(c[0]), Float::load(c[1]), Float::load(c[2])};
 }
 
 // GL_LINEAR (or GL_NEAREST) on each lane's level (sizes w, h per lane).
@@ -112,15 +112,16 @@ PHONG_SIMD_INLINE lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler
   const std::vector<MipLevel>& levels = *s.levels;
   texture_lanes::LevelLanes level;
   auto levelAt = [&](const Float& index, Float& w, Float& h) PHONG_SIMD_LAMBDA {
-    int width[Float::kLanes], height[Float::kLanes];
+    float width[Float::kLanes], height[Float::kLanes];
     for (int l = 0; l < Float::kLanes; ++l) {
       const MipLevel& m = levels[static_cast<std::size_t>(index[l])];
       level.texels[l] = m.texels.data();
-      level.width[l] = width[l] = m.width;
-      height[l] = m.height;
+      level.width[l] = m.width;
+      width[l] = static_cast<float>(m.width);
+      height[l] = static_cast<float>(m.height);
     }
-    w = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(width[l]); });
-    h = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(height[l]); });
+    w = Float::load(width);
+    h = Float::load(height);
   };
   Float w, h;
   if (s.filter != TextureFilter::Trilinear) {

@@ -120,7 +120,9 @@ template <const AttributeSet& Set>
 UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, int px, int py) const {
   constexpr int kUv = RecordLayout::kPlanes + 3 * Set.first(Attribute::TexCoord);
   constexpr int kW = RecordLayout::kPlanes;
-  const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
+  float centres[kLanes];
+  for (int l = 0; l < kLanes; ++l) centres[l] = static_cast<float>(px + l) + 0.5f;
+  const Float cx = Float::load(centres);
   const Float cy(static_cast<float>(py) + 0.5f);
   auto evaluate = [&](const float* rec) PHONG_SIMD_LAMBDA {
     const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
