@@ -21,6 +21,7 @@
 #include "render/tiled/simd_float.h"
 #include "render/tiled/batch_lighting.h"
 #include "render/tiled/pixel_packing.h"
+#include "render/tiled/texture_lanes.h"
 #include "render/tiled/triangle_cull.h"
 #include "render/prepared_scene.h"
 
@@ -659,4 +660,41 @@ TEST(Tiled, BatchLightingMatchesThePointByPointReference) {
       }
   EXPECT_LE(worst, 1);
   EXPECT_EQ(compared, 3 * 4 * 2 * 2 * 20 * kLanes);
+}
+
+// The texture sampler on lanes (render/tiled/texture_lanes.h) against the reference (texture/sampling.h),
+// lane by lane: every filter and wrap, both colour spaces, a non-power-of-two texture, coordinates from
+// −3 to 4 and derivatives from magnification to beyond the last mip level. Nearest and bilinear read the
+// same texels with the same weights; trilinear's blend weight comes from a different log2 (1e-6 apart).
+TEST(Tiled, TextureLanesMatchTheReferenceSampler) {
+  constexpr int kLanes = simd::Float::kLanes;
+  std::mt19937 rng(17);
+  std::vector<std::uint32_t> texels(37 * 23);
+  for (auto& t : texels) t = rng() | 0xff000000u;
+  const Texture texture("noise", 37, 23, texels);
+  std::uniform_real_distribution<float> coordinate(-3.0f, 4.0f), exponent(-8.0f, 2.0f), sign(-1.0f, 1.0f);
+  float worst = 0.0f;
+  for (ColorSpace space : {ColorSpace::Linear, ColorSpace::Srgb})
+    for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::Clamp, TextureWrap::Mirror})
+      for (TextureFilter filter : {TextureFilter::Trilinear, TextureFilter::Bilinear, TextureFilter::Nearest}) {
+        const texture::Sampler s{&texture.levels(space), wrap, filter, space};
+        for (int trial = 0; trial < 200; ++trial) {
+          float u[kLanes], v[kLanes], d[4][kLanes];
+          for (int l = 0; l < kLanes; ++l) {
+            u[l] = coordinate(rng);
+            v[l] = coordinate(rng);
+            for (auto& row : d) row[l] = sign(rng) * std::exp2(exponent(rng));
+          }
+          const render::UvLanes lanes{simd::Float::load(u),    simd::Float::load(v),    simd::Float::load(d[0]),
+                                      simd::Float::load(d[1]), simd::Float::load(d[2]), simd::Float::load(d[3])};
+          const lighting::Vec3<simd::Float> got = render::sampleLanes(s, lanes);
+          for (int l = 0; l < kLanes; ++l) {
+            const texture::UvDerivatives deriv{{d[0][l], d[1][l]}, {d[2][l], d[3][l]}};
+            const glm::vec3 expected = texture::sample(s, {u[l], v[l]}, deriv);
+            worst = std::max({worst, std::abs(got.x[l] - expected.x), std::abs(got.y[l] - expected.y),
+                              std::abs(got.z[l] - expected.z)});
+          }
+        }
+      }
+  EXPECT_LE(worst, 1e-5f);
 }
