@@ -27,13 +27,17 @@ inline std::uint32_t linearToSrgb8(double linear) {
   return static_cast<std::uint32_t>(std::lround(255.0 * linearToSrgb(std::clamp(linear, 0.0, 1.0))));
 }
 
-// A texel channel's value in the equation: byte/255 under linear, its sRGB decode under srgb (OpenGL
+// byte·(1/255) in float: the linear value of a texel channel. A product, not the quotient b/255 (at most
+// one unit in the last place apart), so that SIMD code gets the same value with a multiplication.
+inline constexpr float kInverse255 = 1.0f / 255.0f;
+
+// A texel channel's value in the equation: byte·(1/255) under linear, its sRGB decode under srgb (OpenGL
 // converts before filtering), as float. Indexed [space][byte].
 struct TexelValues {
   std::array<std::array<float, 256>, 2> value;
   TexelValues() {
     for (std::uint32_t b = 0; b < 256; ++b) {
-      value[0][b] = static_cast<float>(b) / 255.0f;
+      value[0][b] = static_cast<float>(b) * kInverse255;
       value[1][b] = static_cast<float>(srgbToLinear(b));
     }
   }

@@ -63,18 +63,42 @@ PHONG_SIMD_INLINE Float floorIndex(const Float& x) {
 struct LevelLanes {
   const std::uint32_t* texels[Float::kLanes];
   int width[Float::kLanes];
+  bool same = false;  // every lane reads the same level (the common case: neighbours share λ's levels)
 };
 
+#if defined(__AVX2__) && !defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
+// AVX2, all lanes in one level: the eight texel words by one gather, the channels split on the lanes.
+PHONG_SIMD_INLINE lighting::Vec3<Float> gatherLevel(const LevelLanes& level, const Float& x, const Float& y,
+                                                    ColorSpace space) {
+  const __m256i index = _mm256_add_epi32(
+      _mm256_mullo_epi32(_mm256_cvttps_epi32(static_cast<__m256>(y.v[0])), _mm256_set1_epi32(level.width[0])),
+      _mm256_cvttps_epi32(static_cast<__m256>(x.v[0])));
+  const __m256i words = _mm256_i32gather_epi32(reinterpret_cast<const int*>(level.texels[0]), index, 4);
+  Float c[3];
+  for (int k = 0; k < 3; ++k) {
+    const __m256i byte = _mm256_and_si256(_mm256_srli_epi32(words, 8 * k), _mm256_set1_epi32(0xff));
+    // b·(1/255), or the sRGB table: the reference's values.
+    c[k].v[0] = simd::NativeFloat(space == ColorSpace::Linear
+                                      ? _mm256_mul_ps(_mm256_cvtepi32_ps(byte), _mm256_set1_ps(kInverse255))
+                                      : _mm256_i32gather_ps(texelValues().value[1].data(), byte, 4));
+  }
+  return {c[0], c[1], c[2]};
+}
+#endif
+
 PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Float& x, const Float& y, ColorSpace space) {
+#if defined(__AVX2__) && !defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
+  if (level.same) return gatherLevel(level, x, y, space);
+#endif
   float c[3][Float::kLanes];
   if (space == ColorSpace::Linear) {
     for (int l = 0; l < Float::kLanes; ++l) {
       const std::uint32_t word = level.texels[l][static_cast<int>(y[l]) * level.width[l] + static_cast<int>(x[l])];
       for (int k = 0; k < 3; ++k) c[k][l] = static_cast<float>((word >> (8 * k)) & 0xffu);
     }
-    // b/255 with a correctly rounded division: the reference table's values.
-    const Float scale(255.0f);
-    return {Float::load(c[0]) / scale, Float::load(c[1]) / scale, Float::load(c[2]) / scale};
+    // b·(1/255): the reference table's values.
+    const Float scale(kInverse255);
+    return {Float::load(c[0]) * scale, Float::load(c[1]) * scale, Float::load(c[2]) * scale};
   }
   const auto& table = texelValues().value[1];
   for (int l = 0; l < Float::kLanes; ++l) {
@@ -122,6 +146,8 @@ PHONG_SIMD_INLINE lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler
     }
     w = Float::load(width);
     h = Float::load(height);
+    level.same = true;
+    for (int l = 1; l < Float::kLanes; ++l) level.same = level.same && level.texels[l] == level.texels[0];
   };
   Float w, h;
   if (s.filter != TextureFilter::Trilinear) {
