@@ -28,23 +28,23 @@ namespace texture_lanes {
 
 using simd::Float;
 
-// i mod n in [0, n) for integer-valued floats: the quotient's rounding can put i − n·floor(i/n) one period
-// off near 2^24, which the two selects take back.
-PHONG_SIMD_INLINE Float modulo(const Float& i, const Float& n) {
-  Float r = i - n * simd::floor(i / n);
+// i mod n in [0, n) for integer-valued floats, with inverse ≈ 1/n: the product's rounding can put
+// i − n·floor(i·inverse) one period off, which the two selects take back.
+PHONG_SIMD_INLINE Float modulo(const Float& i, const Float& n, const Float& inverse) {
+  Float r = i - n * simd::floor(i * inverse);
   r = simd::select(r < Float(0.0f), r + n, r);
   return simd::select(r >= n, r - n, r);
 }
 
 // OpenGL 4.6 table 8.20 on lanes holding integer texel indices as floats (exact below 2^24), for level
 // sizes `size` per lane. The result is held inside the level whatever the input (a texel is read there).
-PHONG_SIMD_INLINE Float wrap(const Float& i, const Float& size, TextureWrap mode) {
+PHONG_SIMD_INLINE Float wrap(const Float& i, const Float& size, const Float& inverse, TextureWrap mode) {
   Float r = i;
   switch (mode) {
-    case TextureWrap::Repeat: r = modulo(i, size); break;
+    case TextureWrap::Repeat: r = modulo(i, size, inverse); break;
     case TextureWrap::Clamp: break;
     case TextureWrap::Mirror: {
-      const Float a = modulo(i, size + size) - size;
+      const Float a = modulo(i, size + size, inverse * Float(0.5f)) - size;
       r = (size - Float(1.0f)) - simd::select(a >= Float(0.0f), a, Float(-1.0f) - a);
       break;
     }
@@ -59,11 +59,12 @@ PHONG_SIMD_INLINE Float floorIndex(const Float& x) {
   return simd::select(x == x, simd::floor(held), Float(0.0f));
 }
 
-// The texels at (x, y) of each lane's level, in the equation's values (texture/color_space.h).
+// The level each lane reads: its texels, its size (and the size's inverse, for the wrap).
 struct LevelLanes {
   const std::uint32_t* texels[Float::kLanes];
   int width[Float::kLanes];
   bool same = false;  // every lane reads the same level (the common case: neighbours share λ's levels)
+  Float w, h, inverseW, inverseH;
 };
 
 #if defined(__AVX2__) && !defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
@@ -109,18 +110,20 @@ PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Flo
 }
 
 // GL_LINEAR (or GL_NEAREST) on each lane's level (sizes w, h per lane).
-PHONG_SIMD_INLINE lighting::Vec3<Float> filterLevel(const texture::Sampler& s, const LevelLanes& level, const Float& w,
-                                                    const Float& h, const UvLanes& uv, bool nearest) {
+PHONG_SIMD_INLINE lighting::Vec3<Float> filterLevel(const texture::Sampler& s, const LevelLanes& level, const UvLanes& uv,
+                                                    bool nearest) {
+  const Float &w = level.w, &h = level.h;
   if (nearest) {
-    const Float x = wrap(floorIndex(uv.u * w), w, s.wrap), y = wrap(floorIndex(uv.v * h), h, s.wrap);
+    const Float x = wrap(floorIndex(uv.u * w), w, level.inverseW, s.wrap);
+    const Float y = wrap(floorIndex(uv.v * h), h, level.inverseH, s.wrap);
     return fetch(level, x, y, s.space);
   }
   const Float xs = uv.u * w - Float(0.5f), ys = uv.v * h - Float(0.5f);
   const Float xi = floorIndex(xs), yi = floorIndex(ys);
   const Float fa = xs - simd::floor(xs), fb = ys - simd::floor(ys);
   const Float a = simd::select(fa == fa, fa, Float(0.0f)), b = simd::select(fb == fb, fb, Float(0.0f));
-  const Float x0 = wrap(xi, w, s.wrap), x1 = wrap(xi + Float(1.0f), w, s.wrap);
-  const Float y0 = wrap(yi, h, s.wrap), y1 = wrap(yi + Float(1.0f), h, s.wrap);
+  const Float x0 = wrap(xi, w, level.inverseW, s.wrap), x1 = wrap(xi + Float(1.0f), w, level.inverseW, s.wrap);
+  const Float y0 = wrap(yi, h, level.inverseH, s.wrap), y1 = wrap(yi + Float(1.0f), h, level.inverseH, s.wrap);
   const lighting::Vec3<Float> t00 = fetch(level, x0, y0, s.space), t10 = fetch(level, x1, y0, s.space);
   const lighting::Vec3<Float> t01 = fetch(level, x0, y1, s.space), t11 = fetch(level, x1, y1, s.space);
   const Float one(1.0f);
@@ -135,7 +138,22 @@ PHONG_SIMD_INLINE lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler
   using namespace texture_lanes;
   const std::vector<MipLevel>& levels = *s.levels;
   texture_lanes::LevelLanes level;
-  auto levelAt = [&](const Float& index, Float& w, Float& h) PHONG_SIMD_LAMBDA {
+  // The level of each lane: one for all of them (the common case) by broadcasts, else lane by lane.
+  auto levelAt = [&](const Float& index) PHONG_SIMD_LAMBDA {
+    const float first = index[0];
+    if (simd::all(index == Float(first))) {
+      const MipLevel& m = levels[static_cast<std::size_t>(first)];
+      for (int l = 0; l < Float::kLanes; ++l) {
+        level.texels[l] = m.texels.data();
+        level.width[l] = m.width;
+      }
+      level.same = true;
+      level.w = Float(static_cast<float>(m.width));
+      level.h = Float(static_cast<float>(m.height));
+      level.inverseW = Float(1.0f / static_cast<float>(m.width));
+      level.inverseH = Float(1.0f / static_cast<float>(m.height));
+      return;
+    }
     float width[Float::kLanes], height[Float::kLanes];
     for (int l = 0; l < Float::kLanes; ++l) {
       const MipLevel& m = levels[static_cast<std::size_t>(index[l])];
@@ -144,15 +162,15 @@ PHONG_SIMD_INLINE lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler
       width[l] = static_cast<float>(m.width);
       height[l] = static_cast<float>(m.height);
     }
-    w = Float::load(width);
-    h = Float::load(height);
-    level.same = true;
-    for (int l = 1; l < Float::kLanes; ++l) level.same = level.same && level.texels[l] == level.texels[0];
+    level.same = false;
+    level.w = Float::load(width);
+    level.h = Float::load(height);
+    level.inverseW = Float(1.0f) / level.w;
+    level.inverseH = Float(1.0f) / level.h;
   };
-  Float w, h;
   if (s.filter != TextureFilter::Trilinear) {
-    levelAt(Float(0.0f), w, h);
-    return filterLevel(s, level, w, h, uv, s.filter == TextureFilter::Nearest);
+    levelAt(Float(0.0f));
+    return filterLevel(s, level, uv, s.filter == TextureFilter::Nearest);
   }
   // λ = log2 ρ = ½·log2 ρ² (texture::levelOfDetail); λ <= 0 magnifies, λ >= q reads level q alone.
   const Float w0(static_cast<float>(levels[0].width)), h0(static_cast<float>(levels[0].height));
@@ -164,11 +182,11 @@ PHONG_SIMD_INLINE lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler
   const Float clamped = simd::min(simd::max(lod, Float(0.0f)), q);
   const Float d1 = simd::floor(clamped);
   const Float f = simd::select(lod > Float(0.0f) && lod < q, clamped - d1, Float(0.0f));
-  levelAt(d1, w, h);
-  const lighting::Vec3<Float> t1 = filterLevel(s, level, w, h, uv, false);
+  levelAt(d1);
+  const lighting::Vec3<Float> t1 = filterLevel(s, level, uv, false);
   if (simd::all(f == Float(0.0f))) return t1;
-  levelAt(simd::min(d1 + Float(1.0f), q), w, h);
-  const lighting::Vec3<Float> t2 = filterLevel(s, level, w, h, uv, false);
+  levelAt(simd::min(d1 + Float(1.0f), q));
+  const lighting::Vec3<Float> t2 = filterLevel(s, level, uv, false);
   const Float one(1.0f);
   return t1 * (one - f) + t2 * f;
 }
