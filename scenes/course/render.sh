@@ -57,3 +57,6 @@ compare shading normalize --vary normalize=true,false --diff "$@"
 # Attributes interpolated perspective-correctly or linearly in screen space, on 2 and on 512 triangles.
 compare interpolation interpolation --vary 'objects[0].mesh.subdivisions=1,16' \
   --vary interpolation=perspective,screen --diff "$@"
+
+# Texture maps: the same checkerboard read nearest, bilinear and trilinear (mip-mapped) on a receding floor.
+compare textures texture-filters --vary 'materials.floor.textureFilter=nearest,bilinear,trilinear' "$@"

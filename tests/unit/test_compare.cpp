@@ -845,7 +845,7 @@ TEST(CourseScenes, RenderScriptRendersEveryImage) {
     EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << "README.md does not describe " << name;
     ++images;
   }
-  EXPECT_EQ(images, 14);
+  EXPECT_EQ(images, 15);
   fs::remove_all(out);
   fs::remove(out.string() + ".log");
 }
@@ -924,4 +924,24 @@ TEST(CourseScenes, EachTermAloneIsThatTerm) {
       }
     }
   EXPECT_GT(lit, 20);
+}
+
+// textures.json: far away, where a pixel covers many texels, nearest sampling aliases (neighbouring
+// pixels jump between the checkerboard's colours and its lines) and trilinear filtering averages them:
+// the far floor's pixel-to-pixel differences fall to a fraction.
+TEST(CourseScenes, TrilinearFilteringCalmsTheFarFloor) {
+  const Image nearest = renderCourse("textures.json", {{"materials.floor.textureFilter", "\"nearest\""}});
+  const Image trilinear = renderCourse("textures.json", {{"materials.floor.textureFilter", "\"trilinear\""}});
+  auto roughness = [](const Image& image) {
+    // Rows 82–92 of 240: the floor just below the horizon, where the checkerboard is most minified.
+    double sum = 0;
+    int n = 0;
+    for (int y = 82; y < 92; ++y)
+      for (int x = 1; x < image.width; ++x) {
+        for (int c = 0; c < 3; ++c) sum += std::abs(image.pixel(x, y)[c] - image.pixel(x - 1, y)[c]);
+        ++n;
+      }
+    return sum / n;
+  };
+  EXPECT_LT(roughness(trilinear), 0.4 * roughness(nearest)) << roughness(trilinear) << " vs " << roughness(nearest);
 }
