@@ -27,7 +27,7 @@ inline void shadeBatch(const ShadeContext& ctx, TotalFn total, const glm::vec3* 
   const Float s(sign);
   const V3 n(lane(N, 0) * s, lane(N, 1) * s, lane(N, 2) * s);
   const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - p) : V3::from(ctx.backwardWorld);
-  const V3 c = lighting::clampColor(total(ctx, p, n, E, nullptr));
+  const V3 c = lighting::clampColor(total(ctx, p, n, E));
   for (int l = 0; l < Float::kLanes; ++l) out[l] = {c.x[l], c.y[l], c.z[l]};
 }
 

@@ -14,5 +14,10 @@ TotalFn totalFor(const ShadeContext& ctx) {
   return &reflectedTotal<lighting::RuntimeFacts>;
 }
 
+SimdVec3 texturedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E,
+                       const SimdTexels& k) {
+  return lighting::evaluate<simd::Float>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).modulated(k.ke, k.ka, k.kd, k.ks);
+}
+
 }  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render

@@ -27,10 +27,14 @@ struct SimdTexels {
   SimdVec3 ke, ka, kd, ks;
 };
 
-// The model's sum over the lights at the batch's points P with unit normals N and unit E, unclamped; with
-// `texels`, each term times its texel (lighting::Reflection::modulated).
-using TotalFn = SimdVec3 (*)(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E,
-                             const SimdTexels* texels);
+// The model's sum over the lights at the batch's points P with unit normals N and unit E, unclamped.
+using TotalFn = SimdVec3 (*)(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E);
+
+// The same with each term times its texel (lighting::Reflection::modulated), by the general loop. Its own
+// function, not a branch in the specialised ones: beside it the compiler fused the untextured sum's
+// products differently (other bits on FMA targets, measured on the bench scenes).
+SimdVec3 texturedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E,
+                       const SimdTexels& texels);
 
 // The light loop for ctx: the branch-free instantiation its model, lights and shininess allow, else the
 // general one.
@@ -42,10 +46,8 @@ const KnownPowerTotals& phongKnownPowerTotals();
 const KnownPowerTotals& blinnKnownPowerTotals();
 
 template <class Facts>
-SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E,
-                        const SimdTexels* texels) {
-  const lighting::Reflection<simd::Float> r = lighting::evaluate<simd::Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E);
-  return texels ? r.modulated(texels->ke, texels->ka, texels->kd, texels->ks) : r.total();
+SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E) {
+  return lighting::evaluate<simd::Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
 }
 
 template <LightingModel M, int... K>

@@ -110,7 +110,7 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
     return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
   });
   const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
-  writePixelsIn(space, ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E, nullptr), lanes, out);
+  writePixelsIn(space, ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E), lanes, out);
 }
 
 // The lanes' (u, v) and derivatives from their records' planes of u/w, v/w and 1/w:
@@ -194,9 +194,7 @@ void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* id
     return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
   });
   const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
-  const SimdTexels texels{k[0], k[1], k[2], k[3]};
-  const TotalFn total = ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex];
-  writePixelsIn(space, lighting::clampColor(total(ctx, P, N, E, &texels)), lanes, out);
+  writePixelsIn(space, lighting::clampColor(texturedTotal(ctx, P, N, E, SimdTexels{k[0], k[1], k[2], k[3]})), lanes, out);
 }
 
 // A segment of n pixels that shows more than one triangle, of several material groups: each group's lanes
