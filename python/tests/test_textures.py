@@ -133,14 +133,19 @@ def test_uv_and_albedo_outputs():
     np.testing.assert_allclose(albedo, Md * (image / 255.0), atol=1e-6)
 
 
-def test_albedo_without_maps_is_the_diffuse_colour_and_uv_zero():
+def test_albedo_without_maps_is_the_diffuse_colour_and_uv_the_meshs():
     scene = quad_scene(8, phong.Material(diffuse=(0.1, 0.2, 0.3)))
     scene.image = phong.Image(width=12, height=8)  # the square leaves background at both sides
     out = phong.Renderer().render(scene, aovs=("albedo", "uv", "object_id"))
     inside = out["object_id"] == 0
     assert inside.any() and not inside.all()
     np.testing.assert_allclose(out["albedo"][inside], np.tile(np.float32([0.1, 0.2, 0.3]), (inside.sum(), 1)))
-    assert not out["albedo"][~inside].any() and not out["uv"].any()
+    assert not out["albedo"][~inside].any() and not out["uv"][~inside].any()
+    # Without maps the uv AOV still shows the mesh's coordinates: the square's 8 columns from u = 1/16.
+    x0 = np.where(inside.any(axis=0))[0][0]
+    y, x = np.mgrid[0:8, 0:12]
+    np.testing.assert_allclose(out["uv"][:, :, 0][inside], ((x - x0 + 0.5) / 8)[inside], atol=1e-5)
+    np.testing.assert_allclose(out["uv"][:, :, 1][inside], ((y + 0.5) / 8)[inside], atol=1e-5)
 
 
 # ---- errors --------------------------------------------------------------------------------------------------
