@@ -403,25 +403,29 @@ class TextureLoader {
   // map's key (materials.NAME.diffuseMap) and the file.
   void loadSceneMaterial(Material& m, const std::string& where) {
     const std::string folder = fs::path(sceneFile_).parent_path().string();
-    for (auto [key, map] : maps(m))
-      if (map->present() && !map->texture) {
-        const fs::path p(map->path);
-        const std::string resolved = (p.is_absolute() ? p : fs::path(folder) / p).lexically_normal().string();
-        map->texture = load(resolved, nullptr, [&](const Error& e) {
-          throw Error(e.code(), sceneFile_, childPath(where, key), mapProblem(e, resolved));
-        });
-      }
+    for (const auto& [name, slot] : maps(m)) {
+      TextureMap* map = slot;  // named again: clang 14 cannot capture a structured binding
+      const std::string_view key = name;
+      if (!map->present() || map->texture) continue;
+      const fs::path p(map->path);
+      const std::string resolved = (p.is_absolute() ? p : fs::path(folder) / p).lexically_normal().string();
+      map->texture = load(resolved, nullptr, [&](const Error& e) {
+        throw Error(e.code(), sceneFile_, childPath(where, key), mapProblem(e, resolved));
+      });
+    }
   }
 
   // The maps of a mesh file's material (paths resolved by the reader, or embedded images): an error names
   // the object's mesh key, the material and the image.
   void loadFileMaterial(Material& m, const std::string& file, const std::string& where) {
-    for (auto [key, map] : maps(m))
-      if (map->present() && !map->texture)
-        map->texture = load(map->path, map->embedded.get(), [&](const Error& e) {
-          throw Error(e.code(), file, where,
-                      "material \"" + m.name + "\": " + std::string(key) + ": " + mapProblem(e, map->path));
-        });
+    for (const auto& [name, slot] : maps(m)) {
+      TextureMap* map = slot;  // named again: clang 14 cannot capture a structured binding
+      const std::string_view key = name;
+      if (!map->present() || map->texture) continue;
+      map->texture = load(map->path, map->embedded.get(), [&](const Error& e) {
+        throw Error(e.code(), file, where, "material \"" + m.name + "\": " + std::string(key) + ": " + mapProblem(e, map->path));
+      });
+    }
   }
 
  private:

@@ -52,7 +52,7 @@ void vertexTasks(const FrameParts& parts, std::vector<VertexTask>& tasks) {
 
 namespace {
 
-void lightTexturedVertices(const PreparedScene& scene, const PreparedPart& part, const VertexTask& t, FrameParts& parts) {
+void lightTexturedVertices(const PreparedScene& scene, const VertexTask& t, FrameParts& parts) {
   std::vector<pipeline::ClipVertex>& v = parts.vertices[t.part];
   for (std::size_t i = t.begin; i < t.end; ++i) {
     const SeparateColors c = separateColorsAt(parts.fronts[t.part], v[i].v.pWorld, v[i].v.nWorld);
@@ -85,7 +85,7 @@ void runVertexTask(const PreparedScene& scene, const VertexTask& t, int width, i
   if (part.textured()) {
     for (std::size_t i = t.begin; i < t.end; ++i) v[i].v.uv = part.mesh->uvs[i];
     // Gouraud's primary and secondary colours, one vertex at a time (the reference's processVertices).
-    if (part.shading == Shading::Gouraud) lightTexturedVertices(scene, part, t, parts);
+    if (part.shading == Shading::Gouraud) lightTexturedVertices(scene, t, parts);
     return;
   }
   if (part.shading != Shading::Gouraud) return;
