@@ -7,6 +7,7 @@
 // Output is atomic: encode to memory, write a temporary file in the destination's folder, flush it to the
 // disk, then rename it over the destination (rename(2) is atomic within a file system). Whatever fails,
 // the destination is either the complete new image or untouched.
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -132,9 +133,56 @@ Image readPng(const std::string& path) {
 
 namespace io {
 
+namespace {
+
+// stb_image 2.27 (Debian 12's) trusts a JPEG's Huffman table sizes: a DHT segment whose 16 code counts add
+// up to more than 256 makes stbi__build_huffman and the symbol copy write past their 256-entry arrays
+// (fixed upstream in 2.28). Such a file is corrupt by the JPEG standard (ITU-T T.81 B.2.4.2: at most 256
+// symbols per table), so its tables are checked here first, in every DHT segment of the file — those of a
+// progressive JPEG's later scans too. Returns "" or what is wrong.
+std::string jpegHuffmanProblem(std::span<const std::uint8_t> b) {
+  if (b.size() < 2 || b[0] != 0xFF || b[1] != 0xD8) return {};  // not a JPEG
+  std::size_t i = 2;
+  while (i + 4 <= b.size()) {
+    if (b[i] != 0xFF) {  // entropy-coded data after a scan: find the next marker
+      ++i;
+      continue;
+    }
+    const std::uint8_t m = b[i + 1];
+    if (m == 0xFF) {  // fill byte
+      ++i;
+      continue;
+    }
+    if (m == 0x00 || (m >= 0xD0 && m <= 0xD7) || m == 0x01) {  // stuffed byte, restart markers, TEM: no length
+      i += 2;
+      continue;
+    }
+    if (m == 0xD9) break;  // EOI
+    const std::size_t length = static_cast<std::size_t>(b[i + 2]) << 8 | b[i + 3];
+    if (length < 2) return "corrupt JPEG: a marker segment of length " + std::to_string(length);
+    const std::size_t end = std::min(b.size(), i + 2 + length);
+    if (m == 0xC4) {
+      std::size_t t = i + 4;
+      while (t + 17 <= end) {
+        std::size_t n = 0;
+        for (int k = 0; k < 16; ++k) n += b[t + 1 + k];
+        if (n > 256)
+          return "corrupt JPEG: a Huffman table with " + std::to_string(n) + " codes (at most 256)";
+        t += 17 + n;
+      }
+    }
+    i = end;
+  }
+  return {};
+}
+
+}  // namespace
+
 DecodedImage decodeImage(std::span<const std::uint8_t> bytes, const std::string& name, int maxSide) {
   if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
     throw Error(ErrorCode::FileUnreadable, name, "", "image file too large (" + std::to_string(bytes.size()) + " bytes)");
+  if (const std::string problem = jpegHuffmanProblem(bytes); !problem.empty())
+    throw Error(ErrorCode::FileUnreadable, name, "", problem);
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int size = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
