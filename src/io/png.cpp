@@ -162,12 +162,16 @@ std::string jpegHuffmanProblem(std::span<const std::uint8_t> b) {
     if (length < 2) return "corrupt JPEG: a marker segment of length " + std::to_string(length);
     const std::size_t end = std::min(b.size(), i + 2 + length);
     if (m == 0xC4) {
+      // As stb reads it: tables while the segment's remaining length is positive, each 17 bytes and its
+      // codes, reading on past the segment (and zeros past the file) when the length lies.
+      auto byte = [&](std::size_t at) -> std::size_t { return at < b.size() ? b[at] : 0; };
       std::size_t t = i + 4;
-      while (t + 17 <= end) {
+      for (long remaining = static_cast<long>(length) - 2; remaining > 0;) {
         std::size_t n = 0;
-        for (int k = 0; k < 16; ++k) n += b[t + 1 + k];
+        for (int k = 0; k < 16; ++k) n += byte(t + 1 + k);
         if (n > 256)
           return "corrupt JPEG: a Huffman table with " + std::to_string(n) + " codes (at most 256)";
+        remaining -= static_cast<long>(17 + n);
         t += 17 + n;
       }
     }
