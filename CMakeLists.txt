@@ -79,6 +79,12 @@ if(PHONG_FUZZ)
                       -fno-omit-frame-pointer -g -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(PHONG_FUZZ OR PHONG_SANITIZE MATCHES "undefined")
+  # stb_image (compiled in src/io/png.cpp) calls memcpy(NULL, src, 0) on empty image chunks: undefined
+  # by the letter of C, harmless, and not ours to change. Every other check stays on for that file; its
+  # real out-of-bounds write (JPEG Huffman tables, stb 2.27) is refused before stb runs (png.cpp).
+  set_source_files_properties(src/io/png.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=nonnull-attribute")
+endif()
 
 if(PHONG_WERROR)
   add_compile_options(-Werror)
