@@ -141,8 +141,12 @@ namespace {
 // symbols per table), so its tables are checked here first, in every DHT segment of the file — those of a
 // progressive JPEG's later scans too. Returns "" or what is wrong.
 std::string jpegHuffmanProblem(std::span<const std::uint8_t> b) {
-  if (b.size() < 2 || b[0] != 0xFF || b[1] != 0xD8) return {};  // not a JPEG
-  std::size_t i = 2;
+  // The start-of-image marker as stb finds it: 0xFF, any fill bytes 0xFF, then 0xD8.
+  std::size_t i = 0;
+  if (b.empty() || b[0] != 0xFF) return {};
+  while (i < b.size() && b[i] == 0xFF) ++i;
+  if (i >= b.size() || b[i] != 0xD8) return {};  // not a JPEG
+  ++i;
   while (i + 4 <= b.size()) {
     if (b[i] != 0xFF) {  // entropy-coded data after a scan: find the next marker
       ++i;
