@@ -289,7 +289,9 @@ TEST(Primitives, SphereUvsLongitudeLatitude) {
       EXPECT_NEAR(hi - lo, 1.0f / static_cast<float>(segments), 1e-5f) << "triangle " << t;
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t v = m.indices[3 * t + k];
-        if (std::fabs(m.positions[v].y) == radius) EXPECT_NEAR(m.uvs[v].x, 0.5f * (lo + hi), 1e-6f) << t;
+        if (std::fabs(m.positions[v].y) == radius) {
+          EXPECT_NEAR(m.uvs[v].x, 0.5f * (lo + hi), 1e-6f) << t;
+        }
       }
     }
     expectUvsNotMirrored(m);
