@@ -5,8 +5,12 @@
 
 #include <memory>
 
+#include <string>
+
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "phong/error.h"
 #include "phong/mesh.h"
 #include "phong/scene.h"
 #include "phong/texture.h"
@@ -47,5 +51,17 @@ void bindScenes(py::module_& m);
 
 // phong.Renderer and phong.explain.
 void bindRenderer(py::module_& m);
+
+// The arrays' checks (mesh.cpp, texture.cpp): a bad array is an InvalidValue error naming its argument.
+[[noreturn]] inline void fail(const std::string& where, const std::string& message) {
+  throw Error(ErrorCode::InvalidValue, "", where, message);
+}
+
+// An array's shape as numpy prints it: "(4, 3)", "(5,)".
+inline std::string shapeText(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
 
 }  // namespace phong::python

@@ -12,15 +12,6 @@ namespace phong::python {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& where, const std::string& message) {
-  throw Error(ErrorCode::InvalidValue, "", where, message);
-}
-
-std::string shapeText(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
-  return s + (a.ndim() == 1 ? ",)" : ")");
-}
 
 // An (N, columns) array of one of `dtypes`, as C-contiguous `T`s (numpy converts; the dtype check comes
 // first, so nothing is converted silently from, say, strings or complex numbers).

@@ -20,10 +20,6 @@ namespace {
 
 using namespace pybind11::literals;
 
-[[noreturn]] void fail(const std::string& where, const std::string& message) {
-  throw Error(ErrorCode::InvalidValue, "", where, message);
-}
-
 std::string typeName(py::handle h) { return py::str(py::type::of(h).attr("__name__")); }
 
 // Reads of one Python value, each naming its place in the scene for a message.

@@ -19,15 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-[[noreturn]] void fail(const std::string& where, const std::string& message) {
-  throw Error(ErrorCode::InvalidValue, "", where, message);
-}
-
-std::string shapeText(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
-  return s + (a.ndim() == 1 ? ",)" : ")");
-}
 
 // An (H, W) grey, (H, W, 3) RGB or (H, W, 4) RGBA uint8 array into the library's texels (r in the low
 // byte, row 0 the top row, as numpy's row 0). Grey repeats its value in r, g and b; a missing alpha is 255.
