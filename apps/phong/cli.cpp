@@ -31,6 +31,9 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
       ->transform(CLI::CheckedTransformer(nameMap<NormalMode>()));
   cmd.add_flag("--no-normalize", o.noNormalize,
                "Phong shading: light with N_X as interpolated, not renormalised (shows the artefact)");
+  cmd.add_option("--samples", o.samples,
+                 "1 | 2 | 4 | 8 | 16: multisample anti-aliasing, samples per pixel (overrides render.samples)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
   cmd.add_option("--rasterizer", o.options.rasterizer,
                  "tiled (default: binned, SIMD, all cores) | scanline (the single-threaded reference)")
       ->transform(CLI::CheckedTransformer(nameMap<Rasterizer>()));
@@ -73,6 +76,7 @@ void applyOverrides(const Overrides& o, Scene& scene) {
   if (o.lighting) setForEveryObject(scene, *o.lighting);
   if (o.normals) setForEveryObject(scene, *o.normals);
   if (o.noNormalize) scene.render.normalize = false;
+  if (o.samples) scene.render.samples = *o.samples;
 }
 
 }  // namespace phong::cli

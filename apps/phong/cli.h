@@ -24,6 +24,7 @@ struct Overrides {
   std::optional<CullMode> cull;
   std::optional<NormalMode> normals;
   bool noNormalize = false;
+  std::optional<int> samples;
   int maxImageSide = kDefaultMaxImageSide;  // the scene file's image.width/height and --width/--height
   RenderOptions options;
 

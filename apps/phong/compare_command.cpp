@@ -73,7 +73,7 @@ class CompareCommand : public Command {
         {o.shading.has_value(), "render.shading"}, {o.lighting.has_value(), "render.lighting"},
         {o.interpolation.has_value(), "render.interpolation"}, {o.viewer.has_value(), "render.viewer"},
         {o.cull.has_value(), "render.cull"},       {o.normals.has_value(), "render.normals"},
-        {o.noNormalize, "render.normalize"}};
+        {o.noNormalize, "render.normalize"},       {o.samples.has_value(), "render.samples"}};
     for (const Variation& v : variations)
       for (const auto& [set, path] : overridden)
         if (set && sceneKeyPath(v.key) == path)

@@ -80,6 +80,10 @@ struct RenderSettings {
   // How texels are read and colours written (phong/texture.h). Scenes without textures look the same under
   // both except that srgb encodes the written colour.
   ColorSpace colorSpace = ColorSpace::Linear;
+  // Multisample anti-aliasing: 1 (off), 2, 4, 8 or 16 samples per pixel. Coverage and depth are tested per
+  // sample at the standard positions, each triangle is shaded once per pixel at the pixel's centre, and the
+  // pixel is the mean of its samples (docs/lighting.md, "Anti-aliasing"). AOVs other than colour ignore it.
+  int samples = 1;
   bool operator==(const RenderSettings&) const = default;
 };
 

@@ -237,7 +237,7 @@ std::string lowerExtension(const std::string& path) {
 
 std::string sceneKeyPath(const std::string& key) {
   static const char* const kRender[] = {"shading", "lighting", "interpolation", "viewer",    "cull",
-                                        "normals", "twoSided", "normalize",     "colorSpace"};
+                                        "normals", "twoSided", "normalize",     "colorSpace", "samples"};
   for (const char* k : kRender)
     if (key == k) return "render." + key;
   if (key == "width" || key == "height") return "image." + key;

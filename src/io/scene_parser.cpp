@@ -37,6 +37,7 @@
 #include "phong/mesh.h"
 #include "phong/mesh_io.h"
 #include "io/bare_mesh_rig.h"
+#include "raster/sample_pattern.h"
 #include "io/json_text.h"
 #include "phong/names.h"
 #include "phong/scene_io.h"
@@ -600,7 +601,8 @@ class SceneParser : public Reader {
 
   void readRender(const Json& j, RenderSettings& r) const {
     Fields f(*this, j, "render",
-             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided", "normalize", "colorSpace"});
+             {"shading", "lighting", "interpolation", "viewer", "cull", "normals", "twoSided", "normalize", "colorSpace",
+              "samples"});
     f.read("shading", r.shading);
     f.read("lighting", r.lighting);
     f.read("interpolation", r.interpolation);
@@ -610,6 +612,9 @@ class SceneParser : public Reader {
     f.read("twoSided", r.twoSided);
     f.read("normalize", r.normalize);
     f.read("colorSpace", r.colorSpace);
+    if (f.read("samples", r.samples) && !raster::validSampleCount(r.samples))
+      fail(ErrorCode::InvalidValue, f.path("samples"),
+           "must be 1, 2, 4, 8 or 16 samples per pixel, got " + std::to_string(r.samples));
   }
 
   void readLights(const Json& j, std::vector<Light>& lights) const {

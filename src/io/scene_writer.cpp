@@ -137,6 +137,7 @@ std::string renderLine(const RenderSettings& r) {
       .add("twoSided", r.twoSided)
       .add("normalize", r.normalize)
       .add("colorSpace", nameOf(r.colorSpace))
+      .add("samples", r.samples)
       .str();
 }
 
