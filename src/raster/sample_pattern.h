@@ -13,7 +13,9 @@
 // so a sample's edge functions are exact integers like the centre's.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <span>
 
 namespace phong::raster {
@@ -45,5 +47,14 @@ inline std::span<const SampleOffset> samplePattern(int count) {
 
 // A sample's offset in the snapped raster space's units (1/256 pixel, pipeline/viewport.h).
 inline constexpr int kSampleUnit = 16;
+
+// How far from its pixel's centre a sample of the pattern can lie, in either axis, in 1/256 pixel: a
+// triangle can cover a sample of the pixels whose centres lie within this of its bounding box (0 for one
+// sample: the centre).
+inline int sampleReach(int count) {
+  int reach = 0;
+  for (const SampleOffset& o : samplePattern(count)) reach = std::max({reach, std::abs(int{o.x}), std::abs(int{o.y})});
+  return reach * kSampleUnit;
+}
 
 }  // namespace phong::raster

@@ -10,6 +10,12 @@
 //
 // The tile keeps a visibility buffer: per pixel the nearest depth so far and the id of the triangle that
 // wrote it. Shading happens afterwards, once per visible pixel (render/tiled/tile_shading.h).
+//
+// Multisampling (render.samples > 1, raster/sample_pattern.h) keeps one visibility buffer per sample: a
+// triangle is rasterized into each with the edge functions and the depth taken at that sample's position
+// instead of the pixel centre (offsets of 16/256 pixel: the same exact integers). Where a test is about a
+// triangle's reach rather than one sample — its box, a rectangle covered or missed — `reach` (1/256 pixel,
+// raster::sampleReach) widens the pixel centres to every point a sample can lie at; 0 is the centre alone.
 #pragma once
 
 #include "core/fast_path.h"
@@ -24,6 +30,7 @@
 #endif
 
 #include "pipeline/viewport.h"
+#include "raster/sample_pattern.h"
 
 namespace phong::raster::tiled {
 
@@ -87,7 +94,8 @@ inline PixelBounds centreBounds(std::int64_t minX, std::int64_t maxX, std::int64
 // the image can be covered (zero area, or a bounding box between pixel centres or outside the image). The
 // depth plane is left to setDepthPlane (or to a caller that computes it with other planes: attribute_planes.h).
 inline bool setupRasterCoverage(const pipeline::ScreenVertex& a, const pipeline::ScreenVertex& b,
-                                const pipeline::ScreenVertex& c, int width, int height, RasterTriangle& t) {
+                                const pipeline::ScreenVertex& c, int width, int height, RasterTriangle& t,
+                                int reach = 0) {
   const pipeline::ScreenVertex* v[3] = {&a, &b, &c};
   const std::int64_t area2 = (b.X - a.X) * (c.Y - a.Y) - (c.X - a.X) * (b.Y - a.Y);
   if (area2 == 0) return false;
@@ -97,8 +105,9 @@ inline bool setupRasterCoverage(const pipeline::ScreenVertex& a, const pipeline:
     X[i] = v[i]->X;
     Y[i] = v[i]->Y;
   }
-  const PixelBounds box = centreBounds(std::min({X[0], X[1], X[2]}), std::max({X[0], X[1], X[2]}),
-                                       std::min({Y[0], Y[1], Y[2]}), std::max({Y[0], Y[1], Y[2]}), width, height);
+  const PixelBounds box = centreBounds(std::min({X[0], X[1], X[2]}) - reach, std::max({X[0], X[1], X[2]}) + reach,
+                                       std::min({Y[0], Y[1], Y[2]}) - reach, std::max({Y[0], Y[1], Y[2]}) + reach,
+                                       width, height);
   t.minX = box.minX;
   t.minY = box.minY;
   t.maxX = box.maxX;
@@ -172,15 +181,17 @@ struct EdgeFunctions {
 };
 
 // The range of each edge function of `t` over the pixel centres of the rectangle [x0, x1] × [y0, y1]
-// (image pixels), from its four corners (the functions are affine), against the top-left rule's bias:
-// covered where E > bias, as rasterizeInTile decides.
+// (image pixels), widened by `reach` on every side, from its four corners (the functions are affine),
+// against the top-left rule's bias: covered where E > bias, as rasterizeInTile decides.
 struct EdgeRanges {
   std::int64_t lo[3], hi[3], bias[3];
-  EdgeRanges(const RasterTriangle& t, int x0, int y0, int x1, int y1) {
+  EdgeRanges(const RasterTriangle& t, int x0, int y0, int x1, int y1, int reach = 0) {
     using pipeline::kHalfPixel;
     using pipeline::kSubpixelScale;
-    const std::int64_t X0 = std::int64_t{x0} * kSubpixelScale + kHalfPixel, X1 = std::int64_t{x1} * kSubpixelScale + kHalfPixel;
-    const std::int64_t Y0 = std::int64_t{y0} * kSubpixelScale + kHalfPixel, Y1 = std::int64_t{y1} * kSubpixelScale + kHalfPixel;
+    const std::int64_t X0 = std::int64_t{x0} * kSubpixelScale + kHalfPixel - reach;
+    const std::int64_t X1 = std::int64_t{x1} * kSubpixelScale + kHalfPixel + reach;
+    const std::int64_t Y0 = std::int64_t{y0} * kSubpixelScale + kHalfPixel - reach;
+    const std::int64_t Y1 = std::int64_t{y1} * kSubpixelScale + kHalfPixel + reach;
     const EdgeFunctions edges(t);
     for (int i = 0; i < 3; ++i) {
       const std::int64_t dX = edges.dX[i], dY = edges.dY[i];
@@ -194,10 +205,12 @@ struct EdgeRanges {
   bool coversNone() const { return hi[0] <= bias[0] || hi[1] <= bias[1] || hi[2] <= bias[2]; }
 };
 
-// Whether `t` covers no pixel centre of the rectangle [x0, x1] × [y0, y1] (image pixels): the binning
-// leaves such tiles out (a large triangle's bounding box touches many tiles it does not cover).
-inline bool missesRectangle(const RasterTriangle& t, int x0, int y0, int x1, int y1) {
-  return x1 < t.minX || x0 > t.maxX || y1 < t.minY || y0 > t.maxY || EdgeRanges(t, x0, y0, x1, y1).coversNone();
+// Whether `t` covers no pixel centre (no sample, within `reach`) of the rectangle [x0, x1] × [y0, y1]
+// (image pixels): the binning leaves such tiles out (a large triangle's bounding box touches many tiles it
+// does not cover).
+inline bool missesRectangle(const RasterTriangle& t, int x0, int y0, int x1, int y1, int reach = 0) {
+  return x1 < t.minX || x0 > t.maxX || y1 < t.minY || y0 > t.maxY ||
+         EdgeRanges(t, x0, y0, x1, y1, reach).coversNone();
 }
 
 // Whether rasterizeInTile(t, …) into a freshly cleared tile would cover and write every pixel of the
@@ -205,16 +218,17 @@ inline bool missesRectangle(const RasterTriangle& t, int x0, int y0, int x1, int
 // rule, and the depth test LESS against the cleared depth 1 passing everywhere. Then a tile with this one
 // triangle needs no rasterization: every pixel shows it. The depth plane is affine too: its corner values
 // are taken in double with a margin far above the float rounding of rasterizeInTile's z (a few units of
-// 2^-24 of its terms' magnitudes).
-inline bool coversRectangle(const RasterTriangle& t, int x0, int y0, int x1, int y1) {
+// 2^-24 of its terms' magnitudes). With `reach`, every sample of every pixel.
+inline bool coversRectangle(const RasterTriangle& t, int x0, int y0, int x1, int y1, int reach = 0) {
   if (x0 < t.minX || x1 > t.maxX || y0 < t.minY || y1 > t.maxY) return false;
-  if (!EdgeRanges(t, x0, y0, x1, y1).coversAll()) return false;
-  const int cx[2] = {x0, x1}, cy[2] = {y0, y1};
+  if (!EdgeRanges(t, x0, y0, x1, y1, reach).coversAll()) return false;
+  const double r = static_cast<double>(reach) / pipeline::kSubpixelScale;
+  const double cx[2] = {x0 + 0.5 - r, x1 + 0.5 + r}, cy[2] = {y0 + 0.5 - r, y1 + 0.5 + r};
   // The largest z and the largest sum of its terms' magnitudes over the rectangle are at corners.
   double zMax = -1.0, magnitude = 0.0;
-  for (int px : cx)
-    for (int py : cy) {
-      const double dx = px + 0.5 - t.xRef, dy = py + 0.5 - t.yRef;
+  for (double px : cx)
+    for (double py : cy) {
+      const double dx = px - t.xRef, dy = py - t.yRef;
       const double z = t.z + t.dzdx * dx + t.dzdy * dy;
       if (!std::isfinite(z)) return false;
       zMax = std::max(zMax, z);
@@ -228,9 +242,11 @@ inline bool coversRectangle(const RasterTriangle& t, int x0, int y0, int x1, int
 // depth and id where it passes.
 class TileRowRasterizer {
  public:
+  // (sx, sy): where the samples lie in their pixels, in pixels from the pixel's top-left corner (0.5 for
+  // the centre).
   TileRowRasterizer(const RasterTriangle& t, std::uint32_t id, int tx, int ty, const std::int64_t* stepX,
-                    const std::int64_t* bias, TileBuffers& tile)
-      : t_(t), id_(id), tx_(tx), ty_(ty), stepX_(stepX), bias_(bias), tile_(tile) {
+                    const std::int64_t* bias, TileBuffers& tile, float sx = 0.5f, float sy = 0.5f)
+      : t_(t), id_(id), tx_(tx), ty_(ty), sx_(sx), sy_(sy), stepX_(stepX), bias_(bias), tile_(tile) {
 #if defined(__AVX512F__)
     // Eight 64-bit lanes: the three edges' values along the row and their comparison, as one mask.
     const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
@@ -250,8 +266,9 @@ class TileRowRasterizer {
     covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
     float* depthRow = &tile_.depth[(y - ty_) * kTileSize + (rx0 - tx_)];
     std::uint32_t* idRow = &tile_.id[(y - ty_) * kTileSize + (rx0 - tx_)];
-    const float zRow = t_.z + t_.dzdy * (static_cast<float>(y) + 0.5f - t_.yRef);
-    const float xStart = static_cast<float>(rx0) + 0.5f - t_.xRef;
+    // (y + sy and rx0 + sx are exact: integers below 2^19 plus multiples of 1/16.)
+    const float zRow = t_.z + t_.dzdy * (static_cast<float>(y) + sy_ - t_.yRef);
+    const float xStart = static_cast<float>(rx0) + sx_ - t_.xRef;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
     // The depth test of the row's covered pixels at once: masked loads, compares and stores.
     // z = zRow + dzdx·(xStart + k), rounded exactly as the scalar loop below (no fused multiply-add).
@@ -299,6 +316,7 @@ class TileRowRasterizer {
   const RasterTriangle& t_;
   std::uint32_t id_;
   int tx_, ty_;
+  float sx_, sy_;
   const std::int64_t* stepX_;
   const std::int64_t* bias_;
   TileBuffers& tile_;
@@ -309,20 +327,22 @@ class TileRowRasterizer {
 
 // Rasterizes `t` into the tile whose top-left pixel is (tx, ty): for each covered pixel, the depth test
 // LESS against the tile's depth, then depth and `id` are written. Returns the number of covered pixels.
+// `sample`: the position tested in each pixel, as an offset from its centre (multisampling: one call per
+// sample, each into its own buffers).
 inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, int tx, int ty,
-                                     TileBuffers& tile) {
+                                     TileBuffers& tile, SampleOffset sample = {0, 0}) {
   using pipeline::kHalfPixel;
   using pipeline::kSubpixelScale;
   const int x0 = std::max(t.minX, tx), x1 = std::min(t.maxX, tx + kTileSize - 1);
   const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
   if (x0 > x1 || y0 > y1) return 0;
 
-  // Edge i's value at the centre of pixel (x0, y0) and its steps per pixel in x and y.
+  // Edge i's value at the sample of pixel (x0, y0) and its steps per pixel in x and y.
   const EdgeFunctions edges(t);
   std::int64_t eOrigin[3], stepX[3], stepY[3];
   {
-    const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel;
-    const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel;
+    const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel + sample.x * kSampleUnit;
+    const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel + sample.y * kSampleUnit;
     for (int i = 0; i < 3; ++i) {
       stepX[i] = -edges.dY[i] * kSubpixelScale;
       stepY[i] = edges.dX[i] * kSubpixelScale;
@@ -330,7 +350,8 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
     }
   }
   const std::int64_t* bias = edges.bias;
-  TileRowRasterizer row(t, id, tx, ty, stepX, bias, tile);
+  constexpr float kUnit = static_cast<float>(kSampleUnit) / kSubpixelScale;  // a pattern unit in pixels: 1/16
+  TileRowRasterizer row(t, id, tx, ty, stepX, bias, tile, 0.5f + sample.x * kUnit, 0.5f + sample.y * kUnit);
 
   // A small triangle (the common case in dense meshes): its rectangle row by row, no block hierarchy.
   if (x1 - x0 < kBlockSize && y1 - y0 < 2 * kBlockSize) {

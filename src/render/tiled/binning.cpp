@@ -53,7 +53,7 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
       const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
       if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
           droppedTriangle(&idx[3 * tri], parts.screen[p], parts.inside[p].data(), scene.settings.cull, grid.width,
-                          grid.height) != Drop::Kept)
+                          grid.height, grid.reach) != Drop::Kept)
         continue;
       const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatch signs N
       C[n] = f.pWorld;
@@ -135,7 +135,7 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
   for (int ty = ty0; ty <= ty1; ++ty)
     for (int tx = tx0; tx <= tx1; ++tx) {
       if (large && raster::tiled::missesRectangle(rt, tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize - 1,
-                                                  (ty + 1) * kTileSize - 1))
+                                                  (ty + 1) * kTileSize - 1, grid.reach))
         continue;
       chunk.bins.push_back(static_cast<std::uint64_t>(ty * grid.tilesX + tx) << 32 | local);
     }
@@ -180,7 +180,7 @@ void setupOneTriangle(const ChunkSetup& c, std::size_t p, std::size_t t, Chunk& 
       chunk.records.resize(chunk.tris.size() * recordFloats);
     }
     RasterTriangle& rt = chunk.tris[chunk.count];
-    if (!raster::tiled::setupRasterCoverage(s0, s1, s2, c.grid.width, c.grid.height, rt)) return;
+    if (!raster::tiled::setupRasterCoverage(s0, s1, s2, c.grid.width, c.grid.height, rt, c.grid.reach)) return;
     const auto local = static_cast<std::uint32_t>(chunk.count++);
     makeRecord(part, s0, s1, s2, k, c.perspective, &chunk.records[local * recordFloats], rt);
     const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
@@ -231,7 +231,7 @@ void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileG
     // others only.
     for (; t + 16 <= partEnd; t += 16) {
       const DroppedTriangles d = droppedTriangles16(&indices[3 * (t - parts.start[p])], parts.screen[p],
-                                                    scene.settings.cull, grid.width, grid.height);
+                                                    scene.settings.cull, grid.width, grid.height, grid.reach);
       chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
       chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
       chunk.stats.culled += static_cast<std::uint64_t>(d.culled);

@@ -65,6 +65,7 @@ struct FrameBins {
 struct TileGrid {
   int width = 0, height = 0;  // the image
   int tilesX = 0, tilesY = 0;
+  int reach = 0;  // multisampled: how far samples lie from their pixel centres (raster::sampleReach)
   std::size_t tiles() const { return static_cast<std::size_t>(tilesX) * tilesY; }
 };
 

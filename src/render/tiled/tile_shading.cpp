@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 #include "lighting/lighting.h"
+#include "render/resolve.h"
 #include "render/shading.h"
 #include "render/tiled/lanes.h"
 #include "render/tiled/light_loops.h"
@@ -231,28 +233,82 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
   }
 }
 
+// The n pixels (px + l, py) whose triangles are ids[l] (kNoTriangle: none, left as they are in out);
+// returns how many were shaded.
+[[gnu::always_inline]] inline std::uint32_t TileShader::shadeSegment(const std::uint32_t* ids, int n, int px, int py,
+                                                                     std::uint8_t* out) const {
+  // The common case, a whole segment of one triangle: one comparison, one record lookup.
+  if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
+    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), px, py, out);
+    return kLanes;
+  }
+  const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
+  if (!lanes) return 0;
+  if (bins_.oneGroup)
+    shadeLanes(*bins_.oneGroup, ids, lanes, px, py, out);
+  else
+    shadeMixedSegment(ids, n, px, py, out);
+  return static_cast<std::uint32_t>(__builtin_popcount(lanes));
+}
+
 std::uint64_t TileShader::shadeVisible(const raster::tiled::TileBuffers& tile, const TileRect& rect, int tx, int ty,
                                        int tw, const ImageView& image) const {
   std::uint64_t shaded = 0;
   for (int y = rect.y0; y < rect.y1; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
+    for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes)
+      shaded += shadeSegment(&tile.id[y * kTileSize + x0], std::min(kLanes, tw - x0), tx + x0, ty + y, row + 3 * x0);
+  }
+  return shaded;
+}
+
+// Multisampled: a segment whose every sample shows what its first sample shows (the interior of a
+// triangle, or background) is shaded as with one sample, from the first sample's buffer. Elsewhere each
+// sample's pixels get the bytes of the triangle it shows, each (pixel, triangle) shaded once — at the pixel
+// centre, whichever samples it covers — then the samples are resolved (render/resolve.h).
+std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* const* planes, int samples,
+                                              const TileRect& rect, int tx, int ty, int tw, const ImageView& image,
+                                              const std::uint8_t* backgroundRow) const {
+  const ColorSpace space = scene_.settings.colorSpace;
+  std::uint64_t shaded = 0;
+  std::uint8_t bytes[raster::kMaxSamples][3 * kLanes];
+  for (int y = rect.y0; y < rect.y1; ++y) {
+    std::uint8_t* row = image.pixel(tx, ty + y);
     for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes) {
       const int n = std::min(kLanes, tw - x0);
-      const std::uint32_t* ids = &tile.id[y * kTileSize + x0];
+      const std::size_t at = static_cast<std::size_t>(y) * kTileSize + x0;
+      const std::uint32_t* first = &planes[0]->id[at];
+      std::uint32_t edge = 0;  // lanes whose samples do not all show the same
+      for (int s = 1; s < samples; ++s) {
+        const std::uint32_t* ids = &planes[s]->id[at];
+        for (int l = 0; l < kLanes; ++l) edge |= static_cast<std::uint32_t>(ids[l] != first[l]) << l;
+      }
+      edge &= lanesBelow(n);
       std::uint8_t* out = row + 3 * x0;
-      // The common case, a whole segment of one triangle: one comparison, one record lookup.
-      if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
-        shaded += kLanes;
-        shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), tx + x0, ty + y, out);
+      if (!edge) {
+        shaded += shadeSegment(first, n, tx + x0, ty + y, out);
         continue;
       }
-      const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
-      shaded += static_cast<std::uint64_t>(__builtin_popcount(lanes));
-      if (!lanes) continue;
-      if (bins_.oneGroup)
-        shadeLanes(*bins_.oneGroup, ids, lanes, tx + x0, ty + y, out);
-      else
-        shadeMixedSegment(ids, n, tx + x0, ty + y, out);
+      for (int s = 0; s < samples; ++s) {
+        const std::uint32_t* ids = &planes[s]->id[at];
+        // Only the triangles no earlier sample of the pixel shows are shaded; the others' bytes are copied.
+        std::uint32_t fresh[kLanes];
+        int copyFrom[kLanes];
+        for (int l = 0; l < kLanes; ++l) {
+          copyFrom[l] = -1;
+          for (int e = 0; e < s && copyFrom[l] < 0; ++e)
+            if (planes[e]->id[at + l] == ids[l]) copyFrom[l] = e;
+          fresh[l] = l < n && copyFrom[l] < 0 ? ids[l] : kNoTriangle;
+        }
+        std::memcpy(bytes[s], backgroundRow, sizeof bytes[s]);
+        shaded += shadeSegment(fresh, n, tx + x0, ty + y, bytes[s]);
+        for (int l = 0; l < n; ++l)
+          if (copyFrom[l] >= 0) std::memcpy(&bytes[s][3 * l], &bytes[copyFrom[l]][3 * l], 3);
+      }
+      for (int l = 0; l < n; ++l)
+        for (int c = 0; c < 3; ++c)
+          out[3 * l + c] = (edge >> l & 1) ? resolveChannel(&bytes[0][3 * l + c], sizeof bytes[0], samples, space)
+                                           : bytes[0][3 * l + c];
     }
   }
   return shaded;

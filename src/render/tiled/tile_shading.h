@@ -38,6 +38,11 @@ class TileShader {
   // returns how many were shaded.
   std::uint64_t shadeVisible(const raster::tiled::TileBuffers& tile, const TileRect& rect, int tx, int ty, int tw,
                              const ImageView& image) const;
+  // The same for a multisampled tile, one visibility buffer per sample (planes[0 .. samples − 1]), resolved
+  // into the image; backgroundRow: the background's bytes for kTileSize pixels.
+  std::uint64_t shadeVisibleSamples(const raster::tiled::TileBuffers* const* planes, int samples, const TileRect& rect,
+                                    int tx, int ty, int tw, const ImageView& image,
+                                    const std::uint8_t* backgroundRow) const;
 
  private:
   template <const AttributeSet& Set>
@@ -52,6 +57,7 @@ class TileShader {
   void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
                    lighting::Vec3<simd::Float> (&k)[4]) const;
   void shadeMixedSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
+  std::uint32_t shadeSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
 
   const PreparedScene& scene_;
   const FrameParts& parts_;

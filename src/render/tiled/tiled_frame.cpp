@@ -19,6 +19,7 @@
 #include <cstring>
 
 #include "core/thread_pool.h"
+#include "raster/sample_pattern.h"
 #include "raster/tiled/tile_raster.h"
 #include "render/frame.h"
 #include "render/tiled/binning.h"
@@ -41,6 +42,7 @@ double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono:
 // Worker scratch is written concurrently by different threads: each on its own cache lines.
 struct alignas(64) WorkerScratch {
   TileBuffers tile;
+  std::vector<TileBuffers> moreSamples;  // multisampled: the visibility buffers of samples 1 .. n − 1
   std::uint64_t fragments = 0, shaded = 0, oneTriangleTiles = 0;
   Clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
 };
@@ -62,6 +64,10 @@ class TiledFrame final : public FrameRenderer {
     grid_.height = scene.image.height;
     grid_.tilesX = (grid_.width + kTileSize - 1) / kTileSize;
     grid_.tilesY = (grid_.height + kTileSize - 1) / kTileSize;
+    samples_ = scene.settings.samples;
+    pattern_ = raster::samplePattern(samples_);
+    grid_.reach = raster::sampleReach(samples_);
+    for (WorkerScratch& s : scratch_) s.moreSamples.resize(static_cast<std::size_t>(samples_ - 1));
     std::uint8_t background[3];
     for (int i = 0; i < 3; ++i) background[i] = lighting::quantize(scene.image.background[i]);
     for (int x = 0; x < kTileSize; ++x) std::memcpy(backgroundRow_ + 3 * x, background, 3);
@@ -144,8 +150,13 @@ class TiledFrame final : public FrameRenderer {
         __builtin_prefetch(r);
         if (bins_.recordFloats > kColorRecordFloats) __builtin_prefetch(r + 64);
         if (bins_.recordFloats > 32) __builtin_prefetch(r + 128);
-        s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], static_cast<std::uint32_t>(c) << kLocalBits | local,
-                                                      tx, ty, s.tile);
+        const std::uint32_t id = static_cast<std::uint32_t>(c) << kLocalBits | local;
+        if (samples_ == 1) {
+          s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], id, tx, ty, s.tile);
+          continue;
+        }
+        for (int k = 0; k < samples_; ++k)
+          s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], id, tx, ty, plane(s, k), pattern_[k]);
       }
     }
   }
@@ -156,11 +167,12 @@ class TiledFrame final : public FrameRenderer {
     const TileContents c = contents(tile, tx, ty, tw, th);
     // One triangle over the whole tile (large triangles: floors, walls, a full-screen pass): every pixel
     // shows it, nothing to clear, rasterize or depth-test.
-    if (c.binned == 1 && raster::tiled::coversRectangle(bins_.triangle(c.lastId), tx, ty, tx + tw - 1, ty + th - 1)) {
+    if (c.binned == 1 &&
+        raster::tiled::coversRectangle(bins_.triangle(c.lastId), tx, ty, tx + tw - 1, ty + th - 1, grid_.reach)) {
       const auto shadingStart = Clock::now();
       shader.shadeCovered(c.lastId, tx, ty, tw, th, image);
       s.shading += Clock::now() - shadingStart;
-      s.fragments += static_cast<std::uint64_t>(tw) * th;
+      s.fragments += static_cast<std::uint64_t>(tw) * th * samples_;
       s.shaded += static_cast<std::uint64_t>(tw) * th;
       ++s.oneTriangleTiles;
       return;
@@ -172,10 +184,16 @@ class TiledFrame final : public FrameRenderer {
                      std::max(c.bounds.y0, 0), std::min(c.bounds.y1, th)};
     fillBackground(image, tx, ty, tw, th);
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
-    s.tile.clear(r.x0, r.x1, r.y0, r.y1);
+    for (int k = 0; k < samples_; ++k) plane(s, k).clear(r.x0, r.x1, r.y0, r.y1);
     rasterizeBins(tile, tx, ty, s);
     const auto shadingStart = Clock::now();
-    s.shaded += shader.shadeVisible(s.tile, r, tx, ty, tw, image);
+    if (samples_ == 1) {
+      s.shaded += shader.shadeVisible(s.tile, r, tx, ty, tw, image);
+    } else {
+      const TileBuffers* planes[raster::kMaxSamples];
+      for (int k = 0; k < samples_; ++k) planes[k] = &plane(s, k);
+      s.shaded += shader.shadeVisibleSamples(planes, samples_, r, tx, ty, tw, image, backgroundRow_);
+    }
     s.shading += Clock::now() - shadingStart;
   }
 
@@ -194,8 +212,12 @@ class TiledFrame final : public FrameRenderer {
     }
   }
 
+  static TileBuffers& plane(WorkerScratch& s, int sample) { return sample == 0 ? s.tile : s.moreSamples[sample - 1]; }
+
   ThreadPool pool_;
   std::vector<WorkerScratch> scratch_;
+  int samples_ = 1;
+  std::span<const raster::SampleOffset> pattern_;
   TileGrid grid_;
   std::uint8_t backgroundRow_[3 * kTileSize] = {};
   FrameParts parts_;

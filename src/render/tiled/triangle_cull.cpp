@@ -15,23 +15,24 @@ namespace {
 
 // A projected triangle's fate in the setup.
 Drop dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
-             CullMode cull, int width, int height) {
+             CullMode cull, int width, int height, int reach) {
   const Drop byFacing = facingDecision(pipeline::snappedFacing(a, b, c), cull);
   if (byFacing != Drop::Kept) return byFacing;
   const raster::tiled::PixelBounds box =
-      raster::tiled::centreBounds(std::min({a.X, b.X, c.X}), std::max({a.X, b.X, c.X}), std::min({a.Y, b.Y, c.Y}),
-                                  std::max({a.Y, b.Y, c.Y}), width, height);
+      raster::tiled::centreBounds(std::int64_t{std::min({a.X, b.X, c.X})} - reach, std::int64_t{std::max({a.X, b.X, c.X})} + reach,
+                                  std::int64_t{std::min({a.Y, b.Y, c.Y})} - reach, std::int64_t{std::max({a.Y, b.Y, c.Y})} + reach,
+                                  width, height);
   return box.empty() ? Drop::NoPixelCentre : Drop::Kept;
 }
 
 }  // namespace
 
 Drop droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                     const std::uint8_t* inside, CullMode cull, int width, int height) {
+                     const std::uint8_t* inside, CullMode cull, int width, int height, int reach) {
   const std::uint32_t i0 = indices[0], i1 = indices[1], i2 = indices[2];
   if (i0 >= screen.size() || i1 >= screen.size() || i2 >= screen.size()) return Drop::Kept;
   if (!inside[i0] || !inside[i1] || !inside[i2]) return Drop::Kept;
-  return dropKind(screen[i0], screen[i1], screen[i2], cull, width, height);
+  return dropKind(screen[i0], screen[i1], screen[i2], cull, width, height, reach);
 }
 
 namespace {
@@ -40,14 +41,14 @@ namespace {
 // without AVX-512.
 [[maybe_unused]] DroppedTriangles droppedTriangles16Reference(const std::uint32_t* indices,
                                                               std::span<const pipeline::ScreenPosition> screen,
-                                                              CullMode cull, int width, int height) {
+                                                              CullMode cull, int width, int height, int reach) {
   DroppedTriangles d;
   for (int l = 0; l < 16; ++l) {
     const std::uint32_t* v = &indices[3 * l];
     bool projected = true;
     for (int k = 0; k < 3; ++k) projected = projected && v[k] < screen.size() && screen[v[k]].X != pipeline::kNotProjected.X;
     if (!projected) continue;
-    const Drop r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height);
+    const Drop r = dropKind(screen[v[0]], screen[v[1]], screen[v[2]], cull, width, height, reach);
     d.mask |= static_cast<std::uint32_t>(r != Drop::Kept) << l;
     d.degenerate += r == Drop::Degenerate;
     d.culled += r == Drop::Culled;
@@ -61,7 +62,7 @@ namespace {
 // pixel centres on 8 lanes of int64 per half. One function: its registers (the gathered positions) are
 // used by every step.
 DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                          CullMode cull, int width, int height) {
+                                          CullMode cull, int width, int height, int reach) {
   DroppedTriangles d;
   static_assert(sizeof(pipeline::ScreenPosition) == 16 && offsetof(pipeline::ScreenPosition, X) == 0 &&
                 offsetof(pipeline::ScreenPosition, Y) == 4);
@@ -85,16 +86,19 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
                                            _mm512_extracti64x4_epi64(offset, 1), base, 8);
   }
   __mmask16 zero = 0, positive = 0, negative = 0, noCentre = 0;
-  // raster::tiled::centreBounds on the bounding box: the first centre at or after X is
-  // ceil((X − 128)/256) = (X − 128 + 255) >> 8, the last floor((X − 128)/256) = (X − 128) >> 8 (arithmetic
-  // shifts, for either sign), clamped to the image.
-  auto emptyBox = [](const __m512i* V, int size) {
+  // raster::tiled::centreBounds on the bounding box widened by `reach`: the first centre at or after
+  // X − reach is ceil((X − reach − 128)/256) = (X − reach − 128 + 255) >> 8, the last at or before X + reach
+  // floor((X + reach − 128)/256) = (X + reach − 128) >> 8 (arithmetic shifts, for either sign), clamped to
+  // the image.
+  auto emptyBox = [reach](const __m512i* V, int size) {
     const __m512i lo = _mm512_min_epi64(V[0], _mm512_min_epi64(V[1], V[2]));
     const __m512i hi = _mm512_max_epi64(V[0], _mm512_max_epi64(V[1], V[2]));
     const __m512i first = _mm512_max_epi64(
-        _mm512_srai_epi64(_mm512_add_epi64(lo, _mm512_set1_epi64(255 - pipeline::kHalfPixel)), 8), _mm512_setzero_si512());
-    const __m512i last = _mm512_min_epi64(_mm512_srai_epi64(_mm512_sub_epi64(hi, _mm512_set1_epi64(pipeline::kHalfPixel)), 8),
-                                          _mm512_set1_epi64(size - 1));
+        _mm512_srai_epi64(_mm512_add_epi64(lo, _mm512_set1_epi64(255 - pipeline::kHalfPixel - reach)), 8),
+        _mm512_setzero_si512());
+    const __m512i last = _mm512_min_epi64(
+        _mm512_srai_epi64(_mm512_sub_epi64(hi, _mm512_set1_epi64(pipeline::kHalfPixel - reach)), 8),
+        _mm512_set1_epi64(size - 1));
     return _mm512_cmpgt_epi64_mask(first, last);
   };
   const __m512i notProjected = _mm512_set1_epi64(static_cast<std::int64_t>(pipeline::kNotProjected.X));
@@ -134,11 +138,11 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
 }  // namespace
 
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    CullMode cull, int width, int height) {
+                                    CullMode cull, int width, int height, int reach) {
 #if defined(__AVX512F__)
-  return droppedTriangles16Avx512(indices, screen, cull, width, height);
+  return droppedTriangles16Avx512(indices, screen, cull, width, height, reach);
 #else
-  return droppedTriangles16Reference(indices, screen, cull, width, height);
+  return droppedTriangles16Reference(indices, screen, cull, width, height, reach);
 #endif
 }
 

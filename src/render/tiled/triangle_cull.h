@@ -28,14 +28,16 @@ struct DroppedTriangles {
 // in advance by pipeline::transformAndProject (kNotProjected for those outside the view volume). A triangle
 // with an index >= screen.size(), or with a vertex outside the view volume, is never dropped: setupTriangle
 // decides.
+// `reach` (1/256 pixel, raster::sampleReach): multisampled, a triangle covers no sample only when no pixel
+// centre lies within reach of its box.
 DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                                    CullMode cull, int width, int height);
+                                    CullMode cull, int width, int height, int reach = 0);
 
 // The same decision for one triangle, as setupTriangle makes it (from the inside flags of
 // pipeline::transformAndProject) and its raster record (raster::tiled::setupRasterTriangle) make it, for a
 // width × height image.
 Drop droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
-                     const std::uint8_t* inside, CullMode cull, int width, int height);
+                     const std::uint8_t* inside, CullMode cull, int width, int height, int reach = 0);
 
 }  // namespace PHONG_SIMD_NAMESPACE
 }  // namespace phong::render
