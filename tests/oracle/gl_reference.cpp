@@ -1162,15 +1162,16 @@ Image GlScene::render() {
   else
     s.drawGlsl();
   glDisable(GL_MULTISAMPLE);
-  glDisable(GL_FRAMEBUFFER_SRGB);
   if (s.samples > 1) {
-    // The resolve: each pixel the mean of its samples (section 18.3.2, with FRAMEBUFFER_SRGB off the stored
-    // values are averaged as they are).
+    // The resolve: each pixel the mean of its samples (section 18.3.2). Under srgb with FRAMEBUFFER_SRGB
+    // still enabled, so that the samples are decoded to linear, averaged and encoded again (the rule phong
+    // follows, render/resolve.h); with it off the stored bytes would be averaged as they are.
     glBindFramebuffer(GL_READ_FRAMEBUFFER, s.fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolveFbo);
     glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, s.resolveFbo);
   }
+  glDisable(GL_FRAMEBUFFER_SRGB);
   glFinish();
   Image image = s.readColor();
   checkGl("render");

@@ -333,8 +333,20 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
                                      TileBuffers& tile, SampleOffset sample = {0, 0}) {
   using pipeline::kHalfPixel;
   using pipeline::kSubpixelScale;
-  const int x0 = std::max(t.minX, tx), x1 = std::min(t.maxX, tx + kTileSize - 1);
-  const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
+  int x0 = std::max(t.minX, tx), x1 = std::min(t.maxX, tx + kTileSize - 1);
+  int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
+  if (sample.x != 0 || sample.y != 0) {
+    // The record's box holds every pixel any sample can be covered in; this sample's own pixels are those
+    // whose sample lies in the vertices' box (for small triangles far fewer).
+    const std::int64_t ox = sample.x * kSampleUnit, oy = sample.y * kSampleUnit;
+    const PixelBounds own = centreBounds(std::int64_t{std::min({t.X[0], t.X[1], t.X[2]})} - ox,
+                                         std::int64_t{std::max({t.X[0], t.X[1], t.X[2]})} - ox,
+                                         std::int64_t{std::min({t.Y[0], t.Y[1], t.Y[2]})} - oy,
+                                         std::int64_t{std::max({t.Y[0], t.Y[1], t.Y[2]})} - oy, tx + kTileSize,
+                                         ty + kTileSize);
+    x0 = std::max(x0, own.minX), x1 = std::min(x1, own.maxX);
+    y0 = std::max(y0, own.minY), y1 = std::min(y1, own.maxY);
+  }
   if (x0 > x1 || y0 > y1) return 0;
 
   // Edge i's value at the sample of pixel (x0, y0) and its steps per pixel in x and y.

@@ -264,14 +264,17 @@ std::uint64_t TileShader::shadeVisible(const raster::tiled::TileBuffers& tile, c
 
 // Multisampled: a segment whose every sample shows what its first sample shows (the interior of a
 // triangle, or background) is shaded as with one sample, from the first sample's buffer. Elsewhere each
-// sample's pixels get the bytes of the triangle it shows, each (pixel, triangle) shaded once — at the pixel
-// centre, whichever samples it covers — then the samples are resolved (render/resolve.h).
+// (pixel, triangle) a sample shows is shaded once — at the pixel centre, whichever samples it covers: the
+// first sample's triangles in one pass, then for each later sample the triangles no earlier sample of the
+// pixel showed (most edge pixels show two) — and the pixel's samples are resolved (render/resolve.h).
 std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* const* planes, int samples,
                                               const TileRect& rect, int tx, int ty, int tw, const ImageView& image,
                                               const std::uint8_t* backgroundRow) const {
+  constexpr std::uint8_t kBackground = raster::kMaxSamples;  // the pass index of the background's bytes
   const ColorSpace space = scene_.settings.colorSpace;
   std::uint64_t shaded = 0;
-  std::uint8_t bytes[raster::kMaxSamples][3 * kLanes];
+  std::uint8_t bytes[raster::kMaxSamples + 1][3 * kLanes];  // per shading pass; the last: the background
+  std::memcpy(bytes[kBackground], backgroundRow, sizeof bytes[kBackground]);
   for (int y = rect.y0; y < rect.y1; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes) {
@@ -289,26 +292,47 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
         shaded += shadeSegment(first, n, tx + x0, ty + y, out);
         continue;
       }
-      for (int s = 0; s < samples; ++s) {
+      // pass[s][l]: the pass whose bytes sample s of lane l takes.
+      std::uint8_t pass[raster::kMaxSamples][kLanes];
+      std::memcpy(bytes[0], backgroundRow, sizeof bytes[0]);
+      shaded += shadeSegment(first, n, tx + x0, ty + y, bytes[0]);
+      for (int l = 0; l < kLanes; ++l) pass[0][l] = first[l] == kNoTriangle ? kBackground : 0;
+      int passes = 1;
+      for (int s = 1; s < samples; ++s) {
         const std::uint32_t* ids = &planes[s]->id[at];
-        // Only the triangles no earlier sample of the pixel shows are shaded; the others' bytes are copied.
         std::uint32_t fresh[kLanes];
-        int copyFrom[kLanes];
+        std::uint32_t any = 0;
         for (int l = 0; l < kLanes; ++l) {
-          copyFrom[l] = -1;
-          for (int e = 0; e < s && copyFrom[l] < 0; ++e)
-            if (planes[e]->id[at + l] == ids[l]) copyFrom[l] = e;
-          fresh[l] = l < n && copyFrom[l] < 0 ? ids[l] : kNoTriangle;
+          fresh[l] = kNoTriangle;
+          pass[s][l] = pass[0][l];
+          if (!(edge >> l & 1) || ids[l] == first[l]) continue;
+          if (ids[l] == kNoTriangle) {
+            pass[s][l] = kBackground;
+            continue;
+          }
+          int e = 1;
+          while (e < s && planes[e]->id[at + l] != ids[l]) ++e;
+          if (e < s) {
+            pass[s][l] = pass[e][l];
+          } else {
+            fresh[l] = ids[l];
+            pass[s][l] = static_cast<std::uint8_t>(passes);
+            any |= 1u << l;
+          }
         }
-        std::memcpy(bytes[s], backgroundRow, sizeof bytes[s]);
-        shaded += shadeSegment(fresh, n, tx + x0, ty + y, bytes[s]);
-        for (int l = 0; l < n; ++l)
-          if (copyFrom[l] >= 0) std::memcpy(&bytes[s][3 * l], &bytes[copyFrom[l]][3 * l], 3);
+        if (!any) continue;
+        shaded += shadeSegment(fresh, n, tx + x0, ty + y, bytes[passes]);
+        ++passes;
       }
-      for (int l = 0; l < n; ++l)
-        for (int c = 0; c < 3; ++c)
-          out[3 * l + c] = (edge >> l & 1) ? resolveChannel(&bytes[0][3 * l + c], sizeof bytes[0], samples, space)
-                                           : bytes[0][3 * l + c];
+      std::memcpy(out, bytes[0], 3 * static_cast<std::size_t>(n));
+      for (std::uint32_t m = edge; m; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        for (int c = 0; c < 3; ++c) {
+          std::uint8_t sampleBytes[raster::kMaxSamples];
+          for (int s = 0; s < samples; ++s) sampleBytes[s] = bytes[pass[s][l]][3 * l + c];
+          out[3 * l + c] = resolveChannel(sampleBytes, 1, samples, space);
+        }
+      }
     }
   }
   return shaded;
