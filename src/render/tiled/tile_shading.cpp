@@ -53,12 +53,12 @@ template <const RecordLayout& Layout = kPhongRecord, class Field>
 // segment (a few) and blended into its lanes, rather than loading every field lane by lane. Each lane gets
 // exactly the arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle
 // (finite math).
-template <const AttributeSet& Set>
-[[gnu::always_inline]] inline void TileShader::interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, Float* out) const {
+template <const AttributeSet& Set, class At>
+[[gnu::always_inline]] inline void TileShader::interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at,
+                                                            Float* out) const {
   constexpr int kValues = Set.components() - 1;
   constexpr int kW = RecordLayout::kPlanes;  // the plane of 1/w, then the others'
-  const Float cx = Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
-  const Float cy(static_cast<float>(py) + 0.5f);
+  const Float cx = at.x(), cy = at.y();
   auto evaluate = [&](const float* rec, Float* values) PHONG_SIMD_LAMBDA {
     const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
     auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
@@ -91,20 +91,21 @@ template <const AttributeSet& Set>
 
 // Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material
 // group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
-void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+template <class At>
+void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                             std::uint8_t* out) const {
   const std::size_t partIndex = group / 2;
   const PreparedPart& part = scene_.parts[partIndex];
-  if (part.textured()) return shadeTexturedLanes(group, ids, lanes, px, py, out);
+  if (part.textured()) return shadeTexturedLanes(group, ids, lanes, at, out);
   const ColorSpace space = scene_.settings.colorSpace;
   if (part.shading != Shading::Phong) {
     Float a[kColorAttributes.components() - 1];
-    interpolate<kColorAttributes>(ids, lanes, px, py, a);
+    interpolate<kColorAttributes>(ids, lanes, at, a);
     return writePixelsIn(space, V3(a[0], a[1], a[2]), lanes, out);
   }
   const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
   Float a[kPhongAttributes.components() - 1];
-  interpolate<kPhongAttributes>(ids, lanes, px, py, a);
+  interpolate<kPhongAttributes>(ids, lanes, at, a);
   constexpr int kP = kPhongAttributes.first(Attribute::Position) - 1, kN = kPhongAttributes.first(Attribute::Normal) - 1;
   const V3 P(a[kP], a[kP + 1], a[kP + 2]);
   const V3 N = phongNormal(V3(a[kN], a[kN + 1], a[kN + 2]), scene_.settings.normalize, [&](int f) {
@@ -118,14 +119,11 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
 // The lanes' (u, v) and derivatives from their records' planes of u/w, v/w and 1/w:
 // u = U/W and ∂u/∂x = (∂U/∂x − u·∂W/∂x)/W (texture/sampling.h), per distinct triangle of the segment as
 // interpolate does.
-template <const AttributeSet& Set>
-UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, int px, int py) const {
+template <const AttributeSet& Set, class At>
+UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, const At& at) const {
   constexpr int kUv = RecordLayout::kPlanes + 3 * Set.first(Attribute::TexCoord);
   constexpr int kW = RecordLayout::kPlanes;
-  float centres[kLanes];
-  for (int l = 0; l < kLanes; ++l) centres[l] = static_cast<float>(px + l) + 0.5f;
-  const Float cx = Float::load(centres);
-  const Float cy(static_cast<float>(py) + 0.5f);
+  const Float cx = at.xLoaded(), cy = at.y();
   auto evaluate = [&](const float* rec) PHONG_SIMD_LAMBDA {
     const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
     auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
@@ -156,10 +154,10 @@ UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, int p
 
 // The texels of the lanes: the maps sampled on SIMD lanes (texture_lanes.h); 1 for a map the material
 // lacks, ka the diffuse map's when there is no ambient map.
-template <const AttributeSet& Set>
-void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px,
-                             int py, V3 (&k)[4]) const {
-  const UvLanes uv = uvLanes<Set>(ids, lanes, px, py);
+template <const AttributeSet& Set, class At>
+void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes,
+                             const At& at, V3 (&k)[4]) const {
+  const UvLanes uv = uvLanes<Set>(ids, lanes, at);
   const V3 one(Float(1.0f), Float(1.0f), Float(1.0f));
   k[2] = maps.kd ? render::sampleLanes(maps.kd, uv) : one;
   k[1] = !maps.ka ? one : maps.ka.levels == maps.kd.levels ? k[2] : render::sampleLanes(maps.ka, uv);
@@ -170,7 +168,8 @@ void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint3
 // shadeLanes for a textured part: Phong's model per pixel with the texels applied to its terms
 // (lighting::Reflection::modulated); Gouraud's and flat's primary and secondary colours modulated as
 // render/shading.h's modulateSeparate.
-void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+template <class At>
+void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                                     std::uint8_t* out) const {
   const std::size_t partIndex = group / 2;
   const PreparedPart& part = scene_.parts[partIndex];
@@ -178,16 +177,16 @@ void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* id
   const ColorSpace space = scene_.settings.colorSpace;
   V3 k[4];  // ke, ka, kd, ks
   if (part.shading != Shading::Phong) {
-    sampleLanes<kColorTexturedAttributes>(ctx.maps, ids, lanes, px, py, k);
+    sampleLanes<kColorTexturedAttributes>(ctx.maps, ids, lanes, at, k);
     Float a[kColorTexturedAttributes.components() - 1];
-    interpolate<kColorTexturedAttributes>(ids, lanes, px, py, a);
+    interpolate<kColorTexturedAttributes>(ids, lanes, at, a);
     const V3 P(a[0], a[1], a[2]), S(a[3], a[4], a[5]);
     const V3 I = V3::from(ctx.material.Me) * k[0] + k[2] * P + k[3] * S;
     return writePixelsIn(space, lighting::clampColor(I), lanes, out);
   }
-  sampleLanes<kPhongTexturedAttributes>(ctx.maps, ids, lanes, px, py, k);
+  sampleLanes<kPhongTexturedAttributes>(ctx.maps, ids, lanes, at, k);
   Float a[kPhongTexturedAttributes.components() - 1];
-  interpolate<kPhongTexturedAttributes>(ids, lanes, px, py, a);
+  interpolate<kPhongTexturedAttributes>(ids, lanes, at, a);
   constexpr int kP = kPhongTexturedAttributes.first(Attribute::Position) - 1;
   constexpr int kN = kPhongTexturedAttributes.first(Attribute::Normal) - 1;
   const V3 P(a[kP], a[kP + 1], a[kP + 2]);
@@ -201,7 +200,8 @@ void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* id
 
 // A segment of n pixels that shows more than one triangle, of several material groups: each group's lanes
 // shaded on their own.
-void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const {
+template <class At>
+void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const {
   std::uint32_t group[kLanes];
   std::uint32_t pending = 0;  // lanes still to shade
   for (int l = 0; l < n; ++l) {
@@ -215,7 +215,7 @@ void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, int px, int 
     for (int l = 0; l < n; ++l)
       if ((pending >> l & 1) && group[l] == g) lanes |= 1u << l;
     pending &= ~lanes;
-    shadeLanes(g, ids, lanes, px, py, out);
+    shadeLanes(g, ids, lanes, at, out);
   }
 }
 
@@ -229,7 +229,7 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
     // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
     if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
     for (int x0 = 0; x0 < tw; x0 += kLanes)
-      shadeLanes(g, ids, lanesBelow(std::min(kLanes, tw - x0)), tx + x0, ty + y, row + 3 * x0);
+      shadeLanes(g, ids, lanesBelow(std::min(kLanes, tw - x0)), RowCentres{tx + x0, ty + y}, row + 3 * x0);
   }
 }
 
@@ -239,15 +239,15 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
                                                                      std::uint8_t* out) const {
   // The common case, a whole segment of one triangle: one comparison, one record lookup.
   if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
-    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), px, py, out);
+    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), RowCentres{px, py}, out);
     return kLanes;
   }
   const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
   if (!lanes) return 0;
   if (bins_.oneGroup)
-    shadeLanes(*bins_.oneGroup, ids, lanes, px, py, out);
+    shadeLanes(*bins_.oneGroup, ids, lanes, RowCentres{px, py}, out);
   else
-    shadeMixedSegment(ids, n, px, py, out);
+    shadeMixedSegment(ids, n, RowCentres{px, py}, out);
   return static_cast<std::uint32_t>(__builtin_popcount(lanes));
 }
 

@@ -14,6 +14,7 @@
 #include "raster/tiled/tile_raster.h"
 #include "render/prepared_scene.h"
 #include "render/tiled/binning.h"
+#include "render/tiled/lanes.h"
 #include "render/tiled/shading_record.h"
 #include "render/tiled/simd_float.h"
 #include "render/tiled/texture_lanes.h"
@@ -25,6 +26,29 @@ inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 // A rectangle of a tile, in tile coordinates: columns [x0, x1), rows [y0, y1).
 struct TileRect {
   int x0, x1, y0, y1;
+};
+
+// The pixel centres a batch's lanes are shaded at. A row segment's, (px + l + ½, py + ½): computed where
+// they are used, as the shading code always has (with FMA contraction, avx2's bytes depend on how the
+// compiler sees the arithmetic: the same code, the same bytes).
+struct RowCentres {
+  int px, py;
+  [[gnu::always_inline]] simd::Float x() const {
+    return simd::Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
+  }
+  [[gnu::always_inline]] simd::Float xLoaded() const {
+    float centres[kLanes];
+    for (int l = 0; l < kLanes; ++l) centres[l] = static_cast<float>(px + l) + 0.5f;
+    return simd::Float::load(centres);
+  }
+  [[gnu::always_inline]] simd::Float y() const { return simd::Float(static_cast<float>(py) + 0.5f); }
+};
+// Any pixels' (multisampling's extra shadings, packed from all over a tile).
+struct PackedCentres {
+  simd::Float cx, cy;
+  simd::Float x() const { return cx; }
+  simd::Float xLoaded() const { return cx; }
+  simd::Float y() const { return cy; }
 };
 
 class TileShader {
@@ -45,18 +69,22 @@ class TileShader {
                                     const std::uint8_t* backgroundRow) const;
 
  private:
-  template <const AttributeSet& Set>
-  void interpolate(const std::uint32_t* ids, std::uint32_t lanes, int px, int py, simd::Float* out) const;
-  void shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+  // At: RowCentres or PackedCentres.
+  template <const AttributeSet& Set, class At>
+  void interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at, simd::Float* out) const;
+  template <class At>
+  void shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                   std::uint8_t* out) const;
-  void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+  template <class At>
+  void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                           std::uint8_t* out) const;
-  template <const AttributeSet& Set>
-  UvLanes uvLanes(const std::uint32_t* ids, std::uint32_t lanes, int px, int py) const;
-  template <const AttributeSet& Set>
-  void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, int px, int py,
+  template <const AttributeSet& Set, class At>
+  UvLanes uvLanes(const std::uint32_t* ids, std::uint32_t lanes, const At& at) const;
+  template <const AttributeSet& Set, class At>
+  void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                    lighting::Vec3<simd::Float> (&k)[4]) const;
-  void shadeMixedSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
+  template <class At>
+  void shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const;
   std::uint32_t shadeSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
 
   const PreparedScene& scene_;
