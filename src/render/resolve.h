@@ -25,7 +25,8 @@ inline std::uint8_t resolveChannel(const std::uint8_t* bytes, std::size_t stride
   }
   unsigned sum = 0;
   for (int s = 0; s < n; ++s) sum += bytes[s * stride];
-  return static_cast<std::uint8_t>((sum + static_cast<unsigned>(n) / 2) / static_cast<unsigned>(n));
+  // n is a power of two: the division is a shift.
+  return static_cast<std::uint8_t>((sum + static_cast<unsigned>(n) / 2) >> __builtin_ctz(static_cast<unsigned>(n)));
 }
 
 }  // namespace phong::render

@@ -25,7 +25,7 @@
 #include <cstdint>
 #include <iterator>
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
@@ -41,6 +41,7 @@ inline constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
 struct TileBuffers {
   float depth[kTileSize * kTileSize];
   std::uint32_t id[kTileSize * kTileSize];
+  std::uint32_t padding[8];  // a row's 8 lanes read and written back whole may reach past the last row
 
   void clear() { clear(0, kTileSize, 0, kTileSize); }
   // Clears the rectangle [x0, x1) × [y0, y1) of the tile (tile coordinates).
@@ -254,6 +255,14 @@ class TileRowRasterizer {
       off_[i] = _mm512_mullo_epi64(lane, _mm512_set1_epi64(stepX[i]));
       biasV_[i] = _mm512_set1_epi64(bias[i]);
     }
+#elif defined(__AVX2__)
+    // Two registers of four 64-bit lanes per edge.
+    for (int i = 0; i < 3; ++i) {
+      const std::int64_t d = stepX[i];
+      off_[i][0] = _mm256_set_epi64x(3 * d, 2 * d, d, 0);
+      off_[i][1] = _mm256_set_epi64x(7 * d, 6 * d, 5 * d, 4 * d);
+      biasV_[i] = _mm256_set1_epi64x(bias[i]);
+    }
 #endif
   }
 
@@ -282,6 +291,24 @@ class TileRowRasterizer {
     _mm256_mask_storeu_ps(depthRow, pass, z);
     _mm256_mask_storeu_epi32(idRow, pass, _mm256_set1_epi32(static_cast<int>(id_)));
     bits = 0;
+#elif defined(__AVX2__) && defined(__FMA__)
+    // The same with AVX2's masked moves. This target contracts the scalar loop's z to a fused multiply-add
+    // (−mfma), and so does this: the same depths, the same bytes.
+    const __m256 z = _mm256_fmadd_ps(_mm256_set1_ps(t_.dzdx),
+                                     _mm256_add_ps(_mm256_set1_ps(xStart), _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7)),
+                                     _mm256_set1_ps(zRow));
+    // Masked stores are slow on AMD's cores (vmaskmovps: a third of the 4× torus's rasterization on Zen 3):
+    // eight lanes are loaded, blended and stored back whole instead, which may reach 7 values past the
+    // row (into the next row, or TileBuffers' padding), rewritten unchanged.
+    const __m256i laneBit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    const __m256i m = _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits)), laneBit), laneBit);
+    const __m256 old = _mm256_loadu_ps(depthRow);
+    const __m256 pass = _mm256_and_ps(_mm256_cmp_ps(z, old, _CMP_LT_OQ), _mm256_castsi256_ps(m));  // GL_LESS
+    _mm256_storeu_ps(depthRow, _mm256_blendv_ps(old, z, pass));
+    const __m256 oldIds = _mm256_loadu_ps(reinterpret_cast<const float*>(idRow));
+    _mm256_storeu_ps(reinterpret_cast<float*>(idRow),
+                     _mm256_blendv_ps(oldIds, _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(id_))), pass));
+    bits = 0;
 #endif
     for (; bits; bits &= bits - 1) {
       const int k = __builtin_ctz(bits);
@@ -303,6 +330,15 @@ class TileRowRasterizer {
     const __mmask8 m1 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[1]), off_[1]), biasV_[1]);
     const __mmask8 m2 = _mm512_cmpgt_epi64_mask(_mm512_add_epi64(_mm512_set1_epi64(e[2]), off_[2]), biasV_[2]);
     return static_cast<std::uint32_t>(m0 & m1 & m2);
+#elif defined(__AVX2__)
+    __m256i lo = _mm256_set1_epi64x(-1), hi = lo;
+    for (int i = 0; i < 3; ++i) {
+      const __m256i ei = _mm256_set1_epi64x(e[i]);
+      lo = _mm256_and_si256(lo, _mm256_cmpgt_epi64(_mm256_add_epi64(ei, off_[i][0]), biasV_[i]));
+      hi = _mm256_and_si256(hi, _mm256_cmpgt_epi64(_mm256_add_epi64(ei, off_[i][1]), biasV_[i]));
+    }
+    return static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(lo)) |
+                                      _mm256_movemask_pd(_mm256_castsi256_pd(hi)) << 4);
 #else
     std::uint32_t bits = 0;
     for (int k = 0; k < kBlockSize; ++k)
@@ -322,6 +358,8 @@ class TileRowRasterizer {
   TileBuffers& tile_;
 #if defined(__AVX512F__)
   __m512i off_[3], biasV_[3];
+#elif defined(__AVX2__)
+  __m256i off_[3][2], biasV_[3];
 #endif
 };
 

@@ -235,19 +235,20 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
 
 // The n pixels (px + l, py) whose triangles are ids[l] (kNoTriangle: none, left as they are in out);
 // returns how many were shaded.
-[[gnu::always_inline]] inline std::uint32_t TileShader::shadeSegment(const std::uint32_t* ids, int n, int px, int py,
+template <class At>
+[[gnu::always_inline]] inline std::uint32_t TileShader::shadeSegment(const std::uint32_t* ids, int n, const At& at,
                                                                      std::uint8_t* out) const {
   // The common case, a whole segment of one triangle: one comparison, one record lookup.
   if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
-    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), RowCentres{px, py}, out);
+    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), at, out);
     return kLanes;
   }
   const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
   if (!lanes) return 0;
   if (bins_.oneGroup)
-    shadeLanes(*bins_.oneGroup, ids, lanes, RowCentres{px, py}, out);
+    shadeLanes(*bins_.oneGroup, ids, lanes, at, out);
   else
-    shadeMixedSegment(ids, n, RowCentres{px, py}, out);
+    shadeMixedSegment(ids, n, at, out);
   return static_cast<std::uint32_t>(__builtin_popcount(lanes));
 }
 
@@ -257,24 +258,48 @@ std::uint64_t TileShader::shadeVisible(const raster::tiled::TileBuffers& tile, c
   for (int y = rect.y0; y < rect.y1; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes)
-      shaded += shadeSegment(&tile.id[y * kTileSize + x0], std::min(kLanes, tw - x0), tx + x0, ty + y, row + 3 * x0);
+      shaded += shadeSegment(&tile.id[y * kTileSize + x0], std::min(kLanes, tw - x0), RowCentres{tx + x0, ty + y},
+                             row + 3 * x0);
   }
   return shaded;
 }
 
-// Multisampled: a segment whose every sample shows what its first sample shows (the interior of a
-// triangle, or background) is shaded as with one sample, from the first sample's buffer. Elsewhere each
-// (pixel, triangle) a sample shows is shaded once — at the pixel centre, whichever samples it covers: the
-// first sample's triangles in one pass, then for each later sample the triangles no earlier sample of the
-// pixel showed (most edge pixels show two) — and the pixel's samples are resolved (render/resolve.h).
+// Multisampled. A segment whose every sample shows what its first sample shows (the interior of a
+// triangle, or background) is shaded as with one sample, from the first sample's buffer. Elsewhere the
+// first sample's triangles are shaded the same way, straight into the image, and each other (pixel,
+// triangle) a sample shows is shaded once — at the pixel centre, whichever samples it covers — packed
+// kLanes at a time from all over the tile (most edge pixels show two triangles: shaded on their own
+// segment's lanes they would leave the batch nearly empty). Then each edge pixel's samples are resolved
+// (render/resolve.h).
 std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* const* planes, int samples,
                                               const TileRect& rect, int tx, int ty, int tw, const ImageView& image,
-                                              const std::uint8_t* backgroundRow) const {
-  constexpr std::uint8_t kBackground = raster::kMaxSamples;  // the pass index of the background's bytes
+                                              const std::uint8_t* background, MultisampleScratch& scratch) const {
   const ColorSpace space = scene_.settings.colorSpace;
+  const std::size_t perSample = static_cast<std::size_t>(samples);
+  constexpr std::size_t kPixels = kTileSize * kTileSize;
+  if (scratch.sources.size() < kPixels * perSample) {
+    scratch.edges.resize(kPixels);
+    scratch.sources.resize(kPixels * perSample);
+    scratch.extra.resize(3 * (kPixels * perSample + 1));
+  }
+  // Every sample's bytes come from a slot of `extra`: 0 the background, then as they are made, an edge
+  // pixel's first sample's (copied from the image) and the extra shadings'.
+  std::memcpy(scratch.extra.data(), background, 3);
+  std::size_t edges = 0, slots = 1;
   std::uint64_t shaded = 0;
-  std::uint8_t bytes[raster::kMaxSamples + 1][3 * kLanes];  // per shading pass; the last: the background
-  std::memcpy(bytes[kBackground], backgroundRow, sizeof bytes[kBackground]);
+  // The queue of extra shadings: triangle, pixel centre, the slot its bytes go to.
+  std::uint32_t queueIds[kLanes];
+  float queueX[kLanes], queueY[kLanes];
+  std::uint32_t queueSlot[kLanes];
+  int queued = 0;
+  auto flush = [&] {
+    if (queued == 0) return;
+    for (int l = queued; l < kLanes; ++l) queueIds[l] = kNoTriangle, queueX[l] = queueX[0], queueY[l] = queueY[0];
+    std::uint8_t out[3 * kLanes];
+    shaded += shadeSegment(queueIds, queued, PackedCentres{Float::load(queueX), Float::load(queueY)}, out);
+    for (int l = 0; l < queued; ++l) std::memcpy(&scratch.extra[3 * std::size_t{queueSlot[l]}], &out[3 * l], 3);
+    queued = 0;
+  };
   for (int y = rect.y0; y < rect.y1; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes) {
@@ -287,52 +312,51 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
         for (int l = 0; l < kLanes; ++l) edge |= static_cast<std::uint32_t>(ids[l] != first[l]) << l;
       }
       edge &= lanesBelow(n);
-      std::uint8_t* out = row + 3 * x0;
-      if (!edge) {
-        shaded += shadeSegment(first, n, tx + x0, ty + y, out);
-        continue;
-      }
-      // pass[s][l]: the pass whose bytes sample s of lane l takes.
-      std::uint8_t pass[raster::kMaxSamples][kLanes];
-      std::memcpy(bytes[0], backgroundRow, sizeof bytes[0]);
-      shaded += shadeSegment(first, n, tx + x0, ty + y, bytes[0]);
-      for (int l = 0; l < kLanes; ++l) pass[0][l] = first[l] == kNoTriangle ? kBackground : 0;
-      int passes = 1;
-      for (int s = 1; s < samples; ++s) {
-        const std::uint32_t* ids = &planes[s]->id[at];
-        std::uint32_t fresh[kLanes];
-        std::uint32_t any = 0;
-        for (int l = 0; l < kLanes; ++l) {
-          fresh[l] = kNoTriangle;
-          pass[s][l] = pass[0][l];
-          if (!(edge >> l & 1) || ids[l] == first[l]) continue;
-          if (ids[l] == kNoTriangle) {
-            pass[s][l] = kBackground;
+      shaded += shadeSegment(first, n, RowCentres{tx + x0, ty + y}, row + 3 * x0);
+      for (std::uint32_t m = edge; m; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        scratch.edges[edges] = static_cast<std::uint16_t>(at + l);
+        std::uint32_t* source = &scratch.sources[edges * perSample];
+        ++edges;
+        // The first sample's bytes (or the background) are in the image.
+        const std::uint32_t firstSlot = first[l] == kNoTriangle ? 0 : static_cast<std::uint32_t>(slots++);
+        if (firstSlot) std::memcpy(&scratch.extra[3 * firstSlot], row + 3 * (x0 + l), 3);
+        source[0] = firstSlot;
+        for (int s = 1; s < samples; ++s) {
+          const std::uint32_t id = planes[s]->id[at + l];
+          if (id == first[l]) {
+            source[s] = firstSlot;
+            continue;
+          }
+          if (id == kNoTriangle) {
+            source[s] = 0;
             continue;
           }
           int e = 1;
-          while (e < s && planes[e]->id[at + l] != ids[l]) ++e;
+          while (e < s && planes[e]->id[at + l] != id) ++e;
           if (e < s) {
-            pass[s][l] = pass[e][l];
-          } else {
-            fresh[l] = ids[l];
-            pass[s][l] = static_cast<std::uint8_t>(passes);
-            any |= 1u << l;
+            source[s] = source[e];
+            continue;
           }
-        }
-        if (!any) continue;
-        shaded += shadeSegment(fresh, n, tx + x0, ty + y, bytes[passes]);
-        ++passes;
-      }
-      std::memcpy(out, bytes[0], 3 * static_cast<std::size_t>(n));
-      for (std::uint32_t m = edge; m; m &= m - 1) {
-        const int l = __builtin_ctz(m);
-        for (int c = 0; c < 3; ++c) {
-          std::uint8_t sampleBytes[raster::kMaxSamples];
-          for (int s = 0; s < samples; ++s) sampleBytes[s] = bytes[pass[s][l]][3 * l + c];
-          out[3 * l + c] = resolveChannel(sampleBytes, 1, samples, space);
+          source[s] = static_cast<std::uint32_t>(slots++);
+          queueIds[queued] = id;
+          queueX[queued] = static_cast<float>(tx + x0 + l) + 0.5f;
+          queueY[queued] = static_cast<float>(ty + y) + 0.5f;
+          queueSlot[queued] = source[s];
+          if (++queued == kLanes) flush();
         }
       }
+    }
+  }
+  flush();
+  const std::uint8_t* extra = scratch.extra.data();
+  for (std::size_t i = 0; i < edges; ++i) {
+    std::uint8_t* pixel = image.pixel(tx + scratch.edges[i] % kTileSize, ty + scratch.edges[i] / kTileSize);
+    const std::uint32_t* source = &scratch.sources[i * perSample];
+    for (int c = 0; c < 3; ++c) {
+      std::uint8_t sampleBytes[raster::kMaxSamples];
+      for (int s = 0; s < samples; ++s) sampleBytes[s] = extra[3 * source[s] + c];
+      pixel[c] = resolveChannel(sampleBytes, 1, samples, space);
     }
   }
   return shaded;

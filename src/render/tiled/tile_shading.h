@@ -9,6 +9,7 @@
 #include "core/fast_path.h"
 
 #include <cstdint>
+#include <vector>
 
 #include "phong/image.h"
 #include "raster/tiled/tile_raster.h"
@@ -51,6 +52,13 @@ struct PackedCentres {
   simd::Float y() const { return cy; }
 };
 
+// A worker's buffers for shadeVisibleSamples, kept across tiles and frames.
+struct MultisampleScratch {
+  std::vector<std::uint16_t> edges;    // the tile's pixels whose samples differ, y·kTileSize + x
+  std::vector<std::uint32_t> sources;  // per edge pixel and sample: the slot of `extra` holding its bytes
+  std::vector<std::uint8_t> extra;     // 3 bytes per slot
+};
+
 class TileShader {
  public:
   TileShader(const PreparedScene& scene, const FrameParts& parts, const FrameBins& bins)
@@ -63,10 +71,10 @@ class TileShader {
   std::uint64_t shadeVisible(const raster::tiled::TileBuffers& tile, const TileRect& rect, int tx, int ty, int tw,
                              const ImageView& image) const;
   // The same for a multisampled tile, one visibility buffer per sample (planes[0 .. samples − 1]), resolved
-  // into the image; backgroundRow: the background's bytes for kTileSize pixels.
+  // into the image, whose pixels must hold the background (3 bytes) where no triangle is.
   std::uint64_t shadeVisibleSamples(const raster::tiled::TileBuffers* const* planes, int samples, const TileRect& rect,
-                                    int tx, int ty, int tw, const ImageView& image,
-                                    const std::uint8_t* backgroundRow) const;
+                                    int tx, int ty, int tw, const ImageView& image, const std::uint8_t* background,
+                                    MultisampleScratch& scratch) const;
 
  private:
   // At: RowCentres or PackedCentres.
@@ -85,7 +93,8 @@ class TileShader {
                    lighting::Vec3<simd::Float> (&k)[4]) const;
   template <class At>
   void shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const;
-  std::uint32_t shadeSegment(const std::uint32_t* ids, int n, int px, int py, std::uint8_t* out) const;
+  template <class At>
+  std::uint32_t shadeSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const;
 
   const PreparedScene& scene_;
   const FrameParts& parts_;

@@ -43,6 +43,7 @@ double msBetween(Clock::time_point a, Clock::time_point b) { return std::chrono:
 struct alignas(64) WorkerScratch {
   TileBuffers tile;
   std::vector<TileBuffers> moreSamples;  // multisampled: the visibility buffers of samples 1 .. n − 1
+  MultisampleScratch multisample;
   std::uint64_t fragments = 0, shaded = 0, oneTriangleTiles = 0;
   Clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
 };
@@ -192,7 +193,7 @@ class TiledFrame final : public FrameRenderer {
     } else {
       const TileBuffers* planes[raster::kMaxSamples];
       for (int k = 0; k < samples_; ++k) planes[k] = &plane(s, k);
-      s.shaded += shader.shadeVisibleSamples(planes, samples_, r, tx, ty, tw, image, backgroundRow_);
+      s.shaded += shader.shadeVisibleSamples(planes, samples_, r, tx, ty, tw, image, backgroundRow_, s.multisample);
     }
     s.shading += Clock::now() - shadingStart;
   }
