@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <span>
 
 #if defined(__AVX512F__) || defined(__AVX2__)
 #include <immintrin.h>
@@ -247,7 +248,7 @@ class TileRowRasterizer {
   // the centre).
   TileRowRasterizer(const RasterTriangle& t, std::uint32_t id, int tx, int ty, const std::int64_t* stepX,
                     const std::int64_t* bias, TileBuffers& tile, float sx = 0.5f, float sy = 0.5f)
-      : t_(t), id_(id), tx_(tx), ty_(ty), sx_(sx), sy_(sy), stepX_(stepX), bias_(bias), tile_(tile) {
+      : t_(t), id_(id), tx_(tx), ty_(ty), sx_(sx), sy_(sy), stepX_(stepX), bias_(bias), tile_(&tile) {
 #if defined(__AVX512F__)
     // Eight 64-bit lanes: the three edges' values along the row and their comparison, as one mask.
     const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
@@ -273,8 +274,8 @@ class TileRowRasterizer {
     if (!all) bits = coverage(e);
     bits &= (1u << n) - 1;
     covered += static_cast<std::uint32_t>(__builtin_popcount(bits));
-    float* depthRow = &tile_.depth[(y - ty_) * kTileSize + (rx0 - tx_)];
-    std::uint32_t* idRow = &tile_.id[(y - ty_) * kTileSize + (rx0 - tx_)];
+    float* depthRow = &tile_->depth[(y - ty_) * kTileSize + (rx0 - tx_)];
+    std::uint32_t* idRow = &tile_->id[(y - ty_) * kTileSize + (rx0 - tx_)];
     // (y + sy and rx0 + sx are exact: integers below 2^19 plus multiples of 1/16.)
     const float zRow = t_.z + t_.dzdy * (static_cast<float>(y) + sy_ - t_.yRef);
     const float xStart = static_cast<float>(rx0) + sx_ - t_.xRef;
@@ -320,7 +321,14 @@ class TileRowRasterizer {
     }
   }
 
-  std::uint32_t covered = 0;  // pixels covered so far
+  // The rows that follow go into `tile`, with their samples at (sx, sy) (multisampling: the next sample).
+  void retarget(TileBuffers& tile, float sx, float sy) {
+    tile_ = &tile;
+    sx_ = sx;
+    sy_ = sy;
+  }
+
+  std::uint32_t covered = 0;  // pixels (samples) covered so far
 
  private:
   // Bit k: the centre k pixels right of the one whose edge functions are e is inside all three edges.
@@ -355,7 +363,7 @@ class TileRowRasterizer {
   float sx_, sy_;
   const std::int64_t* stepX_;
   const std::int64_t* bias_;
-  TileBuffers& tile_;
+  TileBuffers* tile_;
 #if defined(__AVX512F__)
   __m512i off_[3], biasV_[3];
 #elif defined(__AVX2__)
@@ -363,46 +371,14 @@ class TileRowRasterizer {
 #endif
 };
 
-// Rasterizes `t` into the tile whose top-left pixel is (tx, ty): for each covered pixel, the depth test
-// LESS against the tile's depth, then depth and `id` are written. Returns the number of covered pixels.
-// `sample`: the position tested in each pixel, as an offset from its centre (multisampling: one call per
-// sample, each into its own buffers).
-inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, int tx, int ty,
-                                     TileBuffers& tile, SampleOffset sample = {0, 0}) {
-  using pipeline::kHalfPixel;
-  using pipeline::kSubpixelScale;
-  int x0 = std::max(t.minX, tx), x1 = std::min(t.maxX, tx + kTileSize - 1);
-  int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
-  if (sample.x != 0 || sample.y != 0) {
-    // The record's box holds every pixel any sample can be covered in; this sample's own pixels are those
-    // whose sample lies in the vertices' box (for small triangles far fewer).
-    const std::int64_t ox = sample.x * kSampleUnit, oy = sample.y * kSampleUnit;
-    const PixelBounds own = centreBounds(std::int64_t{std::min({t.X[0], t.X[1], t.X[2]})} - ox,
-                                         std::int64_t{std::max({t.X[0], t.X[1], t.X[2]})} - ox,
-                                         std::int64_t{std::min({t.Y[0], t.Y[1], t.Y[2]})} - oy,
-                                         std::int64_t{std::max({t.Y[0], t.Y[1], t.Y[2]})} - oy, tx + kTileSize,
-                                         ty + kTileSize);
-    x0 = std::max(x0, own.minX), x1 = std::min(x1, own.maxX);
-    y0 = std::max(y0, own.minY), y1 = std::min(y1, own.maxY);
-  }
-  if (x0 > x1 || y0 > y1) return 0;
+namespace detail {
 
-  // Edge i's value at the sample of pixel (x0, y0) and its steps per pixel in x and y.
-  const EdgeFunctions edges(t);
-  std::int64_t eOrigin[3], stepX[3], stepY[3];
-  {
-    const std::int64_t px = static_cast<std::int64_t>(x0) * kSubpixelScale + kHalfPixel + sample.x * kSampleUnit;
-    const std::int64_t py = static_cast<std::int64_t>(y0) * kSubpixelScale + kHalfPixel + sample.y * kSampleUnit;
-    for (int i = 0; i < 3; ++i) {
-      stepX[i] = -edges.dY[i] * kSubpixelScale;
-      stepY[i] = edges.dX[i] * kSubpixelScale;
-      eOrigin[i] = edges.dX[i] * (py - t.Y[i]) - edges.dY[i] * (px - t.X[i]);
-    }
-  }
-  const std::int64_t* bias = edges.bias;
-  constexpr float kUnit = static_cast<float>(kSampleUnit) / kSubpixelScale;  // a pattern unit in pixels: 1/16
-  TileRowRasterizer row(t, id, tx, ty, stepX, bias, tile, 0.5f + sample.x * kUnit, 0.5f + sample.y * kUnit);
-
+// The pixels [x0, x1] × [y0, y1] of the tile at (tx, ty) through `row`, the edge functions at the first
+// one's sample being eOrigin: a small triangle's rectangle row by row, a larger one's 8×8 blocks
+// rejected, accepted or tested per pixel.
+[[gnu::always_inline]] inline void walkRectangle(TileRowRasterizer& row, int tx, int ty, int x0, int x1, int y0, int y1,
+                                                 const std::int64_t* eOrigin, const std::int64_t* stepX,
+                                                 const std::int64_t* stepY, const std::int64_t* bias) {
   // A small triangle (the common case in dense meshes): its rectangle row by row, no block hierarchy.
   if (x1 - x0 < kBlockSize && y1 - y0 < 2 * kBlockSize) {
     std::int64_t e[3] = {eOrigin[0], eOrigin[1], eOrigin[2]};
@@ -410,7 +386,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
       row(x0, x1 - x0 + 1, y, e, false);
       for (int i = 0; i < 3; ++i) e[i] += stepY[i];
     }
-    return row.covered;
+    return;
   }
 
   for (int by = y0 - ((y0 - ty) % kBlockSize); by <= y1; by += kBlockSize) {
@@ -437,6 +413,72 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
         for (int i = 0; i < 3; ++i) e[i] += stepY[i];
       }
     }
+  }
+}
+
+// Edge i's value at the point (X, Y) of the snapped raster space.
+inline void edgesAt(const RasterTriangle& t, const EdgeFunctions& edges, std::int64_t X, std::int64_t Y,
+                    std::int64_t* e) {
+  for (int i = 0; i < 3; ++i) e[i] = edges.dX[i] * (Y - t.Y[i]) - edges.dY[i] * (X - t.X[i]);
+}
+
+}  // namespace detail
+
+// Rasterizes `t` into the tile whose top-left pixel is (tx, ty): for each covered pixel, the depth test
+// LESS against the tile's depth, then depth and `id` are written. Returns the number of covered pixels.
+inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, int tx, int ty, TileBuffers& tile) {
+  using pipeline::kHalfPixel;
+  using pipeline::kSubpixelScale;
+  const int x0 = std::max(t.minX, tx), x1 = std::min(t.maxX, tx + kTileSize - 1);
+  const int y0 = std::max(t.minY, ty), y1 = std::min(t.maxY, ty + kTileSize - 1);
+  if (x0 > x1 || y0 > y1) return 0;
+
+  // Edge i's value at the centre of pixel (x0, y0) and its steps per pixel in x and y.
+  const EdgeFunctions edges(t);
+  std::int64_t eOrigin[3], stepX[3], stepY[3];
+  for (int i = 0; i < 3; ++i) {
+    stepX[i] = -edges.dY[i] * kSubpixelScale;
+    stepY[i] = edges.dX[i] * kSubpixelScale;
+  }
+  detail::edgesAt(t, edges, std::int64_t{x0} * kSubpixelScale + kHalfPixel, std::int64_t{y0} * kSubpixelScale + kHalfPixel,
+                  eOrigin);
+  TileRowRasterizer row(t, id, tx, ty, stepX, edges.bias, tile);
+  detail::walkRectangle(row, tx, ty, x0, x1, y0, y1, eOrigin, stepX, stepY, edges.bias);
+  return row.covered;
+}
+
+// Multisampling: rasterizes `t` into each sample's buffers, planes[k] for pattern[k], the coverage and the
+// depth taken at the sample's position in every pixel. The setup is shared; each sample walks only the
+// pixels whose sample lies in the vertices' box (the record's box holds those of every sample). Returns
+// the number of covered samples.
+inline std::uint32_t rasterizeSamplesInTile(const RasterTriangle& t, std::uint32_t id, int tx, int ty,
+                                            TileBuffers* const* planes, std::span<const SampleOffset> pattern) {
+  using pipeline::kHalfPixel;
+  using pipeline::kSubpixelScale;
+  const int bx0 = std::max(t.minX, tx), bx1 = std::min(t.maxX, tx + kTileSize - 1);
+  const int by0 = std::max(t.minY, ty), by1 = std::min(t.maxY, ty + kTileSize - 1);
+  if (bx0 > bx1 || by0 > by1) return 0;
+  const EdgeFunctions edges(t);
+  std::int64_t stepX[3], stepY[3];
+  for (int i = 0; i < 3; ++i) {
+    stepX[i] = -edges.dY[i] * kSubpixelScale;
+    stepY[i] = edges.dX[i] * kSubpixelScale;
+  }
+  const std::int64_t minX = std::min({t.X[0], t.X[1], t.X[2]}), maxX = std::max({t.X[0], t.X[1], t.X[2]});
+  const std::int64_t minY = std::min({t.Y[0], t.Y[1], t.Y[2]}), maxY = std::max({t.Y[0], t.Y[1], t.Y[2]});
+  constexpr float kUnit = static_cast<float>(kSampleUnit) / kSubpixelScale;  // a pattern unit in pixels: 1/16
+  TileRowRasterizer row(t, id, tx, ty, stepX, edges.bias, *planes[0]);
+  for (std::size_t k = 0; k < pattern.size(); ++k) {
+    const std::int64_t ox = pattern[k].x * kSampleUnit, oy = pattern[k].y * kSampleUnit;
+    const PixelBounds own = centreBounds(minX - ox, maxX - ox, minY - oy, maxY - oy, tx + kTileSize, ty + kTileSize);
+    const int x0 = std::max(bx0, own.minX), x1 = std::min(bx1, own.maxX);
+    const int y0 = std::max(by0, own.minY), y1 = std::min(by1, own.maxY);
+    if (x0 > x1 || y0 > y1) continue;
+    std::int64_t eOrigin[3];
+    detail::edgesAt(t, edges, std::int64_t{x0} * kSubpixelScale + kHalfPixel + ox,
+                    std::int64_t{y0} * kSubpixelScale + kHalfPixel + oy, eOrigin);
+    row.retarget(*planes[k], 0.5f + pattern[k].x * kUnit, 0.5f + pattern[k].y * kUnit);
+    detail::walkRectangle(row, tx, ty, x0, x1, y0, y1, eOrigin, stepX, stepY, edges.bias);
   }
   return row.covered;
 }

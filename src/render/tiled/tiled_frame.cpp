@@ -44,6 +44,7 @@ struct alignas(64) WorkerScratch {
   TileBuffers tile;
   std::vector<TileBuffers> moreSamples;  // multisampled: the visibility buffers of samples 1 .. n − 1
   MultisampleScratch multisample;
+  TileBuffers* planes[raster::kMaxSamples] = {};  // &tile, then moreSamples'
   std::uint64_t fragments = 0, shaded = 0, oneTriangleTiles = 0;
   Clock::duration shading{};  // in the tiles' shading loops (two clock reads per tile)
 };
@@ -68,7 +69,10 @@ class TiledFrame final : public FrameRenderer {
     samples_ = scene.settings.samples;
     pattern_ = raster::samplePattern(samples_);
     grid_.reach = raster::sampleReach(samples_);
-    for (WorkerScratch& s : scratch_) s.moreSamples.resize(static_cast<std::size_t>(samples_ - 1));
+    for (WorkerScratch& s : scratch_) {
+      s.moreSamples.resize(static_cast<std::size_t>(samples_ - 1));
+      for (int k = 0; k < samples_; ++k) s.planes[k] = &plane(s, k);
+    }
     std::uint8_t background[3];
     for (int i = 0; i < 3; ++i) background[i] = lighting::quantize(scene.image.background[i]);
     for (int x = 0; x < kTileSize; ++x) std::memcpy(backgroundRow_ + 3 * x, background, 3);
@@ -156,8 +160,7 @@ class TiledFrame final : public FrameRenderer {
           s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], id, tx, ty, s.tile);
           continue;
         }
-        for (int k = 0; k < samples_; ++k)
-          s.fragments += raster::tiled::rasterizeInTile(chunk.tris[local], id, tx, ty, plane(s, k), pattern_[k]);
+        s.fragments += raster::tiled::rasterizeSamplesInTile(chunk.tris[local], id, tx, ty, s.planes, pattern_);
       }
     }
   }
@@ -191,9 +194,7 @@ class TiledFrame final : public FrameRenderer {
     if (samples_ == 1) {
       s.shaded += shader.shadeVisible(s.tile, r, tx, ty, tw, image);
     } else {
-      const TileBuffers* planes[raster::kMaxSamples];
-      for (int k = 0; k < samples_; ++k) planes[k] = &plane(s, k);
-      s.shaded += shader.shadeVisibleSamples(planes, samples_, r, tx, ty, tw, image, backgroundRow_, s.multisample);
+      s.shaded += shader.shadeVisibleSamples(s.planes, samples_, r, tx, ty, tw, image, backgroundRow_, s.multisample);
     }
     s.shading += Clock::now() - shadingStart;
   }
