@@ -122,13 +122,29 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   if (phong::defaultSimdTarget() == phong::SimdTarget::Avx512 && phong::simdTargetSupported(phong::SimdTarget::Avx2))
     avx2 = std::make_unique<phong::Renderer>(scene,
                                              phong::RenderOptions{phong::Rasterizer::Tiled, opt.threads, phong::SimdTarget::Avx2});
-  std::unique_ptr<phong::oracle::GlScene> glScene, glGeneral;
+  // Multisampled (render.samples > 1): the same scene with one sample too, frames alternating, for what
+  // multisampling costs each renderer.
+  const int samples = scene.render.samples;
+  phong::Scene single = scene;
+  single.render.samples = 1;
+  std::unique_ptr<phong::Renderer> oneSample;
+  if (samples > 1) oneSample = std::make_unique<phong::Renderer>(single, phong::RenderOptions{phong::Rasterizer::Tiled, opt.threads, std::nullopt});
+  std::unique_ptr<phong::oracle::GlScene> glScene, glGeneral, glOneSample;
   std::string glWhy;
   if (gl) {
     std::string why;
     if (phong::oracle::supports(scene, phong::oracle::Mode::GlslSpecialized, &why)) {
-      glScene = gl->upload(scene, phong::oracle::Mode::GlslSpecialized);
-      glGeneral = gl->upload(scene, phong::oracle::Mode::Glsl);
+      phong::oracle::UploadOptions upload;
+      upload.samples = samples;
+      try {
+        glScene = gl->upload(scene, phong::oracle::Mode::GlslSpecialized, upload);
+        glGeneral = gl->upload(scene, phong::oracle::Mode::Glsl, upload);
+        if (samples > 1) glOneSample = gl->upload(single, phong::oracle::Mode::GlslSpecialized);
+      } catch (const std::exception& e) {  // a sample count Mesa lacks
+        glScene.reset();
+        glGeneral.reset();
+        glWhy = e.what();
+      }
     } else {
       glWhy = why;
     }
@@ -136,12 +152,14 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   // Warm-up: first-touch page faults and caches, for all.
   renderer.render();
   if (avx2) avx2->render();
+  if (oneSample) oneSample->render();
   if (glScene) {
     glScene->timeFrames(1);
     glGeneral->timeFrames(1);
   }
+  if (glOneSample) glOneSample->timeFrames(1);
 
-  std::vector<double> ours, theirs, general, shading, oursAvx2;
+  std::vector<double> ours, theirs, general, shading, oursAvx2, oursOne, theirsOne;
   for (int f = 0; f < opt.frames; ++f) {
     const double t0 = nowMs();
     renderer.render();
@@ -152,10 +170,16 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
       avx2->render();
       oursAvx2.push_back(nowMs() - t1);
     }
+    if (oneSample) {
+      const double t1 = nowMs();
+      oneSample->render();
+      oursOne.push_back(nowMs() - t1);
+    }
     if (glScene) {
       theirs.push_back(glScene->timeFrames(1).at(0));
       general.push_back(glGeneral->timeFrames(1).at(0));
     }
+    if (glOneSample && glScene) theirsOne.push_back(glOneSample->timeFrames(1).at(0));
   }
   const Timing a = summarize(ours), b = summarize(theirs), g = summarize(general);
   const phong::RenderStats& st = renderer.stats();
@@ -170,6 +194,13 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   j["threads"] = threads;
   j["triangles"] = renderer.triangleCount();
   j["phong_ms"] = {{"median", a.median}, {"min", a.min}, {"max", a.max}};
+  j["samples"] = samples;
+  if (oneSample) {
+    const Timing t = summarize(oursOne);
+    j["phong_one_sample_ms"] = {{"median", t.median}, {"min", t.min}, {"max", t.max}};
+    j["multisample_cost"] = a.median / t.median;  // this frame's time over the same frame with one sample
+    if (!theirsOne.empty()) j["llvmpipe_multisample_cost"] = b.median / summarize(theirsOne).median;
+  }
   j["simd"] = phong::simdTargetName(renderer.stats().simd);
   if (avx2) {
     const Timing t = summarize(oursAvx2);
@@ -238,6 +269,11 @@ void printRow(const json& j) {
   }
   std::printf("  %8.0f Mpix-L/s %7.1f Mtri/s", j["mpixel_lights_per_s"].get<double>(),
               j["mtriangles_per_s"].get<double>());
+  if (j.contains("multisample_cost")) {
+    std::printf("  %dx samples cost x%.2f of 1", j["samples"].get<int>(), j["multisample_cost"].get<double>());
+    if (j.contains("llvmpipe_multisample_cost"))
+      std::printf(" (llvmpipe x%.2f)", j["llvmpipe_multisample_cost"].get<double>());
+  }
   if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
   if (j.contains("fma_peak_fraction_in_shading"))
     std::printf(" (in shading %4.1f%%)", 100.0 * j["fma_peak_fraction_in_shading"].get<double>());
