@@ -192,6 +192,11 @@ void App::panelRender() {
   ImGui::SameLine();
   ImGui::Checkbox("normalize N_X", &r.normalize);
   combo("colour space", r.colorSpace);
+  // Multisampling: the sample counts render.samples takes.
+  static const char* const kSamples[] = {"1", "2", "4", "8", "16"};
+  int level = 0;
+  while ((1 << level) < r.samples && level < 4) ++level;
+  if (ImGui::Combo("samples (anti-aliasing)", &level, kSamples, IM_ARRAYSIZE(kSamples))) r.samples = 1 << level;
   colour("global ambient Ga", scene_.globalAmbient);
   colour("background", scene_.image.background);
 }

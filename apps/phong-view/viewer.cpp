@@ -209,11 +209,6 @@ bool App::sameSettings(const Scene& b) const {
            x.projection == y.projection && x.fovy == y.fovy && x.height == y.height && x.near == y.near &&
            x.far == y.far;
   };
-  const auto sameRender = [](const RenderSettings& x, const RenderSettings& y) {
-    return x.shading == y.shading && x.lighting == y.lighting && x.interpolation == y.interpolation &&
-           x.viewer == y.viewer && x.cull == y.cull && x.normals == y.normals && x.twoSided == y.twoSided &&
-           x.normalize == y.normalize && x.colorSpace == y.colorSpace;
-  };
   const auto sameLight = [](const Light& x, const Light& y) {
     return x.type == y.type && x.position == y.position && x.direction == y.direction &&
            x.spotDirection == y.spotDirection && x.spotCutoff == y.spotCutoff && x.spotExponent == y.spotExponent &&
@@ -234,7 +229,7 @@ bool App::sameSettings(const Scene& b) const {
   };
   return a.image.width == b.image.width && a.image.height == b.image.height &&
          a.image.background == b.image.background && sameCamera(a.camera, b.camera) &&
-         sameRender(a.render, b.render) && a.globalAmbient == b.globalAmbient &&
+         a.render == b.render && a.globalAmbient == b.globalAmbient &&
          std::equal(a.lights.begin(), a.lights.end(), b.lights.begin(), b.lights.end(), sameLight) &&
          std::equal(a.materials.begin(), a.materials.end(), b.materials.begin(), b.materials.end(), sameMaterial) &&
          std::equal(a.objects.begin(), a.objects.end(), b.objects.begin(), b.objects.end(), sameObject);

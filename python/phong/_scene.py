@@ -171,6 +171,7 @@ class Scene:
     two_sided: bool = False
     normalize: bool = True
     color_space: str = "linear"       # linear; srgb: texels decoded from sRGB, the image encoded to it
+    samples: int = 1                  # multisample anti-aliasing: 1, 2, 4, 8 or 16 samples per pixel
     global_ambient: Vec3 = (0.2, 0.2, 0.2)
     warnings: List[str] = field(default_factory=list)   # what loading dropped or repaired
     source_path: str = ""             # the file it was loaded from; the base of relative mesh and map paths

@@ -296,6 +296,7 @@ Scene sceneFromPython(py::handle h) {
   r.twoSided = toBool(attr(h, "two_sided"), "two_sided");
   r.normalize = toBool(attr(h, "normalize"), "normalize");
   r.colorSpace = toEnum<ColorSpace>(attr(h, "color_space"), "color_space");
+  r.samples = toInt(attr(h, "samples"), "samples");
   scene.globalAmbient = toVec3(attr(h, "global_ambient"), "global_ambient");
   std::size_t i = 0;
   for (py::handle light : attr(h, "lights")) scene.lights.push_back(lightFrom(light, indexed("lights", i++)));
@@ -372,7 +373,7 @@ py::object sceneToPython(const Scene& scene) {
       "image"_a = image, "camera"_a = camera, "lights"_a = lights, "materials"_a = materials, "objects"_a = objects,
       "shading"_a = name(r.shading), "lighting"_a = name(r.lighting), "interpolation"_a = name(r.interpolation),
       "viewer"_a = name(r.viewer), "cull"_a = name(r.cull), "normals"_a = name(r.normals),
-      "two_sided"_a = r.twoSided, "normalize"_a = r.normalize, "color_space"_a = name(r.colorSpace),
+      "two_sided"_a = r.twoSided, "normalize"_a = r.normalize, "color_space"_a = name(r.colorSpace), "samples"_a = r.samples,
       "global_ambient"_a = fromVec3(scene.globalAmbient),
       "warnings"_a = py::cast(scene.warnings), "source_path"_a = scene.sourcePath);
 }
