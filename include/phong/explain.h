@@ -7,6 +7,10 @@
 // is exactly the byte triple `phong render --rasterizer scanline` writes at that pixel; the fast renderer
 // (the default, `--rasterizer tiled`) writes the same bytes or differs by at most one unit
 // (tests/unit/test_tiled.cpp); `rgb8Tiled` reports what it writes.
+// With multisampling (render.samples > 1) the pixel is the resolve of its samples: the explanation lists
+// each sample (where it is, which triangle covers it, its depth and bytes) and the resolve, and explains in
+// full every triangle shaded at the pixel centre that holds a sample — the one holding the most in the
+// fields below, the others in `surfaces`. `rgb8` is then the resolved pixel, as rendered.
 // JSON field names are stable and documented in docs/explain.md.
 #pragma once
 
@@ -15,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/ext/vector_int2.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -107,9 +112,33 @@ struct TexelExplanation {
   glm::vec3 value{1.0f};  // the filtered texel: the map's factor at the pixel
 };
 
+// Multisampling: one of the pixel's samples (raster/sample_pattern.h's positions).
+struct SampleExplanation {
+  int index = 0;
+  glm::ivec2 offset{0};           // from the pixel centre, in 1/16 pixel, raster space (y down)
+  bool background = true;         // no triangle covers it (or none passed its depth test): the background
+  int surface = -1;               // the explained surface whose bytes it holds: 0 the pixel's own fields,
+                                  // i > 0 surfaces[i − 1]; −1 for the background
+  int object = -1;                // that surface's object, part and triangle (as PixelExplanation's)
+  std::string objectName;
+  int part = 0;
+  std::uint32_t triangle = 0;
+  float depth = 1;                // the sample's depth buffer value: the triangle's z at the sample (1: background)
+  std::array<std::uint8_t, 3> rgb8{};  // its colour bytes
+};
+
+// Multisampling: how the samples' bytes make the pixel's (render/resolve.h's rule).
+struct ResolveExplanation {
+  ColorSpace colorSpace = ColorSpace::Linear;
+  // Per channel: linear, the mean of the samples' bytes (0–255), rounded half up; srgb, the mean of the
+  // bytes decoded to linear light (0–1), encoded again.
+  glm::vec3 mean{0.0f};
+  std::array<std::uint8_t, 3> rgb8{};  // the resolved bytes: the pixel
+};
+
 struct PixelExplanation {
   int x = 0, y = 0;  // the pixel (row 0 = top)
-  bool background = true;
+  bool background = true;          // multisampling: no sample is covered
   glm::vec3 backgroundColor{0.0f};
 
   // The surface seen there.
@@ -125,11 +154,17 @@ struct PixelExplanation {
   Viewer viewer = Viewer::Local;
   bool normalize = true;           // render.normalize: N_X renormalised
   std::array<VertexExplanation, 3> vertices;  // A, B, C
-  float depth = 1;                 // window z of the fragment (the depth buffer's value)
+  float depth = 1;                 // window z of the fragment (the depth buffer's value); multisampling:
+                                   // the triangle's z at the pixel centre (the samples' are in `samples`)
 
   // The scanline walk at this pixel.
   EdgeExplanation left, right;     // the span's two edges at row y
-  double spanT = 0;                // (x + 0.5 − left.x) / (right.x − left.x), clamped to [0, 1]
+  double spanT = 0;                // (x + 0.5 − left.x) / (right.x − left.x), clamped to [0, 1] (not
+                                   // clamped where the centre is outside the triangle: multisampling)
+  bool centreInside = true;        // the pixel centre is inside the triangle; false only with multisampling,
+                                   // which shades a triangle at the centre of every pixel it covers a sample
+                                   // of: the edges and the span are then extended to the centre (the
+                                   // attributes extrapolated, as OpenGL does)
   float weight = 1;                // perspective: 1/w at the pixel; screen: 1
   glm::vec3 NX{0.0f};              // N_X interpolated across the span, before normalisation
   float NXlength = 0;
@@ -162,6 +197,18 @@ struct PixelExplanation {
   glm::vec3 color{0.0f};                   // the clamped colour written
   std::array<std::uint8_t, 3> rgb8{};      // round(255·color): the reference renderer's bytes
   std::array<std::uint8_t, 3> rgb8Tiled{}; // what the fast renderer writes there
+
+  // Multisampling (render.samples > 1; otherwise sampleCount 1 and the rest empty). rgb8 above is then the
+  // resolve of the samples (= resolve.rgb8), and color the colour of the surface explained here, at the
+  // centre, whose bytes are surfaceRgb8.
+  int sampleCount = 1;
+  std::vector<SampleExplanation> samples;
+  ResolveExplanation resolve;
+  std::array<std::uint8_t, 3> surfaceRgb8{};  // outputByte(color): the bytes its samples hold
+  int surfaceSamples = 0;                      // how many samples hold them (the most of any surface)
+  // The other triangles shaded at the centre that hold samples, in the order of their first sample; each
+  // explained as this one (their own samples, resolve and rgb8 fields unused).
+  std::vector<PixelExplanation> surfaces;
 };
 
 // Explains pixel (x, y) of `scene` as rendered. Throws phong::Error (ErrorCode::Usage) when the pixel is

@@ -100,6 +100,7 @@ struct AovObserver {
   }
 
   void fragment(int x, int y) { ++out.coverage[static_cast<std::size_t>(y) * out.width + x]; }
+  void sample(int, int, int, float, const std::uint8_t*) {}  // never: renderAovs draws with one sample
 
   void write(int x, int y, float z, const pipeline::Varyings& v, const glm::vec3& N, const glm::vec3&,
              const raster::SpanState&, const texture::Texels& texels) {
@@ -234,7 +235,10 @@ const char* aovName(Aov aov) {
 }
 
 AovBuffers renderAovs(const Scene& scene) {
-  const PreparedScene prepared = render::prepareScene(scene);
+  PreparedScene prepared = render::prepareScene(scene);
+  // The AOVs are never blended: each pixel's come from the triangle covering its centre, as without
+  // multisampling (docs/aov.md), so they are drawn with one sample whatever render.samples says.
+  prepared.settings.samples = 1;
   AovBuffers out;
   out.width = scene.image.width;
   out.height = scene.image.height;

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <glm/geometric.hpp>
 
 #include "phong/error.h"
 #include "phong/render.h"
 #include "render/prepared_scene.h"
+#include "render/resolve.h"
 #include "render/scanline_frame.h"
 #include "texture/color_space.h"
 
@@ -45,7 +47,15 @@ struct Captured {
 
 struct PixelObserver {
   int x, y;
-  Captured captured;
+  Captured captured;  // the last write at the pixel
+  // Multisampling: every shading of a piece at the pixel's centre, in order, and per sample the shading whose
+  // bytes it finally holds (−1: none, the background) with its depth.
+  std::vector<Captured> shadings;
+  struct SampleHit {
+    int shading = -1;
+    float z = 1.0f;
+  };
+  std::vector<SampleHit> sampleHits;
   std::size_t part = 0, index = 0;  // the triangle being drawn
   TriangleConstants k;
 
@@ -77,6 +87,11 @@ struct PixelObserver {
     c.s = span.s;
     c.w = span.w;
     c.texels = texels;
+    shadings.push_back(c);
+  }
+  void sample(int px, int py, int s, float z, const std::uint8_t*) {
+    if (px != x || py != y) return;
+    sampleHits[static_cast<std::size_t>(s)] = {static_cast<int>(shadings.size()) - 1, z};
   }
 };
 
@@ -297,45 +312,9 @@ void explainShading(const PreparedScene& prepared, const PreparedPart& part, con
   }
 }
 
-}  // namespace
-
-PixelExplanation explainPixel(const Scene& scene, int x, int y) {
-  if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
-    throw Error(ErrorCode::Usage, "", "--pixel",
-                "pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
-                    std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) + " image");
-  const PreparedScene prepared = render::prepareScene(scene);
-
-  PixelExplanation e;
-  e.x = x;
-  e.y = y;
-  e.backgroundColor = scene.image.background;
-  e.interpolation = prepared.settings.interpolation;
-  e.viewer = prepared.settings.viewer;
-  e.normalize = prepared.settings.normalize;
-  e.shading = prepared.settings.shading;
-  e.lighting = prepared.settings.lighting;
-
-  // The reference frame, watched at (x, y).
-  Image image;
-  image.resize(scene.image.width, scene.image.height);
-  render::ScanlineBuffers buffers;
-  RenderStats stats;
-  PixelObserver observer{x, y, {}, 0, 0, {}};
-  render::drawScanlineFrame(prepared, image.view(), buffers, stats, observer);
-  const std::uint8_t* written = image.pixel(x, y);
-  e.rgb8 = {written[0], written[1], written[2]};
-  {
-    Renderer fast(scene, RenderOptions{Rasterizer::Tiled, 0, std::nullopt});
-    const std::uint8_t* p = fast.render().pixel(x, y);
-    e.rgb8Tiled = {p[0], p[1], p[2]};
-  }
-  const Captured& c = observer.captured;
-  if (!c.hit) {
-    e.background = true;
-    e.color = scene.image.background;
-    return e;
-  }
+// The surface of one captured shading into e (whose pixel and modes are set): its object and triangle, the
+// vertices, the walk at the pixel, the model's terms and the colour.
+void explainSurface(const Scene& scene, const PreparedScene& prepared, const Captured& c, PixelExplanation& e) {
   e.background = false;
 
   // Which object, part and triangle.
@@ -368,8 +347,11 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
   e.NX = c.v.nWorld;
   e.NXlength = glm::length(c.v.nWorld);
   e.NXunit = e.NXlength > 0.0f ? c.v.nWorld / e.NXlength : glm::vec3(0.0f);
+  e.centreInside = raster::ScanlineTriangle(c.sorted[0], c.sorted[1], c.sorted[2], e.interpolation)
+                       .atCentre(e.x, e.y)
+                       .inside;
 
-  e.barycentric = barycentricAt(c.sorted, x, y, e.interpolation);
+  e.barycentric = barycentricAt(c.sorted, e.x, e.y, e.interpolation);
 
   explainShading(prepared, part, c, vertices, meshIndex, e);
   const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
@@ -385,6 +367,141 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y) {
     e.secondary = part.shading == Shading::Flat ? c.k.flatSecondary : c.v.secondary;
   }
   e.color = c.color;
+  const ColorSpace space = prepared.settings.colorSpace;
+  e.surfaceRgb8 = {render::outputByte(c.color.r, space), render::outputByte(c.color.g, space),
+                   render::outputByte(c.color.b, space)};
+}
+
+// Multisampling: the pixel's samples, which shading each holds, the resolve; the surface covering the most
+// samples into e itself, the others into e.surfaces.
+void explainSamples(const Scene& scene, const PreparedScene& prepared, const PixelObserver& observer,
+                    const std::uint8_t* background, PixelExplanation& e) {
+  const std::span<const raster::SampleOffset> pattern = raster::samplePattern(prepared.settings.samples);
+  const int n = static_cast<int>(pattern.size());
+  e.sampleCount = n;
+
+  // The shadings that hold samples, in the order of their first sample, with their counts; the one with
+  // the most (the first of those tied) is explained in e itself.
+  std::vector<int> order, count;
+  for (const PixelObserver::SampleHit& hit : observer.sampleHits) {
+    if (hit.shading < 0) continue;
+    const auto it = std::find(order.begin(), order.end(), hit.shading);
+    if (it == order.end()) {
+      order.push_back(hit.shading);
+      count.push_back(1);
+    } else {
+      ++count[static_cast<std::size_t>(it - order.begin())];
+    }
+  }
+  if (!order.empty()) {
+    const std::size_t most = static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin());
+    std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(most), order.begin() + static_cast<std::ptrdiff_t>(most) + 1);
+    std::rotate(count.begin(), count.begin() + static_cast<std::ptrdiff_t>(most), count.begin() + static_cast<std::ptrdiff_t>(most) + 1);
+  }
+  std::vector<std::array<std::uint8_t, 3>> bytes(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    PixelExplanation& target = i == 0 ? e : e.surfaces.emplace_back();
+    if (i > 0) {
+      target.x = e.x;
+      target.y = e.y;
+      target.backgroundColor = e.backgroundColor;
+      target.interpolation = e.interpolation;
+      target.viewer = e.viewer;
+      target.normalize = e.normalize;
+    }
+    explainSurface(scene, prepared, observer.shadings[static_cast<std::size_t>(order[i])], target);
+    target.surfaceSamples = count[i];
+    target.sampleCount = n;
+    bytes[i] = target.surfaceRgb8;
+  }
+
+  std::vector<std::uint8_t> sampleBytes(static_cast<std::size_t>(n) * 3);
+  for (int s = 0; s < n; ++s) {
+    const PixelObserver::SampleHit& hit = observer.sampleHits[static_cast<std::size_t>(s)];
+    SampleExplanation se;
+    se.index = s;
+    se.offset = {pattern[s].x, pattern[s].y};
+    se.depth = hit.z;
+    se.rgb8 = {background[0], background[1], background[2]};
+    if (hit.shading >= 0) {
+      const std::size_t i = static_cast<std::size_t>(std::find(order.begin(), order.end(), hit.shading) - order.begin());
+      const PixelExplanation& surface = i == 0 ? e : e.surfaces[i - 1];
+      se.background = false;
+      se.surface = static_cast<int>(i);
+      se.object = surface.object;
+      se.objectName = surface.objectName;
+      se.part = surface.part;
+      se.triangle = surface.triangle;
+      se.rgb8 = bytes[i];
+    }
+    std::copy(se.rgb8.begin(), se.rgb8.end(), &sampleBytes[3 * static_cast<std::size_t>(s)]);
+    e.samples.push_back(se);
+  }
+
+  // The resolve, by the renderer's rule (render/resolve.h), and the mean it rounds or encodes.
+  ResolveExplanation& r = e.resolve;
+  r.colorSpace = prepared.settings.colorSpace;
+  const auto& decode = texelValues().value[1];
+  for (int c = 0; c < 3; ++c) {
+    float sum = 0.0f;
+    for (int s = 0; s < n; ++s) {
+      const std::uint8_t b = sampleBytes[3 * static_cast<std::size_t>(s) + c];
+      sum += r.colorSpace == ColorSpace::Srgb ? decode[b] : static_cast<float>(b);
+    }
+    r.mean[c] = sum / static_cast<float>(n);
+    r.rgb8[c] = render::resolveChannel(&sampleBytes[c], 3, n, r.colorSpace);
+  }
+}
+
+}  // namespace
+
+PixelExplanation explainPixel(const Scene& scene, int x, int y) {
+  if (x < 0 || y < 0 || x >= scene.image.width || y >= scene.image.height)
+    throw Error(ErrorCode::Usage, "", "--pixel",
+                "pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                    std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) + " image");
+  const PreparedScene prepared = render::prepareScene(scene);
+
+  PixelExplanation e;
+  e.x = x;
+  e.y = y;
+  e.backgroundColor = scene.image.background;
+  e.interpolation = prepared.settings.interpolation;
+  e.viewer = prepared.settings.viewer;
+  e.normalize = prepared.settings.normalize;
+  e.shading = prepared.settings.shading;
+  e.lighting = prepared.settings.lighting;
+
+  // The reference frame, watched at (x, y).
+  Image image;
+  image.resize(scene.image.width, scene.image.height);
+  render::ScanlineBuffers buffers;
+  RenderStats stats;
+  PixelObserver observer{x, y, {}, {}, {}, 0, 0, {}};
+  observer.sampleHits.resize(raster::samplePattern(prepared.settings.samples).size());
+  render::drawScanlineFrame(prepared, image.view(), buffers, stats, observer);
+  const std::uint8_t* written = image.pixel(x, y);
+  e.rgb8 = {written[0], written[1], written[2]};
+  {
+    Renderer fast(scene, RenderOptions{Rasterizer::Tiled, 0, std::nullopt});
+    const std::uint8_t* p = fast.render().pixel(x, y);
+    e.rgb8Tiled = {p[0], p[1], p[2]};
+  }
+  if (prepared.settings.samples > 1) {
+    const std::uint8_t background[3] = {lighting::quantize(scene.image.background.r),
+                                        lighting::quantize(scene.image.background.g),
+                                        lighting::quantize(scene.image.background.b)};
+    explainSamples(scene, prepared, observer, background, e);
+    if (e.background) e.color = scene.image.background;
+    return e;
+  }
+  const Captured& c = observer.captured;
+  if (!c.hit) {
+    e.background = true;
+    e.color = scene.image.background;
+    return e;
+  }
+  explainSurface(scene, prepared, c, e);
   return e;
 }
 

@@ -168,18 +168,9 @@ void pointText(std::string& out, const ShadingPointExplanation& p, LightingModel
   out += indent + "clamped to [0, 1] = " + v3(p.clamped) + "\n";
 }
 
-}  // namespace
 
-std::string explanationJson(const PixelExplanation& e) {
-  Json j;
-  j["pixel"] = Json::array({e.x, e.y});
-  j["background"] = e.background;
-  if (e.background) {
-    j["color"] = vec(e.backgroundColor);
-    j["rgb8"] = rgb8(e.rgb8);
-    j["rgb8Tiled"] = rgb8(e.rgb8Tiled);
-    return j.dump(2);
-  }
+// The fields of the surface seen (object, triangle, vertices, the walk, the model), into j.
+void surfaceJson(Json& j, const PixelExplanation& e) {
   j["object"] = Json{{"index", e.object}, {"name", e.objectName}, {"part", e.part}};
   j["triangle"] = e.triangle;
   j["clipped"] = e.clipped;
@@ -209,6 +200,7 @@ std::string explanationJson(const PixelExplanation& e) {
                        {"NX", vec(e.NX)},
                        {"NXlength", e.NXlength},
                        {"NXunit", vec(e.NXunit)}};
+  if (e.sampleCount > 1) j["scanline"]["centreInside"] = e.centreInside;
   j["barycentric"] = vec(e.barycentric);
   switch (e.shading) {
     case Shading::Phong:
@@ -235,8 +227,56 @@ std::string explanationJson(const PixelExplanation& e) {
   }
   if (e.textured) j["textures"] = texturesJson(e);
   j["color"] = vec(e.color);
+  if (e.sampleCount > 1) {
+    j["surfaceRgb8"] = rgb8(e.surfaceRgb8);
+    j["surfaceSamples"] = e.surfaceSamples;
+  }
+}
+
+// Multisampling: the samples, the resolve and the other surfaces, into j.
+void samplesJson(Json& j, const PixelExplanation& e) {
+  j["sampleCount"] = e.sampleCount;
+  Json samples = Json::array();
+  for (const SampleExplanation& s : e.samples) {
+    Json sj{{"index", s.index}, {"offset", Json::array({s.offset.x, s.offset.y})}, {"background", s.background}};
+    if (!s.background) {
+      sj["surface"] = s.surface;
+      sj["object"] = Json{{"index", s.object}, {"name", s.objectName}, {"part", s.part}};
+      sj["triangle"] = s.triangle;
+    }
+    sj["depth"] = s.depth;
+    sj["rgb8"] = rgb8(s.rgb8);
+    samples.push_back(sj);
+  }
+  j["samples"] = samples;
+  j["resolve"] = Json{{"colorSpace", nameText(e.resolve.colorSpace)}, {"mean", vec(e.resolve.mean)},
+                      {"rgb8", rgb8(e.resolve.rgb8)}};
+  Json surfaces = Json::array();
+  for (const PixelExplanation& s : e.surfaces) {
+    Json sj;
+    surfaceJson(sj, s);
+    surfaces.push_back(sj);
+  }
+  j["surfaces"] = surfaces;
+}
+
+}  // namespace
+
+std::string explanationJson(const PixelExplanation& e) {
+  Json j;
+  j["pixel"] = Json::array({e.x, e.y});
+  j["background"] = e.background;
+  if (e.background) {
+    j["color"] = vec(e.backgroundColor);
+    j["rgb8"] = rgb8(e.rgb8);
+    j["rgb8Tiled"] = rgb8(e.rgb8Tiled);
+    if (e.sampleCount > 1) samplesJson(j, e);
+    return j.dump(2);
+  }
+  surfaceJson(j, e);
   j["rgb8"] = rgb8(e.rgb8);
   j["rgb8Tiled"] = rgb8(e.rgb8Tiled);
+  if (e.sampleCount > 1) samplesJson(j, e);
   return j.dump(2);
 }
 
@@ -266,13 +306,10 @@ void texturesText(std::string& out, const PixelExplanation& e) {
            "  I = clamp(Me·ke + kd·P + ks·S)\n";
 }
 
-std::string explanationText(const PixelExplanation& e) {
-  std::string out = "pixel (" + std::to_string(e.x) + ", " + std::to_string(e.y) + ")";
-  if (e.background) {
-    out += ": background, no surface is visible here\n";
-    out += "colour = " + v3(e.backgroundColor) + "   8-bit = " + bytes(e.rgb8) + "\n";
-    return out;
-  }
+namespace {
+
+// The surface's lines, from ": object ..." (after "pixel (x, y)") to the colour written.
+void surfaceText(std::string& out, const PixelExplanation& e) {
   out += ": object " + std::to_string(e.object) + " \"" + e.objectName + "\"";
   if (e.part > 0) out += " part " + std::to_string(e.part);
   out += ", triangle " + std::to_string(e.triangle) + (e.backFace ? ", back face (two-sided: −N, back material)" : "") +
@@ -288,6 +325,9 @@ std::string explanationText(const PixelExplanation& e) {
            (e.shading == Shading::Gouraud ? "  colour = " + v3(v.color) : "") + "\n";
   out += "depth z = " + num(e.depth) + "\n";
   out += "scanline walk at row y = " + std::to_string(e.y) + " (centre " + num(e.y + 0.5) + "):\n";
+  if (!e.centreInside)
+    out += "  (the centre is outside the triangle, which covers samples of the pixel: multisampling shades it at\n"
+           "   the centre anyway, the edges followed along their lines to the row and t not clamped)\n";
   auto edge = [&](const char* side, const EdgeExplanation& d) {
     out += std::string("  ") + side + " edge " + d.name + " crosses the row at x = " + num(d.x) + ":  N_" + d.name +
            " = " + v3(d.N) + "   P = " + v3(d.P) +
@@ -326,6 +366,59 @@ std::string explanationText(const PixelExplanation& e) {
   }
   if (e.textured) texturesText(out, e);
   out += "colour written = " + v3(e.color) + "\n";
+}
+
+// Multisampling: the samples, the resolve and the other surfaces.
+void samplesText(std::string& out, const PixelExplanation& e) {
+  const std::string n = std::to_string(e.sampleCount);
+  if (!e.background)
+    out += "8-bit = " + bytes(e.surfaceRgb8) + ": the bytes of the " + std::to_string(e.surfaceSamples) + " of " + n +
+           " samples this triangle holds (no triangle holds more: of those tied, the first in sample order)\n";
+  out += "multisampling, " + n + " samples (offsets from the centre in 1/16 pixel, y down):\n";
+  for (const SampleExplanation& s : e.samples) {
+    out += "  sample " + std::to_string(s.index) + " at (" + std::to_string(s.offset.x) + ", " + std::to_string(s.offset.y) +
+           "): ";
+    if (s.background)
+      out += "background";
+    else
+      out += "object " + std::to_string(s.object) + " \"" + s.objectName + "\"" +
+             (s.part > 0 ? " part " + std::to_string(s.part) : std::string()) + ", triangle " +
+             std::to_string(s.triangle) + (s.surface > 0 ? " (surface " + std::to_string(s.surface) + " below)" : "") +
+             ", depth " + num(s.depth);
+    out += "   bytes " + bytes(s.rgb8) + "\n";
+  }
+  if (e.resolve.colorSpace == ColorSpace::Srgb)
+    out += "resolve (srgb): the bytes decoded to linear light, averaged: " + v3(e.resolve.mean) + ", encoded = " +
+           bytes(e.resolve.rgb8) + "\n";
+  else
+    out += "resolve (linear): the bytes' mean " + v3(e.resolve.mean) + ", rounded half up = " + bytes(e.resolve.rgb8) +
+           "\n";
+  out += "pixel = " + bytes(e.rgb8) + "   (reference renderer; the fast renderer writes " + bytes(e.rgb8Tiled) + ")\n";
+  for (std::size_t i = 0; i < e.surfaces.size(); ++i) {
+    const PixelExplanation& s = e.surfaces[i];
+    out += "\nsurface " + std::to_string(i + 1) + ", also shaded at the centre of pixel (" + std::to_string(s.x) + ", " +
+           std::to_string(s.y) + ")";
+    surfaceText(out, s);
+    out += "8-bit = " + bytes(s.surfaceRgb8) + ": the bytes of the " + std::to_string(s.surfaceSamples) + " of " + n +
+           " samples it holds\n";
+  }
+}
+
+}  // namespace
+
+std::string explanationText(const PixelExplanation& e) {
+  std::string out = "pixel (" + std::to_string(e.x) + ", " + std::to_string(e.y) + ")";
+  if (e.background) {
+    out += ": background, no surface is visible here\n";
+    out += "colour = " + v3(e.backgroundColor) + "   8-bit = " + bytes(e.rgb8) + "\n";
+    if (e.sampleCount > 1) samplesText(out, e);
+    return out;
+  }
+  surfaceText(out, e);
+  if (e.sampleCount > 1) {
+    samplesText(out, e);
+    return out;
+  }
   out += "8-bit = round(255·colour) = " + bytes(e.rgb8) + "   (reference renderer; the fast renderer writes " +
          bytes(e.rgb8Tiled) + ")\n";
   return out;

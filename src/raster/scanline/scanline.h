@@ -100,73 +100,187 @@ namespace detail {
 template <class Sink>
 concept ExplainingSink = requires(Sink& sink, const SpanState& state) { sink.span(state); };
 
-// Draws the rows whose centres lie in [Ytop, Ybottom) between a left and a right edge.
-template <class Sink>
-void drawSpans(const Edge& left, const Edge& right, std::int64_t Ytop, std::int64_t Ybottom, int width,
-               int height, const ScreenVertex* const* sorted, Sink& sink) {
+// The walk of the rows whose sample positions lie in [Ytop, Ybottom) between a left and a right edge. The
+// positions are the pixel centres shifted by (ox, oy) sub-pixel units: (0, 0) for the text's walk, a sample's
+// offset (raster/sample_pattern.h) for multisampling, where the same exact crossings and the same top-left rule
+// decide which samples are covered. Calls visit(x, y, l, r, s) for each covered position, s its place across
+// the span in [0, 1].
+template <class Visit>
+void walkSpans(const Edge& left, const Edge& right, std::int64_t Ytop, std::int64_t Ybottom, int width, int height,
+               std::int64_t ox, std::int64_t oy, Visit&& visit) {
   using pipeline::kHalfPixel;
   using pipeline::kSubpixelScale;
-  // Rows y with Ytop <= 256y + 128 < Ybottom: a horizontal top edge is inside, a bottom edge is not.
-  const std::int64_t yBegin = std::max<std::int64_t>(ceilDiv(Ytop - kHalfPixel, kSubpixelScale), 0);
-  const std::int64_t yEnd = std::min<std::int64_t>(ceilDiv(Ybottom - kHalfPixel, kSubpixelScale), height);
+  // Rows y with Ytop <= 256y + 128 + oy < Ybottom: a horizontal top edge is inside, a bottom edge is not.
+  const std::int64_t yBegin = std::max<std::int64_t>(ceilDiv(Ytop - kHalfPixel - oy, kSubpixelScale), 0);
+  const std::int64_t yEnd = std::min<std::int64_t>(ceilDiv(Ybottom - kHalfPixel - oy, kSubpixelScale), height);
+  const double sampleX = static_cast<double>(ox) / kSubpixelScale;  // exact: a multiple of 1/256
   for (std::int64_t y = yBegin; y < yEnd; ++y) {
-    const std::int64_t Yc = y * kSubpixelScale + kHalfPixel;
-    // Pixels x with left crossing <= 256x + 128 < right crossing: a centre on the left edge is drawn, one on
-    // the right edge is not (the top-left rule).
+    const std::int64_t Yc = y * kSubpixelScale + kHalfPixel + oy;
+    // Pixels x with left crossing <= 256x + 128 + ox < right crossing: a position on the left edge is drawn,
+    // one on the right edge is not (the top-left rule).
     const std::int64_t xBegin =
-        std::max<std::int64_t>(ceilDiv(left.crossingCeil(Yc) - kHalfPixel, kSubpixelScale), 0);
+        std::max<std::int64_t>(ceilDiv(left.crossingCeil(Yc) - kHalfPixel - ox, kSubpixelScale), 0);
     const std::int64_t xEnd =
-        std::min<std::int64_t>(ceilDiv(right.crossingCeil(Yc) - kHalfPixel, kSubpixelScale), width);
+        std::min<std::int64_t>(ceilDiv(right.crossingCeil(Yc) - kHalfPixel - ox, kSubpixelScale), width);
     if (xBegin >= xEnd) continue;
 
     // The attributes along the two edges at this row (the text's N_A-B and N_A-C) ...
     const SpanEnd l = atRow(left, Yc), r = atRow(right, Yc);
     const double spanWidth = r.x - l.x;
     for (std::int64_t x = xBegin; x < xEnd; ++x) {
-      // ... and across the span at the pixel centre (the text's N_X).
-      double s = spanWidth > 0.0 ? (static_cast<double>(x) + 0.5 - l.x) / spanWidth : 0.0;
+      // ... and across the span at the position (the text's N_X).
+      double s = spanWidth > 0.0 ? (static_cast<double>(x) + 0.5 + sampleX - l.x) / spanWidth : 0.0;
       s = std::clamp(s, 0.0, 1.0);
-      const float sf = static_cast<float>(s);
-      const float z = l.z + (r.z - l.z) * sf;
-      const int xi = static_cast<int>(x), yi = static_cast<int>(y);
-      if (!sink.test(xi, yi, z)) continue;
-      const float w = l.w + (r.w - l.w) * sf;
-      if constexpr (ExplainingSink<Sink>) sink.span(SpanState{{sorted[0], sorted[1], sorted[2]}, &left, &right, l, r, s, w});
-      sink.write(xi, yi, z, pipeline::lerp(l.q, r.q, sf) * (1.0f / w));
+      visit(static_cast<int>(x), static_cast<int>(y), l, r, s);
     }
   }
 }
 
 }  // namespace detail
 
-// Rasterizes one triangle (any winding; culling is the caller's). Degenerate triangles draw nothing.
+// What the walk knows at a pixel centre that is not necessarily covered (multisampling shades a triangle at
+// the centre of every pixel it covers a sample of): see ScanlineTriangle::atCentre.
+struct CentreState {
+  SpanState span;  // the edges used, their values at the centre's row, s and 1/w at the centre
+  float z = 0;     // window depth at the centre
+  Varyings v{};    // the attributes at the centre
+  bool inside = false;  // the centre itself is covered: then all of the above is what the one-sample walk has
+};
+
+// One triangle set up for the walk: its vertices sorted A, B, C by y (then x), its edges A–B, A–C, B–C and on
+// which side B lies. It refers to the vertices it was made from, which must outlive it.
+class ScanlineTriangle {
+ public:
+  ScanlineTriangle(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2, Interpolation mode)
+      : A_(sortedTop(v0, v1, v2, 0)), B_(sortedTop(v0, v1, v2, 1)), C_(sortedTop(v0, v1, v2, 2)),
+        perspective_(mode == Interpolation::Perspective), AB_(*A_, *B_, mode, 0, 1), AC_(*A_, *C_, mode, 0, 2),
+        BC_(*B_, *C_, mode, 1, 2) {
+    // Which side of the long edge A–C is B on? (positive: B is left of it, in raster space with y down)
+    const std::int64_t cross = (C_->X - A_->X) * (B_->Y - A_->Y) - (C_->Y - A_->Y) * (B_->X - A_->X);
+    empty_ = cross == 0;  // zero area on the sub-pixel grid
+    bLeft_ = cross > 0;
+  }
+
+  // The text's walk at the pixel centres: sink.test(x, y, z), then for a pixel that passes sink.write(x, y, z,
+  // attributes) (and sink.span(state) before it, for a sink that explains pixels).
+  template <class Sink>
+  void draw(int width, int height, Sink& sink) const {
+    const ScreenVertex* const sorted[3] = {A_, B_, C_};
+    forEachHalf([&](const detail::Edge& left, const detail::Edge& right, std::int64_t Ytop, std::int64_t Ybottom) {
+      detail::walkSpans(left, right, Ytop, Ybottom, width, height, 0, 0,
+                        [&](int x, int y, const detail::SpanEnd& l, const detail::SpanEnd& r, double s) {
+                          const float sf = static_cast<float>(s);
+                          const float z = l.z + (r.z - l.z) * sf;
+                          if (!sink.test(x, y, z)) return;
+                          const float w = l.w + (r.w - l.w) * sf;
+                          if constexpr (detail::ExplainingSink<Sink>)
+                            sink.span(SpanState{{sorted[0], sorted[1], sorted[2]}, &left, &right, l, r, s, w});
+                          sink.write(x, y, z, pipeline::lerp(l.q, r.q, sf) * (1.0f / w));
+                        });
+    });
+  }
+
+  // The same walk at one sample position, offset (ox, oy) sub-pixel units from each pixel centre
+  // (kSampleUnit·SampleOffset, raster/sample_pattern.h): sink.sample(x, y, z) for each covered sample, z the
+  // window depth interpolated at the sample. Coverage and depth only: the colour is the pixel centre's.
+  template <class Sink>
+  void drawSample(int width, int height, std::int64_t ox, std::int64_t oy, Sink& sink) const {
+    forEachHalf([&](const detail::Edge& left, const detail::Edge& right, std::int64_t Ytop, std::int64_t Ybottom) {
+      detail::walkSpans(left, right, Ytop, Ybottom, width, height, ox, oy,
+                        [&](int x, int y, const detail::SpanEnd& l, const detail::SpanEnd& r, double s) {
+                          sink.sample(x, y, l.z + (r.z - l.z) * static_cast<float>(s));
+                        });
+    });
+  }
+
+  // The attributes at the centre of pixel (x, y), covered or not. Where the centre is covered, exactly the
+  // walk's values. Where it is not (only samples of the pixel are), the text's interpolation extended, as
+  // OpenGL extrapolates the attributes to a centre outside the primitive (OpenGL 4.6 section 14.3.1.1:
+  // without sample shading the fragment's attributes may be evaluated anywhere in the pixel, and phong, like
+  // Mesa, evaluates them at the centre): the edges of the half the centre's row belongs to (the upper half
+  // above B, the lower one below; beyond the triangle's rows the nearer half) are followed along their lines
+  // to that row, and s across the span is not clamped to [0, 1]. Attributes (attribute/w and 1/w in
+  // perspective mode) are affine in the screen position, so this is the plane through the three vertices.
+  // On the one row where the span has no width (through the vertex where its two edges meet) s is measured
+  // against the triangle's widest span, from B to A–C at B's row, instead. Should 1/w not stay positive that
+  // far out (a piece reaching almost to the eye plane), s is clamped as on a covered pixel.
+  CentreState atCentre(int x, int y) const {
+    using pipeline::kHalfPixel;
+    using pipeline::kSubpixelScale;
+    const std::int64_t Xc = x * kSubpixelScale + kHalfPixel, Yc = y * kSubpixelScale + kHalfPixel;
+    const bool upper = A_->Y != B_->Y && (Yc < B_->Y || B_->Y == C_->Y);
+    const detail::Edge& side = upper ? AB_ : BC_;
+    const detail::Edge& left = bLeft_ ? side : AC_;
+    const detail::Edge& right = bLeft_ ? AC_ : side;
+    const std::int64_t Ytop = upper ? A_->Y : B_->Y, Ybottom = upper ? B_->Y : C_->Y;
+
+    CentreState c;
+    c.inside = Ytop <= Yc && Yc < Ybottom && left.crossingCeil(Yc) <= Xc && Xc < right.crossingCeil(Yc);
+    detail::SpanEnd l = detail::atRow(left, Yc), r = detail::atRow(right, Yc);
+    const double px = static_cast<double>(x) + 0.5;
+    double s;
+    if (c.inside) {  // as walkSpans computes it
+      const double spanWidth = r.x - l.x;
+      s = std::clamp(spanWidth > 0.0 ? (px - l.x) / spanWidth : 0.0, 0.0, 1.0);
+    } else if (r.x != l.x) {
+      s = (px - l.x) / (r.x - l.x);
+    } else {  // the widest span's direction: its far end one widest span to the right of l
+      const float wB = perspective_ ? B_->invW : 1.0f;
+      const detail::SpanEnd b{static_cast<double>(B_->X) / kSubpixelScale, B_->v * wB, wB, B_->z};
+      const detail::SpanEnd m = detail::atRow(AC_, B_->Y);
+      r = {l.x + (m.x - b.x), l.q + (m.q - b.q), l.w + (m.w - b.w), l.z + (m.z - b.z)};
+      s = (px - l.x) / (r.x - l.x);
+    }
+    float sf = static_cast<float>(s);
+    float w = l.w + (r.w - l.w) * sf;
+    if (!(w > 0.0f)) {
+      s = std::clamp(s, 0.0, 1.0);
+      sf = static_cast<float>(s);
+      w = l.w + (r.w - l.w) * sf;
+    }
+    c.z = l.z + (r.z - l.z) * sf;
+    c.v = pipeline::lerp(l.q, r.q, sf) * (1.0f / w);
+    c.span = SpanState{{A_, B_, C_}, &left, &right, l, r, s, w};
+    return c;
+  }
+
+  bool empty() const { return empty_; }
+
+ private:
+  // The i-th of the three vertices sorted by y, then x (A is the top one, C the bottom one).
+  static const ScreenVertex* sortedTop(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2,
+                                       int i) {
+    const ScreenVertex *A = &v0, *B = &v1, *C = &v2;
+    auto above = [](const ScreenVertex* p, const ScreenVertex* q) {
+      return p->Y < q->Y || (p->Y == q->Y && p->X < q->X);
+    };
+    if (above(B, A)) std::swap(A, B);
+    if (above(C, B)) std::swap(B, C);
+    if (above(B, A)) std::swap(A, B);
+    return i == 0 ? A : i == 1 ? B : C;
+  }
+
+  // f(left, right, Ytop, Ybottom) for the upper half (between A–B and A–C) and the lower one (between B–C and
+  // A–C), those that have rows.
+  template <class F>
+  void forEachHalf(F&& f) const {
+    if (empty_) return;
+    if (A_->Y != B_->Y) f(bLeft_ ? AB_ : AC_, bLeft_ ? AC_ : AB_, A_->Y, B_->Y);
+    if (B_->Y != C_->Y) f(bLeft_ ? BC_ : AC_, bLeft_ ? AC_ : BC_, B_->Y, C_->Y);
+  }
+
+  const ScreenVertex *A_, *B_, *C_;
+  bool perspective_;
+  detail::Edge AB_, AC_, BC_;  // A–B (B–C) is used only where A and B (B and C) are on different rows
+  bool empty_ = false, bLeft_ = false;
+};
+
+// Rasterizes one triangle (any winding; culling is the caller's) at the pixel centres. Degenerate triangles
+// draw nothing.
 template <class Sink>
 void rasterizeScanline(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2,
                        Interpolation mode, int width, int height, Sink& sink) {
-  // Sort by y (then x): A is the top vertex, C the bottom one.
-  const ScreenVertex *A = &v0, *B = &v1, *C = &v2;
-  auto above = [](const ScreenVertex* p, const ScreenVertex* q) {
-    return p->Y < q->Y || (p->Y == q->Y && p->X < q->X);
-  };
-  if (above(B, A)) std::swap(A, B);
-  if (above(C, B)) std::swap(B, C);
-  if (above(B, A)) std::swap(A, B);
-
-  // Which side of the long edge A–C is B on? (positive: B is left of it, in raster space with y down)
-  const std::int64_t cross = (C->X - A->X) * (B->Y - A->Y) - (C->Y - A->Y) * (B->X - A->X);
-  if (cross == 0) return;  // zero area on the sub-pixel grid
-  const bool bLeft = cross > 0;
-
-  const ScreenVertex* const sorted[3] = {A, B, C};
-  const detail::Edge AC(*A, *C, mode, 0, 2);
-  if (A->Y != B->Y) {  // the upper half: between A–B and A–C
-    const detail::Edge AB(*A, *B, mode, 0, 1);
-    detail::drawSpans(bLeft ? AB : AC, bLeft ? AC : AB, A->Y, B->Y, width, height, sorted, sink);
-  }
-  if (B->Y != C->Y) {  // the lower half: between B–C and A–C
-    const detail::Edge BC(*B, *C, mode, 1, 2);
-    detail::drawSpans(bLeft ? BC : AC, bLeft ? AC : BC, B->Y, C->Y, width, height, sorted, sink);
-  }
+  ScanlineTriangle(v0, v1, v2, mode).draw(width, height, sink);
 }
 
 }  // namespace phong::raster
