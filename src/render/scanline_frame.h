@@ -8,8 +8,9 @@
 // sample instead of the centre) and its depth tested LESS against that sample's depth; the piece is shaded
 // once per pixel it touches — lazily, at the first of its samples there that passes — at the pixel centre,
 // covered or not (ScanlineTriangle::atCentre extrapolates), and every sample that passes takes that colour's
-// bytes. At the end each pixel is the resolve of its samples (render/resolve.h). With one sample the frame
-// is exactly the text's walk at the centres, as it always was.
+// bytes. At the end each pixel is the resolve of its samples (render/resolve.h). RenderStats::fragments then
+// counts covered samples and pixelsShaded the shadings. With one sample the frame is exactly the text's walk
+// at the centres, as it always was.
 //
 // The frame loop is a template over an Observer so that the tools that explain pixels (src/explain) run
 // exactly this code, not a copy of it: the renderer's observer does nothing and compiles away; explain and

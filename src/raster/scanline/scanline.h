@@ -17,10 +17,16 @@
 //   themselves (Gouraud's and Phong's original 1971/1975 scheme). Depth (z/w) is linear in screen space and
 //   is interpolated as is in both modes.
 // - Only pixels inside the image are produced.
+// - Multisampling (the frame's, render/scanline_frame.h): the same walk at a sample position instead of the
+//   centre (ScanlineTriangle::drawSample: every row and column position shifted by the sample's offset, the
+//   crossings and the top-left rule still exact on the integers), and the attributes at a pixel centre the
+//   triangle may not cover (ScanlineTriangle::atCentre: the edges and the span extended).
 //
 // The rasterizer knows nothing of lights: a Sink receives each covered pixel. It must provide
 //   bool test(int x, int y, float z);                       // e.g. the depth test; false skips the pixel
 //   void write(int x, int y, float z, const Varyings& v);   // interpolated attributes of the pixel
+// and, to be walked at a sample position (drawSample),
+//   void sample(int x, int y, float z);                     // a covered sample of pixel (x, y), its depth
 #pragma once
 
 #include <algorithm>
@@ -195,9 +201,10 @@ class ScanlineTriangle {
 
   // The attributes at the centre of pixel (x, y), covered or not. Where the centre is covered, exactly the
   // walk's values. Where it is not (only samples of the pixel are), the text's interpolation extended, as
-  // OpenGL extrapolates the attributes to a centre outside the primitive (OpenGL 4.6 section 14.3.1.1:
-  // without sample shading the fragment's attributes may be evaluated anywhere in the pixel, and phong, like
-  // Mesa, evaluates them at the centre): the edges of the half the centre's row belongs to (the upper half
+  // OpenGL extrapolates the attributes to a centre outside the primitive (OpenGL 4.6 section 14.6, "Polygon
+  // Multisample Rasterization": without sample shading one set of attributes serves every sample, evaluated
+  // anywhere in the pixel, and inputs without the centroid qualifier are evaluated at the centre): the edges
+  // of the half the centre's row belongs to (the upper half
   // above B, the lower one below; beyond the triangle's rows the nearer half) are followed along their lines
   // to that row, and s across the span is not clamped to [0, 1]. Attributes (attribute/w and 1/w in
   // perspective mode) are affine in the screen position, so this is the plane through the three vertices.
