@@ -10,6 +10,7 @@ add_executable(phong_conformance
   test_determinism.cpp
   test_simd_targets.cpp
   test_oracle_textures.cpp
+  test_multisample.cpp
   test_texture_precision.cpp
   test_pytorch3d_cow.cpp)
 target_include_directories(phong_conformance PRIVATE ${PROJECT_SOURCE_DIR}/src)  # lighting::quantize
