@@ -434,7 +434,8 @@ TEST(Multisample, ExplainJsonHasSamplesAndResolve) {
 
 // The walk at the centre (ScanlineTriangle::atCentre): where the centre is covered, exactly the one-sample
 // walk's attributes; where it is not, the affine plane through the vertices extended — also on the row
-// through the apex where the span has no width.
+// through the apex where the span has no width. In perspective mode the plane of attribute/w over the plane
+// of 1/w. At every pixel multisampling shades the triangle at (a sample of it inside).
 TEST(Multisample, AttributesAtTheCentreAreThePlaneExtended) {
   using pipeline::ScreenVertex;
   auto vertex = [](std::int64_t X, std::int64_t Y, float attr) {
@@ -465,25 +466,76 @@ TEST(Multisample, AttributesAtTheCentreAreThePlaneExtended) {
                                        {256 * 3 + 5, 256 * 4 + 9, 256 * 15 + 130, 256 * 4 + 9, 256 * 9 + 71, 256 * 12 + 128},
                                        {256 * 2 + 19, 256 * 2 + 250, 256 * 13 + 1, 256 * 6 + 99, 256 * 6 + 140, 256 * 13 + 17}};
   const float attr[3] = {1.0f, 9.0f, 4.0f};
-  for (const auto& t : triangles) {
-    const ScreenVertex v0 = vertex(t[0], t[1], attr[0]), v1 = vertex(t[2], t[3], attr[1]), v2 = vertex(t[4], t[5], attr[2]);
-    raster::ScanlineTriangle triangle(v0, v1, v2, Interpolation::Screen);
+  const float invW[3] = {1.0f, 0.25f, 0.5f};  // perspective: the plane of attribute/w over the plane of 1/w
+  auto check = [&](Interpolation mode, const std::int64_t* t) {
+    ScreenVertex v0 = vertex(t[0], t[1], attr[0]), v1 = vertex(t[2], t[3], attr[1]), v2 = vertex(t[4], t[5], attr[2]);
+    const bool perspective = mode == Interpolation::Perspective;
+    v0.invW = perspective ? invW[0] : 1.0f;
+    v1.invW = perspective ? invW[1] : 1.0f;
+    v2.invW = perspective ? invW[2] : 1.0f;
+    raster::ScanlineTriangle triangle(v0, v1, v2, mode);
     Sink sink{&triangle};
     triangle.draw(kW, kH, sink);
     EXPECT_GT(sink.written, 10);
     const double ax = t[0] / 256.0, ay = t[1] / 256.0, bx = t[2] / 256.0, by = t[3] / 256.0, cx = t[4] / 256.0,
                  cy = t[5] / 256.0;
     const double area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+    int extrapolated = 0;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
         const double px = x + 0.5, py = y + 0.5;
         const double la = ((bx - px) * (cy - py) - (cx - px) * (by - py)) / area;
         const double lb = ((cx - px) * (ay - py) - (ax - px) * (cy - py)) / area;
-        const double expected = la * attr[0] + lb * attr[1] + (1.0 - la - lb) * attr[2];
+        const double lc = 1.0 - la - lb;
+        const double expected =
+            perspective ? (la * attr[0] * invW[0] + lb * attr[1] * invW[1] + lc * attr[2] * invW[2]) /
+                              (la * invW[0] + lb * invW[1] + lc * invW[2])
+                        : la * attr[0] + lb * attr[1] + lc * attr[2];
         const raster::CentreState c = triangle.atCentre(x, y);
         if (c.inside) continue;  // checked above
-        if (std::min({la, lb, 1.0 - la - lb}) < -1.0) continue;  // far outside: not a pixel it shades
-        EXPECT_NEAR(c.v.pWorld.x, expected, 1e-3) << "pixel " << x << "," << y;
+        // Only the pixels multisampling shades it at: those with a sample inside (of the densest pattern).
+        bool shaded = false;
+        for (int smp = 0; smp < 16; ++smp)
+          shaded = shaded || inside({t[0], t[1]}, {t[2], t[3]}, {t[4], t[5]}, sampleX(x, 16, smp), sampleY(y, 16, smp));
+        if (!shaded) continue;
+        ++extrapolated;
+        EXPECT_NEAR(c.v.pWorld.x, expected, 1e-4 * std::max(1.0, std::abs(expected)))
+            << "pixel " << x << "," << y << (perspective ? " perspective" : "");
+      }
+    EXPECT_GT(extrapolated, 8);
+  };
+  for (const Interpolation mode : {Interpolation::Screen, Interpolation::Perspective})
+    for (const auto& t : triangles) check(mode, t);
+}
+
+// The walk at a sample position covers exactly the samples an edge-function test at that position with the
+// top-left rule covers, for every offset of every pattern: random triangles, half of them with vertices on
+// the 1/16-pixel grid the samples lie on (many samples exactly on edges).
+TEST(Multisample, SampleWalkMatchesEdgeFunctions) {
+  using pipeline::ScreenVertex;
+  struct Sink {
+    std::vector<int> count = std::vector<int>(kW * kH, 0);
+    void sample(int x, int y, float) { ++count[y * kW + x]; }
+  };
+  std::mt19937 rng(321);
+  for (int i = 0; i < 600; ++i) {
+    const std::vector<RasterPoint> p = randomTriangles(rng, 1, i % 2 == 0);
+    ScreenVertex v[3]{};
+    for (int k = 0; k < 3; ++k) {
+      v[k].X = p[k].X;
+      v[k].Y = p[k].Y;
+      v[k].invW = 1.0f;
+    }
+    const raster::ScanlineTriangle triangle(v[0], v[1], v[2], Interpolation::Perspective);
+    for (int n : kCounts)
+      for (int s = 0; s < n; ++s) {
+        const raster::SampleOffset o = raster::samplePattern(n)[s];
+        Sink sink;
+        triangle.drawSample(kW, kH, raster::kSampleUnit * o.x, raster::kSampleUnit * o.y, sink);
+        for (int y = 0; y < kH; ++y)
+          for (int x = 0; x < kW; ++x)
+            ASSERT_EQ(sink.count[y * kW + x], inside(p[0], p[1], p[2], sampleX(x, n, s), sampleY(y, n, s)) ? 1 : 0)
+                << "triangle " << i << ", " << n << " samples, sample " << s << ", pixel " << x << "," << y;
       }
   }
 }
