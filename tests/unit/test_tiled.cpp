@@ -223,6 +223,28 @@ TEST(Tiled, IdenticalBytesForAnyThreadCount) {
   }
 }
 
+// Multisampled: the same bytes for any thread count, frame after frame (the per-sample buffers and the
+// extra shadings' scratch are per worker), and the colours within one step of the scanline reference's
+// (its resolve of the same samples, with its own interpolation); with one sample again, the one-sample
+// image (nothing kept from the multisampled frames).
+TEST(Tiled, MultisampledFramesMatchTheReferenceForAnyThreadCount) {
+  for (int samples : {4, 16}) {
+    Scene s = testScene();
+    s.render.samples = samples;
+    const Image one = renderScene(s, nullptr, {Rasterizer::Tiled, 1, std::nullopt});
+    const Diff d = compareImages(one, renderScene(s, nullptr, kScanline));
+    EXPECT_LE(d.maxDiff, 1) << samples << " samples";
+    for (int threads : {2, 7}) {
+      Renderer r(s, {Rasterizer::Tiled, threads, std::nullopt});
+      for (int frame = 0; frame < 2; ++frame) EXPECT_EQ(r.render().rgb, one.rgb) << samples << " samples, " << threads << " threads";
+      Scene single = s;
+      single.render.samples = 1;
+      r.update(single);
+      EXPECT_EQ(r.render().rgb, renderScene(single, nullptr, {Rasterizer::Tiled, 1, std::nullopt}).rgb);
+    }
+  }
+}
+
 // Both renderers count the same triangles in, culled, degenerate, clipped and rasterized, for every cull
 // mode, with a mesh that crosses the near plane.
 TEST(Tiled, SetupCountsMatchTheScanlineReference) {
