@@ -64,9 +64,10 @@ message(STATUS "phong: SIMD targets ${PHONG_SIMD_TARGETS}")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # Sanitizer and fuzzing builds (issue 7), each in its own build directory (make test / make fuzz set them up):
-#   -DPHONG_SANITIZE=address,undefined   build-asan: the unit suite under ASan + UBSan
+#   -DPHONG_SANITIZE=address,undefined   any build: the sanitizers with GCC
 #   -DPHONG_SANITIZE=thread              build-tsan: the render tests under TSan
-#   -DPHONG_FUZZ=ON (clang)              build-fuzz: the libFuzzer targets of tests/fuzz
+#   -DPHONG_FUZZ=ON (clang)              build-fuzz: the libFuzzer targets of tests/fuzz, and the unit suite
+#                                        under ASan + UBSan (make test-asan)
 set(PHONG_SANITIZE "" CACHE STRING "Sanitizers for the whole build (address,undefined or thread)")
 option(PHONG_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(PHONG_SANITIZE)
@@ -76,7 +77,7 @@ if(PHONG_SANITIZE)
 endif()
 if(PHONG_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(PHONG_FUZZ OR PHONG_SANITIZE MATCHES "undefined")

@@ -67,16 +67,17 @@ test: build
 
 # ---- fuzzing and sanitizers (issue 7; tests/fuzz/README.md) ----------------------------------------------
 FUZZ_BUILD   ?= build-fuzz
-ASAN_BUILD   ?= build-asan
 TSAN_BUILD   ?= build-tsan
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_render fuzz_texture
 # The unit suite's render tests: whole frames through both rasterizers, the tiled one on several threads.
 TSAN_TESTS   := ThreadPool*:Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*
 
+# One instrumented build (clang, -fsanitize=fuzzer-no-link,address,undefined) for both the fuzz targets and
+# the unit suite under ASan + UBSan: the library compiled once for both, not twice.
 $(FUZZ_BUILD)/CMakeCache.txt: | deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_FUZZ=ON \
-	  -DBUILD_TESTING=OFF -DPHONG_NATIVE=ON $(LAUNCHER)
+	  -DPHONG_NATIVE=ON $(LAUNCHER)
 
 fuzz-build: deps $(FUZZ_BUILD)/CMakeCache.txt
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(FUZZ_TARGETS)
@@ -88,19 +89,15 @@ fuzz: fuzz-build
 test-fuzz: fuzz-build
 	tests/fuzz/run.sh $(FUZZ_BUILD) ci 50000
 
-$(ASAN_BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=address,undefined \
-	  -DPHONG_NATIVE=ON $(LAUNCHER)
-
 # The sanitizer builds compile one SIMD target, this machine's (PHONG_NATIVE): the kernels' code is the same
 # source for every target, and the dispatch itself is tested by the main build's suite.
 # No suppressions. detect_leaks: the library must not leak either. The unit suite runs as two shards, one
 # per core, beside the kernels.
 ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1
-test-asan: deps $(ASAN_BUILD)/CMakeCache.txt
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target phong phong_tests phong_kernel_tests_native
-	$(ASAN_ENV) $(ASAN_BUILD)/tests/kernels/phong_kernel_tests_native --gtest_brief=1
-	tests/run_shards.sh 2 env $(ASAN_ENV) $(ASAN_BUILD)/tests/phong_tests --gtest_brief=1
+test-asan: deps $(FUZZ_BUILD)/CMakeCache.txt
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target phong phong_tests phong_kernel_tests_native
+	$(ASAN_ENV) $(FUZZ_BUILD)/tests/kernels/phong_kernel_tests_native --gtest_brief=1
+	tests/run_shards.sh 2 env $(ASAN_ENV) $(FUZZ_BUILD)/tests/phong_tests --gtest_brief=1
 
 $(TSAN_BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_SANITIZE=thread -DPHONG_NATIVE=ON \
@@ -113,7 +110,7 @@ test-tsan: deps $(TSAN_BUILD)/CMakeCache.txt
 	  --gtest_filter='$(TSAN_TESTS)'
 
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(TSAN_BUILD) out
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(TSAN_BUILD) out
 
 # phong against Mesa llvmpipe, side by side (bench/); the JSON goes to out/bench.json.
 bench: build

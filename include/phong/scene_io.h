@@ -12,6 +12,11 @@ inline constexpr int kDefaultMaxImageSide = 16384;  // 16384² RGB8 is 768 MiB o
 inline constexpr int kMaxImageSideCeiling = 65536;  // what the limit itself may be raised to
 struct SceneLimits {
   int maxImageSide = kDefaultMaxImageSide;  // image.width and image.height, each; CLI --max-image-side
+  // A primitive's segments × rings (or subdivisions²), and twice that for all of a scene's distinct
+  // primitives together: a quad costs about 50 bytes once built, so one line of a hostile file cannot ask
+  // for more than about 0.8 GB (1.6 GB in all). The fuzz targets lower it, so that a legal but huge sphere
+  // is not a slow unit.
+  double maxPrimitiveQuads = 16'000'000;
 };
 
 // Parses a scene from JSON text. `path` names the file in errors and is the base for relative mesh paths.

@@ -57,15 +57,6 @@ using io::typeName;
 
 constexpr int kFormatVersion = 1;
 constexpr std::size_t kMaxDepth = 64;  // nesting levels; a scene needs 5
-// A hostile file must not be able to exhaust memory with one line: a quad costs about 50 bytes once
-// built (two triangles, one vertex with its normal), so these cap primitives at roughly 0.8 and 1.6 GB.
-#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
-constexpr double kMaxPrimitiveQuads = 16'000'000;          // segments × rings, or subdivisions²
-#else
-// The fuzz build (tests/fuzz/fuzz_scene.cpp) checks the same logic with a cap a run can afford to build.
-constexpr double kMaxPrimitiveQuads = 2'000;
-#endif
-constexpr double kMaxSceneQuads = 2 * kMaxPrimitiveQuads;  // all distinct primitives together
 
 // ---- text helpers -------------------------------------------------------------------------------------
 
@@ -844,14 +835,15 @@ class SceneParser : public Reader {
         break;
       }
     }
-    if (quads > kMaxPrimitiveQuads)
+    // (SceneLimits::maxPrimitiveQuads: a hostile line must not exhaust memory.)
+    if (quads > limits_.maxPrimitiveQuads)
       fail(ErrorCode::InvalidValue, path,
-           "too finely divided: " + num(quads) + " quads, at most " + num(kMaxPrimitiveQuads) +
+           "too finely divided: " + num(quads) + " quads, at most " + num(limits_.maxPrimitiveQuads) +
                " are allowed");
     spec.primitiveKey = key.str();
-    if (primitiveKeys_.insert(spec.primitiveKey).second && (primitiveQuads_ += quads) > kMaxSceneQuads)
+    if (primitiveKeys_.insert(spec.primitiveKey).second && (primitiveQuads_ += quads) > 2 * limits_.maxPrimitiveQuads)
       fail(ErrorCode::InvalidValue, path,
-           "the scene's primitives together exceed " + num(kMaxSceneQuads) + " quads");
+           "the scene's primitives together exceed " + num(2 * limits_.maxPrimitiveQuads) + " quads");
   }
 
   void readSize(const Fields& f, std::string_view key, float& size) const {

@@ -4,9 +4,9 @@
 // The scene "lives" in a private temporary folder holding three tiny meshes (a.obj, b.ply, c.stl), so mesh
 // paths the fuzzer invents resolve to them or to nothing. Inputs containing '/' or '\' are skipped: an
 // absolute or escaping path would hand arbitrary system files to the loaders, which is the mesh fuzzers'
-// job (with controlled bytes), not this one's. This build defines FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION,
-// which lowers the primitive tessellation caps (scene_parser.cpp) so that a legal 16-million-quad sphere
-// does not make every run a slow unit; the caps' logic is the same.
+// job (with controlled bytes), not this one's. The primitive tessellation cap is lowered
+// (SceneLimits::maxPrimitiveQuads) so that a legal 16-million-quad sphere does not make every run a slow
+// unit; the cap's logic is the same.
 #include <unistd.h>
 
 #include <cstdint>
@@ -40,7 +40,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data), size);
   if (text.find_first_of("/\\") != std::string::npos) return 0;
   try {
-    const phong::Scene scene = phong::parseScene(text, g_scenePath);
+    phong::SceneLimits limits;
+    limits.maxPrimitiveQuads = 2'000;
+    const phong::Scene scene = phong::parseScene(text, g_scenePath, limits);
     if (scene.materials.empty()) std::abort();  // index 0 is always the default material
     for (const phong::Object& o : scene.objects)
       for (const phong::MeshPart& p : o.parts)

@@ -1171,7 +1171,8 @@ TEST(MeshLoader, SharedSpiderMtlBackslashMapsResolved) {
   ASSERT_FALSE(expected.empty());
   const MeshFile f = phong::loadMeshFile(p);
   for (const auto& [name, path] : expected) {
-    const auto it = std::find_if(f.materials.begin(), f.materials.end(), [&](const auto& m) { return m.name == name; });
+    const std::string& wanted = name;  // (clang 14 cannot capture a structured binding)
+    const auto it = std::find_if(f.materials.begin(), f.materials.end(), [&](const auto& m) { return m.name == wanted; });
     ASSERT_NE(it, f.materials.end()) << name;
     EXPECT_EQ(it->diffuseMap.path, path);
     EXPECT_TRUE(fs::exists(path)) << path;

@@ -157,17 +157,22 @@ TEST(Scanline, MatchesEdgeFunctionsOnRandomTriangles) {
   EXPECT_EQ(tested, 4000);
 }
 
-// A jittered grid of shared vertices covering more than the image: every pixel is drawn exactly once.
+// A jittered grid of shared vertices covering more than the image: every pixel is drawn exactly once. Each
+// vertex moves by less than a fifth of a cell in each axis, so every quad stays convex and both its
+// triangles keep their winding (a larger jitter can fold a quad over its diagonal: an overlap that is
+// the mesh's, not the rasterizer's).
 TEST(Scanline, WatertightMesh) {
   const int w = 97, h = 61, n = 13;
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.45, 0.45);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
   std::vector<ScreenVertex> grid;
   const double sx = (w + 8.0) / n, sy = (h + 8.0) / n;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
       const bool border = i == 0 || j == 0 || i == n || j == n;
-      grid.push_back(at(-4 + i * sx + (border ? 0 : jitter(rng) * sx), -4 + j * sy + (border ? 0 : jitter(rng) * sy)));
+      // Drawn one after the other: the order of a call's arguments is the compiler's (GCC and clang differ).
+      const double jx = border ? 0 : jitter(rng), jy = border ? 0 : jitter(rng);
+      grid.push_back(at(-4 + i * sx + jx * sx, -4 + j * sy + jy * sy));
     }
   CoverageSink sink(w, h);
   for (int j = 0; j < n; ++j)
