@@ -158,4 +158,20 @@ std::string writeFailureImages(const std::string& directory, const Image& ours, 
   return directory;
 }
 
+std::vector<PartTraits> partTraits(const Scene& scene) {
+  std::vector<PartTraits> parts;
+  for (const Object& object : scene.objects)
+    for (const MeshPart& part : object.parts) {
+      PartTraits traits;
+      traits.flat = object.shading.value_or(scene.render.shading) == Shading::Flat;
+      const bool known = part.material >= 0 && part.material < static_cast<int>(scene.materials.size());
+      const Material& m = known ? scene.materials[static_cast<std::size_t>(part.material)] : scene.materials[0];
+      if (m.textureFilter == TextureFilter::Nearest)  // a texel edge is a discontinuity
+        for (const TextureMap* map : {&m.diffuseMap, &m.ambientMap, &m.specularMap, &m.emissionMap})
+          if (map->texture) traits.nearestMapSizes.push_back({map->texture->width(), map->texture->height()});
+      parts.push_back(std::move(traits));
+    }
+  return parts;
+}
+
 }  // namespace phong::conformance

@@ -43,6 +43,8 @@ struct PartTraits {
   bool flat = false;
   std::vector<std::pair<int, int>> nearestMapSizes;  // width × height of each NEAREST-filtered map
 };
+// The traits of every mesh part of `scene`, in draw order (the order of Mesa's part ids).
+std::vector<PartTraits> partTraits(const Scene& scene);
 
 struct Criterion {
   int tolerance = kTolerance;

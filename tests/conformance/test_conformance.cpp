@@ -93,18 +93,7 @@ TEST_P(Conformance, MatchesMesa) {
   for (std::uint32_t p : ids.part) covered += p != 0;
   EXPECT_GT(covered, static_cast<long>(ids.part.size()) / 20) << "Mesa drew almost nothing: is the oracle broken?";
 
-  std::vector<conformance::PartTraits> parts;
-  for (const Object& object : scene.objects)
-    for (const MeshPart& part : object.parts) {
-      conformance::PartTraits traits;
-      traits.flat = object.shading.value_or(scene.render.shading) == Shading::Flat;
-      const bool known = part.material >= 0 && part.material < static_cast<int>(scene.materials.size());
-      const Material& m = known ? scene.materials[part.material] : scene.materials[0];
-      if (m.textureFilter == TextureFilter::Nearest)
-        for (const TextureMap* map : {&m.diffuseMap, &m.ambientMap, &m.specularMap, &m.emissionMap})
-          if (map->texture) traits.nearestMapSizes.push_back({map->texture->width(), map->texture->height()});
-      parts.push_back(std::move(traits));
-    }
+  const std::vector<conformance::PartTraits> parts = conformance::partTraits(scene);
   const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
                                                 lighting::quantize(scene.image.background.g),
                                                 lighting::quantize(scene.image.background.b)};

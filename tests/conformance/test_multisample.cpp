@@ -108,7 +108,7 @@ TEST_P(Multisample, CoverageMatchesMesaAt4x) {
   Scene scene = buildCase(GetParam(), &skip);
   if (!skip.empty()) GTEST_SKIP() << skip;
   scene = coverageOnly(std::move(scene));
-  const int n = std::getenv("PHONG_MS") ? std::atoi(std::getenv("PHONG_MS")) : 4;
+  const int n = 4;
   scene.render.samples = n;
   oracle::UploadOptions upload;
   upload.samples = n;
@@ -158,18 +158,7 @@ TEST_P(Multisample, ShadingMatchesMesaAt4x) {
   const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, Mode::Glsl, upload);
   const Image mesa = glScene->render();
   const oracle::IdImage ids = glScene->renderIds();
-  std::vector<conformance::PartTraits> parts;
-  for (const Object& object : scene.objects)
-    for (const MeshPart& part : object.parts) {
-      conformance::PartTraits traits;
-      traits.flat = object.shading.value_or(scene.render.shading) == Shading::Flat;
-      const bool known = part.material >= 0 && part.material < static_cast<int>(scene.materials.size());
-      const Material& m = known ? scene.materials[part.material] : scene.materials[0];
-      if (m.textureFilter == TextureFilter::Nearest)  // texel edges, as Conformance.MatchesMesa classifies them
-        for (const TextureMap* map : {&m.diffuseMap, &m.ambientMap, &m.specularMap, &m.emissionMap})
-          if (map->texture) traits.nearestMapSizes.push_back({map->texture->width(), map->texture->height()});
-      parts.push_back(std::move(traits));
-    }
+  const std::vector<conformance::PartTraits> parts = conformance::partTraits(scene);
   const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
                                                 lighting::quantize(scene.image.background.g),
                                                 lighting::quantize(scene.image.background.b)};
