@@ -73,9 +73,9 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
     }
     const phong::Timing t = phong::summarizeTimes(std::move(ms));
     std::printf("{\"frames\":%d,\"median_ms\":%.3f,\"min_ms\":%.3f,\"max_ms\":%.3f,\"triangles\":%zu,"
-                "\"width\":%d,\"height\":%d,\"simd\":\"%s\",\"rasterizer\":\"%s\"}\n",
+                "\"width\":%d,\"height\":%d,\"samples\":%d,\"simd\":\"%s\",\"rasterizer\":\"%s\"}\n",
                 frames, t.median, t.min, t.max, renderer.triangleCount(), scene.image.width, scene.image.height,
-                phong::simdTargetName(renderer.stats().simd),
+                scene.render.samples, phong::simdTargetName(renderer.stats().simd),
                 std::string(phong::nameOf(renderer.stats().rasterizer)).c_str());
   } else {
     image = &renderer.render();

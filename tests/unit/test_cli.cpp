@@ -133,7 +133,11 @@ TEST_F(Cli, Benchmark) {
   EXPECT_GT(j["triangles"].get<int>(), 100);
   EXPECT_LE(j["min_ms"].get<double>(), j["median_ms"].get<double>());
   EXPECT_LE(j["median_ms"].get<double>(), j["max_ms"].get<double>());
+  EXPECT_EQ(j["samples"], 1);
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  const CliRun four = run("render '" + scene.string() + "' --benchmark 1 --samples 4");
+  ASSERT_EQ(four.exitCode, 0) << four.err;
+  EXPECT_EQ(nlohmann::json::parse(four.out)["samples"], 4);
 }
 
 TEST_F(Cli, VersionAndHelp) {
