@@ -24,9 +24,10 @@ for t in $targets; do
     *) limit="-max_total_time=$n" ;;
   esac
   echo "== fuzz_$t ($mode $n)"
-  # -timeout: a single input that takes 10 s is a hang. -rss_limit_mb: a run that needs 2 GB is unbounded
-  # memory. -max_len: the seeds are small; 4 KB inputs reach every branch of these formats.
-  if ! "$build/tests/fuzz/fuzz_$t" "$corpus" "$here/corpus/$t" $limit -timeout=10 -rss_limit_mb=2048 \
+  # -timeout: a single input that takes 10 s is a hang (FUZZ_TIMEOUT: more, for a long run on a machine busy
+  # with other work, where a starved process is not a hang). -rss_limit_mb: a run that needs 2 GB is
+  # unbounded memory. -max_len: the seeds are small; 4 KB inputs reach every branch of these formats.
+  if ! "$build/tests/fuzz/fuzz_$t" "$corpus" "$here/corpus/$t" $limit -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
        -max_len=4096 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" > "$build/fuzz_$t.log" 2>&1; then
     echo "fuzz_$t FAILED: see $build/fuzz_$t.log and $build/artifacts/"; status=1
   fi
