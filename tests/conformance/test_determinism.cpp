@@ -18,7 +18,12 @@ TEST(Determinism, SameSceneSameBytes) {
   int checked = 0;
   for (const conformance::SceneCase& c : cases) {
     if (c.name.rfind("mesh_", 0) == 0) continue;  // shared data: covered by the conformance matrix
-    const Scene scene = c.build();
+    Scene scene;
+    try {
+      scene = c.build();
+    } catch (const conformance::SceneUnavailable&) {
+      continue;  // a mesh or texture file this machine lacks (tex_mesh_*): the matrix reports it
+    }
     for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
       RenderOptions options;
       options.rasterizer = rasterizer;
