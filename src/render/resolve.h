@@ -7,8 +7,10 @@
 // texture/color_space.h's thresholds bracket each byte's decode), so interiors are as with one sample.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "phong/scene.h"
 #include "texture/color_space.h"
@@ -27,6 +29,32 @@ inline std::uint8_t resolveChannel(const std::uint8_t* bytes, std::size_t stride
   for (int s = 0; s < n; ++s) sum += bytes[s * stride];
   // n is a power of two: the division is a shift.
   return static_cast<std::uint8_t>((sum + static_cast<unsigned>(n) / 2) >> __builtin_ctz(static_cast<unsigned>(n)));
+}
+
+// A whole pixel: its n samples' bytes at bytes + 3·slot[s] (RGB8 each), the channels into out[0..2].
+// Under linear the three sums are taken at once, red and blue in the 16-bit halves of one word and green
+// in another (n·255 < 2^16), with resolveChannel's rounding; reads one byte past the last sample's three.
+inline void resolvePixel(const std::uint8_t* bytes, const std::uint32_t* slot, int n, ColorSpace space,
+                         std::uint8_t* out) {
+  if (space == ColorSpace::Linear && std::endian::native == std::endian::little) {
+    std::uint32_t redBlue = 0, green = 0;
+    for (int s = 0; s < n; ++s) {
+      std::uint32_t word;
+      std::memcpy(&word, bytes + 3 * std::size_t{slot[s]}, 4);
+      redBlue += word & 0x00FF00FFu;
+      green += (word >> 8) & 0xFFu;
+    }
+    const unsigned half = static_cast<unsigned>(n) / 2, shift = static_cast<unsigned>(__builtin_ctz(static_cast<unsigned>(n)));
+    out[0] = static_cast<std::uint8_t>(((redBlue & 0xFFFFu) + half) >> shift);
+    out[1] = static_cast<std::uint8_t>((green + half) >> shift);
+    out[2] = static_cast<std::uint8_t>(((redBlue >> 16) + half) >> shift);
+    return;
+  }
+  for (int c = 0; c < 3; ++c) {
+    std::uint8_t sampleBytes[16];
+    for (int s = 0; s < n; ++s) sampleBytes[s] = bytes[3 * std::size_t{slot[s]} + static_cast<std::size_t>(c)];
+    out[c] = resolveChannel(sampleBytes, 1, n, space);
+  }
 }
 
 }  // namespace phong::render

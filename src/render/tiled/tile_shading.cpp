@@ -280,7 +280,7 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
   if (scratch.sources.size() < kPixels * perSample) {
     scratch.edges.resize(kPixels);
     scratch.sources.resize(kPixels * perSample);
-    scratch.extra.resize(3 * (kPixels * perSample + 1));
+    scratch.extra.resize(3 * (kPixels * perSample + 1) + 1);  // + 1: resolvePixel reads a word per sample
   }
   // Every sample's bytes come from a slot of `extra`: 0 the background, then as they are made, an edge
   // pixel's first sample's (copied from the image) and the extra shadings'.
@@ -352,12 +352,7 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
   const std::uint8_t* extra = scratch.extra.data();
   for (std::size_t i = 0; i < edges; ++i) {
     std::uint8_t* pixel = image.pixel(tx + scratch.edges[i] % kTileSize, ty + scratch.edges[i] / kTileSize);
-    const std::uint32_t* source = &scratch.sources[i * perSample];
-    for (int c = 0; c < 3; ++c) {
-      std::uint8_t sampleBytes[raster::kMaxSamples];
-      for (int s = 0; s < samples; ++s) sampleBytes[s] = extra[3 * source[s] + c];
-      pixel[c] = resolveChannel(sampleBytes, 1, samples, space);
-    }
+    resolvePixel(extra, &scratch.sources[i * perSample], samples, space, pixel);
   }
   return shaded;
 }
