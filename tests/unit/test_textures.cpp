@@ -624,3 +624,24 @@ TEST(Textures, JpegWithAnOversizedHuffmanTableIsRefused) {
     EXPECT_NE(e.message().find("Huffman table with 4080 codes"), std::string::npos) << e.what();
   }
 }
+
+// Only PNG, JPEG, TGA and BMP are decoded: a PNM file (which stb_image could read, and whose header parser in
+// 2.27 overflows a signed int on a long number: fuzz_texture's find) is refused with the formats named.
+TEST(Textures, OtherImageFormatsAreRefused) {
+  const std::string pnm = "P6" + std::string(23, '5');
+  const std::vector<std::uint8_t> bytes(pnm.begin(), pnm.end());
+  try {
+    decodeTexture(bytes, "image.ppm");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::FileUnreadable);
+    EXPECT_NE(e.message().find("PNG, JPEG, TGA or BMP"), std::string::npos) << e.what();
+  }
+  const std::string ppm = "P6 2 1 255\n" + std::string(6, '\x80');  // a valid 2×1 PPM
+  try {
+    decodeTexture(std::vector<std::uint8_t>(ppm.begin(), ppm.end()), "valid.ppm");
+    ADD_FAILURE() << "a PPM was decoded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::FileUnreadable);
+  }
+}
