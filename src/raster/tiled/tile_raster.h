@@ -416,6 +416,14 @@ namespace detail {
   }
 }
 
+// Each edge function's change per pixel in x and in y.
+inline void edgeSteps(const EdgeFunctions& edges, std::int64_t* stepX, std::int64_t* stepY) {
+  for (int i = 0; i < 3; ++i) {
+    stepX[i] = -edges.dY[i] * pipeline::kSubpixelScale;
+    stepY[i] = edges.dX[i] * pipeline::kSubpixelScale;
+  }
+}
+
 // Edge i's value at the point (X, Y) of the snapped raster space.
 inline void edgesAt(const RasterTriangle& t, const EdgeFunctions& edges, std::int64_t X, std::int64_t Y,
                     std::int64_t* e) {
@@ -436,10 +444,7 @@ inline std::uint32_t rasterizeInTile(const RasterTriangle& t, std::uint32_t id, 
   // Edge i's value at the centre of pixel (x0, y0) and its steps per pixel in x and y.
   const EdgeFunctions edges(t);
   std::int64_t eOrigin[3], stepX[3], stepY[3];
-  for (int i = 0; i < 3; ++i) {
-    stepX[i] = -edges.dY[i] * kSubpixelScale;
-    stepY[i] = edges.dX[i] * kSubpixelScale;
-  }
+  detail::edgeSteps(edges, stepX, stepY);
   detail::edgesAt(t, edges, std::int64_t{x0} * kSubpixelScale + kHalfPixel, std::int64_t{y0} * kSubpixelScale + kHalfPixel,
                   eOrigin);
   TileRowRasterizer row(t, id, tx, ty, stepX, edges.bias, tile);
@@ -460,10 +465,7 @@ inline std::uint32_t rasterizeSamplesInTile(const RasterTriangle& t, std::uint32
   if (bx0 > bx1 || by0 > by1) return 0;
   const EdgeFunctions edges(t);
   std::int64_t stepX[3], stepY[3];
-  for (int i = 0; i < 3; ++i) {
-    stepX[i] = -edges.dY[i] * kSubpixelScale;
-    stepY[i] = edges.dX[i] * kSubpixelScale;
-  }
+  detail::edgeSteps(edges, stepX, stepY);
   const std::int64_t minX = std::min({t.X[0], t.X[1], t.X[2]}), maxX = std::max({t.X[0], t.X[1], t.X[2]});
   const std::int64_t minY = std::min({t.Y[0], t.Y[1], t.Y[2]}), maxY = std::max({t.Y[0], t.Y[1], t.Y[2]});
   constexpr float kUnit = static_cast<float>(kSampleUnit) / kSubpixelScale;  // a pattern unit in pixels: 1/16
