@@ -82,8 +82,8 @@ if(PHONG_FUZZ)
 endif()
 if(PHONG_FUZZ OR PHONG_SANITIZE MATCHES "undefined")
   # stb_image (compiled in src/io/png.cpp) calls memcpy(NULL, src, 0) on empty image chunks: undefined
-  # by the letter of C, harmless, and not ours to change. Every other check stays on for that file; its
-  # real out-of-bounds write (JPEG Huffman tables, stb 2.27) is refused before stb runs (png.cpp).
+  # by the letter of C, harmless, and not ours to change. Every other check stays on for that file; JPEG,
+  # where stb 2.27 reads and writes out of bounds, goes to libjpeg-turbo instead (src/io/jpeg_decode.cpp).
   set_source_files_properties(src/io/png.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=nonnull-attribute")
 endif()
 
@@ -95,6 +95,8 @@ find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
+# JPEG textures: libjpeg-turbo (Debian libjpeg62-turbo-dev), src/io/jpeg_decode.cpp says why not stb.
+find_package(JPEG REQUIRED)
 # stb_image and stb_image_write are compiled into the library (src/io/png.cpp): only their headers are needed.
 find_path(PHONG_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
 if(NOT PHONG_STB_INCLUDE_DIR)
@@ -134,7 +136,7 @@ target_include_directories(phong_objects PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
                            PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(phong_objects SYSTEM PRIVATE ${PHONG_STB_INCLUDE_DIR})
 target_link_libraries(phong_objects PUBLIC glm::glm Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
+                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp JPEG::JPEG)
 
 phong_simd_objects(PHONG_SIMD_OBJECTS TARGETS ${PHONG_SIMD_TARGETS} SOURCES ${PHONG_SIMD_SOURCES}
                    INCLUDES ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
@@ -165,9 +167,9 @@ foreach(lib phong_static phong_shared)
                                               $<BUILD_INTERFACE:GLM_ENABLE_EXPERIMENTAL>)
   target_include_directories(${lib} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  # glm is in the public headers; Threads is a link need of both. Assimp is private: the static library's
-  # users link it too ($<LINK_ONLY:> in the export), the shared one carries it.
-  target_link_libraries(${lib} PUBLIC glm::glm Threads::Threads PRIVATE assimp::assimp)
+  # glm is in the public headers; Threads is a link need of both. Assimp and libjpeg are private: the static
+  # library's users link them too ($<LINK_ONLY:> in the export), the shared one carries them.
+  target_link_libraries(${lib} PUBLIC glm::glm Threads::Threads PRIVATE assimp::assimp JPEG::JPEG)
 endforeach()
 add_library(phong_lib ALIAS phong_static)
 add_library(phong::phong_static ALIAS phong_static)

@@ -1,4 +1,4 @@
-// Decoding image files to RGBA8 (stb_image, compiled in src/io/png.cpp): textures and readPng.
+// Decoding image files to RGBA8: textures (readPng, for PNGs only, is in src/io/png.cpp).
 #pragma once
 
 #include <cstdint>
@@ -13,8 +13,16 @@ struct DecodedImage {
   std::vector<std::uint32_t> rgba;  // r in the low byte, row 0 the top row
 };
 
-// Decodes PNG, JPEG, TGA, BMP (what stb_image reads) from memory. The header's size is checked against
-// maxSide before any pixel is decoded. Throws phong::Error(FileUnreadable) naming `name`.
+// Decodes PNG, TGA, BMP (stb_image, src/io/png.cpp) and JPEG (libjpeg-turbo, src/io/jpeg_decode.cpp) from
+// memory, told apart by their first bytes. The header's size is checked against maxSide before any pixel is
+// decoded. Throws phong::Error(FileUnreadable) naming `name`.
 DecodedImage decodeImage(std::span<const std::uint8_t> bytes, const std::string& name, int maxSide);
+
+// The JPEG half of decodeImage: a file starting with SOI and a marker (FF D8 FF).
+bool isJpeg(std::span<const std::uint8_t> bytes);
+DecodedImage decodeJpeg(std::span<const std::uint8_t> bytes, const std::string& name, int maxSide);
+
+// The error both decoders give for an image of zero size or over maxSide on a side.
+[[noreturn]] void throwTooLarge(const std::string& name, int width, int height, int maxSide);
 
 }  // namespace phong::io

@@ -25,8 +25,8 @@
 #define STB_IMAGE_IMPLEMENTATION
 // Only the formats phong reads (docs/scene-format.md): stb's other decoders are attack surface with no use
 // here — fuzz_texture found a signed overflow in 2.27's PNM header parser (stbi__pnm_getinteger).
+// JPEG is not among them: libjpeg-turbo decodes it (io/jpeg_decode.cpp says why).
 #define STBI_ONLY_PNG
-#define STBI_ONLY_JPEG
 #define STBI_ONLY_TGA
 #define STBI_ONLY_BMP
 #include <stb_image.h>
@@ -139,74 +139,23 @@ Image readPng(const std::string& path) {
 
 namespace io {
 
-namespace {
-
-// stb_image 2.27 (Debian 12's) trusts a JPEG's Huffman table sizes: a DHT segment whose 16 code counts add
-// up to more than 256 makes stbi__build_huffman and the symbol copy write past their 256-entry arrays
-// (fixed upstream in 2.28). Such a file is corrupt by the JPEG standard (ITU-T T.81 B.2.4.2: at most 256
-// symbols per table), so its tables are checked here first, in every DHT segment of the file — those of a
-// progressive JPEG's later scans too. Returns "" or what is wrong.
-std::string jpegHuffmanProblem(std::span<const std::uint8_t> b) {
-  // The start-of-image marker as stb finds it: 0xFF, any fill bytes 0xFF, then 0xD8.
-  std::size_t i = 0;
-  if (b.empty() || b[0] != 0xFF) return {};
-  while (i < b.size() && b[i] == 0xFF) ++i;
-  if (i >= b.size() || b[i] != 0xD8) return {};  // not a JPEG
-  ++i;
-  while (i + 4 <= b.size()) {
-    if (b[i] != 0xFF) {  // entropy-coded data after a scan: find the next marker
-      ++i;
-      continue;
-    }
-    const std::uint8_t m = b[i + 1];
-    if (m == 0xFF) {  // fill byte
-      ++i;
-      continue;
-    }
-    if (m == 0x00 || (m >= 0xD0 && m <= 0xD7) || m == 0x01) {  // stuffed byte, restart markers, TEM: no length
-      i += 2;
-      continue;
-    }
-    if (m == 0xD9) break;  // EOI
-    const std::size_t length = static_cast<std::size_t>(b[i + 2]) << 8 | b[i + 3];
-    if (length < 2) return "corrupt JPEG: a marker segment of length " + std::to_string(length);
-    const std::size_t end = std::min(b.size(), i + 2 + length);
-    if (m == 0xC4) {
-      // As stb reads it: tables while the segment's remaining length is positive, each 17 bytes and its
-      // codes, reading on past the segment (and zeros past the file) when the length lies.
-      auto byte = [&](std::size_t at) -> std::size_t { return at < b.size() ? b[at] : 0; };
-      std::size_t t = i + 4;
-      for (long remaining = static_cast<long>(length) - 2; remaining > 0;) {
-        std::size_t n = 0;
-        for (int k = 0; k < 16; ++k) n += byte(t + 1 + k);
-        if (n > 256)
-          return "corrupt JPEG: a Huffman table with " + std::to_string(n) + " codes (at most 256)";
-        remaining -= static_cast<long>(17 + n);
-        t += 17 + n;
-      }
-    }
-    i = end;
-  }
-  return {};
+void throwTooLarge(const std::string& name, int width, int height, int maxSide) {
+  throw Error(ErrorCode::FileUnreadable, name, "",
+              "image is " + std::to_string(width) + "×" + std::to_string(height) + ", larger than the limit of " +
+                  std::to_string(maxSide) + " on a side");
 }
-
-}  // namespace
 
 DecodedImage decodeImage(std::span<const std::uint8_t> bytes, const std::string& name, int maxSide) {
   if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
     throw Error(ErrorCode::FileUnreadable, name, "", "image file too large (" + std::to_string(bytes.size()) + " bytes)");
-  if (const std::string problem = jpegHuffmanProblem(bytes); !problem.empty())
-    throw Error(ErrorCode::FileUnreadable, name, "", problem);
+  if (isJpeg(bytes)) return decodeJpeg(bytes, name, maxSide);
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int size = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(data, size, &w, &h, &channels))
     throw Error(ErrorCode::FileUnreadable, name, "",
                 std::string("not a readable image (PNG, JPEG, TGA or BMP): ") + stbi_failure_reason());
-  if (w <= 0 || h <= 0 || w > maxSide || h > maxSide)
-    throw Error(ErrorCode::FileUnreadable, name, "",
-                "image is " + std::to_string(w) + "×" + std::to_string(h) + ", larger than the limit of " +
-                    std::to_string(maxSide) + " on a side");
+  if (w <= 0 || h <= 0 || w > maxSide || h > maxSide) throwTooLarge(name, w, h, maxSide);
   unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
   if (!pixels)
     throw Error(ErrorCode::FileUnreadable, name, "", std::string("cannot decode the image: ") + stbi_failure_reason());

@@ -605,26 +605,6 @@ TEST(Textures, ExplainShowsTheTexelsAndTheirWeights) {
   EXPECT_NE(explanationJson(e).find("\"textures\""), std::string::npos);
 }
 
-// A JPEG whose Huffman table claims more than the standard's 256 codes (ITU-T T.81 B.2.4.2) would make
-// Debian's stb_image 2.27 write past its tables: it is refused before stb sees it.
-TEST(Textures, JpegWithAnOversizedHuffmanTableIsRefused) {
-  std::vector<std::uint8_t> jpeg = {0xFF, 0xD8, 0xFF, 0xC4};
-  const std::size_t length = 2 + 17 + 4080;
-  jpeg.push_back(static_cast<std::uint8_t>(length >> 8));
-  jpeg.push_back(static_cast<std::uint8_t>(length & 0xff));
-  jpeg.push_back(0x00);                      // class 0 (DC), table 0
-  for (int k = 0; k < 16; ++k) jpeg.push_back(255);  // 16·255 = 4080 codes
-  jpeg.insert(jpeg.end(), 4080, 0x01);
-  jpeg.insert(jpeg.end(), {0xFF, 0xD9});
-  try {
-    decodeTexture(jpeg, "huffman.jpg");
-    ADD_FAILURE() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::FileUnreadable);
-    EXPECT_NE(e.message().find("Huffman table with 4080 codes"), std::string::npos) << e.what();
-  }
-}
-
 // Only PNG, JPEG, TGA and BMP are decoded: a PNM file (which stb_image could read, and whose header parser in
 // 2.27 overflows a signed int on a long number: fuzz_texture's find) is refused with the formats named.
 TEST(Textures, OtherImageFormatsAreRefused) {
