@@ -4,7 +4,7 @@
 BUILD    ?= build
 JOBS     ?= $(shell nproc)
 DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev \
-            libgtest-dev libjpeg62-turbo-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
+            libgtest-dev libjpeg62-turbo-dev libpng-dev libssl-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
             clang-14 libclang-rt-14-dev libsdl2-dev libimgui-dev xvfb ccache qemu-user \
             python3-dev pybind11-dev python3-numpy python3-pytest python3-setuptools python3-pip
 

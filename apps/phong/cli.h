@@ -52,5 +52,6 @@ class Command {
 
 std::unique_ptr<Command> makeExplainCommand();
 std::unique_ptr<Command> makeCompareCommand();
+std::unique_ptr<Command> makeBatchCommand();
 
 }  // namespace phong::cli

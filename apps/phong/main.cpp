@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<phong::cli::Command>> commands;
   commands.push_back(phong::cli::makeExplainCommand());
   commands.push_back(phong::cli::makeCompareCommand());
+  commands.push_back(phong::cli::makeBatchCommand());
   std::vector<CLI::App*> commandApps;
   for (auto& command : commands) commandApps.push_back(command->add(app));
 

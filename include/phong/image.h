@@ -45,8 +45,11 @@ struct Image {
 void writePng(const std::string& path, const Image& image);
 
 // Writes `bytes` to `path` the same atomic way (a temporary file in the same folder, renamed into place).
+// `sync`: flushed to the disk before the rename, so that a power loss cannot leave a renamed but empty
+// file; without it the rename is still atomic for every process (a killed writer leaves the old file or
+// the new one), which is what a caller that verifies its files afterwards needs (phong batch's hashes).
 // Throws phong::Error(ErrorCode::Output) naming `path`.
-void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes);
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes, bool sync = true);
 
 // Throws what writing `path` would throw before anything is written (the path is a directory, its folder
 // is missing or not writable): a command with several outputs checks them all first, so that one bad path

@@ -48,8 +48,15 @@ struct Bounds {
 Bounds sceneBounds(const Scene& scene);
 
 // The camera of `scene` for an image of the scene's size: the scene's own camera when specified, else one
-// that frames the bounding box from +Z (fovy 45, the whole bounding sphere in view).
+// that frames the bounding box from +Z (framingCamera, fovy 45).
 CameraMatrices resolveCamera(const Scene& scene);
+
+// A camera that frames the box `b`: aimed at its centre from the unit `direction` (from the centre toward
+// the eye), +Y up, perspective with `fovy` degrees for an image of `aspect` (width / height), at
+// `distance` from the centre or else where the whole bounding sphere is in view with a small margin; near
+// and far enclose the sphere. What the default framing and `phong batch`'s orbits use.
+CameraSettings framingCamera(const Bounds& b, const glm::vec3& direction, float fovy, float aspect,
+                             std::optional<float> distance = std::nullopt);
 
 // The OpenGL projection (clip from view) of a pinhole camera K (phong/scene.h) for a width × height image:
 // a point K projects to (u, v) lands on raster (u + 0.5, v + 0.5). Depth as gluPerspective's.

@@ -77,7 +77,7 @@ void checkOutputPath(const std::string& path) {
     throw Error(ErrorCode::Output, path, "", "the folder " + folder.string() + " is not writable: " + errnoText());
 }
 
-void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& bytes, bool sync) {
   const std::vector<std::uint8_t>& png = bytes;
   namespace fs = std::filesystem;
   checkOutputPath(path);
@@ -110,7 +110,7 @@ void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& b
   const mode_t mask = ::umask(0);
   ::umask(mask);
   if (::fchmod(fd, 0666 & ~mask) != 0) fail("chmod failed");
-  if (::fsync(fd) != 0) fail("fsync failed");
+  if (sync && ::fsync(fd) != 0) fail("fsync failed");
   if (::close(fd) != 0) {
     ::unlink(tmpl.c_str());
     throw Error(ErrorCode::Output, path, "", "close failed: " + errnoText());

@@ -55,28 +55,32 @@ glm::mat4 viewFromWorldOfPose(const glm::mat4& worldFromCamera, CameraConvention
   return glm::mat4(viewFromCamera * glm::inverse(glm::dmat4(worldFromCamera)));
 }
 
+CameraSettings framingCamera(const Bounds& b, const glm::vec3& direction, float fovy, float aspect,
+                             std::optional<float> distance) {
+  // The distance at which the bounding sphere fits the narrower of the vertical and horizontal fields of
+  // view, with a small margin.
+  CameraSettings cam;
+  cam.specified = true;
+  cam.fovy = fovy;
+  if (b.empty()) return cam;
+  const glm::vec3 centre = 0.5f * (b.min + b.max);
+  const float radius = std::max(0.5f * glm::length(b.max - b.min), 1e-6f);
+  const float halfFovy = glm::radians(fovy) * 0.5f;
+  const float halfFovx = std::atan(std::tan(halfFovy) * aspect);
+  const float d = distance ? *distance : 1.08f * radius / std::sin(std::min(halfFovy, halfFovx));
+  cam.target = centre;
+  cam.position = centre + d * direction;
+  cam.near = std::max(d - 1.5f * radius, 0.01f * d);
+  cam.far = d + 1.5f * radius;
+  cam.height = 2.16f * radius;
+  return cam;
+}
+
 CameraMatrices resolveCamera(const Scene& scene) {
   CameraSettings cam = scene.camera;
   const float aspect = static_cast<float>(scene.image.width) / static_cast<float>(scene.image.height);
 
-  if (!cam.specified) {
-    // Frame the bounding sphere of the scene from +Z: the distance at which the sphere fits the narrower
-    // of the vertical and horizontal fields of view, with a small margin.
-    const Bounds b = sceneBounds(scene);
-    cam = CameraSettings{};
-    if (!b.empty()) {
-      const glm::vec3 centre = 0.5f * (b.min + b.max);
-      const float radius = std::max(0.5f * glm::length(b.max - b.min), 1e-6f);
-      const float halfFovy = glm::radians(cam.fovy) * 0.5f;
-      const float halfFovx = std::atan(std::tan(halfFovy) * aspect);
-      const float distance = 1.08f * radius / std::sin(std::min(halfFovy, halfFovx));
-      cam.target = centre;
-      cam.position = centre + glm::vec3(0.0f, 0.0f, distance);
-      cam.near = std::max(distance - 1.5f * radius, 0.01f * distance);
-      cam.far = distance + 1.5f * radius;
-      cam.height = 2.16f * radius;
-    }
-  }
+  if (!cam.specified) cam = framingCamera(sceneBounds(scene), glm::vec3(0.0f, 0.0f, 1.0f), 45.0f, aspect);
 
   CameraMatrices m;
   m.near = cam.near;

@@ -1,0 +1,30 @@
+// The files of a batch view, encoded in memory (src/batch/run.cpp writes them): PNG through libpng (8-bit
+// RGB, 16-bit grey; stb_image_write has no 16-bit PNG), PFM, NumPy .npy, and SHA-256 (OpenSSL) for the
+// manifest.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace phong::batch {
+
+using Bytes = std::vector<std::uint8_t>;
+
+// zlib's level for the PNGs (docs/batch.md measures it: PNG encoding is most of a small view's cost).
+inline constexpr int kPngLevel = 1;
+
+Bytes encodePngRgb8(const std::uint8_t* rgb, int width, int height, int level = kPngLevel);
+Bytes encodePngGrey16(const std::uint16_t* grey, int width, int height, int level = kPngLevel);
+
+// Portable Float Map: `channels` 1 ("Pf") or 3 ("PF"), little-endian; `values` row-major, row 0 the top
+// (the file's rows go bottom to top).
+Bytes encodePfm(const float* values, int width, int height, int channels);
+
+// NumPy's .npy format 1.0: a C-order array of shape (height, width) or (height, width, channels); `descr`
+// is "<f4" or "<i4" (4-byte elements).
+Bytes encodeNpy(const void* values, const char* descr, int width, int height, int channels);
+
+std::string sha256Hex(const Bytes& bytes);
+
+}  // namespace phong::batch
