@@ -16,8 +16,9 @@ add_executable(phong_assimp_helper helpers/assimp_helper.cpp)
 target_link_libraries(phong_assimp_helper PRIVATE phong_lib)
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
 target_include_directories(phong_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# libjpeg: the image decoding tests encode their own JPEGs.
-target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json JPEG::JPEG GTest::gtest_main)
+# libjpeg: the image decoding tests encode their own JPEGs; zlib: PNG chunk CRCs of edited files.
+find_package(ZLIB REQUIRED)
+target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json JPEG::JPEG ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"

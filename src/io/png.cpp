@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -25,8 +27,8 @@
 #define STB_IMAGE_IMPLEMENTATION
 // Only the formats phong reads (docs/scene-format.md): stb's other decoders are attack surface with no use
 // here — fuzz_texture found a signed overflow in 2.27's PNM header parser (stbi__pnm_getinteger).
-// JPEG is not among them: libjpeg-turbo decodes it (io/jpeg_decode.cpp says why).
-#define STBI_ONLY_PNG
+// PNG and JPEG are not among them: libpng and libjpeg-turbo decode those (io/png_decode.cpp and
+// io/jpeg_decode.cpp say why).
 #define STBI_ONLY_TGA
 #define STBI_ONLY_BMP
 #include <stb_image.h>
@@ -38,6 +40,7 @@
 #include "io/image_decode.h"
 #include "phong/error.h"
 #include "phong/image.h"
+#include "phong/scene_io.h"  // kMaxImageSideCeiling
 
 namespace phong {
 
@@ -123,17 +126,17 @@ void writeFileAtomic(const std::string& path, const std::vector<std::uint8_t>& b
 }
 
 Image readPng(const std::string& path) {
-  int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
-  if (!data) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw Error(ErrorCode::FileNotFound, path, "", "no such file");
-    throw Error(ErrorCode::FileUnreadable, path, "", std::string("not a readable image: ") + stbi_failure_reason());
-  }
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error(ErrorCode::FileNotFound, path, "", "no such file");
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in.good() && !in.eof()) throw Error(ErrorCode::FileUnreadable, path, "", "cannot be read");
+  if (!io::isPng(bytes)) throw Error(ErrorCode::FileUnreadable, path, "", "not a readable image: not a PNG");
+  const io::DecodedImage decoded = io::decodePng(bytes, path, kMaxImageSideCeiling);
   Image image;
-  image.resize(w, h);
-  std::memcpy(image.rgb.data(), data, image.rgb.size());
-  stbi_image_free(data);
+  image.resize(decoded.width, decoded.height);
+  for (std::size_t i = 0; i < decoded.rgba.size(); ++i)
+    for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = static_cast<std::uint8_t>(decoded.rgba[i] >> (8 * c));
   return image;
 }
 
@@ -149,6 +152,7 @@ DecodedImage decodeImage(std::span<const std::uint8_t> bytes, const std::string&
   if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
     throw Error(ErrorCode::FileUnreadable, name, "", "image file too large (" + std::to_string(bytes.size()) + " bytes)");
   if (isJpeg(bytes)) return decodeJpeg(bytes, name, maxSide);
+  if (isPng(bytes)) return decodePng(bytes, name, maxSide);
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int size = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;

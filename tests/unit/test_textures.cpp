@@ -10,6 +10,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include "phong/aov.h"
 #include "phong/error.h"
@@ -377,6 +378,11 @@ TEST(Textures, BadImageFilesAreErrorsNamingTheMaterialAndFile) {
   huge[17] = 0;
   huge[18] = static_cast<char>(20000 >> 8);
   huge[19] = static_cast<char>(20000 & 0xff);
+  {  // IHDR's CRC (bytes 29–32) over its type and data (bytes 12–28), so that only the size is wrong
+    const auto* b = reinterpret_cast<const Bytef*>(huge.data());
+    const uLong crc = crc32(crc32(0L, Z_NULL, 0), b + 12, 17);
+    for (int k = 0; k < 4; ++k) huge[29 + k] = static_cast<char>(crc >> (24 - 8 * k));
+  }
   writeBytes(dir.file("huge.png"), huge);
   fs::create_directories(dir.file("folder.png"));
   struct Case {
