@@ -3,10 +3,14 @@
 
 BUILD    ?= build
 JOBS     ?= $(shell nproc)
+# munge slurmctld slurmd slurm-client: the one-node Slurm cluster tests/batch/slurm_cluster_test.sh starts and
+# stops itself (issue 20). Their system services stay off: Debian starts slurmctld and slurmd only once an
+# /etc/slurm/slurm.conf exists, and the system munged (if systemd starts one) is not the test's.
 DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev \
             libgtest-dev libjpeg62-turbo-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
             clang-14 libclang-rt-14-dev libsdl2-dev libimgui-dev xvfb ccache qemu-user \
-            python3-dev pybind11-dev python3-numpy python3-pytest python3-setuptools python3-pip
+            python3-dev pybind11-dev python3-numpy python3-pytest python3-setuptools python3-pip \
+            munge slurmctld slurmd slurm-client
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # ccache (a Debian package make deps installs) makes rebuilds after a one-file change or a fresh clone cheap.
