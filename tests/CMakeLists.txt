@@ -48,3 +48,12 @@ endif()
 find_package(assimp REQUIRED)
 add_executable(phong_loader_bench fuzz/loader_bench.cpp)
 target_link_libraries(phong_loader_bench PRIVATE phong_lib assimp::assimp)
+
+# Issue 20: `phong batch` under a real Slurm job array (batch/slurm_cluster_test.sh): a one-node cluster on this
+# machine, started and stopped by the test, runs deploy/slurm/render-array.sbatch as 4 tasks; the union of their
+# outputs must equal one unsharded run, byte for byte. Needs root and Debian's munge, slurmctld, slurmd and
+# slurm-client (make deps); fails, never skips, when the cluster cannot start. About 10 s.
+add_test(NAME batch.slurm_cluster
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_cluster_test.sh ${PHONG_TEST_CLI}
+                 ${CMAKE_CURRENT_BINARY_DIR}/batch/slurm_cluster)
+set_tests_properties(batch.slurm_cluster PROPERTIES LABELS batch TIMEOUT 300 PROCESSORS 2)
