@@ -120,7 +120,7 @@ cleanup() {
   exit "$status"
 }
 trap cleanup EXIT
-trap 'exit 1' INT TERM HUP
+for signal in INT TERM HUP; do trap "fail 'stopped by SIG$signal'" "$signal"; done
 
 # ---- the dataset and the one-process run ---------------------------------------------------------------------
 # Three tiny scenes (primitives, no mesh files), 4 + 5 + 3 views: 3 jobs over 4 shards, so however phong
