@@ -71,7 +71,8 @@ def main():
         cameras = json.dumps([{"view": v, "width": 64, "height": 48} for v in range(views)]).encode()
         write_atomically(os.path.join(folder, "cameras.json"), cameras)
         files = {}
-        names = ["png"] + [f"{a}.pfm" for a in job.get("aovs", []) if a != "color"]
+        aov_files = {"depth": "depth.pfm", "normal": "normal.pfm", "object_id": "object_id.png"}
+        names = ["png"] + [aov_files[a] for a in job.get("aovs", []) if a != "color"]
         for ext in names:
             name = f"{view:04d}.{ext}"
             data = hashlib.sha256(scene + f"{job['id']}/{view}/{ext}".encode()).digest() * 4
