@@ -55,8 +55,8 @@ class BatchCommand : public Command {
     cmd->add_option("--threads", threads_, "Cores to use (default: all)");
     cmd->add_option("--workers", workers_, "Views rendered at once, each on threads/workers cores (default: one per core)");
     cmd->footer(
-        "The shard: --shard I/N; else SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT (a Slurm job array, from\n"
-        "SLURM_ARRAY_TASK_MIN); else JOB_COMPLETION_INDEX of --shards N; else the whole list. N shards write\n"
+        "The shard: --shard I/N; else SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT (a Slurm job array 0..N-1);\n"
+        "else JOB_COMPLETION_INDEX of --shards N; else the whole list. N shards write\n"
         "exactly the files of one run. Exit status: 0 every view written, 1 a job failed (see the manifest), 2 usage.\n"
         "Examples:\n"
         "  phong batch jobs.jsonl --check\n"
@@ -106,10 +106,16 @@ class BatchCommand : public Command {
       return batch::parseShard(std::to_string(*index) + "/" + std::to_string(shards_));
     }
     if (const std::optional<int> task = environmentInt("SLURM_ARRAY_TASK_ID")) {
+      // SLURM_ARRAY_TASK_COUNT counts the tasks submitted, not the shards: an array resubmitted for two
+      // failed tasks (--array=3,7) has a count of 2. Only an array 0..N−1 says which shard of how many.
       const std::optional<int> count = environmentInt("SLURM_ARRAY_TASK_COUNT");
-      const int first = environmentInt("SLURM_ARRAY_TASK_MIN").value_or(0);
-      if (!count) throw Error(ErrorCode::Usage, "", "SLURM_ARRAY_TASK_COUNT", "not set beside SLURM_ARRAY_TASK_ID");
-      return batch::parseShard(std::to_string(*task - first) + "/" + std::to_string(*count));
+      const std::optional<int> first = environmentInt("SLURM_ARRAY_TASK_MIN"), last = environmentInt("SLURM_ARRAY_TASK_MAX");
+      if (!count || !first || !last || *first != 0 || *last != *count - 1)
+        throw Error(ErrorCode::Usage, "", "SLURM_ARRAY_TASK_ID",
+                    "this job array is not 0-" + std::string(count ? std::to_string(*count - 1) : "N") +
+                        " (tasks " + (first ? std::to_string(*first) : "?") + "-" + (last ? std::to_string(*last) : "?") +
+                        "): give the shard as --shard $SLURM_ARRAY_TASK_ID/N");
+      return batch::parseShard(std::to_string(*task) + "/" + std::to_string(*count));
     }
     return {};
   }

@@ -121,9 +121,11 @@ void appendEdits(const json& object, const std::string& key, std::vector<SceneEd
 Job readJob(const json& j, const LineErrors& at, const fs::path& base) {
   if (!j.is_object()) at.fail(ErrorCode::JsonType, "", std::string("a job must be a JSON object, not ") + typeName(j));
   static const char* const kKeys[] = {"id", "mesh", "scene", "views", "orbit", "image", "render", "aovs"};
-  for (const auto& [key, value] : j.items())
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
     if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; }) == std::end(kKeys))
       at.fail(ErrorCode::UnknownKey, key, "unknown key (a job takes id, mesh or scene, views or orbit, image, render, aovs)");
+  }
   Job job;
   job.line = at.line;
 

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <fcntl.h>
+#include <sched.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -76,7 +77,9 @@ std::map<std::string, json> readManifests(const fs::path& folder) {
       if (j.is_discarded() || !j.is_object() || !j.contains("id") || !j.contains("view") || j.contains("error") ||
           !j.contains("files") || !j.contains("sha256"))
         continue;
-      entries[j["id"].get<std::string>() + "/" + std::to_string(j["view"].get<int>())] = std::move(j);
+      if (!j["id"].is_string() || !j["view"].is_number_integer()) continue;
+      std::string key = j["id"].get<std::string>() + "/" + std::to_string(j["view"].get<int>());
+      entries[std::move(key)] = std::move(j);
     }
   }
   return entries;
@@ -206,6 +209,14 @@ std::vector<std::pair<Output, Bytes>> encodeView(const Job& job, const ViewPixel
   return files;
 }
 
+// The cores this process may run on: its affinity mask (what Slurm's task/affinity, taskset and container
+// cpusets give it), not hardware_concurrency's count of the whole machine.
+unsigned usableCores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 struct Counters {
   std::atomic<std::size_t> done{0}, rendered{0}, skipped{0}, failed{0};
 };
@@ -240,7 +251,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
   }
   Manifest manifest(manifestPath, kept);
 
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = usableCores();
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(cores);
   const int workers = std::clamp(options.workers > 0 ? options.workers : threads, 1, threads);
   RenderOptions renderOptions;
