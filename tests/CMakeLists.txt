@@ -16,9 +16,10 @@ add_executable(phong_assimp_helper helpers/assimp_helper.cpp)
 target_link_libraries(phong_assimp_helper PRIVATE phong_lib)
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
 target_include_directories(phong_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-# libjpeg: the image decoding tests encode their own JPEGs; zlib: PNG chunk CRCs of edited files.
+# libjpeg: the image decoding tests encode their own JPEGs; libpng: batch tests read 16-bit PNGs; zlib: PNG
+# chunk CRCs of edited files.
 find_package(ZLIB REQUIRED)
-target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json JPEG::JPEG ZLIB::ZLIB GTest::gtest_main)
+target_link_libraries(phong_tests PRIVATE phong_lib nlohmann_json::nlohmann_json JPEG::JPEG PNG::PNG ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(phong_tests PRIVATE
   PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -58,3 +59,9 @@ add_test(NAME batch.slurm_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_cluster_test.sh ${PHONG_TEST_CLI}
                  ${CMAKE_CURRENT_BINARY_DIR}/batch/slurm_cluster)
 set_tests_properties(batch.slurm_cluster PROPERTIES LABELS batch TIMEOUT 300 PROCESSORS 2)
+# Issue 20's "nothing lost": a shard killed with SIGKILL five times mid-run, then resumed, equals one
+# uninterrupted run, with no temporary file left and every manifest line whole. About 5 s.
+add_test(NAME batch.kill_and_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/kill_resume_test.sh ${PHONG_TEST_CLI}
+                 ${CMAKE_CURRENT_BINARY_DIR}/batch/kill_resume)
+set_tests_properties(batch.kill_and_resume PROPERTIES LABELS batch TIMEOUT 300 PROCESSORS 2)

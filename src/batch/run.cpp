@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <mutex>
 #include <thread>
 #include <unistd.h>
@@ -101,12 +102,16 @@ bool verified(const json& entry, const fs::path& out, const Job& job, int view, 
   return true;
 }
 
-// Removes the temporary files writeFileAtomic would have left for `file` (".NAME.tmp-XXXXXX" beside it).
-void removeStrayTemporaries(const fs::path& file) {
-  const std::string prefix = "." + file.filename().string() + ".tmp-";
+// Removes from `folder` the temporary files writeFileAtomic leaves when killed (".NAME.tmp-XXXXXX") for
+// the files `names` — this shard's own: another shard may be writing the rest of the folder right now.
+void removeStrayTemporaries(const fs::path& folder, const std::set<std::string>& names) {
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(file.parent_path(), ec))
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string f = entry.path().filename().string();
+    const std::size_t tmp = f.rfind(".tmp-");
+    if (f.size() > 1 && f[0] == '.' && tmp != std::string::npos && names.count(f.substr(1, tmp - 1)))
+      fs::remove(entry.path(), ec);
+  }
 }
 
 // The shard's manifest: lines appended whole (one write(2) under O_APPEND each).
@@ -300,6 +305,14 @@ Summary run(const JobList& jobs, const RunOptions& options) {
     }
     const bool ownsCameras = views[begin].view == 0;  // the shard with the job's first view writes cameras.json
     const fs::path camerasPath = out / job.id / "cameras.json";
+    {
+      std::set<std::string> mine;
+      if (ownsCameras) mine.insert("cameras.json");
+      for (std::size_t i = begin; i < end; ++i)
+        for (const Output o : job.outputs)
+          mine.insert(fs::path(outputFile(job.id, views[i].view, o, options.arrays)).filename().string());
+      removeStrayTemporaries(out / job.id, mine);
+    }
     if (todo.empty() && (!ownsCameras || fs::exists(camerasPath, ec))) {
       begin = end;
       continue;
@@ -325,7 +338,6 @@ Summary run(const JobList& jobs, const RunOptions& options) {
           text += v + 1 < job.viewCount() ? ",\n" : "\n";
         }
         text += "]}\n";
-        removeStrayTemporaries(camerasPath);
         writeFileAtomic(camerasPath.string(), std::vector<std::uint8_t>(text.begin(), text.end()), false);
       }
       if (!todo.empty()) {
@@ -360,7 +372,6 @@ Summary run(const JobList& jobs, const RunOptions& options) {
           json files = json::object(), hashes = json::object();
           for (auto& [o, bytes] : encodeView(job, pixels, options.arrays)) {
             const std::string file = outputFile(job.id, view, o, options.arrays);
-            removeStrayTemporaries(out / file);
             writeFileAtomic((out / file).string(), bytes, false);
             files[outputName(o)] = file;
             hashes[outputName(o)] = sha256Hex(bytes);
