@@ -303,3 +303,70 @@ TEST_F(Cli, ImageSizeLimitIsOverridable) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_FALSE(fs::exists(dir / "p.png"));
 }
+
+// phong batch (issue 20): --check, a bad job line (exit 1, one line naming the file and line, nothing
+// written), a failing job (exit 1, the others written), usage errors (exit 2), the shard from Slurm's and
+// Kubernetes' environment, and --progress json's lines.
+TEST_F(Cli, BatchChecksRendersAndReports) {
+  write("s.json", kGoodScene);
+  const fs::path jobs = write("jobs.jsonl", "{\"id\": \"s\", \"scene\": \"s.json\", \"orbit\": {\"count\": 4}}\n"
+                                            "{\"id\": \"t\", \"scene\": \"s.json\", \"aovs\": [\"color\", \"depth\"]}\n");
+  const std::string out = (dir / "out").string();
+  CliRun r = run("batch '" + jobs.string() + "' --check");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("2 jobs, 5 views"), std::string::npos) << r.out;
+
+  r = run("batch '" + jobs.string() + "' -o '" + out + "' --progress json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::istringstream lines(r.err);
+  std::string line, last;
+  int progressLines = 0;
+  while (std::getline(lines, line))
+    if (!line.empty() && line[0] == '{') {
+      const auto j = nlohmann::json::parse(line);  // every progress line is JSON
+      EXPECT_EQ(j["total"], 5);
+      ++progressLines;
+      last = line;
+    }
+  EXPECT_GE(progressLines, 1);
+  EXPECT_NE(last.find("\"done\":5"), std::string::npos) << last;
+  EXPECT_NE(r.err.find("5 views: 5 rendered"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "t" / "0000.depth.pfm"));
+
+  // The shard from the environment: Slurm's array 0..N-1, Kubernetes' index with --shards.
+  r = run("batch '" + jobs.string() + "' -o '" + (dir / "slurm").string() + "' --progress none");
+  const std::string slurmEnv = "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=1 ";
+  const std::string cmd = slurmEnv + "'" + PHONG_CLI + "' batch '" + jobs.string() + "' -o '" + (dir / "slurm").string() +
+                          "' --progress none 2>/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir / "slurm" / "manifest" / "1-of-2.jsonl"));
+  const std::string k8s = "JOB_COMPLETION_INDEX=2 '" + std::string(PHONG_CLI) + "' batch '" + jobs.string() + "' -o '" +
+                          (dir / "k8s").string() + "' --shards 3 --progress none 2>/dev/null";
+  EXPECT_EQ(std::system(k8s.c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir / "k8s" / "manifest" / "2-of-3.jsonl"));
+  const std::string resubmitted = "SLURM_ARRAY_TASK_ID=3 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=3 SLURM_ARRAY_TASK_MAX=7 '" +
+                                  std::string(PHONG_CLI) + "' batch '" + jobs.string() + "' -o '" + (dir / "x").string() +
+                                  "' 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(resubmitted.c_str())), 2) << "an array that is not 0..N-1 names no shard";
+
+  // Usage errors: exit 2.
+  EXPECT_EQ(run("batch '" + jobs.string() + "' -o '" + out + "' --shard 2/2").exitCode, 2);
+  EXPECT_EQ(run("batch '" + jobs.string() + "'").exitCode, 2) << "no -o";
+  EXPECT_EQ(run("batch '" + jobs.string() + "' -o '" + out + "' --progress loud").exitCode, 2);
+
+  // A bad line: exit 1, one line naming file:line:key, nothing rendered.
+  const fs::path bad = write("bad.jsonl", "{\"id\": \"s\", \"scene\": \"s.json\"}\n{\"id\": \"u\", \"scene\": \"s.json\", \"orbit\": {\"count\": -2}}\n");
+  r = run("batch '" + bad.string() + "' -o '" + (dir / "bad").string() + "'");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(bad.string() + ":2: orbit.count:"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+
+  // A job that fails: exit 1, the other job's views written, the failure named.
+  write("broken.obj", "v 1 2\n");
+  const fs::path mixed = write("mixed.jsonl", "{\"id\": \"b\", \"mesh\": \"broken.obj\"}\n{\"id\": \"s\", \"scene\": \"s.json\"}\n");
+  r = run("batch '" + mixed.string() + "' -o '" + (dir / "mixed").string() + "' --progress none");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("failed: b: "), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "mixed" / "s" / "0000.png"));
+}
