@@ -3,7 +3,7 @@
 # its SIMD objects, so the module is one self-contained file; the package directory python/phong/ is
 # completed in the build tree (the .py files beside the built _core), where the tests import it.
 pybind11_add_module(phong_python MODULE src/errors.cpp src/mesh.cpp src/texture.cpp src/scene_convert.cpp
-                    src/renderer.cpp src/module.cpp)
+                    src/renderer.cpp src/batch.cpp src/module.cpp)
 set_target_properties(phong_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY
                       ${PROJECT_BINARY_DIR}/python/phong)
 target_link_libraries(phong_python PRIVATE phong_static)

@@ -15,9 +15,12 @@ from . import _core
 from ._core import Error, FileError, Mesh, Renderer, Texture, __version__
 from ._scene import (Camera, DirectionalLight, Image, Light, Material, Object, PointLight, Scene,
                      SpotLight)
+from ._views import render_views
+from . import batch
 
 __all__ = ["Error", "FileError", "Mesh", "Renderer", "Texture", "Camera", "DirectionalLight", "Image", "Light",
-           "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "__version__"]
+           "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "render_views", "batch",
+           "__version__"]
 
 # Formats only Assimp reads (glTF, GLB, ...) are imported in a child process; in an interpreter, which may
 # run threads, that child is this interpreter started afresh (posix_spawn, not fork), importing only this

@@ -1,5 +1,5 @@
 // The Python module's C++ side (phong._core): plain wrappers of the library, declared here, one file each
-// (errors.cpp, mesh.cpp, texture.cpp, scene_convert.cpp, renderer.cpp, module.cpp). python/phong/ is the
+// (errors.cpp, mesh.cpp, texture.cpp, scene_convert.cpp, renderer.cpp, batch.cpp, module.cpp). python/phong/ is the
 // Python side.
 #pragma once
 
@@ -51,6 +51,9 @@ void bindScenes(py::module_& m);
 
 // phong.Renderer and phong.explain.
 void bindRenderer(py::module_& m);
+
+// phong.batch's job files and runs (batch.cpp).
+void bindBatch(py::module_& m);
 
 // The arrays' checks (mesh.cpp, texture.cpp): a bad array is an InvalidValue error naming its argument.
 [[noreturn]] inline void fail(const std::string& where, const std::string& message) {

@@ -10,5 +10,6 @@ PYBIND11_MODULE(_core, m) {
   phong::python::bindTexture(m);
   phong::python::bindScenes(m);
   phong::python::bindRenderer(m);
+  phong::python::bindBatch(m);
   m.attr("__version__") = PHONG_VERSION;
 }
