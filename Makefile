@@ -17,7 +17,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
 
-.PHONY: all deps build demo course check test install test-aarch64 clean bench fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course check test install test-aarch64 clean bench bench-batch fuzz fuzz-build test-fuzz test-asan test-tsan
 
 all: build
 
@@ -120,6 +120,10 @@ clean:
 bench: build
 	@mkdir -p out
 	$(BUILD)/bench/phong_bench --frames 15 --scaling --json out/bench.json
+
+# phong batch's views/s against llvmpipe rendering the same views (docs/batch.md); needs ../shared/data.
+bench-batch: build
+	$(BUILD)/bench/phong_batch_bench
 
 # ---- the aarch64 cross build (issue 15; cmake/toolchains/aarch64-linux-gnu.cmake) -------------------------
 # Debian's cross compiler and the arm64 libraries of its multiarch; the unit suite and the kernels of both

@@ -120,6 +120,9 @@ struct RunOptions {
 struct Summary {
   std::size_t views = 0, rendered = 0, skipped = 0, failed = 0;
   double seconds = 0;
+  // Where the time went, summed over the workers (seconds of their threads): loading and preparing the
+  // jobs' sources, rendering the views (colour and geometry), encoding their files, writing and hashing.
+  double loadSeconds = 0, renderSeconds = 0, encodeSeconds = 0, writeSeconds = 0;
   std::vector<std::string> failures;  // one line per failed job: "id: message"
 };
 

@@ -224,7 +224,12 @@ unsigned usableCores() {
 
 struct Counters {
   std::atomic<std::size_t> done{0}, rendered{0}, skipped{0}, failed{0};
+  std::atomic<std::int64_t> loadNs{0}, renderNs{0}, encodeNs{0}, writeNs{0};
 };
+
+std::int64_t nanosecondsSince(Clock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t).count();
+}
 
 }  // namespace
 
@@ -325,6 +330,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
 
     // Load and prepare once; a job that fails here fails each of its views in this shard.
     Scene scene;
+    const auto loadStart = Clock::now();
     try {
       scene = EditableScene(job.source).variant(job.edits);
       fs::create_directories(out / job.id, ec);
@@ -351,6 +357,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
       begin = end;
       continue;
     }
+    count.loadNs += nanosecondsSince(loadStart);
 
     // The views, shared out among the workers; this thread reports progress meanwhile.
     std::atomic<std::size_t> next{0};
@@ -369,13 +376,19 @@ Summary run(const JobList& jobs, const RunOptions& options) {
           viewScene.camera = viewCamera(job, view, scene);
           renderer.setCamera(viewScene.camera);
           drawView(renderer, viewScene, job, pixels);
+          const auto t1 = Clock::now();
+          count.renderNs += std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
+          auto encoded = encodeView(job, pixels, options.arrays);
+          const auto t2 = Clock::now();
+          count.encodeNs += std::chrono::duration_cast<std::chrono::nanoseconds>(t2 - t1).count();
           json files = json::object(), hashes = json::object();
-          for (auto& [o, bytes] : encodeView(job, pixels, options.arrays)) {
+          for (auto& [o, bytes] : encoded) {
             const std::string file = outputFile(job.id, view, o, options.arrays);
             writeFileAtomic((out / file).string(), bytes, false);
             files[outputName(o)] = file;
             hashes[outputName(o)] = sha256Hex(bytes);
           }
+          count.writeNs += nanosecondsSince(t2);
           const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
           manifest.append({{"id", job.id}, {"view", view}, {"files", files}, {"sha256", hashes},
                            {"ms", std::round(ms * 1000) / 1000}});
@@ -413,6 +426,10 @@ Summary run(const JobList& jobs, const RunOptions& options) {
   summary.skipped = count.skipped;
   summary.failed = count.failed;
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  summary.loadSeconds = static_cast<double>(count.loadNs) * 1e-9;
+  summary.renderSeconds = static_cast<double>(count.renderNs) * 1e-9;
+  summary.encodeSeconds = static_cast<double>(count.encodeNs) * 1e-9;
+  summary.writeSeconds = static_cast<double>(count.writeNs) * 1e-9;
   report();
   return summary;
 }

@@ -8,6 +8,7 @@
 // difference in rasterization, interpolation or evaluation, never in set-up.
 #include "gl_reference.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -1229,6 +1230,30 @@ IdImage GlScene::renderIds() {
       out.triangle[dst] = ids[src + 1];
     }
   return out;
+}
+
+std::vector<float> GlScene::readDepth() {
+  Impl& s = *impl_;
+  s.gl->makeCurrent();
+  if (s.samples > 1) throw std::runtime_error("readDepth: the scene is multisampled");
+  glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
+  std::vector<float> flipped(static_cast<std::size_t>(s.width) * s.height), depth(flipped.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, s.width, s.height, GL_DEPTH_COMPONENT, GL_FLOAT, flipped.data());
+  checkGl("readDepth");
+  for (int y = 0; y < s.height; ++y)
+    std::copy_n(&flipped[static_cast<std::size_t>(s.height - 1 - y) * s.width], s.width, &depth[static_cast<std::size_t>(y) * s.width]);
+  return depth;
+}
+
+void GlScene::setCamera(const Scene& scene) {
+  Impl& s = *impl_;
+  if (scene.image.width != s.width || scene.image.height != s.height)
+    throw std::runtime_error("setCamera: the image size differs from the uploaded scene's");
+  if (scene.lights.empty() && s.mode == Mode::GlslSpecialized)
+    throw std::runtime_error("setCamera: a specialised program has the headlight of the first camera compiled in");
+  s.camera = resolveCamera(scene);
+  s.lights = resolveLights(scene, s.camera);
 }
 
 std::vector<double> GlScene::timeFrames(int frames) {

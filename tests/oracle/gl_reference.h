@@ -85,6 +85,12 @@ class GlScene {
 
   Image render();       // one frame: draw, glFinish, read back
   IdImage renderIds();  // the coverage of the same frame
+  // The depth buffer of the last render(), window z per pixel, row 0 the top row (single-sampled scenes).
+  std::vector<float> readDepth();
+  // The camera of `scene` (its camera and image size; the geometry, materials and lights stay those
+  // uploaded): what a dataset renderer changes between views. Throws for a scene without lights, whose
+  // headlight a specialised program has compiled in.
+  void setCamera(const Scene& scene);
   // Renders `frames` frames and returns each one's wall time in milliseconds, from the first GL call to the
   // end of the read-back (glReadPixels waits for the frame), so it compares with phong::Renderer::render.
   std::vector<double> timeFrames(int frames);
