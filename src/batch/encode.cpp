@@ -48,12 +48,6 @@ bool encodePng(Bytes& out, const std::uint8_t* rows, int width, int height, int 
   return true;
 }
 
-void appendFloat(Bytes& out, float f) {
-  std::uint8_t b[4];
-  std::memcpy(b, &f, 4);
-  out.insert(out.end(), b, b + 4);
-}
-
 }  // namespace
 
 Bytes encodePngRgb8(const std::uint8_t* rgb, int width, int height, int level) {
@@ -74,11 +68,12 @@ Bytes encodePngGrey16(const std::uint16_t* grey, int width, int height, int leve
 Bytes encodePfm(const float* values, int width, int height, int channels) {
   const std::string header = std::string(channels == 1 ? "Pf" : "PF") + "\n" + std::to_string(width) + " " +
                              std::to_string(height) + "\n-1.0\n";  // −1: little-endian
-  Bytes out(header.begin(), header.end());
-  const std::size_t row = static_cast<std::size_t>(width) * channels;
-  out.reserve(header.size() + row * height * 4);
-  for (int y = height - 1; y >= 0; --y)
-    for (std::size_t i = 0; i < row; ++i) appendFloat(out, values[static_cast<std::size_t>(y) * row + i]);
+  const std::size_t row = static_cast<std::size_t>(width) * channels * 4;
+  Bytes out(header.size() + row * height);
+  std::memcpy(out.data(), header.data(), header.size());
+  for (int y = 0; y < height; ++y)  // the file's first row is the image's bottom one
+    std::memcpy(out.data() + header.size() + static_cast<std::size_t>(height - 1 - y) * row,
+                reinterpret_cast<const std::uint8_t*>(values) + static_cast<std::size_t>(y) * row, row);
   return out;
 }
 
