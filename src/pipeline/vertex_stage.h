@@ -87,7 +87,8 @@ void transformVertices(std::span<const glm::vec3> positionsObject, std::span<con
 
 namespace phong::pipeline {
 
-// Varyings form a vector space: the rasterizer and the clipper interpolate them with these.
+// Varyings form a vector space: the rasterizer and the clipper interpolate them with these (lerp also any part
+// of them with the same operations: raster/scanline's walk of fewer attributes).
 inline Varyings operator+(const Varyings& a, const Varyings& b) {
   return {a.pWorld + b.pWorld, a.nWorld + b.nWorld, a.color + b.color, a.secondary + b.secondary, a.uv + b.uv};
 }
@@ -97,6 +98,9 @@ inline Varyings operator-(const Varyings& a, const Varyings& b) {
 inline Varyings operator*(const Varyings& a, float s) {
   return {a.pWorld * s, a.nWorld * s, a.color * s, a.secondary * s, a.uv * s};
 }
-inline Varyings lerp(const Varyings& a, const Varyings& b, float t) { return a + (b - a) * t; }
+template <class V>
+V lerp(const V& a, const V& b, float t) {
+  return a + (b - a) * t;
+}
 
 }  // namespace phong::pipeline

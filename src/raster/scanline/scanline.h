@@ -50,23 +50,26 @@ namespace detail {
 
 // An edge from its upper vertex (smaller Y) to its lower one, with the interpolated quantities at both ends.
 // In perspective mode the attributes are stored divided by w (q = v/w) with 1/w beside them; in screen mode
-// q = v and the weight is 1.
-struct Edge {
+// q = v and the weight is 1. V: the attributes interpolated, Varyings or a part of them (a type made from
+// Varyings with the same operations, component by component: each component of it gets exactly the
+// arithmetic it gets in Varyings).
+template <class V>
+struct BasicEdge {
   std::int64_t X0, Y0, dX, dY;  // fixed point; dY > 0
-  Varyings q0, q1;
+  V q0, q1;
   float w0, w1;                 // 1/w (or 1)
   float z0, z1;
 
   int from = 0, to = 0;          // the end vertices, 0 = A, 1 = B, 2 = C (for explaining a pixel)
 
-  Edge(const ScreenVertex& top, const ScreenVertex& bottom, Interpolation mode, int from_, int to_)
+  BasicEdge(const ScreenVertex& top, const ScreenVertex& bottom, Interpolation mode, int from_, int to_)
       : X0(top.X), Y0(top.Y), dX(bottom.X - top.X), dY(bottom.Y - top.Y), z0(top.z), z1(bottom.z),
         from(from_), to(to_) {
     const bool perspective = mode == Interpolation::Perspective;
     w0 = perspective ? top.invW : 1.0f;
     w1 = perspective ? bottom.invW : 1.0f;
-    q0 = top.v * w0;
-    q1 = bottom.v * w1;
+    q0 = V(top.v) * w0;
+    q1 = V(bottom.v) * w1;
   }
 
   // The first sub-pixel x at or right of the edge's crossing of row centre Yc: ceil(X0 + (Yc−Y0)·dX/dY).
@@ -74,14 +77,19 @@ struct Edge {
 };
 
 // The interpolated quantities on one side of a span: the edge's values at the row (e.g. N_A-B).
-struct SpanEnd {
+template <class V>
+struct BasicSpanEnd {
   double x;     // pixels, where the edge crosses the row centre
-  Varyings q;   // attribute (/w)
+  V q;          // attribute (/w)
   float w;      // 1/w (or 1)
   float z;
 };
 
-inline SpanEnd atRow(const Edge& e, std::int64_t Yc) {
+using Edge = BasicEdge<Varyings>;
+using SpanEnd = BasicSpanEnd<Varyings>;
+
+template <class V>
+BasicSpanEnd<V> atRow(const BasicEdge<V>& e, std::int64_t Yc) {
   const double t = static_cast<double>(Yc - e.Y0) / static_cast<double>(e.dY);
   const float tf = static_cast<float>(t);
   return {(static_cast<double>(e.X0) + t * static_cast<double>(e.dX)) / pipeline::kSubpixelScale,
@@ -103,6 +111,28 @@ struct SpanState {
 
 namespace detail {
 
+// A covered position's place across the span from l to r, px its x in pixels: in [0, 1] (clamped against the
+// rounding of the ends).
+template <class V>
+double spanPosition(const BasicSpanEnd<V>& l, const BasicSpanEnd<V>& r, double px) {
+  const double spanWidth = r.x - l.x;
+  return std::clamp(spanWidth > 0.0 ? (px - l.x) / spanWidth : 0.0, 0.0, 1.0);
+}
+
+// The walk's window depth, 1/w (or 1) and attributes at place sf across the span from l to r: the text's N_X.
+template <class V>
+float depthAt(const BasicSpanEnd<V>& l, const BasicSpanEnd<V>& r, float sf) {
+  return l.z + (r.z - l.z) * sf;
+}
+template <class V>
+float weightAt(const BasicSpanEnd<V>& l, const BasicSpanEnd<V>& r, float sf) {
+  return l.w + (r.w - l.w) * sf;
+}
+template <class V>
+V attributesAt(const BasicSpanEnd<V>& l, const BasicSpanEnd<V>& r, float sf, float w) {
+  return pipeline::lerp(l.q, r.q, sf) * (1.0f / w);
+}
+
 template <class Sink>
 concept ExplainingSink = requires(Sink& sink, const SpanState& state) { sink.span(state); };
 
@@ -111,8 +141,8 @@ concept ExplainingSink = requires(Sink& sink, const SpanState& state) { sink.spa
 // offset (raster/sample_pattern.h) for multisampling, where the same exact crossings and the same top-left rule
 // decide which samples are covered. Calls visit(x, y, l, r, s) for each covered position, s its place across
 // the span in [0, 1].
-template <class Visit>
-void walkSpans(const Edge& left, const Edge& right, std::int64_t Ytop, std::int64_t Ybottom, int width, int height,
+template <class V, class Visit>
+void walkSpans(const BasicEdge<V>& left, const BasicEdge<V>& right, std::int64_t Ytop, std::int64_t Ybottom, int width, int height,
                std::int64_t ox, std::int64_t oy, Visit&& visit) {
   using pipeline::kHalfPixel;
   using pipeline::kSubpixelScale;
@@ -131,14 +161,9 @@ void walkSpans(const Edge& left, const Edge& right, std::int64_t Ytop, std::int6
     if (xBegin >= xEnd) continue;
 
     // The attributes along the two edges at this row (the text's N_A-B and N_A-C) ...
-    const SpanEnd l = atRow(left, Yc), r = atRow(right, Yc);
-    const double spanWidth = r.x - l.x;
-    for (std::int64_t x = xBegin; x < xEnd; ++x) {
-      // ... and across the span at the position (the text's N_X).
-      double s = spanWidth > 0.0 ? (static_cast<double>(x) + 0.5 + sampleX - l.x) / spanWidth : 0.0;
-      s = std::clamp(s, 0.0, 1.0);
-      visit(static_cast<int>(x), static_cast<int>(y), l, r, s);
-    }
+    const BasicSpanEnd<V> l = atRow(left, Yc), r = atRow(right, Yc);
+    for (std::int64_t x = xBegin; x < xEnd; ++x)  // ... and across the span at the position (the text's N_X)
+      visit(static_cast<int>(x), static_cast<int>(y), l, r, spanPosition(l, r, static_cast<double>(x) + 0.5 + sampleX));
   }
 }
 
@@ -154,10 +179,21 @@ struct CentreState {
 };
 
 // One triangle set up for the walk: its vertices sorted A, B, C by y (then x), its edges A–B, A–C, B–C and on
-// which side B lies. It refers to the vertices it was made from, which must outlive it.
-class ScanlineTriangle {
+// which side B lies. It refers to the vertices it was made from, which must outlive it. V: the attributes
+// interpolated (detail::BasicEdge): Varyings (ScanlineTriangle), or a part of them for a caller that needs
+// no more (draw and coveredRow; explaining and multisampling, atCentre, are the Varyings' own).
+template <class V>
+class BasicScanlineTriangle {
+  using Edge = detail::BasicEdge<V>;
+  using SpanEnd = detail::BasicSpanEnd<V>;
+
  public:
-  ScanlineTriangle(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2, Interpolation mode)
+  // The walk at one row of pixel centres (coveredRow): the edges' values there.
+  struct CoveredRow {
+    SpanEnd l, r;
+  };
+
+  BasicScanlineTriangle(const ScreenVertex& v0, const ScreenVertex& v1, const ScreenVertex& v2, Interpolation mode)
       : A_(sortedTop(v0, v1, v2, 0)), B_(sortedTop(v0, v1, v2, 1)), C_(sortedTop(v0, v1, v2, 2)),
         perspective_(mode == Interpolation::Perspective), AB_(*A_, *B_, mode, 0, 1), AC_(*A_, *C_, mode, 0, 2),
         BC_(*B_, *C_, mode, 1, 2) {
@@ -172,16 +208,16 @@ class ScanlineTriangle {
   template <class Sink>
   void draw(int width, int height, Sink& sink) const {
     const ScreenVertex* const sorted[3] = {A_, B_, C_};
-    forEachHalf([&](const detail::Edge& left, const detail::Edge& right, std::int64_t Ytop, std::int64_t Ybottom) {
+    forEachHalf([&](const Edge& left, const Edge& right, std::int64_t Ytop, std::int64_t Ybottom) {
       detail::walkSpans(left, right, Ytop, Ybottom, width, height, 0, 0,
-                        [&](int x, int y, const detail::SpanEnd& l, const detail::SpanEnd& r, double s) {
+                        [&](int x, int y, const SpanEnd& l, const SpanEnd& r, double s) {
                           const float sf = static_cast<float>(s);
-                          const float z = l.z + (r.z - l.z) * sf;
+                          const float z = detail::depthAt(l, r, sf);
                           if (!sink.test(x, y, z)) return;
-                          const float w = l.w + (r.w - l.w) * sf;
+                          const float w = detail::weightAt(l, r, sf);
                           if constexpr (detail::ExplainingSink<Sink>)
                             sink.span(SpanState{{sorted[0], sorted[1], sorted[2]}, &left, &right, l, r, s, w});
-                          sink.write(x, y, z, pipeline::lerp(l.q, r.q, sf) * (1.0f / w));
+                          sink.write(x, y, z, detail::attributesAt(l, r, sf, w));
                         });
     });
   }
@@ -191,10 +227,10 @@ class ScanlineTriangle {
   // window depth interpolated at the sample. Coverage and depth only: the colour is the pixel centre's.
   template <class Sink>
   void drawSample(int width, int height, std::int64_t ox, std::int64_t oy, Sink& sink) const {
-    forEachHalf([&](const detail::Edge& left, const detail::Edge& right, std::int64_t Ytop, std::int64_t Ybottom) {
+    forEachHalf([&](const Edge& left, const Edge& right, std::int64_t Ytop, std::int64_t Ybottom) {
       detail::walkSpans(left, right, Ytop, Ybottom, width, height, ox, oy,
-                        [&](int x, int y, const detail::SpanEnd& l, const detail::SpanEnd& r, double s) {
-                          sink.sample(x, y, l.z + (r.z - l.z) * static_cast<float>(s));
+                        [&](int x, int y, const SpanEnd& l, const SpanEnd& r, double s) {
+                          sink.sample(x, y, detail::depthAt(l, r, static_cast<float>(s)));
                         });
     });
   }
@@ -216,39 +252,52 @@ class ScanlineTriangle {
     using pipeline::kSubpixelScale;
     const std::int64_t Xc = x * kSubpixelScale + kHalfPixel, Yc = y * kSubpixelScale + kHalfPixel;
     const bool upper = A_->Y != B_->Y && (Yc < B_->Y || B_->Y == C_->Y);
-    const detail::Edge& side = upper ? AB_ : BC_;
-    const detail::Edge& left = bLeft_ ? side : AC_;
-    const detail::Edge& right = bLeft_ ? AC_ : side;
+    const Edge& side = upper ? AB_ : BC_;
+    const Edge& left = bLeft_ ? side : AC_;
+    const Edge& right = bLeft_ ? AC_ : side;
     const std::int64_t Ytop = upper ? A_->Y : B_->Y, Ybottom = upper ? B_->Y : C_->Y;
 
     CentreState c;
     c.inside = Ytop <= Yc && Yc < Ybottom && left.crossingCeil(Yc) <= Xc && Xc < right.crossingCeil(Yc);
-    detail::SpanEnd l = detail::atRow(left, Yc), r = detail::atRow(right, Yc);
+    SpanEnd l = detail::atRow(left, Yc), r = detail::atRow(right, Yc);
     const double px = static_cast<double>(x) + 0.5;
     double s;
     if (c.inside) {  // as walkSpans computes it
-      const double spanWidth = r.x - l.x;
-      s = std::clamp(spanWidth > 0.0 ? (px - l.x) / spanWidth : 0.0, 0.0, 1.0);
+      s = detail::spanPosition(l, r, px);
     } else if (r.x != l.x) {
       s = (px - l.x) / (r.x - l.x);
     } else {  // the widest span's direction: its far end one widest span to the right of l
       const float wB = perspective_ ? B_->invW : 1.0f;
-      const detail::SpanEnd b{static_cast<double>(B_->X) / kSubpixelScale, B_->v * wB, wB, B_->z};
-      const detail::SpanEnd m = detail::atRow(AC_, B_->Y);
+      const SpanEnd b{static_cast<double>(B_->X) / kSubpixelScale, V(B_->v) * wB, wB, B_->z};
+      const SpanEnd m = detail::atRow(AC_, B_->Y);
       r = {l.x + (m.x - b.x), l.q + (m.q - b.q), l.w + (m.w - b.w), l.z + (m.z - b.z)};
       s = (px - l.x) / (r.x - l.x);
     }
     float sf = static_cast<float>(s);
-    float w = l.w + (r.w - l.w) * sf;
+    float w = detail::weightAt(l, r, sf);
     if (!(w > 0.0f)) {
       s = std::clamp(s, 0.0, 1.0);
       sf = static_cast<float>(s);
-      w = l.w + (r.w - l.w) * sf;
+      w = detail::weightAt(l, r, sf);
     }
-    c.z = l.z + (r.z - l.z) * sf;
-    c.v = pipeline::lerp(l.q, r.q, sf) * (1.0f / w);
+    c.z = detail::depthAt(l, r, sf);
+    c.v = detail::attributesAt(l, r, sf, w);
     c.span = SpanState{{A_, B_, C_}, &left, &right, l, r, s, w};
     return c;
+  }
+
+  // For a caller that knows which pixels the triangle covers (the tiled frame's geometry pass, which has its
+  // own coverage, on the same integers): the walk's edges at row y, which must hold a covered pixel centre,
+  // then at a covered pixel x of it the depth and attributes — exactly draw()'s values there.
+  CoveredRow coveredRow(int y) const {
+    const std::int64_t Yc = y * pipeline::kSubpixelScale + pipeline::kHalfPixel;
+    const Edge& side = Yc < B_->Y ? AB_ : BC_;  // the upper half's rows lie above B, as forEachHalf's
+    return {detail::atRow(bLeft_ ? side : AC_, Yc), detail::atRow(bLeft_ ? AC_ : side, Yc)};
+  }
+  static void atCovered(const CoveredRow& row, int x, float& z, V& v) {
+    const float sf = static_cast<float>(detail::spanPosition(row.l, row.r, static_cast<double>(x) + 0.5));
+    z = detail::depthAt(row.l, row.r, sf);
+    v = detail::attributesAt(row.l, row.r, sf, detail::weightAt(row.l, row.r, sf));
   }
 
   bool empty() const { return empty_; }
@@ -278,9 +327,11 @@ class ScanlineTriangle {
 
   const ScreenVertex *A_, *B_, *C_;
   bool perspective_;
-  detail::Edge AB_, AC_, BC_;  // A–B (B–C) is used only where A and B (B and C) are on different rows
+  Edge AB_, AC_, BC_;  // A–B (B–C) is used only where A and B (B and C) are on different rows
   bool empty_ = false, bLeft_ = false;
 };
+
+using ScanlineTriangle = BasicScanlineTriangle<Varyings>;
 
 // Rasterizes one triangle (any winding; culling is the caller's) at the pixel centres. Degenerate triangles
 // draw nothing.
