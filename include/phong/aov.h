@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 
 #include "phong/image.h"
+#include "phong/render.h"  // kNoId
 #include "phong/scene.h"
 
 namespace phong {
@@ -46,8 +47,6 @@ std::string aovNameList();  // "ambient, diffuse, ..., coverage", for messages
 // "" when `path` names a file form `aov` can be written as (below; the extension in any case), else
 // what is wrong, for a message. writeAov refuses exactly these; a client checks before rendering.
 std::string aovFormProblem(Aov aov, const std::string& path);
-
-inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;  // background in the id images
 
 struct AovBuffers {
   int width = 0, height = 0;

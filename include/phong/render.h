@@ -74,8 +74,9 @@ std::vector<glm::vec3> resolveVertexNormals(const Mesh& mesh, NormalMode mode);
 struct TiledStats {
   std::uint64_t tilesOneTriangle = 0;  // tiles shown by one triangle, shaded without rasterizing
   // Wall time of the frame's phases, in milliseconds (vertex stage, setup and binning, tiles), and the time
-  // the tiles' shading loops took (after their rasterization), summed over the threads.
-  double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0;
+  // the tiles' shading loops took (after their rasterization) and their geometry passes (GeometryOutputs),
+  // each summed over the threads.
+  double msVertex = 0, msSetup = 0, msTiles = 0, msShadingAllThreads = 0, msGeometryAllThreads = 0;
 };
 
 enum class Rasterizer {
@@ -104,6 +105,35 @@ struct RenderOptions {
   // Tiled: the SIMD target (phong/simd.h); empty = defaultSimdTarget() (PHONG_SIMD, else the best). The
   // Renderer throws phong::Error (Usage) for one this build or processor lacks.
   std::optional<SimdTarget> simd;
+};
+
+// Background in the id images and buffers (GeometryOutputs, phong/aov.h's AovBuffers).
+inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;
+
+// Per-pixel geometry of the visible surface, written by a frame beside its colours (Renderer::render and
+// renderInto): one element per pixel, width × height, row major, row 0 the top row. An empty span is not
+// wanted, and costs nothing; a frame with every span empty is the colour frame alone.
+//
+// The values are renderAovs' (phong/aov.h), bit for bit: the surface of the triangle nearest at the pixel
+// centre, its position and normal interpolated there exactly as the reference's scanline walk interpolates
+// them, by the one function renderAovs calls (src/render/surface_geometry.h). The tiled renderer takes the
+// triangle from its own visibility buffer — the same triangle wherever its depth test decides as the
+// reference's does, which it does unless two surfaces are within float rounding of each other at the pixel
+// (tests/conformance/expected-differences.md §10) — and then the triangle of its own colour image.
+//
+// Multisampling does not apply (as to renderAovs): with render.samples > 1 the colours are the resolve of the
+// samples, and the geometry is still the one-sample frame's, the triangle covering the pixel centre. So the
+// geometry of a scene does not depend on its anti-aliasing, and an edge pixel's id is never a blend.
+struct GeometryOutputs {
+  std::span<float> viewDepth;          // as AovBuffers::viewDepth: distance along the viewing axis, +inf background
+  std::span<std::uint32_t> objectId;   // as AovBuffers::objectId: the index in Scene::objects, kNoId background
+  std::span<std::uint32_t> triangleId;  // as AovBuffers::triangleId: the triangle within its object, kNoId background
+  std::span<glm::vec3> normal;         // as AovBuffers::normal: the unit world normal lit with, 0 background
+  std::span<float> windowDepth;        // as AovBuffers::depth: window z (0 near, 1 far), 1 background
+
+  bool empty() const {
+    return viewDepth.empty() && objectId.empty() && triangleId.empty() && normal.empty() && windowDepth.empty();
+  }
 };
 
 class Renderer {
@@ -140,6 +170,12 @@ class Renderer {
   // image size), row 0 the top one, rows `rowBytes` apart (0: packed, 3·width). Nothing is copied. Throws
   // phong::Error (Usage) if `rgb` is too small for that or rowBytes < 3·width; `rgb` is then untouched.
   void renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes = 0);
+
+  // The same, writing the geometry of the frame's visible surface beside its colours (GeometryOutputs). Throws
+  // phong::Error (Usage) as above, and if a span of `geometry` is neither empty nor of width × height elements;
+  // then nothing (colours or geometry) is written.
+  void renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes, const GeometryOutputs& geometry);
+  const Image& render(const GeometryOutputs& geometry);
 
   const RenderStats& stats() const;  // of the last frame
   const CameraMatrices& camera() const;

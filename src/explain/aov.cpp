@@ -16,6 +16,7 @@
 #include "phong/error.h"
 #include "render/prepared_scene.h"
 #include "render/scanline_frame.h"
+#include "render/surface_geometry.h"
 
 namespace phong {
 
@@ -57,8 +58,7 @@ struct AovObserver {
 
   std::size_t part = 0, index = 0;  // the triangle being drawn
   TriangleConstants k;
-  Terms flat;              // flat: the terms at the triangle's flat point,
-  glm::vec3 flatNormal{};  // and its normal
+  Terms flat;  // flat: the terms at the triangle's flat point
   // Flat and Gouraud: the world-space vertices of part `verticesPart` (none yet: SIZE_MAX) and, for
   // Gouraud, the terms at every one of them, front and back.
   std::size_t verticesPart = SIZE_MAX;
@@ -95,7 +95,6 @@ struct AovObserver {
       const render::FlatPoint f = render::flatPoint(vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld,
                                                     vertices[idx[2]].v.pWorld, k.normalSign);
       flat = termsAt(context(k.back), f.pWorld, f.nWorld);
-      flatNormal = f.nWorld;
     }
   }
 
@@ -107,16 +106,9 @@ struct AovObserver {
     const std::size_t i = static_cast<std::size_t>(y) * out.width + x;
     const PreparedPart& pp = prepared.parts[part];
     Terms t;
-    glm::vec3 normal(0.0f);
     switch (pp.shading) {
-      case Shading::Phong:
-        t = termsAt(context(k.back), v.pWorld, N);
-        normal = N;
-        break;
-      case Shading::Flat:
-        t = flat;
-        normal = flatNormal;
-        break;
+      case Shading::Phong: t = termsAt(context(k.back), v.pWorld, N); break;
+      case Shading::Flat: t = flat; break;
       case Shading::Gouraud: {
         const std::uint32_t* idx = &pp.mesh->indices[3 * index];
         const glm::dvec3 b = barycentric(v.pWorld, vertices[idx[0]].v.pWorld, vertices[idx[1]].v.pWorld,
@@ -127,7 +119,6 @@ struct AovObserver {
                            b.z * glm::dvec3(vt[idx[2]].*m));
         };
         t = {mix(&Terms::emission), mix(&Terms::ambient), mix(&Terms::diffuse), mix(&Terms::specular)};
-        normal = render::phongPixelNormal(v.nWorld, true, k);  // the interpolated normal, renormalised
         break;
       }
     }
@@ -140,11 +131,13 @@ struct AovObserver {
     out.specular[i] = t.specular * texels.ks;
     out.albedo[i] = context(k.back).material.Md * texels.kd;
     out.uv[i] = glm::vec3(v.uv, 0.0f);  // 0 on a mesh without coordinates
-    out.normal[i] = normal;
-    out.depth[i] = z;
-    out.viewDepth[i] = static_cast<float>(viewDepth(prepared.camera, v.pWorld));
-    out.objectId[i] = static_cast<std::uint32_t>(pp.object);
-    out.triangleId[i] = pp.firstTriangle + static_cast<std::uint32_t>(index);
+    // The geometry by the one function every frame's GeometryOutputs come from (render/surface_geometry.h).
+    const render::SurfaceGeometry g = render::surfaceGeometry(prepared, pp, index, k, z, v.pWorld, v.nWorld);
+    out.normal[i] = g.normal;
+    out.depth[i] = g.windowDepth;
+    out.viewDepth[i] = g.viewDepth;
+    out.objectId[i] = g.objectId;
+    out.triangleId[i] = g.triangleId;
     out.covered[i] = 1;
   }
 };

@@ -14,8 +14,11 @@ namespace phong::render {
 class FrameRenderer {
  public:
   virtual ~FrameRenderer() = default;
-  // Draws one frame into `image` (of the scene's image size) and fills `stats`.
-  virtual void render(const PreparedScene& scene, const ImageView& image, RenderStats& stats) = 0;
+  // Draws one frame into `image` (of the scene's image size) and fills `stats`; writes the geometry of its
+  // visible surface into the spans of `geometry` that are not empty (each of the image's size: the Renderer
+  // checks), by render/surface_geometry.h.
+  virtual void render(const PreparedScene& scene, const ImageView& image, RenderStats& stats,
+                      const GeometryOutputs& geometry) = 0;
 };
 
 std::unique_ptr<FrameRenderer> makeScanlineRenderer();

@@ -16,6 +16,7 @@
 #include "phong/scene_io.h"
 #include "render/frame.h"
 #include "render/prepared_scene.h"
+#include "render/surface_geometry.h"
 
 namespace phong {
 
@@ -28,12 +29,19 @@ struct Renderer::Impl {
   RenderStats stats;
   SimdTarget simd = SimdTarget::Scalar;
 
-  // One frame into `view` (the scene's image size), with fresh stats.
-  void draw(const ImageView& view) {
+  // One frame into `view` (the scene's image size) and the spans of `geometry` (checked), with fresh stats.
+  void draw(const ImageView& view, const GeometryOutputs& geometry) {
     stats = RenderStats{};
     stats.simd = simd;
     stats.rasterizer = tiled ? Rasterizer::Tiled : Rasterizer::Scanline;
-    frame->render(scene, view, stats);
+    frame->render(scene, view, stats, geometry);
+  }
+
+  // The image the Renderer owns, sized for the scene.
+  ImageView ownImage() {
+    const int w = scene.image.width, h = scene.image.height;
+    if (image.width != w || image.height != h) image.resize(w, h);
+    return image.view();
   }
 };
 
@@ -83,15 +91,18 @@ const RenderStats& Renderer::stats() const { return impl_->stats; }
 const CameraMatrices& Renderer::camera() const { return impl_->scene.camera; }
 std::size_t Renderer::triangleCount() const { return impl_->scene.triangles; }
 
-const Image& Renderer::render() {
+const Image& Renderer::render() { return render(GeometryOutputs{}); }
+
+const Image& Renderer::render(const GeometryOutputs& geometry) {
   Impl& r = *impl_;
-  const int w = r.scene.image.width, h = r.scene.image.height;
-  if (r.image.width != w || r.image.height != h) r.image.resize(w, h);
-  r.draw(r.image.view());
+  render::checkGeometryOutputs(geometry, r.scene.image.width, r.scene.image.height);
+  r.draw(r.ownImage(), geometry);
   return r.image;
 }
 
-void Renderer::renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes) {
+void Renderer::renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes) { renderInto(rgb, rowBytes, {}); }
+
+void Renderer::renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes, const GeometryOutputs& geometry) {
   Impl& r = *impl_;
   const int w = r.scene.image.width, h = r.scene.image.height;
   const std::size_t packed = static_cast<std::size_t>(w) * 3;
@@ -104,7 +115,8 @@ void Renderer::renderInto(std::span<std::uint8_t> rgb, std::size_t rowBytes) {
     throw Error(ErrorCode::Usage, "", "renderInto",
                 "a buffer of " + std::to_string(rgb.size()) + " bytes is too small for " + std::to_string(w) + "x" +
                     std::to_string(h) + " RGB8 pixels (" + std::to_string(needed) + " bytes)");
-  r.draw(ImageView{rgb.data(), w, h, rowBytes});
+  render::checkGeometryOutputs(geometry, w, h);
+  r.draw(ImageView{rgb.data(), w, h, rowBytes}, geometry);
 }
 
 Image renderScene(const Scene& scene, RenderStats* stats, const RenderOptions& options) {

@@ -192,10 +192,11 @@ struct SampleSink {
 
 }  // namespace detail
 
-// Draws one frame of `scene` into `image` (of the scene's image size), reporting to `observer`.
+// Draws one frame of `scene` into `image` (of the scene's image size), reporting to `observer`, with
+// `samples` per pixel (0: the scene's render.samples).
 template <class Observer>
 void drawScanlineFrame(const PreparedScene& scene, const ImageView& image, ScanlineBuffers& buffers,
-                       RenderStats& stats, Observer& observer) {
+                       RenderStats& stats, Observer& observer, int samples = 0) {
   const int w = scene.image.width, h = scene.image.height;
   const std::size_t pixels = static_cast<std::size_t>(w) * h;
   const std::uint8_t bg[3] = {lighting::quantize(scene.image.background.r),
@@ -203,7 +204,7 @@ void drawScanlineFrame(const PreparedScene& scene, const ImageView& image, Scanl
                               lighting::quantize(scene.image.background.b)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) std::copy(bg, bg + 3, image.pixel(x, y));
-  const std::span<const raster::SampleOffset> pattern = raster::samplePattern(scene.settings.samples);
+  const std::span<const raster::SampleOffset> pattern = raster::samplePattern(samples ? samples : scene.settings.samples);
   const int n = static_cast<int>(pattern.size());
   buffers.depth.assign(pixels * n, 1.0f);  // the far plane: glClearDepth(1)
   if (n > 1) {

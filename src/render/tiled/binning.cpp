@@ -162,6 +162,7 @@ struct ChunkSetup {
   std::size_t recordFloats;
   float guardBand;
   bool perspective;
+  const GeometryKept& geometry;
 };
 
 // Triangle t of the frame (of part p) through the setup, each of its pieces into the chunk's records
@@ -186,13 +187,22 @@ void setupOneTriangle(const ChunkSetup& c, std::size_t p, std::size_t t, Chunk& 
     const auto group = static_cast<std::uint32_t>(2 * p + (k.back ? 1 : 0));
     chunk.oneGroup = chunk.oneGroup && (chunk.groups.empty() || chunk.groups[0] == group);
     chunk.groups.push_back(group);
+    if (c.geometry.sources) chunk.sourceTriangles.push_back(static_cast<std::uint32_t>(t - parts.start[p]));
+    if (c.geometry.pieceFloats) {
+      // The vertices in the raster record's order (setupRasterCoverage: the interior on the positive side).
+      const ScreenVertex* v[3] = {&s0, &s1, &s2};
+      if (pipeline::signedArea2(s0, s1, s2) < 0) std::swap(v[1], v[2]);
+      const std::size_t floats = static_cast<std::size_t>(c.geometry.pieceFloats);
+      if (chunk.pieces.size() < chunk.tris.size() * floats) chunk.pieces.resize(chunk.tris.size() * floats);  // only grows
+      PieceRecord::write(v, k, c.geometry.normal, &chunk.pieces[local * floats]);
+    }
     binTriangle(rt, local, c.grid, chunk);
   };
   setupTriangle(scene, part, parts.fronts[p], parts.backs[p], parts.vertices[p], parts.backColors[p],
                 t - parts.start[p], c.guardBand, chunk.stats, emit,
                 parts.screen[p], parts.inside[p],
                 part.shading == Shading::Flat && !part.textured() ? &chunk.flat[2 * (t - chunk.begin)] : nullptr,
-                /*unitFaceNormal=*/false);
+                /*unitFaceNormal=*/c.geometry.normal);  // the reference's face normal, for the normals' fallback
 }
 
 }  // namespace
@@ -211,8 +221,9 @@ std::size_t planChunks(std::size_t triangles, FrameBins& bins) {
 }
 
 void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, std::size_t recordFloats,
-                Chunk& chunk) {
+                const GeometryKept& geometry, Chunk& chunk) {
   chunk.count = 0;
+  chunk.sourceTriangles.clear();
   if (chunk.records.size() < chunk.tris.size() * recordFloats) chunk.records.resize(chunk.tris.size() * recordFloats);
   chunk.groups.clear();
   chunk.oneGroup = true;
@@ -220,7 +231,7 @@ void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileG
   chunk.stats = SetupStats{};
   flatColorsForChunk(scene, parts, grid, chunk);
   const ChunkSetup setup{scene, parts, grid, recordFloats, pipeline::guardBandFor(grid.width, grid.height),
-                         scene.settings.interpolation == Interpolation::Perspective};
+                         scene.settings.interpolation == Interpolation::Perspective, geometry};
   std::size_t p = parts.partOf(chunk.begin);
   for (std::size_t t = chunk.begin; t < chunk.end;) {
     while (t >= parts.start[p + 1]) ++p;

@@ -19,6 +19,7 @@
 #include "raster/tiled/tile_raster.h"
 #include "render/prepared_scene.h"
 #include "render/tiled/vertex_phase.h"
+#include "render/surface_geometry.h"
 #include "render/triangle_setup.h"
 
 namespace phong::render {
@@ -42,7 +43,18 @@ struct alignas(64) Chunk {
   std::vector<std::uint32_t> binOffsets;           // per tile, into binTriangles
   std::vector<std::uint32_t> binTriangles;         // triangles sorted by tile, stable
   std::vector<glm::vec3> flat;                     // flat parts: {front, back} colour per triangle
+  // Only when the frame's geometry is wanted (tile_geometry.h), per entry of tris: the triangle within its
+  // part, and when more than the ids is wanted its PieceRecord (render/surface_geometry.h), pieceFloats apart.
+  std::vector<std::uint32_t> sourceTriangles;
+  std::vector<float> pieces;
   SetupStats stats;
+};
+
+// What a frame that wants its geometry keeps of each entry (tile_geometry.h).
+struct GeometryKept {
+  bool sources = false;  // its triangle (any geometry)
+  int pieceFloats = 0;   // its PieceRecord's size (0: only the ids are wanted)
+  bool normal = false;   // the record's normals, and the face normal set up for them
 };
 
 // The frame's bins: what the tiles read.
@@ -50,6 +62,7 @@ struct FrameBins {
   std::vector<Chunk> chunks;  // [0, count) this frame; kept across frames
   std::size_t count = 0;
   std::size_t recordFloats = 0;         // the frame's shading record size (shading_record.h)
+  GeometryKept geometry;                // this frame's
   std::optional<std::uint32_t> oneGroup;  // the frame's only material group, if it has one
 
   const float* record(std::uint32_t id) const {
@@ -58,6 +71,11 @@ struct FrameBins {
   std::uint32_t group(std::uint32_t id) const { return chunks[id >> kLocalBits].groups[id & kLocalMask]; }
   const raster::tiled::RasterTriangle& triangle(std::uint32_t id) const {
     return chunks[id >> kLocalBits].tris[id & kLocalMask];
+  }
+  // Frames that keep them only (geometry).
+  std::uint32_t sourceTriangle(std::uint32_t id) const { return chunks[id >> kLocalBits].sourceTriangles[id & kLocalMask]; }
+  const float* piece(std::uint32_t id) const {
+    return &chunks[id >> kLocalBits].pieces[(id & kLocalMask) * static_cast<std::size_t>(geometry.pieceFloats)];
   }
 };
 
@@ -72,9 +90,9 @@ struct TileGrid {
 // Sizes bins.chunks for `triangles` triangles (a fixed chunk size for a given scene, not per thread
 // count) and sets each chunk's range; returns the chunk count.
 std::size_t planChunks(std::size_t triangles, FrameBins& bins);
-// Sets up and bins chunk c's triangles.
+// Sets up and bins chunk c's triangles, keeping what `geometry` says of each entry.
 void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, std::size_t recordFloats,
-                Chunk& chunk);
+                const GeometryKept& geometry, Chunk& chunk);
 // The frame's only material group (the common case: segments then need no grouping), if it has one.
 std::optional<std::uint32_t> onlyGroup(const FrameBins& bins);
 
