@@ -2,6 +2,7 @@
 # the test suite's pass/fail beyond a one-frame smoke run that proves the harness works.
 add_executable(phong_bench bench.cpp)
 target_link_libraries(phong_bench PRIVATE phong_lib phong_gl_oracle nlohmann_json::nlohmann_json)
-target_compile_definitions(phong_bench PRIVATE PHONG_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+target_compile_definitions(phong_bench PRIVATE PHONG_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+                                               PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 add_test(NAME bench.smoke COMMAND phong_bench --smoke)
 set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)

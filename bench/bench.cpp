@@ -11,6 +11,12 @@
 // compares the images: phong's frame against llvmpipe's (specialised), channel by channel.
 //
 //   phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]
+//   phong_bench --geometry [--frames N] [--threads T] [scene or mesh file ...]
+//
+// --geometry measures what the geometry beside the colours costs (Renderer::render(GeometryOutputs),
+// phong/render.h), phong alone: each scene at 512×512, frames alternating between the colour frame alone,
+// with the object and triangle ids, with depth and object id, and with depth, both ids and the normal.
+// Without files: the Stanford bunny of ../shared/data and the 100k-triangle torus of bench/scenes.
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
@@ -110,7 +116,7 @@ bool allPhongShaded(const phong::Scene& s) {
 struct Options {
   int frames = 15;
   int threads = 0;
-  bool smoke = false, scaling = false;
+  bool smoke = false, scaling = false, geometry = false;
   std::string jsonPath = "out/bench.json";
   std::vector<std::string> scenes;
 };
@@ -306,6 +312,52 @@ phong::Scene sphereScene(int triangles) {
   return s;
 }
 
+// --geometry: the frame alone and with each set of GeometryOutputs, frames alternating.
+json geometryCost(const std::string& name, phong::Scene scene, const Options& opt) {
+  scene.image.width = scene.image.height = 512;
+  const std::size_t n = 512 * 512;
+  phong::Renderer renderer(scene, {phong::Rasterizer::Tiled, opt.threads, std::nullopt});
+  std::vector<float> viewDepth(n);
+  std::vector<std::uint32_t> objectId(n), triangleId(n);
+  std::vector<glm::vec3> normal(n);
+  struct Config {
+    const char* name;
+    phong::GeometryOutputs outputs;
+  };
+  const Config configs[] = {{"colour alone", {}},
+                            {"+ object and triangle id", {{}, objectId, triangleId, {}, {}}},
+                            {"+ depth + object id", {viewDepth, objectId, {}, {}, {}}},
+                            {"+ depth + both ids + normal", {viewDepth, objectId, triangleId, normal, {}}}};
+  std::vector<double> ms[4], geometryMs[4];
+  for (const Config& c : configs) renderer.render(c.outputs);  // warm-up: the buffers of each
+  for (int f = 0; f < opt.frames; ++f)
+    for (int k = 0; k < 4; ++k) {
+      const double t0 = nowMs();
+      renderer.render(configs[k].outputs);
+      ms[k].push_back(nowMs() - t0);
+      geometryMs[k].push_back(renderer.stats().tiled.msGeometryAllThreads);
+    }
+  std::size_t covered = 0;
+  for (std::uint32_t o : objectId) covered += o != phong::kNoId;
+  json j;
+  j["scene"] = name;
+  j["triangles"] = renderer.triangleCount();
+  j["covered_pixels"] = covered;
+  std::printf("%s: 512x512, %zu triangles, %zu pixels covered, %d threads\n", name.c_str(), renderer.triangleCount(),
+              covered, opt.threads);
+  const double base = summarize(ms[0]).median;
+  for (int k = 0; k < 4; ++k) {
+    const Timing t = summarize(ms[k]);
+    const double pass = summarize(geometryMs[k]).median;
+    std::printf("  %-28s %7.2f ms (min %6.2f)  x%.3f  geometry pass %6.2f ms of all threads\n", configs[k].name,
+                t.median, t.min, t.median / base, pass);
+    j["configs"].push_back({{"outputs", configs[k].name}, {"median_ms", t.median}, {"min_ms", t.min},
+                            {"cost", t.median / base}, {"geometry_pass_ms_all_threads", pass}});
+  }
+  std::fflush(stdout);
+  return j;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -324,12 +376,36 @@ int main(int argc, char** argv) {
     else if (a == "--json") opt.jsonPath = next();
     else if (a == "--scaling") opt.scaling = true;
     else if (a == "--smoke") opt.smoke = true;
+    else if (a == "--geometry") opt.geometry = true;
     else if (a == "--help" || a == "-h") {
-      std::printf("phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]\n");
+      std::printf("phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]\n"
+                  "phong_bench --geometry [--frames N] [--threads T] [scene or mesh file ...]\n");
       return 0;
     } else opt.scenes.push_back(a);
   }
   if (opt.smoke) opt.frames = 1;
+  if (opt.geometry) {
+    if (opt.threads <= 0) opt.threads = static_cast<int>(std::thread::hardware_concurrency());
+    if (opt.jsonPath == Options{}.jsonPath) opt.jsonPath = "out/bench-geometry.json";
+    if (opt.scenes.empty()) {
+      const std::string bunny = std::string(PHONG_SHARED_DATA) + "/meshes/03_medium/stanford-bunny.obj";
+      if (fs::exists(bunny)) opt.scenes.push_back(bunny);
+      opt.scenes.push_back(std::string(PHONG_BENCH_SCENES) + "/torus100k-1light-phong.json");
+    }
+    try {
+      json out;
+      for (const std::string& path : opt.scenes)
+        out["geometry"].push_back(geometryCost(fs::path(path).filename().string(), phong::loadSceneOrMesh(path), opt));
+      if (!opt.jsonPath.empty()) {
+        fs::create_directories(fs::path(opt.jsonPath).parent_path().empty() ? "." : fs::path(opt.jsonPath).parent_path());
+        std::ofstream(opt.jsonPath) << out.dump(2) << "\n";
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "phong_bench: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
   if (opt.scenes.empty())
     for (const auto& e : fs::directory_iterator(PHONG_BENCH_SCENES))
       if (e.path().extension() == ".json") opt.scenes.push_back(e.path().string());
