@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "phong/render.h"
+#include "render/view_depth.h"
 
 namespace phong {
 
@@ -104,10 +105,7 @@ CameraMatrices resolveCamera(const Scene& scene) {
   return m;
 }
 
-double viewDepth(const CameraMatrices& camera, const glm::vec3& pWorld) {
-  // In double: the difference of two nearby floats and the dot product keep their 24 bits.
-  return -glm::dot(glm::dvec3(pWorld) - glm::dvec3(camera.eyeWorld), glm::dvec3(camera.backwardWorld));
-}
+double viewDepth(const CameraMatrices& camera, const glm::vec3& pWorld) { return render::viewDepthOf(camera, pWorld); }
 
 std::vector<Light> resolveLights(const Scene& scene, const CameraMatrices& camera) {
   if (!scene.lights.empty()) return scene.lights;

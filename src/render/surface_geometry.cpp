@@ -7,6 +7,7 @@
 
 #include "phong/error.h"
 #include "render/scanline_frame.h"
+#include "render/view_depth.h"
 
 namespace phong::render {
 
@@ -32,7 +33,7 @@ SurfaceGeometry surfaceGeometry(const PreparedScene& scene, const PreparedPart& 
                                 bool normal) {
   SurfaceGeometry g;
   g.windowDepth = z;
-  g.viewDepth = static_cast<float>(viewDepth(scene.camera, pWorld));
+  g.viewDepth = static_cast<float>(viewDepthOf(scene.camera, pWorld));
   g.objectId = static_cast<std::uint32_t>(part.object);
   g.triangleId = part.firstTriangle + static_cast<std::uint32_t>(t);
   if (normal) g.normal = surfaceNormal(scene, part, k, nWorld);
@@ -60,7 +61,7 @@ void GeometryBatch::begin(const PreparedScene& scene, const GeometryOutputs& out
   normal_ = normal;
   pieces_.clear();
   rows_.clear();
-  pixels_.clear();
+  runs_.clear();
 }
 
 void GeometryBatch::add(const PreparedPart& part, std::size_t t, const std::int32_t X[3], const std::int32_t Y[3],
@@ -96,14 +97,23 @@ void GeometryBatch::add(const PreparedPart& part, std::size_t t, const std::int3
       while (x < x1 && ids[x] != visible.id) ++x;
     if (x == x1) continue;
     const auto row = static_cast<std::uint32_t>(rows_.size());
-    rows_.push_back({walk.coveredRow(y), pieceIndex});  // the walk's edges at the row, once
-    for (; x < x1; ++x)
-      if (!ids || ids[x] == visible.id) pixels_.push_back({x, y, row});
+    rows_.push_back({walk.coveredRow(y), y, pieceIndex});  // the walk's edges at the row, once
+    while (x < x1) {  // the row's runs of the piece's pixels
+      int end = x + 1;
+      if (ids)
+        while (end < x1 && ids[end] == visible.id) ++end;
+      else
+        end = x1;
+      runs_.push_back({x, end, row});
+      x = end;
+      if (ids)
+        while (x < x1 && ids[x] != visible.id) ++x;
+    }
   }
 }
 
 void GeometryBatch::finish() {
-  // surfaceGeometry's values, written as writeGeometry would, in one loop without calls but viewDepth's: the
+  // surfaceGeometry's values, written as writeGeometry would, in one loop without calls: the
   // outputs' pointers and the choice of what to write are the loop's constants.
   const GeometryOutputs& out = *out_;
   const std::size_t width = static_cast<std::size_t>(scene_->image.width);
@@ -112,18 +122,23 @@ void GeometryBatch::finish() {
   std::uint32_t* const objectIds = out.objectId.empty() ? nullptr : out.objectId.data();
   std::uint32_t* const triangleIds = out.triangleId.empty() ? nullptr : out.triangleId.data();
   glm::vec3* const normals = out.normal.empty() ? nullptr : out.normal.data();
-  for (const Pixel& p : pixels_) {
-    const Row& row = rows_[p.row];
+  for (const Run& run : runs_) {
+    const Row& row = rows_[run.row];
     const Piece& piece = pieces_[row.piece];
-    float z;
-    SurfaceVaryings v;
-    Walk::atCovered(row.ends, p.x, z, v);
-    const std::size_t i = static_cast<std::size_t>(p.y) * width + static_cast<std::size_t>(p.x);
-    if (viewDepths) viewDepths[i] = static_cast<float>(viewDepth(scene_->camera, v.pWorld));
-    if (windowDepths) windowDepths[i] = z;
-    if (objectIds) objectIds[i] = static_cast<std::uint32_t>(piece.part->object);
-    if (triangleIds) triangleIds[i] = piece.part->firstTriangle + static_cast<std::uint32_t>(piece.t);
-    if (normals) normals[i] = surfaceNormal(*scene_, *piece.part, piece.k, v.nWorld);
+    const std::uint32_t objectId = static_cast<std::uint32_t>(piece.part->object);
+    const std::uint32_t triangleId = piece.part->firstTriangle + static_cast<std::uint32_t>(piece.t);
+    const std::size_t first = static_cast<std::size_t>(row.y) * width;
+    for (int x = run.x0; x < run.x1; ++x) {
+      float z;
+      SurfaceVaryings v;
+      Walk::atCovered(row.ends, x, z, v);
+      const std::size_t i = first + static_cast<std::size_t>(x);
+      if (viewDepths) viewDepths[i] = static_cast<float>(viewDepthOf(scene_->camera, v.pWorld));
+      if (windowDepths) windowDepths[i] = z;
+      if (objectIds) objectIds[i] = objectId;
+      if (triangleIds) triangleIds[i] = triangleId;
+      if (normals) normals[i] = surfaceNormal(*scene_, *piece.part, piece.k, v.nWorld);
+    }
   }
 }
 

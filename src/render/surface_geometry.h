@@ -152,10 +152,11 @@ class GeometryBatch {
   };
   struct Row {
     Walk::CoveredRow ends;
+    std::int32_t y;
     std::uint32_t piece;
   };
-  struct Pixel {
-    std::int32_t x, y;
+  struct Run {  // pixels [x0, x1) of a row the piece shows
+    std::int32_t x0, x1;
     std::uint32_t row;
   };
   const PreparedScene* scene_ = nullptr;
@@ -163,7 +164,7 @@ class GeometryBatch {
   bool normal_ = false;
   std::vector<Piece> pieces_;
   std::vector<Row> rows_;
-  std::vector<Pixel> pixels_;
+  std::vector<Run> runs_;
 };
 
 }  // namespace phong::render
