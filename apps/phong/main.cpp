@@ -81,7 +81,9 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
     image = &renderer.render();
   }
   // Everything is computed before the first file is written.
-  const phong::AovBuffers buffers = aovs.empty() ? phong::AovBuffers{} : phong::renderAovs(scene);
+  std::vector<phong::Aov> wanted;
+  for (const AovRequest& r : aovs) wanted.push_back(r.aov);
+  const phong::AovBuffers buffers = aovs.empty() ? phong::AovBuffers{} : phong::renderAovs(scene, wanted);
   if (!output.empty()) {
     phong::writePng(output, *image);
     if (frames == 0) std::printf("%s\n", output.c_str());

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,13 @@ struct AovBuffers {
 
 // Draws `scene` (its settings as given) and fills every buffer.
 AovBuffers renderAovs(const Scene& scene);
+
+// The same for the AOVs `wanted` only: when they are all the visible surface's geometry (normal, depth,
+// object-id, triangle-id), only the geometric buffers (normal, depth, viewDepth, objectId, triangleId,
+// covered) are filled, with the same values, by the reference frame's GeometryOutputs (phong/render.h) —
+// without evaluating the terms, about three times faster; otherwise every buffer, as renderAovs(scene).
+// Only the buffers of the AOVs wanted are to be read.
+AovBuffers renderAovs(const Scene& scene, std::span<const Aov> wanted);
 
 // The 8-bit picture of one AOV: colours clamped and quantised as the beauty image; normal (N+1)/2; depth
 // normalised over the visible pixels (nearest white, farthest dark grey, background black); ids and

@@ -224,6 +224,49 @@ TEST(Aov, FileForms) {
   fs::remove_all(dir);
 }
 
+// Asked for the geometry alone (what `phong render --aov depth=… --aov normal=…` asks for), renderAovs draws
+// the reference frame with its GeometryOutputs instead of evaluating every term: the same buffers bit for
+// bit, so the same files, in every form, whatever the shading, culling and sample count.
+TEST(Aov, TheGeometryAloneIsWhatEveryTermGives) {
+  const Aov geometry[] = {Aov::Depth, Aov::Normal, Aov::ObjectId, Aov::TriangleId};
+  const fs::path dir = fs::temp_directory_path() / ("phong-aov-geometry-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong})
+    for (int variant = 0; variant < 3; ++variant) {
+      Scene s = withShading(demoAt(96, 54), shading);
+      if (variant == 1) {
+        s.render.cull = CullMode::None;
+        s.render.twoSided = true;
+      }
+      if (variant == 2) s.render.samples = 4;
+      SCOPED_TRACE(testing::Message() << "shading " << int(shading) << " variant " << variant);
+      const AovBuffers all = renderAovs(s);
+      for (std::size_t k = 1; k <= 4; ++k) {
+        const AovBuffers alone = renderAovs(s, std::span(geometry, k));
+        EXPECT_EQ(0, std::memcmp(alone.depth.data(), all.depth.data(), all.depth.size() * 4));
+        EXPECT_EQ(0, std::memcmp(alone.viewDepth.data(), all.viewDepth.data(), all.viewDepth.size() * 4));
+        EXPECT_EQ(0, std::memcmp(alone.normal.data(), all.normal.data(), all.normal.size() * 12));
+        EXPECT_EQ(alone.objectId, all.objectId);
+        EXPECT_EQ(alone.triangleId, all.triangleId);
+        EXPECT_EQ(alone.covered, all.covered);
+        EXPECT_TRUE(alone.diffuse.empty()) << "the terms were not evaluated";
+      }
+      const AovBuffers alone = renderAovs(s, geometry);
+      for (Aov a : geometry)
+        for (const char* ext : {".png", ".pfm", ".u32"}) {
+          if (!aovFormProblem(a, ext).empty()) continue;
+          const fs::path x = dir / (std::string("all") + ext), y = dir / (std::string("alone") + ext);
+          writeAov(x.string(), all, a);
+          writeAov(y.string(), alone, a);
+          EXPECT_EQ(slurp(x), slurp(y)) << aovName(a) << ext;
+        }
+    }
+  // Any other AOV among them: every buffer, as renderAovs(scene).
+  const Aov mixed[] = {Aov::Depth, Aov::Specular};
+  EXPECT_FALSE(renderAovs(demoAt(32, 18), mixed).specular.empty());
+  fs::remove_all(dir);
+}
+
 TEST(Aov, Names) {
   for (Aov a : {Aov::Ambient, Aov::Diffuse, Aov::Specular, Aov::Emission, Aov::Normal, Aov::Depth,
                 Aov::ObjectId, Aov::TriangleId, Aov::Coverage})
