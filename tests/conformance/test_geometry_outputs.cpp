@@ -2,7 +2,8 @@
 // (phong/render.h, GeometryOutputs) against renderAovs, over the whole conformance matrix.
 //
 // Expected answer: the scanline frame's geometry is renderAovs' bit for bit on every pixel of every scene
-// (the same walk, the same function). The tiled frame's is too wherever its depth test keeps the same
+// (the same walk, the same function). The tiled frame's, under every SIMD target this machine runs (each
+// compiles the setup that keeps the pieces with its own instructions), is too wherever its depth test keeps the same
 // triangle as the reference's; where it keeps another (expected-differences.md §10), the two triangles'
 // window depths at the pixel centre lie within float rounding of each other — the only way the two depth
 // tests can disagree — and the pixel shows the tiled frame's own triangle, as its colour image does.
@@ -15,6 +16,7 @@
 
 #include "phong/aov.h"
 #include "phong/render.h"
+#include "phong/simd.h"
 #include "scenes.h"
 
 using namespace phong;
@@ -54,9 +56,14 @@ TEST(GeometryOutputs, EqualRenderAovsOverTheConformanceMatrix) {
     SCOPED_TRACE(c.name);
     const AovBuffers reference = renderAovs(scene);
     const std::size_t n = reference.covered.size();
-    for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
+    std::vector<RenderOptions> renderers = {{Rasterizer::Scanline, 1, std::nullopt}};
+    for (SimdTarget t : compiledSimdTargets())
+      if (simdTargetSupported(t)) renderers.push_back({Rasterizer::Tiled, 2, t});
+    for (const RenderOptions& options : renderers) {
+      const Rasterizer rasterizer = options.rasterizer;
+      SCOPED_TRACE(rasterizer == Rasterizer::Tiled ? simdTargetName(*options.simd) : "scanline");
       Geometry g(n);
-      Renderer(scene, {rasterizer, 2, std::nullopt}).render(g.outputs());
+      Renderer(scene, options).render(g.outputs());
       std::size_t differing = 0, others = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const bool equal = same(g.viewDepth[i], reference.viewDepth[i]) && same(g.windowDepth[i], reference.depth[i]) &&
@@ -86,7 +93,7 @@ TEST(GeometryOutputs, EqualRenderAovsOverTheConformanceMatrix) {
     pixels += n;
     ++scenes;
   }
-  std::printf("%d scenes, %zu pixels each rasterizer: the tiled frame keeps another triangle than the reference at %zu\n",
+  std::printf("%d scenes, %zu pixels each renderer: the tiled frames keep another triangle than the reference at %zu\n",
               scenes, pixels, otherTriangle);
   EXPECT_GT(scenes, 150);
 }
