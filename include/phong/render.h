@@ -122,7 +122,7 @@ inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;
 // (tests/conformance/expected-differences.md §10) — and then the triangle of its own colour image.
 //
 // Multisampling does not apply (as to renderAovs): with render.samples > 1 the colours are the resolve of the
-// samples, and the geometry is still the one-sample frame's, the triangle covering the pixel centre. So the
+// samples, and the geometry is still the one-sample frame's, the triangle nearest at the pixel centre. So the
 // geometry of a scene does not depend on its anti-aliasing, and an edge pixel's id is never a blend.
 struct GeometryOutputs {
   std::span<float> viewDepth;          // as AovBuffers::viewDepth: distance along the viewing axis, +inf background
