@@ -10,12 +10,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "phong/image.h"
+#include "phong/render.h"  // kNoId
 #include "phong/scene.h"
 
 namespace phong {
@@ -47,8 +49,6 @@ std::string aovNameList();  // "ambient, diffuse, ..., coverage", for messages
 // what is wrong, for a message. writeAov refuses exactly these; a client checks before rendering.
 std::string aovFormProblem(Aov aov, const std::string& path);
 
-inline constexpr std::uint32_t kNoId = 0xFFFFFFFFu;  // background in the id images
-
 struct AovBuffers {
   int width = 0, height = 0;
   // Row-major, row 0 = top; one element per pixel. Background pixels: zero colours, zero normal, depth 1,
@@ -64,6 +64,13 @@ struct AovBuffers {
 
 // Draws `scene` (its settings as given) and fills every buffer.
 AovBuffers renderAovs(const Scene& scene);
+
+// The same for the AOVs `wanted` only: when they are all the visible surface's geometry (normal, depth,
+// object-id, triangle-id), only the geometric buffers (normal, depth, viewDepth, objectId, triangleId,
+// covered) are filled, with the same values, by the reference frame's GeometryOutputs (phong/render.h) —
+// without evaluating the terms, about three times faster; otherwise every buffer, as renderAovs(scene).
+// Only the buffers of the AOVs wanted are to be read.
+AovBuffers renderAovs(const Scene& scene, std::span<const Aov> wanted);
 
 // The 8-bit picture of one AOV: colours clamped and quantised as the beauty image; normal (N+1)/2; depth
 // normalised over the visible pixels (nearest white, farthest dark grey, background black); ids and
