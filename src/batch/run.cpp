@@ -28,7 +28,6 @@
 
 #include "batch/encode.h"
 #include "batch/views.h"
-#include "phong/aov.h"
 #include "phong/batch.h"
 #include "phong/error.h"
 #include "phong/image.h"
@@ -153,42 +152,46 @@ class Manifest {
   std::mutex mutex_;
 };
 
-// One view's pixels: the colour image and the geometry the job asks for.
+// One view's pixels: the colour image and the geometry the job asks for, from the same frame
+// (Renderer::render with GeometryOutputs: renderAovs' values, the triangle the colour image shows).
 struct ViewPixels {
-  Image color;
-  AovBuffers geometry;  // depth, ids, normals (filled only when asked for)
+  const Image* color = nullptr;  // the Renderer's image, valid until its next frame
+  std::vector<float> viewDepth;
+  std::vector<std::uint32_t> objectId, triangleId;
+  std::vector<glm::vec3> normal;
 };
 
-bool needsGeometry(const Job& job) {
-  return std::any_of(job.outputs.begin(), job.outputs.end(), [](Output o) { return o != Output::Color; });
-}
-
-void drawView(Renderer& renderer, const Scene& scene, const Job& job, ViewPixels& pixels) {
-  pixels.color = renderer.render();
-  if (needsGeometry(job)) pixels.geometry = renderAovs(scene);
+void drawView(Renderer& renderer, const Scene& scene, const Job& job, ViewPixels& p) {
+  const std::size_t n = static_cast<std::size_t>(scene.image.width) * scene.image.height;
+  GeometryOutputs g;
+  auto wants = [&](Output o) { return std::find(job.outputs.begin(), job.outputs.end(), o) != job.outputs.end(); };
+  if (wants(Output::Depth)) p.viewDepth.resize(n), g.viewDepth = p.viewDepth;
+  if (wants(Output::ObjectId)) p.objectId.resize(n), g.objectId = p.objectId;
+  if (wants(Output::TriangleId)) p.triangleId.resize(n), g.triangleId = p.triangleId;
+  if (wants(Output::Normal)) p.normal.resize(n), g.normal = p.normal;
+  p.color = &renderer.render(g);
 }
 
 // The files of one view, encoded.
 std::vector<std::pair<Output, Bytes>> encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays) {
   std::vector<std::pair<Output, Bytes>> files;
-  const int w = p.color.width, h = p.color.height;
+  const int w = p.color->width, h = p.color->height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
   for (const Output o : job.outputs) {
-    const AovBuffers& g = p.geometry;
     Bytes bytes;
     switch (o) {
-      case Output::Color: bytes = encodePngRgb8(p.color.rgb.data(), w, h); break;
+      case Output::Color: bytes = encodePngRgb8(p.color->rgb.data(), w, h); break;
       case Output::Depth:
-        bytes = arrays == ArrayFormat::Npy ? encodeNpy(g.viewDepth.data(), "<f4", w, h, 1)
-                                           : encodePfm(g.viewDepth.data(), w, h, 1);
+        bytes = arrays == ArrayFormat::Npy ? encodeNpy(p.viewDepth.data(), "<f4", w, h, 1)
+                                           : encodePfm(p.viewDepth.data(), w, h, 1);
         break;
       case Output::Normal:
-        bytes = arrays == ArrayFormat::Npy ? encodeNpy(g.normal.data(), "<f4", w, h, 3)
-                                           : encodePfm(&g.normal[0].x, w, h, 3);
+        bytes = arrays == ArrayFormat::Npy ? encodeNpy(p.normal.data(), "<f4", w, h, 3)
+                                           : encodePfm(&p.normal[0].x, w, h, 3);
         break;
       case Output::ObjectId:
       case Output::TriangleId: {
-        const std::vector<std::uint32_t>& ids = o == Output::ObjectId ? g.objectId : g.triangleId;
+        const std::vector<std::uint32_t>& ids = o == Output::ObjectId ? p.objectId : p.triangleId;
         if (arrays == ArrayFormat::Npy) {
           std::vector<std::int32_t> v(n);  // −1 background, as the Python module's arrays
           for (std::size_t i = 0; i < n; ++i) v[i] = ids[i] == kNoId ? -1 : static_cast<std::int32_t>(ids[i]);
