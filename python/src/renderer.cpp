@@ -1,6 +1,8 @@
 // phong.Renderer and phong.explain (bindings.h): the scene converted with the GIL held, then the frame drawn
 // with it released, into numpy arrays allocated before.
+#include <algorithm>
 #include <cstdint>
+#include <map>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -67,26 +69,63 @@ class PyRenderer {
     const Scene scene = sceneFromPython(pyScene);
     checkImageSize(scene);
     const int w = scene.image.width, h = scene.image.height;
-    py::dict result;
-    std::optional<py::array_t<std::uint8_t>> color;
+    const std::size_t n = static_cast<std::size_t>(w) * h;
+    // Colour, depth, ids and normals come from one frame of the fast renderer (GeometryOutputs: renderAovs'
+    // values); the terms, coverage, albedo and uv from the reference's per-term frame (phong/aov.h).
+    auto geometric = [](Output o) {
+      return o == Output::Color || o == Output::Depth || o == Output::ObjectId || o == Output::TriangleId ||
+             o == Output::Normal;
+    };
+    std::map<Output, py::array> arrays;
+    GeometryOutputs geometry;
     bool needAovs = false;
     for (Output o : outputs) {
-      if (o == Output::Color) color = imageArray<std::uint8_t>(w, h, 3);
-      else needAovs = true;
+      if (arrays.count(o)) continue;
+      switch (o) {
+        case Output::Color: arrays[o] = imageArray<std::uint8_t>(w, h, 3); break;
+        case Output::Depth: {
+          auto a = imageArray<float>(w, h, 1);
+          geometry.viewDepth = std::span(a.mutable_data(), n);
+          arrays[o] = a;
+          break;
+        }
+        case Output::ObjectId:
+        case Output::TriangleId: {
+          // ids: the library's background kNoId is 0xFFFFFFFF, which is −1 as an int32.
+          auto a = imageArray<std::int32_t>(w, h, 1);
+          (o == Output::ObjectId ? geometry.objectId : geometry.triangleId) =
+              std::span(reinterpret_cast<std::uint32_t*>(a.mutable_data()), n);
+          arrays[o] = a;
+          break;
+        }
+        case Output::Normal: {
+          auto a = imageArray<float>(w, h, 3);
+          geometry.normal = std::span(reinterpret_cast<glm::vec3*>(a.mutable_data()), n);
+          arrays[o] = a;
+          break;
+        }
+        default: needAovs = true;
+      }
     }
+    const bool frame = std::any_of(outputs.begin(), outputs.end(), geometric);
     AovBuffers aovs;
     {
       py::gil_scoped_release release;
-      if (color) drawInto(scene, std::span(color->mutable_data(), static_cast<std::size_t>(color->size())));
+      if (frame) {
+        const auto color = arrays.find(Output::Color);
+        // Without a colour array the frame's colours go to the Renderer's scratch (an empty span).
+        std::span<std::uint8_t> rgb;
+        if (color != arrays.end()) rgb = std::span(static_cast<std::uint8_t*>(color->second.mutable_data()), n * 3);
+        drawInto(scene, rgb, geometry);
+      }
       if (needAovs) {
-        if (!color) checkScene(scene);  // drawInto checked it otherwise
+        if (!frame) checkScene(scene);  // drawInto checked it otherwise
         aovs = renderAovs(scene);
       }
     }
-    for (std::size_t i = 0; i < outputs.size(); ++i) {
-      if (outputs[i] == Output::Color) result[py::str(names[i])] = *color;
-      else result[py::str(names[i])] = aovArray(aovs, outputs[i]);
-    }
+    py::dict result;
+    for (std::size_t i = 0; i < outputs.size(); ++i)
+      result[py::str(names[i])] = geometric(outputs[i]) ? py::object(arrays[outputs[i]]) : aovArray(aovs, outputs[i]);
     return result;
   }
 
@@ -125,6 +164,7 @@ class PyRenderer {
   // A Renderer draws one frame at a time: a phong.Renderer shared by threads takes turns (one per thread
   // draws in parallel).
   std::mutex mutex_;
+  std::vector<std::uint8_t> scratch_;  // the colours of a frame drawn for its geometry alone
 
   // The arrays are sized before the scene is checked in full (which Renderer::update does only when the
   // scene changed): a size the scene file would refuse gets the file's message, and nothing is allocated.
@@ -134,7 +174,8 @@ class PyRenderer {
   }
 
   // Without the GIL. The Renderer prepares only what changed since its last frame (Renderer::update).
-  void drawInto(const Scene& scene, std::span<std::uint8_t> rgb) {
+  // An empty `rgb`: the colours go to scratch_ (a frame drawn for its geometry alone).
+  void drawInto(const Scene& scene, std::span<std::uint8_t> rgb, const GeometryOutputs& geometry = {}) {
     std::lock_guard lock(mutex_);
     if (!renderer_) {
       checkScene(scene);
@@ -142,7 +183,11 @@ class PyRenderer {
     } else {
       renderer_->update(scene);
     }
-    renderer_->renderInto(rgb);
+    if (rgb.empty()) {
+      scratch_.resize(static_cast<std::size_t>(scene.image.width) * scene.image.height * 3);
+      rgb = scratch_;
+    }
+    renderer_->renderInto(rgb, 0, geometry);
   }
 
   static py::object aovArray(const AovBuffers& b, Output o) {
@@ -210,8 +255,9 @@ safe, but its frames take turns.)")
   albedo       (H, W, 3) float32: the diffuse colour at the point, Md·kd (Md without a diffuse map)
   uv           (H, W, 3) float32: the texture coordinates (u, v, 0) the pixel was shaded with, unwrapped
                (a repeated texture's u goes past 1); 0 for background and where the material has no maps
-Every image but color comes from the reference renderer (phong/aov.h), which covers the same pixels; none
-of them is blended. Raises phong.Error for a bad scene or an unknown name.)")
+color, depth, object_id, triangle_id and normal come from one frame of the fast renderer (the geometry being
+the reference's values, bit for bit: docs/aov.md); the terms, coverage, albedo and uv from the reference
+renderer (phong/aov.h), which covers the same pixels; none of them is blended. Raises phong.Error for a bad scene or an unknown name.)")
       .def("render_into", &PyRenderer::renderInto, py::arg("scene"), py::kw_only(), py::arg("color"),
            "Renders the colour of `scene` into `color`, a writeable C-contiguous (H, W, 3) uint8 array: "
            "nothing is allocated.")
