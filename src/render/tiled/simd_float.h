@@ -20,7 +20,17 @@
 #include "core/fast_path.h"
 
 #include <cstdint>
+#include <version>  // names the standard library
+#if defined(_LIBCPP_VERSION)
+// libc++ (Emscripten's: the web build) declares the TS but implements none of it: simd_one_lane.h stands in
+// for the one-lane case, the only one such a build compiles.
+#if !defined(PHONG_SIMD_SCALAR)
+#error "libc++ has no std::experimental::simd: build the scalar SIMD target only (PHONG_SIMD_TARGETS=scalar)"
+#endif
+#include "render/tiled/simd_one_lane.h"
+#else
 #include <experimental/simd>
+#endif
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -32,7 +42,11 @@
 
 namespace phong::simd {
 
+#if defined(_LIBCPP_VERSION)
+namespace stdx = one_lane;
+#else
 namespace stdx = std::experimental;
+#endif
 
 #if defined(PHONG_SIMD_SCALAR)
 using NativeFloat = stdx::simd<float, stdx::simd_abi::scalar>;  // the scalar target: one lane
