@@ -31,6 +31,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "io/decimal.h"
 #include "io/mesh_readers.h"
 
 namespace phong::io {
@@ -73,7 +74,7 @@ class Tokens {
 bool parseFloat(std::string_view t, float& out) {
   if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
   double d = 0;
-  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), d);
+  const auto [ptr, ec] = io::parseDecimal(t.data(), t.data() + t.size(), d);
   const char* end = t.data() + t.size();
   if (ec == std::errc::result_out_of_range) {
     // from_chars leaves d alone; decide between overflow and underflow by the exponent's sign.

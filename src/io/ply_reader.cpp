@@ -27,6 +27,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "io/decimal.h"
 #include "io/mesh_readers.h"
 
 namespace phong::io {
@@ -256,7 +257,7 @@ class PlyReader {
     const char* end = tok.data() + tok.size();
     if constexpr (std::is_floating_point_v<T>) {
       double v = 0;
-      auto [p, ec] = std::from_chars(tok.data(), end, v);
+      auto [p, ec] = io::parseDecimal(tok.data(), end, v);
       if (ec == std::errc::result_out_of_range) {
         const bool negative = tok[0] == '-';
         const bool tiny = tok.find("e-") != std::string_view::npos || tok.find("E-") != std::string_view::npos;
@@ -269,7 +270,7 @@ class PlyReader {
       auto [p, ec] = std::from_chars(tok.data(), end, v);
       if (ec == std::errc() && p == end) return v;
       double d = 0;  // "3.0" where an integer is declared: accepted when integral
-      auto [p2, ec2] = std::from_chars(tok.data(), end, d);
+      auto [p2, ec2] = io::parseDecimal(tok.data(), end, d);
       if (ec2 != std::errc() || p2 != end) failHere("expected an integer, got " + printable(tok));
       (void)t;
       return fromFloating<T>(d);

@@ -1,6 +1,6 @@
 // A Scene back to a scene file (include/phong/scene_writer.h), the inverse of src/io/scene_parser.cpp.
 //
-// Numbers are written as the shortest decimal that reads back to the same float (std::to_chars), so a
+// Numbers are written as the shortest decimal that reads back to the same float (std::to_chars: io/decimal.h), so a
 // colour of 0.1f is written 0.1, not 0.10000000149011612, and parsing gives the very same bits. The
 // layout follows docs/scene-format.md's examples: one line per light, material and object.
 #include <algorithm>
@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/decimal.h"
 #include "phong/error.h"
 #include "phong/image.h"
 #include "phong/names.h"
@@ -32,9 +33,8 @@ std::string number(float v) {
   // JSON has no NaN nor infinity: such a value (a scene built in code) is written as a string, which the
   // parser refuses at its key (checkScene relies on it), rather than as text that is not JSON at all.
   if (!std::isfinite(v)) return std::isnan(v) ? "\"nan\"" : v > 0 ? "\"inf\"" : "\"-inf\"";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
-  return std::string(buffer, result.ptr);
+  char buffer[48];
+  return std::string(buffer, io::formatDecimal(buffer, v));  // shortest round trip
 }
 
 // Row by row, as the parser reads it.

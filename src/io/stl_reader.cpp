@@ -22,6 +22,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "io/decimal.h"
 #include "io/mesh_readers.h"
 
 namespace phong::io {
@@ -154,7 +155,7 @@ class AsciiStl {
       if (!next(t)) fail("the file ends inside a vector");
       double d = 0;
       if (t.size() > 1 && t[0] == '+') t.remove_prefix(1);
-      const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), d);
+      const auto [p, ec] = io::parseDecimal(t.data(), t.data() + t.size(), d);
       if (ec == std::errc::result_out_of_range) {
         d = t.find("e-") != std::string_view::npos || t.find("E-") != std::string_view::npos
                 ? 0.0
