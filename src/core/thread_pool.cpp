@@ -9,6 +9,11 @@ namespace phong {
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
   if (threads <= 0) threads = 1;
+#if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
+  // WebAssembly without shared memory (the web build, docs/web.md): std::thread cannot start a thread
+  // there, so the caller is the only worker, whatever was asked.
+  threads = 1;
+#endif
   // With more threads than processors a spinning thread would hold a processor another one needs.
   spin_ = threads <= static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });

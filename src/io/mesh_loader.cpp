@@ -16,6 +16,9 @@
 // Normals are never generated here (the renderer generates its own when asked), and
 // aiProcess_FindDegenerates is not used because it turns zero-area triangles into lines and points;
 // dropDegenerateTriangles removes and counts them instead.
+//
+// PHONG_WITHOUT_ASSIMP (the web build, CMakeLists.txt's PHONG_WEB block) compiles the Assimp path out: the
+// own readers stay, and any other format is the MeshLoad error kNoAssimp.
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
@@ -43,9 +46,11 @@
 #include <system_error>
 #include <vector>
 
+#if !defined(PHONG_WITHOUT_ASSIMP)
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#endif
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -54,7 +59,9 @@
 
 #include <nlohmann/json.hpp>
 
+#if !defined(PHONG_WITHOUT_ASSIMP)
 #include "io/assimp_material.h"
+#endif
 #include "io/mesh_readers.h"
 #include "io/mesh_wire.h"
 #include "phong/error.h"
@@ -98,6 +105,7 @@ void checkFile(const std::string& path) {
     fail(ErrorCode::MeshLoad, path, "gzip-compressed mesh files are not supported; decompress it first");
 }
 
+#if !defined(PHONG_WITHOUT_ASSIMP)
 // Assimp's matrices are row-major (a1..a4 is the first row); glm's are column-major.
 glm::mat4 toGlm(const aiMatrix4x4& m) {
   return glm::mat4(m.a1, m.b1, m.c1, m.d1,   // column 0
@@ -114,6 +122,7 @@ bool isGltf(const aiScene& scene, const std::string& path) {
   const std::string ext = lowercase(fs::path(path).extension().string());
   return ext == ".gltf" || ext == ".glb";
 }
+#endif  // !PHONG_WITHOUT_ASSIMP
 
 // Removes vertices no triangle uses (the ones only dropped triangles used, NaN positions among them), so
 // bounding boxes computed from positions see only drawn geometry.
@@ -143,6 +152,7 @@ void compactVertices(Mesh& mesh) {
   mesh.uvs = std::move(uvs);
 }
 
+#if !defined(PHONG_WITHOUT_ASSIMP)
 struct Walker {
   const aiScene& scene;
   MeshFile& out;
@@ -216,9 +226,11 @@ struct Walker {
     io::finishMesh(std::move(mesh), std::move(badNormals), out);
   }
 };
+#endif  // !PHONG_WITHOUT_ASSIMP
 
 }  // namespace
 
+#if !defined(PHONG_WITHOUT_ASSIMP)
 static MeshFile loadWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
@@ -250,6 +262,7 @@ static MeshFile loadWithAssimp(const std::string& path) {
   }
   return out;
 }
+#endif  // !PHONG_WITHOUT_ASSIMP
 
 // ---- the finishing steps every mesh goes through ---------------------------------------------------------
 
@@ -384,8 +397,6 @@ std::optional<std::string> readSibling(const std::string& objPath, const std::st
 
 // ---- Assimp in a child process ----------------------------------------------------------------------------
 
-constexpr int kAssimpTimeoutSeconds = 60;  // Assimp reads a 100 MB glTF in a few seconds
-
 void writeAll(int fd, const std::string& bytes) {
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -395,6 +406,12 @@ void writeAll(int fd, const std::string& bytes) {
     done += static_cast<std::size_t>(n);
   }
 }
+
+#if defined(PHONG_WITHOUT_ASSIMP)
+// What a build without Assimp says of any other format.
+constexpr char kNoAssimp[] = "this build reads OBJ, PLY, STL and scene files";
+#else
+constexpr int kAssimpTimeoutSeconds = 60;  // Assimp reads a 100 MB glTF in a few seconds
 
 // The importer's side, in the child: Assimp's answer for `path` as mesh-wire bytes; never throws.
 std::string assimpAnswer(const std::string& path) {
@@ -559,9 +576,18 @@ void checkOff(std::string_view bytes, const std::string& path) {
          "the OFF header claims " + std::to_string(counts[0]) + " vertices and " + std::to_string(counts[1]) +
              " faces, more than the file's " + std::to_string(bytes.size()) + " bytes can hold");
 }
+#endif  // PHONG_WITHOUT_ASSIMP
 
 }  // namespace
 
+#if defined(PHONG_WITHOUT_ASSIMP)
+void setAssimpHelper(std::vector<std::string>) {}  // nothing to start
+
+int runAssimpHelper(const std::string&) {
+  writeAll(STDOUT_FILENO, io::encodeMeshError(ErrorCode::MeshLoad, kNoAssimp));
+  return 0;
+}
+#else
 void setAssimpHelper(std::vector<std::string> helper) {
   std::lock_guard lock(helperMutex);
   helperCommand = std::move(helper);
@@ -571,6 +597,7 @@ int runAssimpHelper(const std::string& path) {
   writeAll(STDOUT_FILENO, assimpAnswer(path));
   return 0;
 }
+#endif
 
 MeshFile loadMeshFile(const std::string& path) {
   checkFile(path);
@@ -586,10 +613,14 @@ MeshFile loadMeshFile(const std::string& path) {
     } else if (ext == ".stl") {
       out = io::readStl(bytes, path);
     } else {
+#if defined(PHONG_WITHOUT_ASSIMP)
+      fail(ErrorCode::MeshLoad, path, kNoAssimp);
+#else
       if (ext == ".gltf" || ext == ".glb" || bytes.substr(0, 4) == "glTF")
         checkGltf(bytes, path, bytes.substr(0, 4) == "glTF" || ext == ".glb");
       if (ext == ".off") checkOff(bytes, path);
       out = loadWithAssimpIsolated(path);
+#endif
     }
   }
   if (out.meshes.empty()) fail(ErrorCode::MeshLoad, path, "no triangles");
