@@ -1,0 +1,235 @@
+// window.phong: the page's scriptable side (docs/web.md, "Scripting"), for tests and for teachers' own
+// pages. It owns the WebAssembly session (web/phong_web.cpp) and the canvas it draws into; the panel
+// (page.js) is a client of these calls like any other script.
+//
+//   phong.ready              a Promise, resolved once the module runs and the first scene is drawn
+//   phong.loadScene(json)    takes a scene file's text; a Promise resolved after its first frame (rejected
+//                            with the parser's message, the current scene kept)
+//   phong.sceneJson()        the scene file's text as edited
+//   phong.pixels()           the last frame: {width, height, data} with RGBA bytes, row 0 at the top
+//   phong.explain(x, y)      the object of `phong explain --json` for pixel (x, y)
+//   phong.set(key, value)    one edit by the key paths of `phong compare --vary` (phong/scene_edit.h),
+//                            drawn at once; throws with the parser's message (the scene unchanged)
+//
+// Everything is drawn by the library exactly as `phong render --simd scalar` draws it (tests/web/).
+'use strict';
+
+(function () {
+  const kSceneFile = '/scene.json';  // where a scene given as text lives in the module's file system
+
+  let core = null;     // the module (createPhongCore)
+  let session = null;  // its Session
+  let canvas = null;
+  let frame = null;    // the last frame's ImageData
+  let frameMs = 0;     // how long its render() took
+  const listeners = {scene: [], frame: []};
+
+  function emit(what, detail) {
+    for (const f of listeners[what]) f(detail);
+  }
+
+  // ---- files a scene names: fetched beside the page, written into the module's file system ----------------
+
+  function dirname(p) {
+    const i = p.lastIndexOf('/');
+    return i <= 0 ? '/' : p.slice(0, i);
+  }
+  function resolve(base, rel) {  // rel against the folder `base`, both absolute in the module's FS
+    const parts = (rel.startsWith('/') ? rel : base + '/' + rel).split('/');
+    const out = [];
+    for (const part of parts) {
+      if (part === '' || part === '.') continue;
+      if (part === '..') out.pop();
+      else out.push(part);
+    }
+    return '/' + out.join('/');
+  }
+  function exists(path) {
+    try {
+      core.FS.stat(path);
+      return true;
+    } catch (e) {
+      return false;
+    }
+  }
+  function writeFile(path, bytes) {
+    core.FS.mkdirTree(dirname(path));
+    core.FS.writeFile(path, bytes);
+  }
+
+  // PNG and JPEG are decoded by the browser (web/browser_images.cpp): the pixels as the file stores them,
+  // without colour management or premultiplied alpha.
+  async function registerImage(bytes, name) {
+    if (!(bytes[0] === 0x89 && bytes[1] === 0x50) && !(bytes[0] === 0xff && bytes[1] === 0xd8)) return;
+    const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const g = c.getContext('2d', {colorSpace: 'srgb'});
+    g.drawImage(bitmap, 0, 0);
+    const rgba = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    core.registerImage(bytes, bitmap.width, bitmap.height, new Uint8Array(rgba.buffer));
+  }
+
+  // Fetches `path` (absolute in the FS = the same path under the page's folder) unless it is there already.
+  async function provide(path) {
+    if (exists(path)) return core.FS.readFile(path);
+    let response;
+    try {
+      response = await fetch(new URL(path.slice(1), document.baseURI));
+    } catch (e) {
+      return null;
+    }
+    if (!response.ok) return null;  // the library reports the missing file, with its JSON path
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    writeFile(path, bytes);
+    return bytes;
+  }
+
+  async function provideImage(path) {
+    const bytes = await provide(path);
+    if (bytes) await registerImage(bytes, path).catch(() => {});  // undecodable: the library says so
+  }
+
+  // The mesh files and images a scene file names (and an OBJ's MTL and its maps), relative to `scenePath`.
+  async function provideFiles(jsonText, scenePath) {
+    let scene;
+    try {
+      scene = JSON.parse(jsonText);
+    } catch (e) {
+      return;  // the library reports the syntax error with its line and column
+    }
+    if (!scene || typeof scene !== 'object') return;
+    const base = dirname(scenePath);
+    const pending = [];
+    for (const m of Object.values(scene.materials || {}))
+      for (const key of ['diffuseMap', 'ambientMap', 'specularMap', 'emissionMap'])
+        if (m && typeof m[key] === 'string') pending.push(provideImage(resolve(base, m[key])));
+    for (const o of scene.objects || []) {
+      if (!o || typeof o.mesh !== 'string') continue;
+      const meshPath = resolve(base, o.mesh);
+      pending.push(provide(meshPath).then((bytes) => (bytes && /\.obj$/i.test(meshPath) ? provideObjLibraries(bytes, meshPath) : null)));
+    }
+    await Promise.all(pending);
+  }
+
+  async function provideObjLibraries(bytes, objPath) {
+    const text = new TextDecoder().decode(bytes);
+    const libraries = [...text.matchAll(/^\s*mtllib\s+(.+?)\s*$/gm)].map((m) => resolve(dirname(objPath), m[1]));
+    for (const lib of libraries) {
+      const mtl = await provide(lib);
+      if (!mtl) continue;
+      const maps = [...new TextDecoder().decode(mtl).matchAll(/^\s*map_K[ads]\s+(?:-\S+\s+\S+\s+)*(.+?)\s*$/gm)];
+      await Promise.all(maps.map((m) => provideImage(resolve(dirname(lib), m[1]))));
+    }
+  }
+
+  // ---- drawing ---------------------------------------------------------------------------------------------
+
+  function check(error) {
+    if (error) throw new Error(error);
+  }
+
+  // Renders the scene and puts the frame on the canvas.
+  function draw() {
+    const t0 = performance.now();
+    check(session.render());
+    frameMs = performance.now() - t0;
+    const w = session.width(), h = session.height();
+    frame = new ImageData(new Uint8ClampedArray(session.rgba()), w, h);  // a copy: memory may grow
+    if (canvas) {
+      if (canvas.width !== w || canvas.height !== h) {
+        canvas.width = w;
+        canvas.height = h;
+      }
+      canvas.getContext('2d').putImageData(frame, 0, 0);
+    }
+    emit('frame', {width: w, height: h, ms: frameMs});
+  }
+
+  function nextFrame() {
+    return new Promise((resolve) => requestAnimationFrame(() => resolve()));
+  }
+
+  // ---- the API ---------------------------------------------------------------------------------------------
+
+  async function loadScene(jsonText, path = kSceneFile) {
+    await phong.started;
+    await provideFiles(jsonText, path);
+    check(session.load(jsonText, path));
+    draw();
+    emit('scene', {path});
+    await nextFrame();  // painted
+  }
+
+  function set(keyPath, value) {
+    check(session.set(keyPath, typeof value === 'string' ? value : JSON.stringify(value)));
+    draw();
+    emit('scene', {key: keyPath});
+  }
+
+  function pixels() {
+    if (!frame) return null;
+    return {width: frame.width, height: frame.height, data: new Uint8ClampedArray(frame.data)};
+  }
+
+  function explain(x, y) {
+    const result = JSON.parse(session.explainJson(x, y));
+    if (result.error) throw new Error(result.error);
+    return result;
+  }
+
+  const phong = {
+    ready: null,
+    started: null,
+    loadScene,
+    sceneJson: () => session.json(),
+    pixels,
+    explain,
+    set,
+    // For the panel (page.js) and teachers' pages: the same session, a little further.
+    explainText: (x, y) => session.explainText(x, y),
+    scenePath: () => session.path(),
+    camera: () => JSON.parse(session.cameraJson()),
+    hasCamera: () => session.hasCamera(),
+    project: (p) => JSON.parse(session.project(p[0], p[1], p[2])),
+    warnings: () => session.warnings(),
+    frameMs: () => frameMs,
+    // One more edit, drawn without keeping it (flat | Gouraud | Phong side by side): ImageData.
+    variant(keyPath, value) {
+      check(session.renderVariant(keyPath, typeof value === 'string' ? value : JSON.stringify(value)));
+      return new ImageData(new Uint8ClampedArray(session.variantRgba()), session.width(), session.height());
+    },
+    // A term or geometry image (phong/aov.h names: ambient, diffuse, specular, emission, normal, depth): ImageData.
+    term(name) {
+      check(session.renderTerm(name));
+      return new ImageData(new Uint8ClampedArray(session.variantRgba()), session.width(), session.height());
+    },
+    // The last frame as the PNG file `phong render -o` writes.
+    png: () => new Uint8Array(session.png()),
+    // Writes files (a dropped mesh, an image) into the module's file system; images are decoded.
+    async addFile(path, bytes) {
+      await phong.started;
+      writeFile(path, bytes);
+      await registerImage(bytes, path).catch(() => {});
+    },
+    // A scene file's text for a mesh file already in the file system (framed, three-point lit, its own
+    // materials: what `phong render mesh.obj` draws).
+    meshSceneJson(meshPath, savePath) {
+      const out = JSON.parse(session.meshSceneJson(meshPath, savePath));
+      if (out.error) throw new Error(out.error);
+      return out.json;
+    },
+    on(what, f) {
+      listeners[what].push(f);
+    },
+    attach(c) {
+      canvas = c;
+      if (frame) draw();
+    },
+  };
+
+  phong.started = createPhongCore().then((M) => {
+    core = M;
+    session = new M.Session();
+  });
+  window.phong = phong;
+})();

@@ -1,0 +1,280 @@
+// The page's WebAssembly module (docs/web.md): one editable scene and the Renderer that draws it, bound to
+// JavaScript with embind. Everything here is a library call — the scene file text is edited with
+// editSceneJson (the key paths of `phong compare --vary`), parsed by parseScene, drawn by Renderer::renderInto
+// and explained by explainPixel + explanationJson — so the page shows what `phong render` and `phong explain`
+// print for the same scene file; web/phong.js is the page's side of these calls.
+//
+// Errors come back as text (the phong::Error message, as the command line prints it), never as exceptions
+// across the JavaScript boundary: a method that fails leaves the scene as it was.
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "phong/aov.h"
+#include "phong/error.h"
+#include "phong/explain.h"
+#include "phong/image.h"
+#include "phong/render.h"
+#include "phong/scene_edit.h"
+#include "phong/scene_io.h"
+#include "phong/scene_writer.h"
+
+namespace {
+
+using emscripten::val;
+
+// RGB8 rows to RGBA8 (alpha 255): what a canvas's ImageData holds.
+void toRgba(const std::vector<std::uint8_t>& rgb, std::vector<std::uint8_t>& rgba) {
+  const std::size_t pixels = rgb.size() / 3;
+  rgba.resize(pixels * 4);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    rgba[4 * i] = rgb[3 * i];
+    rgba[4 * i + 1] = rgb[3 * i + 1];
+    rgba[4 * i + 2] = rgb[3 * i + 2];
+    rgba[4 * i + 3] = 255;
+  }
+}
+
+val bytesView(const std::vector<std::uint8_t>& bytes) {
+  return val(emscripten::typed_memory_view(bytes.size(), bytes.data()));
+}
+
+// The Renderer's options in the browser: the tiled renderer on the calling thread (no pthreads in this
+// build), the one SIMD target compiled (scalar).
+phong::RenderOptions webOptions() {
+  phong::RenderOptions options;
+  options.threads = 1;
+  return options;
+}
+
+class Session {
+ public:
+  // Takes `json` (a scene file's text; `path` is its name in messages and the base of its mesh paths, in
+  // the module's file system) as the scene, drawn by the next render(). "" or the error.
+  std::string load(const std::string& json, const std::string& path) {
+    return attempt([&] {
+      phong::Scene scene;
+      std::string text = phong::editSceneJson(json, path, {}, &scene);
+      adopt(std::move(text), path, std::move(scene));
+    });
+  }
+
+  // One edit by key path (phong/scene_edit.h: `materials.plastic.shininess`, `lights[0].position`,
+  // `shading`...), `value` as JSON or a bare string. "" or the error (the scene unchanged).
+  std::string set(const std::string& key, const std::string& value) {
+    return attempt([&] {
+      phong::Scene scene;
+      std::string text = phong::editSceneJson(json_, path_, {{key, value}}, &scene);
+      adopt(std::move(text), path_, std::move(scene));
+    });
+  }
+
+  std::string json() const { return json_; }
+  std::string path() const { return path_; }
+  int width() const { return scene_ ? scene_->image.width : 0; }
+  int height() const { return scene_ ? scene_->image.height : 0; }
+  bool hasCamera() const { return scene_ && scene_->camera.specified; }
+
+  // The camera the frame is drawn with, as a scene file's `camera` value: the scene's own, or the framing
+  // one when it has none (so that orbiting can start from what is shown).
+  std::string cameraJson() const {
+    if (!scene_) return "null";
+    phong::CameraSettings c = scene_->camera;
+    if (!c.specified)
+      c = phong::framingCamera(phong::sceneBounds(*scene_), {0.0f, 0.0f, 1.0f}, 45.0f,
+                               static_cast<float>(width()) / static_cast<float>(height()));
+    auto v = [](const glm::vec3& p) {
+      return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + "]";
+    };
+    return "{\"position\": " + v(c.position) + ", \"target\": " + v(c.target) + ", \"up\": " + v(c.up) +
+           ", \"fovy\": " + std::to_string(c.fovy) + ", \"near\": " + std::to_string(c.near) +
+           ", \"far\": " + std::to_string(c.far) + "}";
+  }
+
+  // Draws the scene; returns the error ("" when drawn). The pixels are then rgba().
+  std::string render() {
+    return attempt([&] {
+      if (!renderer_) throw phong::Error(phong::ErrorCode::Usage, "", "", "no scene loaded");
+      rgb_.resize(static_cast<std::size_t>(width()) * height() * 3);
+      renderer_->renderInto(rgb_);
+      toRgba(rgb_, rgba_);
+    });
+  }
+  // The last frame, RGBA, row 0 at the top: a view of the module's memory, valid until the next call.
+  val rgba() const { return bytesView(rgba_); }
+
+  // The scene with one more edit (the scene kept as it is), drawn into variantRgba(): flat | Gouraud |
+  // Phong side by side are three of these. "" or the error.
+  std::string renderVariant(const std::string& key, const std::string& value) {
+    return attempt([&] {
+      phong::Scene scene;
+      phong::editSceneJson(json_, path_, {{key, value}}, &scene);
+      if (!variantRenderer_)
+        variantRenderer_ = std::make_unique<phong::Renderer>(scene, webOptions());
+      else
+        variantRenderer_->update(scene);
+      std::vector<std::uint8_t> rgb(static_cast<std::size_t>(scene.image.width) * scene.image.height * 3);
+      variantRenderer_->renderInto(rgb);
+      toRgba(rgb, variantRgba_);
+    });
+  }
+  val variantRgba() const { return bytesView(variantRgba_); }
+
+  // One term or geometry image (phong/aov.h: "ambient", "diffuse", "specular", "emission", "normal",
+  // "depth", ...) as aovImage draws it, into variantRgba(). "" or the error.
+  std::string renderTerm(const std::string& name) {
+    return attempt([&] {
+      const std::optional<phong::Aov> aov = phong::aovFromName(name);
+      if (!aov) throw phong::Error(phong::ErrorCode::Usage, "", "", "unknown image '" + name + "' (" + phong::aovNameList() + ")");
+      if (!aovs_) aovs_ = phong::renderAovs(loaded());
+      toRgba(phong::aovImage(*aovs_, *aov).rgb, variantRgba_);
+    });
+  }
+
+  // `phong explain --json` and the text form for pixel (x, y), or {"error": ...}.
+  std::string explainJson(int x, int y) const {
+    std::string out;
+    const std::string error = attempt([&] { out = phong::explanationJson(phong::explainPixel(loaded(), x, y)); });
+    return error.empty() ? out : "{\"error\": " + quoted(error) + "}";
+  }
+  std::string explainText(int x, int y) const {
+    std::string out;
+    const std::string error = attempt([&] { out = phong::explanationText(phong::explainPixel(loaded(), x, y)); });
+    return error.empty() ? out : error;
+  }
+
+  // The last frame as the PNG file `phong render -o` writes (the library's own encoder), as bytes.
+  val png() {
+    const std::string error = attempt([&] {
+      phong::Image image;
+      image.width = width();
+      image.height = height();
+      image.rgb = rgb_;
+      phong::writePng("/tmp/frame.png", image);
+      std::ifstream in("/tmp/frame.png", std::ios::binary);
+      png_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    });
+    if (!error.empty()) png_.clear();
+    return bytesView(png_);
+  }
+
+  // Where world point p lands in the image: "[x, y]" in pixels (row 0 at the top), or "null" behind the eye.
+  std::string project(float x, float y, float z) const {
+    if (!renderer_) return "null";
+    const glm::vec4 clip = renderer_->camera().clipFromWorld * glm::vec4(x, y, z, 1.0f);
+    if (!(clip.w > 0.0f)) return "null";
+    const float px = (clip.x / clip.w + 1.0f) * 0.5f * static_cast<float>(width());
+    const float py = (1.0f - clip.y / clip.w) * 0.5f * static_cast<float>(height());
+    return "[" + std::to_string(px) + ", " + std::to_string(py) + "]";
+  }
+
+  // The scene `phong render MESH` draws for a mesh file (sceneForMeshFile: framed, three-point lit, the file's
+  // materials), as a scene file's text to be saved at `savePath`: {"json": text} or {"error": message}.
+  std::string meshSceneJson(const std::string& meshPath, const std::string& savePath) const {
+    std::string text;
+    const std::string error = attempt([&] { text = phong::sceneToJson(phong::sceneForMeshFile(meshPath), savePath); });
+    return error.empty() ? "{\"json\": " + quoted(text) + "}" : "{\"error\": " + quoted(error) + "}";
+  }
+
+  // What loading the scene dropped or repaired, one line each.
+  std::string warnings() const {
+    std::string out;
+    if (scene_)
+      for (const std::string& w : scene_->warnings) out += w + "\n";
+    return out;
+  }
+
+ private:
+  const phong::Scene& loaded() const {
+    if (!scene_) throw phong::Error(phong::ErrorCode::Usage, "", "", "no scene loaded");
+    return *scene_;
+  }
+
+  template <class F>
+  static std::string attempt(F&& f) {
+    try {
+      f();
+      return "";
+    } catch (const std::bad_alloc&) {
+      return "out of memory";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+
+  // A JSON string.
+  static std::string quoted(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+      if (c == '"' || c == '\\') {
+        q += '\\';
+        q += c;
+      } else if (c == '\n') {
+        q += "\\n";
+      } else if (static_cast<unsigned char>(c) < 0x20) {
+        static constexpr char kHex[] = "0123456789abcdef";
+        q += "\\u00";
+        q += kHex[(c >> 4) & 0xF];
+        q += kHex[c & 0xF];
+      } else {
+        q += c;
+      }
+    }
+    return q + "\"";
+  }
+
+  // The scene replaces the current one once the Renderer has accepted it (Renderer::update throws for a
+  // scene it cannot draw, and keeps the previous one).
+  void adopt(std::string text, const std::string& path, phong::Scene scene) {
+    if (!renderer_)
+      renderer_ = std::make_unique<phong::Renderer>(scene, webOptions());
+    else
+      renderer_->update(scene);
+    json_ = std::move(text);
+    path_ = path;
+    scene_ = std::move(scene);
+    aovs_.reset();
+  }
+
+  std::string json_, path_;
+  std::optional<phong::Scene> scene_;
+  std::unique_ptr<phong::Renderer> renderer_, variantRenderer_;
+  std::optional<phong::AovBuffers> aovs_;
+  std::vector<std::uint8_t> rgb_, rgba_, variantRgba_, png_;
+};
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(phong_web) {
+  emscripten::class_<Session>("Session")
+      .constructor<>()
+      .function("load", &Session::load)
+      .function("set", &Session::set)
+      .function("json", &Session::json)
+      .function("path", &Session::path)
+      .function("width", &Session::width)
+      .function("height", &Session::height)
+      .function("hasCamera", &Session::hasCamera)
+      .function("cameraJson", &Session::cameraJson)
+      .function("render", &Session::render)
+      .function("rgba", &Session::rgba)
+      .function("renderVariant", &Session::renderVariant)
+      .function("renderTerm", &Session::renderTerm)
+      .function("variantRgba", &Session::variantRgba)
+      .function("explainJson", &Session::explainJson)
+      .function("explainText", &Session::explainText)
+      .function("png", &Session::png)
+      .function("project", &Session::project)
+      .function("meshSceneJson", &Session::meshSceneJson)
+      .function("warnings", &Session::warnings);
+  emscripten::function("demoSceneJson", emscripten::optional_override([] { return std::string(phong::demoSceneJson()); }));
+}
