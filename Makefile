@@ -17,7 +17,8 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
 
-.PHONY: all deps build demo course check test install test-aarch64 clean bench bench-batch fuzz fuzz-build test-fuzz test-asan test-tsan
+.PHONY: all deps build demo course check test install test-aarch64 clean bench bench-batch fuzz fuzz-build test-fuzz test-asan test-tsan \
+        web serve bench-web
 
 all: build
 
@@ -53,8 +54,8 @@ demo: build
 course: build
 	scenes/course/render.sh $(BUILD)/phong out/course
 
-# The quick loop: the Release build and its ctest suite, no sanitizers.
-check: build
+# The quick loop: the Release build and its ctest suite, no sanitizers (the suite's web test needs the page).
+check: build web
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The library (static and shared), its headers, CMake package and phong.pc, and the programs, under PREFIX
@@ -65,7 +66,7 @@ install: build
 
 # The whole suite, then (issue 7) a short fuzz pass, the unit suite again under ASan + UBSan, and the render
 # tests (both rasterizers, the tiled one threaded) under TSan, each in its own build directory.
-test: build
+test: build web
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 	$(MAKE) --no-print-directory test-fuzz test-asan test-tsan
 
@@ -147,3 +148,30 @@ test-aarch64: deps-aarch64 $(ARM_BUILD)/CMakeCache.txt
 	$(ARM_QEMU) $(ARM_BUILD)/phong --version
 	ctest --test-dir $(ARM_BUILD) -L kernels --output-on-failure
 	tests/run_shards.sh 2 $(ARM_QEMU) $(ARM_BUILD)/tests/phong_tests --gtest_brief=1
+
+# ---- the web page (issue 21; docs/web.md) ----------------------------------------------------------------
+# The library compiled to WebAssembly by Debian's Emscripten 3.1.6 (cmake/toolchains/emscripten.cmake: the
+# scalar SIMD target, one thread, no Assimp/libpng/libjpeg/OpenSSL), with web/'s page, in $(WEB_SITE): any
+# static file server serves it. The suite's web.page test (tests/web/page_test.py) drives Debian's Chromium
+# through chromedriver and Selenium, which is why `make check` and `make test` build it first.
+WEB_PKGS  := emscripten chromium chromium-driver python3-selenium
+DEB_PKGS  += $(WEB_PKGS)
+WEB_BUILD ?= $(BUILD)/web-build
+WEB_SITE  ?= $(BUILD)/web
+PORT      ?= 8021
+
+$(WEB_BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(WEB_BUILD) -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/emscripten.cmake -DCMAKE_BUILD_TYPE=Release \
+	  -DPHONG_WEB_OUTPUT=$(abspath $(WEB_SITE)) $(LAUNCHER) -Wno-dev
+
+web: deps $(WEB_BUILD)/CMakeCache.txt
+	cmake --build $(WEB_BUILD) -j $(JOBS) --target phong_web_site
+
+# The page on http://127.0.0.1:$(PORT)/ (PORT=... for another), until interrupted.
+serve: web
+	@echo "phong: http://127.0.0.1:$(PORT)/"
+	python3 -m http.server --bind 127.0.0.1 --directory $(WEB_SITE) $(PORT)
+
+# Frames per second of the page while a slider moves, in headless Chromium (docs/web.md, "Speed").
+bench-web: build web
+	/usr/bin/python3 bench/web_frame_rate.py $(WEB_SITE)

@@ -65,3 +65,6 @@ add_test(NAME batch.kill_and_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/kill_resume_test.sh ${PHONG_TEST_CLI}
                  ${CMAKE_CURRENT_BINARY_DIR}/batch/kill_resume)
 set_tests_properties(batch.kill_and_resume PROPERTIES LABELS batch TIMEOUT 300 PROCESSORS 2)
+
+# Issue 21: the web page in headless Chromium, against the command line (web/CMakeLists.txt).
+add_subdirectory(web)
