@@ -5,9 +5,9 @@
 //
 // It is the subset simd_float.h and pixel_packing.h use, each operation what libstdc++'s scalar ABI
 // (bits/simd_scalar.h) does with one value: the plain operator, std::min/std::max (so NaN goes where
-// std::min sends it), std::sqrt, std::floor, static_cast and a bit cast (__builtin_bit_cast: libc++ 13 has no std::bit_cast). So the scalar target computes
-// the same floats under either library, and the web page draws the bytes `phong render --simd scalar`
-// writes (tests/web/).
+// std::min sends it), std::sqrt, std::floor, static_cast and a bit cast (__builtin_bit_cast: libc++ 13 has
+// no std::bit_cast). So the scalar target computes the same floats under either library, and the web page
+// draws the bytes `phong render --simd scalar` writes (tests/web/).
 #pragma once
 
 #include "core/fast_path.h"
