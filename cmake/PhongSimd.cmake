@@ -16,6 +16,7 @@ set(PHONG_SIMD_FLAGS_avx512 -mavx512f -mavx512cd -mavx512bw -mavx512dq -mavx512v
 set(PHONG_SIMD_FLAGS_avx2 -mavx2 -mfma -mbmi -mbmi2 -mpopcnt)
 set(PHONG_SIMD_FLAGS_sse4 -msse4.2 -mpopcnt)
 set(PHONG_SIMD_FLAGS_neon "")
+set(PHONG_SIMD_FLAGS_simd128 -msimd128)           # WebAssembly (the web build): src/render/tiled/simd_wasm128.h
 set(PHONG_SIMD_FLAGS_scalar -DPHONG_SIMD_SCALAR)  # one lane: std::experimental::simd_abi::scalar
 set(PHONG_SIMD_FLAGS_native "")                  # PHONG_NATIVE: everything is -march=native already
 
@@ -23,6 +24,10 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(PHONG_SIMD_ALL_TARGETS avx512 avx2 sse4 scalar)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
   set(PHONG_SIMD_ALL_TARGETS neon scalar)
+elseif(EMSCRIPTEN)
+  # One per module (cmake/toolchains/emscripten.cmake): a browser without SIMD128 cannot compile a module that
+  # contains it, so there is nothing to choose between at run time; the page picks the module.
+  set(PHONG_SIMD_ALL_TARGETS simd128 scalar)
 else()
   set(PHONG_SIMD_ALL_TARGETS scalar)
 endif()

@@ -11,7 +11,15 @@ set(PHONG_WEB_MESHES 02_small/suzanne.obj 02_small/teapot.obj 02_small/spot/spot
 add_executable(phong_web phong_web.cpp browser_images.cpp)
 target_link_libraries(phong_web PRIVATE phong_static)
 target_include_directories(phong_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
-set_target_properties(phong_web PROPERTIES OUTPUT_NAME phong-core RUNTIME_OUTPUT_DIRECTORY ${PHONG_WEB_OUTPUT})
+# phong-core.{js,wasm} for the simd128 target, phong-core-scalar.{js,wasm} for scalar (the page picks one).
+if(PHONG_SIMD_TARGETS STREQUAL "scalar")
+  set(PHONG_WEB_MODULE phong-core-scalar)
+elseif(PHONG_SIMD_TARGETS STREQUAL "simd128")
+  set(PHONG_WEB_MODULE phong-core)
+else()
+  message(FATAL_ERROR "the web build compiles one SIMD target, simd128 or scalar (PHONG_SIMD_TARGETS=${PHONG_SIMD_TARGETS})")
+endif()
+set_target_properties(phong_web PROPERTIES OUTPUT_NAME ${PHONG_WEB_MODULE} RUNTIME_OUTPUT_DIRECTORY ${PHONG_WEB_OUTPUT})
 # MODULARIZE: the page creates the module when it wants it (createPhongCore(), a Promise). Memory grows as
 # a scene needs it; FS for the scene's mesh and image files (the page writes them in); the files the
 # library writes (a PNG) are read back with FS too.

@@ -1,10 +1,13 @@
 # The web build (issue 21; docs/web.md): the library compiled to WebAssembly with Debian's Emscripten
 # (`emscripten`, 3.1.6), for the page of web/. `make web` uses it:
 #   cmake -S . -B build/web-build -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/emscripten.cmake
-#   cmake --build build/web-build --target phong_web
+#   cmake --build build/web-build --target phong_web_site
 # What differs from a native build, all decided here and in the PHONG_WEB block at the end of CMakeLists.txt:
-#   - one SIMD target, scalar (the processor is the browser's, and libc++ has no std::experimental::simd:
-#     src/render/tiled/simd_one_lane.h);
+#   - one SIMD target per module: simd128 (phong-core.wasm: WebAssembly SIMD128, 4 lanes) or, in a second build
+#     directory, scalar (phong-core-scalar.wasm, for a browser without SIMD128; the page picks). A module with
+#     SIMD128 instructions does not compile at all where they are missing, so one build cannot choose at run
+#     time as native builds do; libc++ has no std::experimental::simd (src/render/tiled/simd_wasm128.h and
+#     simd_one_lane.h stand in);
 #   - no Assimp, libjpeg, libpng or OpenSSL (Emscripten has none of them, and its -sUSE_LIBPNG ports would be
 #     downloaded): cmake/web/dependencies.cmake answers their find_package calls with empty targets, and
 #     the sources that need them are left out (OBJ, PLY and STL are read by the library's own readers;
@@ -18,7 +21,7 @@ endif()
 include(${PHONG_EMSCRIPTEN_ROOT}/cmake/Modules/Platform/Emscripten.cmake)
 
 set(PHONG_WEB ON CACHE BOOL "Build the web page's WebAssembly module (web/)")
-set(PHONG_SIMD_TARGETS scalar CACHE STRING "The web build's one SIMD target")
+set(PHONG_SIMD_TARGETS simd128 CACHE STRING "The web build's one SIMD target: simd128 (phong-core.wasm) or scalar (phong-core-scalar.wasm)")
 set(PHONG_BUILD_CLI OFF CACHE BOOL "")
 set(PHONG_BUILD_TESTS OFF CACHE BOOL "")
 set(PHONG_BUILD_VIEWER OFF CACHE BOOL "")

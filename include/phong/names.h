@@ -49,7 +49,7 @@ PHONG_ENUM_NAMES(PrimitiveKind, "primitive", {"sphere", PrimitiveKind::Sphere}, 
 PHONG_ENUM_NAMES(Rasterizer, "rasterizer", {"tiled", Rasterizer::Tiled}, {"scanline", Rasterizer::Scanline});
 PHONG_ENUM_NAMES(SimdTarget, "SIMD target", {"scalar", SimdTarget::Scalar}, {"sse4", SimdTarget::Sse4},
                  {"avx2", SimdTarget::Avx2}, {"avx512", SimdTarget::Avx512}, {"neon", SimdTarget::Neon},
-                 {"native", SimdTarget::Native});
+                 {"simd128", SimdTarget::Simd128}, {"native", SimdTarget::Native});
 PHONG_ENUM_NAMES(TextureWrap, "texture wrap", {"repeat", TextureWrap::Repeat}, {"clamp", TextureWrap::Clamp},
                  {"mirror", TextureWrap::Mirror});
 PHONG_ENUM_NAMES(TextureFilter, "texture filter", {"trilinear", TextureFilter::Trilinear},

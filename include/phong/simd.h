@@ -20,10 +20,11 @@ enum class SimdTarget {
   Avx2,    // x86-64: AVX2 + FMA + BMI2, 8 lanes
   Avx512,  // x86-64: AVX-512 F/CD/BW/DQ/VL/VBMI + BMI2, 16 lanes
   Neon,    // AArch64: Advanced SIMD, 4 lanes
+  Simd128,  // WebAssembly: SIMD128, 4 lanes (the web build, docs/web.md)
   Native,  // a PHONG_NATIVE build: everything compiled for the building machine (-march=native)
 };
 
-// "scalar", "sse4", "avx2", "avx512", "neon", "native".
+// "scalar", "sse4", "avx2", "avx512", "neon", "simd128", "native".
 const char* simdTargetName(SimdTarget target);
 std::optional<SimdTarget> simdTargetFromName(std::string_view name);
 // The names of the targets this build was compiled for, best first, joined by `separator`

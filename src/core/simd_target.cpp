@@ -46,6 +46,10 @@ bool processorRuns(SimdTarget target) {
     case SimdTarget::Neon:  // Advanced SIMD is part of every AArch64 processor
       return true;
 #endif
+#if defined(__EMSCRIPTEN__)
+    case SimdTarget::Simd128:  // a browser without SIMD128 does not compile a module that has it at all
+      return true;
+#endif
     default:
       return false;
   }

@@ -23,11 +23,14 @@
 #include <version>  // names the standard library
 #if defined(_LIBCPP_VERSION)
 // libc++ (Emscripten's: the web build) declares the TS but implements none of it: simd_one_lane.h stands in
-// for the one-lane case, the only one such a build compiles.
-#if !defined(PHONG_SIMD_SCALAR)
-#error "libc++ has no std::experimental::simd: build the scalar SIMD target only (PHONG_SIMD_TARGETS=scalar)"
-#endif
+// for the scalar target, simd_wasm128.h for WebAssembly's SIMD128.
+#if defined(PHONG_SIMD_SCALAR)
 #include "render/tiled/simd_one_lane.h"
+#elif defined(__wasm_simd128__)
+#include "render/tiled/simd_wasm128.h"
+#else
+#error "libc++ has no std::experimental::simd: build the scalar or the simd128 target (PHONG_SIMD_TARGETS)"
+#endif
 #else
 #include <experimental/simd>
 #endif
@@ -42,8 +45,10 @@
 
 namespace phong::simd {
 
-#if defined(_LIBCPP_VERSION)
+#if defined(_LIBCPP_VERSION) && defined(PHONG_SIMD_SCALAR)
 namespace stdx = one_lane;
+#elif defined(_LIBCPP_VERSION)
+namespace stdx = wasm128;
 #else
 namespace stdx = std::experimental;
 #endif
