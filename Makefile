@@ -156,16 +156,24 @@ test-aarch64: deps-aarch64 $(ARM_BUILD)/CMakeCache.txt
 # through chromedriver and Selenium, which is why `make check` and `make test` build it first.
 WEB_PKGS  := emscripten chromium chromium-driver python3-selenium
 DEB_PKGS  += $(WEB_PKGS)
-WEB_BUILD ?= $(BUILD)/web-build
-WEB_SITE  ?= $(BUILD)/web
-PORT      ?= 8021
+# Two modules, one per SIMD target (a browser without SIMD128 cannot compile a module that has it): the
+# simd128 one in $(WEB_BUILD), the scalar one in $(WEB_SCALAR_BUILD); the page loads the one the browser runs.
+WEB_BUILD        ?= $(BUILD)/web-build
+WEB_SCALAR_BUILD ?= $(BUILD)/web-build-scalar
+WEB_SITE         ?= $(BUILD)/web
+PORT             ?= 8021
+WEB_CONFIGURE     = cmake -S . -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/emscripten.cmake -DCMAKE_BUILD_TYPE=Release \
+                    -DPHONG_WEB_OUTPUT=$(abspath $(WEB_SITE)) $(LAUNCHER) -Wno-dev
 
 $(WEB_BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(WEB_BUILD) -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/emscripten.cmake -DCMAKE_BUILD_TYPE=Release \
-	  -DPHONG_WEB_OUTPUT=$(abspath $(WEB_SITE)) $(LAUNCHER) -Wno-dev
+	$(WEB_CONFIGURE) -B $(WEB_BUILD) -DPHONG_SIMD_TARGETS=simd128
 
-web: deps $(WEB_BUILD)/CMakeCache.txt
+$(WEB_SCALAR_BUILD)/CMakeCache.txt: | deps
+	$(WEB_CONFIGURE) -B $(WEB_SCALAR_BUILD) -DPHONG_SIMD_TARGETS=scalar
+
+web: deps $(WEB_BUILD)/CMakeCache.txt $(WEB_SCALAR_BUILD)/CMakeCache.txt
 	cmake --build $(WEB_BUILD) -j $(JOBS) --target phong_web_site
+	cmake --build $(WEB_SCALAR_BUILD) -j $(JOBS) --target phong_web_site
 
 # The page on http://127.0.0.1:$(PORT)/ (PORT=... for another), until interrupted.
 serve: web

@@ -43,7 +43,7 @@
   function frameStatus() {
     const p = phong.pixels();
     const warnings = phong.warnings().trim().replace(/\n/g, '; ');
-    if (p) status(`${p.width}×${p.height} · ${phong.frameMs().toFixed(1)} ms per frame` + (warnings ? ' · ' + warnings : ''));
+    if (p) status(`${p.width}×${p.height} · ${phong.frameMs().toFixed(1)} ms per frame (${phong.simd()})` + (warnings ? ' · ' + warnings : ''));
   }
 
   // ---- edits: coalesced to one frame per animation frame -------------------------------------------------
@@ -79,12 +79,30 @@
     c.height = image.height;
     c.getContext('2d').putImageData(image, 0, 0);
   }
+  // Gouraud left of the wipe, Phong right of it, the frame's own size.
+  let wiped = null;  // [gouraud, phong] ImageData of the scene as it is
+  function paintWipe() {
+    const [g, p] = wiped;
+    const out = new ImageData(g.width, g.height);
+    const split = Math.round(Number($('wipe').value) * g.width);
+    for (let y = 0; y < g.height; ++y) {
+      const row = y * g.width * 4;
+      out.data.set(g.data.subarray(row, row + split * 4), row);
+      out.data.set(p.data.subarray(row + split * 4, row + g.width * 4), row + split * 4);
+    }
+    for (let y = 0; y < g.height; ++y) out.data.set([255, 255, 255, 255], (y * g.width + Math.min(split, g.width - 1)) * 4);
+    paint('frame', out);
+  }
   function showView() {
     $('side-by-side').hidden = view !== 'shading';
     $('drop').hidden = view === 'shading';
+    $('wipe').hidden = $('wipe-label').hidden = view !== 'wipe';
     try {
       if (view === 'shading') {
         for (const s of ['flat', 'gouraud', 'phong']) paint('side-' + s, phong.variant('shading', s));
+      } else if (view === 'wipe') {
+        wiped = [phong.variant('shading', 'gouraud'), phong.variant('shading', 'phong')];
+        paintWipe();
       } else if (view !== 'image') {
         paint('frame', phong.term(view));
       }
@@ -567,6 +585,7 @@
       if (view === 'image') phong.attach($('frame'));  // the beauty frame again
       showView();
     });
+    $('wipe').addEventListener('input', () => wiped && paintWipe());
     phong.on('frame', () => {
       if (view !== 'image') showView();
       if (probe) {

@@ -20,7 +20,7 @@
   let core = null;     // the module (createPhongCore)
   let session = null;  // its Session
   let canvas = null;
-  let frame = null;    // the last frame's ImageData
+  let frame = null;    // the last frame's size; its pixels are the session's (rgba())
   let frameMs = 0;     // how long its render() took
   const listeners = {scene: [], frame: []};
 
@@ -134,14 +134,17 @@
     check(session.render());
     frameMs = performance.now() - t0;
     const w = session.width(), h = session.height();
-    frame = new ImageData(new Uint8ClampedArray(session.rgba()), w, h);  // a copy: memory may grow
+    // The module's memory, not a copy: valid until the next call into it (memory may grow).
+    const rgba = session.rgba();
+    const image = new ImageData(new Uint8ClampedArray(rgba.buffer, rgba.byteOffset, rgba.length), w, h);
     if (canvas) {
       if (canvas.width !== w || canvas.height !== h) {
         canvas.width = w;
         canvas.height = h;
       }
-      canvas.getContext('2d').putImageData(frame, 0, 0);
+      canvas.getContext('2d').putImageData(image, 0, 0);
     }
+    frame = {width: w, height: h};
     emit('frame', {width: w, height: h, ms: frameMs});
   }
 
@@ -168,7 +171,7 @@
 
   function pixels() {
     if (!frame) return null;
-    return {width: frame.width, height: frame.height, data: new Uint8ClampedArray(frame.data)};
+    return {width: frame.width, height: frame.height, data: new Uint8ClampedArray(session.rgba())};  // a copy
   }
 
   function explain(x, y) {
@@ -193,6 +196,7 @@
     project: (p) => JSON.parse(session.project(p[0], p[1], p[2])),
     warnings: () => session.warnings(),
     frameMs: () => frameMs,
+    simd: () => core.simdTarget(),  // "simd128" or "scalar": the module's SIMD target
     // One more edit, drawn without keeping it (flat | Gouraud | Phong side by side): ImageData.
     variant(keyPath, value) {
       check(session.renderVariant(keyPath, typeof value === 'string' ? value : JSON.stringify(value)));
@@ -223,13 +227,41 @@
     },
     attach(c) {
       canvas = c;
-      if (frame) draw();
+      if (frame) {
+        c.width = frame.width;
+        c.height = frame.height;
+        const rgba = session.rgba();
+        c.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer, rgba.byteOffset, rgba.length),
+                                                      frame.width, frame.height), 0, 0);
+      }
     },
   };
 
-  phong.started = createPhongCore().then((M) => {
+  // The module: phong-core.js (the simd128 target) where the browser compiles WebAssembly SIMD128, else
+  // phong-core-scalar.js (the scalar target); `?simd=scalar` or `?simd=simd128` in the page's address chooses.
+  // A module with SIMD128 instructions does not compile at all in a browser without them: this tiny one,
+  // i8x16.popcnt(i8x16.splat(0)), tells.
+  const kSimdProbe = new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 1, 5, 1, 96, 0, 1, 123, 3, 2, 1, 0, 10, 10, 1, 8, 0,
+                                     65, 0, 253, 15, 253, 98, 11]);
+  function moduleScript() {
+    const asked = new URLSearchParams(location.search).get('simd');
+    const simd = asked ? asked !== 'scalar' : WebAssembly.validate(kSimdProbe);
+    return simd ? 'phong-core.js' : 'phong-core-scalar.js';
+  }
+  function loadScript(src) {
+    return new Promise((resolve, reject) => {
+      const s = document.createElement('script');
+      s.src = src;
+      s.onload = resolve;
+      s.onerror = () => reject(new Error(`${src} did not load (make web builds it)`));
+      document.head.append(s);
+    });
+  }
+
+  phong.started = loadScript(moduleScript()).then(() => createPhongCore()).then((M) => {
     core = M;
     session = new M.Session();
   });
+  phong.ready = phong.started;  // page.js: and its first scene drawn
   window.phong = phong;
 })();

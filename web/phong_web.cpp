@@ -27,6 +27,7 @@
 #include "phong/scene_edit.h"
 #include "phong/scene_io.h"
 #include "phong/scene_writer.h"
+#include "phong/simd.h"
 
 namespace {
 
@@ -232,13 +233,31 @@ class Session {
     return q + "\"";
   }
 
-  // The scene replaces the current one once the Renderer has accepted it (Renderer::update throws for a
-  // scene it cannot draw, and keeps the previous one).
+  // The scene replaces the current one once the Renderer has accepted it (it throws for a scene it cannot
+  // draw, and keeps the previous one). Every edit is parsed again, which builds every primitive again: an
+  // object whose primitive is written as before keeps the meshes already built (the same source gives the
+  // same mesh), so that an edit of the camera alone moves the camera and nothing else (Renderer::setCamera),
+  // and any other edit prepares the scene once (Renderer::setScene: parseScene has checked it, where
+  // Renderer::update would write and parse it again: ~2 ms a frame here). Mesh files are read again: a file
+  // of the same name may have been replaced (dropped again).
   void adopt(std::string text, const std::string& path, phong::Scene scene) {
-    if (!renderer_)
+    if (!renderer_) {
       renderer_ = std::make_unique<phong::Renderer>(scene, webOptions());
-    else
-      renderer_->update(scene);
+    } else {
+      for (std::size_t i = 0; i < scene.objects.size() && i < scene_->objects.size(); ++i) {
+        phong::Object& now = scene.objects[i];
+        const phong::Object& before = scene_->objects[i];
+        if (now.meshFile.empty() && before.meshFile.empty() && !now.meshSource.empty() &&
+            now.meshSource == before.meshSource && now.parts.size() == before.parts.size())
+          for (std::size_t k = 0; k < now.parts.size(); ++k) now.parts[k].mesh = before.parts[k].mesh;
+      }
+      phong::Scene cameraAsBefore = scene;
+      cameraAsBefore.camera = scene_->camera;
+      if (!(cameraAsBefore == *scene_))
+        renderer_->setScene(scene);
+      else if (!(scene.camera == scene_->camera))
+        renderer_->setCamera(scene.camera);
+    }
     json_ = std::move(text);
     path_ = path;
     scene_ = std::move(scene);
@@ -276,5 +295,6 @@ EMSCRIPTEN_BINDINGS(phong_web) {
       .function("project", &Session::project)
       .function("meshSceneJson", &Session::meshSceneJson)
       .function("warnings", &Session::warnings);
+  emscripten::function("simdTarget", emscripten::optional_override([] { return std::string(phong::simdTargetName(phong::bestSimdTarget())); }));
   emscripten::function("demoSceneJson", emscripten::optional_override([] { return std::string(phong::demoSceneJson()); }));
 }

@@ -17,7 +17,8 @@ SIMD target, docs/web.md "Exact"):
   5. a course scene (an attenuated point light, other settings) loaded with phong.loadScene;
   6. an OBJ file given to the page's file input (as a drop is) against `phong render mesh.obj`;
   7. a broken file: a readable message, and the scene and its image unchanged;
-  8. the URL: index.html#scene=<base64url> opens the edited scene, the same pixels.
+  8. the URL: index.html#scene=<base64url> opens the edited scene, the same pixels;
+  9. Chromium gets the simd128 module, and ?simd=scalar the scalar one, which draws the same bytes.
 
 It fails, never skips: a browser or server that cannot start is a failure with its reason. Both are stopped
 at the end, whatever happened.
@@ -207,7 +208,8 @@ def two_frames(driver):
 # ---- the checks -----------------------------------------------------------------------------------------------
 
 def run(site, phong, workdir, screenshot):
-    for f in ('index.html', 'phong-core.js', 'phong-core.wasm', 'phong-api.js', 'page.js'):
+    for f in ('index.html', 'phong-core.js', 'phong-core.wasm', 'phong-core-scalar.js', 'phong-core-scalar.wasm',
+              'phong-api.js', 'page.js'):
         check(os.path.exists(os.path.join(site, f)), f'{site}/{f} missing: run `make web` first')
     cli = Cli(phong, workdir)
     server = start_server(site)
@@ -322,6 +324,17 @@ def run(site, phong, workdir, screenshot):
         errors = [l['message'] for l in driver.get_log('browser')
                   if l['level'] == 'SEVERE' and 'favicon' not in l['message']]
         check(not errors, 'the page logged errors: ' + ' | '.join(errors))
+
+        # 9. The scalar module (for browsers without SIMD128), chosen by ?simd=scalar: the same bytes.
+        check(call(driver, 'return phong.simd();') == 'simd128', 'Chromium did not get the simd128 module')
+        driver.get(url + '?simd=scalar')
+        call(driver, 'await phong.ready;')
+        check(call(driver, 'return phong.simd();') == 'scalar', '?simd=scalar did not load the scalar module')
+        call(driver, 'await phong.loadScene(arguments[0]); phong.set("materials.gold-tight.shininess", 40);', demo)
+        compare('the scalar module: the demo with gold-tight at shininess 40', page_pixels(driver),
+                cli.render('scalar', json.dumps(dict(json.loads(demo), materials={
+                    **json.loads(demo)['materials'],
+                    'gold-tight': {**json.loads(demo)['materials']['gold-tight'], 'shininess': 40}}))))
     finally:
         if driver is not None:
             driver.quit()
