@@ -444,7 +444,7 @@
         requestAnimationFrame(() => requestAnimationFrame(buildPanel));
       });
       row(f, 'Type', s);
-      if (type === 'directional') vector(f, 'Direction', base + '.direction', l.direction || [0, 0, -1], 1);
+      if (type === 'directional') vector(f, 'Direction', base + '.direction', l.direction || [0, 0, -1], 2);
       else vector(f, 'Position', base + '.position', l.position || [0, 0, 0], 12);
       colour(f, 'Ambient L_a', base + '.ambient', l.ambient || [0, 0, 0]);
       colour(f, 'Diffuse L_d', base + '.diffuse', l.diffuse || [1, 1, 1]);
@@ -455,7 +455,7 @@
         number(f, 'k_q', base + '.quadraticAttenuation', l.quadraticAttenuation ?? 0, 0, 0.001);
       }
       if (type === 'spot') {
-        vector(f, 'Spot direction', base + '.spotDirection', l.spotDirection || [0, 0, -1], 1);
+        vector(f, 'Spot direction', base + '.spotDirection', l.spotDirection || [0, 0, -1], 2);
         slider(f, 'Spot cutoff', base + '.spotCutoff', l.spotCutoff ?? 180, 0, 90, 1);
         slider(f, 'Spot exponent', base + '.spotExponent', l.spotExponent ?? 0, 0, 128, 1);
       }
@@ -586,7 +586,10 @@
       showView();
     });
     $('wipe').addEventListener('input', () => wiped && paintWipe());
-    phong.on('frame', () => {
+    phong.on('frame', (f) => {
+      // A small image is shown enlarged by a whole factor, its pixels sharp (style.css: pixelated).
+      const k = Math.max(1, Math.floor(Math.min(960, $('viewport').clientWidth) / f.width));
+      $('frame').style.width = f.width * k + 'px';
       if (view !== 'image') showView();
       if (probe) {
         clearTimeout(explainTimer);
