@@ -244,14 +244,15 @@ install(CODE "set(PHONG_PC_TEMPLATE \"${PROJECT_SOURCE_DIR}/cmake/phong.pc.in\")
 install(FILES ${PROJECT_BINARY_DIR}/phong.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 # ---- the web build (issue 21; docs/web.md) -----------------------------------------------------------------
-# Only with cmake/toolchains/emscripten.cmake, which sets PHONG_WEB, the one SIMD target (scalar) and the
-# stand-ins for the native dependencies (cmake/web/dependencies.cmake). Here: the library without the sources
-# that need what the browser has instead — Assimp (the own OBJ/PLY/STL readers remain; mesh_loader.cpp says
-# "this build reads OBJ, PLY, STL and scene files" for the rest), libpng and libjpeg (the browser decodes
+# Only with cmake/toolchains/emscripten.cmake, which sets PHONG_WEB, the one SIMD target (simd128 or scalar)
+# and the stand-ins for the native dependencies (cmake/web/dependencies.cmake). Here: the library without the
+# sources that need what the browser has instead — Assimp (the own OBJ/PLY/STL readers remain; mesh_loader.cpp
+# says "this build reads OBJ, PLY, STL and scene files" for the rest), libpng and libjpeg (the browser decodes
 # textures: web/browser_images.cpp), and phong batch (libpng, libcrypto, processes) — and the page (web/).
 if(PHONG_WEB)
   get_target_property(PHONG_WEB_LIBRARY_SOURCES phong_objects SOURCES)
-  list(FILTER PHONG_WEB_LIBRARY_SOURCES EXCLUDE REGEX "/src/(batch/.*|io/(png_decode|jpeg_decode|assimp_material))\\.cpp$")
+  list(FILTER PHONG_WEB_LIBRARY_SOURCES EXCLUDE
+       REGEX "/src/(batch/.*|io/(png_decode|jpeg_decode|assimp_material))\\.cpp$")
   set_property(TARGET phong_objects PROPERTY SOURCES ${PHONG_WEB_LIBRARY_SOURCES})
   target_compile_definitions(phong_objects PRIVATE PHONG_WITHOUT_ASSIMP)
   # Emscripten links no shared libraries (CMake built phong_shared as a second libphong.a): not built.

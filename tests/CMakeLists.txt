@@ -66,5 +66,5 @@ add_test(NAME batch.kill_and_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/batch/kill_resume)
 set_tests_properties(batch.kill_and_resume PROPERTIES LABELS batch TIMEOUT 300 PROCESSORS 2)
 
-# Issue 21: the web page in headless Chromium, against the command line (web/CMakeLists.txt).
+# Issue 21: the web page in headless Chromium, against the command line (tests/web/).
 add_subdirectory(web)

@@ -14,7 +14,7 @@ SIMD target, docs/web.md "Exact"):
      command line's image for that value;
   4. phong.explain(x, y) at a lit pixel against `phong explain --pixel x,y --json`, and a click on that pixel
      against the text of `phong explain`;
-  5. a course scene (an attenuated point light, other settings) loaded with phong.loadScene;
+  5. every course scene loaded with phong.loadScene (textures.json's PNG decoded by the browser), and edits;
   6. an OBJ file given to the page's file input (as a drop is) against `phong render mesh.obj`;
   7. a broken file: a readable message, and the scene and its image unchanged;
   8. the URL: index.html#scene=<base64url> opens the edited scene, the same pixels;
@@ -276,10 +276,15 @@ def run(site, phong, workdir, screenshot):
             driver.save_screenshot(screenshot)
             print(f'ok: screenshot {screenshot}')
 
-        # 5. A course scene.
-        course = open(os.path.join(REPO, 'scenes', 'course', 'attenuation.json')).read()
+        # 5. Every course scene (the textured one's PNG decoded by the browser, its path beside the page's),
+        #    then two edits of one.
+        course_dir = os.path.join(REPO, 'scenes', 'course')
+        for name in sorted(f for f in os.listdir(course_dir) if f.endswith('.json')):
+            text = open(os.path.join(course_dir, name)).read()
+            call(driver, 'await phong.loadScene(arguments[0], arguments[1]);', text, '/scenes/course/' + name)
+            compare('scenes/course/' + name, page_pixels(driver), cli.render('course', input_path=os.path.join(course_dir, name)))
+        course = open(os.path.join(course_dir, 'attenuation.json')).read()
         call(driver, 'await phong.loadScene(arguments[0]);', course)
-        compare('scenes/course/attenuation.json', page_pixels(driver), cli.render('attenuation', course))
         call(driver, 'phong.set("lights[0].linearAttenuation", 0.5); phong.set("shading", "gouraud");')
         edited = json.loads(course)
         edited['lights'][0]['linearAttenuation'] = 0.5
