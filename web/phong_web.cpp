@@ -8,6 +8,7 @@
 // across the JavaScript boundary: a method that fails leaves the scene as it was.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
+#include <sys/stat.h>
 
 #include <glm/vec4.hpp>
 
@@ -274,6 +275,9 @@ class Session {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(phong_web) {
+  // Emscripten starts a program with the umask 0777, so every file it creates (writePng's: 0666 & ~umask) has
+  // mode 0 and cannot be opened again in its own file system; a process started from a shell has 022.
+  ::umask(022);
   emscripten::class_<Session>("Session")
       .constructor<>()
       .function("load", &Session::load)

@@ -8,14 +8,16 @@ itself (a static HTTP server on a free port of 127.0.0.1), starts Chromium with 
 against what the command line writes for the same scene file (with PHONG_SIMD=scalar: the web build's one
 SIMD target, docs/web.md "Exact"):
 
-  1. the first frame of the demo scene, byte for byte (RGB of phong.pixels() against `phong render`'s PNG);
+  1. the first frame of the demo scene, byte for byte (RGB of phong.pixels() against `phong render`'s PNG), and
+     the PNG file the page downloads against the one `phong render -o` writes;
   2. phong.set('materials.red-plastic.shininess', 8) against the scene file edited here and rendered;
   3. the panel's shininess slider of another material moved (an input event, as a drag gives) against the
      command line's image for that value;
   4. phong.explain(x, y) at a lit pixel against `phong explain --pixel x,y --json`, and a click on that pixel
      against the text of `phong explain`;
   5. every course scene loaded with phong.loadScene (textures.json's PNG decoded by the browser), and edits;
-  6. an OBJ file given to the page's file input (as a drop is) against `phong render mesh.obj`;
+  6. an OBJ file given to the page's file input against `phong render mesh.obj`, and an STL dropped on the page
+     (a drop event carrying the file) against `phong render mesh.stl`;
   7. a broken file: a readable message, and the scene and its image unchanged;
   8. the URL: index.html#scene=<base64url> opens the edited scene, the same pixels;
   9. Chromium gets the simd128 module, and ?simd=scalar the scalar one, which draws the same bytes.
@@ -225,6 +227,10 @@ def run(site, phong, workdir, screenshot):
         call(driver, 'await phong.loadScene(arguments[0]);', demo)
         compare('the demo scene', page_pixels(driver), cli.render('demo', demo))
         before = page_pixels(driver)
+        png = base64.b64decode(call(driver, 'const b = phong.png(); let s = ""; for (let i = 0; i < b.length; i += 0x8000) '
+                                            's += String.fromCharCode(...b.subarray(i, i + 0x8000)); return btoa(s);'))
+        check(png == open(os.path.join(workdir, 'demo.png'), 'rb').read(), 'Download PNG is not the file phong render -o writes')
+        print('ok: phong.png() (Download PNG) is the file phong render -o writes, byte for byte')
 
         # 2. phong.set by key path, against the file edited here.
         call(driver, 'phong.set("materials.red-plastic.shininess", 8);')
@@ -301,6 +307,25 @@ def run(site, phong, workdir, screenshot):
         loaded = dropped(driver, obj)
         check(loaded['error'] is False, f'the OBJ file: {loaded["status"]}')
         compare('octahedron.obj given to the page', page_pixels(driver), cli.render('octahedron', input_path=obj))
+
+        # 6b. An ASCII STL dropped on the page (a drop event carrying the file, as the browser makes it).
+        stl = os.path.join(workdir, 'tetrahedron.stl')
+        facets = [((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, 1), (0, 1, 0), (-1, -1, 0)),
+                  ((0, 0, 1), (-1, -1, 0), (1, 0, 0)), ((1, 0, 0), (-1, -1, 0), (0, 1, 0))]
+        with open(stl, 'w') as f:
+            f.write('solid t\n' + ''.join('facet normal 0 0 0\nouter loop\n' + ''.join(f'vertex {a} {b} {c}\n' for a, b, c in t) +
+                                          'endloop\nendfacet\n' for t in facets) + 'endsolid t\n')
+        status = call(driver, '''
+            const file = new File([arguments[0]], 'tetrahedron.stl');
+            const data = new DataTransfer();
+            data.items.add(file);
+            const s = document.getElementById('status');
+            s.textContent = '(waiting)';
+            document.body.dispatchEvent(new DragEvent('drop', {dataTransfer: data, bubbles: true, cancelable: true}));
+            for (let i = 0; i < 200 && s.textContent === '(waiting)'; ++i) await new Promise(r => setTimeout(r, 25));
+            return [s.textContent, s.classList.contains('error')];''', open(stl).read())
+        check(not status[1], f'the dropped STL: {status[0]}')
+        compare('tetrahedron.stl dropped on the page', page_pixels(driver), cli.render('tetrahedron', input_path=stl))
 
         # 7. A broken file: a message, and the scene as it was.
         kept = page_pixels(driver)
