@@ -2,7 +2,7 @@
 # click, a course scene, a mesh file given to the page, a broken file and the #scene= link, each against the
 # command line's output for the same scene file. Needs the page built (`make web`: build/web; `make check` and
 # `make test` build it first) and Debian's chromium, chromium-driver and python3-selenium; fails, never
-# skips, when any of them is missing or the browser cannot start. About 12 s.
+# skips, when any of them is missing or the browser cannot start. About 15 s.
 set(PHONG_WEB_SITE ${PROJECT_BINARY_DIR}/web CACHE PATH "The page built by `make web`, for the web test")
 add_test(NAME web.page
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/page_test.py ${PHONG_WEB_SITE} ${PHONG_TEST_CLI}
