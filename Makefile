@@ -150,8 +150,8 @@ test-aarch64: deps-aarch64 $(ARM_BUILD)/CMakeCache.txt
 	tests/run_shards.sh 2 $(ARM_QEMU) $(ARM_BUILD)/tests/phong_tests --gtest_brief=1
 
 # ---- the web page (issue 21; docs/web.md) ----------------------------------------------------------------
-# The library compiled to WebAssembly by Debian's Emscripten 3.1.6 (cmake/toolchains/emscripten.cmake: the
-# scalar SIMD target, one thread, no Assimp/libpng/libjpeg/OpenSSL), with web/'s page, in $(WEB_SITE): any
+# The library compiled to WebAssembly by Debian's Emscripten 3.1.6 (cmake/toolchains/emscripten.cmake: one
+# SIMD target per module, one thread, no Assimp/libpng/libjpeg/OpenSSL), with web/'s page, in $(WEB_SITE): any
 # static file server serves it. The suite's web.page test (tests/web/page_test.py) drives Debian's Chromium
 # through chromedriver and Selenium, which is why `make check` and `make test` build it first.
 WEB_PKGS  := emscripten chromium chromium-driver python3-selenium
