@@ -20,7 +20,20 @@
 #include "core/fast_path.h"
 
 #include <cstdint>
+#include <version>  // names the standard library
+#if defined(_LIBCPP_VERSION)
+// libc++ (Emscripten's: the web build) declares the TS but implements none of it: simd_one_lane.h stands in
+// for the scalar target, simd_wasm128.h for WebAssembly's SIMD128.
+#if defined(PHONG_SIMD_SCALAR)
+#include "render/tiled/simd_one_lane.h"
+#elif defined(__wasm_simd128__)
+#include "render/tiled/simd_wasm128.h"
+#else
+#error "libc++ has no std::experimental::simd: build the scalar or the simd128 target (PHONG_SIMD_TARGETS)"
+#endif
+#else
 #include <experimental/simd>
+#endif
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -32,7 +45,13 @@
 
 namespace phong::simd {
 
+#if defined(_LIBCPP_VERSION) && defined(PHONG_SIMD_SCALAR)
+namespace stdx = one_lane;
+#elif defined(_LIBCPP_VERSION)
+namespace stdx = wasm128;
+#else
 namespace stdx = std::experimental;
+#endif
 
 #if defined(PHONG_SIMD_SCALAR)
 using NativeFloat = stdx::simd<float, stdx::simd_abi::scalar>;  // the scalar target: one lane
