@@ -80,10 +80,16 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
   } else {
     image = &renderer.render();
   }
-  // Everything is computed before the first file is written.
-  std::vector<phong::Aov> wanted;
-  for (const AovRequest& r : aovs) wanted.push_back(r.aov);
-  const phong::AovBuffers buffers = aovs.empty() ? phong::AovBuffers{} : phong::renderAovs(scene, wanted);
+  // Everything is computed before the first file is written. The geometric AOVs come from one frame of the
+  // renderer that drew the PNG, beside its colours (GeometryOutputs); the colour terms, coverage, albedo and
+  // uv only the reference evaluates (phong/aov.h; its image equals the renderer's within 1/255).
+  phong::AovBuffers buffers;
+  if (!aovs.empty()) {
+    bool terms = false;
+    for (const AovRequest& r : aovs) terms = terms || !phong::isGeometricAov(r.aov);
+    if (terms) buffers = phong::renderAovs(scene);
+    image = &phong::renderGeometryAovs(renderer, scene.image.width, scene.image.height, buffers);
+  }
   if (!output.empty()) {
     phong::writePng(output, *image);
     if (frames == 0) std::printf("%s\n", output.c_str());

@@ -72,6 +72,17 @@ AovBuffers renderAovs(const Scene& scene);
 // Only the buffers of the AOVs wanted are to be read.
 AovBuffers renderAovs(const Scene& scene, std::span<const Aov> wanted);
 
+// Whether `aov` is the visible surface's geometry (normal, depth, object-id, triangle-id): what a frame
+// writes beside its colours (GeometryOutputs, phong/render.h).
+bool isGeometricAov(Aov aov);
+
+// Draws `renderer`'s next frame with the geometric buffers of `out` (normal, depth, viewDepth, objectId,
+// triangleId, covered; sized width × height, the scene's image size) written beside its colours, and returns
+// its image: the AOVs of the image itself, whichever rasterizer `renderer` has. The other buffers of `out`
+// are left as they are (a client that also wants the terms fills them first with renderAovs: only the
+// reference evaluates them). Throws as Renderer::render.
+const Image& renderGeometryAovs(Renderer& renderer, int width, int height, AovBuffers& out);
+
 // The 8-bit picture of one AOV: colours clamped and quantised as the beauty image; normal (N+1)/2; depth
 // normalised over the visible pixels (nearest white, farthest dark grey, background black); ids and
 // coverage colour-coded (background black); uv as (u, v, 0) with each coordinate's fraction (a repeated

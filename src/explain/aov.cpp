@@ -253,26 +253,32 @@ AovBuffers renderAovs(const Scene& scene) {
   return out;
 }
 
-AovBuffers renderAovs(const Scene& scene, std::span<const Aov> wanted) {
-  const auto geometric = [](Aov a) { return a == Aov::Normal || a == Aov::Depth || a == Aov::ObjectId || a == Aov::TriangleId; };
-  if (wanted.empty() || !std::all_of(wanted.begin(), wanted.end(), geometric)) return renderAovs(scene);
-  // The reference frame with its geometry beside its colours: surfaceGeometry's values, as renderAovs' own
-  // observer writes them, at the triangle nearest at each pixel centre of the one-sample frame.
-  AovBuffers out;
-  out.width = scene.image.width;
-  out.height = scene.image.height;
-  const std::size_t n = static_cast<std::size_t>(out.width) * out.height;
+bool isGeometricAov(Aov a) { return a == Aov::Normal || a == Aov::Depth || a == Aov::ObjectId || a == Aov::TriangleId; }
+
+const Image& renderGeometryAovs(Renderer& renderer, int width, int height, AovBuffers& out) {
+  out.width = width;
+  out.height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
   out.depth.resize(n);
   out.viewDepth.resize(n);
   out.objectId.resize(n);
   out.triangleId.resize(n);
   out.normal.resize(n);
+  const Image& image = renderer.render({out.viewDepth, out.objectId, out.triangleId, out.normal, out.depth});
+  out.covered.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.covered[i] = out.objectId[i] != kNoId;
+  return image;
+}
+
+AovBuffers renderAovs(const Scene& scene, std::span<const Aov> wanted) {
+  if (wanted.empty() || !std::all_of(wanted.begin(), wanted.end(), isGeometricAov)) return renderAovs(scene);
+  // The reference frame with its geometry beside its colours: surfaceGeometry's values, as renderAovs' own
+  // observer writes them, at the triangle nearest at each pixel centre of the one-sample frame.
   Scene oneSample = scene;  // the geometry is the one-sample frame's: no colours of samples to draw beside it
   oneSample.render.samples = 1;
   Renderer reference(oneSample, {Rasterizer::Scanline, 1, std::nullopt});
-  reference.render({out.viewDepth, out.objectId, out.triangleId, out.normal, out.depth});
-  out.covered.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.covered[i] = out.objectId[i] != kNoId;
+  AovBuffers out;
+  renderGeometryAovs(reference, scene.image.width, scene.image.height, out);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "phong/image.h"
+#include "phong/render.h"
 
 namespace fs = std::filesystem;
 
@@ -263,6 +265,37 @@ TEST_F(Cli, AovsAreWrittenBesideTheImage) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const char* f : {"b.png", "s.png", "z.pfm", "o.u32"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   EXPECT_EQ(phong::readPng((dir / "s.png").string()).width, 64);
+}
+
+// The geometric AOVs are the written image's own (one frame of the renderer that drew it, issue 15): the
+// image is the one `render` writes without AOVs, byte for byte, and a pixel has an object id exactly where
+// it shows the sphere (lit at least by the global ambient term, 0.2·0.2 → 10/255) instead of the black
+// background — for either rasterizer.
+TEST_F(Cli, GeometricAovsComeFromTheFrameOfTheImage) {
+  const fs::path scene = write("s.json", kGoodScene);
+  for (const std::string rasterizer : {"tiled", "scanline"}) {
+    SCOPED_TRACE(rasterizer);
+    const std::string common = "render '" + scene.string() + "' --rasterizer " + rasterizer + " -o '";
+    ASSERT_EQ(run(common + (dir / "plain.png").string() + "'").exitCode, 0);
+    const CliRun r = run(common + (dir / "b.png").string() + "' --aov object-id='" + (dir / "o.u32").string() +
+                         "' --aov depth='" + (dir / "z.pfm").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(slurp(dir / "b.png"), slurp(dir / "plain.png"));
+    const phong::Image image = phong::readPng((dir / "b.png").string());
+    const std::string raw = slurp(dir / "o.u32");
+    ASSERT_EQ(raw.size(), 16u + 4u * 64 * 48);
+    std::size_t covered = 0;
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 64; ++x) {
+        std::uint32_t id = 0;
+        std::memcpy(&id, &raw[16 + 4 * (static_cast<std::size_t>(y) * 64 + x)], 4);
+        const std::uint8_t* p = image.pixel(x, y);
+        const bool lit = p[0] + p[1] + p[2] > 0;
+        EXPECT_EQ(id != phong::kNoId, lit) << x << "," << y;
+        covered += lit;
+      }
+    EXPECT_GT(covered, 64u * 48 / 8);  // the framed sphere: ~460 pixels
+  }
 }
 
 TEST_F(Cli, BadAovsAreUsageErrorsAndWriteNothing) {
