@@ -16,6 +16,11 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # ccache (a Debian package make deps installs) makes rebuilds after a one-file change or a fresh clone cheap.
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
+# Paths relative to the clone, and the build directory out of the hash of debug builds (the sanitizer and fuzz
+# builds are -g): a second clone anywhere on the machine then hits the first one's objects. (Their debug info
+# then names the first clone's build directory as the compilation directory; sources are found relatively.)
+export CCACHE_BASEDIR   := $(CURDIR)
+export CCACHE_NOHASHDIR := 1
 
 .PHONY: all deps build demo course check test install test-aarch64 clean bench bench-batch fuzz fuzz-build test-fuzz test-asan test-tsan \
         web serve bench-web
