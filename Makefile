@@ -137,8 +137,11 @@ bench-batch: build
 # suite runs ~10x slower emulated): run it after changing the fast path or the build.
 ARM_BUILD ?= build-aarch64
 ARM_PKGS  := g++-aarch64-linux-gnu qemu-user libassimp-dev:arm64 libgtest-dev:arm64 libstb-dev:arm64 \
-             libjpeg62-turbo-dev:arm64 zlib1g-dev:arm64 libegl-dev:arm64 libopengl-dev:arm64 libgl-dev:arm64
-ARM_QEMU  := qemu-aarch64 -L /usr/aarch64-linux-gnu
+             libjpeg62-turbo-dev:arm64 libpng-dev:arm64 libssl-dev:arm64 zlib1g-dev:arm64 libegl-dev:arm64 libopengl-dev:arm64 libgl-dev:arm64
+# No -L /usr/aarch64-linux-gnu: that sysroot's dynamic loader is the cross toolchain's glibc, older than the
+# arm64 libc6 the libraries above bring, and the two mixed hang in pthread_create. The multiarch files
+# (/lib/ld-linux-aarch64.so.1, /usr/lib/aarch64-linux-gnu) are one glibc.
+ARM_QEMU  := qemu-aarch64
 
 deps-aarch64: deps
 	@dpkg --print-foreign-architectures | grep -qx arm64 || { $(SUDO) dpkg --add-architecture arm64 && $(SUDO) apt-get update -qq; }
