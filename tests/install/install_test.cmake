@@ -78,8 +78,10 @@ set(mesh ${WORK}/octahedron.obj)
 file(WRITE ${mesh} "v 1.4 0.1 0.2\nv -1.0 0.3 -0.1\nv 0.2 1.2 0.3\nv -0.1 -1.1 0.1\nv 0.1 0.2 1.3\nv 0.0 -0.2 -0.9\n"
                    "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n")
 file(REMOVE ${WORK}/reference.png)
-# The add_subdirectory build compiles the fast path for two targets only (sse4 and scalar on x86-64): the
-# scalar one is forced on both sides, as every target writes the same bytes anyway (SimdTargets.*).
+# The add_subdirectory build compiles the fast path for one target only, the last (scalar): what it proves is
+# the build's integration, not the dispatch, and a fresh clone compiles it from nothing (ccache cannot reuse
+# the main build's objects: the paths relative to the build directory differ). The scalar target is forced on
+# both sides, as every target writes the same bytes anyway (SimdTargets.*).
 if(MODE STREQUAL "add_subdirectory")
   set(ENV{PHONG_SIMD} scalar)
 endif()
@@ -204,9 +206,9 @@ if(MODE STREQUAL "find_package")
 elseif(MODE STREQUAL "add_subdirectory")
   # ---- phong inside another project ----------------------------------------------------------------------
   list(LENGTH SIMD_TARGETS count)
-  if(count GREATER 2)
-    math(EXPR first "${count} - 2")
-    list(SUBLIST SIMD_TARGETS ${first} 2 SIMD_TARGETS)
+  if(count GREATER 1)
+    math(EXPR last "${count} - 1")
+    list(SUBLIST SIMD_TARGETS ${last} 1 SIMD_TARGETS)
   endif()
   set(dir ${WORK}/build)
   # A list cannot pass through execute_process as one -D argument: an initial cache script carries it.
