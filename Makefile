@@ -80,8 +80,9 @@ FUZZ_BUILD   ?= build-fuzz
 TSAN_BUILD   ?= build-tsan
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := fuzz_scene fuzz_obj fuzz_ply fuzz_stl fuzz_render fuzz_texture
-# The unit suite's render tests: whole frames through both rasterizers, the tiled one on several threads.
-TSAN_TESTS   := ThreadPool*:Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*
+# The unit suite's render tests: whole frames through both rasterizers, the tiled one on several threads, with
+# its geometry pass, and batch runs (tests/CMakeLists.txt compiles only their files in the TSan build).
+TSAN_TESTS   := ThreadPool*:Tiled*:RenderReference*:PipelineRender*:Shading*:Scanline*:GeometryOutputs.EqualRenderAovsBitForBit:GeometryOutputs.Multisampled*:BatchRun.*
 
 # One instrumented build (clang, -fsanitize=fuzzer-no-link,address,undefined) for both the fuzz targets and
 # the unit suite under ASan + UBSan: the library compiled once for both, not twice.

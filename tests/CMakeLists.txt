@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 
 file(GLOB PHONG_UNIT_TESTS CONFIGURE_DEPENDS unit/*.cpp)
+if(PHONG_SANITIZE STREQUAL "thread")
+  # The TSan build (Makefile, test-tsan) runs the tests that draw frames or run batches on several threads
+  # (its TSAN_TESTS filter): it compiles only their files.
+  list(FILTER PHONG_UNIT_TESTS INCLUDE REGEX
+       "/test_(thread_pool|tiled|render_reference|pipeline|shading|scanline|geometry_outputs|batch)\\.cpp$")
+endif()
 # The CLI the tests run: the built phong, or in a cross build (cmake/toolchains/) a script that runs it
 # under the emulator.
 set(PHONG_TEST_CLI "$<TARGET_FILE:phong>")
