@@ -36,6 +36,13 @@ struct MeshFile {
 // (FileNotFound, FileUnreadable, MeshLoad) naming `path`; a file with no triangles is a MeshLoad error.
 MeshFile loadMeshFile(const std::string& path);
 
+// Mesh files read elsewhere: the web page parses a dropped file in a Web Worker, in a second instance of the
+// library, and hands the MeshFile over (docs/web.md, "Files"). While one is preloaded for `path`,
+// loadMeshFile(path) (and so every scene naming the file) returns a copy of it without reading the file;
+// preloading the same path again replaces it. Paths are compared after lexical normalisation.
+void preloadMeshFile(const std::string& path, MeshFile file);
+void forgetPreloadedMeshFile(const std::string& path);
+
 // Assimp, which reads the formats phong's own readers do not (glTF, GLB, ...), runs in a child process so
 // that a crash of an importer is an error message. By default the child is forked. A program in which fork
 // is unsafe — a multi-threaded interpreter, whose other threads may hold locks the child would inherit

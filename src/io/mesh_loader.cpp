@@ -40,6 +40,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -599,7 +601,36 @@ int runAssimpHelper(const std::string& path) {
 }
 #endif
 
+namespace {
+std::mutex preloadedMutex;
+std::map<std::string, std::shared_ptr<const MeshFile>>& preloaded() {
+  static std::map<std::string, std::shared_ptr<const MeshFile>> files;  // by normalised path
+  return files;
+}
+std::string preloadKey(const std::string& path) { return fs::path(path).lexically_normal().string(); }
+}  // namespace
+
+void preloadMeshFile(const std::string& path, MeshFile file) {
+  auto shared = std::make_shared<const MeshFile>(std::move(file));
+  std::lock_guard lock(preloadedMutex);
+  preloaded()[preloadKey(path)] = std::move(shared);
+}
+
+void forgetPreloadedMeshFile(const std::string& path) {
+  std::lock_guard lock(preloadedMutex);
+  preloaded().erase(preloadKey(path));
+}
+
 MeshFile loadMeshFile(const std::string& path) {
+  {
+    std::shared_ptr<const MeshFile> given;
+    {
+      std::lock_guard lock(preloadedMutex);
+      const auto it = preloaded().find(preloadKey(path));
+      if (it != preloaded().end()) given = it->second;
+    }
+    if (given) return *given;  // a copy: the caller owns and moves its meshes
+  }
   checkFile(path);
   const std::string ext = lowercase(fs::path(path).extension().string());
   MeshFile out;

@@ -1178,3 +1178,32 @@ TEST(MeshLoader, SharedSpiderMtlBackslashMapsResolved) {
     EXPECT_TRUE(fs::exists(path)) << path;
   }
 }
+
+// ---- preloaded mesh files (the web page's worker hands them over: docs/web.md, "Files") --------------------
+
+TEST(MeshLoader, PreloadedFileIsReturnedWithoutReadingAndForgotten) {
+  const std::string path = (fs::temp_directory_path() / "phong-preloaded-does-not-exist" / "mesh.obj").string();
+  MeshFile given;
+  given.meshes.resize(1);
+  given.meshes[0].name = "given";
+  given.meshes[0].positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  given.meshes[0].indices = {0, 1, 2};
+  given.stats.trianglesLoaded = 1;
+  phong::preloadMeshFile(path, given);
+  // Found by its normalised path too; no file exists at either.
+  const std::string unnormalised = (fs::temp_directory_path() / "phong-preloaded-does-not-exist" / "." / "mesh.obj").string();
+  for (const std::string& p : {path, unnormalised}) {
+    const MeshFile got = phong::loadMeshFile(p);
+    ASSERT_EQ(got.meshes.size(), 1u);
+    EXPECT_EQ(got.meshes[0].name, "given");
+    EXPECT_EQ(got.meshes[0].indices, given.meshes[0].indices);
+    EXPECT_EQ(got.stats.trianglesLoaded, 1u);
+  }
+  phong::forgetPreloadedMeshFile(path);
+  try {
+    phong::loadMeshFile(path);
+    FAIL() << "a forgotten preloaded file was still returned";
+  } catch (const phong::Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::FileNotFound);
+  }
+}
