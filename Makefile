@@ -154,7 +154,7 @@ test-aarch64: deps-aarch64 $(ARM_BUILD)/CMakeCache.txt
 # SIMD target per module, one thread, no Assimp/libpng/libjpeg/OpenSSL), with web/'s page, in $(WEB_SITE): any
 # static file server serves it. The suite's web.page test (tests/web/page_test.py) drives Debian's Chromium
 # through chromedriver and Selenium, which is why `make check` and `make test` build it first.
-WEB_PKGS  := emscripten chromium chromium-driver python3-selenium
+WEB_PKGS  := emscripten chromium chromium-driver python3-selenium python3-pil
 DEB_PKGS  += $(WEB_PKGS)
 # Two modules, one per SIMD target (a browser without SIMD128 cannot compile a module that has it): the
 # simd128 one in $(WEB_BUILD), the scalar one in $(WEB_SCALAR_BUILD); the page loads the one the browser runs.

@@ -27,7 +27,7 @@ target_link_options(phong_web PRIVATE --bind -sMODULARIZE=1 -sEXPORT_NAME=create
                     -sINITIAL_MEMORY=33554432 -sENVIRONMENT=web,worker,node -sEXPORTED_RUNTIME_METHODS=FS
                     -sEXIT_RUNTIME=0)
 
-set(PHONG_WEB_PAGE index.html style.css phong-api.js page.js)
+set(PHONG_WEB_PAGE index.html style.css phong-api.js camera.js lights-drag.js page.js parse-worker.js)
 list(TRANSFORM PHONG_WEB_PAGE PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE PHONG_WEB_PAGE_FILES)
 file(GLOB PHONG_WEB_COURSE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/course/*.json
      ${PROJECT_SOURCE_DIR}/scenes/course/README.md ${PROJECT_SOURCE_DIR}/scenes/course/textures/*)

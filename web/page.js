@@ -4,7 +4,9 @@
 
 (function () {
   const $ = (id) => document.getElementById(id);
-  const kMaxDropBytes = 16 << 20;  // a bigger file would hold the page longer than a frame or two to parse
+  // Mesh files are parsed in a worker (parse-worker.js), so size costs memory, not time: the file is held by
+  // the page, its module and the worker's module at once (docs/web.md, "Files").
+  const kMaxDropBytes = 256 << 20;
 
   // The course scenes (scenes/course/README.md says what each shows) and a few meshes.
   const PRESETS = [
@@ -177,101 +179,11 @@
             Math.min(c.height - 1, Math.max(0, Math.floor((ev.clientY - r.top) * c.height / r.height)))];
   }
 
-  // ---- the camera: orbit, pan, zoom -----------------------------------------------------------------------
-
-  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  // Vectors for the panel's defaults.
   const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
   const mul = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
-  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   const norm = (a) => mul(a, 1 / Math.hypot(...a));
   const round = (a) => a.map((x) => Math.round(x * 1e4) / 1e4);
-
-  // A scene without a camera is framed automatically: the first move writes that camera into the scene.
-  function cameraForEditing() {
-    const scene = JSON.parse(phong.sceneJson());
-    if (scene.camera && (scene.camera.worldFromCamera || scene.camera.intrinsics)) return null;  // a pose: not orbited
-    if (!phong.hasCamera()) phong.set('camera', phong.camera());
-    return phong.camera();
-  }
-  const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  // The eye turned about the target: `yaw` about the camera's up vector, `pitch` up or down (short of the pole).
-  function orbited(cam, yaw, pitch) {
-    const offset = sub(cam.position, cam.target), r = Math.hypot(...offset);
-    const up = norm(cam.up);
-    const h = dot(offset, up);
-    let flat = sub(offset, mul(up, h));
-    if (Math.hypot(...flat) < 1e-6 * r) flat = Math.abs(up[0]) < 0.9 ? cross(up, [1, 0, 0]) : cross(up, [0, 0, 1]);
-    const back = norm(flat), right = cross(up, back);
-    const phi = Math.max(-1.55, Math.min(1.55, Math.asin(Math.max(-1, Math.min(1, h / r))) + pitch));
-    const horizontal = add(mul(back, Math.cos(yaw)), mul(right, Math.sin(yaw)));
-    return add(cam.target, add(mul(horizontal, Math.cos(phi) * r), mul(up, Math.sin(phi) * r)));
-  }
-
-  let drag = null;
-  function onPointerDown(ev) {
-    $('frame').setPointerCapture(ev.pointerId);
-    drag = {x: ev.clientX, y: ev.clientY, moved: false, pan: ev.shiftKey || ev.button === 2, cam: null};
-  }
-  function onPointerMove(ev) {
-    if (!drag) return;
-    const dx = ev.clientX - drag.x, dy = ev.clientY - drag.y;
-    if (!drag.moved && Math.hypot(dx, dy) < 4) return;
-    if (!drag.moved) {
-      drag.moved = true;
-      try {
-        drag.cam = cameraForEditing();
-      } catch (e) {
-        status(e.message, true);
-      }
-      if (!drag.cam) status('this camera is given as a pose: it is not orbited', true);
-    }
-    if (!drag.cam) return;
-    const cam = drag.cam;
-    if (drag.pan) {
-      const back = norm(sub(cam.position, cam.target)), right = norm(cross(cam.up, back)), up = cross(back, right);
-      const r = Math.hypot(...sub(cam.position, cam.target)) * 0.002;
-      const shift = add(mul(right, -dx * r), mul(up, dy * r));
-      edit('camera.position', round(add(cam.position, shift)));
-      edit('camera.target', round(add(cam.target, shift)));
-    } else {
-      edit('camera.position', round(orbited(cam, -dx * 0.008, dy * 0.008)));
-    }
-  }
-  function onPointerUp(ev) {
-    if (drag && !drag.moved) explainAt(...canvasPixel(ev));
-    drag = null;
-  }
-  function zoom(factor) {
-    let cam;
-    try {
-      cam = cameraForEditing();
-    } catch (e) {
-      status(e.message, true);
-      return;
-    }
-    if (!cam) return;
-    edit('camera.position', round(add(cam.target, mul(sub(cam.position, cam.target), factor))));
-  }
-  function onKey(ev) {
-    const step = 0.09;
-    let cam;
-    if (ev.key === '+' || ev.key === '=') zoom(0.9);
-    else if (ev.key === '-') zoom(1 / 0.9);
-    else if (ev.key === 'Enter' && probe) explainAt(...probe);
-    else if (ev.key.startsWith('Arrow')) {
-      try {
-        cam = cameraForEditing();
-      } catch (e) {
-        status(e.message, true);
-        return;
-      }
-      if (!cam) return;
-      const yaw = ev.key === 'ArrowLeft' ? step : ev.key === 'ArrowRight' ? -step : 0;
-      const pitch = ev.key === 'ArrowUp' ? step : ev.key === 'ArrowDown' ? -step : 0;
-      edit('camera.position', round(orbited(cam, yaw, pitch)));
-    } else return;
-    ev.preventDefault();
-  }
 
   // ---- the panel: built from the scene file ---------------------------------------------------------------
 
@@ -526,7 +438,7 @@
         const path = '/' + p.mesh;
         await phong.addFile(path, new Uint8Array(await response.arrayBuffer()));
         const scenePath = path.replace(/\.[^.]*$/, '.json');
-        await phong.loadScene(phong.meshSceneJson(path, scenePath), scenePath);
+        await phong.loadScene(await phong.meshSceneJson(path, scenePath), scenePath);
       }
       frameStatus();
     } catch (e) {
@@ -546,12 +458,16 @@
       const scene = files.find((f) => /\.json$/i.test(f.name));
       const mesh = files.find((f) => /\.(obj|ply|stl|gltf|glb|off|fbx|dae|3ds)$/i.test(f.name));
       if (scene) {
+        status(`parsing ${scene.name}…`);
         await phong.loadScene(await scene.text(), '/drop/' + scene.name);
         $('caption').textContent = scene.name;
       } else if (mesh) {
         const path = '/drop/' + mesh.name;
+        status(`parsing ${mesh.name}…`);
         const scenePath = path.replace(/\.[^.]*$/, '.json');
-        await phong.loadScene(phong.meshSceneJson(path, scenePath), scenePath);
+        const json = await phong.meshSceneJson(path, scenePath);  // in the worker: the page draws on meanwhile
+        status(`drawing ${mesh.name}…`);
+        await phong.loadScene(json, scenePath);
         $('caption').textContent = mesh.name;
       } else {
         throw new Error('not a scene (.json) or mesh file (OBJ, PLY, STL): ' + files.map((f) => f.name).join(', '));
@@ -576,8 +492,12 @@
 
   // ---- wiring ----------------------------------------------------------------------------------------------
 
+  let handles = null;  // the lights' handles over the image (lights-drag.js)
+
   function start() {
     phong.attach($('frame'));
+    handles = PhongPage.lightHandles({stage: $('drop'), frame: $('frame'), edit,
+                                      onDone: () => requestAnimationFrame(() => requestAnimationFrame(buildPanel))});
     for (const p of PRESETS) $('preset').add(new Option(p.name, p.name));
     $('preset').addEventListener('change', () => loadPreset(PRESETS.find((p) => p.name === $('preset').value)));
     $('view').addEventListener('change', () => {
@@ -591,6 +511,7 @@
       const k = Math.max(1, Math.floor(Math.min(960, $('viewport').clientWidth) / f.width));
       $('frame').style.width = f.width * k + 'px';
       if (view !== 'image') showView();
+      handles.update();
       if (probe) {
         clearTimeout(explainTimer);
         explainTimer = setTimeout(() => probe && explainAt(...probe), 150);
@@ -607,15 +528,14 @@
     });
 
     const frame = $('frame');
-    frame.addEventListener('pointerdown', onPointerDown);
-    frame.addEventListener('pointermove', onPointerMove);
-    frame.addEventListener('pointerup', onPointerUp);
-    frame.addEventListener('contextmenu', (e) => e.preventDefault());
-    frame.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      zoom(Math.exp(e.deltaY * 0.001));
-    }, {passive: false});
-    frame.addEventListener('keydown', onKey);
+    const camera = PhongPage.cameraControls({frame, edit, status, onTap: (ev) => explainAt(...canvasPixel(ev))});
+    frame.addEventListener('keydown', (ev) => {
+      if (camera.onKey(ev)) return;
+      if (ev.key === 'Enter' && probe) {
+        explainAt(...probe);
+        ev.preventDefault();
+      }
+    });
     $('probe').addEventListener('submit', (e) => {
       e.preventDefault();
       explainAt(Number($('probe-x').value), Number($('probe-y').value));

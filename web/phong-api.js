@@ -55,6 +55,65 @@
   function writeFile(path, bytes) {
     core.FS.mkdirTree(dirname(path));
     core.FS.writeFile(path, bytes);
+    if (preloaded.delete(path)) core.forgetPreloadedMeshFile(path);  // new bytes: parsed again when named
+  }
+
+  // ---- mesh files: parsed in the worker (parse-worker.js), preloaded here --------------------------------
+
+  const preloaded = new Set();  // mesh paths whose MeshFile the worker has given (phong/mesh_io.h)
+  let worker = null;
+  const jobs = new Map();       // id → {resolve, reject}
+  let nextJob = 0;
+
+  function parser() {
+    if (!worker) {
+      worker = new Worker('parse-worker.js?module=' + encodeURIComponent(moduleScript()));
+      worker.onmessage = (ev) => {
+        const {id, error, broken} = ev.data;
+        const job = jobs.get(id);
+        jobs.delete(id);
+        if (broken) stopParser();
+        if (job) error !== undefined ? job.reject(new Error(error)) : job.resolve(ev.data);
+      };
+      worker.onerror = (ev) => {
+        ev.preventDefault();
+        const message = ev.message || 'the parser stopped';
+        stopParser(message);
+      };
+    }
+    return worker;
+  }
+  function stopParser(message) {
+    if (worker) worker.terminate();
+    worker = null;
+    if (message) {
+      for (const job of jobs.values()) job.reject(new Error(message));
+      jobs.clear();
+    }
+  }
+  function isImage(name) {
+    return /\.(png|jpe?g|tga|bmp)$/i.test(name);
+  }
+
+  // Parses the mesh file at `path` (in the module's file system) in the worker and preloads it, so that the
+  // scenes naming it read it without parsing here. Rejected with the library's message (nothing preloaded).
+  // The files beside it that are not images go with it (an OBJ reads its MTL files). With `scenePath`, resolves
+  // to the text of the mesh's own scene (meshSceneJson), made in the worker too; else to null.
+  async function prepareMesh(path, scenePath = '') {
+    if (!exists(path) || core.FS.isDir(core.FS.stat(path).mode)) return null;
+    if (preloaded.has(path) && !scenePath) return null;
+    const folder = dirname(path);
+    const files = core.FS.readdir(folder).filter((n) => n !== '.' && n !== '..' && !isImage(n))
+      .map((n) => resolve(folder, n)).filter((p) => core.FS.isFile(core.FS.stat(p).mode))
+      .map((p) => ({path: p, bytes: core.FS.readFile(p)}));
+    const id = ++nextJob;
+    const answer = await new Promise((resolve, reject) => {
+      jobs.set(id, {resolve, reject});
+      parser().postMessage({id, path, files, scenePath}, files.map((f) => f.bytes.buffer));
+    });
+    check(core.preloadMeshFile(path, answer.bytes));
+    preloaded.add(path);
+    return answer.sceneJson ?? null;
   }
 
   // PNG and JPEG are decoded by the browser (web/browser_images.cpp): the pixels as the file stores them,
@@ -106,7 +165,10 @@
     for (const o of scene.objects || []) {
       if (!o || typeof o.mesh !== 'string') continue;
       const meshPath = resolve(base, o.mesh);
-      pending.push(provide(meshPath).then((bytes) => (bytes && /\.obj$/i.test(meshPath) ? provideObjLibraries(bytes, meshPath) : null)));
+      pending.push(provide(meshPath).then(async (bytes) => {
+        if (bytes && /\.obj$/i.test(meshPath)) await provideObjLibraries(bytes, meshPath);
+        if (bytes) await prepareMesh(meshPath);
+      }));
     }
     await Promise.all(pending);
   }
@@ -194,6 +256,10 @@
     camera: () => JSON.parse(session.cameraJson()),
     hasCamera: () => session.hasCamera(),
     project: (p) => JSON.parse(session.project(p[0], p[1], p[2])),
+    // The world point under image pixel `px` ([x, y], continuous) at the depth of world point `at` (on the
+    // plane through it parallel to the image plane), or null when `at` is behind the eye.
+    unproject: (px, at) => JSON.parse(session.unproject(px[0], px[1], at[0], at[1], at[2])),
+    prepareMesh,
     warnings: () => session.warnings(),
     frameMs: () => frameMs,
     simd: () => core.simdTarget(),  // "simd128" or "scalar": the module's SIMD target
@@ -216,8 +282,13 @@
       await registerImage(bytes, path).catch(() => {});
     },
     // A scene file's text for a mesh file already in the file system (framed, three-point lit, its own
-    // materials: what `phong render mesh.obj` draws).
-    meshSceneJson(meshPath, savePath) {
+    // materials: what `phong render mesh.obj` draws); the mesh parsed in the worker. A Promise; rejected with
+    // the library's message.
+    async meshSceneJson(meshPath, savePath) {
+      if (!preloaded.has(meshPath)) {
+        const json = await prepareMesh(meshPath, savePath);
+        if (json !== null) return json;  // else no such file: the library says so below
+      }
       const out = JSON.parse(session.meshSceneJson(meshPath, savePath));
       if (out.error) throw new Error(out.error);
       return out.json;

@@ -10,9 +10,12 @@
 #include <emscripten/val.h>
 #include <sys/stat.h>
 
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <memory>
@@ -23,7 +26,9 @@
 #include "phong/aov.h"
 #include "phong/error.h"
 #include "phong/explain.h"
+#include "io/mesh_wire.h"
 #include "phong/image.h"
+#include "phong/mesh_io.h"
 #include "phong/render.h"
 #include "phong/scene_edit.h"
 #include "phong/scene_io.h"
@@ -179,6 +184,26 @@ class Session {
     return "[" + std::to_string(px) + ", " + std::to_string(py) + "]";
   }
 
+  // The world point under pixel (px, py) (continuous, as project() gives it) on the plane through world point
+  // `at` parallel to the image plane: where a light dragged on the image goes (web/lights-drag.js), so that
+  // it stays under the pointer. "[x, y, z]", or "null" when `at` is behind the eye. The point keeps `at`'s
+  // clip z and w (both depend on the view depth alone), so only x and y are unprojected; in double, since
+  // clipFromWorld's inverse loses digits in float.
+  std::string unproject(float px, float py, float x, float y, float z) const {
+    if (!renderer_) return "null";
+    const glm::dmat4 clipFromWorld(renderer_->camera().clipFromWorld);
+    const glm::dvec4 clip = clipFromWorld * glm::dvec4(x, y, z, 1.0);
+    if (!(clip.w > 0.0)) return "null";
+    const double ndcX = 2.0 * px / width() - 1.0, ndcY = 1.0 - 2.0 * py / height();
+    const glm::dvec4 p = glm::inverse(clipFromWorld) * glm::dvec4(ndcX * clip.w, ndcY * clip.w, clip.z, clip.w);
+    auto num = [](double v) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.9g", v);
+      return std::string(buffer);
+    };
+    return "[" + num(p.x / p.w) + ", " + num(p.y / p.w) + ", " + num(p.z / p.w) + "]";
+  }
+
   // The scene `phong render MESH` draws for a mesh file (sceneForMeshFile: framed, three-point lit, the file's
   // materials), as a scene file's text to be saved at `savePath`: {"json": text} or {"error": message}.
   std::string meshSceneJson(const std::string& meshPath, const std::string& savePath) const {
@@ -272,6 +297,50 @@ class Session {
   std::vector<std::uint8_t> rgb_, rgba_, variantRgba_, png_;
 };
 
+// ---- mesh files parsed in the worker (web/parse-worker.js; docs/web.md, "Files") ---------------------------
+// The worker is a second instance of this module: it reads a mesh file with loadMeshFile and sends the
+// MeshFile to the page as bytes, in the wire format of the native loader's importer child (src/io/mesh_wire.h:
+// both ends are the same program, so the same layout); the page preloads it (phong/mesh_io.h), and every
+// scene naming the file then gets it without parsing it on the page's thread.
+
+// The worker's side: {bytes: Uint8Array} (a copy, transferable), or {error: message} as loadMeshFile says it.
+// With a `savePath`, also {sceneJson}: the scene `phong render MESH` draws for it (Session::meshSceneJson), made
+// here from the MeshFile just read, so that the page has nothing left to parse or frame.
+val parseMeshFile(const std::string& path, const std::string& savePath) {
+  val out = val::object();
+  try {
+    phong::MeshFile file = phong::loadMeshFile(path);
+    const std::string wire = phong::io::encodeMeshAnswer(file);
+    out.set("bytes", val(emscripten::typed_memory_view(wire.size(), reinterpret_cast<const std::uint8_t*>(wire.data())))
+                         .call<val>("slice"));
+    if (!savePath.empty()) {
+      phong::preloadMeshFile(path, std::move(file));
+      struct Forget {
+        const std::string& path;
+        ~Forget() { phong::forgetPreloadedMeshFile(path); }
+      } forget{path};
+      out.set("sceneJson", phong::sceneToJson(phong::sceneForMeshFile(path), savePath));
+    }
+  } catch (const std::bad_alloc&) {
+    out = val::object();
+    out.set("error", path + ": out of memory");
+  } catch (const std::exception& e) {
+    out = val::object();
+    out.set("error", std::string(e.what()));
+  }
+  return out;
+}
+
+// The page's side: the worker's bytes for `path`, preloaded. "" or the error.
+std::string preloadMeshFile(const std::string& path, const std::string& wire) {
+  try {
+    phong::preloadMeshFile(path, phong::io::decodeMeshAnswer(wire, path));
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(phong_web) {
@@ -297,8 +366,12 @@ EMSCRIPTEN_BINDINGS(phong_web) {
       .function("explainText", &Session::explainText)
       .function("png", &Session::png)
       .function("project", &Session::project)
+      .function("unproject", &Session::unproject)
       .function("meshSceneJson", &Session::meshSceneJson)
       .function("warnings", &Session::warnings);
   emscripten::function("simdTarget", emscripten::optional_override([] { return std::string(phong::simdTargetName(phong::bestSimdTarget())); }));
+  emscripten::function("parseMeshFile", &parseMeshFile);
+  emscripten::function("preloadMeshFile", &preloadMeshFile);
+  emscripten::function("forgetPreloadedMeshFile", emscripten::optional_override([](const std::string& path) { phong::forgetPreloadedMeshFile(path); }));
   emscripten::function("demoSceneJson", emscripten::optional_override([] { return std::string(phong::demoSceneJson()); }));
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The web page in a real browser (issue 21; docs/web.md): headless Chromium driven by Selenium.
 
-    page_test.py SITE PHONG WORKDIR [--screenshot FILE]
+    page_test.py SITE PHONG WORKDIR [--screenshot FILE]   (FILE: docs/web.png unless given; written each run)
 
 SITE is the folder `make web` assembles (build/web), PHONG the native command line. The test serves SITE
 itself (a static HTTP server on a free port of 127.0.0.1), starts Chromium with chromedriver, and checks, each
@@ -30,6 +30,7 @@ import base64
 import functools
 import http.server
 import json
+import math
 import os
 import struct
 import subprocess
@@ -54,7 +55,19 @@ def check(condition, message):
 # ---- images ---------------------------------------------------------------------------------------------------
 
 def read_png(path):
-    """An 8-bit RGB PNG as (width, height, bytes): what `phong render` writes (stb_image_write)."""
+    """An 8-bit RGB PNG as (width, height, bytes): what `phong render` writes (stb_image_write). Decoded by
+    Pillow (Debian python3-pil: make deps) when it is there, in a tenth of the time of the decoder below."""
+    try:
+        from PIL import Image
+    except ImportError:
+        return read_png_here(path)
+    with Image.open(path) as image:
+        check(image.mode == 'RGB', f'{path}: not 8-bit RGB ({image.mode})')
+        return image.width, image.height, image.tobytes()
+
+
+def read_png_here(path):
+    """read_png without Pillow: the PNG format's filters undone here."""
     data = open(path, 'rb').read()
     check(data[:8] == b'\x89PNG\r\n\x1a\n', f'{path}: not a PNG')
     pos, idat = 8, b''
@@ -207,6 +220,58 @@ def two_frames(driver):
     call(driver, 'await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));')
 
 
+# ---- the camera, computed here from the scene file (gluLookAt and gluPerspective: docs/scene-format.md) -------
+
+def vsub(a, b): return [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+def vadd(a, b): return [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+def vmul(a, s): return [a[0] * s, a[1] * s, a[2] * s]
+def vdot(a, b): return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+def vcross(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+def vnorm(a): return vmul(a, 1 / math.sqrt(vdot(a, a)))
+
+
+class View:
+    """The camera of a scene file: its axes, and world points ⇄ image pixels (continuous, row 0 at the top)."""
+
+    def __init__(self, scene):
+        c, image = scene['camera'], scene['image']
+        self.eye, self.w, self.h = c['position'], image['width'], image['height']
+        self.forward = vnorm(vsub(c['target'], c['position']))
+        self.right = vnorm(vcross(self.forward, c.get('up', [0, 1, 0])))
+        self.up = vcross(self.right, self.forward)
+        self.t = math.tan(math.radians(c.get('fovy', 45)) / 2)
+        self.aspect = self.w / self.h
+
+    def project(self, p):
+        v = vsub(p, self.eye)
+        z = vdot(v, self.forward)
+        x, y = vdot(v, self.right) / (z * self.t * self.aspect), vdot(v, self.up) / (z * self.t)
+        return [(x + 1) / 2 * self.w, (1 - y) / 2 * self.h]
+
+    def unproject(self, px, at):
+        """The point under pixel px at the view depth of world point `at`."""
+        depth = vdot(vsub(at, self.eye), self.forward)
+        nx, ny = 2 * px[0] / self.w - 1, 1 - 2 * px[1] / self.h
+        ray = vadd(self.forward, vadd(vmul(self.right, nx * self.t * self.aspect), vmul(self.up, ny * self.t)))
+        return vadd(self.eye, vmul(ray, depth))
+
+
+def orbit(cam, yaw, pitch):
+    """The eye turned about the target (docs/web.md, "Camera"): yaw about up, pitch towards it."""
+    offset = vsub(cam['position'], cam['target'])
+    r, up = math.sqrt(vdot(offset, offset)), vnorm(cam['up'])
+    h = vdot(offset, up)
+    back = vnorm(vsub(offset, vmul(up, h)))
+    right = vcross(up, back)
+    phi = max(-1.55, min(1.55, math.asin(h / r) + pitch))
+    horizontal = vadd(vmul(back, math.cos(yaw)), vmul(right, math.sin(yaw)))
+    return vadd(cam['target'], vadd(vmul(horizontal, math.cos(phi) * r), vmul(up, math.sin(phi) * r)))
+
+
+def close(a, b, tolerance):
+    return len(a) == len(b) and all(abs(x - y) <= tolerance for x, y in zip(a, b))
+
+
 # ---- the checks -----------------------------------------------------------------------------------------------
 
 def run(site, phong, workdir, screenshot):
@@ -278,9 +343,21 @@ def run(site, phong, workdir, screenshot):
         cli_text = cli.explain(scene_now, x, y, False)
         check(shown[0].strip() == cli_text.strip(), 'the explanation shown on a click is not the text of phong explain')
         print('ok: a click shows the text of phong explain')
+        # The README's screenshot (docs/web.md), of this state: the demo, the pixel explained, the lights' handles.
         if screenshot:
-            driver.save_screenshot(screenshot)
+            partial = f'{screenshot}.{os.getpid()}.tmp.png'
+            check(driver.save_screenshot(partial), f'the screenshot {partial} was not written')
+            os.replace(partial, screenshot)  # atomically: a reader never sees half a file
             print(f'ok: screenshot {screenshot}')
+
+        # 4b. Lights dragged on the image: light 0 of the demo moved into view, its handle dragged by the mouse
+        #     (the point stays under the pointer, at its depth), a directional light's handle on the ball, and
+        #     the arrow keys; each against the position computed here from the camera, then the image.
+        lights_on_image(driver, cli, demo)
+
+        # 4c. Touch (Chrome DevTools Protocol touch input, which the page gets as Pointer Events): a pinch
+        #     halving the fingers' distance doubles the eye's distance to the target; a one-finger drag orbits.
+        touch(driver, cli, demo)
 
         # 5. Every course scene (the textured one's PNG decoded by the browser, its path beside the page's),
         #    then two edits of one.
@@ -327,6 +404,9 @@ def run(site, phong, workdir, screenshot):
         check(not status[1], f'the dropped STL: {status[0]}')
         compare('tetrahedron.stl dropped on the page', page_pixels(driver), cli.render('tetrahedron', input_path=stl))
 
+        # 6c. A large mesh: parsed in the worker, the page drawing frames meanwhile.
+        large_mesh(driver, cli, workdir)
+
         # 7. A broken file: a message, and the scene as it was.
         kept = page_pixels(driver)
         bad = os.path.join(workdir, 'broken.obj')
@@ -372,6 +452,153 @@ def run(site, phong, workdir, screenshot):
         server.server_close()
 
 
+def two_frames_after(driver, script, *args):
+    call(driver, script + '; await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));', *args)
+
+
+def scene_of(driver):
+    return json.loads(call(driver, 'return phong.sceneJson();'))
+
+
+def handle(driver, i):
+    """Light i's handle: its centre in image pixels (from its place on the page), its label, hollow or not."""
+    return call(driver, '''
+        const b = document.querySelectorAll('.light-handle')[arguments[0]], frame = document.getElementById('frame');
+        if (!b || b.hidden) throw new Error('light ' + arguments[0] + ' has no handle');
+        const r = b.getBoundingClientRect(), f = frame.getBoundingClientRect(), k = f.width / frame.width;
+        return {at: [(r.left + r.width / 2 - f.left) / k, (r.top + r.height / 2 - f.top) / k], k,
+                label: b.getAttribute('aria-label'), away: b.classList.contains('away')};''', i)
+
+
+def lights_on_image(driver, cli, demo):
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+    two_frames_after(driver, 'await phong.loadScene(arguments[0]); phong.set("lights[0].position", [-1.5, 2, 3])', demo)
+    scene = scene_of(driver)
+    view = View(scene)
+    start = scene['lights'][0]['position']
+    h = handle(driver, 0)
+    check(close(h['at'], view.project(start), 0.75) and not h['away'],
+          f'light 0\'s handle is at {h["at"]}, the light projects to {view.project(start)}')
+    check(h['label'].startswith('Light 0, point, at (-1.5, 2, 3)'), f'light 0\'s handle is labelled {h["label"]!r}')
+
+    # The mouse: press on the handle, move by (dx, dy) CSS pixels, release. The light goes where the pixel under
+    # the pointer unprojects at its depth.
+    dx, dy = 120, -60
+    button = driver.find_elements('css selector', '.light-handle')[0]
+    ActionChains(driver).move_to_element(button).click_and_hold().move_by_offset(dx, dy).release().perform()
+    two_frames(driver)
+    scene = scene_of(driver)
+    target = [view.project(start)[0] + dx / h['k'], view.project(start)[1] + dy / h['k']]
+    want, got = view.unproject(target, start), scene['lights'][0]['position']
+    check(close(got, want, 2e-3), f'light 0 dragged by ({dx}, {dy}): at {got}, expected {want}')
+    check(close(handle(driver, 0)['at'], target, 0.75), 'light 0\'s handle did not stay under the pointer')
+    compare(f'light 0 dragged by ({dx}, {dy}) px to {got}', page_pixels(driver), cli.render('light-drag', json.dumps(scene)))
+    link = call(driver, 'await new Promise(r => setTimeout(r, 400)); return location.hash;').split('#scene=')[1]
+    linked = json.loads(base64.urlsafe_b64decode(link + '=' * (-len(link) % 4)))
+    check(linked['lights'][0]['position'] == got, f'the #scene= address holds light 0 at {linked["lights"][0]["position"]}')
+    print('ok: … its handle under the pointer, and the #scene= address holds the new position')
+
+    # The keyboard: the handle focused, → twice moves the light 10 pixels right each time, at its depth.
+    button.send_keys(Keys.ARROW_RIGHT, Keys.ARROW_RIGHT)
+    two_frames(driver)
+    want = got
+    for _ in range(2):
+        p = view.project(want)
+        want = view.unproject([p[0] + 10, p[1]], want)
+    got = scene_of(driver)['lights'][0]['position']
+    check(close(got, want, 2e-3), f'light 0 after → →: at {got}, expected {want}')
+    print(f'ok: the arrow keys on light 0\'s handle: at {got} (10 pixels a key)')
+
+    # A directional light: its handle on the ball (centre of the image, radius 0.4 × the shorter side) where
+    # the ball faces the light; dragged, the ball's point under the pointer gives the direction.
+    two_frames_after(driver, 'phong.set("lights[1]", {type: "directional", direction: [0.4, -0.6, -1], '
+                             'diffuse: [0.45, 0.6, 1.0], specular: [0.6, 0.75, 1.0]})')
+    scene = scene_of(driver)
+    cx, cy, radius = view.w / 2, view.h / 2, 0.4 * min(view.w, view.h)
+    back = vmul(view.forward, -1)
+    toward = vnorm(vmul(scene['lights'][1]['direction'], -1))
+    on_ball = [cx + radius * vdot(toward, view.right), cy - radius * vdot(toward, view.up)]
+    h = handle(driver, 1)
+    check(close(h['at'], on_ball, 0.75) and vdot(toward, back) > 0, f'light 1\'s handle is at {h["at"]}, expected {on_ball}')
+    dx, dy = -80, 50
+    ActionChains(driver).move_to_element(driver.find_elements('css selector', '.light-handle')[1]) \
+        .click_and_hold().move_by_offset(dx, dy).release().perform()
+    two_frames(driver)
+    x, y = (on_ball[0] + dx / h['k'] - cx) / radius, -(on_ball[1] + dy / h['k'] - cy) / radius
+    z = math.sqrt(1 - x * x - y * y)
+    want = vmul(vadd(vadd(vmul(view.right, x), vmul(view.up, y)), vmul(back, z)), -1)
+    scene = scene_of(driver)
+    got = scene['lights'][1]['direction']
+    check(close(got, want, 2e-3), f'the directional light dragged by ({dx}, {dy}): direction {got}, expected {want}')
+    compare(f'directional light 1 dragged on the ball to {got}', page_pixels(driver), cli.render('light-dir', json.dumps(scene)))
+
+
+def touch(driver, cli, demo):
+    two_frames_after(driver, 'await phong.loadScene(arguments[0])', demo)
+    f = call(driver, 'const r = document.getElementById("frame").getBoundingClientRect(); return [r.left, r.top, r.width, r.height];')
+    cx, cy = f[0] + f[2] / 2, f[1] + f[3] / 2
+
+    def fingers(kind, points):
+        driver.execute_cdp_cmd('Input.dispatchTouchEvent', {
+            'type': kind, 'touchPoints': [{'x': x, 'y': y, 'id': i} for i, (x, y) in enumerate(points)]})
+
+    before = scene_of(driver)['camera']
+    fingers('touchStart', [(cx - 100, cy), (cx + 100, cy)])
+    for s in (90, 75, 60, 50):
+        fingers('touchMove', [(cx - s, cy), (cx + s, cy)])
+    fingers('touchEnd', [])
+    two_frames(driver)
+    after = scene_of(driver)['camera']
+    want = [round(x, 4) for x in vadd(before['target'], vmul(vsub(before['position'], before['target']), 2))]
+    check(close(after['position'], want, 2e-4) and close(after['target'], before['target'], 2e-4),
+          f'a pinch from 200 to 100 px: the camera at {after["position"]} looking at {after["target"]}, expected {want}')
+    print(f'ok: a two-finger pinch halving the fingers\' distance doubles the eye\'s distance: {before["position"]} → {after["position"]}')
+
+    fingers('touchStart', [(cx, cy)])
+    for k in (1, 2, 3, 4):
+        fingers('touchMove', [(cx + 10 * k, cy + 5 * k)])
+    fingers('touchEnd', [])
+    two_frames(driver)
+    scene = scene_of(driver)
+    want = orbit(after, -40 * 0.008, 20 * 0.008)
+    check(close(scene['camera']['position'], want, 2e-4), f'a one-finger drag by (40, 20): the eye at {scene["camera"]["position"]}, expected {want}')
+    compare('a one-finger drag by (40, 20) px orbits', page_pixels(driver), cli.render('touch', json.dumps(scene)))
+
+
+def large_mesh(driver, cli, workdir):
+    """A large mesh dropped: parsed in the worker while the page keeps drawing frames (docs/web.md, "Files")."""
+    path = os.path.join(os.path.dirname(REPO), 'shared', 'data', 'meshes', '04_large', 'dragon_vrip_res2.ply')
+    if not os.path.exists(path):
+        # Without ../shared: a generated OBJ of the same order (a 320 × 320 height field, 200 000 triangles).
+        path, n = os.path.join(workdir, 'heightfield.obj'), 320
+        with open(path, 'w') as f:
+            f.write(''.join(f'v {i / n:.6f} {math.sin(i * 0.1) * math.cos(j * 0.13) * 0.1:.6f} {j / n:.6f}\n'
+                            for j in range(n) for i in range(n)))
+            f.write(''.join(f'f {j * n + i + 1} {(j + 1) * n + i + 1} {j * n + i + 2}\n'
+                            f'f {j * n + i + 2} {(j + 1) * n + i + 1} {(j + 1) * n + i + 2}\n'
+                            for j in range(n - 1) for i in range(n - 1)))
+    call(driver, '''window.__frames = []; window.__stopFrames = false; const s = document.getElementById('status');
+                    (function tick() { window.__frames.push([performance.now(), s.textContent]);
+                                       if (!window.__stopFrames) requestAnimationFrame(tick); })();''')
+    loaded = dropped(driver, path)
+    frames = call(driver, 'await new Promise(r => requestAnimationFrame(r)); window.__stopFrames = true; return window.__frames;')
+    check(not loaded['error'], f'{path}: {loaded["status"]}')
+    waiting = [i for i, (_, text) in enumerate(frames) if text == '(waiting)']
+    parsing = [i for i, (_, text) in enumerate(frames) if text.startswith('parsing ')]
+    check(waiting and len(parsing) >= 2, f'the parse of {path} did not span frames ({len(parsing)} frames while parsing)')
+    first, last = waiting[-1], parsing[-1]
+    longest = max(frames[i][0] - frames[i - 1][0] for i in range(first + 1, last + 1))
+    parse_ms = frames[last][0] - frames[parsing[0]][0]
+    adopt_ms = frames[last + 1][0] - frames[last][0] if last + 1 < len(frames) else float('nan')
+    size = os.path.getsize(path) / 1048576
+    print(f'ok: {os.path.basename(path)} ({size:.1f} MB) parsed in the worker for {parse_ms:.0f} ms, {last - parsing[0] + 1} frames '
+          f'drawn meanwhile, the longest gap between two {longest:.1f} ms; then {adopt_ms:.0f} ms on the page\'s thread '
+          'to take the scene and draw it')
+    check(longest < 100, f'the page held for {longest:.1f} ms while {path} was parsed')
+    compare(os.path.basename(path) + ' parsed in the worker', page_pixels(driver), cli.render('large', input_path=path))
+
+
 def dropped(driver, path):
     """Gives `path` to the page's file input and waits for the page's answer: {error, status}."""
     driver.execute_script('const f = document.getElementById("file"); f.hidden = false; f.value = "";'
@@ -379,7 +606,7 @@ def dropped(driver, path):
     driver.find_element('id', 'file').send_keys(path)
     for _ in range(200):
         s = driver.execute_script('const s = document.getElementById("status");'
-                                  'return s.textContent !== window.__status && !s.textContent.startsWith("loading") '
+                                  'return s.textContent !== window.__status && !/^(loading|parsing|drawing) /.test(s.textContent) '
                                   '? {error: s.classList.contains("error"), status: s.textContent} : null;')
         if s:
             driver.execute_script('document.getElementById("file").hidden = true;')
@@ -393,7 +620,8 @@ def main():
     parser.add_argument('site')
     parser.add_argument('phong')
     parser.add_argument('workdir')
-    parser.add_argument('--screenshot')
+    parser.add_argument('--screenshot', default=os.path.join(REPO, 'docs', 'web.png'),
+                        help='where the screenshot goes (default: docs/web.png, the README\'s)')
     a = parser.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
     t0 = time.time()
