@@ -341,7 +341,7 @@
     });
     const hint = document.createElement('p');
     hint.className = 'hint';
-    hint.textContent = 'Drag the image to orbit, shift-drag to pan, wheel to zoom (or focus it: arrow keys, + and −).';
+    hint.textContent = 'Drag the image to orbit, shift-drag to pan, wheel to zoom; two fingers pinch to zoom and pan (or focus it: arrow keys, + and −). Drag the numbered handles to move the lights (or focus one: arrow keys).';
     cam.append(hint);
 
     const lights = scene.lights || [];

@@ -264,8 +264,8 @@ class Session {
   // object whose primitive is written as before keeps the meshes already built (the same source gives the
   // same mesh), so that an edit of the camera alone moves the camera and nothing else (Renderer::setCamera),
   // and any other edit prepares the scene once (Renderer::setScene: parseScene has checked it, where
-  // Renderer::update would write and parse it again: ~2 ms a frame here). Mesh files are read again: a file
-  // of the same name may have been replaced (dropped again).
+  // Renderer::update would write and parse it again: ~2 ms a frame here). Mesh files are read again, from
+  // the copy the page's worker parsed (phong::preloadMeshFile; a file dropped again is parsed again).
   void adopt(std::string text, const std::string& path, phong::Scene scene) {
     if (!renderer_) {
       renderer_ = std::make_unique<phong::Renderer>(scene, webOptions());

@@ -14,10 +14,16 @@ SIMD target, docs/web.md "Exact"):
   3. the panel's shininess slider of another material moved (an input event, as a drag gives) against the
      command line's image for that value;
   4. phong.explain(x, y) at a lit pixel against `phong explain --pixel x,y --json`, and a click on that pixel
-     against the text of `phong explain`;
+     against the text of `phong explain`; the screenshot docs/web.png of that state;
+  4b. lights dragged on the image by the mouse (a point light: to the pixel's unprojection at its depth; a
+     directional one: on the trackball) and moved by the arrow keys, against positions computed here from the
+     camera, and the image;
+  4c. touch (CDP touch events, Pointer Events in the page): a pinch halving the fingers' distance doubles the
+     eye's distance to the target, a one-finger drag orbits as computed here;
   5. every course scene loaded with phong.loadScene (textures.json's PNG decoded by the browser), and edits;
   6. an OBJ file given to the page's file input against `phong render mesh.obj`, and an STL dropped on the page
-     (a drop event carrying the file) against `phong render mesh.stl`;
+     (a drop event carrying the file) against `phong render mesh.stl`; a large mesh (../shared's dragon, else a
+     generated OBJ) parsed in the worker: the longest gap between animation frames meanwhile under 100 ms;
   7. a broken file: a readable message, and the scene and its image unchanged;
   8. the URL: index.html#scene=<base64url> opens the edited scene, the same pixels;
   9. Chromium gets the simd128 module, and ?simd=scalar the scalar one, which draws the same bytes.
