@@ -305,7 +305,8 @@ class Session {
 
 // The worker's side: {bytes: Uint8Array} (a copy, transferable), or {error: message} as loadMeshFile says it.
 // With a `savePath`, also {sceneJson}: the scene `phong render MESH` draws for it (Session::meshSceneJson), made
-// here from the MeshFile just read, so that the page has nothing left to parse or frame.
+// here from the MeshFile just read, so that the page has nothing left to parse or frame — unless the mesh has
+// texture maps, which only the page can decode (then no sceneJson: the page makes it).
 val parseMeshFile(const std::string& path, const std::string& savePath) {
   val out = val::object();
   try {
@@ -315,11 +316,13 @@ val parseMeshFile(const std::string& path, const std::string& savePath) {
                          .call<val>("slice"));
     if (!savePath.empty()) {
       phong::preloadMeshFile(path, std::move(file));
-      struct Forget {
-        const std::string& path;
-        ~Forget() { phong::forgetPreloadedMeshFile(path); }
-      } forget{path};
-      out.set("sceneJson", phong::sceneToJson(phong::sceneForMeshFile(path), savePath));
+      try {
+        out.set("sceneJson", phong::sceneToJson(phong::sceneForMeshFile(path), savePath));
+      } catch (const std::exception&) {
+        // Its textures are the page's (the worker has no images, and no browser decoding): the page makes the
+        // scene itself, and says what is wrong if anything is.
+      }
+      phong::forgetPreloadedMeshFile(path);
     }
   } catch (const std::bad_alloc&) {
     out = val::object();

@@ -38,6 +38,7 @@ import http.server
 import json
 import math
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -391,6 +392,21 @@ def run(site, phong, workdir, screenshot):
         check(loaded['error'] is False, f'the OBJ file: {loaded["status"]}')
         compare('octahedron.obj given to the page', page_pixels(driver), cli.render('octahedron', input_path=obj))
 
+        # 6a. A textured OBJ given with its MTL and PNG (three files at once): the worker parses the OBJ and MTL,
+        #     the page decodes the PNG and makes the mesh's scene.
+        shutil.copy(os.path.join(REPO, 'scenes', 'course', 'textures', 'checker.png'), os.path.join(workdir, 'checker.png'))
+        with open(os.path.join(workdir, 'quad.mtl'), 'w') as f:
+            f.write('newmtl checked\nKd 1 1 1\nKa 0.2 0.2 0.2\nKs 0.3 0.3 0.3\nNs 20\nmap_Kd checker.png\n')
+        quad = os.path.join(workdir, 'quad.obj')
+        with open(quad, 'w') as f:
+            f.write('mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n'
+                    'usemtl checked\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n')
+        loaded = dropped(driver, '\n'.join([quad, os.path.join(workdir, 'quad.mtl'), os.path.join(workdir, 'checker.png')]))
+        check(loaded['error'] is False, f'the textured OBJ: {loaded["status"]}')
+        shown = page_pixels(driver)
+        check(len({shown[2][i:i + 3] for i in range(0, len(shown[2]), 3)}) > 8, 'the textured quad is not textured')
+        compare('quad.obj with its MTL and PNG texture given to the page', shown, cli.render('quad', input_path=quad))
+
         # 6b. An ASCII STL dropped on the page (a drop event carrying the file, as the browser makes it).
         stl = os.path.join(workdir, 'tetrahedron.stl')
         facets = [((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, 1), (0, 1, 0), (-1, -1, 0)),
@@ -584,25 +600,43 @@ def large_mesh(driver, cli, workdir):
             f.write(''.join(f'f {j * n + i + 1} {(j + 1) * n + i + 1} {j * n + i + 2}\n'
                             f'f {j * n + i + 2} {(j + 1) * n + i + 1} {(j + 1) * n + i + 2}\n'
                             for j in range(n - 1) for i in range(n - 1)))
-    call(driver, '''window.__frames = []; window.__stopFrames = false; const s = document.getElementById('status');
+    loaded, t = timed_drop(driver, path)
+    check(not loaded['error'], f'{path}: {loaded["status"]}')
+    size = os.path.getsize(path) / 1048576
+    print(f'ok: {os.path.basename(path)} ({size:.1f} MB) parsed in the worker for {t["parse_ms"]:.0f} ms, {t["frames"]} frames '
+          f'drawn meanwhile, the longest gap between two {t["longest"]:.1f} ms; then {t["after_ms"]:.0f} ms on the page\'s '
+          'thread to take the scene and draw it')
+    check(t['longest'] < 100, f'the page held for {t["longest"]:.1f} ms while {path} was parsed')
+    compare(os.path.basename(path) + ' parsed in the worker', page_pixels(driver), cli.render('large', input_path=path))
+
+    # A large file that is broken at its end: the worker's message, the scene as it was, frames meanwhile.
+    kept = page_pixels(driver)
+    bad = os.path.join(workdir, 'broken-large.obj')
+    with open(bad, 'w') as f:
+        f.write(''.join(f'v {i % 97} {i % 89} {i % 83}\n' for i in range(150000)) + 'f 1 2 3\nf 1 2 x\n')
+    loaded, t = timed_drop(driver, bad)
+    check(loaded['error'] and 'broken-large.obj' in loaded['status'], f'a large broken OBJ gave no message: {loaded["status"]!r}')
+    check(t['longest'] < 100, f'the page held for {t["longest"]:.1f} ms while {bad} was parsed')
+    check(page_pixels(driver) == kept, 'a large broken file changed the image')
+    print(f'ok: a large broken OBJ ({os.path.getsize(bad) / 1048576:.1f} MB): "{loaded["status"]}", the longest gap between '
+          f'frames {t["longest"]:.1f} ms, the image unchanged')
+
+
+def timed_drop(driver, path):
+    """`path` given to the file input while every animation frame is recorded with the status shown: the page's
+    answer, and the frames from the file's arrival to the worker's answer (the status "parsing …")."""
+    call(driver, """window.__frames = []; window.__stopFrames = false; const s = document.getElementById('status');
                     (function tick() { window.__frames.push([performance.now(), s.textContent]);
-                                       if (!window.__stopFrames) requestAnimationFrame(tick); })();''')
+                                       if (!window.__stopFrames) requestAnimationFrame(tick); })();""")
     loaded = dropped(driver, path)
     frames = call(driver, 'await new Promise(r => requestAnimationFrame(r)); window.__stopFrames = true; return window.__frames;')
-    check(not loaded['error'], f'{path}: {loaded["status"]}')
     waiting = [i for i, (_, text) in enumerate(frames) if text == '(waiting)']
     parsing = [i for i, (_, text) in enumerate(frames) if text.startswith('parsing ')]
     check(waiting and len(parsing) >= 2, f'the parse of {path} did not span frames ({len(parsing)} frames while parsing)')
     first, last = waiting[-1], parsing[-1]
-    longest = max(frames[i][0] - frames[i - 1][0] for i in range(first + 1, last + 1))
-    parse_ms = frames[last][0] - frames[parsing[0]][0]
-    adopt_ms = frames[last + 1][0] - frames[last][0] if last + 1 < len(frames) else float('nan')
-    size = os.path.getsize(path) / 1048576
-    print(f'ok: {os.path.basename(path)} ({size:.1f} MB) parsed in the worker for {parse_ms:.0f} ms, {last - parsing[0] + 1} frames '
-          f'drawn meanwhile, the longest gap between two {longest:.1f} ms; then {adopt_ms:.0f} ms on the page\'s thread '
-          'to take the scene and draw it')
-    check(longest < 100, f'the page held for {longest:.1f} ms while {path} was parsed')
-    compare(os.path.basename(path) + ' parsed in the worker', page_pixels(driver), cli.render('large', input_path=path))
+    return loaded, {'longest': max(frames[i][0] - frames[i - 1][0] for i in range(first + 1, last + 1)),
+                    'parse_ms': frames[last][0] - frames[parsing[0]][0], 'frames': last - parsing[0] + 1,
+                    'after_ms': frames[last + 1][0] - frames[last][0] if last + 1 < len(frames) else float('nan')}
 
 
 def dropped(driver, path):
