@@ -2,7 +2,8 @@
 // decodes them with libpng and libjpeg-turbo (src/io/png_decode.cpp, jpeg_decode.cpp), which the web build
 // leaves out (CMakeLists.txt's PHONG_WEB block) rather than compile two image decoders to WebAssembly that
 // every browser already has. These are the same functions of src/io/image_decode.h: the page decodes each
-// image file a scene names (createImageBitmap, then a canvas's getImageData: web/phong.js) and hands the
+// image file a scene names (createImageBitmap, then through a WebGL 2 texture, which keeps the colour of
+// transparent texels that a 2D canvas would premultiply: web/phong-api.js) and hands the
 // RGBA bytes to registerImage with the file's bytes; decodePng and decodeJpeg then return the pixels of the
 // file whose bytes they are given. TGA and BMP are decoded by the library itself (stb_image, src/io/png.cpp).
 #include <emscripten/bind.h>

@@ -117,15 +117,47 @@
   }
 
   // PNG and JPEG are decoded by the browser (web/browser_images.cpp): the pixels as the file stores them,
-  // without colour management or premultiplied alpha.
-  async function registerImage(bytes, name) {
-    if (!(bytes[0] === 0x89 && bytes[1] === 0x50) && !(bytes[0] === 0xff && bytes[1] === 0xd8)) return;
-    const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+  // without colour management or premultiplied alpha. A 2D canvas stores premultiplied colour, so reading a
+  // texel of alpha a < 255 back from one rounds its colour (c·a/255 rounded, then divided again: alpha 3 turns
+  // 200 into 170, alpha 0 any colour into 0); a WebGL texture keeps the bytes as uploaded, so the image goes
+  // through one and is read back from a framebuffer (docs/web.md, "Textures with transparent texels").
+  let gl = null;  // a WebGL 2 context kept for decoding, or false where there is none
+  function readThroughWebGl(bitmap) {
+    if (gl === null) gl = new OffscreenCanvas(1, 1).getContext('webgl2', {premultipliedAlpha: false}) || false;
+    if (!gl || gl.isContextLost() || Math.max(bitmap.width, bitmap.height) > gl.getParameter(gl.MAX_TEXTURE_SIZE)) return null;
+    const texture = gl.createTexture(), framebuffer = gl.createFramebuffer();
+    try {
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+      gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return null;
+      const rgba = new Uint8Array(bitmap.width * bitmap.height * 4);
+      gl.pixelStorei(gl.PACK_ALIGNMENT, 1);
+      // Row 0 of the framebuffer is the texture's first row, which is the image's top row (no flip on upload).
+      gl.readPixels(0, 0, bitmap.width, bitmap.height, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
+      return gl.getError() === gl.NO_ERROR ? rgba : null;
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(framebuffer);
+      gl.deleteTexture(texture);
+    }
+  }
+  function readThroughCanvas(bitmap) {  // where there is no WebGL 2: exact for opaque texels
     const c = new OffscreenCanvas(bitmap.width, bitmap.height);
     const g = c.getContext('2d', {colorSpace: 'srgb'});
     g.drawImage(bitmap, 0, 0);
-    const rgba = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
-    core.registerImage(bytes, bitmap.width, bitmap.height, new Uint8Array(rgba.buffer));
+    return new Uint8Array(g.getImageData(0, 0, bitmap.width, bitmap.height).data.buffer);
+  }
+  async function registerImage(bytes, name) {
+    if (!(bytes[0] === 0x89 && bytes[1] === 0x50) && !(bytes[0] === 0xff && bytes[1] === 0xd8)) return;
+    const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+    const rgba = readThroughWebGl(bitmap) || readThroughCanvas(bitmap);
+    core.registerImage(bytes, bitmap.width, bitmap.height, rgba);
+    bitmap.close();
   }
 
   // Fetches `path` (absolute in the FS = the same path under the page's folder) unless it is there already.

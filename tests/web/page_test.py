@@ -373,6 +373,7 @@ def run(site, phong, workdir, screenshot):
             text = open(os.path.join(course_dir, name)).read()
             call(driver, 'await phong.loadScene(arguments[0], arguments[1]);', text, '/scenes/course/' + name)
             compare('scenes/course/' + name, page_pixels(driver), cli.render('course', input_path=os.path.join(course_dir, name)))
+        transparent_texels(driver, cli, workdir)
         course = open(os.path.join(course_dir, 'attenuation.json')).read()
         call(driver, 'await phong.loadScene(arguments[0]);', course)
         call(driver, 'phong.set("lights[0].linearAttenuation", 0.5); phong.set("shading", "gouraud");')
@@ -472,6 +473,47 @@ def run(site, phong, workdir, screenshot):
             driver.quit()
         server.shutdown()
         server.server_close()
+
+
+def png_rgba(width, height, rgba):
+    """An 8-bit RGBA PNG file of `rgba` (rows top to bottom), written here (filter 0)."""
+    raw = b''.join(b'\x00' + bytes(rgba[y * width * 4:(y + 1) * width * 4]) for y in range(height))
+    def chunk(kind, data):
+        return struct.pack('>I', len(data)) + kind + data + struct.pack('>I', zlib.crc32(kind + data) & 0xffffffff)
+    return (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', width, height, 8, 6, 0, 0, 0)) +
+            chunk(b'IDAT', zlib.compress(raw)) + chunk(b'IEND', b''))
+
+
+def transparent_texels(driver, cli, workdir):
+    """A texture whose texels have alpha < 255 (alpha is not used; the colour is): the page's decoding (WebGL,
+    not a premultiplying 2D canvas) against libpng's in `phong render`."""
+    n, rgba = 8, []
+    for y in range(8):
+        for x in range(n):
+            rgba += [(37 * x + 11 * y) % 256, (91 * x + 53 * y) % 256, (17 * x * y + 200) % 256, [0, 1, 3, 7, 60, 128, 254, 255][(x + y) % 8]]
+    # The premultiplied round trip a 2D canvas makes changes many of these colours: the check means something.
+    changed = sum(1 for i in range(0, len(rgba), 4) if rgba[i + 3] < 255 and any(
+        (round(round(c * rgba[i + 3] / 255) * 255 / rgba[i + 3]) if rgba[i + 3] else 0) != c for c in rgba[i:i + 3]))
+    check(changed > 20, 'the test texture would not show premultiplication')
+    folder = os.path.join(workdir, 'alpha')
+    os.makedirs(folder, exist_ok=True)
+    png = png_rgba(n, 8, rgba)
+    with open(os.path.join(folder, 'alpha.png'), 'wb') as f:
+        f.write(png)
+    scene = {'image': {'width': 160, 'height': 120}, 'camera': {'position': [0, 0, 2.2], 'target': [0, 0, 0]},
+             'globalAmbient': [1, 1, 1], 'lights': [{'position': [0.5, 1, 3]}],
+             'materials': {'m': {'ambient': [0.5, 0.5, 0.5], 'diffuse': [0.6, 0.6, 0.6], 'diffuseMap': 'alpha.png',
+                                 'textureFilter': 'nearest'}},
+             'objects': [{'mesh': {'primitive': 'plane', 'size': 2}, 'material': 'm', 'transform': {'rotate': [90, 0, 0]}}]}
+    text = json.dumps(scene)
+    call(driver, 'await phong.addFile("/alpha/alpha.png", Uint8Array.from(atob(arguments[0]), c => c.charCodeAt(0)));'
+                 'await phong.loadScene(arguments[1], "/alpha/scene.json");', base64.b64encode(png).decode(), text)
+    with open(os.path.join(folder, 'scene.json'), 'w') as f:
+        f.write(text)
+    shown = page_pixels(driver)
+    check(len({shown[2][i:i + 3] for i in range(0, len(shown[2]), 3)}) > 20, 'the transparent-texel plane is not textured')
+    compare(f'a texture with alpha < 255 ({changed} of 64 texels a premultiplied canvas changes)', shown,
+            cli.render('alpha', input_path=os.path.join(folder, 'scene.json')))
 
 
 def two_frames_after(driver, script, *args):
