@@ -74,19 +74,17 @@ PhongPage.cameraControls = function ({frame, edit, status, onTap}) {
     if (pointers.size === 1) {
       gesture = {kind: 'drag', x: ev.clientX, y: ev.clientY, moved: false, pan: ev.shiftKey || ev.button === 2, cam: null};
     } else if (pointers.size === 2) {
-      // A second finger: the drag the first began becomes a pinch, from the camera as it is now (an orbit
-      // already begun stays; the pinch's edits are made on the camera it has reached).
+      // A second finger: the drag the first began becomes a pinch, from the camera as the drag left it (its
+      // last edit may not be drawn yet: edits are drawn once per animation frame).
       const [a, b] = [...pointers.values()];
       const cam = cameraForEditing();
-      gesture = cam ? {kind: 'pinch', d0: Math.max(1, distance(a, b)), m0: midpoint(a, b), cam, moved: true} : {kind: 'done', moved: true};
-      if (cam && pending()) gesture.cam = {...cam, ...pending()};
+      gesture = cam ? {kind: 'pinch', d0: Math.max(1, distance(a, b)), m0: midpoint(a, b), cam: {...cam, ...lastEdit}}
+                    : {kind: 'done'};
     } else {
-      gesture = {kind: 'done', moved: true};  // three fingers: nothing
+      gesture = {kind: 'done'};  // three fingers: nothing
     }
   }
-  // The camera edits made but not drawn yet (edits are drawn once per animation frame).
-  let lastEdit = null;
-  const pending = () => lastEdit;
+  let lastEdit = null;  // the camera keys this gesture set last: {position[, target]}
 
   function onPointerMove(ev) {
     if (!pointers.has(ev.pointerId) || !gesture) return;
@@ -123,8 +121,12 @@ PhongPage.cameraControls = function ({frame, edit, status, onTap}) {
     pointers.delete(ev.pointerId);
     if (gesture && gesture.kind === 'drag' && !gesture.moved && ev.type === 'pointerup') onTap(ev);
     // One finger lifted from a pinch: the other does nothing until it is lifted too.
-    if (pointers.size) gesture = {kind: 'done', moved: true};
-    else gesture = null, lastEdit = null;
+    if (pointers.size) {
+      gesture = {kind: 'done'};
+    } else {
+      gesture = null;
+      lastEdit = null;
+    }
   }
 
   function zoom(factor) {

@@ -498,6 +498,7 @@
     phong.attach($('frame'));
     handles = PhongPage.lightHandles({stage: $('drop'), frame: $('frame'), edit,
                                       onDone: () => requestAnimationFrame(() => requestAnimationFrame(buildPanel))});
+    window.addEventListener('resize', () => handles.update());  // the image's CSS size may change
     for (const p of PRESETS) $('preset').add(new Option(p.name, p.name));
     $('preset').addEventListener('change', () => loadPreset(PRESETS.find((p) => p.name === $('preset').value)));
     $('view').addEventListener('change', () => {
