@@ -144,8 +144,10 @@ PhongPage.lightHandles = function ({stage, frame, edit, onDone}) {
       layer.replaceChildren(...buttons);
     }
     const k = frame.clientWidth / frame.width;
-    lines.width = frame.clientWidth;
-    lines.height = frame.clientHeight;
+    if (lines.width !== frame.clientWidth || lines.height !== frame.clientHeight) {  // a resize clears it too
+      lines.width = frame.clientWidth;
+      lines.height = frame.clientHeight;
+    }
     const g = lines.getContext('2d');
     g.clearRect(0, 0, lines.width, lines.height);
     const {cx, cy, r} = ball();
