@@ -194,15 +194,21 @@
     for (const m of Object.values(scene.materials || {}))
       for (const key of ['diffuseMap', 'ambientMap', 'specularMap', 'emissionMap'])
         if (m && typeof m[key] === 'string') pending.push(provideImage(resolve(base, m[key])));
+    const meshes = new Set();
     for (const o of scene.objects || []) {
-      if (!o || typeof o.mesh !== 'string') continue;
+      if (!o || typeof o.mesh !== 'string' || meshes.has(resolve(base, o.mesh))) continue;
       const meshPath = resolve(base, o.mesh);
+      meshes.add(meshPath);
+      // A file fetched from beside the page brings its MTL files and their maps; one given to the page (dropped)
+      // came with them, and is not searched here (a large OBJ's text would hold the page).
+      const given = exists(meshPath);
       pending.push(provide(meshPath).then(async (bytes) => {
-        if (bytes && /\.obj$/i.test(meshPath)) await provideObjLibraries(bytes, meshPath);
+        if (bytes && !given && /\.obj$/i.test(meshPath)) await provideObjLibraries(bytes, meshPath);
         if (bytes) await prepareMesh(meshPath);
       }));
     }
     await Promise.all(pending);
+    return meshes;
   }
 
   async function provideObjLibraries(bytes, objPath) {
@@ -250,8 +256,15 @@
 
   async function loadScene(jsonText, path = kSceneFile) {
     await phong.started;
-    await provideFiles(jsonText, path);
+    const meshes = await provideFiles(jsonText, path);
     check(session.load(jsonText, path));
+    // The preloaded mesh files the scene no longer names are let go (a scene naming one again has it parsed again).
+    for (const p of preloaded) {
+      if (!meshes || !meshes.has(p)) {
+        core.forgetPreloadedMeshFile(p);
+        preloaded.delete(p);
+      }
+    }
     draw();
     emit('scene', {path});
     await nextFrame();  // painted

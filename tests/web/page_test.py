@@ -393,6 +393,17 @@ def run(site, phong, workdir, screenshot):
         check(loaded['error'] is False, f'the OBJ file: {loaded["status"]}')
         compare('octahedron.obj given to the page', page_pixels(driver), cli.render('octahedron', input_path=obj))
 
+        # 6'. A scene file given with the mesh it names (both at once): the mesh parsed in the worker.
+        named = os.path.join(workdir, 'named.json')
+        with open(named, 'w') as f:
+            json.dump({'image': {'width': 200, 'height': 150}, 'camera': {'position': [1.5, 2, 3], 'target': [0, 0, 0]},
+                       'materials': {'m': {'diffuse': [0.2, 0.7, 0.3], 'specular': [0.5, 0.5, 0.5], 'shininess': 30}},
+                       'objects': [{'mesh': 'octahedron.obj', 'material': 'm'},
+                                   {'mesh': 'octahedron.obj', 'transform': {'translate': [0, 0, -2]}}]}, f)
+        loaded = dropped(driver, named + '\n' + obj)
+        check(loaded['error'] is False, f'the scene with its mesh: {loaded["status"]}')
+        compare('named.json given with the octahedron.obj it names', page_pixels(driver), cli.render('named', input_path=named))
+
         # 6a. A textured OBJ given with its MTL and PNG (three files at once): the worker parses the OBJ and MTL,
         #     the page decodes the PNG and makes the mesh's scene.
         shutil.copy(os.path.join(REPO, 'scenes', 'course', 'textures', 'checker.png'), os.path.join(workdir, 'checker.png'))
