@@ -304,7 +304,6 @@
     // The world point under image pixel `px` ([x, y], continuous) at the depth of world point `at` (on the
     // plane through it parallel to the image plane), or null when `at` is behind the eye.
     unproject: (px, at) => JSON.parse(session.unproject(px[0], px[1], at[0], at[1], at[2])),
-    prepareMesh,
     warnings: () => session.warnings(),
     frameMs: () => frameMs,
     simd: () => core.simdTarget(),  // "simd128" or "scalar": the module's SIMD target
