@@ -55,18 +55,109 @@
   function writeFile(path, bytes) {
     core.FS.mkdirTree(dirname(path));
     core.FS.writeFile(path, bytes);
+    if (preloaded.delete(path)) core.forgetPreloadedMeshFile(path);  // new bytes: parsed again when named
+  }
+
+  // ---- mesh files: parsed in the worker (parse-worker.js), preloaded here --------------------------------
+
+  const preloaded = new Set();  // mesh paths whose MeshFile the worker has given (phong/mesh_io.h)
+  let worker = null;
+  const jobs = new Map();       // id → {resolve, reject}
+  let nextJob = 0;
+
+  function parser() {
+    if (!worker) {
+      worker = new Worker('parse-worker.js?module=' + encodeURIComponent(moduleScript()));
+      worker.onmessage = (ev) => {
+        const {id, error, broken} = ev.data;
+        const job = jobs.get(id);
+        jobs.delete(id);
+        if (broken) stopParser();
+        if (job) error !== undefined ? job.reject(new Error(error)) : job.resolve(ev.data);
+      };
+      worker.onerror = (ev) => {
+        ev.preventDefault();
+        const message = ev.message || 'the parser stopped';
+        stopParser(message);
+      };
+    }
+    return worker;
+  }
+  function stopParser(message) {
+    if (worker) worker.terminate();
+    worker = null;
+    if (message) {
+      for (const job of jobs.values()) job.reject(new Error(message));
+      jobs.clear();
+    }
+  }
+  function isImage(name) {
+    return /\.(png|jpe?g|tga|bmp)$/i.test(name);
+  }
+
+  // Parses the mesh file at `path` (in the module's file system) in the worker and preloads it, so that the
+  // scenes naming it read it without parsing here. Rejected with the library's message (nothing preloaded).
+  // The files beside it that are not images go with it (an OBJ reads its MTL files). With `scenePath`, resolves
+  // to the text of the mesh's own scene (meshSceneJson), made in the worker too; else to null.
+  async function prepareMesh(path, scenePath = '') {
+    if (!exists(path) || core.FS.isDir(core.FS.stat(path).mode)) return null;
+    if (preloaded.has(path) && !scenePath) return null;
+    const folder = dirname(path);
+    const files = core.FS.readdir(folder).filter((n) => n !== '.' && n !== '..' && !isImage(n))
+      .map((n) => resolve(folder, n)).filter((p) => core.FS.isFile(core.FS.stat(p).mode))
+      .map((p) => ({path: p, bytes: core.FS.readFile(p)}));
+    const id = ++nextJob;
+    const answer = await new Promise((resolve, reject) => {
+      jobs.set(id, {resolve, reject});
+      parser().postMessage({id, path, files, scenePath}, files.map((f) => f.bytes.buffer));
+    });
+    check(core.preloadMeshFile(path, answer.bytes));
+    preloaded.add(path);
+    return answer.sceneJson ?? null;
   }
 
   // PNG and JPEG are decoded by the browser (web/browser_images.cpp): the pixels as the file stores them,
-  // without colour management or premultiplied alpha.
-  async function registerImage(bytes, name) {
-    if (!(bytes[0] === 0x89 && bytes[1] === 0x50) && !(bytes[0] === 0xff && bytes[1] === 0xd8)) return;
-    const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+  // without colour management or premultiplied alpha. A 2D canvas stores premultiplied colour, so reading a
+  // texel of alpha a < 255 back from one rounds its colour (c·a/255 rounded, then divided again: alpha 3 turns
+  // 200 into 170, alpha 0 any colour into 0); a WebGL texture keeps the bytes as uploaded, so the image goes
+  // through one and is read back from a framebuffer (docs/web.md, "Textures with transparent texels").
+  let gl = null;  // a WebGL 2 context kept for decoding, or false where there is none
+  function readThroughWebGl(bitmap) {
+    if (gl === null) gl = new OffscreenCanvas(1, 1).getContext('webgl2', {premultipliedAlpha: false}) || false;
+    if (!gl || gl.isContextLost() || Math.max(bitmap.width, bitmap.height) > gl.getParameter(gl.MAX_TEXTURE_SIZE)) return null;
+    const texture = gl.createTexture(), framebuffer = gl.createFramebuffer();
+    try {
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+      gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) return null;
+      const rgba = new Uint8Array(bitmap.width * bitmap.height * 4);
+      gl.pixelStorei(gl.PACK_ALIGNMENT, 1);
+      // Row 0 of the framebuffer is the texture's first row, which is the image's top row (no flip on upload).
+      gl.readPixels(0, 0, bitmap.width, bitmap.height, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
+      return gl.getError() === gl.NO_ERROR ? rgba : null;
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(framebuffer);
+      gl.deleteTexture(texture);
+    }
+  }
+  function readThroughCanvas(bitmap) {  // where there is no WebGL 2: exact for opaque texels
     const c = new OffscreenCanvas(bitmap.width, bitmap.height);
     const g = c.getContext('2d', {colorSpace: 'srgb'});
     g.drawImage(bitmap, 0, 0);
-    const rgba = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
-    core.registerImage(bytes, bitmap.width, bitmap.height, new Uint8Array(rgba.buffer));
+    return new Uint8Array(g.getImageData(0, 0, bitmap.width, bitmap.height).data.buffer);
+  }
+  async function registerImage(bytes, name) {
+    if (!(bytes[0] === 0x89 && bytes[1] === 0x50) && !(bytes[0] === 0xff && bytes[1] === 0xd8)) return;
+    const bitmap = await createImageBitmap(new Blob([bytes]), {colorSpaceConversion: 'none', premultiplyAlpha: 'none'});
+    const rgba = readThroughWebGl(bitmap) || readThroughCanvas(bitmap);
+    core.registerImage(bytes, bitmap.width, bitmap.height, rgba);
+    bitmap.close();
   }
 
   // Fetches `path` (absolute in the FS = the same path under the page's folder) unless it is there already.
@@ -103,12 +194,21 @@
     for (const m of Object.values(scene.materials || {}))
       for (const key of ['diffuseMap', 'ambientMap', 'specularMap', 'emissionMap'])
         if (m && typeof m[key] === 'string') pending.push(provideImage(resolve(base, m[key])));
+    const meshes = new Set();
     for (const o of scene.objects || []) {
-      if (!o || typeof o.mesh !== 'string') continue;
+      if (!o || typeof o.mesh !== 'string' || meshes.has(resolve(base, o.mesh))) continue;
       const meshPath = resolve(base, o.mesh);
-      pending.push(provide(meshPath).then((bytes) => (bytes && /\.obj$/i.test(meshPath) ? provideObjLibraries(bytes, meshPath) : null)));
+      meshes.add(meshPath);
+      // A file fetched from beside the page brings its MTL files and their maps; one given to the page (dropped)
+      // came with them, and is not searched here (a large OBJ's text would hold the page).
+      const given = exists(meshPath);
+      pending.push(provide(meshPath).then(async (bytes) => {
+        if (bytes && !given && /\.obj$/i.test(meshPath)) await provideObjLibraries(bytes, meshPath);
+        if (bytes) await prepareMesh(meshPath);
+      }));
     }
     await Promise.all(pending);
+    return meshes;
   }
 
   async function provideObjLibraries(bytes, objPath) {
@@ -156,8 +256,15 @@
 
   async function loadScene(jsonText, path = kSceneFile) {
     await phong.started;
-    await provideFiles(jsonText, path);
+    const meshes = await provideFiles(jsonText, path);
     check(session.load(jsonText, path));
+    // The preloaded mesh files the scene no longer names are let go (a scene naming one again has it parsed again).
+    for (const p of preloaded) {
+      if (!meshes || !meshes.has(p)) {
+        core.forgetPreloadedMeshFile(p);
+        preloaded.delete(p);
+      }
+    }
     draw();
     emit('scene', {path});
     await nextFrame();  // painted
@@ -194,6 +301,9 @@
     camera: () => JSON.parse(session.cameraJson()),
     hasCamera: () => session.hasCamera(),
     project: (p) => JSON.parse(session.project(p[0], p[1], p[2])),
+    // The world point under image pixel `px` ([x, y], continuous) at the depth of world point `at` (on the
+    // plane through it parallel to the image plane), or null when `at` is behind the eye.
+    unproject: (px, at) => JSON.parse(session.unproject(px[0], px[1], at[0], at[1], at[2])),
     warnings: () => session.warnings(),
     frameMs: () => frameMs,
     simd: () => core.simdTarget(),  // "simd128" or "scalar": the module's SIMD target
@@ -216,8 +326,13 @@
       await registerImage(bytes, path).catch(() => {});
     },
     // A scene file's text for a mesh file already in the file system (framed, three-point lit, its own
-    // materials: what `phong render mesh.obj` draws).
-    meshSceneJson(meshPath, savePath) {
+    // materials: what `phong render mesh.obj` draws); the mesh parsed in the worker. A Promise; rejected with
+    // the library's message.
+    async meshSceneJson(meshPath, savePath) {
+      if (!preloaded.has(meshPath)) {
+        const json = await prepareMesh(meshPath, savePath);
+        if (json !== null) return json;  // else no such file: the library says so below
+      }
       const out = JSON.parse(session.meshSceneJson(meshPath, savePath));
       if (out.error) throw new Error(out.error);
       return out.json;
