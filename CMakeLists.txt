@@ -100,6 +100,14 @@ find_package(JPEG REQUIRED)
 # phong batch (src/batch/): 16-bit PNGs (libpng; stb_image_write has none) and the manifests' SHA-256.
 find_package(PNG REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# phong batch's PNG writer (src/batch/png_writer.h): libdeflate's CRC-32 and Adler-32. Debian's 1.14 ships
+# only a pkg-config file. The web build compiles no batch source: an empty target.
+if(PHONG_WEB)
+  add_library(PkgConfig::LIBDEFLATE INTERFACE IMPORTED)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+endif()
 # stb_image and stb_image_write are compiled into the library (src/io/png.cpp): only their headers are needed.
 find_path(PHONG_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
 if(NOT PHONG_STB_INCLUDE_DIR)
@@ -139,7 +147,8 @@ target_include_directories(phong_objects PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
                            PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(phong_objects SYSTEM PRIVATE ${PHONG_STB_INCLUDE_DIR})
 target_link_libraries(phong_objects PUBLIC glm::glm Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp JPEG::JPEG PNG::PNG OpenSSL::Crypto)
+                      PRIVATE nlohmann_json::nlohmann_json assimp::assimp JPEG::JPEG PNG::PNG OpenSSL::Crypto
+                              PkgConfig::LIBDEFLATE)
 
 phong_simd_objects(PHONG_SIMD_OBJECTS TARGETS ${PHONG_SIMD_TARGETS} SOURCES ${PHONG_SIMD_SOURCES}
                    INCLUDES ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src
@@ -170,9 +179,10 @@ foreach(lib phong_static phong_shared)
                                               $<BUILD_INTERFACE:GLM_ENABLE_EXPERIMENTAL>)
   target_include_directories(${lib} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  # glm is in the public headers; Threads is a link need of both. Assimp, libjpeg, libpng and libcrypto are private: the static
+  # glm is in the public headers; Threads is a link need of both. Assimp, libjpeg, libpng, libcrypto and libdeflate are private: the static
   # library's users link them too ($<LINK_ONLY:> in the export), the shared one carries them.
-  target_link_libraries(${lib} PUBLIC glm::glm Threads::Threads PRIVATE assimp::assimp JPEG::JPEG PNG::PNG OpenSSL::Crypto)
+  target_link_libraries(${lib} PUBLIC glm::glm Threads::Threads PRIVATE assimp::assimp JPEG::JPEG PNG::PNG OpenSSL::Crypto
+                                                                       PkgConfig::LIBDEFLATE)
 endforeach()
 add_library(phong_lib ALIAS phong_static)
 add_library(phong::phong_static ALIAS phong_static)

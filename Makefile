@@ -7,7 +7,7 @@ JOBS     ?= $(shell nproc)
 # stops itself (issue 20). Their system services stay off: Debian starts slurmctld and slurmd only once an
 # /etc/slurm/slurm.conf exists, and the system munged (if systemd starts one) is not the test's.
 DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev \
-            libgtest-dev libjpeg62-turbo-dev libpng-dev libssl-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
+            libgtest-dev libjpeg62-turbo-dev libpng-dev libssl-dev libdeflate-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
             clang-14 libclang-rt-14-dev libsdl2-dev libimgui-dev xvfb ccache qemu-user \
             python3-dev pybind11-dev python3-numpy python3-pytest python3-setuptools python3-pip \
             munge slurmctld slurmd slurm-client
@@ -132,7 +132,7 @@ bench-batch: build
 # suite runs ~10x slower emulated): run it after changing the fast path or the build.
 ARM_BUILD ?= build-aarch64
 ARM_PKGS  := g++-aarch64-linux-gnu qemu-user libassimp-dev:arm64 libgtest-dev:arm64 libstb-dev:arm64 \
-             libjpeg62-turbo-dev:arm64 zlib1g-dev:arm64 libegl-dev:arm64 libopengl-dev:arm64 libgl-dev:arm64
+             libjpeg62-turbo-dev:arm64 libdeflate-dev:arm64 zlib1g-dev:arm64 libegl-dev:arm64 libopengl-dev:arm64 libgl-dev:arm64
 ARM_QEMU  := qemu-aarch64 -L /usr/aarch64-linux-gnu
 
 deps-aarch64: deps

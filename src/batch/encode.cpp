@@ -9,6 +9,8 @@
 #include <openssl/evp.h>
 #include <png.h>
 
+#include "batch/png_writer.h"
+
 namespace phong::batch {
 
 namespace {
@@ -34,8 +36,7 @@ bool encodePng(Bytes& out, const std::uint8_t* rows, int width, int height, int 
   }
   png_set_write_fn(png, &out, appendBytes, nullptr);
   png_set_compression_level(png, level);
-  // One filter, Sub: the adaptive choice among five costs more than it saves on rendered images at the
-  // fast levels (docs/batch.md).
+  // One filter, Sub, as png_writer.h's.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bitDepth, colorType,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
@@ -50,14 +51,22 @@ bool encodePng(Bytes& out, const std::uint8_t* rows, int width, int height, int 
 
 }  // namespace
 
-Bytes encodePngRgb8(const std::uint8_t* rgb, int width, int height, int level) {
+Bytes encodePngRgb8(const std::uint8_t* rgb, int width, int height) {
+  return writePng(rgb, width, height, 8, PNG_COLOR_TYPE_RGB);
+}
+
+Bytes encodePngGrey16(const std::uint16_t* grey, int width, int height) {
+  return writePng(reinterpret_cast<const std::uint8_t*>(grey), width, height, 16, PNG_COLOR_TYPE_GRAY);
+}
+
+Bytes encodePngRgb8Libpng(const std::uint8_t* rgb, int width, int height, int level) {
   Bytes out;
   if (!encodePng(out, rgb, width, height, 8, PNG_COLOR_TYPE_RGB, static_cast<std::size_t>(width) * 3, level, false))
     throw std::bad_alloc();
   return out;
 }
 
-Bytes encodePngGrey16(const std::uint16_t* grey, int width, int height, int level) {
+Bytes encodePngGrey16Libpng(const std::uint16_t* grey, int width, int height, int level) {
   Bytes out;
   if (!encodePng(out, reinterpret_cast<const std::uint8_t*>(grey), width, height, 16, PNG_COLOR_TYPE_GRAY,
                  static_cast<std::size_t>(width) * 2, level, true))

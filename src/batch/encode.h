@@ -1,6 +1,5 @@
-// The files of a batch view, encoded in memory (src/batch/run.cpp writes them): PNG through libpng (8-bit
-// RGB, 16-bit grey; stb_image_write has no 16-bit PNG), PFM, NumPy .npy, and SHA-256 (OpenSSL) for the
-// manifest.
+// The files of a batch view, encoded in memory (src/batch/run.cpp writes them): PNG (8-bit RGB, 16-bit grey)
+// by png_writer.h, PFM, NumPy .npy, and SHA-256 (OpenSSL) for the manifest.
 #pragma once
 
 #include <cstdint>
@@ -11,11 +10,14 @@ namespace phong::batch {
 
 using Bytes = std::vector<std::uint8_t>;
 
-// zlib's level for the PNGs (docs/batch.md measures it: PNG encoding is most of a small view's cost).
-inline constexpr int kPngLevel = 1;
+// The batch's PNGs: png_writer.h's (the Sub filter, literals and runs; docs/batch.md measures it).
+Bytes encodePngRgb8(const std::uint8_t* rgb, int width, int height);
+Bytes encodePngGrey16(const std::uint16_t* grey, int width, int height);
 
-Bytes encodePngRgb8(const std::uint8_t* rgb, int width, int height, int level = kPngLevel);
-Bytes encodePngGrey16(const std::uint16_t* grey, int width, int height, int level = kPngLevel);
+// The same images through libpng (zlib at `level`, the Sub filter): the reference png_writer.h is tested
+// against, and what it replaced.
+Bytes encodePngRgb8Libpng(const std::uint8_t* rgb, int width, int height, int level = 1);
+Bytes encodePngGrey16Libpng(const std::uint16_t* grey, int width, int height, int level = 1);
 
 // Portable Float Map: `channels` 1 ("Pf") or 3 ("PF"), little-endian; `values` row-major, row 0 the top
 // (the file's rows go bottom to top).
