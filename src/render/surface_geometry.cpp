@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "phong/error.h"
 #include "render/scanline_frame.h"
@@ -57,16 +58,29 @@ void checkGeometryOutputs(const GeometryOutputs& out, int width, int height) {
 
 void GeometryBatch::begin(const PreparedScene& scene, const GeometryOutputs& out, bool normal) {
   scene_ = &scene;
-  out_ = &out;
-  normal_ = normal;
-  pieces_.clear();
-  rows_.clear();
-  runs_.clear();
+  viewDepths_ = out.viewDepth.empty() ? nullptr : out.viewDepth.data();
+  windowDepths_ = out.windowDepth.empty() ? nullptr : out.windowDepth.data();
+  objectIds_ = out.objectId.empty() ? nullptr : out.objectId.data();
+  triangleIds_ = out.triangleId.empty() ? nullptr : out.triangleId.data();
+  normals_ = normal && !out.normal.empty() ? out.normal.data() : nullptr;
+  width_ = static_cast<std::size_t>(scene.image.width);
 }
 
 void GeometryBatch::add(const PreparedPart& part, std::size_t t, const std::int32_t X[3], const std::int32_t Y[3],
                         const float* record, int x0, int x1, int y0, int y1, const VisiblePixels& visible) {
-  pipeline::ScreenVertex s[3];
+  if (normals_)
+    walk<true>(part, t, X, Y, record, x0, x1, y0, y1, visible);
+  else
+    walk<false>(part, t, X, Y, record, x0, x1, y0, y1, visible);
+}
+
+template <bool kNormal>
+void GeometryBatch::walk(const PreparedPart& part, std::size_t t, const std::int32_t X[3], const std::int32_t Y[3],
+                         const float* record, int x0, int x1, int y0, int y1, const VisiblePixels& visible) {
+  // The walk of the position alone when no normal is wanted: its components get the same arithmetic.
+  using V = std::conditional_t<kNormal, SurfaceVaryings, PositionVaryings>;
+  using Walk = raster::BasicScanlineTriangle<V>;
+  pipeline::ScreenVertex s[3];  // only what the walk of V reads
   for (int i = 0; i < 3; ++i) {
     const float* v = record + PieceRecord::kVertexFloats * i;
     s[i].X = X[i];
@@ -75,19 +89,19 @@ void GeometryBatch::add(const PreparedPart& part, std::size_t t, const std::int3
     s[i].y = static_cast<float>(static_cast<double>(s[i].Y) / pipeline::kSubpixelScale);
     s[i].z = v[0];
     s[i].invW = v[1];
-    s[i].v = pipeline::Varyings{{v[2], v[3], v[4]}, glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), glm::vec2(0.0f)};
-    if (normal_)
+    s[i].v.pWorld = glm::vec3(v[2], v[3], v[4]);
+    if constexpr (kNormal)
       s[i].v.nWorld = glm::vec3(record[PieceRecord::kNormals + 3 * i], record[PieceRecord::kNormals + 3 * i + 1],
                                 record[PieceRecord::kNormals + 3 * i + 2]);
   }
-  Piece piece{&part, t, TriangleConstants{}};
-  if (normal_) {
-    piece.k.nGeometric = glm::vec3(record[PieceRecord::kNormals + 9], record[PieceRecord::kNormals + 10],
-                                   record[PieceRecord::kNormals + 11]);
-    piece.k.normalSign = record[PieceRecord::kNormalSign];
+  TriangleConstants k{};
+  if constexpr (kNormal) {
+    k.nGeometric = glm::vec3(record[PieceRecord::kNormals + 9], record[PieceRecord::kNormals + 10],
+                             record[PieceRecord::kNormals + 11]);
+    k.normalSign = record[PieceRecord::kNormalSign];
   }
-  const auto pieceIndex = static_cast<std::uint32_t>(pieces_.size());
-  pieces_.push_back(piece);
+  const std::uint32_t objectId = static_cast<std::uint32_t>(part.object);
+  const std::uint32_t triangleId = part.firstTriangle + static_cast<std::uint32_t>(t);
   const Walk walk(s[0], s[1], s[2], scene_->settings.interpolation);  // as drawScanlineFrame makes it
   for (int y = y0; y < y1; ++y) {
     const std::uint32_t* ids =
@@ -96,48 +110,19 @@ void GeometryBatch::add(const PreparedPart& part, std::size_t t, const std::int3
     if (ids)
       while (x < x1 && ids[x] != visible.id) ++x;
     if (x == x1) continue;
-    const auto row = static_cast<std::uint32_t>(rows_.size());
-    rows_.push_back({walk.coveredRow(y), y, pieceIndex});  // the walk's edges at the row, once
-    while (x < x1) {  // the row's runs of the piece's pixels
-      int end = x + 1;
-      if (ids)
-        while (end < x1 && ids[end] == visible.id) ++end;
-      else
-        end = x1;
-      runs_.push_back({x, end, row});
-      x = end;
-      if (ids)
-        while (x < x1 && ids[x] != visible.id) ++x;
-    }
-  }
-}
-
-void GeometryBatch::finish() {
-  // surfaceGeometry's values, written as writeGeometry would, in one loop without calls: the
-  // outputs' pointers and the choice of what to write are the loop's constants.
-  const GeometryOutputs& out = *out_;
-  const std::size_t width = static_cast<std::size_t>(scene_->image.width);
-  float* const viewDepths = out.viewDepth.empty() ? nullptr : out.viewDepth.data();
-  float* const windowDepths = out.windowDepth.empty() ? nullptr : out.windowDepth.data();
-  std::uint32_t* const objectIds = out.objectId.empty() ? nullptr : out.objectId.data();
-  std::uint32_t* const triangleIds = out.triangleId.empty() ? nullptr : out.triangleId.data();
-  glm::vec3* const normals = out.normal.empty() ? nullptr : out.normal.data();
-  for (const Run& run : runs_) {
-    const Row& row = rows_[run.row];
-    const Piece& piece = pieces_[row.piece];
-    const std::uint32_t objectId = static_cast<std::uint32_t>(piece.part->object);
-    const std::uint32_t triangleId = piece.part->firstTriangle + static_cast<std::uint32_t>(piece.t);
-    const std::size_t first = static_cast<std::size_t>(row.y) * width;
-    for (int x = run.x0; x < run.x1; ++x) {
+    const typename Walk::CoveredRow ends = walk.coveredRow(y);  // the walk's edges at the row, once
+    const std::size_t first = static_cast<std::size_t>(y) * width_;
+    for (; x < x1; ++x) {
+      if (ids && ids[x] != visible.id) continue;
       float z;
-      SurfaceVaryings v;
-      Walk::atCovered(row.ends, x, z, v);
+      V v;
+      Walk::atCovered(ends, x, z, v);
       const std::size_t i = first + static_cast<std::size_t>(x);
-      if (viewDepths) viewDepths[i] = static_cast<float>(viewDepthOf(scene_->camera, v.pWorld));
-      if (windowDepths) windowDepths[i] = z;
-      if (objectIds) objectIds[i] = objectId;
-      if (triangleIds) triangleIds[i] = triangleId;
-      if (normals) normals[i] = surfaceNormal(*scene_, *piece.part, piece.k, v.nWorld);
+      if (viewDepths_) viewDepths_[i] = static_cast<float>(viewDepthOf(scene_->camera, v.pWorld));
+      if (windowDepths_) windowDepths_[i] = z;
+      if (objectIds_) objectIds_[i] = objectId;
+      if (triangleIds_) triangleIds_[i] = triangleId;
+      if constexpr (kNormal) normals_[i] = surfaceNormal(*scene_, part, k, v.nWorld);
     }
   }
 }

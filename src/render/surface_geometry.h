@@ -127,44 +127,52 @@ struct VisiblePixels {
   std::uint32_t id = 0;
 };
 
+// The world position alone, for a walk without normals: the same operations on it as SurfaceVaryings'.
+struct PositionVaryings {
+  glm::vec3 pWorld{0.0f};
+
+  PositionVaryings() = default;
+  explicit PositionVaryings(const glm::vec3& p) : pWorld(p) {}
+  explicit PositionVaryings(const pipeline::Varyings& v) : pWorld(v.pWorld) {}
+};
+inline PositionVaryings operator+(const PositionVaryings& a, const PositionVaryings& b) {
+  return PositionVaryings(a.pWorld + b.pWorld);
+}
+inline PositionVaryings operator-(const PositionVaryings& a, const PositionVaryings& b) {
+  return PositionVaryings(a.pWorld - b.pWorld);
+}
+inline PositionVaryings operator*(const PositionVaryings& a, float s) { return PositionVaryings(a.pWorld * s); }
+
 // The reference's walk of the pieces a tile shows, at the tile's visible pixels (the tiled frame's geometry
-// pass): each piece added with the pixels it shows — each row's span ends computed then, once — and all the
-// pixels evaluated at the end, in one loop whose iterations do not wait on each other. The values are the
-// walk's (draw()'s, by its own functions) and surfaceGeometry's.
+// pass): each piece walked as it is added, row by row — each row's span ends computed once — and its pixels
+// written as they are found. The values are the walk's (draw()'s, by its own functions) and surfaceGeometry's.
+// The pixels of a piece and of the pieces after it do not wait on each other: nothing is read back from
+// memory between them (a first version queued rows and runs in vectors and spent most of its time storing
+// and reloading them).
 class GeometryBatch {
  public:
   // Starts a batch of pieces of `scene`, for `out` (normal: the normals are wanted).
   void begin(const PreparedScene& scene, const GeometryOutputs& out, bool normal);
   // The piece of triangle t of `part` whose snapped vertices are (X[i], Y[i]), with the PieceRecord `record`
   // of those vertices in that order: its pixels in the rectangle [x0, x1) × [y0, y1) that `visible` keeps
-  // (which it must cover).
+  // (which it must cover), written.
   void add(const PreparedPart& part, std::size_t t, const std::int32_t X[3], const std::int32_t Y[3],
            const float* record, int x0, int x1, int y0, int y1, const VisiblePixels& visible);
-  // Evaluates and writes every pixel added since begin().
-  void finish();
+  // Ends the batch (every pixel added is written by then).
+  void finish() {}
 
  private:
-  using Walk = raster::BasicScanlineTriangle<SurfaceVaryings>;
-  struct Piece {
-    const PreparedPart* part;
-    std::size_t t;
-    TriangleConstants k;
-  };
-  struct Row {
-    Walk::CoveredRow ends;
-    std::int32_t y;
-    std::uint32_t piece;
-  };
-  struct Run {  // pixels [x0, x1) of a row the piece shows
-    std::int32_t x0, x1;
-    std::uint32_t row;
-  };
+  template <bool kNormal>
+  void walk(const PreparedPart& part, std::size_t t, const std::int32_t X[3], const std::int32_t Y[3],
+            const float* record, int x0, int x1, int y0, int y1, const VisiblePixels& visible);
+
   const PreparedScene* scene_ = nullptr;
-  const GeometryOutputs* out_ = nullptr;
-  bool normal_ = false;
-  std::vector<Piece> pieces_;
-  std::vector<Row> rows_;
-  std::vector<Run> runs_;
+  float* viewDepths_ = nullptr;  // the outputs wanted (null: not)
+  float* windowDepths_ = nullptr;
+  std::uint32_t* objectIds_ = nullptr;
+  std::uint32_t* triangleIds_ = nullptr;
+  glm::vec3* normals_ = nullptr;
+  std::size_t width_ = 0;
 };
 
 }  // namespace phong::render
