@@ -78,11 +78,12 @@ Bytes encodePfm(const float* values, int width, int height, int channels) {
   const std::string header = std::string(channels == 1 ? "Pf" : "PF") + "\n" + std::to_string(width) + " " +
                              std::to_string(height) + "\n-1.0\n";  // −1: little-endian
   const std::size_t row = static_cast<std::size_t>(width) * channels * 4;
-  Bytes out(header.size() + row * height);
-  std::memcpy(out.data(), header.data(), header.size());
-  for (int y = 0; y < height; ++y)  // the file's first row is the image's bottom one
-    std::memcpy(out.data() + header.size() + static_cast<std::size_t>(height - 1 - y) * row,
-                reinterpret_cast<const std::uint8_t*>(values) + static_cast<std::size_t>(y) * row, row);
+  Bytes out;
+  out.reserve(header.size() + row * height);  // appended, not zeroed first: a depth map is a megabyte
+  out.insert(out.end(), header.begin(), header.end());
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(values);
+  for (int y = height - 1; y >= 0; --y)  // the file's first row is the image's bottom one
+    out.insert(out.end(), bytes + static_cast<std::size_t>(y) * row, bytes + static_cast<std::size_t>(y + 1) * row);
   return out;
 }
 

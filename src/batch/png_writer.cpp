@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cstring>
+#include <memory>
 
 #include <libdeflate.h>
 
@@ -151,6 +152,41 @@ std::size_t runEnd(const std::uint8_t* data, std::size_t i, std::size_t size, st
   return i;
 }
 
+std::uint64_t load64(const std::uint8_t* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, 8);
+  return word;
+}
+
+// The first p ≥ i (i ≥ 1) where a match can start: data[p − 1, p + 3) one byte repeated (a run of at least 3
+// after the byte before it); size if there is none. Eight positions at a time: byte k of x is 0 where the
+// four bytes from p − 1 + k are equal, and the lowest zero byte of x is the lowest byte that the borrow
+// trick flags (flags above it may be wrong, never below).
+std::size_t nextRun(const std::uint8_t* data, std::size_t i, std::size_t size) {
+  constexpr std::uint64_t kOnes = 0x0101010101010101ull, kHighs = 0x8080808080808080ull;
+  for (; i + 10 <= size; i += 8) {
+    const std::uint64_t a = load64(data + i - 1), b = load64(data + i), c = load64(data + i + 1), d = load64(data + i + 2);
+    const std::uint64_t x = (a ^ b) | (b ^ c) | (c ^ d);
+    if (const std::uint64_t zero = (x - kOnes) & ~x & kHighs) return i + static_cast<std::size_t>(std::countr_zero(zero) / 8);
+  }
+  for (; i + 2 < size; ++i)
+    if (data[i - 1] == data[i] && data[i] == data[i + 1] && data[i + 1] == data[i + 2]) return i;
+  return size;
+}
+
+// A stretch of the stream: `literals` bytes as they are, then a run of `run` more copies of the last of them
+// (0: none), cut into matches of at most 258 and a remainder of 1 or 2 literals.
+struct Segment {
+  std::uint32_t literals, run;
+};
+
+// The matches and literals a run of `length` is sent as: f(l) per match of length l, then the literals left.
+template <class Match>
+std::size_t forEachMatch(std::size_t length, Match&& f) {
+  for (; length >= 3; length -= std::min(length, kMaxMatch)) f(std::min(length, kMaxMatch));
+  return length;
+}
+
 void appendBigEndian(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
@@ -166,33 +202,21 @@ void appendChunk(std::vector<std::uint8_t>& out, const char type[4], const std::
 }  // namespace
 
 std::vector<std::uint8_t> zlibRle(const std::uint8_t* data, std::size_t size) {
-  // The tokens: a literal byte (0..255), or 256 + the length of a distance-1 match (3..258); with the
-  // literal/length symbols' frequencies.
-  std::vector<std::uint16_t> tokens;
-  tokens.reserve(size / 4 + 16);
+  // The stream cut into segments, with the literal/length symbols' frequencies.
+  std::vector<Segment> segments;
   std::vector<std::uint32_t> freq(kLitLenSymbols, 0);
   for (std::size_t i = 0; i < size;) {
-    const std::uint8_t b = data[i];
-    if (i > 0 && b == data[i - 1]) {
-      const std::size_t end = runEnd(data, i, size, b);
-      std::size_t length = end - i;
-      if (length >= 3) {
-        for (; length >= 3; length -= std::min(length, kMaxMatch)) {
-          const std::size_t l = std::min(length, kMaxMatch);
-          tokens.push_back(static_cast<std::uint16_t>(256 + l));
-          ++freq[257 + kLengthCodes.code[l]];
-        }
-        for (; length > 0; --length) {  // 1 or 2 left: literals
-          tokens.push_back(b);
-          ++freq[b];
-        }
-        i = end;
-        continue;
-      }
+    const std::size_t p = nextRun(data, std::max<std::size_t>(i, 1), size);
+    for (std::size_t j = i; j < p; ++j) ++freq[data[j]];
+    if (p == size) {
+      segments.push_back({static_cast<std::uint32_t>(p - i), 0});
+      break;
     }
-    tokens.push_back(b);
-    ++freq[b];
-    ++i;
+    const std::uint8_t b = data[p - 1];
+    const std::size_t end = runEnd(data, p, size, b);
+    segments.push_back({static_cast<std::uint32_t>(p - i), static_cast<std::uint32_t>(end - p)});
+    freq[b] += static_cast<std::uint32_t>(forEachMatch(end - p, [&](std::size_t l) { ++freq[257 + kLengthCodes.code[l]]; }));
+    i = end;
   }
   freq[kEndOfBlock] = 1;
 
@@ -210,11 +234,13 @@ std::vector<std::uint8_t> zlibRle(const std::uint8_t* data, std::size_t size) {
   int hclen = 19;
   while (hclen > 4 && clLengths[kCodeLengthOrder[hclen - 1]] == 0) --hclen;
 
-  // Room for the worst: every token a 15-bit literal, the header, the checksum and the writer's 8 bytes.
-  std::vector<std::uint8_t> out(2 + size * 2 + 512 + 4 + 8);
+  // Room for the worst: every byte a 15-bit literal, the header, the checksum and the writer's 8 bytes; not
+  // zeroed (a rendered view's stream is a tenth of this).
+  const std::size_t capacity = 2 + size * 2 + 512 + 4 + 8;
+  const std::unique_ptr<std::uint8_t[]> out(new std::uint8_t[capacity]);
   out[0] = 0x78;  // deflate, 32 KiB window
   out[1] = 0x01;  // the fastest level's flag; (0x78·256 + 0x01) is a multiple of 31
-  BitWriter bits(out.data() + 2);
+  BitWriter bits(out.get() + 2);
   bits.put(1, 1);  // BFINAL
   bits.put(2, 2);  // dynamic Huffman codes
   bits.put(static_cast<std::uint32_t>(hlit - 257), 5);
@@ -229,31 +255,44 @@ std::vector<std::uint8_t> zlibRle(const std::uint8_t* data, std::size_t size) {
     bits.put(clCodes[l], clLengths[l]);
     bits.flush();
   }
-  for (const std::uint16_t t : tokens) {
-    if (t < 256) {
-      bits.put(litCodes[t], litLengths[t]);
-    } else {
-      const std::size_t l = t - 256u;
+  auto literal = [&](std::uint8_t b) { bits.put(litCodes[b], litLengths[b]); };
+  const std::uint8_t* next = data;
+  for (const Segment& segment : segments) {
+    const std::uint8_t* const end = next + segment.literals;
+    for (; next + 3 <= end; next += 3) {  // three codes of at most 15 bits fit the writer between flushes
+      literal(next[0]);
+      literal(next[1]);
+      literal(next[2]);
+      bits.flush();
+    }
+    for (; next < end; ++next) literal(*next);
+    bits.flush();
+    if (segment.run == 0) continue;
+    const std::uint8_t b = next[-1];
+    const std::size_t left = forEachMatch(segment.run, [&](std::size_t l) {
       const int code = kLengthCodes.code[l];
       bits.put(litCodes[257 + code], litLengths[257 + code]);
       bits.put(static_cast<std::uint32_t>(l - kLengthBase[code]), kLengthExtra[code]);
       bits.put(0, 1);  // distance code 0
-    }
+      bits.flush();
+    });
+    for (std::size_t k = 0; k < left; ++k) literal(b);
     bits.flush();
+    next += segment.run;
   }
   bits.put(litCodes[kEndOfBlock], litLengths[kEndOfBlock]);
   std::size_t n = 2 + bits.finish();
   const std::uint32_t adler = libdeflate_adler32(1, data, size);
   for (int shift = 24; shift >= 0; shift -= 8) out[n++] = static_cast<std::uint8_t>(adler >> shift);
-  out.resize(n);
-  return out;
+  return std::vector<std::uint8_t>(out.get(), out.get() + n);
 }
 
 std::vector<std::uint8_t> writePng(const std::uint8_t* rows, int width, int height, int bitDepth, int colorType) {
   const std::size_t channels = colorType == 2 ? 3 : 1;
   const std::size_t bpp = channels * static_cast<std::size_t>(bitDepth / 8);  // bytes per pixel: Sub's distance
   const std::size_t rowBytes = static_cast<std::size_t>(width) * bpp;
-  std::vector<std::uint8_t> filtered(static_cast<std::size_t>(height) * (rowBytes + 1));
+  const std::size_t filteredSize = static_cast<std::size_t>(height) * (rowBytes + 1);
+  const std::unique_ptr<std::uint8_t[]> filtered(new std::uint8_t[filteredSize]);  // every byte written below
   std::vector<std::uint8_t> bigEndian(bitDepth == 16 ? rowBytes : 0);
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* row = rows + static_cast<std::size_t>(y) * rowBytes;
@@ -264,12 +303,12 @@ std::vector<std::uint8_t> writePng(const std::uint8_t* rows, int width, int heig
       }
       row = bigEndian.data();
     }
-    std::uint8_t* out = filtered.data() + static_cast<std::size_t>(y) * (rowBytes + 1);
+    std::uint8_t* out = filtered.get() + static_cast<std::size_t>(y) * (rowBytes + 1);
     out[0] = 1;  // Sub: each byte less the byte bpp to its left (0 left of the row)
     for (std::size_t x = 0; x < std::min(bpp, rowBytes); ++x) out[1 + x] = row[x];
     for (std::size_t x = bpp; x < rowBytes; ++x) out[1 + x] = static_cast<std::uint8_t>(row[x] - row[x - bpp]);
   }
-  const std::vector<std::uint8_t> idat = zlibRle(filtered.data(), filtered.size());
+  const std::vector<std::uint8_t> idat = zlibRle(filtered.get(), filteredSize);
 
   std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   png.reserve(8 + 25 + idat.size() + 12 + 12);

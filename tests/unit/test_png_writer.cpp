@@ -101,3 +101,22 @@ TEST(PngWriter, SkewedFrequenciesStillMakeAValidStream) {
     EXPECT_EQ(backSize, size);
   }
 }
+
+// Runs of every length from 1 to 600 (a match is 3 to 258 long), starting anywhere in the writer's 8-byte
+// words, of few byte values (so that neighbouring runs often repeat a value), cut at every end.
+TEST(PngWriter, RunsOfEveryLengthAndPlaceRoundTrip) {
+  std::mt19937 random(3);
+  std::vector<std::uint8_t> data;
+  while (data.size() < 40000) {
+    const std::size_t length = 1 + random() % (random() % 4 == 0 ? 600 : 6);
+    data.insert(data.end(), length, static_cast<std::uint8_t>(random() % 3));
+  }
+  for (std::size_t size = 1; size <= data.size(); size += size < 64 ? 1 : 997) {
+    const std::vector<std::uint8_t> stream = zlibRle(data.data(), size);
+    std::vector<std::uint8_t> back(size + 1);
+    uLongf backSize = back.size();
+    ASSERT_EQ(uncompress(back.data(), &backSize, stream.data(), stream.size()), Z_OK) << size;
+    ASSERT_EQ(backSize, size);
+    EXPECT_TRUE(std::equal(data.begin(), data.begin() + static_cast<std::ptrdiff_t>(size), back.begin())) << size;
+  }
+}
