@@ -147,8 +147,8 @@ inline PositionVaryings operator*(const PositionVaryings& a, float s) { return P
 // pass): each piece walked as it is added, row by row — each row's span ends computed once — and its pixels
 // written as they are found. The values are the walk's (draw()'s, by its own functions) and surfaceGeometry's.
 // The pixels of a piece and of the pieces after it do not wait on each other: nothing is read back from
-// memory between them (a first version queued rows and runs in vectors and spent most of its time storing
-// and reloading them).
+// memory between them (queuing the rows and runs in vectors, as a first version did, cost more in stores
+// and reloads than it won; docs/performance.md, "Geometry beside the colours").
 class GeometryBatch {
  public:
   // Starts a batch of pieces of `scene`, for `out` (normal: the normals are wanted).
