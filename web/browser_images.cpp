@@ -22,6 +22,14 @@ namespace phong::io {
 
 namespace {
 
+// The worker's module (parse-worker.js) checks scene files but cannot decode images (no registerImage there):
+// with this set, an image the page has not decoded is taken as one opaque white texel, so that the rest of the
+// scene is checked; the page's own parse then decodes it, or says it cannot.
+bool& acceptUndecoded() {
+  static bool accept = false;
+  return accept;
+}
+
 // By the encoded file's bytes: the same image under any path.
 std::map<std::string, DecodedImage>& decoded() {
   static std::map<std::string, DecodedImage> images;
@@ -30,6 +38,12 @@ std::map<std::string, DecodedImage>& decoded() {
 
 DecodedImage lookUp(std::span<const std::uint8_t> bytes, const std::string& name, int maxSide, const char* format) {
   const auto it = decoded().find(std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  if (it == decoded().end() && acceptUndecoded()) {
+    DecodedImage placeholder;
+    placeholder.width = placeholder.height = 1;
+    placeholder.rgba = {0xFFFFFFFFu};
+    return placeholder;
+  }
   if (it == decoded().end())
     throw Error(ErrorCode::FileUnreadable, name, "",
                 std::string("this build decodes ") + format + " images in the browser, and the page has not decoded this one");
@@ -72,4 +86,5 @@ DecodedImage decodeJpeg(std::span<const std::uint8_t> bytes, const std::string& 
 
 EMSCRIPTEN_BINDINGS(phong_browser_images) {
   emscripten::function("registerImage", &phong::io::registerImage);
+  emscripten::function("acceptUndecodedImages", emscripten::optional_override([] { phong::io::acceptUndecoded() = true; }));
 }

@@ -16,6 +16,9 @@
 
 (function () {
   const kSceneFile = '/scene.json';  // where a scene given as text lives in the module's file system
+  // The page's limit on a scene file's text (docs/web.md, "Limits"), in characters: the address holds the scene
+  // (#scene=, base64: 4/3 of it; Chromium takes addresses up to 2 MB), the panel and every edit read all of it.
+  const kMaxSceneChars = 1 << 20;
 
   let core = null;     // the module (createPhongCore)
   let session = null;  // its Session
@@ -55,12 +58,12 @@
   function writeFile(path, bytes) {
     core.FS.mkdirTree(dirname(path));
     core.FS.writeFile(path, bytes);
-    if (preloaded.delete(path)) core.forgetPreloadedMeshFile(path);  // new bytes: parsed again when named
+    if (preloaded.has(path)) forget(path);  // new bytes: parsed again when named
   }
 
   // ---- mesh files: parsed in the worker (parse-worker.js), preloaded here --------------------------------
 
-  const preloaded = new Set();  // mesh paths whose MeshFile the worker has given (phong/mesh_io.h)
+  const preloaded = new Set();  // mesh paths whose MeshFile the worker has given (phong/mesh_io.h); it keeps them too
   let worker = null;
   const jobs = new Map();       // id → {resolve, reject}
   let nextJob = 0;
@@ -91,6 +94,26 @@
       jobs.clear();
     }
   }
+  function forget(path) {  // here and in the worker
+    core.forgetPreloadedMeshFile(path);
+    preloaded.delete(path);
+    if (worker) worker.postMessage({forget: path});
+  }
+  function job(message, transfer) {
+    const id = ++nextJob;
+    return new Promise((resolve, reject) => {
+      jobs.set(id, {resolve, reject});
+      parser().postMessage({...message, id}, transfer);
+    });
+  }
+  function pathsIn(folder, keep = () => true) {  // the regular files of a folder of the module's FS
+    if (!exists(folder)) return [];
+    return core.FS.readdir(folder).filter((n) => n !== '.' && n !== '..' && keep(n))
+      .map((n) => resolve(folder, n)).filter((p) => core.FS.isFile(core.FS.stat(p).mode));
+  }
+  function copies(paths) {  // [{path, bytes}] of those that exist, to be sent (transferred) to the worker
+    return [...paths].filter(exists).map((p) => ({path: p, bytes: core.FS.readFile(p)}));
+  }
   function isImage(name) {
     return /\.(png|jpe?g|tga|bmp)$/i.test(name);
   }
@@ -102,15 +125,8 @@
   async function prepareMesh(path, scenePath = '') {
     if (!exists(path) || core.FS.isDir(core.FS.stat(path).mode)) return null;
     if (preloaded.has(path) && !scenePath) return null;
-    const folder = dirname(path);
-    const files = core.FS.readdir(folder).filter((n) => n !== '.' && n !== '..' && !isImage(n))
-      .map((n) => resolve(folder, n)).filter((p) => core.FS.isFile(core.FS.stat(p).mode))
-      .map((p) => ({path: p, bytes: core.FS.readFile(p)}));
-    const id = ++nextJob;
-    const answer = await new Promise((resolve, reject) => {
-      jobs.set(id, {resolve, reject});
-      parser().postMessage({id, path, files, scenePath}, files.map((f) => f.bytes.buffer));
-    });
+    const files = copies(pathsIn(dirname(path), (n) => !isImage(n)));
+    const answer = await job({path, files, scenePath}, files.map((f) => f.bytes.buffer));
     check(core.preloadMeshFile(path, answer.bytes));
     preloaded.add(path);
     return answer.sceneJson ?? null;
@@ -180,45 +196,63 @@
     if (bytes) await registerImage(bytes, path).catch(() => {});  // undecodable: the library says so
   }
 
-  // The mesh files and images a scene file names (and an OBJ's MTL and its maps), relative to `scenePath`.
-  async function provideFiles(jsonText, scenePath) {
-    let scene;
-    try {
-      scene = JSON.parse(jsonText);
-    } catch (e) {
-      return;  // the library reports the syntax error with its line and column
+  // A scene file checked in the worker before the page parses it (parse-worker.js; docs/web.md, "Files"): the
+  // worker parses it as the page would, with the files it reads — the mesh files, the MTL files and images
+  // beside them (an OBJ names its MTL files, an MTL its maps), the maps the scene names (images too: the worker
+  // opens them, though only the page decodes them) — and sends the mesh files that are not preloaded here,
+  // which are then preloaded. Rejected with the library's message: the page has not parsed the scene.
+  async function checkScene(jsonText, path, meshes, maps) {
+    const paths = new Set([...meshes, ...maps]);
+    for (const m of meshes) for (const p of pathsIn(dirname(m), (n) => /\.mtl$/i.test(n) || isImage(n))) paths.add(p);
+    const files = copies(paths);
+    const needed = [...meshes].filter((m) => !preloaded.has(m));
+    const answer = await job({scene: jsonText, path, files, meshes: needed}, files.map((f) => f.bytes.buffer));
+    for (const m of answer.meshes) {
+      check(core.preloadMeshFile(m.path, m.bytes));
+      preloaded.add(m.path);
     }
-    if (!scene || typeof scene !== 'object') return;
+  }
+
+  // The mesh files and images a scene file names (and an OBJ's MTL and its maps), relative to `scenePath`,
+  // fetched from beside the page unless they are here: their paths {meshes, maps}. The names are
+  // read from the text in the worker (parse-worker.js, namedFiles): the page's thread does not read the text of
+  // a scene before the worker has accepted it.
+  async function provideFiles(jsonText, scenePath) {
     const base = dirname(scenePath);
+    const meshes = new Set(), maps = new Set();
+    const names = await job({names: jsonText}, []);
     const pending = [];
-    for (const m of Object.values(scene.materials || {}))
-      for (const key of ['diffuseMap', 'ambientMap', 'specularMap', 'emissionMap'])
-        if (m && typeof m[key] === 'string') pending.push(provideImage(resolve(base, m[key])));
-    const meshes = new Set();
-    for (const o of scene.objects || []) {
-      if (!o || typeof o.mesh !== 'string' || meshes.has(resolve(base, o.mesh))) continue;
-      const meshPath = resolve(base, o.mesh);
+    for (const map of names.maps) {
+      maps.add(resolve(base, map));
+      pending.push(provideImage(resolve(base, map)));
+    }
+    for (const name of names.meshes) {
+      const meshPath = resolve(base, name);
+      if (meshes.has(meshPath)) continue;
       meshes.add(meshPath);
       // A file fetched from beside the page brings its MTL files and their maps; one given to the page (dropped)
       // came with them, and is not searched here (a large OBJ's text would hold the page).
       const given = exists(meshPath);
       pending.push(provide(meshPath).then(async (bytes) => {
-        if (bytes && !given && /\.obj$/i.test(meshPath)) await provideObjLibraries(bytes, meshPath);
-        if (bytes) await prepareMesh(meshPath);
+        if (bytes && !given && /\.obj$/i.test(meshPath)) await provideObjLibraries(bytes, meshPath, maps);
       }));
     }
     await Promise.all(pending);
-    return meshes;
+    return {meshes, maps};
   }
 
-  async function provideObjLibraries(bytes, objPath) {
+  // An OBJ fetched from beside the page: its MTL files and their maps fetched too (and added to `files`, the
+  // files the worker is to have).
+  async function provideObjLibraries(bytes, objPath, files) {
     const text = new TextDecoder().decode(bytes);
     const libraries = [...text.matchAll(/^\s*mtllib\s+(.+?)\s*$/gm)].map((m) => resolve(dirname(objPath), m[1]));
     for (const lib of libraries) {
       const mtl = await provide(lib);
       if (!mtl) continue;
-      const maps = [...new TextDecoder().decode(mtl).matchAll(/^\s*map_K[ads]\s+(?:-\S+\s+\S+\s+)*(.+?)\s*$/gm)];
-      await Promise.all(maps.map((m) => provideImage(resolve(dirname(lib), m[1]))));
+      files.add(lib);
+      const named = [...new TextDecoder().decode(mtl).matchAll(/^\s*map_K[ads]\s+(?:-\S+\s+\S+\s+)*(.+?)\s*$/gm)];
+      for (const m of named) files.add(resolve(dirname(lib), m[1]));
+      await Promise.all(named.map((m) => provideImage(resolve(dirname(lib), m[1]))));
     }
   }
 
@@ -256,15 +290,14 @@
 
   async function loadScene(jsonText, path = kSceneFile) {
     await phong.started;
-    const meshes = await provideFiles(jsonText, path);
+    if (jsonText.length > kMaxSceneChars)
+      throw new Error(`${path}: ${(jsonText.length / 1048576).toFixed(1)} MB; the page reads scene files up to ` +
+                      `${kMaxSceneChars >> 20} MB (the page's limit: its address holds the scene; phong render reads any size)`);
+    const {meshes, maps} = await provideFiles(jsonText, path);
+    await checkScene(jsonText, path, meshes, maps);  // in the worker: the page draws on meanwhile
     check(session.load(jsonText, path));
     // The preloaded mesh files the scene no longer names are let go (a scene naming one again has it parsed again).
-    for (const p of preloaded) {
-      if (!meshes || !meshes.has(p)) {
-        core.forgetPreloadedMeshFile(p);
-        preloaded.delete(p);
-      }
-    }
+    for (const p of [...preloaded]) if (!meshes.has(p)) forget(p);
     draw();
     emit('scene', {path});
     await nextFrame();  // painted

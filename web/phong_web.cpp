@@ -20,6 +20,7 @@
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,30 @@ phong::RenderOptions webOptions() {
   return options;
 }
 
+// The page's limits on what a scene file may ask for (docs/web.md, "Limits"): a browser tab is not a
+// workstation. The library allows a primitive of 16 000 000 quads (SceneLimits, about 0.8 GB once built);
+// here one of 250 000 quads (500 000 triangles, 2.5 times the dragon) is built in about 45 ms and drawn in
+// about 150 ms, and every edit parses the scene again, building it again. Both the worker's check of a scene
+// (parseSceneFile) and the page's own parses use these, so a scene the worker accepts is one the page can
+// parse in bounded time.
+constexpr double kWebMaxPrimitiveQuads = 250'000;
+phong::SceneLimits webLimits() {
+  phong::SceneLimits limits;
+  limits.maxPrimitiveQuads = kWebMaxPrimitiveQuads;
+  return limits;
+}
+
+// The library's message for a primitive over the limit says how many quads are allowed; the reader also needs
+// to know that the limit is the page's (phong render takes the file). Recognised by the library's own words
+// (scene_parser.cpp: "too finely divided", "primitives together exceed").
+std::string withPageLimit(std::string message) {
+  if (message.find("too finely divided") != std::string::npos ||
+      message.find("primitives together exceed") != std::string::npos)
+    message += " (the page's limit, a browser tab's: phong render allows " +
+               std::to_string(static_cast<long long>(phong::SceneLimits{}.maxPrimitiveQuads)) + " quads)";
+  return message;
+}
+
 class Session {
  public:
   // Takes `json` (a scene file's text; `path` is its name in messages and the base of its mesh paths, in
@@ -70,7 +95,7 @@ class Session {
   std::string load(const std::string& json, const std::string& path) {
     return attempt([&] {
       phong::Scene scene;
-      std::string text = phong::editSceneJson(json, path, {}, &scene);
+      std::string text = phong::editSceneJson(json, path, {}, &scene, webLimits());
       adopt(std::move(text), path, std::move(scene));
     });
   }
@@ -80,7 +105,7 @@ class Session {
   std::string set(const std::string& key, const std::string& value) {
     return attempt([&] {
       phong::Scene scene;
-      std::string text = phong::editSceneJson(json_, path_, {{key, value}}, &scene);
+      std::string text = phong::editSceneJson(json_, path_, {{key, value}}, &scene, webLimits());
       adopt(std::move(text), path_, std::move(scene));
     });
   }
@@ -124,7 +149,7 @@ class Session {
   std::string renderVariant(const std::string& key, const std::string& value) {
     return attempt([&] {
       phong::Scene scene;
-      phong::editSceneJson(json_, path_, {{key, value}}, &scene);
+      phong::editSceneJson(json_, path_, {{key, value}}, &scene, webLimits());
       if (!variantRenderer_)
         variantRenderer_ = std::make_unique<phong::Renderer>(scene, webOptions());
       else
@@ -234,7 +259,7 @@ class Session {
     } catch (const std::bad_alloc&) {
       return "out of memory";
     } catch (const std::exception& e) {
-      return e.what();
+      return withPageLimit(e.what());
     }
   }
 
@@ -314,15 +339,16 @@ val parseMeshFile(const std::string& path, const std::string& savePath) {
     const std::string wire = phong::io::encodeMeshAnswer(file);
     out.set("bytes", val(emscripten::typed_memory_view(wire.size(), reinterpret_cast<const std::uint8_t*>(wire.data())))
                          .call<val>("slice"));
+    // Kept preloaded here too, as the page keeps it: the scene naming it, checked next (parseSceneFile), does
+    // not parse it again. The page tells the worker when it lets the file go (parse-worker.js, "forget").
+    phong::preloadMeshFile(path, std::move(file));
     if (!savePath.empty()) {
-      phong::preloadMeshFile(path, std::move(file));
       try {
         out.set("sceneJson", phong::sceneToJson(phong::sceneForMeshFile(path), savePath));
       } catch (const std::exception&) {
         // Its textures are the page's (the worker has no images, and no browser decoding): the page makes the
         // scene itself, and says what is wrong if anything is.
       }
-      phong::forgetPreloadedMeshFile(path);
     }
   } catch (const std::bad_alloc&) {
     out = val::object();
@@ -331,6 +357,46 @@ val parseMeshFile(const std::string& path, const std::string& savePath) {
     out = val::object();
     out.set("error", std::string(e.what()));
   }
+  return out;
+}
+
+// A scene file checked in the worker before the page takes it (docs/web.md, "Files"): `text` parsed as the page
+// would parse it (parseScene with the page's limits: every primitive built, every mesh file read), so that a
+// scene the page cannot take — malformed, too finely divided, naming a broken or missing file — is refused
+// here and never reaches the page's thread. `meshList`: the mesh files (one path a line) the page has not
+// preloaded; each is read here first, kept preloaded here, and sent back as bytes for the page to preload, so
+// that neither side reads it again. {meshes: [{path, bytes}]}, or {error: message} (then nothing is kept).
+// PNG and JPEG maps are not decoded here (only the page can: browser_images.cpp, acceptUndecodedImages).
+val parseSceneFile(const std::string& text, const std::string& path, const std::string& meshList) {
+  val out = val::object();
+  std::vector<std::string> loaded;
+  try {
+    val meshes = val::array();
+    std::istringstream lines(meshList);
+    for (std::string mesh; std::getline(lines, mesh);) {
+      struct stat st;
+      if (mesh.empty() || ::stat(mesh.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;  // parseScene says so
+      phong::MeshFile file = phong::loadMeshFile(mesh);
+      const std::string wire = phong::io::encodeMeshAnswer(file);
+      val m = val::object();
+      m.set("path", mesh);
+      m.set("bytes", val(emscripten::typed_memory_view(wire.size(), reinterpret_cast<const std::uint8_t*>(wire.data())))
+                         .call<val>("slice"));
+      meshes.call<void>("push", m);
+      phong::preloadMeshFile(mesh, std::move(file));
+      loaded.push_back(mesh);
+    }
+    phong::parseScene(text, path, webLimits());
+    out.set("meshes", meshes);
+  } catch (const std::bad_alloc&) {
+    out = val::object();
+    out.set("error", path + ": out of memory");
+  } catch (const std::exception& e) {
+    out = val::object();
+    out.set("error", withPageLimit(e.what()));
+  }
+  if (out["error"].isString())
+    for (const std::string& mesh : loaded) phong::forgetPreloadedMeshFile(mesh);
   return out;
 }
 
@@ -374,6 +440,7 @@ EMSCRIPTEN_BINDINGS(phong_web) {
       .function("warnings", &Session::warnings);
   emscripten::function("simdTarget", emscripten::optional_override([] { return std::string(phong::simdTargetName(phong::bestSimdTarget())); }));
   emscripten::function("parseMeshFile", &parseMeshFile);
+  emscripten::function("parseSceneFile", &parseSceneFile);
   emscripten::function("preloadMeshFile", &preloadMeshFile);
   emscripten::function("forgetPreloadedMeshFile", emscripten::optional_override([](const std::string& path) { phong::forgetPreloadedMeshFile(path); }));
   emscripten::function("demoSceneJson", emscripten::optional_override([] { return std::string(phong::demoSceneJson()); }));

@@ -73,8 +73,8 @@ def read_png(path):
         return image.width, image.height, image.tobytes()
 
 
-def read_png_here(path):
-    """read_png without Pillow: the PNG format's filters undone here."""
+def read_png_here(path, colours=(2,)):
+    """read_png without Pillow: the PNG format's filters undone here (8-bit; colour type 2, RGB, or 6, RGBA)."""
     data = open(path, 'rb').read()
     check(data[:8] == b'\x89PNG\r\n\x1a\n', f'{path}: not a PNG')
     pos, idat = 8, b''
@@ -86,16 +86,17 @@ def read_png_here(path):
             width, height, depth, colour = struct.unpack('>IIBB', chunk[:10])
         elif kind == b'IDAT':
             idat += chunk
-    check(depth == 8 and colour == 2, f'{path}: not 8-bit RGB')
-    raw, stride = zlib.decompress(idat), width * 3
+    check(depth == 8 and colour in colours, f'{path}: not 8-bit RGB')
+    n = 4 if colour == 6 else 3
+    raw, stride = zlib.decompress(idat), width * n
     out, prev = bytearray(), bytearray(stride)
     for y in range(height):
         f = raw[y * (stride + 1)]
         line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
         for i in range(stride):
-            a = line[i - 3] if i >= 3 else 0
+            a = line[i - n] if i >= n else 0
             b = prev[i]
-            c = prev[i - 3] if i >= 3 else 0
+            c = prev[i - n] if i >= n else 0
             if f == 1:
                 line[i] = (line[i] + a) & 255
             elif f == 2:
@@ -109,6 +110,19 @@ def read_png_here(path):
         out += line
         prev = line
     return width, height, bytes(out)
+
+
+def screenshot_pixels(path):
+    """A screenshot's pixels, RGBA (Chromium writes RGBA or RGB PNG files): what it shows, whatever the encoder."""
+    try:
+        from PIL import Image
+    except ImportError:
+        w, h, data = read_png_here(path, colours=(2, 6))
+        if len(data) == w * h * 3:
+            data = b''.join(data[i:i + 3] + b'\xff' for i in range(0, len(data), 3))
+        return w, h, data
+    with Image.open(path) as image:
+        return image.width, image.height, image.convert('RGBA').tobytes()
 
 
 def rgb_of(pixels):
@@ -351,11 +365,28 @@ def run(site, phong, workdir, screenshot):
         check(shown[0].strip() == cli_text.strip(), 'the explanation shown on a click is not the text of phong explain')
         print('ok: a click shows the text of phong explain')
         # The README's screenshot (docs/web.md), of this state: the demo, the pixel explained, the lights' handles.
+        # The status line's frame time differs from run to run: left out of the shot (the line as frameStatus
+        # writes it, without " · N ms per frame"), so that the picture depends on the page alone; and the file is
+        # replaced only when its pixels change (not its bytes: another PNG encoder is not a change), so that a
+        # test run leaves the repository as it was.
         if screenshot:
             partial = f'{screenshot}.{os.getpid()}.tmp.png'
-            check(driver.save_screenshot(partial), f'the screenshot {partial} was not written')
-            os.replace(partial, screenshot)  # atomically: a reader never sees half a file
-            print(f'ok: screenshot {screenshot}')
+            shown_status = call(driver, '''
+                const s = document.getElementById('status'), shown = s.textContent;
+                s.textContent = shown.replace(/ · [0-9.]+ ms per frame/, '');
+                await new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)));
+                return shown;''')
+            check(' ms per frame' in shown_status, f'the status line does not show the frame time: {shown_status!r}')
+            try:
+                check(driver.save_screenshot(partial), f'the screenshot {partial} was not written')
+            finally:
+                call(driver, 'document.getElementById("status").textContent = arguments[0];', shown_status)
+            if os.path.exists(screenshot) and screenshot_pixels(partial) == screenshot_pixels(screenshot):
+                os.remove(partial)
+                print(f'ok: screenshot {screenshot}: the same pixels, left as it is')
+            else:
+                os.replace(partial, screenshot)  # atomically: a reader never sees half a file
+                print(f'ok: screenshot {screenshot} written')
 
         # 4b. Lights dragged on the image: light 0 of the demo moved into view, its handle dragged by the mouse
         #     (the point stays under the pointer, at its depth), a directional light's handle on the ball, and
@@ -657,8 +688,8 @@ def large_mesh(driver, cli, workdir):
     check(not loaded['error'], f'{path}: {loaded["status"]}')
     size = os.path.getsize(path) / 1048576
     print(f'ok: {os.path.basename(path)} ({size:.1f} MB) parsed in the worker for {t["parse_ms"]:.0f} ms, {t["frames"]} frames '
-          f'drawn meanwhile, the longest gap between two {t["longest"]:.1f} ms; then {t["after_ms"]:.0f} ms on the page\'s '
-          'thread to take the scene and draw it')
+          f'drawn meanwhile, the longest gap between two {t["longest"]:.1f} ms; then the longest gap while the page took the '
+          f'scene and drew it {t["after_ms"]:.0f} ms')
     check(t['longest'] < 100, f'the page held for {t["longest"]:.1f} ms while {path} was parsed')
     compare(os.path.basename(path) + ' parsed in the worker', page_pixels(driver), cli.render('large', input_path=path))
 
@@ -673,11 +704,70 @@ def large_mesh(driver, cli, workdir):
     check(page_pixels(driver) == kept, 'a large broken file changed the image')
     print(f'ok: a large broken OBJ ({os.path.getsize(bad) / 1048576:.1f} MB): "{loaded["status"]}", the longest gap between '
           f'frames {t["longest"]:.1f} ms, the image unchanged')
+    bad_scenes(driver, cli, workdir)
 
 
-def timed_drop(driver, path):
+def bad_scenes(driver, cli, workdir):
+    """Hostile scene files dropped (docs/web.md, "Files" and "Limits"): checked in the worker, so the page's thread
+    never parses them — a readable message, the image and scene unchanged, and the longest gap between animation
+    frames from the drop to the message under 100 ms. Returns the gaps measured, for the record."""
+    kept, kept_scene = page_pixels(driver), call(driver, 'return phong.sceneJson();')
+    cases = []
+    # A primitive the library allows (16 000 000 quads: 4000 × 4000, SceneLimits) but the page does not (250 000);
+    # built on the page's thread, it held it for seconds.
+    huge = os.path.join(workdir, 'huge-sphere.json')
+    with open(huge, 'w') as f:
+        json.dump({'objects': [{'mesh': {'primitive': 'sphere', 'segments': 4000, 'rings': 4000}}]}, f)
+    cases.append(('a 4000 × 4000 sphere', huge, ['huge-sphere.json', 'objects[0].mesh', 'too finely divided',
+                                                 "the page's limit", '16000000']))
+    # Malformed: the library's own message, line and column, as `phong render` prints it for the same file.
+    malformed = os.path.join(workdir, 'malformed.json')
+    with open(malformed, 'w') as f:
+        f.write('{"objects": [{"mesh": {"primitive": "sphere",\n  "segments": 40\n')
+    cases.append(('a malformed scene', malformed, [cli_error(cli, malformed).replace(malformed, '/drop/malformed.json')]))
+    # Nested 300 000 deep (600 kB): the library refuses more than 64 levels.
+    deep = os.path.join(workdir, 'deep.json')
+    with open(deep, 'w') as f:
+        f.write('{"objects": ' + '[' * 300000 + ']' * 300000 + '}')
+    cases.append(('a scene nested 300 000 deep', deep, [cli_error(cli, deep).replace(deep, '/drop/deep.json')]))
+    # Over the page's size limit (1 MB): refused before anything reads it.
+    big = os.path.join(workdir, 'big.json')
+    with open(big, 'w') as f:
+        f.write('{"objects": [' + ','.join(['{"mesh": {"primitive": "cube"}}'] * 40000) + ']}')
+    cases.append(('a 1.2 MB scene', big, ['big.json', 'up to 1 MB']))
+    # A scene naming a large mesh broken on its last line, given with it: the worker's parse spans frames.
+    named = os.path.join(workdir, 'names-broken.json')
+    with open(named, 'w') as f:
+        json.dump({'objects': [{'mesh': 'broken-large.obj'}]}, f)
+    cases.append(('a scene naming a large broken OBJ', named + '\n' + os.path.join(workdir, 'broken-large.obj'),
+                  ['/drop/broken-large.obj:150002:']))
+    gaps = []
+    for what, path, expected in cases:
+        loaded, t = timed_drop(driver, path, spanning=False)
+        check(loaded['error'] and all(e in loaded['status'] for e in expected) and 'the scene shown is unchanged' in loaded['status'],
+              f'{what}: the page said {loaded["status"]!r}, expected it to hold {expected}')
+        check(page_pixels(driver) == kept, f'{what} changed the image')
+        check(call(driver, 'return phong.sceneJson();') == kept_scene, f'{what} changed the scene')
+        check(t['longest'] < 100, f'{what}: the page held for {t["longest"]:.1f} ms')
+        print(f'ok: {what}: "{loaded["status"]}"; the longest gap between frames {t["longest"]:.1f} ms '
+              f'({t["frames"]} frames while parsing), the image and scene unchanged')
+        gaps.append(t['longest'])
+    return gaps
+
+
+def cli_error(cli, path):
+    """The message `phong render` gives for a scene file it refuses (without its "phong: error: ")."""
+    r = subprocess.run([cli.phong, 'render', path, '-o', os.path.join(cli.workdir, 'refused.png')], env=cli.env,
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode != 0, f'phong render took {path}')
+    return r.stderr.strip().removeprefix('phong: error: ')
+
+
+def timed_drop(driver, path, spanning=True):
     """`path` given to the file input while every animation frame is recorded with the status shown: the page's
-    answer, and the frames from the file's arrival to the worker's answer (the status "parsing …")."""
+    answer, and the frames from the file's arrival to the worker's answer (the status "parsing …"). `spanning`:
+    the parse must span frames (a large file); else the longest gap runs to the first frame after the answer
+    (a refusal: the message is shown within it)."""
     call(driver, """window.__frames = []; window.__stopFrames = false; const s = document.getElementById('status');
                     (function tick() { window.__frames.push([performance.now(), s.textContent]);
                                        if (!window.__stopFrames) requestAnimationFrame(tick); })();""")
@@ -685,11 +775,12 @@ def timed_drop(driver, path):
     frames = call(driver, 'await new Promise(r => requestAnimationFrame(r)); window.__stopFrames = true; return window.__frames;')
     waiting = [i for i, (_, text) in enumerate(frames) if text == '(waiting)']
     parsing = [i for i, (_, text) in enumerate(frames) if text.startswith('parsing ')]
-    check(waiting and len(parsing) >= 2, f'the parse of {path} did not span frames ({len(parsing)} frames while parsing)')
-    first, last = waiting[-1], parsing[-1]
+    check(waiting and (len(parsing) >= 2 or not spanning), f'the parse of {path} did not span frames ({len(parsing)} frames while parsing)')
+    first = waiting[-1]
+    last = parsing[-1] if spanning else len(frames) - 1
     return loaded, {'longest': max(frames[i][0] - frames[i - 1][0] for i in range(first + 1, last + 1)),
-                    'parse_ms': frames[last][0] - frames[parsing[0]][0], 'frames': last - parsing[0] + 1,
-                    'after_ms': frames[last + 1][0] - frames[last][0] if last + 1 < len(frames) else float('nan')}
+                    'parse_ms': frames[last][0] - frames[parsing[0]][0] if parsing else 0, 'frames': len(parsing),
+                    'after_ms': max((frames[i][0] - frames[i - 1][0] for i in range(last + 1, len(frames))), default=float('nan'))}
 
 
 def dropped(driver, path):
