@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The web page in a real browser (issue 21; docs/web.md): headless Chromium driven by Selenium.
 
-    page_test.py SITE PHONG WORKDIR [--screenshot FILE]   (FILE: docs/web.png unless given; written each run)
+    page_test.py SITE PHONG WORKDIR [--screenshot FILE]   (FILE: docs/web.png unless given; written when it changes)
 
 SITE is the folder `make web` assembles (build/web), PHONG the native command line. The test serves SITE
 itself (a static HTTP server on a free port of 127.0.0.1), starts Chromium with chromedriver, and checks, each
@@ -14,7 +14,8 @@ SIMD target, docs/web.md "Exact"):
   3. the panel's shininess slider of another material moved (an input event, as a drag gives) against the
      command line's image for that value;
   4. phong.explain(x, y) at a lit pixel against `phong explain --pixel x,y --json`, and a click on that pixel
-     against the text of `phong explain`; the screenshot docs/web.png of that state;
+     against the text of `phong explain`; the screenshot docs/web.png of that state (the status line without its
+     frame time; the file replaced only when its pixels differ);
   4b. lights dragged on the image by the mouse (a point light: to the pixel's unprojection at its depth; a
      directional one: on the trackball) and moved by the arrow keys, against positions computed here from the
      camera, and the image;
@@ -24,6 +25,8 @@ SIMD target, docs/web.md "Exact"):
   6. an OBJ file given to the page's file input against `phong render mesh.obj`, and an STL dropped on the page
      (a drop event carrying the file) against `phong render mesh.stl`; a large mesh (../shared's dragon, else a
      generated OBJ) parsed in the worker: the longest gap between animation frames meanwhile under 100 ms;
+     hostile scene files (a 4000 × 4000 sphere, malformed, nested 300 000 deep, over 1 MB, naming a large broken
+     OBJ) refused with a message, the image and scene unchanged, the longest gap between frames under 100 ms;
   7. a broken file: a readable message, and the scene and its image unchanged;
   8. the URL: index.html#scene=<base64url> opens the edited scene, the same pixels;
   9. Chromium gets the simd128 module, and ?simd=scalar the scalar one, which draws the same bytes.
@@ -752,6 +755,12 @@ def bad_scenes(driver, cli, workdir):
         print(f'ok: {what}: "{loaded["status"]}"; the longest gap between frames {t["longest"]:.1f} ms '
               f'({t["frames"]} frames while parsing), the image and scene unchanged')
         gaps.append(t['longest'])
+    # An edit is parsed on the page's thread, under the same limit: refused at once, the scene kept.
+    refused = call(driver, 'try { phong.set("objects[0].mesh", {primitive: "sphere", segments: 4000, rings: 4000}); '
+                           'return null; } catch (e) { return e.message; }')
+    check(refused and 'too finely divided' in refused and "the page's limit" in refused, f'a 4000 × 4000 sphere by phong.set: {refused!r}')
+    check(page_pixels(driver) == kept and call(driver, 'return phong.sceneJson();') == kept_scene, 'a refused edit changed the scene')
+    print(f'ok: phong.set of a 4000 × 4000 sphere: "{refused}", the scene unchanged')
     return gaps
 
 
