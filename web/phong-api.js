@@ -3,8 +3,8 @@
 // (page.js) is a client of these calls like any other script.
 //
 //   phong.ready              a Promise, resolved once the module runs and the first scene is drawn
-//   phong.loadScene(json)    takes a scene file's text; a Promise resolved after its first frame (rejected
-//                            with the parser's message, the current scene kept)
+//   phong.loadScene(json)    takes a scene file's text, checked in the worker first; a Promise resolved after
+//                            its first frame (rejected with the parser's message, the current scene kept)
 //   phong.sceneJson()        the scene file's text as edited
 //   phong.pixels()           the last frame: {width, height, data} with RGBA bytes, row 0 at the top
 //   phong.explain(x, y)      the object of `phong explain --json` for pixel (x, y)
@@ -58,7 +58,7 @@
   function writeFile(path, bytes) {
     core.FS.mkdirTree(dirname(path));
     core.FS.writeFile(path, bytes);
-    if (preloaded.has(path)) forget(path);  // new bytes: parsed again when named
+    forget(path);  // new bytes: parsed again when named, here and in the worker (which may hold a copy the page does not)
   }
 
   // ---- mesh files: parsed in the worker (parse-worker.js), preloaded here --------------------------------
