@@ -34,8 +34,8 @@ target_compile_definitions(phong_tests PRIVATE
   PHONG_ASSIMP_HELPER="$<TARGET_FILE:phong_assimp_helper>")
 add_dependencies(phong_tests phong phong_assimp_helper)
 
-include(GoogleTest)
-gtest_discover_tests(phong_tests DISCOVERY_TIMEOUT 60)
+include(${PROJECT_SOURCE_DIR}/cmake/PhongTestShards.cmake)
+phong_add_gtest_shards(phong_tests 6 LABELS unit)
 
 # The SIMD kernels, once per target (kernels/CMakeLists.txt).
 add_subdirectory(kernels)

@@ -20,4 +20,4 @@ target_link_libraries(phong_conformance PRIVATE phong_gl_oracle phong_lib GTest:
 target_compile_definitions(phong_conformance PRIVATE
   PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PHONG_CONFORMANCE_OUT="${PROJECT_BINARY_DIR}/conformance-failures")
-gtest_discover_tests(phong_conformance DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)
+phong_add_gtest_shards(phong_conformance 8 LABELS conformance)
