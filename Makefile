@@ -59,9 +59,12 @@ demo: build
 course: build
 	scenes/course/render.sh $(BUILD)/phong out/course
 
-# The quick loop: the Release build and its ctest suite, no sanitizers (the suite's web test needs the page).
-check: build web
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+# The quick loop, after each change: the Release build and its ctest suite without what builds or starts
+# another world — the library installed and built into other projects (install), the page compiled to
+# WebAssembly and driven in Chromium (web), the Slurm cluster (cluster); no sanitizers. `make test` runs all.
+CHECK_EXCLUDE := install|web|cluster
+check: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE '$(CHECK_EXCLUDE)'
 
 # The library (static and shared), its headers, CMake package and phong.pc, and the programs, under PREFIX
 # (docs/library.md): make install PREFIX=$HOME/.local

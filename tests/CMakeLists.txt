@@ -64,7 +64,7 @@ target_link_libraries(phong_loader_bench PRIVATE phong_lib assimp::assimp)
 add_test(NAME batch.slurm_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_cluster_test.sh ${PHONG_TEST_CLI}
                  ${CMAKE_CURRENT_BINARY_DIR}/batch/slurm_cluster)
-set_tests_properties(batch.slurm_cluster PROPERTIES LABELS batch TIMEOUT 300 PROCESSORS 2)
+set_tests_properties(batch.slurm_cluster PROPERTIES LABELS "batch;cluster" TIMEOUT 300 PROCESSORS 2)
 # Issue 20's "nothing lost": a shard killed with SIGKILL five times mid-run, then resumed, equals one
 # uninterrupted run, with no temporary file left and every manifest line whole. About 5 s.
 add_test(NAME batch.kill_and_resume
