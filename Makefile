@@ -101,7 +101,7 @@ fuzz: fuzz-build
 	tests/fuzz/run.sh $(FUZZ_BUILD) seconds $(FUZZ_SECONDS)
 
 test-fuzz: fuzz-build
-	tests/fuzz/run.sh $(FUZZ_BUILD) ci 50000
+	FUZZ_JOBS=$(JOBS) tests/fuzz/run.sh $(FUZZ_BUILD) ci 50000
 
 # The sanitizer builds compile one SIMD target, this machine's (PHONG_NATIVE): the kernels' code is the same
 # source for every target, and the dispatch itself is tested by the main build's suite.
