@@ -603,6 +603,28 @@ TEST(Tiled, PixelPackingWritesQuantizedBytesOfTheMaskedLanesOnly) {
   }
 }
 
+// A segment's lanes by triangle id (sameId: AVX-512 and AVX2 one compare) against the plain loop, and the
+// blend of a triangle's values into its lanes (blendLanes: a mask register, an integer compare, or laneMask)
+// against a lane-by-lane choice: random ids from a few distinct values (as a segment of a dense mesh) and
+// every mask of the first 8 lanes, then random ones.
+TEST(Tiled, SegmentLanesMatchTheReference) {
+  constexpr int kLanes = simd::Float::kLanes;
+  std::mt19937 rng(18);
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::uint32_t ids[kLanes];
+    for (auto& id : ids) id = trial % 7 == 0 ? raster::tiled::kNoTriangle : static_cast<std::uint32_t>(rng() % 4);
+    const std::uint32_t id = trial % 5 == 0 ? raster::tiled::kNoTriangle : static_cast<std::uint32_t>(rng() % 4);
+    ASSERT_EQ(render::sameId(ids, id), render::sameIdReference(ids, id)) << "trial " << trial;
+    const std::uint32_t bits = (trial < 256 ? static_cast<std::uint32_t>(trial) : static_cast<std::uint32_t>(rng())) &
+                               render::lanesBelow(kLanes);
+    float a[kLanes], b[kLanes];
+    for (int l = 0; l < kLanes; ++l) a[l] = static_cast<float>(l + 1), b[l] = -static_cast<float>(rng() % 100);
+    simd::Float out = simd::Float::load(b);
+    render::blendLanes(bits, simd::Float::load(a), out);
+    for (int l = 0; l < kLanes; ++l) ASSERT_EQ(out[l], (bits >> l & 1) ? a[l] : b[l]) << "trial " << trial << " lane " << l;
+  }
+}
+
 // The batched lighting of Gouraud vertices and flat triangles (render/tiled/batch_lighting.h) against the
 // reference's one point at a time (shadePoint), through a prepared scene's own shading contexts and light
 // loops: every model, shininess values the branch-free loops know and others, a spot, a directional and a

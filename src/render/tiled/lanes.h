@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#if defined(__AVX512F__)
+#if defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
@@ -26,7 +26,14 @@ inline simd::Mask laneMask(std::uint32_t bits) {
   return simd::Float::generate([&](int l) { return static_cast<float>(bits >> l & 1); }) > simd::Float(0.5f);
 }
 
-// The lanes l of a segment whose id is `id` (a bit mask).
+// The lanes l of a segment whose id is `id` (a bit mask), plainly.
+inline std::uint32_t sameIdReference(const std::uint32_t* ids, std::uint32_t id) {
+  std::uint32_t m = 0;
+  for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
+  return m;
+}
+
+// The same, on the target's registers.
 inline std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
 #if defined(__AVX512F__)
   if constexpr (kLanes % 16 == 0) {
@@ -38,9 +45,47 @@ inline std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
     return m;
   }
 #endif
-  std::uint32_t m = 0;
-  for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
-  return m;
+#if defined(__AVX2__)
+  // AVX2: one compare and the sign bits, where the loop below compiles to a compare and a shift per lane.
+  if constexpr (simd::kNativeLanes == 8) {
+    std::uint32_t m = 0;
+    for (int r = 0; r < kLanes / 8; ++r)
+      m |= static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(
+               _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ids + 8 * r)),
+               _mm256_set1_epi32(static_cast<int>(id))))))
+           << (8 * r);
+    return m;
+  }
+#endif
+  return sameIdReference(ids, id);
+}
+
+// out's lanes in the bit mask `bits` replaced by a's: simd::select with laneMask, but on AVX-512 with a mask
+// register and on AVX2 with the mask made from the bits by an integer compare (laneMask's generated floats
+// are built lane by lane). A selection: the same bits whichever way.
+PHONG_SIMD_INLINE void blendLanes(std::uint32_t bits, const simd::Float& a, simd::Float& out) {
+#if defined(__AVX512F__)
+  if constexpr (simd::kNativeLanes == 16) {
+    for (int r = 0; r < simd::kRegisters; ++r)
+      out.v[r] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(out.v[r]),
+                                                      static_cast<__mmask16>(bits >> (16 * r)),
+                                                      static_cast<__m512>(a.v[r])));
+    return;
+  }
+#endif
+#if defined(__AVX2__) && !defined(__AVX512F__)
+  if constexpr (simd::kNativeLanes == 8) {
+    const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    for (int r = 0; r < simd::kRegisters; ++r) {
+      const __m256i set = _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(bits >> (8 * r))), bit);
+      const __m256 mask = _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, bit));
+      out.v[r] = simd::NativeFloat(
+          _mm256_blendv_ps(static_cast<__m256>(out.v[r]), static_cast<__m256>(a.v[r]), mask));
+    }
+    return;
+  }
+#endif
+  out = simd::select(laneMask(bits), a, out);
 }
 
 }  // namespace PHONG_SIMD_NAMESPACE

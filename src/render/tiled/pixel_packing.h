@@ -1,7 +1,7 @@
 // The shading stage's output: a batch's colours as RGB8 into the image, for the lanes of a mask. Written
 // once plainly (writePixelsReference: lane by lane with lighting::quantize) and once on SIMD lanes
 // (writePixels: the quantization on whole registers, then for AVX-512 with VBMI one byte permutation and one
-// masked store per 16 lanes); tests/kernels/test_tiled_kernels.cpp holds that they write the same bytes.
+// masked store per 16 lanes; for AVX2 a byte shuffle and a dword permutation per 8); tests/kernels/test_tiled_kernels.cpp holds that they write the same bytes.
 // Under the srgb colour space, writePixelsSrgb encodes lane by lane.
 //
 // lighting::quantize is round(255·clamp(c)) with lround, half away from zero. On lanes it is
@@ -103,6 +103,46 @@ inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_
       // Lane l → bytes 3l .. 3l + 2.
       const __mmask64 byteMask = _pdep_u64((lanes >> (16 * reg)) & 0xFFFF, 0x249249249249ULL) * 7;
       _mm512_mask_storeu_epi8(out + 48 * reg, byteMask, bytes);
+    }
+    return;
+  }
+#endif
+#if defined(__AVX2__) && !defined(__AVX512F__)
+  if constexpr (simd::kNativeLanes == 8) {
+    // AVX2: the AVX-512 path's quantization on 8 lanes, r | g << 8 | b << 16 per lane, and one byte shuffle
+    // and one dword permutation to the 24 interleaved bytes: stored whole (16 + 8 bytes) when every lane
+    // is in the mask, else lane by lane (AMD's masked stores are slow, docs/performance.md).
+    for (int reg = 0; reg < simd::kRegisters; ++reg) {
+      auto quantized = [&](const simd::Float& c) PHONG_SIMD_LAMBDA {
+        __m256 v = _mm256_max_ps(static_cast<__m256>(c.v[reg]), _mm256_setzero_ps());  // NaN to 0
+        v = _mm256_min_ps(v, _mm256_set1_ps(1.0f));
+        const __m256 x = _mm256_mul_ps(v, _mm256_set1_ps(255.0f));
+        const __m256i r = _mm256_cvttps_epi32(_mm256_add_ps(x, _mm256_set1_ps(0.5f)));
+        const __m256 up = _mm256_cmp_ps(x, _mm256_sub_ps(_mm256_cvtepi32_ps(r), _mm256_set1_ps(0.5f)), _CMP_LT_OQ);
+        return _mm256_add_epi32(r, _mm256_castps_si256(up));  // up: all ones, −1
+      };
+      const __m256i packed = _mm256_or_si256(
+          quantized(color.x),
+          _mm256_or_si256(_mm256_slli_epi32(quantized(color.y), 8), _mm256_slli_epi32(quantized(color.z), 16)));
+      const std::uint32_t regLanes = (lanes >> (8 * reg)) & 0xFF;
+      std::uint8_t* to = out + 24 * reg;
+      if (regLanes == 0xFF) {
+        const __m256i shuffle = _mm256_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,  //
+                                                 0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+        const __m256i bytes = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(packed, shuffle),
+                                                          _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 3, 7));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(to), _mm256_castsi256_si128(bytes));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(to + 16), _mm256_extracti128_si256(bytes, 1));
+        continue;
+      }
+      alignas(32) std::uint32_t words[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(words), packed);
+      for (std::uint32_t m = regLanes; m; m &= m - 1) {
+        const int l = __builtin_ctz(m);
+        to[3 * l] = static_cast<std::uint8_t>(words[l]);
+        to[3 * l + 1] = static_cast<std::uint8_t>(words[l] >> 8);
+        to[3 * l + 2] = static_cast<std::uint8_t>(words[l] >> 16);
+      }
     }
     return;
   }

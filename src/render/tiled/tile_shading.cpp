@@ -74,18 +74,7 @@ template <const AttributeSet& Set, class At>
     remaining &= ~m;
     Float values[kValues];
     evaluate(bins_.record(id), values);
-#if defined(__AVX512F__)
-    if constexpr (simd::kNativeLanes == 16) {
-      for (int i = 0; i < kValues; ++i)
-        for (int r = 0; r < simd::kRegisters; ++r)
-          out[i].v[r] = simd::NativeFloat(_mm512_mask_mov_ps(static_cast<__m512>(out[i].v[r]),
-                                                             static_cast<__mmask16>(m >> (16 * r)),
-                                                             static_cast<__m512>(values[i].v[r])));
-      continue;
-    }
-#endif
-    const simd::Mask mask = laneMask(m);
-    for (int i = 0; i < kValues; ++i) out[i] = simd::select(mask, values[i], out[i]);
+    for (int i = 0; i < kValues; ++i) blendLanes(m, values[i], out[i]);
   }
 }
 
@@ -145,9 +134,8 @@ UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, const
     const std::uint32_t m = sameId(ids, id) & remaining;
     remaining &= ~m;
     const UvLanes other = evaluate(bins_.record(id));
-    const simd::Mask mask = laneMask(m);
     for (auto f : {&UvLanes::u, &UvLanes::v, &UvLanes::dudx, &UvLanes::dvdx, &UvLanes::dudy, &UvLanes::dvdy})
-      out.*f = simd::select(mask, other.*f, out.*f);
+      blendLanes(m, other.*f, out.*f);
   }
   return out;
 }
