@@ -146,6 +146,12 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
         ASSERT_LE(std::abs(c - b), 2e-7 * std::max(std::abs(c), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
       }
+#if defined(__AVX2__) && !defined(__AVX512F__)
+      // AVX2's planes are the reference's bits (the avx2 target's images must not depend on which ran).
+      for (int j = 0; j < floats; ++j)
+        ASSERT_EQ(fast[j], reference[j]) << "triangle " << i << " set of " << Set.components() << " float " << j;
+      for (int j = 21; j < 24; ++j) ASSERT_EQ(fast[j], reference[j]) << "depth " << j - 21 << " triangle " << i;
+#endif
       for (int j = 0; j < floats; ++j) {
         const double a = fast[j], b = reference[j];
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)

@@ -16,7 +16,7 @@
 
 #include <cstddef>
 
-#if defined(__AVX512F__)
+#if defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
@@ -45,8 +45,8 @@ inline void planesReference(const AttributeSet& set, const ScreenVertex& s0, con
   p.plane(s0.z, s1.z, s2.z, depth);
 }
 
-// The same planes, all attributes and the depth at once where AVX-512 is there: ~35 instructions instead
-// of ~160 per visible triangle (the setup of a dense mesh's small triangles).
+// The same planes, all attributes and the depth at once where AVX-512 or AVX2 is there: ~35 instructions
+// instead of ~160 per visible triangle (the setup of a dense mesh's small triangles).
 template <const AttributeSet& Set>
 inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign, bool perspective,
                    float* out, float* depth) {
@@ -99,6 +99,62 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   depth[0] = s0.z;
   depth[1] = lane7(gx);
   depth[2] = lane7(gy);
+  return;
+  }
+#elif defined(__AVX2__) && defined(__FMA__)
+  if constexpr (Set == kPhongAttributes || Set == kColorAttributes) {
+  // AVX2: the components of a vertex and its depth in one register of 8 floats (Phong: 1/w, pWorld·w,
+  // nWorld·(sign·w), z; Gouraud: 1/w, colour·w, z), as the AVX-512 path builds them, their differences and
+  // gradients in two registers of 4 doubles. Unlike the AVX-512 path these are the reference's bits, not
+  // within an ulp of them: the products are fused as GCC contracts the reference's `d1·by − d2·ay` (the
+  // first product fused, the second rounded; Tiled.AttributePlanesMatchTheReference holds it bit for bit
+  // here), since the avx2 target's images must not move.
+  static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
+  static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
+  static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
+  static_assert(offsetof(pipeline::Varyings, color) == offsetof(pipeline::Varyings, nWorld) + 3 * sizeof(float));
+  static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
+                kColorAttributes.components() == 4);  // the lanes below
+  constexpr bool phong = Set == kPhongAttributes;
+  constexpr int n = Set.components();
+  constexpr int kDepthLane = phong ? 7 : 4;
+  auto attributes = [&](const ScreenVertex& s) __attribute__((always_inline)) {
+    const float w = perspective ? s.invW : 1.0f;
+    __m256 a, scale;
+    if constexpr (phong) {
+      a = _mm256_blend_ps(_mm256_loadu_ps(&s.invW), _mm256_setr_ps(1.0f, 0, 0, 0, 0, 0, 0, s.z), 0x81);
+      scale = _mm256_setr_ps(w, w, w, w, sign * w, sign * w, sign * w, 1.0f);
+    } else {
+      const __m128 c = _mm_blend_ps(_mm_loadu_ps(&s.v.color[0] - 1), _mm_set_ss(1.0f), 0x1);  // 1, colour
+      a = _mm256_set_m128(_mm_set_ss(s.z), c);
+      scale = _mm256_setr_ps(w, w, w, w, 1.0f, 1.0f, 1.0f, 1.0f);
+    }
+    return _mm256_mul_ps(a, scale);
+  };
+  const __m256 f0 = attributes(s0), f1 = attributes(s1), f2 = attributes(s2);
+  const PlaneSetup p(s0, s1, s2);
+  const double det = __builtin_fma(p.ax, p.by, -(p.bx * p.ay));
+  const __m256d invDet = _mm256_set1_pd(1.0 / det);
+  const __m256d ax = _mm256_set1_pd(p.ax), ay = _mm256_set1_pd(p.ay), bx = _mm256_set1_pd(p.bx),
+                by = _mm256_set1_pd(p.by);
+  alignas(32) float value[8], gx[8], gy[8];
+  _mm256_store_ps(value, f0);
+  auto gradients = [&](__m128 v0, __m128 v1, __m128 v2, float* x, float* y) __attribute__((always_inline)) {
+    const __m256d d0 = _mm256_cvtps_pd(v0);
+    const __m256d d1 = _mm256_sub_pd(_mm256_cvtps_pd(v1), d0), d2 = _mm256_sub_pd(_mm256_cvtps_pd(v2), d0);
+    _mm_store_ps(x, _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_fmsub_pd(d1, by, _mm256_mul_pd(d2, ay)), invDet)));
+    _mm_store_ps(y, _mm256_cvtpd_ps(_mm256_mul_pd(_mm256_fmsub_pd(d2, ax, _mm256_mul_pd(d1, bx)), invDet)));
+  };
+  gradients(_mm256_castps256_ps128(f0), _mm256_castps256_ps128(f1), _mm256_castps256_ps128(f2), gx, gy);
+  gradients(_mm256_extractf128_ps(f0, 1), _mm256_extractf128_ps(f1, 1), _mm256_extractf128_ps(f2, 1), gx + 4, gy + 4);
+  for (int k = 0; k < n; ++k) {
+    out[3 * k] = value[k];
+    out[3 * k + 1] = gx[k];
+    out[3 * k + 2] = gy[k];
+  }
+  depth[0] = s0.z;
+  depth[1] = gx[kDepthLane];
+  depth[2] = gy[kDepthLane];
   return;
   }
 #endif
