@@ -1,11 +1,13 @@
-// The vertex stage and the viewport transform of the tiled renderer: 16 vertices at a time.
+// The vertex stage and the viewport transform of the tiled renderer: 16 vertices at a time (AVX-512; 8 on
+// AVX2).
 //
 // For each vertex: transformVertex (vertex_stage.h), insideClipVolume (clip.h) and, where inside, project
 // (viewport.h) — the scalar reference, which the scanline renderer, explain and the AOVs run. This is the
 // same arithmetic on AVX-512 registers, operation for operation (fused multiply-adds where the reference
 // spells them out, the same divisions and square roots, the projection in double), so its results are the
-// same bits; tests/unit/test_pipeline.cpp (VertexBatch.*) holds that over random and extreme inputs.
-// Without AVX-512 (and for the last vertices of a range) it runs the reference itself.
+// same bits; tests/kernels/test_vertex_batch.cpp (VertexBatch.*) holds that over random and extreme inputs.
+// AVX2 does the same on 8 lanes; without either (and for the last vertices of a range) it runs the
+// reference itself.
 #pragma once
 
 #include <cstdint>
