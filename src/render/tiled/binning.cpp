@@ -19,17 +19,46 @@ using raster::tiled::RasterTriangle;
 
 constexpr std::size_t kMaxPiecesPerTriangle = pipeline::kMaxClipVertices - 2;
 
-// Flat shading's colours for the chunk's triangles of flat parts, kLanes triangles at a time: the model
-// at the centroid with the geometric normal, {front, back} per triangle. The triangles the setup will
-// certainly drop (droppedTriangle: setupTriangle's decision) need no colour.
-void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, Chunk& chunk) {
-  chunk.flat.resize(2 * (chunk.end - chunk.begin));
+// The chunk's first look, 16 triangles at a time in the order the setup walks them (per part, from its
+// first triangle in the chunk; the last < 16 of a part one at a time): the triangles the setup would drop at
+// once (culled, of zero area, or covering no pixel centre: most of a dense mesh's smallest triangles) are
+// counted, and their masks kept in chunk.dropped for the flat colours and the setup, which then skip them
+// (the flat colours had decided it again one triangle at a time).
+void dropForChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, Chunk& chunk) {
+  chunk.dropped.clear();
   std::size_t p = parts.partOf(chunk.begin);
   for (std::size_t t = chunk.begin; t < chunk.end;) {
     while (t >= parts.start[p + 1]) ++p;
     const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
+    const std::uint32_t* indices = scene.parts[p].mesh->indices.data();
+    for (; t + 16 <= partEnd; t += 16) {
+      const DroppedTriangles d = droppedTriangles16(&indices[3 * (t - parts.start[p])], parts.screen[p],
+                                                    scene.settings.cull, grid.width, grid.height, grid.reach);
+      chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
+      chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
+      chunk.stats.culled += static_cast<std::uint64_t>(d.culled);
+      chunk.stats.rasterized += static_cast<std::uint64_t>(d.noCentre);  // as emitPiece counts them
+      chunk.dropped.push_back(d.mask);
+    }
+    t = partEnd;
+  }
+}
+
+// Flat shading's colours for the chunk's triangles of flat parts, kLanes triangles at a time: the model
+// at the centroid with the geometric normal, {front, back} per triangle. The triangles the setup will
+// certainly drop (chunk.dropped, and droppedTriangle for the last of a part: setupTriangle's decision) need
+// no colour.
+void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, const TileGrid& grid, Chunk& chunk) {
+  chunk.flat.resize(2 * (chunk.end - chunk.begin));
+  std::size_t p = parts.partOf(chunk.begin);
+  std::size_t block = 0;  // into chunk.dropped
+  for (std::size_t t = chunk.begin; t < chunk.end;) {
+    while (t >= parts.start[p + 1]) ++p;
+    const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
+    const std::size_t first = t, blocks = (partEnd - t) / 16;
     if (scene.parts[p].shading != Shading::Flat || scene.parts[p].textured()) {  // textured: the setup's own
       t = partEnd;
+      block += blocks;
       continue;
     }
     const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
@@ -51,10 +80,13 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
     for (; t < partEnd; ++t) {
       const std::size_t tri = t - parts.start[p];
       const std::uint32_t i0 = idx[3 * tri], i1 = idx[3 * tri + 1], i2 = idx[3 * tri + 2];
-      if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size() ||
-          droppedTriangle(&idx[3 * tri], parts.screen[p], parts.inside[p].data(), scene.settings.cull, grid.width,
-                          grid.height, grid.reach) != Drop::Kept)
-        continue;
+      if (i0 >= v.size() || i1 >= v.size() || i2 >= v.size()) continue;
+      const std::size_t k = t - first;
+      const bool dropped = k < 16 * blocks ? (chunk.dropped[block + k / 16] >> (k % 16) & 1) != 0
+                                           : droppedTriangle(&idx[3 * tri], parts.screen[p], parts.inside[p].data(),
+                                                             scene.settings.cull, grid.width, grid.height,
+                                                             grid.reach) != Drop::Kept;
+      if (dropped) continue;
       const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatch signs N
       C[n] = f.pWorld;
       N[n] = f.nWorld;
@@ -62,6 +94,7 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
       if (n == kLanes) flush();
     }
     flush();
+    block += blocks;
   }
 }
 
@@ -229,27 +262,18 @@ void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileG
   chunk.oneGroup = true;
   chunk.bins.clear();
   chunk.stats = SetupStats{};
+  dropForChunk(scene, parts, grid, chunk);
   flatColorsForChunk(scene, parts, grid, chunk);
   const ChunkSetup setup{scene, parts, grid, recordFloats, pipeline::guardBandFor(grid.width, grid.height),
                          scene.settings.interpolation == Interpolation::Perspective, geometry};
   std::size_t p = parts.partOf(chunk.begin);
+  std::size_t block = 0;  // into chunk.dropped: the setup runs for the triangles not dropped only
   for (std::size_t t = chunk.begin; t < chunk.end;) {
     while (t >= parts.start[p + 1]) ++p;
     const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
-    const std::uint32_t* indices = scene.parts[p].mesh->indices.data();
-    // 16 at a time, the triangles the setup would drop at once (culled, of zero area, or covering no pixel
-    // centre: most of a dense mesh's smallest triangles) are counted and skipped: the setup runs for the
-    // others only.
-    for (; t + 16 <= partEnd; t += 16) {
-      const DroppedTriangles d = droppedTriangles16(&indices[3 * (t - parts.start[p])], parts.screen[p],
-                                                    scene.settings.cull, grid.width, grid.height, grid.reach);
-      chunk.stats.in += static_cast<std::uint64_t>(__builtin_popcount(d.mask));
-      chunk.stats.degenerate += static_cast<std::uint64_t>(d.degenerate);
-      chunk.stats.culled += static_cast<std::uint64_t>(d.culled);
-      chunk.stats.rasterized += static_cast<std::uint64_t>(d.noCentre);  // as emitPiece counts them
-      for (std::uint32_t keep = ~d.mask & 0xFFFFu; keep; keep &= keep - 1)
+    for (; t + 16 <= partEnd; t += 16)
+      for (std::uint32_t keep = ~chunk.dropped[block++] & 0xFFFFu; keep; keep &= keep - 1)
         setupOneTriangle(setup, p, t + __builtin_ctz(keep), chunk);
-    }
     for (; t < partEnd; ++t) setupOneTriangle(setup, p, t, chunk);
   }
   sortBins(grid.tiles(), chunk);

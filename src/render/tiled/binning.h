@@ -43,6 +43,8 @@ struct alignas(64) Chunk {
   std::vector<std::uint32_t> binOffsets;           // per tile, into binTriangles
   std::vector<std::uint32_t> binTriangles;         // triangles sorted by tile, stable
   std::vector<glm::vec3> flat;                     // flat parts: {front, back} colour per triangle
+  std::vector<std::uint32_t> dropped;              // per 16 triangles the setup walks at once: those it
+                                                   // drops at once (droppedTriangles16's mask)
   // Only when the frame's geometry is wanted (tile_geometry.h), per entry of tris: the triangle within its
   // part, and when more than the ids is wanted its PieceRecord (render/surface_geometry.h), pieceFloats apart.
   std::vector<std::uint32_t> sourceTriangles;
