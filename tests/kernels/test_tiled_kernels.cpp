@@ -146,6 +146,12 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
         ASSERT_LE(std::abs(c - b), 2e-7 * std::max(std::abs(c), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
       }
+#if defined(__AVX2__) && !defined(__AVX512F__)
+      // AVX2's planes are the reference's bits (the avx2 target's images must not depend on which ran).
+      for (int j = 0; j < floats; ++j)
+        ASSERT_EQ(fast[j], reference[j]) << "triangle " << i << " set of " << Set.components() << " float " << j;
+      for (int j = 21; j < 24; ++j) ASSERT_EQ(fast[j], reference[j]) << "depth " << j - 21 << " triangle " << i;
+#endif
       for (int j = 0; j < floats; ++j) {
         const double a = fast[j], b = reference[j];
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)
@@ -600,6 +606,28 @@ TEST(Tiled, PixelPackingWritesQuantizedBytesOfTheMaskedLanesOnly) {
       ASSERT_EQ(fast[i], expected[i]) << "trial " << trial << " byte " << i << " value " << c[i % 3][i / 3];
       ASSERT_EQ(reference[i], expected[i]) << "trial " << trial << " byte " << i;
     }
+  }
+}
+
+// A segment's lanes by triangle id (sameId: AVX-512 and AVX2 one compare) against the plain loop, and the
+// blend of a triangle's values into its lanes (blendLanes: a mask register, an integer compare, or laneMask)
+// against a lane-by-lane choice: random ids from a few distinct values (as a segment of a dense mesh) and
+// every mask of the first 8 lanes, then random ones.
+TEST(Tiled, SegmentLanesMatchTheReference) {
+  constexpr int kLanes = simd::Float::kLanes;
+  std::mt19937 rng(18);
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::uint32_t ids[kLanes];
+    for (auto& id : ids) id = trial % 7 == 0 ? raster::tiled::kNoTriangle : static_cast<std::uint32_t>(rng() % 4);
+    const std::uint32_t id = trial % 5 == 0 ? raster::tiled::kNoTriangle : static_cast<std::uint32_t>(rng() % 4);
+    ASSERT_EQ(render::sameId(ids, id), render::sameIdReference(ids, id)) << "trial " << trial;
+    const std::uint32_t bits = (trial < 256 ? static_cast<std::uint32_t>(trial) : static_cast<std::uint32_t>(rng())) &
+                               render::lanesBelow(kLanes);
+    float a[kLanes], b[kLanes];
+    for (int l = 0; l < kLanes; ++l) a[l] = static_cast<float>(l + 1), b[l] = -static_cast<float>(rng() % 100);
+    simd::Float out = simd::Float::load(b);
+    render::blendLanes(bits, simd::Float::load(a), out);
+    for (int l = 0; l < kLanes; ++l) ASSERT_EQ(out[l], (bits >> l & 1) ? a[l] : b[l]) << "trial " << trial << " lane " << l;
   }
 }
 
