@@ -77,19 +77,14 @@ int renderAndWrite(const phong::Scene& scene, const phong::RenderOptions& option
                 frames, t.median, t.min, t.max, renderer.triangleCount(), scene.image.width, scene.image.height,
                 scene.render.samples, phong::simdTargetName(renderer.stats().simd),
                 std::string(phong::nameOf(renderer.stats().rasterizer)).c_str());
-  } else {
+  } else if (aovs.empty()) {
     image = &renderer.render();
   }
-  // Everything is computed before the first file is written. The geometric AOVs come from one frame of the
-  // renderer that drew the PNG, beside its colours (GeometryOutputs); the colour terms, coverage, albedo and
-  // uv only the reference evaluates (phong/aov.h; its image equals the renderer's within 1/255).
+  // Everything is computed before the first file is written: the image and its AOVs from one frame.
   phong::AovBuffers buffers;
-  if (!aovs.empty()) {
-    bool terms = false;
-    for (const AovRequest& r : aovs) terms = terms || !phong::isGeometricAov(r.aov);
-    if (terms) buffers = phong::renderAovs(scene);
-    image = &phong::renderGeometryAovs(renderer, scene.image.width, scene.image.height, buffers);
-  }
+  std::vector<phong::Aov> wanted;
+  for (const AovRequest& r : aovs) wanted.push_back(r.aov);
+  if (!aovs.empty()) image = &phong::renderImageAndAovs(renderer, scene, wanted, buffers);
   if (!output.empty()) {
     phong::writePng(output, *image);
     if (frames == 0) std::printf("%s\n", output.c_str());

@@ -83,6 +83,12 @@ bool isGeometricAov(Aov aov);
 // reference evaluates them). Throws as Renderer::render.
 const Image& renderGeometryAovs(Renderer& renderer, int width, int height, AovBuffers& out);
 
+// The image of `renderer`'s next frame (of `scene`, the scene it was given) and the AOVs `wanted` of it: the
+// geometric ones written beside its colours (renderGeometryAovs), the others — only the reference evaluates
+// the terms, coverage, albedo and uv — by renderAovs(scene) first; `covered` is then the frame's, so every
+// AOV's picture is masked by the image's own coverage. What `phong render --aov` writes.
+const Image& renderImageAndAovs(Renderer& renderer, const Scene& scene, std::span<const Aov> wanted, AovBuffers& out);
+
 // The 8-bit picture of one AOV: colours clamped and quantised as the beauty image; normal (N+1)/2; depth
 // normalised over the visible pixels (nearest white, farthest dark grey, background black); ids and
 // coverage colour-coded (background black); uv as (u, v, 0) with each coordinate's fraction (a repeated

@@ -270,6 +270,11 @@ const Image& renderGeometryAovs(Renderer& renderer, int width, int height, AovBu
   return image;
 }
 
+const Image& renderImageAndAovs(Renderer& renderer, const Scene& scene, std::span<const Aov> wanted, AovBuffers& out) {
+  if (!std::all_of(wanted.begin(), wanted.end(), isGeometricAov)) out = renderAovs(scene);
+  return renderGeometryAovs(renderer, scene.image.width, scene.image.height, out);
+}
+
 AovBuffers renderAovs(const Scene& scene, std::span<const Aov> wanted) {
   if (wanted.empty() || !std::all_of(wanted.begin(), wanted.end(), isGeometricAov)) return renderAovs(scene);
   // The reference frame with its geometry beside its colours: surfaceGeometry's values, as renderAovs' own

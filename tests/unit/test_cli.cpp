@@ -298,6 +298,42 @@ TEST_F(Cli, GeometricAovsComeFromTheFrameOfTheImage) {
   }
 }
 
+// Two planes crossing at a tenth of a degree, one emitting pure red and the other pure green: along their
+// crossing the depths are within float rounding, where the two rasterizers may keep different surfaces
+// (tests/conformance/expected-differences.md §10; on the AVX2 target here they differ at 6 pixels). Each
+// pixel's object id must name the surface whose colour the written image shows there — which ids from another
+// rasterizer than the image's (as before issue 15) get wrong at those pixels.
+TEST_F(Cli, ObjectIdsNameTheSurfaceTheImageShows) {
+  const fs::path scene = write("crossing.json", R"({"image": {"width": 256, "height": 192},
+    "camera": {"position": [0.3, 2.5, 3.1], "target": [0, 0, 0], "fovy": 40}, "globalAmbient": [0, 0, 0],
+    "materials": {"red": {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [0, 0, 0], "emission": [1, 0, 0]},
+                  "green": {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [0, 0, 0], "emission": [0, 1, 0]}},
+    "objects": [{"mesh": {"primitive": "plane"}, "material": "red", "transform": {"rotate": [0.1, 0.05, 0]}},
+                {"mesh": {"primitive": "plane"}, "material": "green", "transform": {"rotate": [-0.1, 0, 0.05]}}]})");
+  for (const std::string rasterizer : {"tiled", "scanline"}) {
+    SCOPED_TRACE(rasterizer);
+    const CliRun r = run("render '" + scene.string() + "' --rasterizer " + rasterizer + " -o '" +
+                         (dir / "b.png").string() + "' --aov object-id='" + (dir / "o.u32").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const phong::Image image = phong::readPng((dir / "b.png").string());
+    const std::string raw = slurp(dir / "o.u32");
+    ASSERT_EQ(raw.size(), 16u + 4u * 256 * 192);
+    std::size_t red = 0, green = 0;
+    for (int y = 0; y < 192; ++y)
+      for (int x = 0; x < 256; ++x) {
+        std::uint32_t id = 0;
+        std::memcpy(&id, &raw[16 + 4 * (static_cast<std::size_t>(y) * 256 + x)], 4);
+        const std::uint8_t* p = image.pixel(x, y);
+        const std::uint32_t shown = p[0] == 255 && p[1] == 0 ? 0u : p[1] == 255 && p[0] == 0 ? 1u : phong::kNoId;
+        ASSERT_EQ(id, shown) << x << "," << y << ": rgb " << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);
+        red += shown == 0;
+        green += shown == 1;
+      }
+    EXPECT_GT(red, 1000u);
+    EXPECT_GT(green, 1000u);
+  }
+}
+
 TEST_F(Cli, BadAovsAreUsageErrorsAndWriteNothing) {
   const fs::path scene = write("s.json", kGoodScene);
   std::ofstream(dir / "b.png") << "old";
