@@ -7,19 +7,23 @@ if(PHONG_SANITIZE STREQUAL "thread")
   list(FILTER PHONG_UNIT_TESTS INCLUDE REGEX
        "/test_(thread_pool|tiled|render_reference|pipeline|shading|scanline|geometry_outputs|batch)\\.cpp$")
 endif()
-# The CLI the tests run: the built phong, or in a cross build (cmake/toolchains/) a script that runs it
-# under the emulator.
-set(PHONG_TEST_CLI "$<TARGET_FILE:phong>")
-if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
-  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
-  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/phong-emulated
-       CONTENT "#!/bin/sh\nexec ${emulator} '$<TARGET_FILE:phong>' \"$@\"\n"
-       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
-  set(PHONG_TEST_CLI ${CMAKE_CURRENT_BINARY_DIR}/phong-emulated)
-endif()
 # The importer helper the loader's tests start instead of forking (setAssimpHelper).
 add_executable(phong_assimp_helper helpers/assimp_helper.cpp)
 target_link_libraries(phong_assimp_helper PRIVATE phong_lib)
+# The programs the tests start: the built ones, or in a cross build (cmake/toolchains/) scripts that run them
+# under the emulator (a process the emulated tests spawn is the host's to run).
+set(PHONG_TEST_CLI "$<TARGET_FILE:phong>")
+set(PHONG_TEST_ASSIMP_HELPER "$<TARGET_FILE:phong_assimp_helper>")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+  foreach(program phong phong_assimp_helper)
+    file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${program}-emulated
+         CONTENT "#!/bin/sh\nexec ${emulator} '$<TARGET_FILE:${program}>' \"$@\"\n"
+         FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  endforeach()
+  set(PHONG_TEST_CLI ${CMAKE_CURRENT_BINARY_DIR}/phong-emulated)
+  set(PHONG_TEST_ASSIMP_HELPER ${CMAKE_CURRENT_BINARY_DIR}/phong_assimp_helper-emulated)
+endif()
 add_executable(phong_tests ${PHONG_UNIT_TESTS})
 target_include_directories(phong_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # libjpeg: the image decoding tests encode their own JPEGs; libpng: batch tests read 16-bit PNGs; zlib: PNG
@@ -31,7 +35,7 @@ target_compile_definitions(phong_tests PRIVATE
   PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PHONG_ASSIMP_MODELS="/usr/share/assimp/models"
   PHONG_CLI="${PHONG_TEST_CLI}"
-  PHONG_ASSIMP_HELPER="$<TARGET_FILE:phong_assimp_helper>")
+  PHONG_ASSIMP_HELPER="${PHONG_TEST_ASSIMP_HELPER}")
 add_dependencies(phong_tests phong phong_assimp_helper)
 
 include(${PROJECT_SOURCE_DIR}/cmake/PhongTestShards.cmake)

@@ -75,8 +75,10 @@
         const {id, error, broken} = ev.data;
         const job = jobs.get(id);
         jobs.delete(id);
-        if (broken) stopParser();
         if (job) error !== undefined ? job.reject(new Error(error)) : job.resolve(ev.data);
+        // A worker whose module broke (out of memory) is replaced for the next file; the jobs it still had
+        // are refused with the reason rather than left waiting for it.
+        if (broken) stopParser(error !== undefined ? error : 'the parser stopped');
       };
       worker.onerror = (ev) => {
         ev.preventDefault();
@@ -89,6 +91,7 @@
   function stopParser(message) {
     if (worker) worker.terminate();
     worker = null;
+    preloaded.clear();  // the next worker holds none of the old one's meshes: they are sent to it again
     if (message) {
       for (const job of jobs.values()) job.reject(new Error(message));
       jobs.clear();

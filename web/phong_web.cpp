@@ -84,7 +84,9 @@ std::string withPageLimit(std::string message) {
   if (message.find("too finely divided") != std::string::npos ||
       message.find("primitives together exceed") != std::string::npos)
     message += " (the page's limit, a browser tab's: phong render allows " +
-               std::to_string(static_cast<long long>(phong::SceneLimits{}.maxPrimitiveQuads)) + " quads)";
+               std::to_string(static_cast<long long>((message.find("together") != std::string::npos ? 2 : 1) *
+                                                     phong::SceneLimits{}.maxPrimitiveQuads)) +  // scene_io.h
+               " quads)";
   return message;
 }
 

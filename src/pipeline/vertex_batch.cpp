@@ -1,4 +1,4 @@
-// The vertex stage, 16 vertices at a time (see vertex_batch.h).
+// The vertex stage, 16 (AVX-512) or 8 (AVX2) vertices at a time, else one by one (see vertex_batch.h).
 #include "pipeline/vertex_batch.h"
 
 #if defined(__x86_64__) || defined(__i386__)

@@ -299,7 +299,7 @@ TEST_P(Analytic, OursAndMesaMatchTheEquationInDouble) {
 
   std::string why;
   oracle::GlReference* gl = conformance::glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const Stats mesa = compareWithEquation(c.scene, c.surface, m, gl->render(c.scene, oracle::Mode::Glsl));
   std::printf("[analytic] %-40s mesa    : %d samples, max %d, mean %.3f, over %d\n", c.name, mesa.samples, mesa.maxDiff,
               mesa.samples ? mesa.sumDiff / mesa.samples : 0.0, mesa.over);
@@ -386,7 +386,7 @@ TEST_P(ScreenInterpolation, LinearInScreenSpaceOverTheWholeTriangle) {
   }
   std::string why;
   oracle::GlReference* gl = conformance::glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   check(gl->render(s, oracle::Mode::Glsl), "mesa", !mesaClips);
 }
 

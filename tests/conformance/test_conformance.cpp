@@ -71,7 +71,7 @@ TEST_P(Conformance, MatchesMesa) {
   const Mode mode = GetParam().mode;
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
 
   Scene scene;
   try {
@@ -172,7 +172,7 @@ TEST(GlReferenceLimits, FixedFunctionDrawsOnlyWhatItHas) {
 TEST(GlReferenceLimits, SpecializedProgramDrawsTheGeneralProgramsImage) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   int compared = 0;
   for (const conformance::SceneCase& c : conformance::sceneCases()) {
     Scene scene;
@@ -198,7 +198,7 @@ TEST(GlReferenceLimits, SpecializedProgramDrawsTheGeneralProgramsImage) {
 TEST(GlReferenceLimits, RowZeroIsTheTop) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   Scene s = conformance::baseScene();
   s.camera.position = {0, 0, 5};
   conformance::addObject(s, makeSphere(0.5f, 16, 8), 0, [] {

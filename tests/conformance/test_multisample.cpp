@@ -102,7 +102,7 @@ Scene buildCase(int index, std::string* skip) {
 TEST_P(Multisample, CoverageMatchesMesaAt4x) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const conformance::SceneCase& c = conformance::sceneCases()[static_cast<std::size_t>(GetParam())];
   std::string skip;
   Scene scene = buildCase(GetParam(), &skip);
@@ -146,7 +146,7 @@ TEST_P(Multisample, TiledEqualsTheScanlineReference) {
 TEST_P(Multisample, ShadingMatchesMesaAt4x) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const conformance::SceneCase& c = conformance::sceneCases()[static_cast<std::size_t>(GetParam())];
   std::string skip;
   Scene scene = buildCase(GetParam(), &skip);

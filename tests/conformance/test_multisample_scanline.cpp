@@ -57,7 +57,7 @@ Scene turnedSquare(double half, const Material& m, glm::vec2 uvMin = {0.0f, 0.0f
 TEST(Multisample, SquaresMatchMesa) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   oracle::UploadOptions options;
   options.samples = 4;
 

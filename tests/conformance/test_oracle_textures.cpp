@@ -69,7 +69,7 @@ const char* shadingName(Shading s) { return s == Shading::Flat ? "flat" : s == S
 TEST(GlReferenceTextures, OneToOneReproducesTheTexels) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int w = 37, h = 23, border = 3;
   const auto texture = conformance::noiseTexture(w, h, 7u);
   for (ColorSpace space : {ColorSpace::Linear, ColorSpace::Srgb})
@@ -117,7 +117,7 @@ int wrapTexel(TextureWrap wrap, int i, int size) {
 TEST(GlReferenceTextures, WrapModesReadTheSpecsTexels) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int tw = 11, th = 6, w = 3 * tw, h = 3 * th;
   const auto texture = conformance::noiseTexture(tw, th, 3u);
   const MipLevel& level = texture->levels(ColorSpace::Linear)[0];
@@ -151,7 +151,7 @@ double linearToSrgb(double l) { return l <= 0.0031308 ? 12.92 * l : 1.055 * std:
 TEST(GlReferenceTextures, BilinearWeightsAndWrapMagnified) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int tw = 16, th = 12, scale = 4, w = 2 * tw * scale, h = 2 * th * scale;
   const auto texture = conformance::noiseTexture(tw, th, 5u);
   const MipLevel& level = texture->levels(ColorSpace::Linear)[0];
@@ -202,7 +202,7 @@ TEST(GlReferenceTextures, BilinearWeightsAndWrapMagnified) {
 TEST(GlReferenceTextures, AmbientMapFollowsTheContract) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int w = 16, h = 12;
   const auto diffuse = conformance::noiseTexture(w, h, 11u), ambient = conformance::noiseTexture(w, h, 12u);
   for (bool withAmbientMap : {false, true})
@@ -232,7 +232,7 @@ TEST(GlReferenceTextures, AmbientMapFollowsTheContract) {
 TEST(GlReferenceTextures, SpecularMapScalesTheSpecularTerm) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int w = 16, h = 12;
   const auto diffuse = conformance::noiseTexture(w, h, 21u), specular = conformance::noiseTexture(w, h, 22u);
   for (bool withDiffuse : {false, true})
@@ -306,7 +306,7 @@ double mesaLambda(double rho) {
 TEST(GlReferenceTextures, MinifiedLevelOfDetailAgainstTheSpec) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   Scene s = conformance::baseScene(160, 120);
   s.camera.position = {0.0f, 0.8f, 3.0f};
   s.camera.target = {0.0f, 0.0f, -3.0f};
@@ -439,7 +439,7 @@ constexpr int kStandard4x[4][2] = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
 TEST(GlReferenceMultisample, FourSamplesAtTheStandardPositions) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int w = 64, h = 48;
   Scene s = conformance::pixelExactScene(w, h, 0);
   s.image.background = glm::vec3(0.0f);
@@ -485,7 +485,7 @@ TEST(GlReferenceMultisample, FourSamplesAtTheStandardPositions) {
 TEST(GlReferenceMultisample, ShadedOnceAtThePixelCentre) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   const int w = 64, h = 48;
   Scene s = conformance::pixelExactScene(w, h, 0);
   s.image.background = glm::vec3(0.0f);
@@ -551,7 +551,7 @@ TEST(GlReferenceMultisample, ShadedOnceAtThePixelCentre) {
 TEST(GlReferenceTextures, MapWithoutUvsIsAnError) {
   std::string why;
   oracle::GlReference* gl = glReference(&why);
-  if (!gl) GTEST_SKIP() << "no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
   Scene s = conformance::pixelExactScene(8, 8, 0);
   Material m = conformance::emissionOnly();
   m.emissionMap.texture = conformance::noiseTexture(4, 4, 1u);

@@ -126,7 +126,7 @@ TEST(TexturePrecision, InterpolatedUvOnARecedingFloor) {
       EXPECT_EQ(mesa.farOff, 0) << what;
     }
   }
-  if (!gl) GTEST_SKIP() << "phong measured; no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "phong measured; no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
 }
 
 // The cause, isolated: a quad drawn 1:1 (orthographic, one world unit per pixel), 128 × 8 pixels, its UVs
@@ -177,7 +177,7 @@ TEST(TexturePrecision, SnappedVerticesShiftTheUvField) {
                 mesa, h * (w - 2));
     EXPECT_EQ(mesa, 0) << "delta " << delta;
   }
-  if (!gl) GTEST_SKIP() << "phong measured; no OpenGL reference: " << why;
+  if (!gl) GTEST_FAIL() << "phong measured; no OpenGL reference (Mesa llvmpipe through EGL; make deps installs it): " << why;
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #                 test means a change broke something, never that the dice found an old bug today
 # A crash, leak, timeout or out-of-memory input is saved as BUILD_DIR/artifacts/<target>-crash-... and makes
 # the script exit 1 after the remaining targets have run.
-# FUZZ_JOBS=2 runs two targets at a time (make test, whose other stages are done by then: each target is one
-# process on one core); the default, 1, keeps the cores free for other work during long runs.
+# FUZZ_JOBS=N runs N targets at a time (make test passes the core count: its other stages are done by then, and
+# each target is one process on one core); the default, 1, keeps the cores free for other work during long runs.
 set -u
 build=$1; mode=$2; n=$3; shift 3
 targets=${*:-scene obj ply stl render texture}
@@ -44,6 +44,9 @@ fuzz_one() {
 # FUZZ_JOBS lanes, each running its targets one after another; the targets dealt out in turn, the slowest
 # (texture) first, so that with two lanes the others run beside it.
 jobs=${FUZZ_JOBS:-1}
+case "$jobs" in
+  ''|*[!0-9]*|0) echo "run.sh: FUZZ_JOBS must be a whole number from 1, not '$jobs'" >&2; exit 2 ;;
+esac
 ordered=$(for t in $targets; do [ "$t" = texture ] && echo "$t"; done; for t in $targets; do [ "$t" != texture ] && echo "$t"; done)
 lane=0
 pids=""

@@ -4,10 +4,10 @@
 // perspective: Heckbert and Moreton 1991). Set up in double: a plane is evaluated hundreds of pixels from
 // its vertex.
 //
-// Written once plainly (planesReference: one component at a time, for any attribute set) and once for
-// AVX-512 (planes: all of a triangle's components in one register of 8 doubles, for the two sets the
-// renderer has, whose components sit side by side in a ScreenVertex); tests/kernels/test_tiled_kernels.cpp
-// holds that they agree. With them, the plane of window depth for the raster record
+// Written once plainly (planesReference: one component at a time, for any attribute set) and once each for
+// AVX-512 (planes: all of a triangle's components in one register of 8 doubles) and AVX2 (two registers of
+// 4 doubles), for the two sets the renderer has, whose components sit side by side in a ScreenVertex;
+// tests/kernels/test_tiled_kernels.cpp holds that they agree, bit for bit. With them, the plane of window depth for the raster record
 // (raster/tiled/tile_raster.h), in a spare lane. A set planes has no register layout for is set up by the
 // reference.
 #pragma once
@@ -133,8 +133,7 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   };
   const __m256 f0 = attributes(s0), f1 = attributes(s1), f2 = attributes(s2);
   const PlaneSetup p(s0, s1, s2);
-  const double det = __builtin_fma(p.ax, p.by, -(p.bx * p.ay));
-  const __m256d invDet = _mm256_set1_pd(1.0 / det);
+  const __m256d invDet = _mm256_set1_pd(p.invDet);  // the reference's own, whatever the compiler contracted there
   const __m256d ax = _mm256_set1_pd(p.ax), ay = _mm256_set1_pd(p.ay), bx = _mm256_set1_pd(p.bx),
                 by = _mm256_set1_pd(p.by);
   alignas(32) float value[8], gx[8], gy[8];
