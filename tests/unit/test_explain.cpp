@@ -35,9 +35,25 @@ Scene smallDemo() {
   return s;
 }
 
+// Under the address sanitizer (make test-asan) every explained pixel costs a whole instrumented frame of each
+// rasterizer: there the pixels are sampled twice as sparsely in each direction — that run looks for
+// memory errors, which the same code paths show; the plain build checks every sampled pixel's values.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSparser = 2;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kSparser = 2;
+#else
+constexpr int kSparser = 1;
+#endif
+#else
+constexpr int kSparser = 1;
+#endif
+
 // Every mode: the explanation's bytes are the reference renderer's bytes at the pixel, and the fast
 // renderer's bytes it reports are the fast renderer's.
-void expectExplainsImage(const Scene& scene, int step) {
+void expectExplainsImage(const Scene& scene, int plainStep) {
+  const int step = plainStep * kSparser;
   const Image reference = renderScene(scene, nullptr, kScanline);
   const Image fast = renderScene(scene);
   int surfaces = 0;
