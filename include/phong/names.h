@@ -29,8 +29,14 @@ struct EnumNames;
 
 PHONG_ENUM_NAMES(Shading, "shading", {"flat", Shading::Flat}, {"gouraud", Shading::Gouraud},
                  {"phong", Shading::Phong});
-PHONG_ENUM_NAMES(LightingModel, "lighting model", {"phong", LightingModel::Phong},
-                 {"blinn-phong", LightingModel::BlinnPhong}, {"lambert", LightingModel::Lambert});
+#define PHONG_MODEL_NAME(Type, name) {name, LightingModel::Type},
+template <>
+struct EnumNames<LightingModel> {
+  static constexpr std::string_view kind = "lighting model";
+  static constexpr std::pair<std::string_view, LightingModel> names[] = {
+      PHONG_LIGHTING_MODELS(PHONG_MODEL_NAME)};
+};
+#undef PHONG_MODEL_NAME
 PHONG_ENUM_NAMES(Interpolation, "interpolation", {"perspective", Interpolation::Perspective},
                  {"screen", Interpolation::Screen});
 PHONG_ENUM_NAMES(Viewer, "viewer", {"local", Viewer::Local}, {"infinite", Viewer::Infinite});

@@ -5,6 +5,8 @@
 // and a Renderer reads it. Colours are linear RGB; angles are in degrees; positions are in world space.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,13 +15,13 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "phong/lighting_models.h"
 #include "phong/mesh.h"
 #include "phong/texture.h"
 
 namespace phong {
 
 enum class Shading { Flat, Gouraud, Phong };               // where the reflection model is evaluated
-enum class LightingModel { Phong, BlinnPhong, Lambert };   // which reflection model
 enum class Interpolation { Perspective, Screen };          // attribute/w and 1/w, or linear in screen space
 enum class Viewer { Local, Infinite };                     // E toward the eye, or the camera's backward axis
 enum class CullMode { Back, Front, None };
@@ -118,6 +120,9 @@ struct Material {
   TextureMap diffuseMap, ambientMap, specularMap, emissionMap;  // kd, ka, ks, ke
   TextureWrap textureWrap = TextureWrap::Repeat;
   TextureFilter textureFilter = TextureFilter::Trilinear;
+  // The lighting models' own parameters (roughness, f0, sigma, ...: phong/lighting_models.h,
+  // lightingModelParameters()), only those set; a model uses its default for the others.
+  std::map<std::string, float, std::less<>> parameters;
 
   bool textured() const {
     return diffuseMap.present() || ambientMap.present() || specularMap.present() || emissionMap.present();

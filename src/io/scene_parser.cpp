@@ -665,9 +665,11 @@ class SceneParser : public Reader {
     for (const auto& item : j.items()) {
       Material m;
       m.name = item.key();
-      Fields f(*this, item.value(), childPath("materials", m.name),
-               {"ambient", "diffuse", "specular", "emission", "shininess", "diffuseMap", "ambientMap", "specularMap",
-                "emissionMap", "textureWrap", "textureFilter"});
+      std::vector<std::string_view> keys = {"ambient",    "diffuse",     "specular",    "emission",
+                                            "shininess",  "diffuseMap",  "ambientMap",  "specularMap",
+                                            "emissionMap", "textureWrap", "textureFilter"};
+      for (const LightingModelParameter& p : lightingModelParameters()) keys.push_back(p.name);
+      Fields f(*this, item.value(), childPath("materials", m.name), std::move(keys));
       f.read("ambient", m.ambient);
       f.read("diffuse", m.diffuse);
       f.read("specular", m.specular);
@@ -680,6 +682,14 @@ class SceneParser : public Reader {
       readMap(f, "emissionMap", m.emissionMap);
       f.read("textureWrap", m.textureWrap);
       f.read("textureFilter", m.textureFilter);
+      // The lighting models' parameters (phong/lighting_models.h), each checked against its range.
+      for (const LightingModelParameter& p : lightingModelParameters()) {
+        float value = 0.0f;
+        if (!f.read(p.name, value)) continue;
+        if (const std::string problem = lightingModelParameterProblem(p, value); !problem.empty())
+          fail(ErrorCode::InvalidValue, f.path(p.name), problem);
+        m.parameters.emplace(std::string(p.name), value);
+      }
       materialIndex_[m.name] = static_cast<int>(materials.size());
       materials.push_back(std::move(m));
     }

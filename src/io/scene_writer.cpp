@@ -181,6 +181,7 @@ std::string materialLine(const Material& m, const fs::path& saveFolder, const st
       .add("specular", m.specular)
       .add("emission", m.emission)
       .add("shininess", m.shininess);
+  for (const auto& [name, value] : m.parameters) line.add(name, value);
   for (auto [key, map] : {std::pair{"diffuseMap", &m.diffuseMap}, std::pair{"ambientMap", &m.ambientMap},
                           std::pair{"specularMap", &m.specularMap}, std::pair{"emissionMap", &m.emissionMap}})
     if (map->present())

@@ -9,12 +9,11 @@
 // The equation, in the symbols of the project's source text and with OpenGL's parameter names
 // (OpenGL 2.1 specification, section 2.14.1, "Lighting"):
 //
-//   I = Me + Ga·Ma + Σ_i att_i · spot_i · ( La_i·Ma + Ld_i·Md·max(N·L_i, 0) + Ls_i·Ms·f_i )
+//   I = Me + Ga·Ma + Σ_i att_i · spot_i · ( La_i·Ma + Ld_i·Md·d_i + Ls_i·Ms·f_i )
 //
-//   phong:        f = max(R·E, 0)^Msh,  R = 2N(N·L) − L
-//   blinn-phong:  f = max(N·H, 0)^Msh,  H = normalize(L + E)
-//   lambert:      f = 0
-//   f = 0 wherever N·L <= 0 (as OpenGL); Msh = 0 gives f = 1 where N·L > 0 (0^0 = 1).
+//   d_i, f_i: the lighting model's diffuse and specular weights (lighting/models/, one file each; e.g.
+//   phong: d = max(N·L, 0), f = max(R·E, 0)^Msh with R = 2N(N·L) − L, and f = 0 wherever N·L <= 0, as
+//   OpenGL; Msh = 0 gives f = 1 where N·L > 0 (0^0 = 1)).
 //   att = 1 / (kc + kl·|LV| + kq·|LV|²) for point and spot lights, 1 for directional lights.
 //   spot = 1 unless the light is a spot with spotCutoff != 180; then 0 outside the cone
 //          (−L·D < cos spotCutoff), else max(−L·D, 0)^spotExponent, D = normalize(spotDirection).
@@ -28,83 +27,23 @@
 // the light's distance LV = LV2·(1/√LV2) is NaN whichever it returns), reciprocal(T) (1/x, for the
 // attenuation: a SIMD type may estimate it, as it scales the colour linearly), pow(T, float) (the exponent
 // is a material's or a light's parameter, the same for every lane), max(T, T), min(T, T) and
-// select(mask, T, T) (select, rsqrt, rsqrtFinite and reciprocal are defined below for scalars).
+// select(mask, T, T) sqrt(T), floor(T)
+// (select, rsqrt, rsqrtFinite and reciprocal are defined in lighting/vec3.h for scalars).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
 
 #include <glm/vec3.hpp>
 
+#include "lighting/model.h"
+#include "lighting/models.h"
+#include "lighting/vec3.h"
 #include "phong/scene.h"
 
-// The fast renderer evaluates these on SIMD batches: everything must inline into the pixel loop, or the
-// intermediate vectors go through memory.
-#if defined(__GNUC__)
-#define PHONG_LIGHTING_INLINE [[gnu::always_inline]] inline
-#else
-#define PHONG_LIGHTING_INLINE inline
-#endif
-
 namespace phong::lighting {
-
-// ---- a minimal 3-vector over any number type ---------------------------------------------------------
-
-template <class T>
-struct Vec3 {
-  T x, y, z;
-
-  Vec3() = default;
-  constexpr Vec3(T x_, T y_, T z_) : x(x_), y(y_), z(z_) {}
-  // Broadcast a float vector (a light's or material's parameter) into T.
-  static Vec3 from(const glm::vec3& v) { return Vec3(T(v.x), T(v.y), T(v.z)); }
-
-  friend Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-  friend Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-  friend Vec3 operator*(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-  friend Vec3 operator*(const Vec3& a, T s) { return {a.x * s, a.y * s, a.z * s}; }
-  friend Vec3 operator*(T s, const Vec3& a) { return {a.x * s, a.y * s, a.z * s}; }
-  friend Vec3 operator/(const Vec3& a, T s) {
-    const T inv = T(1.0f) / s;  // one division, not three
-    return {a.x * inv, a.y * inv, a.z * inv};
-  }
-  friend Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
-  Vec3& operator+=(const Vec3& b) {
-    x = x + b.x;
-    y = y + b.y;
-    z = z + b.z;
-    return *this;
-  }
-};
-
-// select, rsqrt, rsqrtFinite and reciprocal for scalars (SIMD types bring their own blend and fast
-// reciprocals).
-inline float select(bool mask, float a, float b) { return mask ? a : b; }
-inline double select(bool mask, double a, double b) { return mask ? a : b; }
-inline float rsqrt(float x) { return 1.0f / std::sqrt(x); }
-inline double rsqrt(double x) { return 1.0 / std::sqrt(x); }
-inline float rsqrtFinite(float x) { return rsqrt(x); }
-inline double rsqrtFinite(double x) { return rsqrt(x); }
-inline float reciprocal(float x) { return 1.0f / x; }
-inline double reciprocal(double x) { return 1.0 / x; }
-
-template <class T>
-PHONG_LIGHTING_INLINE T dot(const Vec3<T>& a, const Vec3<T>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
-template <class T>
-PHONG_LIGHTING_INLINE T length(const Vec3<T>& a) {
-  using std::sqrt;
-  return sqrt(dot(a, a));
-}
-
-template <class T>
-PHONG_LIGHTING_INLINE Vec3<T> normalize(const Vec3<T>& a) {
-  return a * rsqrt(dot(a, a));
-}
-
 
 // ---- the parameters, prepared once per frame ---------------------------------------------------------
 
@@ -123,25 +62,31 @@ struct LightSource {
 
 LightSource prepareLight(const Light& light);
 
-// The material in the text's symbols.
+// The material in the text's symbols, and the constants its lighting model derives from the material's
+// parameters (lighting/model.h, ModelConstants).
 struct SurfaceMaterial {
   glm::vec3 Ma{0.2f}, Md{0.8f}, Ms{0.0f}, Me{0.0f};
   float Msh = 0.0f;
+  ModelConstants model{};
 };
 
-SurfaceMaterial prepareMaterial(const Material& material);
+// The material for `model`: its parameters (Material::parameters, the model's defaults for those unset)
+// prepared by the model.
+SurfaceMaterial prepareMaterial(const Material& material, LightingModel model);
 
 // ---- what a light loop may know when it is compiled --------------------------------------------------
 
-// evaluateLight and evaluate read the light's type and cone, the model and the shininess as they run: right
-// for every light, but in a SIMD loop over the lights those are branches, and branches split the loop's
-// body into pieces the processor cannot overlap (measured: the 8-light plane one thread 17.1 -> 13.5 ms
-// without them). A fast renderer that knows more can say so with a Facts type; the arithmetic is the same.
+// The model is always known when a light loop is compiled (evaluate dispatches on it once, outside the
+// loop). The lights' types and cones and the shininess are read as the loop runs: right for every light,
+// but in a SIMD loop over the lights those are branches, and branches split the loop's body into pieces
+// the processor cannot overlap (measured: the 8-light plane one thread 17.1 -> 13.5 ms without them). A
+// fast renderer that knows more can say so with a Facts type; the arithmetic is the same.
 //
-// RuntimeFacts (the default): nothing known in advance.
+// RuntimeFacts<Model>: nothing known but the model.
+template <class Model>
 struct RuntimeFacts {
+  using M = Model;
   static constexpr bool kPointLights = false;
-  static constexpr LightingModel model(LightingModel m) { return m; }
   template <class T>
   PHONG_LIGHTING_INLINE static T specularPower(const T& x, float Msh) {
     using std::pow;
@@ -149,21 +94,22 @@ struct RuntimeFacts {
   }
 };
 
-// KnownFacts<M, K>: the model is M, every light is a point light or a spot light without a cone
-// (LightSource::hasCone false; directional lights excluded), and Msh = 2^K, so the power is K squarings,
-// which is how the SIMD pow computes a power-of-two exponent (render/tiled/simd_float.h, up to 2^10). For such
-// lights and materials evaluate<T, KnownFacts<...>> performs the operations of evaluate<T> on the SIMD type
-// (where the branches are gone the compiler may fuse a multiply-add differently: last-bit differences);
-// allPointLights and powerOfTwoExponent tell whether they apply.
+// KnownFacts<Model, K>: every light is a point light or a spot light without a cone (LightSource::hasCone
+// false; directional lights excluded), and Msh = 2^K, so the power is K squarings, which is how the SIMD
+// pow computes a power-of-two exponent (render/tiled/simd_float.h, up to 2^10). K is meaningless for a
+// model that does not use the shininess (K = 0 then). For such lights and materials evaluate<T,
+// KnownFacts<...>> performs the operations of evaluate<T> on the SIMD type (where the branches are gone
+// the compiler may fuse a multiply-add differently: last-bit differences); allPointLights and
+// powerOfTwoExponent tell whether they apply.
 // Msh up to 2^7 = 128, OpenGL's range (larger ones take the general loop): each K is a light loop of its own
 // to compile.
 inline constexpr int kMaxSquarings = 7;
 
-template <LightingModel M, int K>
+template <class Model, int K>
 struct KnownFacts {
   static_assert(K >= 0 && K <= kMaxSquarings);
+  using M = Model;
   static constexpr bool kPointLights = true;
-  static constexpr LightingModel model(LightingModel) { return M; }
   template <class T>
   PHONG_LIGHTING_INLINE static T specularPower(const T& x, float) {
     T b = x;
@@ -197,83 +143,72 @@ struct LightTerms {
   T att;            // attenuation
   T spot;           // spotlight factor
   T NdotL;          // N·L, unclamped
-  Vec3<T> R;        // phong: the reflection of L about N; blinn-phong: H; lambert: zero
-  T RdotE;          // phong: R·E; blinn-phong: N·H; lambert: 0 (unclamped)
-  T f;              // the specular factor actually used: max(R·E, 0)^Msh, 0 where N·L <= 0
+  Vec3<T> R;        // the model's direction (phong: R, the reflection of L about N; blinn-phong: H); or zero
+  T RdotE;          // phong: R·E; blinn-phong: N·H; others: the model's specular base, or 0 (unclamped)
+  T diffuseWeight;  // the model's weight of Ld·Md: max(N·L, 0) for Phong, Blinn-Phong and Lambert
+  T f;              // the model's weight of Ls·Ms: max(R·E, 0)^Msh for Phong, 0 where N·L <= 0
+  std::array<T, kMaxQuantities> quantities;  // the model's own (Model::kQuantities)
   Vec3<T> ambient;  // att·spot·La·Ma      (the text's I_la, attenuated)
-  Vec3<T> diffuse;  // att·spot·Ld·Md·max(N·L, 0)
+  Vec3<T> diffuse;  // att·spot·Ld·Md·diffuseWeight
   Vec3<T> specular; // att·spot·Ls·Ms·f
 };
 
-template <class T, class Facts = RuntimeFacts>
-PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel modelAsked, const LightSource& light,
-                                                  const SurfaceMaterial& m, const Vec3<T>& P, const Vec3<T>& N,
-                                                  const Vec3<T>& E) {
+template <class T, class Facts>
+PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(const LightSource& light, const SurfaceMaterial& m,
+                                                  const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
   using std::max;
   using std::pow;
-  const LightingModel model = Facts::model(modelAsked);
   const T zero(0.0f), one(1.0f);
   LightTerms<T> t;
 
-  // L, |LV| and att; N·L and L·E. For point and spot lights L = toLight/|LV|: the dot products are taken
-  // with toLight and scaled by 1/|LV| afterwards (the same quantities, but they need not wait for the
-  // reciprocal square root: the fast renderer's light loop is bound by this chain's latency).
-  Vec3<T> toL;         // L, up to the positive factor invLV
-  T invLV = one, lengthToL = one;  // 1/|toL| and |toL|
+  // L, |LV| and att; N·L. For point and spot lights L = toLight/|LV|: the dot products are taken with
+  // toLight and scaled by 1/|LV| afterwards (the same quantities, but they need not wait for the reciprocal
+  // square root: the fast renderer's light loop is bound by this chain's latency).
+  LightGeometry<T> g;
+  g.invLV = one;
+  g.lengthToL = one;
   if (!Facts::kPointLights && light.type == LightType::Directional) {
     t.L = Vec3<T>::from(light.towardLight);
     t.LV = zero;
     t.att = one;
-    toL = t.L;
+    g.toL = t.L;
   } else {
-    toL = Vec3<T>::from(light.position) - P;
-    const T LV2 = dot(toL, toL);
+    g.toL = Vec3<T>::from(light.position) - P;
+    const T LV2 = dot(g.toL, g.toL);
     // LV2 = 0 or inf: LV = LV2·(1/√LV2) is NaN whether 1/√LV2 is inf, 0 (rsqrt's) or NaN (rsqrtFinite's
     // may be), and so are att and every term.
-    invLV = rsqrtFinite(LV2);
-    t.LV = LV2 * invLV;
-    lengthToL = t.LV;
-    t.L = toL * invLV;
+    g.invLV = rsqrtFinite(LV2);
+    t.LV = LV2 * g.invLV;
+    g.lengthToL = t.LV;
+    t.L = g.toL * g.invLV;
     t.att = reciprocal(T(light.kc) + T(light.kl) * t.LV + T(light.kq) * LV2);
   }
-  const T NdotToL = dot(N, toL);
-  t.NdotL = NdotToL * invLV;
+  g.L = t.L;
+  g.NdotToL = dot(N, g.toL);
+  g.NdotL = g.NdotToL * g.invLV;
+  t.NdotL = g.NdotL;
 
   // spot: the cosine of the angle between the light's axis D and the ray from the light to the point (−L).
   t.spot = one;
   if (!Facts::kPointLights && light.hasCone) {
     // From toL, as N·L and H: L itself is then only reported, never an operand, whatever a KnownFacts
     // leaves out.
-    const T cosAngle = -dot(toL, Vec3<T>::from(light.spotDirection)) * invLV;
+    const T cosAngle = -dot(g.toL, Vec3<T>::from(light.spotDirection)) * g.invLV;
     t.spot = select(cosAngle >= T(light.spotCosCutoff), pow(max(cosAngle, zero), light.spotExponent), zero);
   }
 
-  // The specular base: R·E (Phong) or N·H (Blinn).
-  switch (model) {
-    case LightingModel::Phong:
-      t.R = N * (T(2.0f) * t.NdotL) - t.L;  // R = 2N(N·L) − L
-      // R·E = 2(N·L)(N·E) − L·E, with toL for L and then scaled: the same number, without waiting for R
-      // or for 1/|LV| (N·E is the same for every light).
-      t.RdotE = (T(2.0f) * NdotToL * dot(N, E) - dot(toL, E)) * invLV;
-      break;
-    case LightingModel::BlinnPhong:
-      // H = normalize(L + E) = normalize(toL + |toL|·E): from toL, as N·L.
-      t.R = normalize(toL + E * lengthToL);
-      t.RdotE = dot(N, t.R);     // N·H
-      break;
-    case LightingModel::Lambert:
-      t.R = Vec3<T>(zero, zero, zero);
-      t.RdotE = zero;
-      break;
-  }
-  const T lit = max(t.NdotL, zero);
-  t.f = model == LightingModel::Lambert
-            ? zero
-            : select(t.NdotL > zero, Facts::specularPower(max(t.RdotE, zero), m.Msh), zero);
+  const float Msh = m.Msh;
+  const ModelTerms<T> w = Facts::M::template terms<T>(
+      g, N, E, m.model, [Msh](const T& x) PHONG_LIGHTING_LAMBDA { return Facts::specularPower(x, Msh); });
+  t.R = w.direction;
+  t.RdotE = w.RdotE;
+  t.diffuseWeight = w.diffuse;
+  t.f = w.specular;
+  t.quantities = w.q;
 
   const T scale = t.att * t.spot;
   t.ambient = Vec3<T>::from(light.La * m.Ma) * scale;
-  t.diffuse = Vec3<T>::from(light.Ld * m.Md) * (scale * lit);
+  t.diffuse = Vec3<T>::from(light.Ld * m.Md) * (scale * t.diffuseWeight);
   t.specular = Vec3<T>::from(light.Ls * m.Ms) * (scale * t.f);
   return t;
 }
@@ -286,7 +221,7 @@ struct Reflection {
   Vec3<T> emission;       // Me
   Vec3<T> globalAmbient;  // Ga·Ma (the text's I_ga)
   Vec3<T> ambient;        // Σ att·spot·La·Ma
-  Vec3<T> diffuse;        // Σ att·spot·Ld·Md·max(N·L,0)
+  Vec3<T> diffuse;        // Σ att·spot·Ld·Md·diffuseWeight
   Vec3<T> specular;       // Σ att·spot·Ls·Ms·f
 
   Vec3<T> total() const { return emission + globalAmbient + ambient + diffuse + specular; }
@@ -302,11 +237,11 @@ struct Reflection {
   Vec3<T> primary() const { return globalAmbient + ambient + diffuse; }
 };
 
-// I at the world-space point P with unit normal N and unit eye direction E.
-template <class T, class Facts = RuntimeFacts>
-PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights, const SurfaceMaterial& m,
-                       const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
-  using std::max;
+// I at the world-space point P with unit normal N and unit eye direction E, by the model Facts::M.
+template <class T, class Facts>
+PHONG_LIGHTING_INLINE Reflection<T> evaluate(std::span<const LightSource> lights, const SurfaceMaterial& m,
+                                             const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N,
+                                             const Vec3<T>& E) {
   const T zero(0.0f);
   Reflection<T> r;
   r.emission = Vec3<T>::from(m.Me);
@@ -316,16 +251,49 @@ PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<cons
   // per-light colour terms of evaluateLight are not needed here and compile away.
   Vec3<T> a(zero, zero, zero), d(zero, zero, zero), s(zero, zero, zero);
   for (const LightSource& light : lights) {
-    const LightTerms<T> t = evaluateLight<T, Facts>(model, light, m, P, N, E);
+    const LightTerms<T> t = evaluateLight<T, Facts>(light, m, P, N, E);
     const T scale = t.att * t.spot;
     a += Vec3<T>::from(light.La) * scale;
-    d += Vec3<T>::from(light.Ld) * (scale * max(t.NdotL, zero));
+    d += Vec3<T>::from(light.Ld) * (scale * t.diffuseWeight);
     s += Vec3<T>::from(light.Ls) * (scale * t.f);
   }
   r.ambient = a * Vec3<T>::from(m.Ma);
   r.diffuse = d * Vec3<T>::from(m.Md);
   r.specular = s * Vec3<T>::from(m.Ms);
   return r;
+}
+
+// ---- the model chosen at run time --------------------------------------------------------------------
+
+// f(Model{}) for the model's type (lighting/models/), one switch over the list.
+template <class F>
+PHONG_LIGHTING_INLINE decltype(auto) withModel(LightingModel model, F&& f) {
+  switch (model) {
+#define PHONG_MODEL_CASE(Type, name) \
+  case LightingModel::Type:          \
+    return f(models::Type{});
+    PHONG_LIGHTING_MODELS(PHONG_MODEL_CASE)
+#undef PHONG_MODEL_CASE
+  }
+  return f(models::Phong{});
+}
+
+template <class T>
+PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(LightingModel model, const LightSource& light,
+                                                  const SurfaceMaterial& m, const Vec3<T>& P, const Vec3<T>& N,
+                                                  const Vec3<T>& E) {
+  return withModel(model, [&](auto M) PHONG_LIGHTING_LAMBDA {
+    return evaluateLight<T, RuntimeFacts<decltype(M)>>(light, m, P, N, E);
+  });
+}
+
+template <class T>
+PHONG_LIGHTING_INLINE Reflection<T> evaluate(LightingModel model, std::span<const LightSource> lights,
+                                             const SurfaceMaterial& m, const glm::vec3& Ga, const Vec3<T>& P,
+                                             const Vec3<T>& N, const Vec3<T>& E) {
+  return withModel(model, [&](auto M) PHONG_LIGHTING_LAMBDA {
+    return evaluate<T, RuntimeFacts<decltype(M)>>(lights, m, Ga, P, N, E);
+  });
 }
 
 // ---- from the sum to the pixel -----------------------------------------------------------------------

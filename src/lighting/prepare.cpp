@@ -1,5 +1,6 @@
 // From the scene's lights and materials (OpenGL's parameter names) to the equation's symbols
 // (src/lighting/lighting.h): directions normalised and the spot cone's cosine taken once per frame.
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -28,13 +29,22 @@ LightSource prepareLight(const Light& light) {
   return s;
 }
 
-SurfaceMaterial prepareMaterial(const Material& material) {
+SurfaceMaterial prepareMaterial(const Material& material, LightingModel model) {
   SurfaceMaterial m;
   m.Ma = material.ambient;
   m.Md = material.diffuse;
   m.Ms = material.specular;
   m.Me = material.emission;
   m.Msh = material.shininess;
+  m.model = withModel(model, [&](auto M) {
+    using Model = decltype(M);
+    std::array<float, Model::kParameters.size()> values{};
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const auto it = material.parameters.find(Model::kParameters[i].name);
+      values[i] = it != material.parameters.end() ? it->second : Model::kParameters[i].defaultValue;
+    }
+    return Model::prepare(values);
+  });
   return m;
 }
 

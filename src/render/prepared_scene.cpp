@@ -77,8 +77,9 @@ PreparedScene prepareScene(const Scene& scene) {
       const Material& front = m >= 0 && m < materialCount ? scene.materials[m] : fallback;
       const int back = object.backMaterial.value_or(-1);
       const Material& backMaterial = back >= 0 && back < materialCount ? scene.materials[back] : front;
-      part.material = lighting::prepareMaterial(front);
-      part.backMaterial = lighting::prepareMaterial(backMaterial);
+      part.lighting = object.lighting.value_or(scene.render.lighting);
+      part.material = lighting::prepareMaterial(front, part.lighting);
+      part.backMaterial = lighting::prepareMaterial(backMaterial, part.lighting);
       part.maps = texture::prepareMaps(checkedMaps(scene, o, *meshPart.mesh, front), scene.render.colorSpace);
       // Back faces take the back material only under two-sided lighting.
       part.backMaps = scene.render.twoSided
@@ -88,7 +89,6 @@ PreparedScene prepareScene(const Scene& scene) {
         for (const TextureMap* map : {&material->diffuseMap, &material->ambientMap, &material->specularMap, &material->emissionMap})
           if (map->texture) part.textures.push_back(map->texture);
       part.shading = object.shading.value_or(scene.render.shading);
-      part.lighting = object.lighting.value_or(scene.render.lighting);
       r.triangles += meshPart.mesh->triangleCount();
       r.parts.push_back(std::move(part));
     }

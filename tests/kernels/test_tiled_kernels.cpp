@@ -61,12 +61,12 @@ bool covers(ScreenVertex a, ScreenVertex b, ScreenVertex c, int x, int y) {
 // The model's sum on SIMD lanes with the given facts, and in double: each compiled once, out of line (inlined
 // into every instantiation of the test's check, the sanitizer builds took many minutes to compile them).
 template <class Facts>
-[[gnu::noinline]] lighting::Vec3<simd::Float> simdTotal(LightingModel model, std::span<const lighting::LightSource> lights,
+[[gnu::noinline]] lighting::Vec3<simd::Float> simdTotal(std::span<const lighting::LightSource> lights,
                                                        const lighting::SurfaceMaterial& m, const glm::vec3& Ga,
                                                        const lighting::Vec3<simd::Float>& P,
                                                        const lighting::Vec3<simd::Float>& N,
                                                        const lighting::Vec3<simd::Float>& E) {
-  return lighting::evaluate<simd::Float, Facts>(model, lights, m, Ga, P, N, E).total();
+  return lighting::evaluate<simd::Float, Facts>(lights, m, Ga, P, N, E).total();
 }
 [[gnu::noinline]] lighting::Vec3<double> doubleTotal(LightingModel model, std::span<const lighting::LightSource> lights,
                                                      const lighting::SurfaceMaterial& m, const glm::vec3& Ga,
@@ -400,8 +400,8 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
                            Float::generate([&](int l) { return v[l].z; }));
       };
       const Vec3<Float> P = lanesOf(p), N = lanesOf(n), E = lanesOf(e);
-      const Vec3<Float> general = simdTotal<lighting::RuntimeFacts>(M, lights, m, Ga, P, N, E);
-      const Vec3<Float> known = simdTotal<lighting::KnownFacts<M, K>>(M, lights, m, Ga, P, N, E);
+      const Vec3<Float> general = simdTotal<lighting::RuntimeFacts<lighting::ModelOf<M>>>(lights, m, Ga, P, N, E);
+      const Vec3<Float> known = simdTotal<lighting::KnownFacts<lighting::ModelOf<M>, K>>(lights, m, Ga, P, N, E);
       for (int l = 0; l < Float::kLanes; ++l) {
         if (trial == 0) continue;  // at the light: N·L is 0·inf in both, whatever the rounding
         const Vec3<double> d = doubleTotal(M, lights, m, Ga, p[l], n[l], e[l]);

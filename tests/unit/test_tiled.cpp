@@ -132,7 +132,7 @@ TEST(Tiled, TwoSidedAndManyLightsMatchTheReference) {
 
 // The light loops instantiated for what is known (lighting::KnownFacts: shininess 2^K, point lights) and
 // the general one where it is not, through the renderer's own choice: materials of shininess 32 and 1, a
-// back material of 24 (two-sided), for every model and for point lights only, then with a spot light with
+// back material of 24 (two-sided), for every model of phong/lighting_models.h and for point lights only, then with a spot light with
 // a cone, a directional light, and a spot of cutoff 180 added: always the scanline reference's image.
 TEST(Tiled, EveryLightLoopMatchesTheReference) {
   Scene base = testScene();
@@ -172,7 +172,8 @@ TEST(Tiled, EveryLightLoopMatchesTheReference) {
   wide.spotExponent = 50;  // no cone: the exponent does nothing
   const Light* extras[] = {nullptr, &cone, &directional, &wide};
   for (const Light* extra : extras)
-    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert}) {
+    for (const LightingModelInfo& info : lightingModels()) {
+      const LightingModel model = info.model;
       Scene s = base;
       if (extra) s.lights.push_back(*extra);
       s.render.shading = Shading::Phong;
@@ -185,7 +186,10 @@ TEST(Tiled, EveryLightLoopMatchesTheReference) {
       SCOPED_TRACE(testing::Message() << "extra light " << (extra ? static_cast<int>(extra->type) : -1) << " cone "
                                       << (extra ? extra->spotCutoff : 0) << " model " << static_cast<int>(model));
       EXPECT_LE(d.over1, d.pixels / 1000) << "max difference " << d.maxDiff;
-      EXPECT_LE(d.maxDiff, 8);
+      // Toon's bands: where a last-bit difference crosses a band's edge the pixel takes the next band.
+      if (model != LightingModel::Toon) {
+        EXPECT_LE(d.maxDiff, 8);
+      }
       for (Shading shading : {Shading::Gouraud, Shading::Flat}) {  // the per-vertex and per-face loops
         s.render.shading = shading;
         const Diff g = compareImages(renderScene(s, nullptr, kScanline), renderScene(s));

@@ -1,10 +1,11 @@
 // The tiled renderer's light loops: the model's sum over the lights at a batch of points
 // (lighting::evaluate on simd::Float), instantiated for what a shading context lets be known when compiling
-// (lighting::KnownFacts: the model, point lights only, a power-of-two shininess) so that the loop runs
-// without branches, and chosen once per frame and context (totalFor).
+// (lighting::KnownFacts: point lights only, a power-of-two shininess; the model is always known) so that
+// the loop runs without branches, and chosen once per frame and context (totalFor).
 //
-// Each model's instantiations are compiled in a translation unit of their own (light_loops_phong.cpp,
-// light_loops_blinn.cpp, light_loops.cpp for Lambert and the general loop): they are the costliest code to
+// The instantiations are spread over translation units (light_loops_phong.cpp, light_loops_blinn.cpp,
+// light_loops.cpp for Phong's, Blinn-Phong's and Lambert's general loops and Lambert's, and
+// light_loops_models.cpp for every other model of phong/lighting_models.h): they are the costliest code to
 // compile, and so the build spreads them over the cores. They are called through TotalFn, never inlined,
 // so where they are compiled changes no instruction.
 #pragma once
@@ -40,19 +41,37 @@ SimdVec3 texturedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec
 // general one.
 TotalFn totalFor(const ShadeContext& ctx);
 
-// Every power of two up to 2^kMaxSquarings, for Phong and for Blinn-Phong (index K: Msh = 2^K).
+// Every power of two up to 2^kMaxSquarings, for Phong and for Blinn-Phong (index K: Msh = 2^K): the
+// models whose kPowerOfTwoLoops says so.
 using KnownPowerTotals = std::array<TotalFn, lighting::kMaxSquarings + 1>;
 const KnownPowerTotals& phongKnownPowerTotals();
 const KnownPowerTotals& blinnKnownPowerTotals();
 
+// Per model: the general loop (RuntimeFacts) and the point-light loop of a model that does not use the
+// shininess (KnownFacts<M, 0>; nullptr for the others), every model of the list (light_loops.cpp, and
+// light_loops_models.cpp for the models beyond the first three).
+struct ModelTotals {
+  TotalFn general = nullptr;
+  TotalFn pointLights = nullptr;
+};
+ModelTotals modelTotals(LightingModel model);
+
 template <class Facts>
 SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E) {
-  return lighting::evaluate<simd::Float, Facts>(ctx.model, ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+  return lighting::evaluate<simd::Float, Facts>(ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
 }
 
-template <LightingModel M, int... K>
+template <class Model, int... K>
 constexpr KnownPowerTotals knownPowerTotals(std::integer_sequence<int, K...>) {
-  return {&reflectedTotal<lighting::KnownFacts<M, K>>...};
+  return {&reflectedTotal<lighting::KnownFacts<Model, K>>...};
+}
+
+template <class Model>
+constexpr ModelTotals totalsOf() {
+  if constexpr (Model::kUsesShininess)
+    return {&reflectedTotal<lighting::RuntimeFacts<Model>>, nullptr};
+  else
+    return {&reflectedTotal<lighting::RuntimeFacts<Model>>, &reflectedTotal<lighting::KnownFacts<Model, 0>>};
 }
 
 }  // namespace PHONG_SIMD_NAMESPACE

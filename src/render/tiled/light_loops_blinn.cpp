@@ -6,7 +6,7 @@ inline namespace PHONG_SIMD_NAMESPACE {
 
 const KnownPowerTotals& blinnKnownPowerTotals() {
   static constexpr KnownPowerTotals kTotals =
-      knownPowerTotals<LightingModel::BlinnPhong>(std::make_integer_sequence<int, lighting::kMaxSquarings + 1>());
+      knownPowerTotals<lighting::models::BlinnPhong>(std::make_integer_sequence<int, lighting::kMaxSquarings + 1>());
   return kTotals;
 }
 

@@ -6,7 +6,7 @@ inline namespace PHONG_SIMD_NAMESPACE {
 
 const KnownPowerTotals& phongKnownPowerTotals() {
   static constexpr KnownPowerTotals kTotals =
-      knownPowerTotals<LightingModel::Phong>(std::make_integer_sequence<int, lighting::kMaxSquarings + 1>());
+      knownPowerTotals<lighting::models::Phong>(std::make_integer_sequence<int, lighting::kMaxSquarings + 1>());
   return kTotals;
 }
 

@@ -1,0 +1,82 @@
+// Microfacet specular: Cook and Torrance's model (R. L. Cook, K. E. Torrance, "A Reflectance Model for
+// Computer Graphics", ACM TOG 1982) with the GGX distribution and its Smith shadowing (B. Walter,
+// S. R. Marschner, H. Li, K. E. Torrance, "Microfacet Models for Refraction through Rough Surfaces", EGSR
+// 2007) and Schlick's Fresnel approximation (C. Schlick, "An Inexpensive BRDF Model for Physically-based
+// Rendering", Eurographics 1994):
+//
+//   D = α²/(π·((N·H)²·(α² − 1) + 1)²)                 H = normalize(L + E), α the roughness
+//   F = F0 + (1 − F0)·(1 − E·H)^5
+//   G = G1(N·L)·G1(N·E),  G1(x) = 2x/(x + √(α² + (1 − α²)·x²))
+//   BRDF = D·F·G/(4·(N·L)(N·E))
+//
+// OpenGL's diffuse term Ld·Md·(N·L) is Lambert's BRDF Md/π times π times the cosine; the specular weight
+// is scaled the same way so that the two keep the paper's proportion: specular = π·BRDF·(N·L) =
+// π·D·F·G/(4·N·E), 0 where N·L <= 0 or N·E <= 0. Ls·Ms colours it (Ms as the specular reflectance's
+// colour; F0 its scalar strength at normal incidence). The diffuse weight is Lambert's. Msh is not used.
+// Written without dividing by N·L or N·E: π·D = α²/d², G1(N·L) = 2(N·L)/(N·L + √…), G1(N·E)/(N·E) =
+// 2/(N·E + √…), so specular = α²·F·(N·L)/(d²·(N·L + √…L)·(N·E + √…E)).
+#pragma once
+
+#include "lighting/model.h"
+
+namespace phong::lighting::models {
+
+struct CookTorrance {
+  static constexpr std::string_view kTitle = "Cook–Torrance (GGX, Smith, Schlick)";
+  static constexpr std::string_view kSource =
+      "R. L. Cook, K. E. Torrance, A Reflectance Model for Computer Graphics (1982); B. Walter et al., "
+      "Microfacet Models for Refraction through Rough Surfaces (2007); C. Schlick, An Inexpensive BRDF Model "
+      "for Physically-based Rendering (1994)";
+  static constexpr std::string_view kDiffuse = "max(N·L, 0)";
+  static constexpr std::string_view kSpecular = "π·D·F·G/(4·N·E)";
+  static constexpr std::string_view kDirection = "H";
+  static constexpr bool kUsesShininess = false;
+  static constexpr bool kPowerOfTwoLoops = false;
+  static constexpr std::array<LightingModelParameter, 2> kParameters{{
+      {"roughness", 0.3f, 0.001f, 1.0f, false, "Cook–Torrance: the GGX width α (not squared)"},
+      {"f0", 0.04f, 0.0f, 1.0f, false, "Cook–Torrance: Schlick's F0, the Fresnel reflectance at normal incidence"},
+  }};
+  static constexpr std::array<LightingModelQuantity, 6> kQuantities{{
+      {"N·H", "N·normalize(L + E)"},
+      {"N·E", "cos θr"},
+      {"E·H", "cos θd"},
+      {"D", "α²/(π·((N·H)²·(α²−1) + 1)²)"},
+      {"F", "F0 + (1 − F0)·(1 − E·H)^5"},
+      {"G", "G1(N·L)·G1(N·E), G1(x) = 2x/(x + √(α² + (1−α²)·x²))"},
+  }};
+
+  static ModelConstants prepare(std::span<const float> p) { return {p[0] * p[0], p[1], 0.0f, 0.0f}; }
+
+  template <class T, class Power>
+  PHONG_LIGHTING_INLINE static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>& N, const Vec3<T>& E,
+                                                   const ModelConstants& k, const Power&) {
+    using std::max;
+    using std::min;
+    using std::sqrt;
+    const T zero(0.0f), one(1.0f);
+    const T a2(k[0]), F0(k[1]);
+    ModelTerms<T> t;
+    const Vec3<T> H = normalize(g.toL + E * g.lengthToL);  // as Blinn-Phong's
+    t.direction = H;
+    const T NdotH = dot(N, H), NdotE = dot(N, E);
+    const T EdotH = min(max(dot(E, H), zero), one);
+    t.RdotE = NdotH;
+    const T d = NdotH * NdotH * (a2 - one) + one;
+    const T m = one - EdotH, m2 = m * m;
+    const T F = F0 + (one - F0) * (m2 * m2 * m);
+    const T nl = max(g.NdotL, zero), ne = max(NdotE, zero);
+    const T rootL = sqrt(a2 + (one - a2) * nl * nl), rootE = sqrt(a2 + (one - a2) * ne * ne);
+    const T spec = a2 * F * nl / (d * d * (nl + rootL) * (ne + rootE));
+    t.diffuse = nl;
+    t.specular = select(g.NdotL > zero, select(NdotE > zero, spec, zero), zero);
+    t.q[0] = NdotH;
+    t.q[1] = NdotE;
+    t.q[2] = EdotH;
+    t.q[3] = a2 / (T(3.14159265358979f) * d * d);
+    t.q[4] = F;
+    t.q[5] = (T(2.0f) * nl / (nl + rootL)) * (T(2.0f) * ne / (ne + rootE));
+    return t;
+  }
+};
+
+}  // namespace phong::lighting::models
