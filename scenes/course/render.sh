@@ -60,3 +60,10 @@ compare interpolation interpolation --vary 'objects[0].mesh.subdivisions=1,16' \
 
 # Texture maps: the same checkerboard read nearest, bilinear and trilinear (mip-mapped) on a receding floor.
 compare textures texture-filters --vary 'materials.floor.textureFilter=nearest,bilinear,trilinear' "$@"
+
+# The lighting models: all seven on one sphere and torus, then each new one with its own parameter.
+compare models models --vary lighting=phong,blinn-phong,lambert,oren-nayar,cook-torrance,minnaert,toon "$@"
+compare oren-nayar oren-nayar --vary 'materials.clay.sigma=0,0.3,0.6,1.2' --diff "$@"
+compare cook-torrance cook-torrance --vary 'materials.metal.f0=0.04,0.5' --vary 'materials.metal.roughness=0.1,0.3,0.6' "$@"
+compare minnaert minnaert --vary 'materials.moon.minnaert=1,0.75,0.5' "$@"
+compare toon toon --vary 'materials.paint.toonBands=2,3,5' "$@"

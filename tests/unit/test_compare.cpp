@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdio>
 #include <cstdlib>
@@ -845,7 +846,7 @@ TEST(CourseScenes, RenderScriptRendersEveryImage) {
     EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << "README.md does not describe " << name;
     ++images;
   }
-  EXPECT_EQ(images, 15);
+  EXPECT_EQ(images, 20);
   fs::remove_all(out);
   fs::remove(out.string() + ".log");
 }
@@ -944,4 +945,93 @@ TEST(CourseScenes, TrilinearFilteringCalmsTheFarFloor) {
     return sum / n;
   };
   EXPECT_LT(roughness(trilinear), 0.4 * roughness(nearest)) << roughness(trilinear) << " vs " << roughness(nearest);
+}
+
+// ---- the lighting models' course scenes ------------------------------------------------------------------
+
+namespace {
+
+// The pixels whose channel 0 exceeds `floor` (the object against the black background), and their
+// channel-0 values.
+std::vector<int> objectPixels(const Image& img, int floor = 0) {
+  std::vector<int> v;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (img.pixel(x, y)[0] > floor) v.push_back(img.pixel(x, y)[0]);
+  return v;
+}
+
+}  // namespace
+
+// models.json: the seven models on one sphere and torus, each image different from every other.
+TEST(CourseScenes, SevenModelsSevenImages) {
+  std::vector<Image> images;
+  for (const LightingModelInfo& m : lightingModels())
+    images.push_back(renderCourse("models.json", {{"lighting", std::string(m.name)}}));
+  ASSERT_EQ(images.size(), 7u);
+  for (std::size_t i = 0; i < images.size(); ++i)
+    for (std::size_t j = i + 1; j < images.size(); ++j)
+      EXPECT_GT(maxDifference(images[i], images[j]), 8) << lightingModels()[i].name << " vs " << lightingModels()[j].name;
+}
+
+// oren-nayar.json: σ = 0 is Lambert's image byte for byte (A = 1, B = 0); a rougher surface is darker
+// where the light meets it head-on (A < 1) and flatter: the ratio of the dimmest lit pixel to the
+// brightest grows with σ.
+TEST(CourseScenes, OrenNayarSigmaZeroIsLambertAndRoughnessFlattens) {
+  const Image zero = renderCourse("oren-nayar.json", {{"materials.clay.sigma", "0"}});
+  const Image lambert = renderCourse("oren-nayar.json", {{"lighting", "lambert"}});
+  EXPECT_EQ(maxDifference(zero, lambert), 0);
+  double previous = 0;
+  for (const char* sigma : {"0", "0.6", "1.2"}) {
+    const std::vector<int> v = objectPixels(renderCourse("oren-nayar.json", {{"materials.clay.sigma", sigma}}), 20);
+    ASSERT_FALSE(v.empty());
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    std::vector<int> sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    // The 10th percentile against the maximum: the limb against the lit centre.
+    const double flatness = sorted[sorted.size() / 10] / static_cast<double>(*hi);
+    EXPECT_GT(flatness, previous) << "sigma " << sigma << " (min " << *lo << ")";
+    previous = flatness;
+  }
+}
+
+// cook-torrance.json: a rougher surface spreads the highlight: its peak falls and the area above half of
+// the smooth peak's brightness changes; a larger F0 brightens it.
+TEST(CourseScenes, CookTorranceRoughnessSpreadsTheHighlight) {
+  auto peak = [](const Image& img) { return maxChannel(img, 2, 0, img.width); };
+  const Image smooth = renderCourse("cook-torrance.json", {{"materials.metal.roughness", "0.1"}});
+  const Image medium = renderCourse("cook-torrance.json", {{"materials.metal.roughness", "0.3"}});
+  const Image rough = renderCourse("cook-torrance.json", {{"materials.metal.roughness", "0.6"}});
+  EXPECT_GE(peak(smooth), peak(medium));
+  EXPECT_GT(peak(medium), peak(rough));
+  const Image dull = renderCourse("cook-torrance.json", {{"materials.metal.f0", "0.04"}});
+  EXPECT_GT(peak(medium), peak(dull) + 50);
+}
+
+// minnaert.json: the light behind the viewer (N·L = N·E), so k = 1/2 gives (N·L)^(2k−1) = 1: an evenly
+// bright disc, the full Moon; k = 1 (Lambert) darkens toward the limb.
+TEST(CourseScenes, MinnaertHalfIsAnEvenDisc) {
+  const std::vector<int> half = objectPixels(renderCourse("minnaert.json"));
+  ASSERT_GT(half.size(), 1000u);
+  const auto [lo, hi] = std::minmax_element(half.begin(), half.end());
+  EXPECT_LE(*hi - *lo, 1);
+  const std::vector<int> lambert = objectPixels(renderCourse("minnaert.json", {{"materials.moon.minnaert", "1"}}));
+  const auto [llo, lhi] = std::minmax_element(lambert.begin(), lambert.end());
+  EXPECT_GT(*lhi - *llo, 100);
+}
+
+// toon.json: n bands: the torus has at most (n + 1)·2 colours (a band, or the unlit side, with or without
+// the highlight), and at least n + 1 of them.
+TEST(CourseScenes, ToonHasItsBands) {
+  for (int n : {2, 3, 5}) {
+    const Image img = renderCourse("toon.json", {{"materials.paint.toonBands", std::to_string(n)}});
+    std::set<std::array<std::uint8_t, 3>> colours;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* p = img.pixel(x, y);
+        if (p[0] || p[1] || p[2]) colours.insert({p[0], p[1], p[2]});
+      }
+    EXPECT_LE(colours.size(), static_cast<std::size_t>((n + 1) * 2)) << n << " bands";
+    EXPECT_GE(colours.size(), static_cast<std::size_t>(n + 1)) << n << " bands";
+  }
 }
