@@ -118,6 +118,20 @@ struct KnownFacts {
   }
 };
 
+// PointLightFacts<Model>: every light is a point light or a spot light without a cone, as KnownFacts, with
+// any shininess (the power as RuntimeFacts computes it): the branch-free loop for the exponents people
+// type (20, 40, 100, 12.5) and for the models whose weights need no power.
+template <class Model>
+struct PointLightFacts {
+  using M = Model;
+  static constexpr bool kPointLights = true;
+  template <class T>
+  PHONG_LIGHTING_INLINE static T specularPower(const T& x, float Msh) {
+    using std::pow;
+    return pow(x, Msh);
+  }
+};
+
 // K with Msh = 2^K, 0 <= K <= kMaxSquarings, or −1 when Msh is not such a power (0 and fractional ones
 // included).
 inline int powerOfTwoExponent(float Msh) {
@@ -126,7 +140,8 @@ inline int powerOfTwoExponent(float Msh) {
   return -1;
 }
 
-// Whether every light is a point light or a spot light without a cone, as KnownFacts assumes.
+// Whether every light is a point light or a spot light without a cone, as KnownFacts and PointLightFacts
+// assume.
 inline bool allPointLights(std::span<const LightSource> lights) {
   for (const LightSource& light : lights)
     if (light.type == LightType::Directional || light.hasCone) return false;

@@ -20,7 +20,7 @@ TotalFn totalFor(const ShadeContext& ctx) {
     const int k = lighting::powerOfTwoExponent(ctx.material.Msh);
     if (ctx.model == LightingModel::Phong && k >= 0) return phongKnownPowerTotals()[static_cast<std::size_t>(k)];
     if (ctx.model == LightingModel::BlinnPhong && k >= 0) return blinnKnownPowerTotals()[static_cast<std::size_t>(k)];
-    if (loops.pointLights) return loops.pointLights;
+    return loops.pointLights;
   }
   return loops.general;
 }

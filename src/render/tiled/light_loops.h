@@ -1,7 +1,8 @@
 // The tiled renderer's light loops: the model's sum over the lights at a batch of points
 // (lighting::evaluate on simd::Float), instantiated for what a shading context lets be known when compiling
-// (lighting::KnownFacts: point lights only, a power-of-two shininess; the model is always known) so that
-// the loop runs without branches, and chosen once per frame and context (totalFor).
+// (lighting::KnownFacts: point lights only, a power-of-two shininess; PointLightFacts: point lights only;
+// the model is always known) so that the loop runs without branches, and chosen once per frame and
+// context (totalFor).
 //
 // The instantiations are spread over translation units (light_loops_phong.cpp, light_loops_blinn.cpp,
 // light_loops.cpp for Phong's, Blinn-Phong's and Lambert's general loops and Lambert's, and
@@ -47,9 +48,9 @@ using KnownPowerTotals = std::array<TotalFn, lighting::kMaxSquarings + 1>;
 const KnownPowerTotals& phongKnownPowerTotals();
 const KnownPowerTotals& blinnKnownPowerTotals();
 
-// Per model: the general loop (RuntimeFacts) and the point-light loop of a model that does not use the
-// shininess (KnownFacts<M, 0>; nullptr for the others), every model of the list (light_loops.cpp, and
-// light_loops_models.cpp for the models beyond the first three).
+// Per model: the general loop (RuntimeFacts) and the point-light loop (PointLightFacts: point lights, any
+// shininess), every model of the list (light_loops.cpp for the first three, light_loops_models.cpp for the
+// others).
 struct ModelTotals {
   TotalFn general = nullptr;
   TotalFn pointLights = nullptr;
@@ -68,10 +69,7 @@ constexpr KnownPowerTotals knownPowerTotals(std::integer_sequence<int, K...>) {
 
 template <class Model>
 constexpr ModelTotals totalsOf() {
-  if constexpr (Model::kUsesShininess)
-    return {&reflectedTotal<lighting::RuntimeFacts<Model>>, nullptr};
-  else
-    return {&reflectedTotal<lighting::RuntimeFacts<Model>>, &reflectedTotal<lighting::KnownFacts<Model, 0>>};
+  return {&reflectedTotal<lighting::RuntimeFacts<Model>>, &reflectedTotal<lighting::PointLightFacts<Model>>};
 }
 
 }  // namespace PHONG_SIMD_NAMESPACE
