@@ -12,11 +12,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <utility>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -24,6 +26,7 @@
 #include <glm/matrix.hpp>
 
 #include "phong/error.h"
+#include "phong/lighting_models.h"
 #include "phong/render.h"
 
 #ifdef PHONG_HAVE_EGL
@@ -59,6 +62,36 @@ bool sameMaps(const Material& a, const Material& b) {
          a.emissionMap == b.emissionMap && a.textureWrap == b.textureWrap && a.textureFilter == b.textureFilter;
 }
 
+// The lighting models kShadeGlsl implements, by their names in the scene format (phong/lighting_models.h's
+// list), each with the GLSL constant the shader tests; a model's id in the GLSL is its index here. The
+// enumerators are never mapped by hand: a model added to the list and not here is unsupported (supports()
+// says which), never drawn silently as another one.
+struct GlslModel {
+  std::string_view name;
+  const char* constant;
+};
+constexpr GlslModel kGlslModels[] = {
+    {"phong", "kPhong"},           {"blinn-phong", "kBlinnPhong"}, {"lambert", "kLambert"},
+    {"oren-nayar", "kOrenNayar"},  {"cook-torrance", "kCookTorrance"}, {"minnaert", "kMinnaert"},
+    {"toon", "kToon"},
+};
+constexpr int kGlslModelCount = static_cast<int>(std::size(kGlslModels));
+
+// The model's id in the GLSL, or −1 when the oracle has no GLSL for it.
+int glslModelId(LightingModel model) {
+  const std::string_view name = lightingModelInfo(model).name;
+  for (int i = 0; i < kGlslModelCount; ++i)
+    if (kGlslModels[i].name == name) return i;
+  return -1;
+}
+
+// What fixed function can draw: Blinn-Phong (N·H) as OpenGL 2.1 section 2.14.1 defines it, and Lambert as
+// Blinn-Phong with a black specular material (drawFixedFunction).
+bool fixedFunctionHas(LightingModel model) {
+  const std::string_view name = lightingModelInfo(model).name;
+  return name == "blinn-phong" || name == "lambert";
+}
+
 }  // namespace
 
 bool supports(const Scene& scene, Mode mode, std::string* why) {
@@ -79,6 +112,15 @@ bool supports(const Scene& scene, Mode mode, std::string* why) {
       if (scene.render.twoSided && back && !sameMaps(*front, *back))
         return no("a back material with other texture maps than its front material");
     }
+  for (const Object& object : scene.objects) {
+    const LightingModel model = lightingOf(scene, object);
+    if (glslModelId(model) < 0)
+      return no("the GL oracle has no GLSL for the lighting model \"" + std::string(lightingModelInfo(model).name) +
+                "\" (tests/oracle/gl_reference.cpp, kGlslModels)");
+    if (mode == Mode::FixedFunction && !fixedFunctionHas(model))
+      return no("fixed function has Blinn-Phong (N.H) and Lambert only, not \"" +
+                std::string(lightingModelInfo(model).name) + "\"");
+  }
   if (mode == Mode::Glsl || mode == Mode::GlslSpecialized) {
     if (lightCount > static_cast<std::size_t>(kMaxGlslLights))
       return no("more than " + std::to_string(kMaxGlslLights) + " lights");
@@ -94,8 +136,6 @@ bool supports(const Scene& scene, Mode mode, std::string* why) {
   for (const Object& object : scene.objects) {
     if (shadingOf(scene, object) != Shading::Gouraud)
       return no("fixed function shades per vertex only (GL_SMOOTH): no flat-at-centroid, no per-pixel phong");
-    if (lightingOf(scene, object) == LightingModel::Phong)
-      return no("fixed function has Blinn-Phong (N.H) only, not Phong (R.E)");
   }
   for (const Material& m : scene.materials)
     if (m.shininess < 0.0f || m.shininess > 128.0f) return no("GL_SHININESS must lie in [0, 128]");
@@ -148,9 +188,24 @@ void checkGl(const char* what) {
 
 // The shared part: the uniforms and shade(), the equation of docs/lighting.md. pow is guarded because GLSL
 // leaves pow(0, 0) undefined (Mesa computes exp2(0·log2 0) = NaN) while the equation wants 0^0 = 1.
+// The models' ids (kPhong, kBlinnPhong, ...) are defined before this text from kGlslModels.
+// Each model's two weights are written here from the papers' formulas, in their own terms (angles' sines and
+// tangents, D, F and G as products), not as phong's light loops rearrange them:
+//   Oren–Nayar (M. Oren, S. K. Nayar, "Generalization of Lambert's Reflectance Model", SIGGRAPH 1994, the
+//     qualitative model): cos θi·(A + B·max(0, cos(φr − φi))·sin α·tan β), α = max(θi, θr), β = min(θi, θr),
+//     A = 1 − 0.5σ²/(σ² + 0.33), B = 0.45σ²/(σ² + 0.09); the azimuths' cosine from L and E projected onto the
+//     tangent plane, the sine and tangent from the cosines N·L and N·E.
+//   Cook–Torrance (R. L. Cook, K. E. Torrance, 1982) with GGX's D and Smith's G (B. Walter et al., "Microfacet
+//     Models for Refraction through Rough Surfaces", 2007) and Schlick's F (1994): the specular weight is
+//     π·BRDF·(N·L) = π·D·F·G/(4·N·E), 0 where N·L <= 0 or N·E <= 0; the diffuse weight Lambert's.
+//   Minnaert (M. Minnaert, "The Reciprocity Principle in Lunar Photometry", 1941): (N·L)^k·(N·E)^(k−1), 0 where
+//     N·L <= 0 or N·E <= 0; no specular.
+//   Toon (A. Lake et al., NPAR 2000): ⌈n·N·L⌉/n and a highlight of 1 where max(R·E, 0)^Msh > t. uToonNudge
+//     (UploadOptions::toonEdgeNudge, 0 otherwise) moves every band edge and the highlight's threshold toward
+//     the brighter side by that much, so that two renders nudged each way tell which pixels lie on an edge.
 const char* kShadeGlsl = R"(
 const int kPoint = 0, kDirectional = 1, kSpot = 2;
-const int kPhong = 0, kBlinnPhong = 1, kLambert = 2;
+const float kPi = 3.14159265358979;
 struct LightSource {
   int type;
   vec3 position;       // world
@@ -162,7 +217,15 @@ struct LightSource {
   vec3 La, Ld, Ls;
   float kc, kl, kq;
 };
-struct SurfaceMaterial { vec3 Ma, Md, Ms, Me; float Msh; };
+struct SurfaceMaterial {
+  vec3 Ma, Md, Ms, Me;
+  float Msh;
+  float sigma;                  // Oren–Nayar's σ, radians
+  float roughness, f0;          // Cook–Torrance's α (not squared) and F0
+  float minnaert;               // Minnaert's k
+  float toonBands;              // toon's n (an integer)
+  float toonSpecularThreshold;  // toon's t
+};
 uniform LightSource uLights[MAX_LIGHTS];
 uniform int uLightCount;
 uniform SurfaceMaterial uFront, uBack;
@@ -172,6 +235,7 @@ uniform bool uLocalViewer;
 uniform bool uTwoSided;
 uniform vec3 uEyeWorld;
 uniform vec3 uBackwardWorld;
+uniform float uToonNudge;
 
 float powGuarded(float x, float y) { return y == 0.0 ? 1.0 : (x <= 0.0 ? 0.0 : pow(x, y)); }
 
@@ -194,7 +258,48 @@ const bool kLightCone[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_CONES);
 #define VIEWER_LOCAL uLocalViewer
 #endif
 
-// I = Me + Ga·Ma + Σ att·spot·(La·Ma + Ld·Md·max(N·L,0) + Ls·Ms·f), clamped to [0,1] once.
+float orenNayar(vec3 N, vec3 L, vec3 E, float NdotL, SurfaceMaterial m) {
+  float s2 = m.sigma * m.sigma;
+  float A = 1.0 - 0.5 * s2 / (s2 + 0.33);
+  float B = 0.45 * s2 / (s2 + 0.09);
+  float NdotE = dot(N, E);
+  // cos(φr − φi): the angle between L and E projected onto the tangent plane (none where either is along N,
+  // where sin θ = 0 makes the term vanish anyway).
+  vec3 Lt = L - NdotL * N, Et = E - NdotE * N;
+  float lt = length(Lt), et = length(Et);
+  float cosPhi = lt > 0.0 && et > 0.0 ? dot(Lt, Et) / (lt * et) : 0.0;
+  // α is the larger angle: the smaller cosine; β the smaller angle (θi or θr).
+  float cosAlpha = min(NdotL, NdotE), cosBeta = max(NdotL, NdotE);
+  float sinAlpha = sqrt(max(1.0 - cosAlpha * cosAlpha, 0.0));
+  float tanBeta = sqrt(max(1.0 - cosBeta * cosBeta, 0.0)) / cosBeta;
+  return NdotL * (A + B * max(cosPhi, 0.0) * sinAlpha * tanBeta);
+}
+
+// Smith's shadowing-masking for GGX, one direction at cosine x (Walter et al., equation 34).
+float smithG1(float x, float a2) { return 2.0 * x / (x + sqrt(a2 + (1.0 - a2) * x * x)); }
+
+float cookTorrance(vec3 N, vec3 L, vec3 E, float NdotL, SurfaceMaterial m) {
+  float NdotE = dot(N, E);
+  if (NdotE <= 0.0) return 0.0;
+  vec3 H = normalize(L + E);
+  float NdotH = dot(N, H);
+  float EdotH = clamp(dot(E, H), 0.0, 1.0);
+  float a2 = m.roughness * m.roughness;
+  float t = NdotH * NdotH * (a2 - 1.0) + 1.0;
+  float D = a2 / (kPi * t * t);
+  float c = 1.0 - EdotH;
+  float F = m.f0 + (1.0 - m.f0) * (c * c * c * c * c);
+  float G = smithG1(NdotL, a2) * smithG1(NdotE, a2);
+  return kPi * D * F * G / (4.0 * NdotE);
+}
+
+float minnaert(vec3 N, vec3 E, float NdotL, SurfaceMaterial m) {
+  float NdotE = dot(N, E);
+  return NdotE > 0.0 ? pow(NdotL, m.minnaert) * pow(NdotE, m.minnaert - 1.0) : 0.0;
+}
+
+// I = Me + Ga·Ma + Σ att·spot·(La·Ma + Ld·Md·d + Ls·Ms·f), clamped to [0,1] once; d and f the model's
+// weights, both 0 where N·L <= 0.
 vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
   vec3 E = VIEWER_LOCAL ? normalize(uEyeWorld - P) : uBackwardWorld;
   vec3 I = m.Me + uGa * m.Ma;
@@ -215,17 +320,32 @@ vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
       spot = cosAngle >= uLights[i].spotCosCutoff ? powGuarded(max(cosAngle, 0.0), uLights[i].spotExponent) : 0.0;
     }
     float NdotL = dot(N, L);
-    float f = 0.0;
+    float d = 0.0, f = 0.0;
     if (NdotL > 0.0) {
       if (MODEL_IS(kPhong)) {
         vec3 R = 2.0 * NdotL * N - L;
+        d = NdotL;
         f = powGuarded(max(dot(R, E), 0.0), m.Msh);
       } else if (MODEL_IS(kBlinnPhong)) {
         vec3 H = normalize(L + E);
+        d = NdotL;
         f = powGuarded(max(dot(N, H), 0.0), m.Msh);
+      } else if (MODEL_IS(kLambert)) {
+        d = NdotL;
+      } else if (MODEL_IS(kOrenNayar)) {
+        d = orenNayar(N, L, E, NdotL, m);
+      } else if (MODEL_IS(kCookTorrance)) {
+        d = NdotL;
+        f = cookTorrance(N, L, E, NdotL, m);
+      } else if (MODEL_IS(kMinnaert)) {
+        d = minnaert(N, E, NdotL, m);
+      } else if (MODEL_IS(kToon)) {
+        vec3 R = 2.0 * NdotL * N - L;
+        d = ceil(m.toonBands * NdotL + uToonNudge) / m.toonBands;
+        f = powGuarded(max(dot(R, E), 0.0), m.Msh) > m.toonSpecularThreshold - uToonNudge ? 1.0 : 0.0;
       }
     }
-    I += att * spot * (uLights[i].La * m.Ma + uLights[i].Ld * m.Md * max(NdotL, 0.0) + uLights[i].Ls * m.Ms * f);
+    I += att * spot * (uLights[i].La * m.Ma + uLights[i].Ld * m.Md * d + uLights[i].Ls * m.Ms * f);
   }
   return clamp(I, 0.0, 1.0);
 }
@@ -503,7 +623,12 @@ GLuint linkProgram(const std::vector<GLuint>& shaders) {
 // `specialized`: the scene's lights, whose count and kinds (and the model and viewer) are then compiled in.
 GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool textured, Lod lod,
                            const std::vector<Light>* specialized, LightingModel model, Viewer viewer) {
+  if (glslModelId(model) < 0)
+    throw std::runtime_error("the GL oracle has no GLSL for the lighting model \"" +
+                             std::string(lightingModelInfo(model).name) + "\"");
   std::string prefix = "#version 330 core\n";
+  for (int i = 0; i < kGlslModelCount; ++i)
+    prefix += std::string("const int ") + kGlslModels[i].constant + " = " + std::to_string(i) + ";\n";
   prefix += "#define MAX_LIGHTS " + std::to_string(kMaxGlslLights) + "\n";
   prefix += std::string("#define SPECIALIZED ") + (specialized ? "1" : "0") + "\n";
   if (specialized) {
@@ -516,7 +641,7 @@ GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool te
     prefix += "#define LIGHT_COUNT " + std::to_string(specialized->size()) + "\n";
     prefix += "#define LIGHT_TYPES " + types + "\n";
     prefix += "#define LIGHT_CONES " + cones + "\n";
-    prefix += "#define MODEL " + std::to_string(model == LightingModel::Phong ? 0 : model == LightingModel::BlinnPhong ? 1 : 2) + "\n";
+    prefix += "#define MODEL " + std::to_string(glslModelId(model)) + "\n";
     prefix += std::string("#define LOCAL_VIEWER ") + (viewer == Viewer::Local ? "true" : "false") + "\n";
   }
   prefix += std::string("#define SHADING_FLAT ") + (shading == Shading::Flat ? "1" : "0") + "\n";
@@ -532,6 +657,16 @@ GLuint buildShadingProgram(Shading shading, Interpolation interpolation, bool te
   if (shading == Shading::Flat) shaders.push_back(compileShader(GL_GEOMETRY_SHADER, prefix + kShadeGlsl + kGeometryGlsl));
   shaders.push_back(compileShader(GL_FRAGMENT_SHADER, prefix + kShadeGlsl + kFragmentGlsl));
   return linkProgram(shaders);
+}
+
+// A lighting model's parameter of the material (Material::parameters), or the default the scene format
+// documents for it (phong/lighting_models.h: the input, as the material's colours are).
+float modelParameter(const Material& material, std::string_view name) {
+  const auto it = material.parameters.find(name);
+  if (it != material.parameters.end()) return it->second;
+  const LightingModelParameter* parameter = findLightingModelParameter(name);
+  if (!parameter) throw std::runtime_error("no lighting model has the parameter \"" + std::string(name) + "\"");
+  return parameter->defaultValue;
 }
 
 glm::vec3 normalizedInDouble(const glm::vec3& v) {
@@ -586,9 +721,12 @@ struct GlScene::Impl {
   std::size_t triangles = 0;
   GLuint fbo = 0, colorRb = 0, depthRb = 0;
   int samples = 1;                            // UploadOptions::samples: > 1 draws into fbo multisampled
+  float toonEdgeNudge = 0.0f;                 // UploadOptions::toonEdgeNudge
   GLuint resolveFbo = 0, resolveRb = 0;       // then resolved here (glBlitFramebuffer) and read back
   GLuint idFbo = 0, idRb = 0, idDepthRb = 0, uvRb = 0;
-  GLuint programs[3][2][3][2] = {};  // [shading][interpolation][model][textured], built when a part needs one
+  // [shading][interpolation][model][textured], built when a part needs one; [model] is the GLSL id
+  // (kGlslModels) of the specialised program, 0 for the general one, which reads the model from uModel.
+  GLuint programs[3][2][kGlslModelCount][2] = {};
   // One GL texture per phong::Texture and colour space, with every level of Texture::levels(space); one
   // sampler object per wrap × filter; a 1×1 white texture for absent maps.
   std::map<std::pair<const Texture*, ColorSpace>, GLuint> textures;
@@ -812,6 +950,7 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode, cons
   s->camera = resolveCamera(scene);
   s->Ga = scene.globalAmbient;
   s->lights = resolveLights(scene, s->camera);
+  s->toonEdgeNudge = options.toonEdgeNudge;
 
   const int materialCount = static_cast<int>(scene.materials.size());
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
@@ -891,7 +1030,7 @@ std::unique_ptr<GlScene> GlReference::upload(const Scene& scene, Mode mode, cons
 
       if (mode != Mode::FixedFunction) {
         // The general program serves every lighting model (a uniform); the specialised one is built per model.
-        const int model = mode == Mode::GlslSpecialized ? static_cast<int>(p.lighting) : 0;
+        const int model = mode == Mode::GlslSpecialized ? glslModelId(p.lighting) : 0;
         GLuint& program =
             s->programs[static_cast<int>(p.shading)][static_cast<int>(scene.render.interpolation)][model][p.textured];
         if (!program)
@@ -991,8 +1130,8 @@ void GlScene::Impl::setGlslUniforms(GLuint program, const PartBuffers& part) con
   glUniformMatrix3fv(loc("uNormalWorldFromObject"), 1, GL_FALSE, glm::value_ptr(n));
   glUniformMatrix4fv(loc("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(camera.clipFromWorld));
   glUniform3fv(loc("uGa"), 1, glm::value_ptr(Ga));
-  const int model = part.lighting == LightingModel::Phong ? 0 : part.lighting == LightingModel::BlinnPhong ? 1 : 2;
-  glUniform1i(loc("uModel"), model);
+  glUniform1i(loc("uModel"), glslModelId(part.lighting));
+  glUniform1f(loc("uToonNudge"), toonEdgeNudge);
   glUniform1i(loc("uLocalViewer"), settings.viewer == Viewer::Local);
   glUniform1i(loc("uTwoSided"), settings.twoSided);
   glUniform3fv(loc("uEyeWorld"), 1, glm::value_ptr(camera.eyeWorld));
@@ -1003,6 +1142,12 @@ void GlScene::Impl::setGlslUniforms(GLuint program, const PartBuffers& part) con
     glUniform3fv(loc(name + ".Ms"), 1, glm::value_ptr(m.specular));
     glUniform3fv(loc(name + ".Me"), 1, glm::value_ptr(m.emission));
     glUniform1f(loc(name + ".Msh"), m.shininess);
+    glUniform1f(loc(name + ".sigma"), modelParameter(m, "sigma"));
+    glUniform1f(loc(name + ".roughness"), modelParameter(m, "roughness"));
+    glUniform1f(loc(name + ".f0"), modelParameter(m, "f0"));
+    glUniform1f(loc(name + ".minnaert"), modelParameter(m, "minnaert"));
+    glUniform1f(loc(name + ".toonBands"), modelParameter(m, "toonBands"));
+    glUniform1f(loc(name + ".toonSpecularThreshold"), modelParameter(m, "toonSpecularThreshold"));
   };
   material("uFront", part.front);
   material("uBack", part.back);
@@ -1031,7 +1176,7 @@ void GlScene::Impl::setGlslUniforms(GLuint program, const PartBuffers& part) con
 
 void GlScene::Impl::drawGlsl() {
   for (const PartBuffers& part : parts) {
-    const int model = mode == Mode::GlslSpecialized ? static_cast<int>(part.lighting) : 0;
+    const int model = mode == Mode::GlslSpecialized ? glslModelId(part.lighting) : 0;
     const GLuint program =
         programs[static_cast<int>(part.shading)][static_cast<int>(settings.interpolation)][model][part.textured];
     glUseProgram(program);

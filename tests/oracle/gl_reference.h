@@ -22,7 +22,9 @@
 //                        Lambert, as Blinn-Phong with a black specular material), perspective-correct
 //                        interpolation, at most 8 lights, shininess and spot exponent in [0, 128].
 //   Mode::Glsl           a GLSL 3.30 program that evaluates phong's equation (src/lighting/lighting.h) in
-//                        world space, written independently of lighting.h: flat (per triangle in a geometry
+//                        world space, written independently of lighting.h, for every lighting model of
+//                        phong/lighting_models.h (Phong, Blinn-Phong, Lambert, Oren–Nayar, Cook–Torrance,
+//                        Minnaert, toon; the material's model parameters as uniforms): flat (per triangle in a geometry
 //                        shader, at the centroid with the geometric normal), Gouraud (per vertex), Phong (per
 //                        fragment, the interpolated normal renormalised), `smooth` or `noperspective`
 //                        varyings for perspective or screen interpolation, up to kMaxGlslLights lights.
@@ -56,7 +58,8 @@ inline constexpr int kMaxGlslLights = 32;
 
 const char* modeName(Mode mode);
 
-// Whether `mode` can draw `scene` as phong would; when it cannot, `why` (if given) says what it lacks.
+// Whether `mode` can draw `scene` as phong would; when it cannot, `why` (if given) says what it lacks (a
+// lighting model the GLSL does not implement is named: upload() throws with that message).
 bool supports(const Scene& scene, Mode mode, std::string* why = nullptr);
 
 // Which surface covers each pixel, drawn with the same geometry, culling and depth test as the colour image.
@@ -134,6 +137,11 @@ struct UploadOptions {
   // Samples per pixel of the image (1: none). Mesa's llvmpipe has 4 only; upload() throws for a count GL does
   // not give exactly. The coverage pass (renderIds) stays single-sampled.
   int samples = 1;
+  // Toon only: every band edge and the highlight's threshold moved by this much toward the brighter side
+  // (⌈n·N·L + δ⌉/n, a highlight where max(R·E, 0)^Msh > t − δ); 0 draws the model as defined. Two renders
+  // with ±δ agree wherever the pixel's value lies farther than δ from an edge, so where they differ a
+  // last-bit difference could pick the other band: the conformance tests compare the other pixels.
+  float toonEdgeNudge = 0.0f;
 };
 
 class GlReference {
