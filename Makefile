@@ -22,7 +22,7 @@ LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COM
 export CCACHE_BASEDIR   := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: all deps build demo course check test install test-aarch64 clean bench bench-batch fuzz fuzz-build test-fuzz test-asan test-tsan \
+.PHONY: all deps build demo course check test install test-aarch64 clean bench bench-models bench-batch fuzz fuzz-build test-fuzz test-asan test-tsan \
         web serve bench-web
 
 all: build
@@ -130,6 +130,13 @@ clean:
 bench: build
 	@mkdir -p out
 	$(BUILD)/bench/phong_bench --frames 15 --scaling --json out/bench.json
+
+# Each lighting model (phong/lighting_models.h) against llvmpipe running the same formula in the oracle's
+# specialised GLSL: the 8-light plane per model and the 100k torus with Cook–Torrance (bench/scenes/models/;
+# apart from `make bench` to keep its run time). JSON to out/bench-models.json.
+bench-models: build
+	@mkdir -p out
+	$(BUILD)/bench/phong_bench --frames 15 --json out/bench-models.json bench/scenes/models/*.json
 
 # phong batch's views/s against llvmpipe rendering the same views (docs/batch.md); needs ../shared/data.
 bench-batch: build

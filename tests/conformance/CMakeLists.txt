@@ -14,7 +14,8 @@ add_executable(phong_conformance
   test_texture_precision.cpp
   test_pytorch3d_cow.cpp
   test_multisample.cpp
-  test_geometry_outputs.cpp)
+  test_geometry_outputs.cpp
+  test_lighting_models.cpp)
 target_include_directories(phong_conformance PRIVATE ${PROJECT_SOURCE_DIR}/src)  # lighting::quantize
 target_link_libraries(phong_conformance PRIVATE phong_gl_oracle phong_lib GTest::gtest_main)
 target_compile_definitions(phong_conformance PRIVATE

@@ -14,6 +14,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "phong/lighting_models.h"
 #include "phong/mesh.h"
 #include "phong/scene_io.h"
 
@@ -903,10 +904,76 @@ std::vector<SceneCase> buildCases() {
   return cases;
 }
 
+// Each model's parameters, none at its default (phong/lighting_models.h), on every material of the scene: the
+// floor is drawn with the sphere's model.
+void setModelParameters(Scene& s, LightingModel model) {
+  const std::string_view name = lightingModelInfo(model).name;
+  for (Material& m : s.materials) {
+    if (name == "oren-nayar") {
+      m.parameters["sigma"] = 0.9f;  // default 0.5
+    } else if (name == "cook-torrance") {
+      m.parameters["roughness"] = 0.22f;  // default 0.3
+      m.parameters["f0"] = 0.5f;          // default 0.04
+    } else if (name == "minnaert") {
+      m.parameters["minnaert"] = 0.8f;  // default 0.5
+    } else if (name == "toon") {
+      m.parameters["toonBands"] = 4.0f;                // default 3
+      m.parameters["toonSpecularThreshold"] = 0.35f;  // default 0.5
+    }
+  }
+}
+
+Scene modelScene(LightingModel model, Shading shading, LightType lightType) {
+  Material sphere = material("model sphere", {0.7f, 0.35f, 0.2f}, {0.8f, 0.75f, 0.6f}, 24.0f, {0.2f, 0.1f, 0.08f});
+  Scene s = stage(shading, model, sphere);
+  s.objects[0].transform.rotateDegrees = {0.0f, 7.0f, 0.0f};  // no vertex exactly on a light's terminator
+  switch (lightType) {
+    case LightType::Point:
+      // Not above a floor vertex (the floor's are 0.5 apart): there N·L = 1 = n/n, a toon band's edge
+      // (rounded above 1, ⌈n·N·L⌉ is n + 1), and under Gouraud that vertex decides its six triangles.
+      s.lights = {pointLight({1.4f, 2.0f, 1.9f}, {1.0f, 0.95f, 0.9f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.05f, 0.02f},
+                             {0.05f, 0.05f, 0.05f})};
+      break;
+    case LightType::Directional:
+      s.lights = {directionalLight({-1.0f, -1.6f, -1.2f}, {0.9f, 0.9f, 0.85f}, {1.0f, 1.0f, 1.0f},
+                                   {0.08f, 0.08f, 0.1f})};
+      break;
+    case LightType::Spot:
+      s.lights = {spotLight({1.2f, 3.0f, 1.8f}, {0.0f, -0.4f, 0.0f}, 32.0f, 6.0f, {1.1f, 1.05f, 0.95f},
+                            {1.0f, 1.0f, 1.0f}, {1.0f, 0.04f, 0.01f})};
+      break;
+  }
+  setModelParameters(s, model);
+  return s;
+}
+
+std::vector<ModelCase> buildModelCases() {
+  std::vector<ModelCase> cases;
+  const std::pair<Shading, const char*> shadings[] = {
+      {Shading::Flat, "flat"}, {Shading::Gouraud, "gouraud"}, {Shading::Phong, "phong"}};
+  const std::pair<LightType, const char*> lights[] = {
+      {LightType::Point, "point"}, {LightType::Directional, "directional"}, {LightType::Spot, "spot"}};
+  for (const LightingModel model :
+       {LightingModel::OrenNayar, LightingModel::CookTorrance, LightingModel::Minnaert, LightingModel::Toon}) {
+    std::string mname(lightingModelInfo(model).name);
+    std::replace(mname.begin(), mname.end(), '-', '_');
+    for (auto [shading, sname] : shadings)
+      for (auto [type, lname] : lights)
+        cases.push_back({"model_" + mname + "_" + sname + "_" + lname, model, shading,
+                         [model, shading, type] { return modelScene(model, shading, type); }});
+  }
+  return cases;
+}
+
 }  // namespace
 
 const std::vector<SceneCase>& sceneCases() {
   static const std::vector<SceneCase> cases = buildCases();
+  return cases;
+}
+
+const std::vector<ModelCase>& lightingModelCases() {
+  static const std::vector<ModelCase> cases = buildModelCases();
   return cases;
 }
 

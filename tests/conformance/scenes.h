@@ -55,6 +55,17 @@ struct SceneCase {
 
 const std::vector<SceneCase>& sceneCases();
 
+// The lighting models beyond Phong, Blinn-Phong and Lambert (Oren–Nayar, Cook–Torrance, Minnaert, toon), each
+// in every shading mode under a point, a directional and a spot light, every material with parameters other
+// than the defaults (test_lighting_models.cpp holds them within 1/255 of Mesa).
+struct ModelCase {
+  std::string name;  // "model_cook_torrance_gouraud_spot": letters, digits and '_'
+  LightingModel model;
+  Shading shading;
+  std::function<Scene()> build;
+};
+const std::vector<ModelCase>& lightingModelCases();
+
 // Building blocks, also used by the analytic and determinism tests.
 Scene baseScene(int width = 160, int height = 120);
 int addMaterial(Scene& scene, const Material& material);  // returns its index
