@@ -189,14 +189,17 @@ TEST(LightingModelOracle, FixedFunctionNamesTheModelItLacks) {
     EXPECT_EQ(oracle::supports(s, Mode::FixedFunction, &why), has) << info.name;
     if (!has) {
       EXPECT_NE(why.find(std::string(info.name)), std::string::npos) << why;
+      // upload() refuses it with the same words.
+      std::string whyGl;
+      oracle::GlReference* gl = glReference(&whyGl);
+      if (!gl) continue;
       std::string err;
       try {
-        std::string whyGl;
-        if (oracle::GlReference* gl = glReference(&whyGl)) gl->upload(s, Mode::FixedFunction);
+        gl->upload(s, Mode::FixedFunction);
       } catch (const std::runtime_error& e) {
         err = e.what();
       }
-      if (glReference(&why)) EXPECT_NE(err.find(std::string(info.name)), std::string::npos) << err;
+      EXPECT_NE(err.find(std::string(info.name)), std::string::npos) << "upload: " << err;
     }
   }
 }
