@@ -200,7 +200,7 @@ void checkGl(const char* what) {
 //     π·BRDF·(N·L) = π·D·F·G/(4·N·E), 0 where N·L <= 0 or N·E <= 0; the diffuse weight Lambert's.
 //   Minnaert (M. Minnaert, "The Reciprocity Principle in Lunar Photometry", 1941): (N·L)^k·(N·E)^(k−1), 0 where
 //     N·L <= 0 or N·E <= 0; no specular.
-//   Toon (A. Lake et al., NPAR 2000): ⌈n·N·L⌉/n and a highlight of 1 where max(R·E, 0)^Msh > t. uToonNudge
+//   Toon (A. Lake et al., NPAR 2000): ⌈n·min(N·L, 1)⌉/n and a highlight of 1 where max(R·E, 0)^Msh > t. uToonNudge
 //     (UploadOptions::toonEdgeNudge, 0 otherwise) moves every band edge and the highlight's threshold toward
 //     the brighter side by that much, so that two renders nudged each way tell which pixels lie on an edge.
 const char* kShadeGlsl = R"(
@@ -341,7 +341,7 @@ vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
         d = minnaert(N, E, NdotL, m);
       } else if (MODEL_IS(kToon)) {
         vec3 R = 2.0 * NdotL * N - L;
-        d = ceil(m.toonBands * NdotL + uToonNudge) / m.toonBands;
+        d = ceil(m.toonBands * min(NdotL, 1.0) + uToonNudge) / m.toonBands;
         f = powGuarded(max(dot(R, E), 0.0), m.Msh) > m.toonSpecularThreshold - uToonNudge ? 1.0 : 0.0;
       }
     }
