@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include <glm/vec3.hpp>
 
@@ -168,9 +169,20 @@ struct LightTerms {
   Vec3<T> specular; // att·spot·Ls·Ms·f
 };
 
-template <class T, class Facts>
+// What a model computes once per point, whatever the light (lighting/model.h, perPoint), or nothing.
+struct NoPerPoint {};
+template <class Model, class T>
+PHONG_LIGHTING_INLINE auto perPointOf(const Vec3<T>& N, const Vec3<T>& E, const ModelConstants& k) {
+  if constexpr (requires { Model::template perPoint<T>(N, E, k); })
+    return Model::template perPoint<T>(N, E, k);
+  else
+    return NoPerPoint{};
+}
+
+template <class T, class Facts, class PerPoint>
 PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(const LightSource& light, const SurfaceMaterial& m,
-                                                  const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
+                                                  const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E,
+                                                  const PerPoint& perPoint) {
   using std::max;
   using std::pow;
   const T zero(0.0f), one(1.0f);
@@ -213,8 +225,12 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(const LightSource& light, cons
   }
 
   const float Msh = m.Msh;
-  const ModelTerms<T> w = Facts::M::template terms<T>(
-      g, N, E, m.model, [Msh](const T& x) PHONG_LIGHTING_LAMBDA { return Facts::specularPower(x, Msh); });
+  const auto power = [Msh](const T& x) PHONG_LIGHTING_LAMBDA { return Facts::specularPower(x, Msh); };
+  ModelTerms<T> w;
+  if constexpr (std::is_same_v<PerPoint, NoPerPoint>)
+    w = Facts::M::template terms<T>(g, N, E, m.model, power);
+  else
+    w = Facts::M::template terms<T>(g, N, E, m.model, power, perPoint);
   t.R = w.direction;
   t.RdotE = w.RdotE;
   t.diffuseWeight = w.diffuse;
@@ -226,6 +242,12 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(const LightSource& light, cons
   t.diffuse = Vec3<T>::from(light.Ld * m.Md) * (scale * t.diffuseWeight);
   t.specular = Vec3<T>::from(light.Ls * m.Ms) * (scale * t.f);
   return t;
+}
+
+template <class T, class Facts>
+PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(const LightSource& light, const SurfaceMaterial& m,
+                                                  const Vec3<T>& P, const Vec3<T>& N, const Vec3<T>& E) {
+  return evaluateLight<T, Facts>(light, m, P, N, E, perPointOf<typename Facts::M>(N, E, m.model));
 }
 
 // ---- all lights --------------------------------------------------------------------------------------
@@ -265,8 +287,9 @@ PHONG_LIGHTING_INLINE Reflection<T> evaluate(std::span<const LightSource> lights
   // weights (three fused multiply-adds per term and light) and multiplied by the material once. The
   // per-light colour terms of evaluateLight are not needed here and compile away.
   Vec3<T> a(zero, zero, zero), d(zero, zero, zero), s(zero, zero, zero);
+  const auto perPoint = perPointOf<typename Facts::M>(N, E, m.model);  // once, for every light
   for (const LightSource& light : lights) {
-    const LightTerms<T> t = evaluateLight<T, Facts>(light, m, P, N, E);
+    const LightTerms<T> t = evaluateLight<T, Facts>(light, m, P, N, E, perPoint);
     const T scale = t.att * t.spot;
     a += Vec3<T>::from(light.La) * scale;
     d += Vec3<T>::from(light.Ld) * (scale * t.diffuseWeight);

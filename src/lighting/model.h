@@ -21,6 +21,11 @@
 //   static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>& N, const Vec3<T>& E,
 //                              const ModelConstants& k, const Power& power)
 //
+// A model may also compute what does not depend on the light once per point (N·E and its powers, say):
+//   template <class T> static PerPoint<T> perPoint(const Vec3<T>& N, const Vec3<T>& E, const ModelConstants& k)
+// and then `terms` takes it as a last argument, const PerPoint<T>&; evaluate calls perPoint once before
+// the loop over the lights.
+//
 // `terms` is evaluated on float, double and the SIMD batch types alike, so it may use only what lighting.h
 // lists for T (no branches on values: select). power(x) is x^Msh (Msh the material's shininess), computed
 // as the light loop knows best (K squarings for a known power of two). The quantities it fills are for

@@ -47,9 +47,24 @@ struct CookTorrance {
 
   static ModelConstants prepare(std::span<const float> p) { return {p[0] * p[0], p[1], 0.0f, 0.0f}; }
 
+  // What depends on E only, once per point: N·E and 1/(N·E + √(α² + (1 − α²)(N·E)²)).
+  template <class T>
+  struct PerPoint {
+    T NdotE, ne, rootE, invE;
+  };
+  template <class T>
+  PHONG_LIGHTING_INLINE static PerPoint<T> perPoint(const Vec3<T>& N, const Vec3<T>& E, const ModelConstants& k) {
+    using std::max;
+    using std::sqrt;
+    const T zero(0.0f), one(1.0f), a2(k[0]);
+    const T NdotE = dot(N, E), ne = max(NdotE, zero);
+    const T rootE = sqrt(a2 + (one - a2) * ne * ne);
+    return {NdotE, ne, rootE, one / (ne + rootE)};
+  }
+
   template <class T, class Power>
   PHONG_LIGHTING_INLINE static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>& N, const Vec3<T>& E,
-                                                   const ModelConstants& k, const Power&) {
+                                                   const ModelConstants& k, const Power&, const PerPoint<T>& pp) {
     using std::max;
     using std::min;
     using std::sqrt;
@@ -58,23 +73,24 @@ struct CookTorrance {
     ModelTerms<T> t;
     const Vec3<T> H = normalize(g.toL + E * g.lengthToL);  // as Blinn-Phong's
     t.direction = H;
-    const T NdotH = dot(N, H), NdotE = dot(N, E);
+    const T NdotH = dot(N, H);
     const T EdotH = min(max(dot(E, H), zero), one);
     t.RdotE = NdotH;
     const T d = NdotH * NdotH * (a2 - one) + one;
     const T m = one - EdotH, m2 = m * m;
     const T F = F0 + (one - F0) * (m2 * m2 * m);
-    const T nl = max(g.NdotL, zero), ne = max(NdotE, zero);
-    const T rootL = sqrt(a2 + (one - a2) * nl * nl), rootE = sqrt(a2 + (one - a2) * ne * ne);
-    const T spec = a2 * F * nl / (d * d * (nl + rootL) * (ne + rootE));
+    const T nl = max(g.NdotL, zero);
+    const T rootL = sqrt(a2 + (one - a2) * nl * nl);
+    // The specular weight is linear in the reciprocal: a SIMD estimate of it only scales the colour.
+    const T spec = a2 * F * nl * pp.invE * reciprocal(d * d * (nl + rootL));
     t.diffuse = nl;
-    t.specular = select(g.NdotL > zero, select(NdotE > zero, spec, zero), zero);
+    t.specular = select(g.NdotL > zero, select(pp.NdotE > zero, spec, zero), zero);
     t.q[0] = NdotH;
-    t.q[1] = NdotE;
+    t.q[1] = pp.NdotE;
     t.q[2] = EdotH;
     t.q[3] = a2 / (T(3.14159265358979f) * d * d);
     t.q[4] = F;
-    t.q[5] = (T(2.0f) * nl / (nl + rootL)) * (T(2.0f) * ne / (ne + rootE));
+    t.q[5] = (T(2.0f) * nl / (nl + rootL)) * (T(2.0f) * pp.ne / (pp.ne + pp.rootE));
     return t;
   }
 };

@@ -4,7 +4,8 @@
 //   diffuse = (N·L)^k · (N·E)^(k − 1)     where N·L > 0 and N·E > 0, else 0
 //
 // k = 1 is Lambert; k = 1/2 with the light behind the viewer (N·L = N·E) gives a disc of even brightness,
-// the full Moon's. Computed as (N·L·N·E)^k / N·E: one power with a positive exponent. No specular term.
+// the full Moon's. (N·E)^(k−1) is computed once per point (perPoint), (N·L)^k once per light. No
+// specular term.
 #pragma once
 
 #include "lighting/model.h"
@@ -29,22 +30,32 @@ struct Minnaert {
 
   static ModelConstants prepare(std::span<const float> p) { return {p[0], 0.0f, 0.0f, 0.0f}; }
 
+  // (N·E)^(k−1) depends on the point only: once per point, where N·E > 0 (0 elsewhere).
+  template <class T>
+  struct PerPoint {
+    T NdotE, eyeFactor;
+  };
+  template <class T>
+  PHONG_LIGHTING_INLINE static PerPoint<T> perPoint(const Vec3<T>& N, const Vec3<T>& E, const ModelConstants& k) {
+    using std::pow;
+    const T zero(0.0f), one(1.0f);
+    const T NdotE = dot(N, E);
+    const auto seen = NdotE > zero;
+    return {NdotE, select(seen, pow(select(seen, NdotE, one), k[0] - 1.0f), zero)};
+  }
+
   template <class T, class Power>
-  PHONG_LIGHTING_INLINE static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>& N, const Vec3<T>& E,
-                                                   const ModelConstants& k, const Power&) {
+  PHONG_LIGHTING_INLINE static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>&, const Vec3<T>&,
+                                                   const ModelConstants& k, const Power&, const PerPoint<T>& pp) {
     using std::max;
     using std::pow;
     const T zero(0.0f);
     ModelTerms<T> t;
     t.direction = Vec3<T>(zero, zero, zero);
     t.RdotE = zero;
-    const T NdotE = dot(N, E);
-    const T lit = select(g.NdotL > zero, select(NdotE > zero, NdotE, zero), zero);
-    // lit = 0 where N·L <= 0 or N·E <= 0: the power's base is then 0 and the quotient is discarded.
-    const T w = pow(max(g.NdotL, zero) * lit, k[0]) / select(lit > zero, lit, T(1.0f));
-    t.diffuse = select(lit > zero, w, zero);
+    t.diffuse = select(g.NdotL > zero, pow(max(g.NdotL, zero), k[0]) * pp.eyeFactor, zero);
     t.specular = zero;
-    t.q[0] = NdotE;
+    t.q[0] = pp.NdotE;
     t.q[1] = T(k[0]);
     return t;
   }

@@ -51,7 +51,8 @@ struct OrenNayar {
     const T NdotE = dot(N, E);
     const T s = dot(g.toL, E) * g.invLV - g.NdotL * NdotE;
     // Where N·L > 0 the divisor is at least N·L; elsewhere the lane is discarded.
-    const T angular = max(s, zero) / max(g.NdotL, NdotE);
+    // Linear in the reciprocal: a SIMD estimate of it only scales the B term.
+    const T angular = max(s, zero) * reciprocal(max(g.NdotL, NdotE));
     t.diffuse = select(g.NdotL > zero, g.NdotL * (T(k[0]) + T(k[1]) * angular), zero);
     t.specular = zero;
     t.q[0] = NdotE;

@@ -268,8 +268,9 @@ PHONG_SIMD_INLINE NativeFloat reciprocal(const NativeFloat& x) {
 }
 PHONG_SIMD_INLINE Float reciprocal(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return reciprocal(x); }, a); }
 
-// x^y for x >= 0 and a uniform exponent y >= 0 (a shininess or a spot exponent), with 0^0 = 1 (OpenGL's
-// shininess 0). An integral exponent, the common case, is exact repeated squaring (at most 2·log2 y
+// x^y for x >= 0 and a uniform exponent y (a shininess, a spot exponent; Minnaert's k − 1 may be
+// negative, and takes exp2(y·log2 x) as every non-integral one, for x > 0), with 0^0 = 1 (OpenGL's
+// shininess 0) and 0 for x <= 0 otherwise. An integral exponent, the common case, is exact repeated squaring (at most 2·log2 y
 // multiplications); any other goes through exp2(y·log2 x).
 PHONG_SIMD_INLINE Float pow(const Float& x, float y) {
   if (y >= 0.0f && y <= 1024.0f && y == static_cast<float>(static_cast<int>(y))) {
