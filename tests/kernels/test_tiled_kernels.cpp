@@ -2,9 +2,12 @@
 // (tests/kernels/CMakeLists.txt): coverage against edge functions, the attribute planes, the whole-rectangle
 // tests, the triangles the cull pass drops, the fast pow, 1/x and 1/sqrt, and the SIMD reflection model
 // (every light loop) against double precision.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
 #include <random>
 #include <span>
@@ -67,6 +70,14 @@ template <class Facts>
                                                        const lighting::Vec3<simd::Float>& N,
                                                        const lighting::Vec3<simd::Float>& E) {
   return lighting::evaluate<simd::Float, Facts>(lights, m, Ga, P, N, E).total();
+}
+// Every model's general loop through the run-time dispatch, in one out-of-line function.
+[[gnu::noinline]] lighting::Vec3<simd::Float> simdTotal(LightingModel model, std::span<const lighting::LightSource> lights,
+                                                       const lighting::SurfaceMaterial& m, const glm::vec3& Ga,
+                                                       const lighting::Vec3<simd::Float>& P,
+                                                       const lighting::Vec3<simd::Float>& N,
+                                                       const lighting::Vec3<simd::Float>& E) {
+  return lighting::evaluate<simd::Float>(model, lights, m, Ga, P, N, E).total();
 }
 [[gnu::noinline]] lighting::Vec3<double> doubleTotal(LightingModel model, std::span<const lighting::LightSource> lights,
                                                      const lighting::SurfaceMaterial& m, const glm::vec3& Ga,
@@ -299,8 +310,11 @@ TEST(Tiled, FastPowIsAccurate) {
   EXPECT_NEAR(simd::pow(simd::Float(1.0f), 128.0f)[0], 1.0f, 1e-6);
 }
 
-// The model on SIMD lanes against the double reference at random geometry, for every model, with every
-// light type: the 8-bit colours differ by at most 1.
+// The model on SIMD lanes against the double reference at random geometry, for every model of
+// phong/lighting_models.h with its parameters at their defaults and at a second set, with every light type:
+// the 8-bit colours differ by at most 1. Toon's weights jump at its bands' edges (N·L = k/n, and where
+// max(R·E, 0)^Msh crosses the threshold; lighting/models/toon.h): a lane whose double values lie within
+// 1e-4 of an edge (the fast pow's error is 2e-5) may fall in the other band, and is counted, not compared.
 TEST(Tiled, SimdModelWithinOneStepOfDouble) {
   using lighting::Vec3;
   std::mt19937 rng(5);
@@ -318,44 +332,83 @@ TEST(Tiled, SimdModelWithinOneStepOfDouble) {
     l.diffuse = {0.6f, 0.5f, 0.4f};
     lights.push_back(lighting::prepareLight(l));
   }
-  int worst = 0;
-  for (float shininess : {0.0f, 1.0f, 5.0f, 32.0f, 128.0f}) {
-    lighting::SurfaceMaterial m;
-    m.Ms = {0.8f, 0.8f, 0.8f};
-    m.Msh = shininess;
-    for (LightingModel model : {LightingModel::Phong, LightingModel::BlinnPhong, LightingModel::Lambert})
-      for (int trial = 0; trial < 200; ++trial) {
-        float P[16][3], N[16][3], E[16][3];
-        for (int l = 0; l < simd::Float::kLanes; ++l) {
-          glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng) + 1.5f));
-          glm::vec3 e = glm::normalize(glm::vec3(u(rng), u(rng), 1.0f));
-          for (int k = 0; k < 3; ++k) P[l][k] = u(rng), N[l][k] = n[k], E[l][k] = e[k];
-        }
-        auto lane = [&](float (*a)[3], int k) { return simd::Float::generate([&](int l) { return a[l][k]; }); };
-        const Vec3<simd::Float> Ps(lane(P, 0), lane(P, 1), lane(P, 2)), Ns(lane(N, 0), lane(N, 1), lane(N, 2)),
-            Es(lane(E, 0), lane(E, 1), lane(E, 2));
-        const Vec3<simd::Float> c = lighting::clampColor(
-            lighting::evaluate<simd::Float>(model, lights, m, {0.2f, 0.2f, 0.2f}, Ps, Ns, Es).total());
-        for (int l = 0; l < simd::Float::kLanes; ++l) {
-          const Vec3<double> d = lighting::clampColor(
-              lighting::evaluate<double>(model, lights, m, {0.2f, 0.2f, 0.2f}, Vec3<double>(P[l][0], P[l][1], P[l][2]),
-                                         Vec3<double>(N[l][0], N[l][1], N[l][2]), Vec3<double>(E[l][0], E[l][1], E[l][2]))
-                  .total());
-          worst = std::max({worst, std::abs(lighting::quantize(c.x[l]) - lighting::quantize(d.x)),
-                            std::abs(lighting::quantize(c.y[l]) - lighting::quantize(d.y)),
-                            std::abs(lighting::quantize(c.z[l]) - lighting::quantize(d.z))});
+  // The defaults (no parameter set), and a second set toward the ranges' ends.
+  const std::map<std::string, float, std::less<>> parameterSets[] = {
+      {},
+      {{"sigma", 1.3f}, {"roughness", 0.06f}, {"f0", 0.8f}, {"minnaert", 1.8f}, {"toonBands", 9.0f},
+       {"toonSpecularThreshold", 0.0f}},
+  };
+  for (const LightingModelInfo& info : lightingModels()) {
+    const LightingModel model = info.model;
+    int worst = 0, compared = 0, nearEdge = 0;
+    for (const auto& parameters : parameterSets)
+      for (float shininess : {0.0f, 1.0f, 5.0f, 32.0f, 128.0f}) {
+        Material material;
+        material.specular = {0.8f, 0.8f, 0.8f};
+        material.shininess = shininess;
+        material.parameters = parameters;
+        const lighting::SurfaceMaterial m = lighting::prepareMaterial(material, model);
+        const float bands = m.model[0], threshold = m.model[2];  // toon's (lighting/models/toon.h)
+        for (int trial = 0; trial < 200; ++trial) {
+          float P[16][3], N[16][3], E[16][3];
+          for (int l = 0; l < simd::Float::kLanes; ++l) {
+            glm::vec3 n = glm::normalize(glm::vec3(u(rng), u(rng), u(rng) + 1.5f));
+            glm::vec3 e = glm::normalize(glm::vec3(u(rng), u(rng), 1.0f));
+            for (int k = 0; k < 3; ++k) P[l][k] = u(rng), N[l][k] = n[k], E[l][k] = e[k];
+          }
+          auto lane = [&](float (*a)[3], int k) { return simd::Float::generate([&](int l) { return a[l][k]; }); };
+          const Vec3<simd::Float> Ps(lane(P, 0), lane(P, 1), lane(P, 2)), Ns(lane(N, 0), lane(N, 1), lane(N, 2)),
+              Es(lane(E, 0), lane(E, 1), lane(E, 2));
+          const Vec3<simd::Float> c = lighting::clampColor(simdTotal(model, lights, m, {0.2f, 0.2f, 0.2f}, Ps, Ns, Es));
+          for (int l = 0; l < simd::Float::kLanes; ++l) {
+            const Vec3<double> p(P[l][0], P[l][1], P[l][2]), n(N[l][0], N[l][1], N[l][2]), e(E[l][0], E[l][1], E[l][2]);
+            if (model == LightingModel::Toon) {
+              bool edge = false;
+              for (const lighting::LightSource& light : lights) {
+                const lighting::LightTerms<double> t = lighting::evaluateLight<double>(model, light, m, p, n, e);
+                if (!(t.att * t.spot > 0) || t.NdotL < -1e-4) continue;
+                // N·L = k/n, k = 0 … n − 1 (N·L = 1 ends the top band); the highlight's edge: f = t, or
+                // R·E = 0 for t = 0 (none for Msh = 0, f = 1, or for t = 1).
+                const double k = std::clamp(std::round(t.NdotL * bands), 0.0, double(bands) - 1);
+                edge |= std::abs(t.NdotL - k / bands) < 1e-4;
+                if (t.NdotL > 0 && shininess > 0 && threshold < 1)
+                  edge |= threshold > 0
+                              ? std::abs(std::pow(std::clamp(t.RdotE, 0.0, 1.0), double(shininess)) - threshold) < 1e-4
+                              : std::abs(t.RdotE) < 1e-4;
+              }
+              if (edge) {
+                ++nearEdge;
+                continue;
+              }
+            }
+            const Vec3<double> d = lighting::clampColor(doubleTotal(model, lights, m, {0.2f, 0.2f, 0.2f},
+                                                                    {P[l][0], P[l][1], P[l][2]}, {N[l][0], N[l][1], N[l][2]},
+                                                                    {E[l][0], E[l][1], E[l][2]}));
+            const int step = std::max({std::abs(lighting::quantize(c.x[l]) - lighting::quantize(d.x)),
+                                       std::abs(lighting::quantize(c.y[l]) - lighting::quantize(d.y)),
+                                       std::abs(lighting::quantize(c.z[l]) - lighting::quantize(d.z))});
+            EXPECT_LE(step, 1) << info.name << " Msh " << shininess << " trial " << trial << " lane " << l;
+            worst = std::max(worst, step);
+            ++compared;
+          }
         }
       }
+    const int lanes = 2 * 5 * 200 * simd::Float::kLanes;
+    EXPECT_EQ(compared + nearEdge, lanes);
+    EXPECT_LE(nearEdge, lanes / 100) << info.name;  // the edges are thin: nearly every lane is compared
+    EXPECT_LE(worst, 1) << info.name;
+    std::printf("%-14s %d lanes within %d/255 of double (%d at a band's edge, not compared)\n",
+                std::string(info.name).c_str(), compared, worst, nearEdge);
   }
-  EXPECT_LE(worst, 1);
 }
 
 // The light loop with what the renderer knows in advance (lighting::KnownFacts: the model, point lights
-// only, Msh = 2^K) against the general loop and the double reference, for every model (one K each), on random
-// geometry with points behind the surface, at a light and far away: the same arithmetic, so within a few
-// ulp of the general loop (not always bit for bit: the compiler may fuse a multiply-add differently where
-// the branches are gone), and within one 8-bit step of double precision. allPointLights and
-// powerOfTwoExponent say when it applies.
+// only, Msh = 2^K) against the general loop and the double reference, for every model of the list that has
+// such a loop in the renderer (render/tiled/light_loops.h: K = 0 for a model without shininess, one K for
+// the power-of-two ones; toon has none), on random geometry with points behind the surface, at a light and
+// far away: the same arithmetic, so within a few ulp of the general loop (not always bit for bit: the
+// compiler may fuse a multiply-add differently where the branches are gone), and within one 8-bit step of
+// double precision. allPointLights and powerOfTwoExponent say when it applies.
 TEST(Tiled, KnownFactsComputeTheGeneralModel) {
   using lighting::Vec3;
   using simd::Float;
@@ -377,11 +430,13 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
   ASSERT_TRUE(lighting::allPointLights(lights));
   const glm::vec3 Ga(0.2f);
   auto check = [&]<LightingModel M, int K>() {
-    lighting::SurfaceMaterial m;
-    m.Ma = {0.2f, 0.2f, 0.2f};
-    m.Md = {0.7f, 0.6f, 0.5f};
-    m.Ms = {0.8f, 0.8f, 0.8f};
-    m.Msh = static_cast<float>(1 << K);
+    Material material;
+    material.ambient = {0.2f, 0.2f, 0.2f};
+    material.diffuse = {0.7f, 0.6f, 0.5f};
+    material.specular = {0.8f, 0.8f, 0.8f};
+    material.shininess = static_cast<float>(1 << K);
+    material.parameters = {{"sigma", 0.9f}, {"roughness", 0.2f}, {"f0", 0.3f}, {"minnaert", 0.8f}};
+    const lighting::SurfaceMaterial m = lighting::prepareMaterial(material, M);
     ASSERT_EQ(lighting::powerOfTwoExponent(m.Msh), K);
     double worstRelative = 0;
     int worstStep = 0, lanes = 0;
@@ -400,7 +455,7 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
                            Float::generate([&](int l) { return v[l].z; }));
       };
       const Vec3<Float> P = lanesOf(p), N = lanesOf(n), E = lanesOf(e);
-      const Vec3<Float> general = simdTotal<lighting::RuntimeFacts<lighting::ModelOf<M>>>(lights, m, Ga, P, N, E);
+      const Vec3<Float> general = simdTotal(M, lights, m, Ga, P, N, E);  // RuntimeFacts<Model>, as dispatched
       const Vec3<Float> known = simdTotal<lighting::KnownFacts<lighting::ModelOf<M>, K>>(lights, m, Ga, P, N, E);
       for (int l = 0; l < Float::kLanes; ++l) {
         if (trial == 0) continue;  // at the light: N·L is 0·inf in both, whatever the rounding
@@ -429,15 +484,33 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
       }
     }
     EXPECT_EQ(lanes, 39 * Float::kLanes);
-    EXPECT_LT(worstRelative, 1e-6) << "model " << static_cast<int>(M) << ", Msh 2^" << K;
-    EXPECT_LE(worstStep, 1) << "model " << static_cast<int>(M) << ", Msh 2^" << K;
+    EXPECT_LT(worstRelative, 1e-6) << lightingModelInfo(M).name << ", Msh 2^" << K;
+    EXPECT_LE(worstStep, 1) << lightingModelInfo(M).name << ", Msh 2^" << K;
+    std::printf("%-14s KnownFacts<K = %d>: worst %.3g relative to the general loop, %d/255 from double\n",
+                std::string(lightingModelInfo(M).name).c_str(), K, worstRelative, worstStep);
   };
   // One power per model (each instantiation is a light loop of its own, ~35 s to compile under ASan: all 23
-  // made the sanitizer builds of this file take many minutes). Every K and model the renderer picks is
-  // compared with the scanline reference in Tiled.EveryLightLoopMatchesTheReference.
-  check.template operator()<LightingModel::Phong, 5>();
-  check.template operator()<LightingModel::BlinnPhong, 7>();
-  check.template operator()<LightingModel::Lambert, 5>();
+  // made the sanitizer builds of this file take many minutes; the general loops are the one run-time
+  // dispatch of simdTotal above). Every K and model the renderer picks is compared with the scanline
+  // reference in Tiled.EveryLightLoopMatchesTheReference.
+  int checked = 0, without = 0;
+  auto checkModel = [&]<LightingModel M>() {
+    using Model = lighting::ModelOf<M>;
+    if constexpr (!Model::kUsesShininess) {
+      check.template operator()<M, 0>();  // the loop the renderer compiles (KnownFacts<Model, 0>)
+      ++checked;
+    } else if constexpr (Model::kPowerOfTwoLoops) {
+      check.template operator()<M, M == LightingModel::Phong ? 5 : 7>();
+      ++checked;
+    } else {
+      ++without;  // shininess, but not as K squarings (toon): the renderer has only the general loop
+    }
+  };
+#define PHONG_CHECK_MODEL(Type, name) checkModel.template operator()<LightingModel::Type>();
+  PHONG_LIGHTING_MODELS(PHONG_CHECK_MODEL)
+#undef PHONG_CHECK_MODEL
+  EXPECT_EQ(checked + without, kLightingModelCount);
+  EXPECT_EQ(without, 1);  // toon
 
   // When the facts hold.
   for (float msh : {0.0f, 3.0f, 2.5f, 256.0f, 1024.0f, -2.0f}) {
