@@ -342,7 +342,10 @@ vec3 shade(vec3 P, vec3 N, SurfaceMaterial m) {
       } else if (MODEL_IS(kToon)) {
         vec3 R = 2.0 * NdotL * N - L;
         d = ceil(m.toonBands * min(NdotL, 1.0) + uToonNudge) / m.toonBands;
-        f = powGuarded(max(dot(R, E), 0.0), m.Msh) > m.toonSpecularThreshold - uToonNudge ? 1.0 : 0.0;
+        // t = 0: a highlight wherever R·E > 0 (docs/lighting.md), whatever float's underflow of the power.
+        float base = clamp(dot(R, E), 0.0, 1.0);
+        f = min(powGuarded(base, m.Msh), 1.0) > m.toonSpecularThreshold - uToonNudge ||
+                    (m.toonSpecularThreshold <= 0.0 && base > 0.0) ? 1.0 : 0.0;
       }
     }
     I += att * spot * (uLights[i].La * m.Ma + uLights[i].Ld * m.Md * d + uLights[i].Ls * m.Ms * f);
