@@ -209,10 +209,10 @@
     parent.append(f);
     return f;
   }
-  function select(parent, label, key, options, value) {
+  function select(parent, label, key, options, value, onValue = (v) => edit(key, v)) {
     const s = document.createElement('select');
     for (const o of options) s.add(new Option(o, o, false, o === value));
-    s.addEventListener('change', () => edit(key, s.value));
+    s.addEventListener('change', () => onValue(s.value));
     row(parent, label, s);
   }
   function checkbox(parent, label, key, value) {
@@ -310,7 +310,13 @@
     const render = scene.render || {};
     const r = fieldset(form, 'Rendering');
     select(r, 'Shading', 'shading', ['flat', 'gouraud', 'phong'], render.shading || 'phong');
-    select(r, 'Lighting model', 'lighting', ['phong', 'blinn-phong', 'lambert'], render.lighting || 'phong');
+    // The models as the library lists them (phong/lighting_models.h); another model shows its own parameters
+    // in the materials below, so the panel is built again.
+    const models = phong.lightingModels();
+    select(r, 'Lighting model', 'lighting', models.map((m) => m.name), render.lighting || 'phong', (v) => {
+      edit('lighting', v);
+      requestAnimationFrame(() => requestAnimationFrame(buildPanel));
+    });
     select(r, 'Interpolation', 'interpolation', ['perspective', 'screen'], render.interpolation || 'perspective');
     select(r, 'Viewer', 'viewer', ['local', 'infinite'], render.viewer || 'local');
     select(r, 'Normals', 'normals', ['auto', 'file', 'average', 'area', 'angle'], render.normals || 'auto');
@@ -401,6 +407,17 @@
       colour(f, 'Specular M_s', base + '.specular', m.specular || [0, 0, 0]);
       colour(f, 'Emission M_e', base + '.emission', m.emission || [0, 0, 0]);
       slider(f, 'Shininess M_sh', base + '.shininess', m.shininess ?? 0, 0, 256, 1);
+      // The parameters of the models the scene draws with (render.lighting and the objects' own), each over
+      // its range, at the model's default where the material does not set it.
+      const used = new Set([render.lighting || 'phong', ...(scene.objects || []).map((o) => o && o.lighting).filter(Boolean)]);
+      const shown = new Set();
+      for (const model of models.filter((x) => used.has(x.name)))
+        for (const p of model.parameters) {
+          if (shown.has(p.name)) continue;
+          shown.add(p.name);
+          const step = p.integer ? 1 : (p.max - p.min) / 200;
+          slider(f, p.name, base + '.' + p.name, m[p.name] ?? p.default, p.min, p.max, step);
+        }
     }
   }
 

@@ -10,6 +10,7 @@
 //   phong.explain(x, y)      the object of `phong explain --json` for pixel (x, y)
 //   phong.set(key, value)    one edit by the key paths of `phong compare --vary` (phong/scene_edit.h),
 //                            drawn at once; throws with the parser's message (the scene unchanged)
+//   phong.lightingModels()   the lighting models the library lists, with their parameters' ranges
 //
 // Everything is drawn by the library exactly as `phong render --simd scalar` draws it (tests/web/).
 'use strict';
@@ -343,6 +344,9 @@
     warnings: () => session.warnings(),
     frameMs: () => frameMs,
     simd: () => core.simdTarget(),  // "simd128" or "scalar": the module's SIMD target
+    // The lighting models as the library lists them: [{name, title, diffuse, specular, parameters: [{name,
+    // default, min, max, integer, meaning}], quantities: [{name, formula}]}].
+    lightingModels: () => JSON.parse(core.lightingModelsJson()),
     // One more edit, drawn without keeping it (flat | Gouraud | Phong side by side): ImageData.
     variant(keyPath, value) {
       check(session.renderVariant(keyPath, typeof value === 'string' ? value : JSON.stringify(value)));

@@ -22,6 +22,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "phong/aov.h"
@@ -29,6 +30,7 @@
 #include "phong/explain.h"
 #include "io/mesh_wire.h"
 #include "phong/image.h"
+#include "phong/lighting_models.h"
 #include "phong/mesh_io.h"
 #include "phong/render.h"
 #include "phong/scene_edit.h"
@@ -412,6 +414,50 @@ std::string preloadMeshFile(const std::string& path, const std::string& wire) {
   }
 }
 
+// The lighting models as the library lists them (phong/lighting_models.h), as JSON for the panel: it offers
+// every model and each one's parameters from this, never from a list of its own.
+std::string quoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      out += b;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string number(float v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+std::string lightingModelsJson() {
+  std::string out = "[";
+  for (const phong::LightingModelInfo& m : phong::lightingModels()) {
+    if (out.size() > 1) out += ",";
+    out += "{\"name\":" + quoted(m.name) + ",\"title\":" + quoted(m.title) + ",\"diffuse\":" + quoted(m.diffuse) +
+           ",\"specular\":" + quoted(m.specular) + ",\"parameters\":[";
+    for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+      const phong::LightingModelParameter& p = m.parameters[i];
+      out += std::string(i ? "," : "") + "{\"name\":" + quoted(p.name) + ",\"default\":" + number(p.defaultValue) +
+             ",\"min\":" + number(p.min) + ",\"max\":" + number(p.max) + ",\"integer\":" +
+             (p.integer ? "true" : "false") + ",\"meaning\":" + quoted(p.meaning) + "}";
+    }
+    out += "],\"quantities\":[";
+    for (std::size_t i = 0; i < m.quantities.size(); ++i)
+      out += std::string(i ? "," : "") + "{\"name\":" + quoted(m.quantities[i].name) + ",\"formula\":" +
+             quoted(m.quantities[i].formula) + "}";
+    out += "]}";
+  }
+  return out + "]";
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(phong_web) {
@@ -445,5 +491,6 @@ EMSCRIPTEN_BINDINGS(phong_web) {
   emscripten::function("parseSceneFile", &parseSceneFile);
   emscripten::function("preloadMeshFile", &preloadMeshFile);
   emscripten::function("forgetPreloadedMeshFile", emscripten::optional_override([](const std::string& path) { phong::forgetPreloadedMeshFile(path); }));
+  emscripten::function("lightingModelsJson", &lightingModelsJson);
   emscripten::function("demoSceneJson", emscripten::optional_override([] { return std::string(phong::demoSceneJson()); }));
 }

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <imgui.h>
 
+#include "phong/lighting_models.h"
 #include "viewer.h"
 
 namespace phong::view {
@@ -107,7 +108,8 @@ void App::drawOverlay() {
     const float length = vectorLength_;  // world units
     const ImU32 cN = IM_COL32(255, 230, 60, 255), cE = IM_COL32(80, 220, 255, 255),
                 cL = IM_COL32(255, 150, 40, 255), cR = IM_COL32(240, 90, 255, 255);
-    const char* reflected = e.lighting == LightingModel::BlinnPhong ? "H" : "R";
+    // The model's own vector (R, H, or none: lighting_models.h's direction).
+    const std::string reflected(lightingModelInfo(e.lighting).direction);
     for (const ShadingPointExplanation* sp : points) {
       const auto from = project(camera_, sp->P, viewWidth_, viewHeight_);
       if (!from) continue;
@@ -122,8 +124,8 @@ void App::drawOverlay() {
         const bool several = sp->lights.size() > 1;
         std::snprintf(name, sizeof name, several ? "L%d" : "L", l.index);
         draw(l.L, cL, name);
-        if (e.lighting != LightingModel::Lambert) {
-          std::snprintf(name, sizeof name, several ? "%s%d" : "%s", reflected, l.index);
+        if (!reflected.empty()) {
+          std::snprintf(name, sizeof name, several ? "%s%d" : "%s", reflected.c_str(), l.index);
           draw(l.R, cR, name);
         }
       }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <imgui.h>
@@ -15,6 +16,7 @@
 #include "camera_control.h"
 #include "phong/names.h"
 #include "phong/error.h"
+#include "phong/lighting_models.h"
 #include "phong/scene_writer.h"
 #include "viewer.h"
 
@@ -297,6 +299,43 @@ void App::mapRow(const char* label, TextureMap& map, int id) {
   ImGui::PopID();
 }
 
+// The parameters of the lighting models the scene draws with (render.lighting and the objects' own), as
+// sliders over each parameter's range (phong/lighting_models.h); one the material does not set shows the
+// default, and "default" removes a value set.
+void App::modelParameterSliders(Material& m) {
+  std::vector<LightingModel> used{scene_.render.lighting};
+  for (const Object& o : scene_.objects)
+    if (o.lighting && std::find(used.begin(), used.end(), *o.lighting) == used.end()) used.push_back(*o.lighting);
+  std::vector<std::string_view> shown;
+  for (const LightingModelInfo& model : lightingModels()) {
+    if (std::find(used.begin(), used.end(), model.model) == used.end()) continue;
+    for (const LightingModelParameter& p : model.parameters) {
+      if (std::find(shown.begin(), shown.end(), p.name) != shown.end()) continue;
+      shown.push_back(p.name);
+      const std::string name(p.name);
+      const auto it = m.parameters.find(p.name);
+      const bool set = it != m.parameters.end();
+      float value = set ? it->second : p.defaultValue;
+      ImGui::PushID(name.c_str());
+      bool changed = false;
+      if (p.integer) {
+        int v = static_cast<int>(value);
+        changed = ImGui::SliderInt(name.c_str(), &v, static_cast<int>(p.min), static_cast<int>(p.max));
+        value = static_cast<float>(v);
+      } else {
+        changed = ImGui::SliderFloat(name.c_str(), &value, p.min, p.max, "%.3f");
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(p.meaning).c_str());
+      if (changed) m.parameters[name] = std::clamp(value, p.min, p.max);
+      if (set) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("default")) m.parameters.erase(name);
+      }
+      ImGui::PopID();
+    }
+  }
+}
+
 void App::panelMaterials() {
   const int own = sceneMaterialCount(scene_);
   for (std::size_t i = 0; i < scene_.materials.size(); ++i) {
@@ -309,6 +348,7 @@ void App::panelMaterials() {
       colour("specular Ms", m.specular);
       colour("emission Me", m.emission);
       ImGui::DragFloat("shininess Msh", &m.shininess, 0.5f, 0.0f, 2048.0f, "%.1f");
+      modelParameterSliders(m);
       int slot = 0;
       for (auto [label, map] : {std::pair{"diffuse map kd", &m.diffuseMap}, std::pair{"ambient map ka", &m.ambientMap},
                                 std::pair{"specular map ks", &m.specularMap}, std::pair{"emission map ke", &m.emissionMap}})
@@ -368,12 +408,22 @@ void App::panelPixel() {
   textVec("E", p.E);
   textVec("Me", p.emission);
   textVec("Ga*Ma", p.globalAmbient);
+  const LightingModelInfo& model = lightingModelInfo(e.lighting);
+  for (const ModelParameterExplanation& q : p.parameters)
+    ImGui::Text("%s %.4g%s", q.name.c_str(), q.value, q.isDefault ? " (default)" : "");
   for (const LightExplanation& l : p.lights) {
     ImGui::Text("light %d: att %.4f  spot %.4f  N.L %.4f", l.index, l.att, l.spot, l.NdotL);
     textVec("  L", l.L);
-    textVec(e.lighting == LightingModel::BlinnPhong ? "  H" : "  R", l.R);
-    ImGui::Text("  %s %.4f  ^Msh %.4f", e.lighting == LightingModel::BlinnPhong ? "N.H" : "R.E", l.RdotE,
-                l.specularFactor);
+    if (model.direction == "H") textVec("  H", l.R), ImGui::Text("  N.H %.4f", l.RdotE);
+    if (model.direction == "R") textVec("  R", l.R), ImGui::Text("  R.E %.4f", l.RdotE);
+    for (const ModelQuantityExplanation& q : l.quantities) {
+      ImGui::Text("  %s %.4f", q.name.c_str(), q.value);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s = %s", q.name.c_str(), q.formula.c_str());
+    }
+    ImGui::Text("  diffuse %.4f  specular %.4f", l.diffuseFactor, l.specularFactor);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("diffuse = %s\nspecular = %s", std::string(model.diffuse).c_str(),
+                        std::string(model.specular).c_str());
     textVec("  amb", l.ambient);
     textVec("  diff", l.diffuse);
     textVec("  spec", l.specular);

@@ -220,7 +220,7 @@ bool App::sameSettings(const Scene& b) const {
     return x.ambient == y.ambient && x.diffuse == y.diffuse && x.specular == y.specular &&
            x.emission == y.emission && x.shininess == y.shininess && x.diffuseMap == y.diffuseMap &&
            x.ambientMap == y.ambientMap && x.specularMap == y.specularMap && x.emissionMap == y.emissionMap &&
-           x.textureWrap == y.textureWrap && x.textureFilter == y.textureFilter;
+           x.textureWrap == y.textureWrap && x.textureFilter == y.textureFilter && x.parameters == y.parameters;
   };
   const auto sameObject = [](const Object& x, const Object& y) {
     return x.transform.scale == y.transform.scale && x.transform.rotateDegrees == y.transform.rotateDegrees &&

@@ -101,6 +101,7 @@ class App {
   void panelLights();
   void panelMaterials();
   void mapRow(const char* label, TextureMap& map, int id);
+  void modelParameterSliders(Material& m);
   void panelObjects();
   void panelPixel();
   int lightHandleAt(int x, int y) const;  // the point or spot light whose handle is under (x, y), or −1

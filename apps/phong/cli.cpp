@@ -2,10 +2,25 @@
 #include "cli.h"
 
 #include "phong/error.h"
+#include "phong/lighting_models.h"
 #include "phong/names.h"
 #include "phong/scene_edit.h"
 
 namespace phong::cli {
+
+namespace {
+
+// "phong | blinn-phong | ...": every model of the list.
+std::string lightingChoices() {
+  std::string names;
+  for (const LightingModelInfo& m : lightingModels()) {
+    if (!names.empty()) names += " | ";
+    names += m.name;
+  }
+  return names;
+}
+
+}  // namespace
 
 void addOverrideOptions(CLI::App& cmd, Overrides& o) {
   cmd.add_option("--width", o.width, "Image width in pixels (overrides image.width)")
@@ -19,7 +34,7 @@ void addOverrideOptions(CLI::App& cmd, Overrides& o) {
       ->capture_default_str();
   cmd.add_option("--shading", o.shading, "flat | gouraud | phong: where the model is evaluated")
       ->transform(CLI::CheckedTransformer(nameMap<Shading>()));
-  cmd.add_option("--lighting", o.lighting, "phong | blinn-phong | lambert: the reflection model")
+  cmd.add_option("--lighting", o.lighting, lightingChoices() + ": the reflection model")
       ->transform(CLI::CheckedTransformer(nameMap<LightingModel>()));
   cmd.add_option("--interpolation", o.interpolation, "perspective | screen: how attributes are interpolated")
       ->transform(CLI::CheckedTransformer(nameMap<Interpolation>()));

@@ -27,6 +27,22 @@
 
 namespace phong {
 
+// One of the lighting model's own quantities at a shading point (LightingModelInfo::quantities: D, F and G
+// for Cook–Torrance), with its value there.
+struct ModelQuantityExplanation {
+  std::string name;     // "D"
+  std::string formula;  // "α²/(π·((N·H)²·(α²−1) + 1)²)"
+  float value = 0;
+};
+
+// A material parameter the lighting model reads (LightingModelInfo::parameters), as it was rendered with:
+// the material's value, or the parameter's default where the material does not set it.
+struct ModelParameterExplanation {
+  std::string name;  // "roughness"
+  float value = 0;
+  bool isDefault = true;  // the material does not set it
+};
+
 // One light's contribution at a shading point (lighting::LightTerms, plus the light's parameters).
 struct LightExplanation {
   int index = 0;  // into the lights the scene was rendered with (the scene's, or the default headlight)
@@ -42,10 +58,14 @@ struct LightExplanation {
   glm::vec3 R{0.0f};         // phong: R = 2N(N·L) − L; blinn-phong: H = normalize(L + E); lambert: 0
   float RdotE = 0;           // phong: R·E; blinn-phong: N·H (before clamping) ...
   float RdotEClamped = 0;    // ... and max(·, 0)
-  float specularFactor = 0;  // max(R·E,0)^Msh, 0 where N·L <= 0 (the clamping rule of OpenGL)
+  float specularFactor = 0;  // the model's specular weight (LightingModelInfo::specular): phong
+                             // max(R·E,0)^Msh, 0 where N·L <= 0 (the clamping rule of OpenGL)
+  float diffuseFactor = 0;   // the model's diffuse weight (LightingModelInfo::diffuse): max(N·L,0) for
+                             // phong, blinn-phong and lambert
+  std::vector<ModelQuantityExplanation> quantities;  // the model's own, in LightingModelInfo's order
   glm::vec3 ambient{0.0f};   // att·spot·La·Ma
-  glm::vec3 diffuse{0.0f};   // att·spot·Ld·Md·max(N·L,0)
-  glm::vec3 specular{0.0f};  // att·spot·Ls·Ms·(R·E)^Msh
+  glm::vec3 diffuse{0.0f};   // att·spot·Ld·Md·diffuseFactor
+  glm::vec3 specular{0.0f};  // att·spot·Ls·Ms·specularFactor
 };
 
 // One evaluation of the reflection model: at the pixel (phong), at a vertex (gouraud), at the centroid
@@ -57,6 +77,7 @@ struct ShadingPointExplanation {
   glm::vec3 E{0.0f};  // world, unit, toward the eye (or the view axis for `viewer: infinite`)
   glm::vec3 Ma{0.0f}, Md{0.0f}, Ms{0.0f}, Me{0.0f};
   float Msh = 0;
+  std::vector<ModelParameterExplanation> parameters;  // the lighting model's (none for phong)
   glm::vec3 Ga{0.0f};
   std::vector<LightExplanation> lights;
   glm::vec3 emission{0.0f};       // Me

@@ -63,6 +63,9 @@ struct LightingModelInfo {
   std::string_view diffuse;
   std::string_view specular;
   bool usesShininess = false;  // Msh enters the specular weight
+  // The vector the model reports per light (explain's R/H): "R" (the reflection of L about N), "H"
+  // (normalize(L + E)) or "" (none).
+  std::string_view direction;
   std::span<const LightingModelParameter> parameters;
   std::span<const LightingModelQuantity> quantities;
 };

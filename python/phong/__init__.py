@@ -19,8 +19,8 @@ from ._views import render_views
 from . import batch
 
 __all__ = ["Error", "FileError", "Mesh", "Renderer", "Texture", "Camera", "DirectionalLight", "Image", "Light",
-           "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "render_views", "batch",
-           "__version__"]
+           "Material", "Object", "PointLight", "Scene", "SpotLight", "load", "explain", "lighting_models",
+           "render_views", "batch", "__version__"]
 
 # Formats only Assimp reads (glTF, GLB, ...) are imported in a child process; in an interpreter, which may
 # run threads, that child is this interpreter started afresh (posix_spawn, not fork), importing only this
@@ -42,3 +42,11 @@ def load(path: str) -> Scene:
 def explain(scene: Scene, x: int, y: int) -> dict:
     """Why pixel (x, y) has its colour: the fields of `phong explain --json` (docs/explain.md)."""
     return _json.loads(_core._explain(scene, x, y))
+
+
+def lighting_models() -> list:
+    """The lighting models, as the library lists them: for each a dict with name (Scene.lighting's value),
+    title, source, the diffuse and specular formulas, uses_shininess, parameters (each a dict: name,
+    default, min, max, integer, meaning; Material.parameters' keys) and quantities (name, formula: what
+    explain reports per light)."""
+    return _core._lighting_models()

@@ -118,6 +118,11 @@ class Material:
     emission_map ke (docs/scene-format.md, materials). A mesh drawn with maps needs uvs. A path is read
     when the scene is drawn, relative to the folder of Scene.source_path if set, else to the current
     directory; the same unchanged file is read once while its texture is in use.
+
+    `parameters` holds the lighting models' own parameters by their scene-file names (e.g.
+    {"roughness": 0.2, "f0": 0.5} for cook-torrance); a model reads its own and takes its default for those
+    not given. phong.lighting_models() lists every model with its parameters' ranges and defaults; a name
+    no model reads or a value out of range raises phong.Error naming the key when the scene is used.
     """
     ambient: Vec3 = (0.2, 0.2, 0.2)
     diffuse: Vec3 = (0.8, 0.8, 0.8)
@@ -130,6 +135,7 @@ class Material:
     emission_map: Map = None
     texture_wrap: str = "repeat"       # outside [0, 1]: repeat, clamp (the edge texel), mirror
     texture_filter: str = "trilinear"  # trilinear (mipmapped), bilinear, nearest
+    parameters: Dict[str, float] = field(default_factory=dict)  # the lighting models' (roughness, sigma, ...)
 
 
 @dataclass
@@ -163,7 +169,7 @@ class Scene:
     materials: Dict[str, Material] = field(default_factory=dict)
     objects: List[Object] = field(default_factory=list)
     shading: str = "phong"            # flat, gouraud, phong
-    lighting: str = "phong"           # phong, blinn-phong, lambert
+    lighting: str = "phong"           # a name of phong.lighting_models(): phong, blinn-phong, cook-torrance, ...
     interpolation: str = "perspective"
     viewer: str = "local"
     cull: str = "back"
@@ -201,5 +207,5 @@ class Scene:
             self, image=dataclasses.replace(self.image),
             camera=None if self.camera is None else dataclasses.replace(self.camera),
             lights=[dataclasses.replace(l) for l in self.lights],
-            materials={k: dataclasses.replace(v) for k, v in self.materials.items()},
+            materials={k: dataclasses.replace(v, parameters=dict(v.parameters)) for k, v in self.materials.items()},
             objects=[dataclasses.replace(o) for o in self.objects], warnings=list(self.warnings))

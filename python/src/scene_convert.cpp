@@ -9,6 +9,7 @@
 
 #include "bindings.h"
 #include "phong/error.h"
+#include "phong/lighting_models.h"
 #include "phong/mesh_io.h"
 #include "phong/names.h"
 #include "phong/scene_io.h"
@@ -204,6 +205,26 @@ Material materialFrom(py::handle h, const std::string& name, const std::string& 
   m.emissionMap = mapFrom(attr(h, "emission_map"), sourcePath, p + ".emission_map");
   m.textureWrap = toEnum<TextureWrap>(attr(h, "texture_wrap"), p + ".texture_wrap");
   m.textureFilter = toEnum<TextureFilter>(attr(h, "texture_filter"), p + ".texture_filter");
+  // The lighting models' parameters, by their scene-file names (phong/lighting_models.h), each checked as
+  // the scene file's are: a name no model reads, or a value outside the parameter's range, is refused here
+  // naming the key.
+  const py::handle parameters = attr(h, "parameters");
+  if (!py::isinstance<py::dict>(parameters))
+    fail(p + ".parameters", "expected a dict of parameter names to numbers, got " + typeName(parameters));
+  for (auto [key, value] : py::reinterpret_borrow<py::dict>(parameters)) {
+    const std::string name = toString(key, p + ".parameters");
+    const std::string where = p + ".parameters['" + name + "']";
+    const LightingModelParameter* parameter = findLightingModelParameter(name);
+    if (!parameter) {
+      std::string known;
+      for (const LightingModelParameter& q : lightingModelParameters())
+        known += (known.empty() ? "" : ", ") + std::string(q.name);
+      fail(where, "no lighting model reads '" + name + "' (the parameters are " + known + ")");
+    }
+    const float v = toFloat(value, where);
+    if (const std::string problem = lightingModelParameterProblem(*parameter, v); !problem.empty()) fail(where, problem);
+    m.parameters[name] = v;
+  }
   return m;
 }
 
@@ -271,6 +292,13 @@ py::object fromOptionalEnum(const std::optional<E>& v) {
 }
 
 py::str name(auto v) { return py::str(std::string(nameOf(v))); }
+
+// A material's lighting model parameters as set (only those), by name.
+py::dict parametersOf(const Material& m) {
+  py::dict d;
+  for (const auto& [name, value] : m.parameters) d[py::str(name)] = value;
+  return d;
+}
 
 // A loaded map is its Texture (the same Python object for every material sharing the image); one not
 // loaded, only named, stays its path.
@@ -344,7 +372,8 @@ py::object sceneToPython(const Scene& scene) {
         "emission"_a = fromVec3(mat.emission), "shininess"_a = mat.shininess,
         "diffuse_map"_a = fromMap(mat.diffuseMap), "ambient_map"_a = fromMap(mat.ambientMap),
         "specular_map"_a = fromMap(mat.specularMap), "emission_map"_a = fromMap(mat.emissionMap),
-        "texture_wrap"_a = name(mat.textureWrap), "texture_filter"_a = name(mat.textureFilter));
+        "texture_wrap"_a = name(mat.textureWrap), "texture_filter"_a = name(mat.textureFilter),
+        "parameters"_a = parametersOf(mat));
   }
   auto materialName = [&](int m) -> py::object {
     return m <= 0 || m >= static_cast<int>(scene.materials.size()) ? py::object(py::none())
@@ -424,6 +453,23 @@ void bindScenes(py::module_& m) {
   });
   m.def("_save", [](py::handle scene, const std::string& path) { saveSceneFile(sceneFromPython(scene), path); });
   m.def("_check", [](py::handle scene) { checkScene(sceneFromPython(scene)); });
+  // The lighting models as the library lists them (phong/lighting_models.h), for phong.lighting_models().
+  m.def("_lighting_models", [] {
+    py::list models;
+    for (const LightingModelInfo& info : lightingModels()) {
+      py::list parameters, quantities;
+      for (const LightingModelParameter& q : info.parameters)
+        parameters.append(py::dict("name"_a = std::string(q.name), "default"_a = q.defaultValue, "min"_a = q.min,
+                                   "max"_a = q.max, "integer"_a = q.integer, "meaning"_a = std::string(q.meaning)));
+      for (const LightingModelQuantity& q : info.quantities)
+        quantities.append(py::dict("name"_a = std::string(q.name), "formula"_a = std::string(q.formula)));
+      models.append(py::dict("name"_a = std::string(info.name), "title"_a = std::string(info.title),
+                             "source"_a = std::string(info.source), "diffuse"_a = std::string(info.diffuse),
+                             "specular"_a = std::string(info.specular), "uses_shininess"_a = info.usesShininess,
+                             "parameters"_a = parameters, "quantities"_a = quantities));
+    }
+    return models;
+  });
 }
 
 }  // namespace phong::python

@@ -96,9 +96,12 @@ struct PixelObserver {
 };
 
 // The model at one point, term by term, by the functions that render it.
-ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeContext& ctx, const glm::vec3& P,
-                                     const glm::vec3& N) {
+// `material`: the scene's material drawn (for the model's parameters as set), or nullptr for the default
+// material.
+ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeContext& ctx, const Material* material,
+                                     const glm::vec3& P, const glm::vec3& N) {
   ShadingPointExplanation e;
+  const LightingModelInfo& model = lightingModelInfo(ctx.model);
   e.P = P;
   e.N = N;
   e.E = render::eyeDirection(ctx, P);
@@ -107,6 +110,17 @@ ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeCont
   e.Ms = ctx.material.Ms;
   e.Me = ctx.material.Me;
   e.Msh = ctx.material.Msh;
+  for (const LightingModelParameter& parameter : model.parameters) {
+    ModelParameterExplanation q;
+    q.name = parameter.name;
+    q.value = parameter.defaultValue;
+    if (material)
+      if (const auto it = material->parameters.find(parameter.name); it != material->parameters.end()) {
+        q.value = it->second;
+        q.isDefault = false;
+      }
+    e.parameters.push_back(q);
+  }
   e.Ga = ctx.Ga;
   const Vec3<float> p = render::toLighting(P), n = render::toLighting(N), eye = render::toLighting(e.E);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -131,6 +145,10 @@ ShadingPointExplanation explainPoint(const PreparedScene& scene, const ShadeCont
     l.RdotE = t.RdotE;
     l.RdotEClamped = std::max(t.RdotE, 0.0f);
     l.specularFactor = t.f;
+    l.diffuseFactor = t.diffuseWeight;
+    for (std::size_t q = 0; q < model.quantities.size(); ++q)
+      l.quantities.push_back({std::string(model.quantities[q].name), std::string(model.quantities[q].formula),
+                              t.quantities[q]});
     l.ambient = toGlm(t.ambient);
     l.diffuse = toGlm(t.diffuse);
     l.specular = toGlm(t.specular);
@@ -284,18 +302,18 @@ void explainVertices(const Captured& c, const std::vector<pipeline::ClipVertex>&
 
 // The evaluation(s) of the model that made the pixel's colour: Phong at the pixel, flat at the centroid,
 // Gouraud at the three vertices. `vertices`: the part's, world space; meshIndex: the triangle's.
-void explainShading(const PreparedScene& prepared, const PreparedPart& part, const Captured& c,
-                    const std::vector<pipeline::ClipVertex>& vertices, const std::uint32_t* meshIndex,
-                    PixelExplanation& e) {
+void explainShading(const PreparedScene& prepared, const PreparedPart& part, const Material* material,
+                    const Captured& c, const std::vector<pipeline::ClipVertex>& vertices,
+                    const std::uint32_t* meshIndex, PixelExplanation& e) {
   const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
   switch (part.shading) {
-    case Shading::Phong: e.point = explainPoint(prepared, ctx, c.v.pWorld, c.N); break;
+    case Shading::Phong: e.point = explainPoint(prepared, ctx, material, c.v.pWorld, c.N); break;
     case Shading::Flat: {
       const render::FlatPoint f = render::flatPoint(vertices[meshIndex[0]].v.pWorld, vertices[meshIndex[1]].v.pWorld,
                                                     vertices[meshIndex[2]].v.pWorld, c.k.normalSign);
       e.centroid = f.pWorld;
       e.faceNormal = f.nWorld;
-      e.point = explainPoint(prepared, ctx, e.centroid, e.faceNormal);
+      e.point = explainPoint(prepared, ctx, material, e.centroid, e.faceNormal);
       break;
     }
     case Shading::Gouraud: {
@@ -304,7 +322,7 @@ void explainShading(const PreparedScene& prepared, const PreparedPart& part, con
       const bool sorted = e.vertices[0].meshIndex >= 0 && e.vertices[1].meshIndex >= 0 && e.vertices[2].meshIndex >= 0;
       for (int m = 0; m < 3; ++m) {
         const std::uint32_t v = sorted ? static_cast<std::uint32_t>(e.vertices[m].meshIndex) : meshIndex[m];
-        e.vertexShading[m] = explainPoint(prepared, ctx, vertices[v].v.pWorld, c.k.normalSign * vertices[v].v.nWorld);
+        e.vertexShading[m] = explainPoint(prepared, ctx, material, vertices[v].v.pWorld, c.k.normalSign * vertices[v].v.nWorld);
         e.vertexShading[m].meshVertex = v;
       }
       break;
@@ -353,15 +371,16 @@ void explainSurface(const Scene& scene, const PreparedScene& prepared, const Cap
 
   e.barycentric = barycentricAt(c.sorted, e.x, e.y, e.interpolation);
 
-  explainShading(prepared, part, c, vertices, meshIndex, e);
+  // The material drawn (the back one for a back face); none: the default material.
+  const int m = scene.objects[part.object].parts[part.partInObject].material;
+  const int back = scene.objects[part.object].backMaterial.value_or(m);
+  const int used = c.k.back ? back : m;
+  const Material* material =
+      used >= 0 && used < static_cast<int>(scene.materials.size()) ? &scene.materials[used] : nullptr;
+  explainShading(prepared, part, material, c, vertices, meshIndex, e);
   const ShadeContext ctx = prepared.shadeContext(part, c.k.back);
   if (ctx.maps.any()) {
-    const int m = scene.objects[part.object].parts[part.partInObject].material;
-    const int back = scene.objects[part.object].backMaterial.value_or(m);
-    const int used = c.k.back ? back : m;
-    const Material& material =
-        used >= 0 && used < static_cast<int>(scene.materials.size()) ? scene.materials[used] : scene.materials[0];
-    explainTexels(ctx, material, c, e.interpolation, e);
+    explainTexels(ctx, material ? *material : scene.materials[0], c, e.interpolation, e);
     if (part.shading == Shading::Phong) modulatePoint(e.point, e);
     e.primary = part.shading == Shading::Flat ? c.k.flatColor : c.v.color;
     e.secondary = part.shading == Shading::Flat ? c.k.flatSecondary : c.v.secondary;

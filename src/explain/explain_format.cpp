@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "phong/explain.h"
+#include "phong/lighting_models.h"
 #include "phong/names.h"
 
 namespace phong {
@@ -78,10 +79,17 @@ Json lightJson(const LightExplanation& l, LightingModel model) {
   j["spot"] = l.spot;
   j["NdotL"] = l.NdotL;
   j["NdotLClamped"] = l.NdotLClamped;
-  j[model == LightingModel::BlinnPhong ? "H" : "R"] = vec(l.R);
-  j[model == LightingModel::BlinnPhong ? "NdotH" : "RdotE"] = l.RdotE;
-  j[model == LightingModel::BlinnPhong ? "NdotHClamped" : "RdotEClamped"] = l.RdotEClamped;
+  // The model's vector under its own name: H and N·H for a half-vector model (blinn-phong, cook-torrance),
+  // else R and R·E (zero where the model has no vector).
+  const bool half = lightingModelInfo(model).direction == "H";
+  j[half ? "H" : "R"] = vec(l.R);
+  j[half ? "NdotH" : "RdotE"] = l.RdotE;
+  j[half ? "NdotHClamped" : "RdotEClamped"] = l.RdotEClamped;
   j["specularFactor"] = l.specularFactor;
+  j["diffuseFactor"] = l.diffuseFactor;
+  Json quantities = Json::object();
+  for (const ModelQuantityExplanation& q : l.quantities) quantities[q.name] = q.value;
+  j["model"] = quantities;
   j["ambient"] = vec(l.ambient);
   j["diffuse"] = vec(l.diffuse);
   j["specular"] = vec(l.specular);
@@ -101,7 +109,13 @@ Json termsJson(const ShadingPointExplanation& p) {
 }
 
 Json materialJson(const ShadingPointExplanation& p) {
-  return Json{{"Ma", vec(p.Ma)}, {"Md", vec(p.Md)}, {"Ms", vec(p.Ms)}, {"Me", vec(p.Me)}, {"Msh", p.Msh}};
+  Json j{{"Ma", vec(p.Ma)}, {"Md", vec(p.Md)}, {"Ms", vec(p.Ms)}, {"Me", vec(p.Me)}, {"Msh", p.Msh}};
+  if (!p.parameters.empty()) {
+    Json parameters = Json::object();
+    for (const ModelParameterExplanation& q : p.parameters) parameters[q.name] = q.value;
+    j["parameters"] = parameters;
+  }
+  return j;
 }
 
 // P, N, E, the material, the lights and the terms of one evaluation, into `j`.
@@ -136,11 +150,54 @@ std::string bytes(const std::array<std::uint8_t, 3>& c) {
   return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + ")";
 }
 
+// One light's model lines. Phong, Blinn-Phong and Lambert (the models without quantities of their own) keep
+// the explanation's original lines, which name the power (R·E)^Msh; a model with quantities prints each as
+// `name = formula = value`, then its two weights with the formulas of LightingModelInfo.
+void lightModelText(std::string& out, const LightExplanation& l, const LightingModelInfo& model, const std::string& in) {
+  const bool half = model.direction == "H";
+  const std::string behind = l.NdotL <= 0 ? "   (0: N·L <= 0, the light is behind the surface)" : "";
+  if (!model.direction.empty())
+    out += in + (half ? "H = normalize(L + E) = " : "R = 2N(N·L) − L = ") + v3(l.R) + "\n";
+  if (model.quantities.empty()) {
+    const std::string power = half ? "(N·H)^Msh" : "(R·E)^Msh";
+    if (model.specular == "0") {
+      out += in + std::string(model.name) + ": no specular term\n";
+    } else {
+      out += in + (half ? "N·H = " : "R·E = ") + num(l.RdotE) + "   max(·, 0) = " + num(l.RdotEClamped) + "   " +
+             power + " = " + num(l.specularFactor) + behind + "\n";
+    }
+    out += in + "I_la = att·spot·La·Ma = " + v3(l.ambient) + "\n";
+    out += in + "I_ld = att·spot·Ld·Md·max(N·L,0) = " + v3(l.diffuse) + "\n";
+    out += in + "I_ls = att·spot·Ls·Ms·" + power + " = " + v3(l.specular) + "\n";
+    return;
+  }
+  if (!model.direction.empty())
+    out += in + (half ? "N·H = " : "R·E = ") + num(l.RdotE) + "   max(·, 0) = " + num(l.RdotEClamped) + "\n";
+  for (const ModelQuantityExplanation& q : l.quantities) {
+    out += in + q.name;
+    if (q.formula != q.name) out += " = " + q.formula;
+    out += " = " + num(q.value) + "\n";
+  }
+  const std::string diffuse(model.diffuse), specular(model.specular);
+  out += in + "diffuse = " + diffuse + " = " + num(l.diffuseFactor) + "\n";
+  if (specular == "0")
+    out += in + std::string(model.name) + ": no specular term\n";
+  else
+    out += in + "specular = " + specular + " = " + num(l.specularFactor) + (l.specularFactor == 0 ? behind : "") +
+           "\n";
+  out += in + "I_la = att·spot·La·Ma = " + v3(l.ambient) + "\n";
+  out += in + "I_ld = att·spot·Ld·Md·" + diffuse + " = " + v3(l.diffuse) + "\n";
+  out += in + "I_ls = att·spot·Ls·Ms·" + specular + " = " + v3(l.specular) + "\n";
+}
+
 void pointText(std::string& out, const ShadingPointExplanation& p, LightingModel model, const std::string& indent) {
-  const bool blinn = model == LightingModel::BlinnPhong;
+  const LightingModelInfo& info = lightingModelInfo(model);
   out += indent + "P = " + v3(p.P) + "   N = " + v3(p.N) + "   E = " + v3(p.E) + "\n";
   out += indent + "material: Ma = " + v3(p.Ma) + "  Md = " + v3(p.Md) + "  Ms = " + v3(p.Ms) + "  Me = " +
-         v3(p.Me) + "  Msh = " + num(p.Msh) + "\n";
+         v3(p.Me) + "  Msh = " + num(p.Msh);
+  for (const ModelParameterExplanation& q : p.parameters)
+    out += "  " + q.name + " = " + num(q.value) + (q.isDefault ? " (default)" : "");
+  out += "\n";
   out += indent + "I_ga = Ga·Ma = " + v3(p.Ga) + "·" + v3(p.Ma) + " = " + v3(p.globalAmbient) + "\n";
   for (const LightExplanation& l : p.lights) {
     out += indent + "light " + std::to_string(l.index) + " (" + lightTypeName(l.type) + "): La = " + v3(l.La) +
@@ -150,17 +207,7 @@ void pointText(std::string& out, const ShadingPointExplanation& p, LightingModel
     out += in + "att = 1/(kc + kl·|LV| + kq·|LV|²) = 1/(" + num(l.kc) + " + " + num(l.kl) + "·" + num(l.LV) +
            " + " + num(l.kq) + "·" + num(l.LV * l.LV) + ") = " + num(l.att) + "   spot = " + num(l.spot) + "\n";
     out += in + "N·L = " + num(l.NdotL) + "   max(N·L, 0) = " + num(l.NdotLClamped) + "\n";
-    if (model == LightingModel::Lambert) {
-      out += in + "lambert: no specular term\n";
-    } else {
-      out += in + (blinn ? "H = normalize(L + E) = " : "R = 2N(N·L) − L = ") + v3(l.R) + "\n";
-      out += in + (blinn ? "N·H = " : "R·E = ") + num(l.RdotE) + "   max(·, 0) = " + num(l.RdotEClamped) +
-             "   " + (blinn ? "(N·H)^Msh" : "(R·E)^Msh") + " = " + num(l.specularFactor) +
-             (l.NdotL <= 0 ? "   (0: N·L <= 0, the light is behind the surface)" : "") + "\n";
-    }
-    out += in + "I_la = att·spot·La·Ma = " + v3(l.ambient) + "\n";
-    out += in + "I_ld = att·spot·Ld·Md·max(N·L,0) = " + v3(l.diffuse) + "\n";
-    out += in + "I_ls = att·spot·Ls·Ms·" + (blinn ? "(N·H)^Msh" : "(R·E)^Msh") + " = " + v3(l.specular) + "\n";
+    lightModelText(out, l, info, in);
   }
   out += indent + "Me = " + v3(p.emission) + "   Σ I_la = " + v3(p.ambient) + "   Σ I_ld = " + v3(p.diffuse) +
          "   Σ I_ls = " + v3(p.specular) + "\n";

@@ -12,9 +12,8 @@ namespace {
 
 template <class M>
 constexpr LightingModelInfo infoOf(LightingModel model, std::string_view name) {
-  return {model,         name,          M::kTitle,          M::kSource,
-          M::kDiffuse,   M::kSpecular,  M::kUsesShininess,  M::kParameters,
-          M::kQuantities};
+  return {model,       name,         M::kTitle,          M::kSource,     M::kDiffuse,
+          M::kSpecular, M::kUsesShininess, M::kDirection, M::kParameters, M::kQuantities};
 }
 
 constexpr LightingModelInfo kModels[] = {

@@ -14,6 +14,7 @@
 
 #include "phong/aov.h"
 #include "phong/error.h"
+#include "phong/lighting_models.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
 
@@ -72,6 +73,51 @@ TEST(Aov, ColourTermsAddUpToTheBeautyImage) {
     }
     EXPECT_GT(covered, b.covered.size() / 3);
     EXPECT_GE(exact, covered * 999 / 1000);
+  }
+}
+
+// The same for every lighting model of the list, each material given parameters other than the defaults
+// (so that the terms are the model's as the material sets it): the terms add up to the model's image, a
+// model without a specular weight has a zero specular image, and the models' images differ from Phong's.
+TEST(Aov, ColourTermsAddUpToTheBeautyImageForEveryModel) {
+  Scene base = withShading(demoAt(128, 72), Shading::Phong);
+  for (Object& o : base.objects) o.lighting.reset();
+  for (Material& m : base.materials)
+    for (const LightingModelParameter& p : lightingModelParameters())
+      m.parameters[std::string(p.name)] = p.integer ? std::round(0.5f * (p.min + p.max)) : p.min + 0.6f * (p.max - p.min);
+  base.render.lighting = LightingModel::Phong;
+  const Image phong = renderScene(base, nullptr, kScanline);
+  for (const LightingModelInfo& model : lightingModels()) {
+    SCOPED_TRACE(std::string(model.name));
+    Scene s = base;
+    s.render.lighting = model.model;
+    const Image beauty = renderScene(s, nullptr, kScanline);
+    const AovBuffers b = renderAovs(s);
+    std::size_t covered = 0, exact = 0, lit = 0, specular = 0;
+    for (std::size_t i = 0; i < b.covered.size(); ++i) {
+      if (!b.covered[i]) continue;
+      ++covered;
+      const glm::vec3 sum = b.emission[i] + b.ambient[i] + b.diffuse[i] + b.specular[i];
+      bool same = true;
+      for (int c = 0; c < 3; ++c) {
+        const int q = lighting::quantize(sum[c]);
+        ASSERT_LE(std::abs(q - beauty.rgb[3 * i + c]), 1) << i;
+        same = same && q == beauty.rgb[3 * i + c];
+      }
+      exact += same;
+      lit += b.diffuse[i] != glm::vec3(0.0f);
+      specular += b.specular[i] != glm::vec3(0.0f);
+    }
+    EXPECT_GT(covered, b.covered.size() / 3);
+    EXPECT_GE(exact, covered * 999 / 1000);
+    EXPECT_GT(lit, covered / 2);
+    if (model.specular == "0")
+      EXPECT_EQ(specular, 0u);
+    else
+      EXPECT_GT(specular, 0u);
+    if (model.model != LightingModel::Phong) {
+      EXPECT_NE(beauty.rgb, phong.rgb);
+    }
   }
 }
 

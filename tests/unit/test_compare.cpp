@@ -23,6 +23,7 @@
 #include "phong/compare.h"
 #include "phong/error.h"
 #include "phong/image.h"
+#include "phong/lighting_models.h"
 #include "phong/render.h"
 #include "phong/scene_edit.h"
 #include "phong/scene_io.h"
@@ -282,6 +283,44 @@ TEST(SceneEdit, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(e.code(), ErrorCode::JsonSyntax);
 }
 
+// The lighting models' material parameters (phong/lighting_models.h) are keys of a material like its
+// colours: each one of the list is set at both ends of its range, and a value outside it, or a fraction for
+// an integer parameter, is the parser's error naming the key and the range.
+TEST(SceneEdit, LightingModelParametersAreMaterialKeys) {
+  ASSERT_FALSE(lightingModelParameters().empty());
+  for (const LightingModelParameter& p : lightingModelParameters()) {
+    SCOPED_TRACE(std::string(p.name));
+    const std::string key = "materials.plastic." + std::string(p.name);
+    for (const float v : {p.min, p.max}) {
+      Scene s;
+      editSceneJson(kScene, "scene.json", {{key, std::to_string(v)}}, &s);
+      const Material& m = materialNamed(s, "plastic");
+      ASSERT_EQ(m.parameters.count(p.name), 1u);
+      EXPECT_NEAR(m.parameters.find(p.name)->second, v, 1e-5f * std::max(1.0f, std::abs(v)));
+      EXPECT_TRUE(materialNamed(s, "my gold").parameters.empty()) << "only the material named";
+    }
+    Error e = editError(kScene, key, std::to_string(p.max + 1.0f));
+    EXPECT_EQ(e.code(), ErrorCode::InvalidValue);
+    EXPECT_EQ(e.file(), "scene.json");
+    EXPECT_EQ(e.where(), key);
+    EXPECT_EQ(e.message(), lightingModelParameterProblem(p, p.max + 1.0f)) << e.what();
+    EXPECT_NE(e.message().find("must be"), std::string::npos) << e.what();
+    if (p.integer) {
+      e = editError(kScene, key, std::to_string(p.min + 0.5f));
+      EXPECT_EQ(e.where(), key);
+      EXPECT_NE(e.message().find("integer"), std::string::npos) << e.what();
+    }
+    e = editError(kScene, key, "\"rough\"");
+    EXPECT_EQ(e.code(), ErrorCode::JsonType);
+    EXPECT_EQ(e.where(), key);
+  }
+  // A name no model reads is an unknown key, with the parser's suggestion.
+  const Error e = editError(kScene, "materials.plastic.roughnes", "0.2");
+  EXPECT_EQ(e.code(), ErrorCode::UnknownKey);
+  EXPECT_EQ(e.where(), "materials.plastic.roughnes");
+  EXPECT_NE(e.message().find("roughness"), std::string::npos) << e.what();
+}
+
 // Everything but the edited value comes back as it was, in the same order (material numbering depends
 // on it).
 TEST(SceneEdit, RoundTripLeavesOtherKeysUntouched) {
@@ -514,6 +553,44 @@ TEST(Grid, CellsAreTheVariantsRenderedAlone) {
   fs::remove_all(dir);
 }
 
+// `lighting` takes every model of the list: each cell is the scene rendered with that model alone (the
+// shorthand also removes an object's own `lighting`), and the models' cells differ from each other.
+TEST(Grid, EveryLightingModelIsAVariant) {
+  const fs::path dir = fs::temp_directory_path() / ("phong-grid-models-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string scene = R"({"image": {"width": 40, "height": 30},
+    "render": {"lighting": "@"}, "lights": [{"position": [-2, 3, 4]}],
+    "materials": {"m": {"diffuse": [0.8, 0.2, 0.1], "specular": [1, 1, 1], "shininess": 20,
+                        "roughness": 0.35, "sigma": 0.7, "toonBands": 3}},
+    "objects": [{"mesh": {"primitive": "sphere", "segments": 12, "rings": 6}, "material": "m",
+                 "lighting": "lambert"}]})";
+  std::ofstream(dir / "s.json") << replaceAll(scene, "@", "phong");
+  const EditableScene source((dir / "s.json").string());
+  std::vector<std::string> values;
+  for (const LightingModelInfo& m : lightingModels()) values.emplace_back(m.name);
+  ASSERT_EQ(values.size(), static_cast<std::size_t>(kLightingModelCount));
+  const Image grid = compareScene(source, {Variation{"lighting", values}});
+  const int W = 40, H = 30;
+  ASSERT_EQ(grid.width, 4 + kLightingModelCount * (W + 4));
+  std::vector<std::vector<std::uint8_t>> cells;
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    SCOPED_TRACE(values[c]);
+    std::string alone = replaceAll(scene, "@", values[c]);
+    alone = replaceAll(alone, R"(, "material": "m",
+                 "lighting": "lambert")", R"(, "material": "m")");
+    const Image expected = renderScene(parseScene(alone, (dir / "s.json").string()));
+    const int x0 = 4 + static_cast<int>(c) * (W + 4), y0 = 4;
+    int mismatches = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        mismatches += !std::equal(expected.pixel(x, y), expected.pixel(x, y) + 3, grid.pixel(x0 + x, y0 + y));
+    EXPECT_EQ(mismatches, 0);
+    for (const std::vector<std::uint8_t>& other : cells) EXPECT_NE(expected.rgb, other);
+    cells.push_back(expected.rgb);
+  }
+  fs::remove_all(dir);
+}
+
 // Two variations: rows are the first key's values, columns the second's; --diff adds a heat-map row under
 // each row, the first cell's own all black.
 TEST(Grid, RowsColumnsAndDiffRows) {
@@ -719,6 +796,26 @@ TEST_F(CompareCli, OverridesShrinkEveryCellAndDiffAddsRows) {
   // ("diff max D/255", "in P% of px") two.
   EXPECT_EQ(grid.width, 4 + 2 * (176 + 4));
   EXPECT_EQ(grid.height, 4 + (20 + 3 + 11 + 4) + (20 + 3 + 2 * 11 + 4));
+}
+
+TEST_F(CompareCli, VariesEveryLightingModelAndItsParameters) {
+  std::string models;
+  for (const LightingModelInfo& m : lightingModels()) {
+    if (!models.empty()) models += ',';
+    models += m.name;
+  }
+  CliResult r = run("compare '" + scene + "' --vary lighting=" + models + " -o '" + out + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readPng(out).width, 4 + kLightingModelCount * (48 + 4));
+  fs::remove(out);
+  r = run("compare '" + scene + "' --vary lighting=cook-torrance --vary materials.plastic.roughness=0.1,0.6 -o '" +
+          out + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readPng(out).width, 4 + 2 * (48 + 4));
+  fs::remove(out);
+  expectFailure("--vary materials.plastic.roughness=0.1,2 -o '" + out + "'", 1,
+                {scene + ": materials.plastic.roughness: must be in [0.001, 1], got 2"});
+  expectFailure("--vary lighting=phong,glossy -o '" + out + "'", 1, {scene + ": render.lighting", "glossy"});
 }
 
 TEST_F(CompareCli, AMeshFileVariesItsRenderKeys) {

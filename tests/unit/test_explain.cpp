@@ -2,7 +2,9 @@
 // its quantities are the ones an independent double-precision computation gives; its parts agree with
 // each other (the terms add up, N_X is the interpolation of the edges' normals, the weights reproduce the
 // Gouraud colour).
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,7 @@
 
 #include "phong/error.h"
 #include "phong/explain.h"
+#include "phong/lighting_models.h"
 #include "phong/render.h"
 #include "phong/scene_io.h"
 
@@ -218,6 +221,213 @@ TEST(Explain, QuantitiesMatchAnIndependentComputation) {
   EXPECT_TRUE(b.background);
   EXPECT_EQ(b.rgb8, (std::array<std::uint8_t, 3>{26, 51, 77}));
   EXPECT_NE(explanationText(b).find("background"), std::string::npos);
+}
+
+TEST(Explain, ReportsTheRenderedBytesForEveryModel) {
+  for (const LightingModelInfo& model : lightingModels())
+    for (Shading shading : {Shading::Gouraud, Shading::Phong}) {
+      SCOPED_TRACE(testing::Message() << model.name << " " << int(shading));
+      Scene s = smallDemo();
+      s.render.shading = shading;
+      s.render.lighting = model.model;
+      for (Object& o : s.objects) o.shading.reset(), o.lighting.reset();
+      expectExplainsImage(s, 13);
+    }
+}
+
+namespace {
+
+// The plane of QuantitiesMatchAnIndependentComputation under `lighting`, its material with `parameters`
+// (JSON members), and that pixel's geometry from the camera and the light alone, in double precision.
+struct PlanePixel {
+  static constexpr int px = 47, py = 26;
+  Scene scene;
+  glm::dvec3 P, N, E, L;
+  double att = 0;
+  glm::dvec3 Ld{0.9, 0.8, 0.7}, Md{0.6, 0.5, 0.4}, Ms{0.5};
+};
+
+PlanePixel planePixel(const std::string& lighting, const std::string& parameters) {
+  PlanePixel q;
+  q.scene = parseScene(R"({
+    "image": {"width": 80, "height": 60},
+    "camera": {"position": [0, 5, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fovy": 45, "near": 1, "far": 10},
+    "render": {"shading": "phong", "lighting": ")" + lighting + R"("},
+    "lights": [{"type": "point", "position": [0.3, 2, 0.2], "ambient": [0.05, 0.05, 0.05],
+                "diffuse": [0.9, 0.8, 0.7], "specular": [1, 1, 1],
+                "constantAttenuation": 1, "linearAttenuation": 0.1, "quadraticAttenuation": 0.05}],
+    "materials": {"m": {"ambient": [0.3, 0.2, 0.1], "diffuse": [0.6, 0.5, 0.4], "specular": [0.5, 0.5, 0.5],
+                        "shininess": 20)" + parameters + R"(}},
+    "objects": [{"mesh": {"primitive": "plane", "size": 6, "subdivisions": 3}, "material": "m"}]})",
+                       "plane.json");
+  const double W = 80, H = 60, t = std::tan(22.5 * M_PI / 180.0);
+  const double nx = 2.0 * (q.px + 0.5) / W - 1.0, ny = 1.0 - 2.0 * (q.py + 0.5) / H;
+  const glm::dvec3 eye(0, 5, 0);
+  const glm::dvec3 dir = glm::dvec3(0, -1, 0) + glm::dvec3(1, 0, 0) * (nx * t * W / H) + glm::dvec3(0, 0, -1) * (ny * t);
+  q.P = eye + dir * 5.0;
+  q.N = glm::dvec3(0, 1, 0);
+  q.E = glm::normalize(eye - q.P);
+  const glm::dvec3 toLight = glm::dvec3(0.3, 2, 0.2) - q.P;
+  const double LV = glm::length(toLight);
+  q.L = toLight / LV;
+  q.att = 1.0 / (1.0 + 0.1 * LV + 0.05 * LV * LV);
+  return q;
+}
+
+// The number after the last " = " of the text's line that starts (after its indent) with `start`.
+double printedValue(const std::string& text, const std::string& start) {
+  std::size_t at = 0;
+  while ((at = text.find(start, at)) != std::string::npos) {
+    if (at > 0 && text[at - 1] == ' ') {
+      const std::size_t end = text.find('\n', at);
+      const std::string line = text.substr(at, end - at);
+      return std::stod(line.substr(line.rfind(" = ") + 3));
+    }
+    ++at;
+  }
+  ADD_FAILURE() << "no line '" << start << "' in\n" << text;
+  return NAN;
+}
+
+// The light's quantity of that name (the test fails when there is none).
+float quantity(const LightExplanation& l, const std::string& name) {
+  for (const ModelQuantityExplanation& q : l.quantities)
+    if (q.name == name) return q.value;
+  ADD_FAILURE() << "no quantity " << name;
+  return NAN;
+}
+
+}  // namespace
+
+// Cook–Torrance at the plane's pixel: D, F, G and the weights as the papers define them, computed here from
+// the geometry alone; the text prints each `name = formula = value` and JSON has them under `model`.
+TEST(Explain, CookTorranceQuantitiesMatchAnIndependentComputation) {
+  const double alpha = 0.4, F0 = 0.5;
+  const PlanePixel q = planePixel("cook-torrance", R"(, "roughness": 0.4, "f0": 0.5)");
+  const glm::dvec3 H = glm::normalize(q.L + q.E);
+  const double NdotL = glm::dot(q.N, q.L), NdotE = glm::dot(q.N, q.E), NdotH = glm::dot(q.N, H),
+               EdotH = glm::dot(q.E, H), a2 = alpha * alpha;
+  ASSERT_GT(NdotL, 0);
+  ASSERT_GT(NdotE, 0);
+  const double D = a2 / (M_PI * std::pow(NdotH * NdotH * (a2 - 1) + 1, 2));
+  const double F = F0 + (1 - F0) * std::pow(1 - EdotH, 5);
+  const auto G1 = [&](double x) { return 2 * x / (x + std::sqrt(a2 + (1 - a2) * x * x)); };
+  const double G = G1(NdotL) * G1(NdotE);
+  // OpenGL's diffuse weight is π·(Lambert's BRDF)·cos θi; the specular weight is scaled alike.
+  const double brdf = D * F * G / (4 * NdotL * NdotE), specular = M_PI * brdf * NdotL;
+
+  const PixelExplanation e = explainPixel(q.scene, q.px, q.py);
+  ASSERT_FALSE(e.background);
+  EXPECT_EQ(e.lighting, LightingModel::CookTorrance);
+  const ShadingPointExplanation& p = e.point;
+  ASSERT_EQ(p.parameters.size(), 2u);
+  EXPECT_EQ(p.parameters[0].name, "roughness");
+  EXPECT_FLOAT_EQ(p.parameters[0].value, 0.4f);
+  EXPECT_FALSE(p.parameters[0].isDefault);
+  EXPECT_EQ(p.parameters[1].name, "f0");
+  EXPECT_FLOAT_EQ(p.parameters[1].value, 0.5f);
+  ASSERT_EQ(p.lights.size(), 1u);
+  const LightExplanation& l = p.lights[0];
+  expectNear(l.R, H, 1e-4, "H");
+  EXPECT_NEAR(quantity(l, "N·H"), NdotH, 1e-4);
+  EXPECT_NEAR(quantity(l, "N·E"), NdotE, 1e-4);
+  EXPECT_NEAR(quantity(l, "E·H"), EdotH, 1e-4);
+  EXPECT_NEAR(quantity(l, "D"), D, 1e-4 * D);
+  EXPECT_NEAR(quantity(l, "F"), F, 1e-5);
+  EXPECT_NEAR(quantity(l, "G"), G, 1e-5);
+  EXPECT_NEAR(l.diffuseFactor, NdotL, 1e-5);
+  EXPECT_NEAR(l.specularFactor, specular, 1e-4 * specular);
+  expectNear(l.diffuse, q.att * q.Ld * q.Md * NdotL, 1e-5, "I_ld = att·spot·Ld·Md·diffuseFactor");
+  expectNear(l.specular, q.att * q.Ms * specular, 1e-4 * q.att * specular, "I_ls = att·spot·Ls·Ms·specular");
+  expectNear(l.diffuse, glm::dvec3(l.att * l.spot * glm::vec3(q.Ld * q.Md) * l.diffuseFactor), 1e-6,
+             "diffuse = att·spot·Ld·Md·diffuseFactor");
+
+  const std::string text = explanationText(e);
+  EXPECT_NE(text.find("roughness = 0.4  f0 = 0.5"), std::string::npos) << text;
+  EXPECT_NEAR(printedValue(text, "D = α²/(π·((N·H)²·(α²−1) + 1)²) = "), D, 1e-4 * D);
+  EXPECT_NEAR(printedValue(text, "F = F0 + (1 − F0)·(1 − E·H)^5 = "), F, 1e-5);
+  EXPECT_NEAR(printedValue(text, "G = G1(N·L)·G1(N·E), G1(x) = 2x/(x + √(α² + (1−α²)·x²)) = "), G, 1e-5);
+  EXPECT_NEAR(printedValue(text, "specular = π·D·F·G/(4·N·E) = "), specular, 1e-4 * specular);
+  EXPECT_NE(text.find("I_ls = att·spot·Ls·Ms·π·D·F·G/(4·N·E) = "), std::string::npos) << text;
+  EXPECT_NE(text.find("I_ld = att·spot·Ld·Md·max(N·L, 0) = "), std::string::npos) << text;
+
+  const nlohmann::json j = nlohmann::json::parse(explanationJson(e));
+  const nlohmann::json& light = j["lights"][0];
+  EXPECT_NEAR(light["model"]["D"].get<double>(), D, 1e-4 * D);
+  EXPECT_NEAR(light["model"]["F"].get<double>(), F, 1e-5);
+  EXPECT_NEAR(light["model"]["G"].get<double>(), G, 1e-5);
+  EXPECT_NEAR(light["diffuseFactor"].get<double>(), NdotL, 1e-5);
+  EXPECT_NEAR(light["specularFactor"].get<double>(), specular, 1e-4 * specular);
+  EXPECT_TRUE(light.contains("H") && light.contains("NdotH")) << "a half-vector model names its vector H";
+  EXPECT_NEAR(j["material"]["parameters"]["roughness"].get<double>(), 0.4, 1e-7);
+}
+
+// Oren–Nayar at the plane's pixel, against the paper's form with angles (θi, θr and the azimuths' difference
+// from L and E projected onto the plane); σ left at its default (0.5) is reported as such.
+TEST(Explain, OrenNayarQuantitiesMatchAnIndependentComputation) {
+  for (const bool setSigma : {true, false}) {
+    SCOPED_TRACE(setSigma);
+    const double sigma = setSigma ? 0.9 : 0.5;
+    const PlanePixel q = planePixel("oren-nayar", setSigma ? R"(, "sigma": 0.9)" : "");
+    const double s2 = sigma * sigma, A = 1 - 0.5 * s2 / (s2 + 0.33), B = 0.45 * s2 / (s2 + 0.09);
+    const double NdotL = glm::dot(q.N, q.L), NdotE = glm::dot(q.N, q.E);
+    const double thetaI = std::acos(NdotL), thetaR = std::acos(NdotE);
+    const glm::dvec3 Lp = q.L - NdotL * q.N, Ep = q.E - NdotE * q.N;
+    const double cosPhi = glm::dot(Lp, Ep) / (glm::length(Lp) * glm::length(Ep));
+    const double a = std::max(thetaI, thetaR), b = std::min(thetaI, thetaR);
+    const double angular = std::max(cosPhi, 0.0) * std::sin(a) * std::tan(b);
+    const double diffuse = NdotL * (A + B * angular);
+    ASSERT_GT(angular, 0.01) << "the pixel must show the rough term";
+
+    const PixelExplanation e = explainPixel(q.scene, q.px, q.py);
+    ASSERT_FALSE(e.background);
+    const ShadingPointExplanation& p = e.point;
+    ASSERT_EQ(p.parameters.size(), 1u);
+    EXPECT_EQ(p.parameters[0].name, "sigma");
+    EXPECT_NEAR(p.parameters[0].value, sigma, 1e-7);
+    EXPECT_EQ(p.parameters[0].isDefault, !setSigma);
+    const LightExplanation& l = p.lights[0];
+    EXPECT_NEAR(quantity(l, "A"), A, 1e-6);
+    EXPECT_NEAR(quantity(l, "B"), B, 1e-6);
+    EXPECT_NEAR(quantity(l, "s"), cosPhi * std::sin(thetaI) * std::sin(thetaR), 1e-5);
+    EXPECT_NEAR(quantity(l, "sinα·tanβ·max(cos Δφ, 0)"), angular, 1e-5);
+    EXPECT_NEAR(l.diffuseFactor, diffuse, 1e-5);
+    EXPECT_EQ(l.specularFactor, 0.0f);
+    expectNear(l.diffuse, q.att * q.Ld * q.Md * diffuse, 1e-5, "I_ld = att·spot·Ld·Md·diffuseFactor");
+    expectNear(l.diffuse, glm::dvec3(l.att * l.spot * glm::vec3(q.Ld * q.Md) * l.diffuseFactor), 1e-6,
+               "diffuse = att·spot·Ld·Md·diffuseFactor");
+
+    const std::string text = explanationText(e);
+    EXPECT_NE(text.find(setSigma ? "sigma = 0.9\n" : "sigma = 0.5 (default)\n"), std::string::npos) << text;
+    EXPECT_NEAR(printedValue(text, "A = 1 − 0.5·σ²/(σ² + 0.33) = "), A, 1e-5);
+    EXPECT_NEAR(printedValue(text, "B = 0.45·σ²/(σ² + 0.09) = "), B, 1e-5);
+    EXPECT_NEAR(printedValue(text, "diffuse = max(N·L, 0)·(A + B·max(s, 0)/max(N·L, N·E)) = "), diffuse, 1e-5);
+    EXPECT_NE(text.find("oren-nayar: no specular term"), std::string::npos) << text;
+    EXPECT_NE(text.find("I_ld = att·spot·Ld·Md·max(N·L, 0)·(A + B·max(s, 0)/max(N·L, N·E)) = "), std::string::npos);
+
+    const nlohmann::json j = nlohmann::json::parse(explanationJson(e));
+    EXPECT_NEAR(j["lights"][0]["model"]["A"].get<double>(), A, 1e-6);
+    EXPECT_NEAR(j["lights"][0]["model"]["B"].get<double>(), B, 1e-6);
+    EXPECT_NEAR(j["lights"][0]["diffuseFactor"].get<double>(), diffuse, 1e-5);
+    EXPECT_NEAR(j["material"]["parameters"]["sigma"].get<double>(), sigma, 1e-6);
+  }
+}
+
+// Phong's explanation keeps its original lines and fields.
+TEST(Explain, PhongKeepsItsLinesAndFields) {
+  const PlanePixel q = planePixel("phong", "");
+  const PixelExplanation e = explainPixel(q.scene, q.px, q.py);
+  const std::string text = explanationText(e);
+  for (const char* line : {"I_ld = att·spot·Ld·Md·max(N·L,0) = ", "I_ls = att·spot·Ls·Ms·(R·E)^Msh = ",
+                           "R = 2N(N·L) − L = ", "   (R·E)^Msh = ", "Msh = 20\n"})
+    EXPECT_NE(text.find(line), std::string::npos) << line << " in\n" << text;
+  EXPECT_TRUE(e.point.parameters.empty());
+  EXPECT_TRUE(e.point.lights[0].quantities.empty());
+  EXPECT_FLOAT_EQ(e.point.lights[0].diffuseFactor, e.point.lights[0].NdotLClamped);
+  const nlohmann::json j = nlohmann::json::parse(explanationJson(e));
+  EXPECT_TRUE(j["lights"][0].contains("RdotE"));
+  EXPECT_TRUE(j["lights"][0]["model"].empty());
+  EXPECT_FALSE(j["material"].contains("parameters"));
 }
 
 // An open plane seen from below with two-sided lighting: the pixel is a back face, lit with −N and the
