@@ -217,8 +217,10 @@ Material materialFrom(py::handle h, const std::string& name, const std::string& 
     const LightingModelParameter* parameter = findLightingModelParameter(name);
     if (!parameter) {
       std::string known;
-      for (const LightingModelParameter& q : lightingModelParameters())
-        known += (known.empty() ? "" : ", ") + std::string(q.name);
+      for (const LightingModelParameter& q : lightingModelParameters()) {
+        if (!known.empty()) known += ", ";
+        known += q.name;
+      }
       fail(where, "no lighting model reads '" + name + "' (the parameters are " + known + ")");
     }
     const float v = toFloat(value, where);

@@ -468,6 +468,33 @@ TEST(ViewerMouse, DraggingALightHandleMovesTheLightUnderTheMouse) {
 
 // ---- failures -------------------------------------------------------------------------------------------
 
+// A lighting model and one of its material parameters set by script steps: the saved file has both, the frame
+// is `phong render` of it, and the clicked pixel is explained with the model's parameter and quantities.
+TEST(ViewerScript, LightingModelAndItsParameterAreSceneEdits) {
+  writeScene();
+  writeText(kDir / "model.txt",
+            "gizmos off\nset lighting cook-torrance\nset materials.white.roughness 0.2\nscreenshot model.png\n"
+            "save model.json\nclick 180 120\nexplain model-pixel.json\nquit\n");
+  const fs::path cwd = fs::current_path();
+  fs::current_path(kDir);
+  const int code = run({PHONG_VIEW, "scene.json", "--size", std::to_string(kViewW) + "x" + std::to_string(kViewH),
+                        "--script", "model.txt"},
+                       300, kDir / "model.stderr");
+  fs::current_path(cwd);
+  ASSERT_EQ(code, 0) << readText(kDir / "model.stderr");
+  const Json saved = Json::parse(readText(kDir / "model.json"));
+  EXPECT_EQ(saved.at("render").at("lighting"), "cook-torrance");
+  EXPECT_NEAR(saved.at("materials").at("white").at("roughness").get<double>(), 0.2, 1e-6);
+  const phong::Image reference = renderWithCli(kDir / "model.json", "model-reference.png", {});
+  const phong::Image frame = crop(phong::readPng((kDir / "model.png").string()), 0, 0, kViewW, kViewH);
+  EXPECT_EQ(differingPixels(frame, reference, 0, kViewW), 0);
+  const Json e = Json::parse(readText(kDir / "model-pixel.json"));
+  ASSERT_FALSE(e.at("background").get<bool>());
+  EXPECT_EQ(e.at("lighting"), "cook-torrance");
+  EXPECT_NEAR(e.at("material").at("parameters").at("roughness").get<double>(), 0.2, 1e-6);
+  EXPECT_TRUE(e.at("lights")[0].at("model").contains("D"));
+}
+
 TEST(ViewerScript, FailingStepStopsWithItsLine) {
   writeScene();
   writeText(kDir / "bad-step.txt", "set lights[0].diffuse 1 0 0\n\nset lights[7].diffuse 1 0 0\nquit\n");
