@@ -171,8 +171,7 @@ void lightModelText(std::string& out, const LightExplanation& l, const LightingM
     out += in + "I_ls = att·spot·Ls·Ms·" + power + " = " + v3(l.specular) + "\n";
     return;
   }
-  if (!model.direction.empty())
-    out += in + (half ? "N·H = " : "R·E = ") + num(l.RdotE) + "   max(·, 0) = " + num(l.RdotEClamped) + "\n";
+  // (The vector's dot product, N·H or R·E, is among the model's quantities.)
   for (const ModelQuantityExplanation& q : l.quantities) {
     out += in + q.name;
     if (q.formula != q.name) out += " = " + q.formula;
