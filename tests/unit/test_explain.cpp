@@ -114,7 +114,8 @@ void expectExplainsImage(const Scene& scene, int plainStep) {
         }
       }
     }
-  EXPECT_GT(surfaces, 5);
+  // Some surface was explained: more than 5 pixels at the plain density (a quarter of them under ASan).
+  EXPECT_GT(surfaces * kSparser * kSparser, 5);
 }
 
 }  // namespace
