@@ -226,11 +226,14 @@ PHONG_LIGHTING_INLINE LightTerms<T> evaluateLight(const LightSource& light, cons
 
   const float Msh = m.Msh;
   const auto power = [Msh](const T& x) PHONG_LIGHTING_LAMBDA { return Facts::specularPower(x, Msh); };
-  ModelTerms<T> w;
-  if constexpr (std::is_same_v<PerPoint, NoPerPoint>)
-    w = Facts::M::template terms<T>(g, N, E, m.model, power);
-  else
-    w = Facts::M::template terms<T>(g, N, E, m.model, power, perPoint);
+  // Initialised by the call itself: assigning to a default-constructed ModelTerms made GCC keep the
+  // copies (Lambert's 8-light plane 19 -> 35 ms).
+  const ModelTerms<T> w = [&]() PHONG_LIGHTING_LAMBDA {
+    if constexpr (std::is_same_v<PerPoint, NoPerPoint>)
+      return Facts::M::template terms<T>(g, N, E, m.model, power);
+    else
+      return Facts::M::template terms<T>(g, N, E, m.model, power, perPoint);
+  }();
   t.R = w.direction;
   t.RdotE = w.RdotE;
   t.diffuseWeight = w.diffuse;
