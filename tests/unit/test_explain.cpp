@@ -7,6 +7,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "sanitizers.h"
 #include <nlohmann/json.hpp>
 
 #include <glm/geometric.hpp>
@@ -41,17 +43,7 @@ Scene smallDemo() {
 // Under the address sanitizer (make test-asan) every explained pixel costs a whole instrumented frame of each
 // rasterizer: there the pixels are sampled twice as sparsely in each direction — that run looks for
 // memory errors, which the same code paths show; the plain build checks every sampled pixel's values.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSparser = 2;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr int kSparser = 2;
-#else
-constexpr int kSparser = 1;
-#endif
-#else
-constexpr int kSparser = 1;
-#endif
+using phong::test::kSparser;  // tests/unit/sanitizers.h
 
 // Every mode: the explanation's bytes are the reference renderer's bytes at the pixel, and the fast
 // renderer's bytes it reports are the fast renderer's.

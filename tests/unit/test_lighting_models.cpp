@@ -23,6 +23,8 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include "sanitizers.h"
 #include <nlohmann/json.hpp>
 
 #include "phong/error.h"
@@ -618,17 +620,7 @@ TEST(LightingModels, MinnaertHalfWithTheLightAtTheEyeIsAnEvenDisc) {
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSparser = 2;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr int kSparser = 2;
-#else
-constexpr int kSparser = 1;
-#endif
-#else
-constexpr int kSparser = 1;
-#endif
+using phong::test::kSparser;  // tests/unit/sanitizers.h
 
 Scene sphereScene(LightingModel model, Shading shading, const Params& p) {
   Scene s;
