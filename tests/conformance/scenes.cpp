@@ -961,6 +961,21 @@ std::vector<ModelCase> buildModelCases() {
       for (auto [type, lname] : lights)
         cases.push_back({"model_" + mname + "_" + sname + "_" + lname, model, shading,
                          [model, shading, type] { return modelScene(model, shading, type); }});
+    // With all four maps (the perspective quad of the textured cases, magnified): Phong shading scales
+    // each of the model's terms by its texel, Gouraud and flat modulate the model's primary and secondary
+    // colours (docs/lighting.md, "Textures").
+    for (auto [shading, sname] : shadings)
+      cases.push_back({"model_" + mname + "_textured_" + sname, model, shading,
+                       [model, shading] {
+                         const FourMaps maps{noiseTexture(16, 12, 1u), gradientTexture(13, 9),
+                                             checkerTexture(12, 12, 3, rgba(255, 230, 200), rgba(40, 60, 90)),
+                                             gradientTexture(8, 6)};
+                         Scene s = perspectiveQuadScene(shading, fourMapMaterial(maps));
+                         s.render.lighting = model;
+                         setModelParameters(s, model);
+                         return s;
+                       },
+                       true});
   }
   return cases;
 }

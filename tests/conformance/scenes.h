@@ -63,6 +63,7 @@ struct ModelCase {
   LightingModel model;
   Shading shading;
   std::function<Scene()> build;
+  bool textured = false;  // all four maps, magnified: compared with the oracle's exact level of detail
 };
 const std::vector<ModelCase>& lightingModelCases();
 

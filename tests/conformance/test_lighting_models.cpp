@@ -53,8 +53,9 @@ struct EdgeMask {
 
 // Where Mesa's toon image changes when its edges move by ±kToonNudge; asserts that the unmoved image agrees
 // with both elsewhere (the nudge moves nothing but the edges).
-EdgeMask toonEdges(oracle::GlReference& gl, const Scene& scene, Mode mode, const Image& mesa) {
-  oracle::UploadOptions brighter, darker;
+EdgeMask toonEdges(oracle::GlReference& gl, const Scene& scene, Mode mode, const Image& mesa,
+                   const oracle::UploadOptions& options) {
+  oracle::UploadOptions brighter = options, darker = options;
   brighter.toonEdgeNudge = kToonNudge;
   darker.toonEdgeNudge = -kToonNudge;
   const Image a = gl.render(scene, mode, brighter), b = gl.render(scene, mode, darker);
@@ -100,7 +101,9 @@ TEST_P(LightingModelConformance, MatchesMesaWithinOne) {
   std::string unsupported;
   ASSERT_TRUE(oracle::supports(scene, Mode::Glsl, &unsupported)) << unsupported;
 
-  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, Mode::Glsl);
+  oracle::UploadOptions upload;
+  if (c.textured) upload.lod = oracle::Lod::Exact;  // as the textured cases of test_conformance.cpp
+  const std::unique_ptr<oracle::GlScene> glScene = gl->upload(scene, Mode::Glsl, upload);
   const Image mesa = glScene->render();
   const oracle::IdImage ids = glScene->renderIds();
   long covered = 0;
@@ -110,7 +113,7 @@ TEST_P(LightingModelConformance, MatchesMesaWithinOne) {
   EdgeMask mask;
   mask.excluded.assign(ids.part.size(), 0);
   if (isToon(c.model)) {
-    mask = toonEdges(*gl, scene, Mode::Glsl, mesa);
+    mask = toonEdges(*gl, scene, Mode::Glsl, mesa, upload);
     std::printf("[models] %-40s toon edges: %ld of %ld covered pixels left out\n", c.name.c_str(), mask.count,
                 covered);
     RecordProperty("toon_edge_pixels", static_cast<int>(mask.count));
@@ -142,7 +145,7 @@ TEST_P(LightingModelConformance, MatchesMesaWithinOne) {
   }
 
   // The bench's specialised program (the model, lights and viewer compiled in) draws the same image.
-  const Image specialized = gl->render(scene, Mode::GlslSpecialized);
+  const Image specialized = gl->render(scene, Mode::GlslSpecialized, upload);
   const Image maskedSpecialized = masked(specialized, mesa, mask);
   int maxDiff = 0;
   for (std::size_t i = 0; i < mesa.rgb.size(); ++i)
@@ -173,7 +176,7 @@ TEST(LightingModelOracle, EveryModelIsCoveredAndSupported) {
     if (name == "phong" || name == "blinn-phong" || name == "lambert") continue;  // scenes.cpp's main matrix
     int cases = 0;
     for (const conformance::ModelCase& c : conformance::lightingModelCases()) cases += c.model == info.model;
-    EXPECT_EQ(cases, 9) << info.name << ": every shading mode × point, directional and spot light";
+    EXPECT_EQ(cases, 12) << info.name << ": every shading mode × point, directional and spot light, and textured";
   }
 }
 
