@@ -175,9 +175,10 @@ PHONG_SIMD_INLINE NativeFloat log2(const NativeFloat& x) {
   const NativeMask big = m > NativeFloat(1.41421356f);        // fold [√2, 2) to [√½, 1)
   stdx::where(big, m) = m * 0.5f;
   stdx::where(big, e) = e + 1.0f;
-  const NativeFloat t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+  const NativeFloat t = (m - 1.0f) / (m + 1.0f), t2 = t * t, t4 = t2 * t2;
+  // Estrin's scheme, not Horner's: the same terms in fewer dependent steps (the light loop waits on it).
   const NativeFloat series =
-      t * (1.0f + t2 * (1.0f / 3.0f + t2 * (1.0f / 5.0f + t2 * (1.0f / 7.0f + t2 * (1.0f / 9.0f)))));
+      t * ((1.0f + t2 * (1.0f / 3.0f)) + t4 * ((1.0f / 5.0f + t2 * (1.0f / 7.0f)) + t4 * (1.0f / 9.0f)));
   return e + series * 2.88539008f;  // 2/ln 2
 }
 
@@ -196,8 +197,10 @@ PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
 #endif
   const NativeFloat n = stdx::floor(x);
   const NativeFloat f = (x - n) * 0.693147181f;  // ln 2
-  const NativeFloat p =
-      1.0f + f * (1.0f + f * (1.0f / 2 + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+  // Estrin's scheme (as log2's): four independent pairs, then f² and f⁴ join them.
+  const NativeFloat f2 = f * f, f4 = f2 * f2;
+  const NativeFloat p = ((1.0f + f) + f2 * (1.0f / 2 + f * (1.0f / 6))) +
+                        f4 * ((1.0f / 24 + f * (1.0f / 120)) + f2 * (1.0f / 720 + f * (1.0f / 5040)));
   const NativeInt scale = (stdx::static_simd_cast<NativeInt>(n) + 127) << 23;
   return p * stdx::__proposed::simd_bit_cast<NativeFloat>(scale);
 }
