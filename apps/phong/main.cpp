@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
   CLI::App app{"phong " PHONG_VERSION
                " - an exact CPU renderer of the Phong reflection model and Phong shading.\n"
                "Renders a scene file (JSON, docs/scene-format.md) or a bare mesh (OBJ, PLY, STL, glTF, GLB)\n"
-               "to a PNG with flat, Gouraud or Phong shading and the Phong, Blinn-Phong or Lambert model.",
+               "to a PNG with flat, Gouraud or Phong shading and a lighting model (--lighting: Phong,\n"
+               "Blinn-Phong, Lambert, Oren-Nayar, Cook-Torrance, Minnaert or toon; docs/lighting.md).",
                "phong"};
   bool version = false;
   app.add_flag("--version", version, "Print the version and the SIMD target in use, and exit");
