@@ -123,14 +123,8 @@ struct KnownFacts {
 // any shininess (the power as RuntimeFacts computes it): the branch-free loop for the exponents people
 // type (20, 40, 100, 12.5) and for the models whose weights need no power.
 template <class Model>
-struct PointLightFacts {
-  using M = Model;
+struct PointLightFacts : RuntimeFacts<Model> {
   static constexpr bool kPointLights = true;
-  template <class T>
-  PHONG_LIGHTING_INLINE static T specularPower(const T& x, float Msh) {
-    using std::pow;
-    return pow(x, Msh);
-  }
 };
 
 // K with Msh = 2^K, 0 <= K <= kMaxSquarings, or −1 when Msh is not such a power (0 and fractional ones

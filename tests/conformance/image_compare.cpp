@@ -1,6 +1,8 @@
 // tests/conformance/image_compare.cpp — the metrics and the edge classification of image_compare.h.
 #include "image_compare.h"
 
+#include "lighting/lighting.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -156,6 +158,11 @@ std::string writeFailureImages(const std::string& directory, const Image& ours, 
   writePng(directory + "/mesa.png", mesa);
   writePng(directory + "/diff.png", heatMap(ours, mesa, c));
   return directory;
+}
+
+std::vector<std::uint8_t> backgroundBytes(const Scene& scene) {
+  return {lighting::quantize(scene.image.background.r), lighting::quantize(scene.image.background.g),
+          lighting::quantize(scene.image.background.b)};
 }
 
 std::vector<PartTraits> partTraits(const Scene& scene) {

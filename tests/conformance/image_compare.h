@@ -45,6 +45,8 @@ struct PartTraits {
 };
 // The traits of every mesh part of `scene`, in draw order (the order of Mesa's part ids).
 std::vector<PartTraits> partTraits(const Scene& scene);
+// The scene's background as the bytes both renderers write (compareImages' `background`).
+std::vector<std::uint8_t> backgroundBytes(const Scene& scene);
 
 struct Criterion {
   int tolerance = kTolerance;

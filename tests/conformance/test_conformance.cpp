@@ -94,9 +94,7 @@ TEST_P(Conformance, MatchesMesa) {
   EXPECT_GT(covered, static_cast<long>(ids.part.size()) / 20) << "Mesa drew almost nothing: is the oracle broken?";
 
   const std::vector<conformance::PartTraits> parts = conformance::partTraits(scene);
-  const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
-                                                lighting::quantize(scene.image.background.g),
-                                                lighting::quantize(scene.image.background.b)};
+  const std::vector<std::uint8_t> background = conformance::backgroundBytes(scene);
 
   // Both of phong's rasterizers: the scanline reference and the tiled default.
   for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {

@@ -122,9 +122,7 @@ TEST_P(LightingModelConformance, MatchesMesaWithinOne) {
   }
 
   const std::vector<conformance::PartTraits> parts = conformance::partTraits(scene);
-  const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
-                                                lighting::quantize(scene.image.background.g),
-                                                lighting::quantize(scene.image.background.b)};
+  const std::vector<std::uint8_t> background = conformance::backgroundBytes(scene);
   for (Rasterizer rasterizer : {Rasterizer::Scanline, Rasterizer::Tiled}) {
     const char* rname = rasterizer == Rasterizer::Scanline ? "scanline" : "tiled";
     RenderOptions options;

@@ -159,9 +159,7 @@ TEST_P(Multisample, ShadingMatchesMesaAt4x) {
   const Image mesa = glScene->render();
   const oracle::IdImage ids = glScene->renderIds();
   const std::vector<conformance::PartTraits> parts = conformance::partTraits(scene);
-  const std::vector<std::uint8_t> background = {lighting::quantize(scene.image.background.r),
-                                                lighting::quantize(scene.image.background.g),
-                                                lighting::quantize(scene.image.background.b)};
+  const std::vector<std::uint8_t> background = conformance::backgroundBytes(scene);
   const conformance::Criterion criterion = c.texture == conformance::TextureScale::None       ? conformance::kUntextured
                                            : c.texture == conformance::TextureScale::Minified ? conformance::kTexturedMinified
                                                                                              : conformance::kTexturedMagnified;

@@ -45,6 +45,28 @@ std::vector<std::uint8_t> slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
+// Over the covered pixels: emission + ambient + diffuse + specular, quantised, against the beauty image
+// (within 1 unit each, asserted); how many pixels are covered and how many match exactly.
+struct TermsSum {
+  std::size_t covered = 0, exact = 0;
+};
+TermsSum checkTermsAddUp(const AovBuffers& b, const Image& beauty) {
+  TermsSum t;
+  for (std::size_t i = 0; i < b.covered.size(); ++i) {
+    if (!b.covered[i]) continue;
+    ++t.covered;
+    const glm::vec3 sum = b.emission[i] + b.ambient[i] + b.diffuse[i] + b.specular[i];
+    bool same = true;
+    for (int c = 0; c < 3; ++c) {
+      const int q = lighting::quantize(sum[c]);
+      EXPECT_LE(std::abs(q - beauty.rgb[3 * i + c]), 1) << i;
+      same = same && q == beauty.rgb[3 * i + c];
+    }
+    t.exact += same;
+  }
+  return t;
+}
+
 }  // namespace
 
 // emission + ambient + diffuse + specular, clamped and quantised, is the beauty image (Phong and flat:
@@ -55,24 +77,11 @@ TEST(Aov, ColourTermsAddUpToTheBeautyImage) {
     const Scene s = withShading(demoAt(192, 108), shading);
     const Image beauty = renderScene(s, nullptr, kScanline);
     const AovBuffers b = renderAovs(s);
-    std::size_t covered = 0, exact = 0;
-    for (std::size_t i = 0; i < b.covered.size(); ++i) {
-      if (!b.covered[i]) {
-        EXPECT_EQ(b.diffuse[i], glm::vec3(0.0f));
-        continue;
-      }
-      ++covered;
-      const glm::vec3 sum = b.emission[i] + b.ambient[i] + b.diffuse[i] + b.specular[i];
-      bool same = true;
-      for (int c = 0; c < 3; ++c) {
-        const int q = lighting::quantize(sum[c]);
-        ASSERT_LE(std::abs(q - beauty.rgb[3 * i + c]), 1) << i;
-        same = same && q == beauty.rgb[3 * i + c];
-      }
-      exact += same;
-    }
-    EXPECT_GT(covered, b.covered.size() / 3);
-    EXPECT_GE(exact, covered * 999 / 1000);
+    for (std::size_t i = 0; i < b.covered.size(); ++i)
+      if (!b.covered[i]) EXPECT_EQ(b.diffuse[i], glm::vec3(0.0f));
+    const TermsSum t = checkTermsAddUp(b, beauty);
+    EXPECT_GT(t.covered, b.covered.size() / 3);
+    EXPECT_GE(t.exact, t.covered * 999 / 1000);
   }
 }
 
@@ -93,18 +102,10 @@ TEST(Aov, ColourTermsAddUpToTheBeautyImageForEveryModel) {
     s.render.lighting = model.model;
     const Image beauty = renderScene(s, nullptr, kScanline);
     const AovBuffers b = renderAovs(s);
-    std::size_t covered = 0, exact = 0, lit = 0, specular = 0;
+    const auto [covered, exact] = checkTermsAddUp(b, beauty);
+    std::size_t lit = 0, specular = 0;
     for (std::size_t i = 0; i < b.covered.size(); ++i) {
       if (!b.covered[i]) continue;
-      ++covered;
-      const glm::vec3 sum = b.emission[i] + b.ambient[i] + b.diffuse[i] + b.specular[i];
-      bool same = true;
-      for (int c = 0; c < 3; ++c) {
-        const int q = lighting::quantize(sum[c]);
-        ASSERT_LE(std::abs(q - beauty.rgb[3 * i + c]), 1) << i;
-        same = same && q == beauty.rgb[3 * i + c];
-      }
-      exact += same;
       lit += b.diffuse[i] != glm::vec3(0.0f);
       specular += b.specular[i] != glm::vec3(0.0f);
     }
