@@ -165,25 +165,28 @@ PHONG_SIMD_INLINE Float min(const Float& a, const Float& b) {
 PHONG_SIMD_INLINE Float sqrt(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return stdx::sqrt(x); }, a); }
 PHONG_SIMD_INLINE Float floor(const Float& a) { return map([](auto x) PHONG_SIMD_LAMBDA { return stdx::floor(x); }, a); }
 
-// log2 for x > 0 (normal numbers): x = m·2^e with m in [√½, √2), then log2 m = (2/ln 2)·atanh(t),
-// t = (m−1)/(m+1), |t| <= 0.1716, by its odd series to t^9 (truncation below 1e-8).
+// log2 for x > 0 (normal numbers): x = m·2^e with m in [√½, √2) — e and m from the bits by integer
+// arithmetic, (bits − bits(√½)) >> 23 and bits − (e << 23), with no compare or blend — and
+// log2 m = u·q(u), u = m − 1, q a degree-6 polynomial fitted to log2(1+u)/u over u in [√½−1, √2−1] (near-
+// minimax: relative error below 1.2e-6, absolute below 6e-7). Written as u·q(u), the error shrinks with
+// log2 m itself, which is what pow needs: exp2(y·log2 x) turns a relative error δ of the logarithm into an
+// absolute one below δ/e for every y. Measured against the atanh series it replaced (a division, then t to
+// t^9): half the time per vector in isolation (docs/performance.md).
 PHONG_SIMD_INLINE NativeFloat log2(const NativeFloat& x) {
   const NativeInt bits = stdx::__proposed::simd_bit_cast<NativeInt>(x);
-  NativeFloat e = stdx::static_simd_cast<NativeFloat>(((bits >> 23) & 0xFF) - 127);
-  const NativeInt mBits = (bits & 0x007FFFFF) | 0x3F800000;  // m in [1, 2)
-  NativeFloat m = stdx::__proposed::simd_bit_cast<NativeFloat>(mBits);
-  const NativeMask big = m > NativeFloat(1.41421356f);        // fold [√2, 2) to [√½, 1)
-  stdx::where(big, m) = m * 0.5f;
-  stdx::where(big, e) = e + 1.0f;
-  const NativeFloat t = (m - 1.0f) / (m + 1.0f), t2 = t * t, t4 = t2 * t2;
+  const NativeInt e = (bits - 0x3F3504F3) >> 23;  // 0x3F3504F3: √½
+  const NativeFloat m = stdx::__proposed::simd_bit_cast<NativeFloat>(bits - (e << 23));
+  const NativeFloat u = m - 1.0f, u2 = u * u, u4 = u2 * u2;
   // Estrin's scheme, not Horner's: the same terms in fewer dependent steps (the light loop waits on it).
-  const NativeFloat series =
-      t * ((1.0f + t2 * (1.0f / 3.0f)) + t4 * ((1.0f / 5.0f + t2 * (1.0f / 7.0f)) + t4 * (1.0f / 9.0f)));
-  return e + series * 2.88539008f;  // 2/ln 2
+  const NativeFloat q = ((1.44269633f + u * -0.721367717f) + u2 * (0.480648696f + u * -0.359184802f)) +
+                        u4 * ((0.295099795f + u * -0.270977587f) + u2 * 0.176167130f);
+  return stdx::static_simd_cast<NativeFloat>(e) + u * q;
 }
 
-// exp2 for any x: 2^n · 2^f with n = floor(x), f in [0,1), 2^f by its degree-7 Taylor polynomial in f·ln 2
-// (error below 3e-6); x is clamped to [−126, 127] so the result stays a normal float (or 0 after 2^−126).
+// exp2 for any x: 2^n · 2^f with n = floor(x), f in [0,1), 2^f by a degree-5 polynomial 1 + f·r(f) fitted
+// over [0, 1] (near-minimax relative error, below 1e-7; exactly 1 at f = 0, so that exp2 of an integer and
+// pow(1, y) are exact); x is clamped to [−126, 127] so the result stays a normal
+// float (or 0 after 2^−126).
 PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
 #if defined(__AVX512F__)
   // vminps/vmaxps return their second operand for a NaN first one: NaN becomes 127 and the conversion
@@ -196,11 +199,10 @@ PHONG_SIMD_INLINE NativeFloat exp2(const NativeFloat& xIn) {
   x = stdx::min(stdx::max(x, NativeFloat(-126.0f)), NativeFloat(127.0f));
 #endif
   const NativeFloat n = stdx::floor(x);
-  const NativeFloat f = (x - n) * 0.693147181f;  // ln 2
-  // Estrin's scheme (as log2's): four independent pairs, then f² and f⁴ join them.
-  const NativeFloat f2 = f * f, f4 = f2 * f2;
-  const NativeFloat p = ((1.0f + f) + f2 * (1.0f / 2 + f * (1.0f / 6))) +
-                        f4 * ((1.0f / 24 + f * (1.0f / 120)) + f2 * (1.0f / 720 + f * (1.0f / 5040)));
+  const NativeFloat f = x - n, f2 = f * f, f4 = f2 * f2;
+  // Estrin's scheme (as log2's): three independent pairs, then f² and f⁴ join them.
+  const NativeFloat p = ((1.0f + f * 0.693151295f) + f2 * (0.240164444f + f * 0.0557999127f)) +
+                        f4 * (0.00901702978f + f * 0.0018671304f);
   const NativeInt scale = (stdx::static_simd_cast<NativeInt>(n) + 127) << 23;
   return p * stdx::__proposed::simd_bit_cast<NativeFloat>(scale);
 }

@@ -1,8 +1,8 @@
 // The tiled renderer's texture sampler: texture/sampling.h's `sample` on a batch of pixels. The level of
 // detail, the texel coordinates, the wrap and the weights are computed on SIMD lanes; the texels are read
 // lane by lane (a gather). The same rules as the reference — OpenGL's wrap on integer texel indices, the
-// bilinear weights of the fractions, λ's levels — with one difference: log2 is simd::log2's series
-// (absolute error below 1e-6) instead of std::log2, so a trilinear blend weight may differ in its last
+// bilinear weights of the fractions, λ's levels — with one difference: log2 is simd::log2's polynomial
+// (absolute error about 1e-6) instead of std::log2, so a trilinear blend weight may differ in its last
 // bits. tests/kernels/test_tiled_kernels.cpp holds the two within 1e-5 of each other.
 #pragma once
 
