@@ -271,31 +271,70 @@ struct Reflection {
   Vec3<T> primary() const { return globalAmbient + ambient + diffuse; }
 };
 
+// The sums over the lights of one point, and the Reflection they make: what evaluate and evaluateTotals
+// share, so that both perform the same operations in the same order.
+template <class T>
+struct LightSums {
+  Vec3<T> a, d, s;  // Σ att·spot·La, Σ att·spot·diffuseWeight·Ld, Σ att·spot·f·Ls
+};
+template <class T>
+PHONG_LIGHTING_INLINE LightSums<T> noLight() {
+  const T zero(0.0f);
+  return {Vec3<T>(zero, zero, zero), Vec3<T>(zero, zero, zero), Vec3<T>(zero, zero, zero)};
+}
+// Σ att·spot·La·Ma = Ma·Σ (att·spot)·La, and so on: the light colours are summed with their scalar
+// weights (three fused multiply-adds per term and light) and multiplied by the material once. The
+// per-light colour terms of evaluateLight are not needed here and compile away.
+template <class T>
+PHONG_LIGHTING_INLINE void addLight(LightSums<T>& sums, const LightSource& light, const LightTerms<T>& t) {
+  const T scale = t.att * t.spot;
+  sums.a += Vec3<T>::from(light.La) * scale;
+  sums.d += Vec3<T>::from(light.Ld) * (scale * t.diffuseWeight);
+  sums.s += Vec3<T>::from(light.Ls) * (scale * t.f);
+}
+template <class T>
+PHONG_LIGHTING_INLINE Reflection<T> reflectionOf(const LightSums<T>& sums, const SurfaceMaterial& m,
+                                                 const glm::vec3& Ga) {
+  Reflection<T> r;
+  r.emission = Vec3<T>::from(m.Me);
+  r.globalAmbient = Vec3<T>::from(Ga * m.Ma);
+  r.ambient = sums.a * Vec3<T>::from(m.Ma);
+  r.diffuse = sums.d * Vec3<T>::from(m.Md);
+  r.specular = sums.s * Vec3<T>::from(m.Ms);
+  return r;
+}
+
 // I at the world-space point P with unit normal N and unit eye direction E, by the model Facts::M.
 template <class T, class Facts>
 PHONG_LIGHTING_INLINE Reflection<T> evaluate(std::span<const LightSource> lights, const SurfaceMaterial& m,
                                              const glm::vec3& Ga, const Vec3<T>& P, const Vec3<T>& N,
                                              const Vec3<T>& E) {
-  const T zero(0.0f);
-  Reflection<T> r;
-  r.emission = Vec3<T>::from(m.Me);
-  r.globalAmbient = Vec3<T>::from(Ga * m.Ma);
-  // Σ att·spot·La·Ma = Ma·Σ (att·spot)·La, and so on: the light colours are summed with their scalar
-  // weights (three fused multiply-adds per term and light) and multiplied by the material once. The
-  // per-light colour terms of evaluateLight are not needed here and compile away.
-  Vec3<T> a(zero, zero, zero), d(zero, zero, zero), s(zero, zero, zero);
+  LightSums<T> sums = noLight<T>();
   const auto perPoint = perPointOf<typename Facts::M>(N, E, m.model);  // once, for every light
-  for (const LightSource& light : lights) {
-    const LightTerms<T> t = evaluateLight<T, Facts>(light, m, P, N, E, perPoint);
-    const T scale = t.att * t.spot;
-    a += Vec3<T>::from(light.La) * scale;
-    d += Vec3<T>::from(light.Ld) * (scale * t.diffuseWeight);
-    s += Vec3<T>::from(light.Ls) * (scale * t.f);
+  for (const LightSource& light : lights) addLight(sums, light, evaluateLight<T, Facts>(light, m, P, N, E, perPoint));
+  return reflectionOf(sums, m, Ga);
+}
+
+// evaluate(...).total() at `count` points (count <= kMax) at once: totals[i] for P[i], N[i], E[i], each
+// by the same operations in the same order as evaluate. The loop over the lights is the outer one: a
+// light's parameters are read once for all the points, and the points' dependency chains, independent of
+// one another, are what the processor overlaps — the light loop of one SIMD batch of points is bound by
+// its chain's latency (docs/performance.md).
+template <class T, class Facts, int kMax>
+PHONG_LIGHTING_INLINE void evaluateTotals(std::span<const LightSource> lights, const SurfaceMaterial& m,
+                                          const glm::vec3& Ga, int count, const Vec3<T>* P, const Vec3<T>* N,
+                                          const Vec3<T>* E, Vec3<T>* totals) {
+  using PerPoint = decltype(perPointOf<typename Facts::M>(N[0], E[0], m.model));
+  LightSums<T> sums[kMax];
+  PerPoint perPoint[kMax];
+  for (int i = 0; i < count; ++i) {
+    sums[i] = noLight<T>();
+    perPoint[i] = perPointOf<typename Facts::M>(N[i], E[i], m.model);
   }
-  r.ambient = a * Vec3<T>::from(m.Ma);
-  r.diffuse = d * Vec3<T>::from(m.Md);
-  r.specular = s * Vec3<T>::from(m.Ms);
-  return r;
+  for (const LightSource& light : lights)
+    for (int i = 0; i < count; ++i)
+      addLight(sums[i], light, evaluateLight<T, Facts>(light, m, P[i], N[i], E[i], perPoint[i]));
+  for (int i = 0; i < count; ++i) totals[i] = reflectionOf(sums[i], m, Ga).total();
 }
 
 // ---- the model chosen at run time --------------------------------------------------------------------

@@ -402,6 +402,85 @@ TEST(Tiled, SimdModelWithinOneStepOfDouble) {
   }
 }
 
+// Several batches of points at once (lighting::evaluateTotals, the light loop over the lights and then the
+// batches, as the renderer calls it) give each batch what evaluate gives it alone: the same operations in
+// the same order, so bit for bit where the target has no fused multiply-add (and within the last bits where
+// the compiler may fuse differently). Every model, 1 to kMaxPointBatches batches, lights of every kind.
+template <class Facts>
+[[gnu::noinline]] void simdTotals(std::span<const lighting::LightSource> lights, const lighting::SurfaceMaterial& m,
+                                  const glm::vec3& Ga, int count, const lighting::Vec3<simd::Float>* P,
+                                  const lighting::Vec3<simd::Float>* N, const lighting::Vec3<simd::Float>* E,
+                                  lighting::Vec3<simd::Float>* totals) {
+  lighting::evaluateTotals<simd::Float, Facts, render::kMaxPointBatches>(lights, m, Ga, count, P, N, E, totals);
+}
+
+TEST(Tiled, BatchesTogetherComputeEachBatchAlone) {
+  using lighting::Vec3;
+  using simd::Float;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  std::vector<lighting::LightSource> lights;
+  for (LightType type : {LightType::Point, LightType::Directional, LightType::Spot, LightType::Point}) {
+    Light l;
+    l.type = type;
+    l.position = {u(rng) * 3, u(rng) * 3, 1 + u(rng)};
+    l.direction = {u(rng), u(rng), -1.0f};
+    l.spotCutoff = 50;
+    l.spotExponent = 3;
+    l.linearAttenuation = 0.1f;
+    l.quadraticAttenuation = 0.05f;
+    l.ambient = {0.1f, 0.05f, 0.0f};
+    lights.push_back(lighting::prepareLight(l));
+  }
+  const glm::vec3 Ga(0.2f);
+  int compared = 0;
+  auto check = [&]<LightingModel M>() {
+    using Facts = lighting::RuntimeFacts<lighting::ModelOf<M>>;
+    Material material;
+    material.specular = {0.8f, 0.8f, 0.8f};
+    material.shininess = 20.5f;
+    material.parameters = {{"sigma", 0.9f}, {"roughness", 0.2f}, {"f0", 0.3f}, {"minnaert", 0.8f}};
+    const lighting::SurfaceMaterial m = lighting::prepareMaterial(material, M);
+    for (int count = 1; count <= render::kMaxPointBatches; ++count) {
+      Vec3<Float> P[render::kMaxPointBatches], N[render::kMaxPointBatches], E[render::kMaxPointBatches];
+      Vec3<Float> totals[render::kMaxPointBatches];
+      auto random = [&](float scale, float z) {
+        return Vec3<Float>(Float::generate([&](int) { return u(rng) * scale; }),
+                           Float::generate([&](int) { return u(rng) * scale; }),
+                           Float::generate([&](int) { return z + u(rng) * scale; }));
+      };
+      for (int b = 0; b < count; ++b) {
+        P[b] = random(2.0f, 0.0f);
+        N[b] = lighting::normalize(random(1.0f, 0.5f));
+        E[b] = lighting::normalize(random(0.5f, 1.0f));
+      }
+      simdTotals<Facts>(lights, m, Ga, count, P, N, E, totals);
+      for (int b = 0; b < count; ++b) {
+        const Vec3<Float> alone = simdTotal<Facts>(lights, m, Ga, P[b], N[b], E[b]);
+        for (int l = 0; l < Float::kLanes; ++l) {
+          const float together[3] = {totals[b].x[l], totals[b].y[l], totals[b].z[l]};
+          const float single[3] = {alone.x[l], alone.y[l], alone.z[l]};
+          for (int c = 0; c < 3; ++c) {
+#if defined(__FMA__)
+            // Compiled in another context, the compiler may fuse a product into a multiply-add here and
+            // not there: the last bits may differ, not more.
+            EXPECT_LE(std::abs(together[c] - single[c]), 1e-6f * std::max(1.0f, std::abs(single[c])))
+#else
+            EXPECT_EQ(together[c], single[c])
+#endif
+                << lightingModelInfo(M).name << " count " << count << " batch " << b << " lane " << l;
+          }
+          ++compared;
+        }
+      }
+    }
+  };
+#define PHONG_CHECK_MODEL(Type, name) check.template operator()<LightingModel::Type>();
+  PHONG_LIGHTING_MODELS(PHONG_CHECK_MODEL)
+#undef PHONG_CHECK_MODEL
+  EXPECT_EQ(compared, kLightingModelCount * 36 * Float::kLanes);
+}
+
 // The light loop with what the renderer knows in advance (lighting::KnownFacts: the model, point lights
 // only, Msh = 2^K) against the general loop and the double reference, for every model of the list that has
 // such a loop in the renderer (render/tiled/light_loops.h: K = 0 for a model without shininess, one K for
@@ -484,7 +563,9 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
       }
     }
     EXPECT_EQ(lanes, 39 * Float::kLanes);
-    EXPECT_LT(worstRelative, 1e-6) << lightingModelInfo(M).name << ", Msh 2^" << K;
+    // 1e-5: a fused multiply-add where the other loop rounds twice moves Cook–Torrance's D by its
+    // cancellation, 1 − (1 − α²)·(N·H)² near N·H = 1 (×25 at roughness 0.2; 3.8e-6 measured).
+    EXPECT_LT(worstRelative, 1e-5) << lightingModelInfo(M).name << ", Msh 2^" << K;
     EXPECT_LE(worstStep, 1) << lightingModelInfo(M).name << ", Msh 2^" << K;
     std::printf("%-14s KnownFacts<K = %d>: worst %.3g relative to the general loop, %d/255 from double\n",
                 std::string(lightingModelInfo(M).name).c_str(), K, worstRelative, worstStep);
@@ -744,13 +825,16 @@ TEST(Tiled, BatchLightingMatchesThePointByPointReference) {
           const render::ShadeContext ctx = prepared.shadeContext(prepared.parts[0], back);
           const float sign = back ? -1.0f : 1.0f;
           for (int trial = 0; trial < 20; ++trial) {
-            glm::vec3 P[kLanes], N[kLanes], out[kLanes];
-            for (int l = 0; l < kLanes; ++l) {
+            // 1 to kMaxPointBatches batches at once, as the light loop takes them.
+            const int batches = 1 + trial % render::kMaxPointBatches;
+            constexpr int kMax = render::kMaxPointBatches * kLanes;
+            glm::vec3 P[kMax], N[kMax], out[kMax];
+            for (int l = 0; l < batches * kLanes; ++l) {
               P[l] = glm::vec3(u(rng), u(rng), u(rng)) * 1.5f;
               N[l] = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0.0f, 0.0f, 1e-3f));
             }
-            render::shadeBatch(ctx, render::totalFor(ctx), P, N, sign, out);
-            for (int l = 0; l < kLanes; ++l) {
+            render::shadeBatches(ctx, render::totalFor(ctx), batches, P, N, sign, out);
+            for (int l = 0; l < batches * kLanes; ++l) {
               const glm::vec3 expected = render::shadePoint(ctx, P[l], sign * N[l]);
               for (int k = 0; k < 3; ++k)
                 worst = std::max(worst, std::abs(lighting::quantize(out[l][k]) - lighting::quantize(expected[k])));
@@ -760,7 +844,8 @@ TEST(Tiled, BatchLightingMatchesThePointByPointReference) {
         }
       }
   EXPECT_LE(worst, 1);
-  EXPECT_EQ(compared, 3 * 4 * 2 * 2 * 20 * kLanes);
+  static_assert(render::kMaxPointBatches == 8);
+  EXPECT_EQ(compared, 3 * 4 * 2 * 2 * 82 * kLanes);  // 82: the batches of the 20 trials, 1 + trial % 8 each
 }
 
 // The texture sampler on lanes (render/tiled/texture_lanes.h) against the reference (texture/sampling.h),

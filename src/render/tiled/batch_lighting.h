@@ -16,19 +16,27 @@
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 
-// out[l] = the clamped model of ctx (its light loop `total`) at P[l] with the unit normal sign·N[l], for
-// the kLanes lanes.
-inline void shadeBatch(const ShadeContext& ctx, TotalFn total, const glm::vec3* P, const glm::vec3* N, float sign,
-                       glm::vec3* out) {
+// out[i] = the clamped model of ctx (its light loop `total`) at P[i] with the unit normal sign·N[i], for
+// the batches·kLanes points (batches <= kMaxPointBatches: the light loop takes them together).
+inline void shadeBatches(const ShadeContext& ctx, TotalFn total, int batches, const glm::vec3* P, const glm::vec3* N,
+                         float sign, glm::vec3* out) {
   using simd::Float;
   using V3 = lighting::Vec3<Float>;
   auto lane = [](const glm::vec3* a, int k) { return Float::generate([&](int l) { return a[l][k]; }); };
-  const V3 p(lane(P, 0), lane(P, 1), lane(P, 2));
+  V3 p[kMaxPointBatches], n[kMaxPointBatches], E[kMaxPointBatches], sums[kMaxPointBatches];
   const Float s(sign);
-  const V3 n(lane(N, 0) * s, lane(N, 1) * s, lane(N, 2) * s);
-  const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - p) : V3::from(ctx.backwardWorld);
-  const V3 c = lighting::clampColor(total(ctx, p, n, E));
-  for (int l = 0; l < Float::kLanes; ++l) out[l] = {c.x[l], c.y[l], c.z[l]};
+  for (int b = 0; b < batches; ++b) {
+    const glm::vec3* Pb = P + b * kLanes;
+    const glm::vec3* Nb = N + b * kLanes;
+    p[b] = V3(lane(Pb, 0), lane(Pb, 1), lane(Pb, 2));
+    n[b] = V3(lane(Nb, 0) * s, lane(Nb, 1) * s, lane(Nb, 2) * s);
+    E[b] = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - p[b]) : V3::from(ctx.backwardWorld);
+  }
+  total(ctx, batches, p, n, E, sums);
+  for (int b = 0; b < batches; ++b) {
+    const V3 c = lighting::clampColor(sums[b]);
+    for (int l = 0; l < Float::kLanes; ++l) out[b * kLanes + l] = {c.x[l], c.y[l], c.z[l]};
+  }
 }
 
 }  // namespace PHONG_SIMD_NAMESPACE

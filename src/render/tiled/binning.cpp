@@ -63,16 +63,18 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
     }
     const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
     const std::vector<pipeline::ClipVertex>& v = parts.vertices[p];
-    glm::vec3 C[kLanes], N[kLanes], color[kLanes];
-    std::size_t slot[kLanes];  // the batch's triangles (frame indices)
+    constexpr int kBlock = kMaxPointBatches * kLanes;  // the light loop takes kMaxPointBatches batches at once
+    glm::vec3 C[kBlock], N[kBlock], color[kBlock];
+    std::size_t slot[kBlock];  // the block's triangles (frame indices)
     int n = 0;
     auto flush = [&] {
       if (n == 0) return;
-      for (int l = n; l < kLanes; ++l) C[l] = C[0], N[l] = N[0];
-      shadeBatch(parts.fronts[p], parts.frontTotals[p], C, N, 1.0f, color);
+      const int batches = (n + kLanes - 1) / kLanes;
+      for (int l = n; l < batches * kLanes; ++l) C[l] = C[0], N[l] = N[0];
+      shadeBatches(parts.fronts[p], parts.frontTotals[p], batches, C, N, 1.0f, color);
       for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin)] = color[l];
       if (scene.settings.twoSided) {
-        shadeBatch(parts.backs[p], parts.backTotals[p], C, N, -1.0f, color);
+        shadeBatches(parts.backs[p], parts.backTotals[p], batches, C, N, -1.0f, color);
         for (int l = 0; l < n; ++l) chunk.flat[2 * (slot[l] - chunk.begin) + 1] = color[l];
       }
       n = 0;
@@ -87,11 +89,11 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
                                                              scene.settings.cull, grid.width, grid.height,
                                                              grid.reach) != Drop::Kept;
       if (dropped) continue;
-      const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatch signs N
+      const FlatPoint f = flatPoint(v[i0].v.pWorld, v[i1].v.pWorld, v[i2].v.pWorld);  // front; shadeBatches signs N
       C[n] = f.pWorld;
       N[n] = f.nWorld;
       slot[n++] = t;
-      if (n == kLanes) flush();
+      if (n == kBlock) flush();
     }
     flush();
     block += blocks;

@@ -29,8 +29,12 @@ struct SimdTexels {
   SimdVec3 ke, ka, kd, ks;
 };
 
-// The model's sum over the lights at the batch's points P with unit normals N and unit E, unclamped.
-using TotalFn = SimdVec3 (*)(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E);
+// The model's sums over the lights at `count` batches of points (count <= kMaxPointBatches): totals[i]
+// at the points P[i] with unit normals N[i] and unit E[i], unclamped (lighting::evaluateTotals: the
+// batches' chains overlap, light by light).
+inline constexpr int kMaxPointBatches = 8;
+using TotalFn = void (*)(const ShadeContext& ctx, int count, const SimdVec3* P, const SimdVec3* N, const SimdVec3* E,
+                         SimdVec3* totals);
 
 // The same with each term times its texel (lighting::Reflection::modulated), by the general loop. Its own
 // function, not a branch in the specialised ones: beside it the compiler fused the untextured sum's
@@ -58,8 +62,10 @@ struct ModelTotals {
 ModelTotals modelTotals(LightingModel model);
 
 template <class Facts>
-SimdVec3 reflectedTotal(const ShadeContext& ctx, const SimdVec3& P, const SimdVec3& N, const SimdVec3& E) {
-  return lighting::evaluate<simd::Float, Facts>(ctx.lights, ctx.material, ctx.Ga, P, N, E).total();
+void reflectedTotal(const ShadeContext& ctx, int count, const SimdVec3* P, const SimdVec3* N, const SimdVec3* E,
+                    SimdVec3* totals) {
+  lighting::evaluateTotals<simd::Float, Facts, kMaxPointBatches>(ctx.lights, ctx.material, ctx.Ga, count, P, N, E,
+                                                                 totals);
 }
 
 template <class Model, int... K>

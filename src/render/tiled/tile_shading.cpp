@@ -82,7 +82,7 @@ template <const AttributeSet& Set, class At>
 // group, whose triangle ids are ids[l]; writes their RGB8 into out[3l..3l+2].
 template <class At>
 void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
-                            std::uint8_t* out) const {
+                            std::uint8_t* out, PhongQueue* queue) const {
   const std::size_t partIndex = group / 2;
   const PreparedPart& part = scene_.parts[partIndex];
   if (part.textured()) return shadeTexturedLanes(group, ids, lanes, at, out);
@@ -93,16 +93,46 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
     return writePixelsIn(space, V3(a[0], a[1], a[2]), lanes, out);
   }
   const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
+  if (!queue) {
+    V3 P, N, E, total;
+    phongPoints(ctx, ids, lanes, at, P, N, E);
+    ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, 1, &P, &N, &E, &total);
+    return writePixelsIn(space, total, lanes, out);
+  }
+  if (queue->count > 0 && queue->group != group) flush(*queue);
+  const int b = queue->count++;
+  queue->group = group;
+  queue->lanes[b] = lanes;
+  queue->out[b] = out;
+  phongPoints(ctx, ids, lanes, at, queue->P[b], queue->N[b], queue->E[b]);
+  if (queue->count == kMaxPointBatches) flush(*queue);
+}
+
+void TileShader::flush(PhongQueue& queue) const {
+  if (queue.count == 0) return;
+  const std::uint32_t g = queue.group;
+  const std::size_t partIndex = g / 2;
+  V3 totals[kMaxPointBatches];
+  ((g & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex]((g & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex],
+                                                                queue.count, queue.P, queue.N, queue.E, totals);
+  for (int b = 0; b < queue.count; ++b) writePixelsIn(scene_.settings.colorSpace, totals[b], queue.lanes[b], queue.out[b]);
+  queue.count = 0;
+}
+
+// Phong shading's P, N and E at the lanes (untextured or textured).
+template <class At>
+[[gnu::always_inline]] inline void TileShader::phongPoints(const ShadeContext& ctx, const std::uint32_t* ids,
+                                                           std::uint32_t lanes, const At& at, V3& P, V3& N,
+                                                           V3& E) const {
   Float a[kPhongAttributes.components() - 1];
   interpolate<kPhongAttributes>(ids, lanes, at, a);
   constexpr int kP = kPhongAttributes.first(Attribute::Position) - 1, kN = kPhongAttributes.first(Attribute::Normal) - 1;
-  const V3 P(a[kP], a[kP + 1], a[kP + 2]);
-  const V3 N = phongNormal(V3(a[kN], a[kN + 1], a[kN + 2]), scene_.settings.normalize, [&](int f) {
+  P = V3(a[kP], a[kP + 1], a[kP + 2]);
+  N = phongNormal(V3(a[kN], a[kN + 1], a[kN + 2]), scene_.settings.normalize, [&](int f) {
     const int first = __builtin_ctz(lanes);
     return Float::generate([&](int l) { return bins_.record(ids[(lanes >> l & 1) ? l : first])[f]; });
   });
-  const V3 E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
-  writePixelsIn(space, ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, P, N, E), lanes, out);
+  E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
 }
 
 // The lanes' (u, v) and derivatives from their records' planes of u/w, v/w and 1/w:
@@ -189,7 +219,8 @@ void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* id
 // A segment of n pixels that shows more than one triangle, of several material groups: each group's lanes
 // shaded on their own.
 template <class At>
-void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const {
+void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out,
+                                   PhongQueue* queue) const {
   std::uint32_t group[kLanes];
   std::uint32_t pending = 0;  // lanes still to shade
   for (int l = 0; l < n; ++l) {
@@ -203,7 +234,7 @@ void TileShader::shadeMixedSegment(const std::uint32_t* ids, int n, const At& at
     for (int l = 0; l < n; ++l)
       if ((pending >> l & 1) && group[l] == g) lanes |= 1u << l;
     pending &= ~lanes;
-    shadeLanes(g, ids, lanes, at, out);
+    shadeLanes(g, ids, lanes, at, out, queue);
   }
 }
 
@@ -211,13 +242,36 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
   std::uint32_t ids[kLanes];
   std::fill(ids, ids + kLanes, id);
   const std::uint32_t g = bins_.group(id);
+  const std::size_t partIndex = g / 2;
+  const PreparedPart& part = scene_.parts[partIndex];
+  const bool phong = part.shading == Shading::Phong && !part.textured();
+  const ShadeContext& ctx = (g & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
+  const TotalFn total = ((g & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex];
   for (int y = 0; y < th; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     // The image's lines are first touched here (no background is written under such a tile): ask for
     // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
     if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
-    for (int x0 = 0; x0 < tw; x0 += kLanes)
-      shadeLanes(g, ids, lanesBelow(std::min(kLanes, tw - x0)), RowCentres{tx + x0, ty + y}, row + 3 * x0);
+    if (!phong) {
+      for (int x0 = 0; x0 < tw; x0 += kLanes)
+        shadeLanes(g, ids, lanesBelow(std::min(kLanes, tw - x0)), RowCentres{tx + x0, ty + y}, row + 3 * x0);
+      continue;
+    }
+    // Phong: the row's batches through the light loop together (lighting::evaluateTotals), their points
+    // first, in a loop of their own (measured: faster than PhongQueue's batch by batch).
+    for (int x0 = 0; x0 < tw; x0 += kLanes * kMaxPointBatches) {
+      V3 P[kMaxPointBatches], N[kMaxPointBatches], E[kMaxPointBatches], totals[kMaxPointBatches];
+      const int count = std::min(kMaxPointBatches, (tw - x0 + kLanes - 1) / kLanes);
+      for (int b = 0; b < count; ++b) {
+        const int x = x0 + b * kLanes;
+        phongPoints(ctx, ids, lanesBelow(std::min(kLanes, tw - x)), RowCentres{tx + x, ty + y}, P[b], N[b], E[b]);
+      }
+      total(ctx, count, P, N, E, totals);
+      for (int b = 0; b < count; ++b) {
+        const int x = x0 + b * kLanes;
+        writePixelsIn(scene_.settings.colorSpace, totals[b], lanesBelow(std::min(kLanes, tw - x)), row + 3 * x);
+      }
+    }
   }
 }
 
@@ -225,30 +279,32 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
 // returns how many were shaded.
 template <class At>
 [[gnu::always_inline]] inline std::uint32_t TileShader::shadeSegment(const std::uint32_t* ids, int n, const At& at,
-                                                                     std::uint8_t* out) const {
+                                                                     std::uint8_t* out, PhongQueue* queue) const {
   // The common case, a whole segment of one triangle: one comparison, one record lookup.
   if (n == kLanes && ids[0] != kNoTriangle && sameId(ids, ids[0]) == lanesBelow(kLanes)) {
-    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), at, out);
+    shadeLanes(bins_.group(ids[0]), ids, lanesBelow(kLanes), at, out, queue);
     return kLanes;
   }
   const std::uint32_t lanes = ~sameId(ids, kNoTriangle) & lanesBelow(n);
   if (!lanes) return 0;
   if (bins_.oneGroup)
-    shadeLanes(*bins_.oneGroup, ids, lanes, at, out);
+    shadeLanes(*bins_.oneGroup, ids, lanes, at, out, queue);
   else
-    shadeMixedSegment(ids, n, at, out);
+    shadeMixedSegment(ids, n, at, out, queue);
   return static_cast<std::uint32_t>(__builtin_popcount(lanes));
 }
 
 std::uint64_t TileShader::shadeVisible(const raster::tiled::TileBuffers& tile, const TileRect& rect, int tx, int ty,
                                        int tw, const ImageView& image) const {
   std::uint64_t shaded = 0;
+  PhongQueue queue;
   for (int y = rect.y0; y < rect.y1; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes)
       shaded += shadeSegment(&tile.id[y * kTileSize + x0], std::min(kLanes, tw - x0), RowCentres{tx + x0, ty + y},
-                             row + 3 * x0);
+                             row + 3 * x0, &queue);
   }
+  flush(queue);
   return shaded;
 }
 

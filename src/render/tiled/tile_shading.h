@@ -16,6 +16,7 @@
 #include "render/prepared_scene.h"
 #include "render/tiled/binning.h"
 #include "render/tiled/lanes.h"
+#include "render/tiled/light_loops.h"
 #include "render/tiled/shading_record.h"
 #include "render/tiled/simd_float.h"
 #include "render/tiled/texture_lanes.h"
@@ -59,6 +60,16 @@ struct MultisampleScratch {
   std::vector<std::uint8_t> extra;     // 3 bytes per slot
 };
 
+// Phong-shaded batches of points of one material group waiting for the light loop, which takes up to
+// kMaxPointBatches of them at once (lighting::evaluateTotals): their P, N, E and where their pixels go.
+struct PhongQueue {
+  int count = 0;
+  std::uint32_t group = 0;
+  lighting::Vec3<simd::Float> P[kMaxPointBatches], N[kMaxPointBatches], E[kMaxPointBatches];
+  std::uint32_t lanes[kMaxPointBatches];
+  std::uint8_t* out[kMaxPointBatches];
+};
+
 class TileShader {
  public:
   TileShader(const PreparedScene& scene, const FrameParts& parts, const FrameBins& bins)
@@ -80,9 +91,16 @@ class TileShader {
   // At: RowCentres or PackedCentres.
   template <const AttributeSet& Set, class At>
   void interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at, simd::Float* out) const;
+  // queue: Phong shading's batches wait there for the light loop (flush: its pixels are written);
+  // without one they are shaded at once.
   template <class At>
   void shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
-                  std::uint8_t* out) const;
+                  std::uint8_t* out, PhongQueue* queue = nullptr) const;
+  void flush(PhongQueue& queue) const;
+  template <class At>
+  void phongPoints(const ShadeContext& ctx, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
+                   lighting::Vec3<simd::Float>& P, lighting::Vec3<simd::Float>& N,
+                   lighting::Vec3<simd::Float>& E) const;
   template <class At>
   void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                           std::uint8_t* out) const;
@@ -92,9 +110,10 @@ class TileShader {
   void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                    lighting::Vec3<simd::Float> (&k)[4]) const;
   template <class At>
-  void shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const;
+  void shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out, PhongQueue* queue) const;
   template <class At>
-  std::uint32_t shadeSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out) const;
+  std::uint32_t shadeSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out,
+                             PhongQueue* queue = nullptr) const;
 
   const PreparedScene& scene_;
   const FrameParts& parts_;

@@ -89,19 +89,21 @@ void runVertexTask(const PreparedScene& scene, const VertexTask& t, int width, i
     return;
   }
   if (part.shading != Shading::Gouraud) return;
-  // The model at every vertex, kLanes vertices at a time (front, and back for two-sided lighting), as the
-  // reference's processVertices (render/triangle_setup.h) computes it one vertex at a time.
-  glm::vec3 P[kLanes], N[kLanes], color[kLanes];
-  for (std::size_t i = t.begin; i < t.end; i += kLanes) {
-    const int n = static_cast<int>(std::min<std::size_t>(kLanes, t.end - i));
-    for (int l = 0; l < kLanes; ++l) {
+  // The model at every vertex, kMaxPointBatches·kLanes vertices at a time (front, and back for two-sided
+  // lighting), as the reference's processVertices (render/triangle_setup.h) computes it one vertex at a time.
+  constexpr int kBlock = kMaxPointBatches * kLanes;
+  glm::vec3 P[kBlock], N[kBlock], color[kBlock];
+  for (std::size_t i = t.begin; i < t.end; i += kBlock) {
+    const int n = static_cast<int>(std::min<std::size_t>(kBlock, t.end - i));
+    const int batches = (n + kLanes - 1) / kLanes;
+    for (int l = 0; l < batches * kLanes; ++l) {
       P[l] = v[i + std::min(l, n - 1)].v.pWorld;
       N[l] = v[i + std::min(l, n - 1)].v.nWorld;
     }
-    shadeBatch(parts.fronts[t.part], parts.frontTotals[t.part], P, N, 1.0f, color);
+    shadeBatches(parts.fronts[t.part], parts.frontTotals[t.part], batches, P, N, 1.0f, color);
     for (int l = 0; l < n; ++l) v[i + l].v.color = color[l];
     if (scene.settings.twoSided) {
-      shadeBatch(parts.backs[t.part], parts.backTotals[t.part], P, N, -1.0f, color);
+      shadeBatches(parts.backs[t.part], parts.backTotals[t.part], batches, P, N, -1.0f, color);
       for (int l = 0; l < n; ++l) parts.backColors[t.part][i + l] = color[l];
     }
   }
