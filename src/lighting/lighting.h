@@ -285,12 +285,13 @@ PHONG_LIGHTING_INLINE LightSums<T> noLight() {
 // Σ att·spot·La·Ma = Ma·Σ (att·spot)·La, and so on: the light colours are summed with their scalar
 // weights (three fused multiply-adds per term and light) and multiplied by the material once. The
 // per-light colour terms of evaluateLight are not needed here and compile away.
-template <class T>
+// A model without a specular term (kHasSpecular) leaves Σ Ls·f at 0.
+template <class Model, class T>
 PHONG_LIGHTING_INLINE void addLight(LightSums<T>& sums, const LightSource& light, const LightTerms<T>& t) {
   const T scale = t.att * t.spot;
   sums.a += Vec3<T>::from(light.La) * scale;
   sums.d += Vec3<T>::from(light.Ld) * (scale * t.diffuseWeight);
-  sums.s += Vec3<T>::from(light.Ls) * (scale * t.f);
+  if constexpr (kHasSpecular<Model>) sums.s += Vec3<T>::from(light.Ls) * (scale * t.f);
 }
 template <class T>
 PHONG_LIGHTING_INLINE Reflection<T> reflectionOf(const LightSums<T>& sums, const SurfaceMaterial& m,
@@ -311,7 +312,8 @@ PHONG_LIGHTING_INLINE Reflection<T> evaluate(std::span<const LightSource> lights
                                              const Vec3<T>& E) {
   LightSums<T> sums = noLight<T>();
   const auto perPoint = perPointOf<typename Facts::M>(N, E, m.model);  // once, for every light
-  for (const LightSource& light : lights) addLight(sums, light, evaluateLight<T, Facts>(light, m, P, N, E, perPoint));
+  for (const LightSource& light : lights)
+    addLight<typename Facts::M>(sums, light, evaluateLight<T, Facts>(light, m, P, N, E, perPoint));
   return reflectionOf(sums, m, Ga);
 }
 
@@ -333,7 +335,7 @@ PHONG_LIGHTING_INLINE void evaluateTotals(std::span<const LightSource> lights, c
   }
   for (const LightSource& light : lights)
     for (int i = 0; i < count; ++i)
-      addLight(sums[i], light, evaluateLight<T, Facts>(light, m, P[i], N[i], E[i], perPoint[i]));
+      addLight<typename Facts::M>(sums[i], light, evaluateLight<T, Facts>(light, m, P[i], N[i], E[i], perPoint[i]));
   for (int i = 0; i < count; ++i) totals[i] = reflectionOf(sums[i], m, Ga).total();
 }
 

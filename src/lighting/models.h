@@ -36,6 +36,12 @@ PHONG_LIGHTING_MODELS(PHONG_MODEL_OF)
 template <LightingModel M>
 using ModelOf = typename ModelOfEnum<M>::type;
 
+// Whether the model has a specular term: one whose specular formula is "0" (Lambert, Oren–Nayar,
+// Minnaert) has none, and the light loop does not sum Ls·0 for it (four operations of a light's ~26 in
+// Lambert's loop).
+template <class M>
+inline constexpr bool kHasSpecular = M::kSpecular != std::string_view("0");
+
 #define PHONG_MODEL_CHECK(Type, name)                                                             \
   static_assert(LightingModelType<models::Type>, "lighting/models/: " #Type " lacks part of the " \
                                                  "interface of lighting/model.h");                \
