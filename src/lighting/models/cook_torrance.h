@@ -63,7 +63,7 @@ struct CookTorrance {
   }
 
   template <class T, class Power>
-  PHONG_LIGHTING_INLINE static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>& N, const Vec3<T>& E,
+  PHONG_LIGHTING_INLINE static ModelTerms<T> terms(const LightGeometry<T>& g, const Vec3<T>&, const Vec3<T>& E,
                                                    const ModelConstants& k, const Power&, const PerPoint<T>& pp) {
     using std::max;
     using std::min;
@@ -71,24 +71,31 @@ struct CookTorrance {
     const T zero(0.0f), one(1.0f);
     const T a2(k[0]), F0(k[1]);
     ModelTerms<T> t;
-    const Vec3<T> H = normalize(g.toL + E * g.lengthToL);  // as Blinn-Phong's
-    t.direction = H;
-    const T NdotH = dot(N, H);
-    const T EdotH = min(max(dot(E, H), zero), one);
-    t.RdotE = NdotH;
-    const T d = NdotH * NdotH * (a2 - one) + one;
+    // H = (L + E)/|L + E| is not normalised for the weight: with s = |L + E|², N·H = (N·L + N·E)/√s,
+    // E·H = √s/2 and d = (N·H)²·(α² − 1) + 1 = num/s, num = (N·L + N·E)²·(α² − 1) + s — a division and
+    // two dot products fewer per light than through H. s from the vector toL + E·|LV| = |LV|·(L + E)
+    // (not as 2 + 2·L·E, which loses s's digits where L ≈ −E: the paper's test at grazing incidence).
+    const Vec3<T> Hraw = g.toL + E * g.lengthToL;
+    const T s = dot(Hraw, Hraw) * (g.invLV * g.invLV);
+    const T sum = g.NdotL + pp.NdotE;
+    const T EdotH = min(T(0.5f) * sqrt(s), one);
+    const T num = sum * sum * (a2 - one) + s;
     const T m = one - EdotH, m2 = m * m;
     const T F = F0 + (one - F0) * (m2 * m2 * m);
     const T nl = max(g.NdotL, zero);
     const T rootL = sqrt(a2 + (one - a2) * nl * nl);
     // The specular weight is linear in the reciprocal: a SIMD estimate of it only scales the colour.
-    const T spec = a2 * F * nl * pp.invE * reciprocal(d * d * (nl + rootL));
+    const T spec = a2 * F * nl * pp.invE * (s * s) * reciprocal(num * num * (nl + rootL));
     t.diffuse = nl;
     t.specular = select(g.NdotL > zero, select(pp.NdotE > zero, spec, zero), zero);
+    // For explain (a light loop does not read them: they compile away).
+    const T NdotH = sum * rsqrt(s);
+    t.direction = normalize(Hraw);  // as Blinn-Phong's H
+    t.RdotE = NdotH;
     t.q[0] = NdotH;
     t.q[1] = pp.NdotE;
     t.q[2] = EdotH;
-    t.q[3] = a2 / (T(3.14159265358979f) * d * d);
+    t.q[3] = a2 * (s * s) / (T(3.14159265358979f) * num * num);
     t.q[4] = F;
     t.q[5] = (T(2.0f) * nl / (nl + rootL)) * (T(2.0f) * pp.ne / (pp.ne + pp.rootE));
     return t;
