@@ -763,7 +763,7 @@ TEST(Tiled, PixelPackingWritesQuantizedBytesOfTheMaskedLanesOnly) {
   }
 }
 
-// A segment's lanes by triangle id (sameId: AVX-512 and AVX2 one compare) against the plain loop, and the
+// A segment's lanes by triangle id (sameId, sameIds: AVX-512 and AVX2 one compare) against the plain loop, and the
 // blend of a triangle's values into its lanes (blendLanes: a mask register, an integer compare, or laneMask)
 // against a lane-by-lane choice: random ids from a few distinct values (as a segment of a dense mesh) and
 // every mask of the first 8 lanes, then random ones.
@@ -775,6 +775,9 @@ TEST(Tiled, SegmentLanesMatchTheReference) {
     for (auto& id : ids) id = trial % 7 == 0 ? raster::tiled::kNoTriangle : static_cast<std::uint32_t>(rng() % 4);
     const std::uint32_t id = trial % 5 == 0 ? raster::tiled::kNoTriangle : static_cast<std::uint32_t>(rng() % 4);
     ASSERT_EQ(render::sameId(ids, id), render::sameIdReference(ids, id)) << "trial " << trial;
+    std::uint32_t others[kLanes];
+    for (int l = 0; l < kLanes; ++l) others[l] = rng() % 3 == 0 ? ids[l] : static_cast<std::uint32_t>(rng() % 4);
+    ASSERT_EQ(render::sameIds(ids, others), render::sameIdsReference(ids, others)) << "trial " << trial;
     const std::uint32_t bits = (trial < 256 ? static_cast<std::uint32_t>(trial) : static_cast<std::uint32_t>(rng())) &
                                render::lanesBelow(kLanes);
     float a[kLanes], b[kLanes];

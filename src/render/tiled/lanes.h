@@ -60,6 +60,37 @@ inline std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
   return sameIdReference(ids, id);
 }
 
+// The lanes l with a[l] == b[l], as a bit mask (the multisampled tile: where a sample shows what the first
+// shows): the plain loop, and on the target's registers.
+inline std::uint32_t sameIdsReference(const std::uint32_t* a, const std::uint32_t* b) {
+  std::uint32_t m = 0;
+  for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(a[l] == b[l]) << l;
+  return m;
+}
+inline std::uint32_t sameIds(const std::uint32_t* a, const std::uint32_t* b) {
+#if defined(__AVX512F__)
+  if constexpr (kLanes % 16 == 0) {
+    std::uint32_t m = 0;
+    for (int r = 0; r < kLanes / 16; ++r)
+      m |= static_cast<std::uint32_t>(_mm512_cmpeq_epi32_mask(_mm512_loadu_si512(a + 16 * r), _mm512_loadu_si512(b + 16 * r)))
+           << (16 * r);
+    return m;
+  }
+#endif
+#if defined(__AVX2__)
+  if constexpr (simd::kNativeLanes == 8) {
+    std::uint32_t m = 0;
+    for (int r = 0; r < kLanes / 8; ++r)
+      m |= static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(
+               _mm256_cmpeq_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + 8 * r)),
+                                  _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b + 8 * r))))))
+           << (8 * r);
+    return m;
+  }
+#endif
+  return sameIdsReference(a, b);
+}
+
 // out's lanes in the bit mask `bits` replaced by a's: simd::select with laneMask, but on AVX-512 with a mask
 // register and on AVX2 with the mask made from the bits by an integer compare (laneMask's generated floats
 // are built lane by lane). A selection: the same bits whichever way.

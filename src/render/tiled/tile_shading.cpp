@@ -331,19 +331,30 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
   std::memcpy(scratch.extra.data(), background, 3);
   std::size_t edges = 0, slots = 1;
   std::uint64_t shaded = 0;
-  // The queue of extra shadings: triangle, pixel centre, the slot its bytes go to.
-  std::uint32_t queueIds[kLanes];
-  float queueX[kLanes], queueY[kLanes];
-  std::uint32_t queueSlot[kLanes];
+  // The queue of extra shadings: triangle, pixel centre, the slot its bytes go to; kMaxPointBatches
+  // segments of kLanes, which go through the light loop together (PhongQueue).
+  constexpr int kQueue = kMaxPointBatches * kLanes;
+  std::uint32_t queueIds[kQueue];
+  float queueX[kQueue], queueY[kQueue];
+  std::uint32_t queueSlot[kQueue];
   int queued = 0;
-  auto flush = [&] {
+  auto flushExtra = [&] {
     if (queued == 0) return;
-    for (int l = queued; l < kLanes; ++l) queueIds[l] = kNoTriangle, queueX[l] = queueX[0], queueY[l] = queueY[0];
-    std::uint8_t out[3 * kLanes];
-    shaded += shadeSegment(queueIds, queued, PackedCentres{Float::load(queueX), Float::load(queueY)}, out);
+    const int segments = (queued + kLanes - 1) / kLanes;
+    for (int l = queued; l < segments * kLanes; ++l)
+      queueIds[l] = kNoTriangle, queueX[l] = queueX[0], queueY[l] = queueY[0];
+    std::uint8_t out[3 * kQueue];
+    PhongQueue batches;
+    for (int c = 0; c < segments; ++c) {
+      const int k = c * kLanes;
+      shaded += shadeSegment(&queueIds[k], std::min(kLanes, queued - k),
+                             PackedCentres{Float::load(&queueX[k]), Float::load(&queueY[k])}, &out[3 * k], &batches);
+    }
+    flush(batches);
     for (int l = 0; l < queued; ++l) std::memcpy(&scratch.extra[3 * std::size_t{queueSlot[l]}], &out[3 * l], 3);
     queued = 0;
   };
+  PhongQueue firstSamples;  // the first sample's shading, straight into the image
   for (int y = rect.y0; y < rect.y1; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     for (int x0 = rect.x0; x0 < std::min(rect.x1, tw); x0 += kLanes) {
@@ -351,20 +362,17 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
       const std::size_t at = static_cast<std::size_t>(y) * kTileSize + x0;
       const std::uint32_t* first = &planes[0]->id[at];
       std::uint32_t edge = 0;  // lanes whose samples do not all show the same
-      for (int s = 1; s < samples; ++s) {
-        const std::uint32_t* ids = &planes[s]->id[at];
-        for (int l = 0; l < kLanes; ++l) edge |= static_cast<std::uint32_t>(ids[l] != first[l]) << l;
-      }
+      for (int s = 1; s < samples; ++s) edge |= ~sameIds(&planes[s]->id[at], first);
       edge &= lanesBelow(n);
-      shaded += shadeSegment(first, n, RowCentres{tx + x0, ty + y}, row + 3 * x0);
+      shaded += shadeSegment(first, n, RowCentres{tx + x0, ty + y}, row + 3 * x0, &firstSamples);
       for (std::uint32_t m = edge; m; m &= m - 1) {
         const int l = __builtin_ctz(m);
         scratch.edges[edges] = static_cast<std::uint16_t>(at + l);
         std::uint32_t* source = &scratch.sources[edges * perSample];
         ++edges;
-        // The first sample's bytes (or the background) are in the image.
+        // The first sample's bytes (or the background) will be in the image: copied to the slot once the
+        // first samples' queue is flushed.
         const std::uint32_t firstSlot = first[l] == kNoTriangle ? 0 : static_cast<std::uint32_t>(slots++);
-        if (firstSlot) std::memcpy(&scratch.extra[3 * firstSlot], row + 3 * (x0 + l), 3);
         source[0] = firstSlot;
         for (int s = 1; s < samples; ++s) {
           const std::uint32_t id = planes[s]->id[at + l];
@@ -387,12 +395,19 @@ std::uint64_t TileShader::shadeVisibleSamples(const raster::tiled::TileBuffers* 
           queueX[queued] = static_cast<float>(tx + x0 + l) + 0.5f;
           queueY[queued] = static_cast<float>(ty + y) + 0.5f;
           queueSlot[queued] = source[s];
-          if (++queued == kLanes) flush();
+          if (++queued == kQueue) flushExtra();
         }
       }
     }
   }
-  flush();
+  flushExtra();
+  flush(firstSamples);
+  for (std::size_t i = 0; i < edges; ++i) {
+    const std::uint32_t firstSlot = scratch.sources[i * perSample];
+    if (firstSlot)
+      std::memcpy(&scratch.extra[3 * std::size_t{firstSlot}],
+                  image.pixel(tx + scratch.edges[i] % kTileSize, ty + scratch.edges[i] / kTileSize), 3);
+  }
   const std::uint8_t* extra = scratch.extra.data();
   for (std::size_t i = 0; i < edges; ++i) {
     std::uint8_t* pixel = image.pixel(tx + scratch.edges[i] % kTileSize, ty + scratch.edges[i] / kTileSize);
