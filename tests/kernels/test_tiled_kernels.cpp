@@ -310,6 +310,33 @@ TEST(Tiled, FastPowIsAccurate) {
   EXPECT_NEAR(simd::pow(simd::Float(1.0f), 128.0f)[0], 1.0f, 1e-6);
 }
 
+// No power is a denormal float (their products cost a microcode assist each), over bases from 2^-30 to 1,
+// each within pow's error: for integral exponents (the squarings: powers of two and the others) a result
+// is 0 — only where the power is below 2^-50 — or at least 2^-100; for the others (exp2·log2) 0 or normal.
+TEST(Tiled, FastPowHasNoDenormals) {
+  int flushed = 0, kept = 0;
+  for (float y : {1.0f, 2.0f, 3.0f, 5.0f, 20.0f, 32.0f, 100.0f, 128.0f, 1000.0f, 1024.0f, 0.5f, 12.5f, 77.7f}) {
+    const bool integral = y == std::floor(y);
+    for (int xi = 0; xi < 30 * 256; xi += simd::Float::kLanes) {
+      const simd::Float x = simd::Float::generate([&](int l) { return std::exp2(-(xi + l) / 256.0f); });
+      const simd::Float r = simd::pow(x, y);
+      for (int l = 0; l < simd::Float::kLanes; ++l) {
+        const double expected = std::pow(static_cast<double>(x[l]), static_cast<double>(y));
+        ASSERT_TRUE(r[l] == 0.0f || r[l] >= (integral ? 0x1p-100f : 0x1p-126f)) << x[l] << "^" << y << " = " << r[l];
+        if (r[l] == 0.0f) {
+          ASSERT_LT(expected, 0x1p-50) << x[l] << "^" << y;
+          ++flushed;
+        } else {
+          ASSERT_LT(std::abs(r[l] - expected), 2e-5) << x[l] << "^" << y;
+          ++kept;
+        }
+      }
+    }
+  }
+  EXPECT_GT(flushed, 0);
+  EXPECT_GT(kept, 0);
+}
+
 // The model on SIMD lanes against the double reference at random geometry, for every model of
 // phong/lighting_models.h with its parameters at their defaults and at a second set, with every light type:
 // the 8-bit colours differ by at most 1. Toon's weights jump at its bands' edges (N·L = k/n, and where

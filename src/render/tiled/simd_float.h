@@ -277,9 +277,27 @@ PHONG_SIMD_INLINE Float reciprocal(const Float& a) { return map([](auto x) PHONG
 // negative, and takes exp2(y·log2 x) as every non-integral one, for x > 0), with 0^0 = 1 (OpenGL's
 // shininess 0) and 0 for x <= 0 otherwise. An integral exponent, the common case, is exact repeated squaring (at most 2·log2 y
 // multiplications); any other goes through exp2(y·log2 x).
-PHONG_SIMD_INLINE Float pow(const Float& x, float y) {
+//
+// Powers below 2^-50 are 0 here: far below what an 8-bit channel or the float sums can show. Left to the
+// squarings, the power of a small base (R·E of most pixels, away from the highlight) becomes a denormal
+// float, and each product with one costs the processor a microcode assist (measured: the 8-light plane at
+// shininess 100, where R·E^64 is denormal at most pixels, 0.74 of the time without them). For an integral
+// exponent n with 2^(L−1) <= n < 2^L, a base below kPowFloor[L] = 2^(−100/2^L) has a power below 2^-50
+// and is set to 0; every other base keeps its squares and products at or above 2^-100, normal floats.
+// exp2 never returns a denormal (its argument is clamped at −126); flushing its tiny results too was
+// measured slower (shininess 12.5: 1.02), and the same floor in KnownFacts' squarings gained nothing (the
+// Phong plane at 32: 0.97, Blinn-Phong's 1.04; their powers are rarely denormal).
+inline constexpr float kPowFloor[12] = {0.0f,           0x1p-50f,       0x1p-25f,       0x1.6a09e6p-13f,
+                                        0x1.ae89fap-7f, 0x1.d5818ep-4f, 0x1.5ab07ep-2f, 0x1.29e9e0p-1f,
+                                        0x1.868d9ap-1f, 0x1.bf2c26p-1f, 0x1.de7d56p-1f, 0x1.eef617p-1f};
+PHONG_SIMD_INLINE Float pow(const Float& xIn, float y) {
   if (y >= 0.0f && y <= 1024.0f && y == static_cast<float>(static_cast<int>(y))) {
     const int n = static_cast<int>(y);
+    Float x = xIn;
+    if (n > 0) {
+      const float floor = kPowFloor[32 - __builtin_clz(static_cast<unsigned>(n))];  // index: n's bit length
+      x = select(x < Float(floor), Float(0.0f), x);
+    }
     if (n > 0 && (n & (n - 1)) == 0) {
       // A power of two (the usual shininess: 8, 16, 32, 64, 128): k squarings, entered at the right depth
       // of one straight-line chain. Measured: ~10% of the 8-light plane against the loop below, whose
@@ -309,8 +327,8 @@ PHONG_SIMD_INLINE Float pow(const Float& x, float y) {
   }
   Float r;
   for (int i = 0; i < kRegisters; ++i) {
-    NativeFloat v = exp2(y * log2(stdx::max(x.v[i], NativeFloat(1.17549435e-38f))));
-    stdx::where(!(x.v[i] > 0.0f), v) = NativeFloat(y == 0.0f ? 1.0f : 0.0f);
+    NativeFloat v = exp2(y * log2(stdx::max(xIn.v[i], NativeFloat(1.17549435e-38f))));
+    stdx::where(!(xIn.v[i] > 0.0f), v) = NativeFloat(y == 0.0f ? 1.0f : 0.0f);
     r.v[i] = v;
   }
   return r;
