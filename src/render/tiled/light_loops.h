@@ -1,5 +1,5 @@
-// The tiled renderer's light loops: the model's sum over the lights at a batch of points
-// (lighting::evaluate on simd::Float), instantiated for what a shading context lets be known when compiling
+// The tiled renderer's light loops: the model's sum over the lights at up to kMaxPointBatches batches of
+// points at once (lighting::evaluateTotals on simd::Float), instantiated for what a shading context lets be known when compiling
 // (lighting::KnownFacts: point lights only, a power-of-two shininess; PointLightFacts: point lights only;
 // the model is always known) so that the loop runs without branches, and chosen once per frame and
 // context (totalFor).

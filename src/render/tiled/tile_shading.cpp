@@ -119,7 +119,7 @@ void TileShader::flush(PhongQueue& queue) const {
   queue.count = 0;
 }
 
-// Phong shading's P, N and E at the lanes (untextured or textured).
+// Phong shading's P, N and E at the lanes, from the untextured record (kPhongAttributes).
 template <class At>
 [[gnu::always_inline]] inline void TileShader::phongPoints(const ShadeContext& ctx, const std::uint32_t* ids,
                                                            std::uint32_t lanes, const At& at, V3& P, V3& N,
