@@ -123,9 +123,19 @@ void TileShader::flush(PhongQueue& queue) const {
 template <class At>
 [[gnu::always_inline]] inline void TileShader::phongPoints(const ShadeContext& ctx, const std::uint32_t* ids,
                                                            std::uint32_t lanes, const At& at, V3& P, V3& N,
-                                                           V3& E) const {
+                                                           V3& E, const float* rowBase) const {
   Float a[kPhongAttributes.components() - 1];
-  interpolate<kPhongAttributes>(ids, lanes, at, a);
+  if (rowBase) {
+    // One triangle on every lane of a row: its planes' a + c·dy once per row (rowBase), + b·dx here.
+    const float* rec = bins_.record(ids[0]);
+    const Float dx = at.x() - Float(rec[RecordLayout::kXRef]);
+    constexpr int kW = RecordLayout::kPlanes;
+    const Float invW = Float(1.0f) / (Float(rowBase[0]) + Float(rec[kW + 1]) * dx);
+    for (int c = 0; c < kPhongAttributes.components() - 1; ++c)
+      a[c] = (Float(rowBase[c + 1]) + Float(rec[kW + 3 * (c + 1) + 1]) * dx) * invW;
+  } else {
+    interpolate<kPhongAttributes>(ids, lanes, at, a);
+  }
   constexpr int kP = kPhongAttributes.first(Attribute::Position) - 1, kN = kPhongAttributes.first(Attribute::Normal) - 1;
   P = V3(a[kP], a[kP + 1], a[kP + 2]);
   N = phongNormal(V3(a[kN], a[kN + 1], a[kN + 2]), scene_.settings.normalize, [&](int f) {
@@ -259,12 +269,18 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
     }
     // Phong: the row's batches through the light loop together (lighting::evaluateTotals), their points
     // first, in a loop of their own (measured: faster than PhongQueue's batch by batch).
+    const float* rec = bins_.record(id);
+    const float dy = (static_cast<float>(ty + y) + 0.5f) - rec[RecordLayout::kYRef];
+    float rowBase[kPhongAttributes.components()];
+    for (int c = 0; c < kPhongAttributes.components(); ++c)
+      rowBase[c] = rec[RecordLayout::kPlanes + 3 * c] + rec[RecordLayout::kPlanes + 3 * c + 2] * dy;
     for (int x0 = 0; x0 < tw; x0 += kLanes * kMaxPointBatches) {
       V3 P[kMaxPointBatches], N[kMaxPointBatches], E[kMaxPointBatches], totals[kMaxPointBatches];
       const int count = std::min(kMaxPointBatches, (tw - x0 + kLanes - 1) / kLanes);
       for (int b = 0; b < count; ++b) {
         const int x = x0 + b * kLanes;
-        phongPoints(ctx, ids, lanesBelow(std::min(kLanes, tw - x)), RowCentres{tx + x, ty + y}, P[b], N[b], E[b]);
+        phongPoints(ctx, ids, lanesBelow(std::min(kLanes, tw - x)), RowCentres{tx + x, ty + y}, P[b], N[b], E[b],
+                    rowBase);
       }
       total(ctx, count, P, N, E, totals);
       for (int b = 0; b < count; ++b) {

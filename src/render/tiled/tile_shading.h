@@ -100,7 +100,7 @@ class TileShader {
   template <class At>
   void phongPoints(const ShadeContext& ctx, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                    lighting::Vec3<simd::Float>& P, lighting::Vec3<simd::Float>& N,
-                   lighting::Vec3<simd::Float>& E) const;
+                   lighting::Vec3<simd::Float>& E, const float* rowBase = nullptr) const;
   template <class At>
   void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                           std::uint8_t* out) const;
