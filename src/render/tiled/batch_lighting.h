@@ -16,6 +16,9 @@
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {  // one copy per SIMD target
 
+// The points shadeBatches takes at most: kMaxPointBatches batches of kLanes.
+inline constexpr int kMaxBatchedPoints = kMaxPointBatches * kLanes;
+
 // out[i] = the clamped model of ctx (its light loop `total`) at P[i] with the unit normal sign·N[i], for
 // the batches·kLanes points (batches <= kMaxPointBatches: the light loop takes them together).
 inline void shadeBatches(const ShadeContext& ctx, TotalFn total, int batches, const glm::vec3* P, const glm::vec3* N,

@@ -63,7 +63,7 @@ void flatColorsForChunk(const PreparedScene& scene, const FrameParts& parts, con
     }
     const std::vector<std::uint32_t>& idx = scene.parts[p].mesh->indices;
     const std::vector<pipeline::ClipVertex>& v = parts.vertices[p];
-    constexpr int kBlock = kMaxPointBatches * kLanes;  // the light loop takes kMaxPointBatches batches at once
+    constexpr int kBlock = kMaxBatchedPoints;  // the light loop takes kMaxPointBatches batches at once
     glm::vec3 C[kBlock], N[kBlock], color[kBlock];
     std::size_t slot[kBlock];  // the block's triangles (frame indices)
     int n = 0;

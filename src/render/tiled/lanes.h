@@ -26,69 +26,52 @@ inline simd::Mask laneMask(std::uint32_t bits) {
   return simd::Float::generate([&](int l) { return static_cast<float>(bits >> l & 1); }) > simd::Float(0.5f);
 }
 
-// The lanes l of a segment whose id is `id` (a bit mask), plainly.
-inline std::uint32_t sameIdReference(const std::uint32_t* ids, std::uint32_t id) {
+// The lanes l with a[l] == b[l] (kOne: b[0], one id for every lane), as a bit mask: the plain loop, and on
+// the target's registers — AVX-512 and AVX2 one compare, where the loop compiles to a compare and a shift
+// per lane.
+template <bool kOne>
+inline std::uint32_t equalLanesReference(const std::uint32_t* a, const std::uint32_t* b) {
   std::uint32_t m = 0;
-  for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(ids[l] == id) << l;
+  for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(a[l] == b[kOne ? 0 : l]) << l;
   return m;
 }
-
-// The same, on the target's registers.
-inline std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) {
+template <bool kOne>
+inline std::uint32_t equalLanes(const std::uint32_t* a, const std::uint32_t* b) {
 #if defined(__AVX512F__)
   if constexpr (kLanes % 16 == 0) {
     std::uint32_t m = 0;
-    for (int r = 0; r < kLanes / 16; ++r)
-      m |= static_cast<std::uint32_t>(
-               _mm512_cmpeq_epi32_mask(_mm512_loadu_si512(ids + 16 * r), _mm512_set1_epi32(static_cast<int>(id))))
-           << (16 * r);
-    return m;
-  }
-#endif
-#if defined(__AVX2__)
-  // AVX2: one compare and the sign bits, where the loop below compiles to a compare and a shift per lane.
-  if constexpr (simd::kNativeLanes == 8) {
-    std::uint32_t m = 0;
-    for (int r = 0; r < kLanes / 8; ++r)
-      m |= static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(
-               _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ids + 8 * r)),
-               _mm256_set1_epi32(static_cast<int>(id))))))
-           << (8 * r);
-    return m;
-  }
-#endif
-  return sameIdReference(ids, id);
-}
-
-// The lanes l with a[l] == b[l], as a bit mask (the multisampled tile: where a sample shows what the first
-// shows): the plain loop, and on the target's registers.
-inline std::uint32_t sameIdsReference(const std::uint32_t* a, const std::uint32_t* b) {
-  std::uint32_t m = 0;
-  for (int l = 0; l < kLanes; ++l) m |= static_cast<std::uint32_t>(a[l] == b[l]) << l;
-  return m;
-}
-inline std::uint32_t sameIds(const std::uint32_t* a, const std::uint32_t* b) {
-#if defined(__AVX512F__)
-  if constexpr (kLanes % 16 == 0) {
-    std::uint32_t m = 0;
-    for (int r = 0; r < kLanes / 16; ++r)
-      m |= static_cast<std::uint32_t>(_mm512_cmpeq_epi32_mask(_mm512_loadu_si512(a + 16 * r), _mm512_loadu_si512(b + 16 * r)))
-           << (16 * r);
+    for (int r = 0; r < kLanes / 16; ++r) {
+      const __m512i other = kOne ? _mm512_set1_epi32(static_cast<int>(b[0])) : _mm512_loadu_si512(b + 16 * r);
+      m |= static_cast<std::uint32_t>(_mm512_cmpeq_epi32_mask(_mm512_loadu_si512(a + 16 * r), other)) << (16 * r);
+    }
     return m;
   }
 #endif
 #if defined(__AVX2__)
   if constexpr (simd::kNativeLanes == 8) {
     std::uint32_t m = 0;
-    for (int r = 0; r < kLanes / 8; ++r)
+    for (int r = 0; r < kLanes / 8; ++r) {
+      const __m256i other = kOne ? _mm256_set1_epi32(static_cast<int>(b[0]))
+                                 : _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b + 8 * r));
       m |= static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(
-               _mm256_cmpeq_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + 8 * r)),
-                                  _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b + 8 * r))))))
+               _mm256_cmpeq_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(a + 8 * r)), other))))
            << (8 * r);
+    }
     return m;
   }
 #endif
-  return sameIdsReference(a, b);
+  return equalLanesReference<kOne>(a, b);
+}
+
+// The lanes l of a segment whose id is `id`.
+inline std::uint32_t sameId(const std::uint32_t* ids, std::uint32_t id) { return equalLanes<true>(ids, &id); }
+inline std::uint32_t sameIdReference(const std::uint32_t* ids, std::uint32_t id) {
+  return equalLanesReference<true>(ids, &id);
+}
+// The lanes l with a[l] == b[l] (the multisampled tile: where a sample shows what the first shows).
+inline std::uint32_t sameIds(const std::uint32_t* a, const std::uint32_t* b) { return equalLanes<false>(a, b); }
+inline std::uint32_t sameIdsReference(const std::uint32_t* a, const std::uint32_t* b) {
+  return equalLanesReference<false>(a, b);
 }
 
 // out's lanes in the bit mask `bits` replaced by a's: simd::select with laneMask, but on AVX-512 with a mask

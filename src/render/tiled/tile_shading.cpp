@@ -83,8 +83,7 @@ template <const AttributeSet& Set, class At>
 template <class At>
 void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                             std::uint8_t* out, PhongQueue* queue) const {
-  const std::size_t partIndex = group / 2;
-  const PreparedPart& part = scene_.parts[partIndex];
+  const PreparedPart& part = scene_.parts[group / 2];
   if (part.textured()) return shadeTexturedLanes(group, ids, lanes, at, out);
   const ColorSpace space = scene_.settings.colorSpace;
   if (part.shading != Shading::Phong) {
@@ -92,29 +91,22 @@ void TileShader::shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::
     interpolate<kColorAttributes>(ids, lanes, at, a);
     return writePixelsIn(space, V3(a[0], a[1], a[2]), lanes, out);
   }
-  const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
-  if (!queue) {
-    V3 P, N, E, total;
-    phongPoints(ctx, ids, lanes, at, P, N, E);
-    ((group & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex](ctx, 1, &P, &N, &E, &total);
-    return writePixelsIn(space, total, lanes, out);
-  }
-  if (queue->count > 0 && queue->group != group) flush(*queue);
-  const int b = queue->count++;
-  queue->group = group;
-  queue->lanes[b] = lanes;
-  queue->out[b] = out;
-  phongPoints(ctx, ids, lanes, at, queue->P[b], queue->N[b], queue->E[b]);
-  if (queue->count == kMaxPointBatches) flush(*queue);
+  // Without a queue, a queue of this one batch.
+  PhongQueue single;
+  PhongQueue& q = queue ? *queue : single;
+  if (q.count > 0 && q.group != group) flush(q);
+  const int b = q.count++;
+  q.group = group;
+  q.lanes[b] = lanes;
+  q.out[b] = out;
+  phongPoints(contextOf(group), ids, lanes, at, q.P[b], q.N[b], q.E[b]);
+  if (!queue || q.count == kMaxPointBatches) flush(q);
 }
 
 void TileShader::flush(PhongQueue& queue) const {
   if (queue.count == 0) return;
-  const std::uint32_t g = queue.group;
-  const std::size_t partIndex = g / 2;
   V3 totals[kMaxPointBatches];
-  ((g & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex]((g & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex],
-                                                                queue.count, queue.P, queue.N, queue.E, totals);
+  totalOf(queue.group)(contextOf(queue.group), queue.count, queue.P, queue.N, queue.E, totals);
   for (int b = 0; b < queue.count; ++b) writePixelsIn(scene_.settings.colorSpace, totals[b], queue.lanes[b], queue.out[b]);
   queue.count = 0;
 }
@@ -199,9 +191,8 @@ void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint3
 template <class At>
 void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                                     std::uint8_t* out) const {
-  const std::size_t partIndex = group / 2;
-  const PreparedPart& part = scene_.parts[partIndex];
-  const ShadeContext& ctx = (group & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
+  const PreparedPart& part = scene_.parts[group / 2];
+  const ShadeContext& ctx = contextOf(group);
   const ColorSpace space = scene_.settings.colorSpace;
   V3 k[4];  // ke, ka, kd, ks
   if (part.shading != Shading::Phong) {
@@ -252,11 +243,10 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
   std::uint32_t ids[kLanes];
   std::fill(ids, ids + kLanes, id);
   const std::uint32_t g = bins_.group(id);
-  const std::size_t partIndex = g / 2;
-  const PreparedPart& part = scene_.parts[partIndex];
+  const PreparedPart& part = scene_.parts[g / 2];
   const bool phong = part.shading == Shading::Phong && !part.textured();
-  const ShadeContext& ctx = (g & 1) ? parts_.backs[partIndex] : parts_.fronts[partIndex];
-  const TotalFn total = ((g & 1) ? parts_.backTotals : parts_.frontTotals)[partIndex];
+  const ShadeContext& ctx = contextOf(g);
+  const TotalFn total = totalOf(g);
   for (int y = 0; y < th; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
     // The image's lines are first touched here (no background is written under such a tile): ask for

@@ -97,6 +97,13 @@ class TileShader {
   void shadeLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                   std::uint8_t* out, PhongQueue* queue = nullptr) const;
   void flush(PhongQueue& queue) const;
+  // A material group's shading context and light loop (even groups the parts' fronts, odd their backs).
+  const ShadeContext& contextOf(std::uint32_t group) const {
+    return (group & 1) ? parts_.backs[group / 2] : parts_.fronts[group / 2];
+  }
+  TotalFn totalOf(std::uint32_t group) const {
+    return ((group & 1) ? parts_.backTotals : parts_.frontTotals)[group / 2];
+  }
   template <class At>
   void phongPoints(const ShadeContext& ctx, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                    lighting::Vec3<simd::Float>& P, lighting::Vec3<simd::Float>& N,

@@ -91,7 +91,7 @@ void runVertexTask(const PreparedScene& scene, const VertexTask& t, int width, i
   if (part.shading != Shading::Gouraud) return;
   // The model at every vertex, kMaxPointBatches·kLanes vertices at a time (front, and back for two-sided
   // lighting), as the reference's processVertices (render/triangle_setup.h) computes it one vertex at a time.
-  constexpr int kBlock = kMaxPointBatches * kLanes;
+  constexpr int kBlock = kMaxBatchedPoints;
   glm::vec3 P[kBlock], N[kBlock], color[kBlock];
   for (std::size_t i = t.begin; i < t.end; i += kBlock) {
     const int n = static_cast<int>(std::min<std::size_t>(kBlock, t.end - i));
