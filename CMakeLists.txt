@@ -41,6 +41,17 @@ if(PROJECT_IS_TOP_LEVEL)
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release)
   endif()
+  # A change to the library relinks 16 programs (the CLI, the viewer, the test binaries, the Python module):
+  # with lld that takes a third of GNU ld's time (docs/performance.md, "Build and test times"). Used where
+  # the compiler accepts it; -DPHONG_LLD=OFF keeps the toolchain's linker.
+  option(PHONG_LLD "Link with lld where the compiler can use it" ON)
+  if(PHONG_LLD AND NOT CMAKE_CROSSCOMPILING)
+    include(CheckLinkerFlag)
+    check_linker_flag(CXX -fuse-ld=lld PHONG_HAVE_LLD)
+    if(PHONG_HAVE_LLD)
+      add_link_options(-fuse-ld=lld)
+    endif()
+  endif()
 endif()
 
 option(PHONG_WERROR "Treat warnings as errors" OFF)

@@ -8,14 +8,15 @@ JOBS     ?= $(shell nproc)
 # /etc/slurm/slurm.conf exists, and the system munged (if systemd starts one) is not the test's.
 DEB_PKGS := cmake g++ make pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libassimp-dev libstb-dev \
             libgtest-dev libjpeg62-turbo-dev libpng-dev libssl-dev libdeflate-dev assimp-testmodels libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri \
-            clang-14 libclang-rt-14-dev libsdl2-dev libimgui-dev xvfb ccache qemu-user \
-            python3-dev pybind11-dev python3-numpy python3-pytest python3-setuptools python3-pip \
+            clang-14 libclang-rt-14-dev lld libsdl2-dev libimgui-dev xvfb ccache qemu-user \
+            python3-dev pybind11-dev python3-numpy python3-pil python3-pytest python3-setuptools python3-pip \
             munge slurmctld slurmd slurm-client
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # ccache (a Debian package make deps installs) makes rebuilds after a one-file change or a fresh clone cheap.
-CCACHE := $(shell command -v ccache 2>/dev/null)
-LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE) -DCMAKE_C_COMPILER_LAUNCHER=$(CCACHE))
+# Looked up when a build is configured, not when make starts: on a fresh machine `make deps` installs ccache
+# in the same run.
+LAUNCHER = $$(command -v ccache >/dev/null 2>&1 && echo -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 # Paths relative to the clone, and the build directory out of the hash of debug builds (the sanitizer and fuzz
 # builds are -g): a second clone anywhere on the machine then hits the first one's objects. (Their debug info
 # then names the first clone's build directory as the compilation directory; sources are found relatively.)
@@ -61,8 +62,10 @@ course: build
 
 # The quick loop, after each change: the Release build and its ctest suite without what builds or starts
 # another world — the library installed and built into other projects (install), the page compiled to
-# WebAssembly and driven in Chromium (web), the Slurm cluster (cluster); no sanitizers. `make test` runs all.
-CHECK_EXCLUDE := install|web|cluster
+# WebAssembly and driven in Chromium (web), the Slurm cluster (cluster) — and the sweeps that repeat other
+# tests' checks over a wider matrix (sweep: every SIMD target and thread count, the emulated processors, every
+# bad input through the CLI, the bench's smoke run); no sanitizers. `make test` runs all.
+CHECK_EXCLUDE := install|web|cluster|sweep
 check: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE '$(CHECK_EXCLUDE)'
 

@@ -5,7 +5,7 @@ target_link_libraries(phong_bench PRIVATE phong_lib phong_gl_oracle nlohmann_jso
 target_compile_definitions(phong_bench PRIVATE PHONG_BENCH_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
                                                PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 add_test(NAME bench.smoke COMMAND phong_bench --smoke)
-set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)
+set_tests_properties(bench.smoke PROPERTIES LABELS sweep TIMEOUT 300)
 
 # `phong batch` against llvmpipe rendering the same views (issue 20, docs/batch.md): `make bench-batch`.
 add_executable(phong_batch_bench batch_bench.cpp)

@@ -39,7 +39,9 @@ target_compile_definitions(phong_tests PRIVATE
 add_dependencies(phong_tests phong phong_assimp_helper)
 
 include(${PROJECT_SOURCE_DIR}/cmake/PhongTestShards.cmake)
-phong_add_gtest_shards(phong_tests 6 LABELS unit)
+# Sweeps (make test, not make check): every bad-input case through the command line, explain for every model,
+# the course scenes' script.
+phong_add_gtest_shards(phong_tests 6 LABELS unit SWEEPS "BadInput.*:Explain.ReportsTheRenderedBytesForEveryModel:CourseScenes.*")
 
 # The SIMD kernels, once per target (kernels/CMakeLists.txt).
 add_subdirectory(kernels)

@@ -1,8 +1,6 @@
 """Shared helpers of the Python suite: meshes built in numpy, the built CLI, a PNG reader, test data."""
 import os
 import pathlib
-import struct
-import zlib
 
 import numpy as np
 import pytest
@@ -51,63 +49,18 @@ def bunny():
 
 
 def read_png_rgb(path):
-    """An 8-bit RGB or RGBA, non-interlaced PNG as an (H, W, 3) uint8 array (what phong writes)."""
-    data = pathlib.Path(path).read_bytes()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat, header = 8, b"", None
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    width, height, depth, colour, _, _, interlace = header
-    assert depth == 8 and colour in (2, 6) and interlace == 0
-    channels = 3 if colour == 2 else 4
-    raw = zlib.decompress(idat)
-    stride = width * channels
-    out = np.zeros((height, stride), dtype=np.uint8)
-    prev = np.zeros(stride, dtype=np.int32)
-    for y in range(height):
-        kind = raw[y * (stride + 1)]
-        line = np.frombuffer(raw, dtype=np.uint8, count=stride, offset=y * (stride + 1) + 1).astype(np.int32)
-        cur = np.zeros(stride, dtype=np.int32)
-        if kind in (0, 2):  # none, up: no dependency within the row
-            cur = (line + (prev if kind == 2 else 0)) & 255
-        else:
-            for x in range(stride):
-                a = cur[x - channels] if x >= channels else 0
-                b = prev[x]
-                c = prev[x - channels] if x >= channels else 0
-                if kind == 1:
-                    pred = a
-                elif kind == 3:
-                    pred = (a + b) // 2
-                else:  # Paeth
-                    p = a + b - c
-                    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                    pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-                cur[x] = (line[x] + pred) & 255
-        out[y] = cur
-        prev = cur
-    return out.reshape(height, width, channels)[:, :, :3]
+    """An 8-bit RGB or RGBA, non-interlaced PNG as an (H, W, 3) uint8 array (what phong writes), decoded by
+    Pillow (Debian's python3-pil): a decoder that is not phong's."""
+    from PIL import Image
+    with Image.open(path) as image:
+        assert image.format == "PNG" and image.mode in ("RGB", "RGBA"), (image.format, image.mode)
+        return np.asarray(image)[:, :, :3].copy()
 
 
 def write_png(path, pixels):
-    """An (H, W, 3) or (H, W, 4) uint8 array as an 8-bit RGB or RGBA PNG, by hand (no PIL in Debian's
-    interpreter here): rows with filter type 0 (none), one zlib stream, CRCs from zlib."""
-    pixels = np.ascontiguousarray(pixels, dtype=np.uint8)
-    height, width, channels = pixels.shape
-    raw = b"".join(b"\x00" + pixels[y].tobytes() for y in range(height))
-
-    def chunk(kind, body):
-        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
-
-    header = struct.pack(">IIBBBBB", width, height, 8, 6 if channels == 4 else 2, 0, 0, 0)
-    pathlib.Path(path).write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw))
-                                   + chunk(b"IEND", b""))
+    """An (H, W, 3) or (H, W, 4) uint8 array as an 8-bit RGB or RGBA PNG, written by Pillow."""
+    from PIL import Image
+    Image.fromarray(np.ascontiguousarray(pixels, dtype=np.uint8)).save(path)
 
 
 def noise_image(height, width, channels, seed):

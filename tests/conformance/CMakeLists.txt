@@ -21,4 +21,7 @@ target_link_libraries(phong_conformance PRIVATE phong_gl_oracle phong_lib GTest:
 target_compile_definitions(phong_conformance PRIVATE
   PHONG_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   PHONG_CONFORMANCE_OUT="${PROJECT_BINARY_DIR}/conformance-failures")
-phong_add_gtest_shards(phong_conformance 8 LABELS conformance)
+# Sweeps (make test, not make check): the GL reference's own limits, every SIMD target, every thread count,
+# the AOVs over the whole matrix, the tiled multisampler against the scanline one, the 70k-triangle helmet.
+phong_add_gtest_shards(phong_conformance 8 LABELS conformance SWEEP_SHARDS 2
+  SWEEPS "GlReferenceLimits.*:GeometryOutputs.EqualRenderAovsOverTheConformanceMatrix:Determinism.*:SimdTargets.*:*TiledEqualsTheScanlineReference*:*damaged_helmet*")
