@@ -133,6 +133,7 @@ clean:
 bench: build
 	@mkdir -p out
 	$(BUILD)/bench/phong_bench --frames 15 --scaling --json out/bench.json
+	$(BUILD)/bench/phong_bench --matrix --frames 7 --json out/bench-matrix.json
 
 # Each lighting model (phong/lighting_models.h) against llvmpipe running the same formula in the oracle's
 # specialised GLSL: the 8-light plane per model and the 100k torus with Cook–Torrance (bench/scenes/models/;

@@ -11,7 +11,12 @@
 // compares the images: phong's frame against llvmpipe's (specialised), channel by channel.
 //
 //   phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]
+//   phong_bench --matrix [--frames N] [--threads T] [--json FILE]
 //   phong_bench --geometry [--frames N] [--threads T] [scene or mesh file ...]
+//
+// --matrix runs the users' scenes of issue 18 (matrixRows below: shininess values, light kinds and counts, the
+// lighting models, two-sided, flat and Gouraud, meshes loaded from files), each side by side with llvmpipe and
+// with its twin (the scene it varies), and prints them slowest first. `make bench` runs both.
 //
 // --geometry measures what the geometry beside the colours costs (Renderer::render(GeometryOutputs),
 // phong/render.h), phong alone: each scene at 512×512, frames alternating between the colour frame alone,
@@ -22,6 +27,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -116,13 +122,18 @@ bool allPhongShaded(const phong::Scene& s) {
 struct Options {
   int frames = 15;
   int threads = 0;
-  bool smoke = false, scaling = false, geometry = false;
+  bool smoke = false, scaling = false, geometry = false, matrix = false;
   std::string jsonPath = "out/bench.json";
   std::vector<std::string> scenes;
 };
 
-json benchScene(const std::string& name, phong::Scene scene, const Options& opt, phong::oracle::GlReference* gl) {
+// `twin` (the matrix's rows): the scene this row varies, rendered by phong in the same alternation, for the
+// row's time against it.
+json benchScene(const std::string& name, phong::Scene scene, const Options& opt, phong::oracle::GlReference* gl,
+                const phong::Scene* twin = nullptr) {
   phong::Renderer renderer(scene, {phong::Rasterizer::Tiled, opt.threads, std::nullopt});
+  std::unique_ptr<phong::Renderer> twinRenderer;
+  if (twin) twinRenderer = std::make_unique<phong::Renderer>(*twin, phong::RenderOptions{phong::Rasterizer::Tiled, opt.threads, std::nullopt});
   // Where the default target is AVX-512, the same frames with AVX2 too (most users' processors), alternating.
   std::unique_ptr<phong::Renderer> avx2;
   if (phong::defaultSimdTarget() == phong::SimdTarget::Avx512 && phong::simdTargetSupported(phong::SimdTarget::Avx2))
@@ -159,13 +170,14 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
   renderer.render();
   if (avx2) avx2->render();
   if (oneSample) oneSample->render();
+  if (twinRenderer) twinRenderer->render();
   if (glScene) {
     glScene->timeFrames(1);
     glGeneral->timeFrames(1);
   }
   if (glOneSample) glOneSample->timeFrames(1);
 
-  std::vector<double> ours, theirs, general, shading, oursAvx2, oursOne, theirsOne;
+  std::vector<double> ours, theirs, general, shading, oursAvx2, oursOne, theirsOne, oursTwin;
   for (int f = 0; f < opt.frames; ++f) {
     const double t0 = nowMs();
     renderer.render();
@@ -180,6 +192,11 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
       const double t1 = nowMs();
       oneSample->render();
       oursOne.push_back(nowMs() - t1);
+    }
+    if (twinRenderer) {
+      const double t1 = nowMs();
+      twinRenderer->render();
+      oursTwin.push_back(nowMs() - t1);
     }
     if (glScene) {
       theirs.push_back(glScene->timeFrames(1).at(0));
@@ -207,6 +224,7 @@ json benchScene(const std::string& name, phong::Scene scene, const Options& opt,
     j["multisample_cost"] = a.median / t.median;  // this frame's time over the same frame with one sample
     if (!theirsOne.empty()) j["llvmpipe_multisample_cost"] = b.median / summarize(theirsOne).median;
   }
+  if (twinRenderer) j["against_twin"] = a.median / summarize(oursTwin).median;
   j["simd"] = phong::simdTargetName(renderer.stats().simd);
   if (avx2) {
     const Timing t = summarize(oursAvx2);
@@ -280,6 +298,7 @@ void printRow(const json& j) {
     if (j.contains("llvmpipe_multisample_cost"))
       std::printf(" (llvmpipe x%.2f)", j["llvmpipe_multisample_cost"].get<double>());
   }
+  if (j.contains("against_twin")) std::printf("  x%.2f of its twin", j["against_twin"].get<double>());
   if (j.contains("fma_peak_fraction")) std::printf("  FMA %4.1f%%", 100.0 * j["fma_peak_fraction"].get<double>());
   if (j.contains("fma_peak_fraction_in_shading"))
     std::printf(" (in shading %4.1f%%)", 100.0 * j["fma_peak_fraction_in_shading"].get<double>());
@@ -310,6 +329,151 @@ phong::Scene sphereScene(int triangles) {
   const int rings = std::max(3, static_cast<int>(std::sqrt(triangles / 4.0)));
   s.objects[0].parts[0].mesh = std::make_shared<phong::Mesh>(phong::makeSphere(1.0f, 2 * rings, rings));
   return s;
+}
+
+// ---- the users' matrix (--matrix; issue 18) ---------------------------------------------------------------
+// Scenes a user writes rather than the bench's own: each row changes one thing of a base scene (shininess, the
+// kind or number of lights, the model, two-sided lighting, the shading mode) or loads a mesh from a file, and is
+// timed against llvmpipe and against its twin (the scene it varies), both in the same alternation.
+struct MatrixRow {
+  std::string name;
+  phong::Scene scene;
+  int twin = -1;  // the row it varies (an index into the rows), or −1
+};
+
+// The base of the plane rows: the bench's 8-light plane as a 128-triangle wall (what a user's plane is: a
+// subdivided one), shininess 32, point lights.
+phong::Scene wallScene(const std::string& file = "plane-8lights-phong.json") {
+  phong::Scene s = phong::loadSceneFile(std::string(PHONG_BENCH_SCENES) + "/" + file);
+  s.objects.at(0).parts.at(0).mesh = std::make_shared<phong::Mesh>(phong::makePlane(12.0f, 8));
+  return s;
+}
+
+// The lights of `s` as another kind: a directional light travels from where the light was towards the
+// origin; a spot stays where it was and aims at the origin (cutoff 60°, exponent 4).
+void makeLightsOfKind(phong::Scene& s, phong::LightType kind, bool mixed = false) {
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    phong::Light& l = s.lights[i];
+    const phong::LightType k = mixed ? std::array{phong::LightType::Point, phong::LightType::Directional,
+                                                  phong::LightType::Spot}[i % 3]
+                                     : kind;
+    l.type = k;
+    const glm::vec3 towardsOrigin = glm::normalize(-l.position);
+    if (k == phong::LightType::Directional) l.direction = towardsOrigin;
+    if (k == phong::LightType::Spot) {
+      l.spotDirection = towardsOrigin;
+      l.spotCutoff = 60.0f;
+      l.spotExponent = 4.0f;
+    }
+  }
+}
+
+void setLightCount(phong::Scene& s, int n) {
+  const std::vector<phong::Light> base = s.lights;
+  s.lights.clear();
+  for (int i = 0; i < n; ++i) {
+    phong::Light l = base[i % base.size()];
+    l.position.z += 0.1f * static_cast<float>(i / base.size());  // not the same light twice
+    s.lights.push_back(l);
+  }
+}
+
+// A mesh written as an OBJ with per-vertex normals (v, vn, f a//a) and read back through the OBJ reader: a
+// mesh "loaded from a file" as users' are.
+std::shared_ptr<const phong::Mesh> throughObjFile(const phong::Mesh& m, const fs::path& path) {
+  {
+    std::ofstream out(path);
+    out.precision(9);
+    for (const glm::vec3& p : m.positions) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const glm::vec3& n : m.normals) out << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+    for (std::size_t i = 0; i < m.indices.size(); i += 3)
+      out << "f " << m.indices[i] + 1 << "//" << m.indices[i] + 1 << ' ' << m.indices[i + 1] + 1 << "//"
+          << m.indices[i + 1] + 1 << ' ' << m.indices[i + 2] + 1 << "//" << m.indices[i + 2] + 1 << '\n';
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+  }
+  return phong::loadSceneOrMesh(path.string()).objects.at(0).parts.at(0).mesh;
+}
+
+std::vector<MatrixRow> matrixRows(const fs::path& scratch) {
+  std::vector<MatrixRow> rows;
+  auto add = [&](std::string name, phong::Scene s, int twin) {
+    rows.push_back({std::move(name), std::move(s), twin});
+    return static_cast<int>(rows.size()) - 1;
+  };
+  // The plane rows.
+  const int base = add("wall, 8 point lights, shininess 32", wallScene(), -1);
+  for (float sh : {1.0f, 5.0f, 10.0f, 12.5f, 20.0f, 40.0f, 50.0f, 100.0f, 128.0f, 200.0f, 1000.0f}) {
+    phong::Scene s = wallScene();
+    for (phong::Material& m : s.materials) m.shininess = sh;
+    char name[64];
+    std::snprintf(name, sizeof name, "wall, shininess %g", sh);
+    add(name, s, base);
+  }
+  const std::pair<const char*, phong::LightType> kinds[] = {{"wall, 8 directional lights", phong::LightType::Directional},
+                                                            {"wall, 8 spot lights (60°, exp 4)", phong::LightType::Spot}};
+  for (const auto& [name, kind] : kinds) {
+    phong::Scene s = wallScene();
+    makeLightsOfKind(s, kind);
+    add(name, s, base);
+  }
+  {
+    phong::Scene s = wallScene();
+    makeLightsOfKind(s, phong::LightType::Point, true);
+    add("wall, 8 mixed lights (point, dir, spot)", s, base);
+  }
+  for (int n : {1, 4, 32}) {
+    phong::Scene s = wallScene();
+    setLightCount(s, n);
+    add("wall, " + std::to_string(n) + " point light" + (n > 1 ? "s" : ""), s, base);
+  }
+  for (const char* model : {"blinn-phong", "lambert", "oren-nayar", "cook-torrance", "minnaert", "toon"})
+    add(std::string("wall, ") + model, wallScene(std::string("models/plane-8lights-") + model + ".json"), base);
+  {
+    phong::Scene s = wallScene();
+    s.render.twoSided = true;
+    s.render.cull = phong::CullMode::None;
+    add("wall, two-sided", s, base);
+  }
+  for (const auto& [name, shading] : {std::pair{"wall, Gouraud", phong::Shading::Gouraud}, std::pair{"wall, flat", phong::Shading::Flat}}) {
+    phong::Scene s = wallScene();
+    s.render.shading = shading;
+    add(name, s, base);
+  }
+  // Meshes from files. The bench's torus and million-triangle sphere through an OBJ file with normals, against
+  // the same scenes with the primitive; the Stanford bunny and dragon (../shared/data) as `phong render` frames
+  // and lights a mesh file.
+  fs::create_directories(scratch);
+  for (const char* file : {"torus100k-1light-phong.json", "torus100k-1light-gouraud.json", "sphere1m-4lights-phong.json"}) {
+    phong::Scene primitive = phong::loadSceneFile(std::string(PHONG_BENCH_SCENES) + "/" + file);
+    const int twin = add(fs::path(file).stem().string() + " (primitive)", primitive, -1);
+    const phong::Mesh& m = *primitive.objects.at(0).parts.at(0).mesh;
+    phong::Scene s = primitive;
+    s.objects[0].parts[0].mesh = throughObjFile(m, scratch / (fs::path(file).stem().string() + ".obj"));
+    add(fs::path(file).stem().string() + " from an OBJ file", s, twin);
+  }
+  const fs::path shared = fs::path(PHONG_SHARED_DATA) / "meshes";
+  auto meshRows = [&](const std::string& label, const fs::path& path) {
+    if (!fs::exists(path)) {
+      std::printf("(matrix: %s skipped: %s absent)\n", label.c_str(), path.c_str());
+      return;
+    }
+    phong::Scene s = phong::loadSceneOrMesh(path.string());
+    s.image.width = 1920;
+    s.image.height = 1080;
+    const int twin = add(label + ", Phong", s, -1);
+    s.render.shading = phong::Shading::Gouraud;
+    add(label + ", Gouraud", s, twin);
+  };
+  meshRows("bunny PLY (69k)", shared / "03_medium/bun_zipper/bun_zipper.ply");
+  meshRows("bunny OBJ (70k)", shared / "03_medium/stanford-bunny.obj");
+  const fs::path dragonGz = shared / "04_large/dragon_vrip.ply.gz", dragon = scratch / "dragon_vrip.ply";
+  if (fs::exists(dragonGz) && !fs::exists(dragon)) {
+    const std::string cmd = "gzip -dc '" + dragonGz.string() + "' > '" + dragon.string() + ".part' && mv '" +
+                            dragon.string() + ".part' '" + dragon.string() + "'";
+    if (std::system(cmd.c_str()) != 0) fs::remove(dragon.string() + ".part");
+  }
+  meshRows("dragon PLY (871k)", dragon);
+  return rows;
 }
 
 // --geometry: the frame alone and with each set of GeometryOutputs, frames alternating.
@@ -377,8 +541,10 @@ int main(int argc, char** argv) {
     else if (a == "--scaling") opt.scaling = true;
     else if (a == "--smoke") opt.smoke = true;
     else if (a == "--geometry") opt.geometry = true;
+    else if (a == "--matrix") opt.matrix = true;
     else if (a == "--help" || a == "-h") {
       std::printf("phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]\n"
+                  "phong_bench --matrix [--frames N] [--threads T] [--json FILE]\n"
                   "phong_bench --geometry [--frames N] [--threads T] [scene or mesh file ...]\n");
       return 0;
     } else opt.scenes.push_back(a);
@@ -406,7 +572,8 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  if (opt.scenes.empty())
+  if (opt.matrix && opt.jsonPath == Options{}.jsonPath) opt.jsonPath = "out/bench-matrix.json";
+  if (opt.scenes.empty() && !opt.matrix)
     for (const auto& e : fs::directory_iterator(PHONG_BENCH_SCENES))
       if (e.path().extension() == ".json") opt.scenes.push_back(e.path().string());
   std::sort(opt.scenes.begin(), opt.scenes.end());
@@ -432,6 +599,32 @@ int main(int argc, char** argv) {
       const json j = benchScene(fs::path(path).stem().string(), scene, opt, gl.get());
       printRow(j);
       out["scenes"].push_back(j);
+    }
+    if (opt.matrix) {
+      const std::vector<MatrixRow> rows = matrixRows(fs::temp_directory_path() / "phong-bench-matrix");
+      std::vector<json> results;
+      for (const MatrixRow& row : rows) {
+        phong::Scene scene = row.scene;
+        phong::Scene twin = row.twin >= 0 ? rows[row.twin].scene : phong::Scene{};
+        if (opt.smoke)
+          for (phong::Scene* x : {&scene, &twin}) x->image.width = 320, x->image.height = 180;
+        const json j = benchScene(row.name, scene, opt, gl.get(), row.twin >= 0 ? &twin : nullptr);
+        printRow(j);
+        results.push_back(j);
+        out["matrix"].push_back(j);
+      }
+      // Slowest first: the figure a user's scene gets is the worst row's, not the best.
+      std::sort(results.begin(), results.end(), [](const json& a, const json& b) {
+        return a.value("ratio", 0.0) < b.value("ratio", 0.0);
+      });
+      std::printf("\nthe matrix, slowest first (phong x faster than llvmpipe; time against the row's twin):\n");
+      for (const json& j : results) {
+        std::printf("  %-44s %8.2f ms  x%5.2f", j["scene"].get<std::string>().c_str(), j["phong_ms"]["median"].get<double>(),
+                    j.value("ratio", 0.0));
+        if (j.contains("ratio_avx2")) std::printf("  (avx2 x%5.2f)", j["ratio_avx2"].get<double>());
+        if (j.contains("against_twin")) std::printf("  x%.2f of its twin", j["against_twin"].get<double>());
+        std::printf("\n");
+      }
     }
     if (opt.scaling && !opt.smoke) {
       Options o = opt;
