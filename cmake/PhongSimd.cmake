@@ -20,8 +20,22 @@ set(PHONG_SIMD_FLAGS_simd128 -msimd128)           # WebAssembly (the web build):
 set(PHONG_SIMD_FLAGS_scalar -DPHONG_SIMD_SCALAR)  # one lane: std::experimental::simd_abi::scalar
 set(PHONG_SIMD_FLAGS_native "")                  # PHONG_NATIVE: everything is -march=native already
 
+# PHONG_NATIVE's flags: -march=native, except that Clang gets no AVX-512. With Clang 14 and GCC 12's
+# libstdc++, std::experimental::simd's AVX-512 masks (simd_abi::_VecBltnBtmsk) lose masked assignments:
+# `where(x < 5, r) = 0` leaves r unchanged, and every select of the light loops with it (the fuzz build's
+# kernel tests failed on an AVX-512 processor: pow(1, 1) = 0). GCC compiles the same code correctly; the
+# clang build (fuzzing, ASan + UBSan) then checks the AVX2 code.
+set(PHONG_NATIVE_FLAGS -march=native)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  list(APPEND PHONG_NATIVE_FLAGS -mno-avx512f)
+endif()
+
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(PHONG_SIMD_ALL_TARGETS avx512 avx2 sse4 scalar)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(PHONG_SIMD_ALL_TARGETS avx2 sse4 scalar)  # no AVX-512 with Clang: PHONG_NATIVE_FLAGS says why
+  else()
+    set(PHONG_SIMD_ALL_TARGETS avx512 avx2 sse4 scalar)
+  endif()
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
   set(PHONG_SIMD_ALL_TARGETS neon scalar)
 elseif(EMSCRIPTEN)

@@ -302,8 +302,8 @@ class Session {
       for (std::size_t i = 0; i < scene.objects.size() && i < scene_->objects.size(); ++i) {
         phong::Object& now = scene.objects[i];
         const phong::Object& before = scene_->objects[i];
-        if (now.meshFile.empty() && before.meshFile.empty() && !now.meshSource.empty() &&
-            now.meshSource == before.meshSource && now.parts.size() == before.parts.size())
+        if (now.source.file.empty() && !now.source.empty() && now.source == before.source &&
+            now.parts.size() == before.parts.size())
           for (std::size_t k = 0; k < now.parts.size(); ++k) now.parts[k].mesh = before.parts[k].mesh;
       }
       phong::Scene cameraAsBefore = scene;

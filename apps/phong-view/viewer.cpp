@@ -185,10 +185,7 @@ bool App::accept(const Scene& before) {
     // The parser's rules for every value the panel can set, on the scene as it would be saved, with each
     // object's mesh replaced by a cube so that no file is read.
     Scene settings = scene_;
-    for (Object& object : settings.objects) {
-      object.meshSource = R"({"primitive": "cube"})";
-      object.meshFile.clear();
-    }
+    for (Object& object : settings.objects) object.source = {R"({"primitive": "cube"})", ""};
     parseScene(sceneToJson(settings, "edit.json"), "edit", SceneLimits{options_.maxImageSide});
     renderer_->setScene(withPreparedNormals(scene_));  // and the renderer's (normals "file" without normals)
     rendererVersion_ = version_ + 1;

@@ -149,6 +149,17 @@ struct MeshPart {
   bool operator==(const MeshPart&) const = default;
 };
 
+// An object's mesh as the scene file gives it: the "mesh" value (a primitive's parameters, or a file path as
+// written; JSON text) and, for a file, its path resolved. The parser sets it; the scene writer writes it back
+// (phong/scene_writer.h); a client that builds an object from a primitive or a file may set it to make the
+// object savable. Empty for a mesh built in code, which has nothing to write.
+struct MeshSource {
+  std::string value;  // JSON text: {"primitive": "sphere", ...} or "meshes/bunny.ply"
+  std::string file;   // a mesh file's absolute path; "" for a primitive
+  bool empty() const { return value.empty(); }
+  bool operator==(const MeshSource&) const = default;
+};
+
 struct Object {
   std::string name;              // for messages: the mesh path or the primitive's name
   std::string where;             // its JSON path in the scene file ("objects[3]"), "" when built in code
@@ -158,11 +169,7 @@ struct Object {
   std::optional<LightingModel> lighting;
   std::optional<NormalMode> normals;
   std::optional<int> backMaterial;  // into Scene::materials, for back faces with twoSided; default: the front one
-  // Where the mesh came from, so that the scene can be written back (phong/scene_writer.h): the "mesh"
-  // value as JSON text, a primitive object or a file path as written (the label of the file's materials),
-  // and for a file its path resolved (absolute). Both "" when built in code.
-  std::string meshSource;
-  std::string meshFile;
+  MeshSource source;  // the mesh as the scene file gave it; empty when built in code
   bool operator==(const Object&) const = default;
 };
 

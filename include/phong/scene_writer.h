@@ -5,7 +5,7 @@
 // written, defaults included (the file documents the scene); `camera` only when the scene has one (else it
 // is framed automatically, as before).
 //
-// Objects are written from their source (Object::meshSource, Object::meshFile, set by the parser): a
+// Objects are written from their source (Object::source, set by the parser): a
 // primitive as it was written; a mesh file by its path as written when that still names the same file from
 // the folder the scene is saved in (so its materials keep their names, "<path>:<name>"), else by its
 // absolute path. Materials a mesh file brought in (the trailing "<path>:<name>" entries of

@@ -253,8 +253,8 @@ Object objectFrom(py::handle h, const Scene& scene, const std::string& p) {
   Object o;
   o.name = toString(attr(h, "name"), p + ".name");
   o.where = toString(attr(h, "where"), p + ".where");
-  o.meshSource = toString(attr(h, "source"), p + ".source");
-  o.meshFile = toString(attr(h, "file"), p + ".file");
+  o.source.value = toString(attr(h, "source"), p + ".source");
+  o.source.file = toString(attr(h, "file"), p + ".file");
   const int material = materialIndex(scene, attr(h, "material"), p + ".material");
   if (const py::object parts = attr(h, "parts"); !parts.is_none()) {
     std::size_t i = 0;
@@ -397,7 +397,7 @@ py::object sceneToPython(const Scene& scene) {
         "transform"_a = fromMat4(o.transform.worldFromObject()), "shading"_a = fromOptionalEnum(o.shading),
         "lighting"_a = fromOptionalEnum(o.lighting), "normals"_a = fromOptionalEnum(o.normals),
         "back_material"_a = o.backMaterial ? materialName(*o.backMaterial) : py::object(py::none()),
-        "name"_a = o.name, "source"_a = o.meshSource, "file"_a = o.meshFile, "where"_a = o.where));
+        "name"_a = o.name, "source"_a = o.source.value, "file"_a = o.source.file, "where"_a = o.where));
   }
   const RenderSettings& r = scene.render;
   return types.attr("Scene")(

@@ -717,7 +717,7 @@ class SceneParser : public Reader {
     if (!f.has("mesh"))
       fail(ErrorCode::InvalidValue, path, "an object needs a \"mesh\" (a file path or a primitive)");
     const Json& mesh = f.at("mesh");
-    spec.object.meshSource = mesh.dump();
+    spec.object.source.value = mesh.dump();
     if (mesh.is_string()) {
       spec.meshPath = mesh.get<std::string>();
       if (spec.meshPath.empty()) fail(ErrorCode::InvalidValue, f.path("mesh"), "the mesh path is empty");
@@ -893,7 +893,7 @@ class SceneParser : public Reader {
           it = files.emplace(resolved, std::move(parts)).first;
         }
         object.parts = it->second;
-        object.meshFile = absolutePath(resolved);
+        object.source.file = absolutePath(resolved);
       }
       if (spec.material)
         for (MeshPart& part : object.parts) part.material = *spec.material;
@@ -971,8 +971,8 @@ Scene sceneForMeshFile(const std::string& path) {
 
   Object object;
   object.name = path;
-  object.meshSource = Json(path).dump(-1, ' ', false, Json::error_handler_t::replace);
-  object.meshFile = absolutePath(path);
+  object.source.value = Json(path).dump(-1, ' ', false, Json::error_handler_t::replace);
+  object.source.file = absolutePath(path);
   object.parts = adoptMeshFile(std::move(file), path, scene, fallback);
   TextureLoader textures(path);
   for (Material& m : scene.materials) textures.loadFileMaterial(m, path, "");

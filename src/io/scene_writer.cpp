@@ -88,8 +88,8 @@ std::string primitive(const std::string& source) {
 
 // The label a mesh file's materials are named with ("<label>:<name>"): the path as the scene wrote it.
 std::string meshLabel(const Object& object) {
-  if (object.meshFile.empty() || object.meshSource.empty()) return {};
-  const Json j = Json::parse(object.meshSource);
+  if (object.source.file.empty() || object.source.empty()) return {};
+  const Json j = Json::parse(object.source.value);
   return j.is_string() ? j.get<std::string>() : std::string();
 }
 
@@ -103,10 +103,10 @@ bool sameFile(const fs::path& a, const std::string& b) {
 std::string meshPathToWrite(const Object& object, const fs::path& saveFolder) {
   const std::string label = meshLabel(object);
   const fs::path asWritten(label);
-  if (!label.empty() && (asWritten.is_absolute() ? sameFile(asWritten, object.meshFile)
-                                                 : sameFile(saveFolder / asWritten, object.meshFile)))
+  if (!label.empty() && (asWritten.is_absolute() ? sameFile(asWritten, object.source.file)
+                                                 : sameFile(saveFolder / asWritten, object.source.file)))
     return label;
-  return object.meshFile;
+  return object.source.file;
 }
 
 // The parser refuses the keys a pose or intrinsics replace: only the ones in use are written.
@@ -202,11 +202,11 @@ std::string transformLine(const Transform& t) {
 std::string objectLine(const Scene& scene, std::size_t i, int sceneMaterials, const fs::path& saveFolder,
                        const std::string& savePath) {
   const Object& o = scene.objects[i];
-  if (o.meshSource.empty())
+  if (o.source.empty())
     throw Error(ErrorCode::Output, savePath, "objects[" + std::to_string(i) + "]",
                 "built in code: its mesh has no source to write");
   Line line;
-  line.raw("mesh", o.meshFile.empty() ? primitive(o.meshSource) : jsonString(meshPathToWrite(o, saveFolder)));
+  line.raw("mesh", o.source.file.empty() ? primitive(o.source.value) : jsonString(meshPathToWrite(o, saveFolder)));
   // A material is named only when every part has the same one and the scene defines it (index 0, the
   // default, is what an object without "material" gets; a mesh file's own materials come with the file).
   const int m = o.parts.empty() ? 0 : o.parts.front().material;

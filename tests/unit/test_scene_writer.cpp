@@ -94,7 +94,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     const Object &x = a.objects[i], &y = b.objects[i];
     const std::string at = "objects[" + std::to_string(i) + "].";
-    EXPECT_EQ(x.meshFile, y.meshFile) << at;
+    EXPECT_EQ(x.source.file, y.source.file) << at;
     ASSERT_EQ(x.parts.size(), y.parts.size()) << at;
     for (std::size_t p = 0; p < x.parts.size(); ++p) {
       EXPECT_EQ(x.parts[p].material, y.parts[p].material) << at << "parts[" << p << "]";
