@@ -4,7 +4,6 @@ import os
 import pathlib
 import threading
 import time
-import zlib
 
 import numpy as np
 import pytest
@@ -85,32 +84,46 @@ def test_two_renderers_in_two_threads_run_in_parallel():
     if (os.cpu_count() or 1) < 2:
         pytest.skip("one core")
     scene = scene_for(0)
-    scene.image = phong.Image(width=384, height=288)
+    scene.image = phong.Image(width=960, height=720)
 
     def run(r):
-        buf = np.zeros((288, 384, 3), np.uint8)
-        for _ in range(25):
+        buf = np.zeros((720, 960, 3), np.uint8)
+        for _ in range(40):
             r.render_into(scene, color=buf)
 
     renderers = [phong.Renderer(threads=1), phong.Renderer(threads=1)]
-    for r in renderers:
+    one, two = phong.Renderer(threads=1), phong.Renderer(threads=2)
+    for r in renderers + [one, two]:
         run(r)  # warm: buffers sized, scene prepared
-    # The control: zlib, which releases the GIL too, in the same two threads, measured beside ours in each
-    # round. The machine is shared: a round in which even the control is slow says nothing about phong.
-    data = np.random.default_rng(0).integers(0, 4, 1 << 21, dtype=np.uint8).tobytes()
+
+    def native():
+        """What the machine's two processors give this work: the same frames on a 2-thread renderer (C++
+        threads, no GIL involved) against a 1-thread one."""
+        t0 = time.perf_counter()
+        run(one)
+        run(one)
+        t1 = time.perf_counter()
+        run(two)
+        run(two)
+        return (t1 - t0) / (time.perf_counter() - t1)
+
+    # Held, the GIL would serialise the two renders: ~1.0x. Released, they run as fast as the processors let
+    # this work run on two threads — which is not 2x everywhere (two hyperthreads of one core share its
+    # vector units: 1.2-1.9x measured on one machine) — so the bar is the native gain measured beside ours,
+    # in each round: at least half of it. A round whose native gain is below 1.2 says nothing (the
+    # processors were not both free).
     rounds = []
     for _ in range(6):
-        before = speedup(run, renderers)
-        control = speedup(lambda level: zlib.compress(data, level), [6, 6])
-        rounds.append((max(before, speedup(run, renderers) if before < 1.6 else before), control))
-        if rounds[-1][0] >= 1.6:
+        ours, control = speedup(run, renderers), native()
+        rounds.append((ours, control))
+        if control >= 1.2 and ours >= 1 + 0.5 * (control - 1):
             break
-    ours, control = max(rounds)
-    print(f"two 1-thread renderers in two threads: {ours:.2f}x faster than serial (zlib control {control:.2f}x); "
-          f"rounds {[(round(a, 2), round(b, 2)) for a, b in rounds]}")
-    if ours < 1.6 and all(c < 1.6 for _, c in rounds):
-        pytest.skip(f"two cores were never free: the control reached {max(c for _, c in rounds):.2f}x")
-    assert ours >= 1.6
+    print(f"two 1-thread renderers in two threads against serial, and the native 2-thread gain: "
+          f"{[(round(a, 2), round(b, 2)) for a, b in rounds]}")
+    useful = [(a, b) for a, b in rounds if b >= 1.2]
+    if not useful:
+        pytest.skip(f"two processors were never free: the native gain reached {max(b for _, b in rounds):.2f}x")
+    assert any(a >= 1 + 0.5 * (b - 1) for a, b in useful), rounds
 
 
 def test_loading_meshes_from_threads_while_rendering(tmp_path):
