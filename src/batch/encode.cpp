@@ -74,20 +74,25 @@ Bytes encodePngGrey16Libpng(const std::uint16_t* grey, int width, int height, in
   return out;
 }
 
-Bytes encodePfm(const float* values, int width, int height, int channels) {
+void encodePfm(const float* values, int width, int height, int channels, Bytes& out) {
   const std::string header = std::string(channels == 1 ? "Pf" : "PF") + "\n" + std::to_string(width) + " " +
                              std::to_string(height) + "\n-1.0\n";  // −1: little-endian
   const std::size_t row = static_cast<std::size_t>(width) * channels * 4;
-  Bytes out;
+  out.clear();
   out.reserve(header.size() + row * height);  // appended, not zeroed first: a depth map is a megabyte
   out.insert(out.end(), header.begin(), header.end());
   const auto* bytes = reinterpret_cast<const std::uint8_t*>(values);
   for (int y = height - 1; y >= 0; --y)  // the file's first row is the image's bottom one
     out.insert(out.end(), bytes + static_cast<std::size_t>(y) * row, bytes + static_cast<std::size_t>(y + 1) * row);
+}
+
+Bytes encodePfm(const float* values, int width, int height, int channels) {
+  Bytes out;
+  encodePfm(values, width, height, channels, out);
   return out;
 }
 
-Bytes encodeNpy(const void* values, const char* descr, int width, int height, int channels) {
+void encodeNpy(const void* values, const char* descr, int width, int height, int channels, Bytes& out) {
   std::string header = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" +
                        std::to_string(height) + ", " + std::to_string(width) +
                        (channels > 1 ? ", " + std::to_string(channels) : std::string()) + "), }";
@@ -97,12 +102,17 @@ Bytes encodeNpy(const void* values, const char* descr, int width, int height, in
   header.append((64 - unpadded % 64) % 64, ' ');
   header.push_back('\n');
   const std::size_t data = static_cast<std::size_t>(width) * height * channels * 4;
-  Bytes out(10 + header.size() + data);
+  out.resize(10 + header.size() + data);  // every byte written below
   const std::uint8_t magic[10] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<std::uint8_t>(header.size() & 0xff),
                                   static_cast<std::uint8_t>(header.size() >> 8)};
   std::memcpy(out.data(), magic, 10);
   std::memcpy(out.data() + 10, header.data(), header.size());
   std::memcpy(out.data() + 10 + header.size(), values, data);
+}
+
+Bytes encodeNpy(const void* values, const char* descr, int width, int height, int channels) {
+  Bytes out;
+  encodeNpy(values, descr, width, height, channels, out);
   return out;
 }
 

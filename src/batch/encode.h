@@ -22,10 +22,13 @@ Bytes encodePngGrey16Libpng(const std::uint16_t* grey, int width, int height, in
 // Portable Float Map: `channels` 1 ("Pf") or 3 ("PF"), little-endian; `values` row-major, row 0 the top
 // (the file's rows go bottom to top).
 Bytes encodePfm(const float* values, int width, int height, int channels);
+// The same into `out`, whose capacity is kept (a batch worker's buffers serve every view).
+void encodePfm(const float* values, int width, int height, int channels, Bytes& out);
 
 // NumPy's .npy format 1.0: a C-order array of shape (height, width) or (height, width, channels); `descr`
 // is "<f4" or "<i4" (4-byte elements).
 Bytes encodeNpy(const void* values, const char* descr, int width, int height, int channels);
+void encodeNpy(const void* values, const char* descr, int width, int height, int channels, Bytes& out);
 
 std::string sha256Hex(const Bytes& bytes);
 

@@ -236,11 +236,16 @@ std::vector<std::uint8_t> zlibRle(const std::uint8_t* data, std::size_t size) {
 
   // Room for the worst: every byte a 15-bit literal, the header, the checksum and the writer's 8 bytes; not
   // zeroed (a rendered view's stream is a tenth of this).
+  // The buffer is the thread's, kept from one image to the next: freshly allocated per image, its pages were
+  // faulted in again every time (the kernel's share of a batch's encoding, docs/batch.md).
   const std::size_t capacity = 2 + size * 2 + 512 + 4 + 8;
-  const std::unique_ptr<std::uint8_t[]> out(new std::uint8_t[capacity]);
+  thread_local std::unique_ptr<std::uint8_t[]> buffer;
+  thread_local std::size_t bufferSize = 0;
+  if (bufferSize < capacity) buffer.reset(new std::uint8_t[bufferSize = capacity]);
+  std::uint8_t* const out = buffer.get();
   out[0] = 0x78;  // deflate, 32 KiB window
   out[1] = 0x01;  // the fastest level's flag; (0x78·256 + 0x01) is a multiple of 31
-  BitWriter bits(out.get() + 2);
+  BitWriter bits(out + 2);
   bits.put(1, 1);  // BFINAL
   bits.put(2, 2);  // dynamic Huffman codes
   bits.put(static_cast<std::uint32_t>(hlit - 257), 5);
@@ -284,7 +289,7 @@ std::vector<std::uint8_t> zlibRle(const std::uint8_t* data, std::size_t size) {
   std::size_t n = 2 + bits.finish();
   const std::uint32_t adler = libdeflate_adler32(1, data, size);
   for (int shift = 24; shift >= 0; shift -= 8) out[n++] = static_cast<std::uint8_t>(adler >> shift);
-  return std::vector<std::uint8_t>(out.get(), out.get() + n);
+  return std::vector<std::uint8_t>(out, out + n);
 }
 
 std::vector<std::uint8_t> writePng(const std::uint8_t* rows, int width, int height, int bitDepth, int colorType) {
@@ -292,7 +297,9 @@ std::vector<std::uint8_t> writePng(const std::uint8_t* rows, int width, int heig
   const std::size_t bpp = channels * static_cast<std::size_t>(bitDepth / 8);  // bytes per pixel: Sub's distance
   const std::size_t rowBytes = static_cast<std::size_t>(width) * bpp;
   const std::size_t filteredSize = static_cast<std::size_t>(height) * (rowBytes + 1);
-  const std::unique_ptr<std::uint8_t[]> filtered(new std::uint8_t[filteredSize]);  // every byte written below
+  // The thread's, kept from one image to the next (as zlibRle's); every byte is written below.
+  thread_local std::vector<std::uint8_t> filtered;
+  if (filtered.size() < filteredSize) filtered.resize(filteredSize);
   std::vector<std::uint8_t> bigEndian(bitDepth == 16 ? rowBytes : 0);
   for (int y = 0; y < height; ++y) {
     const std::uint8_t* row = rows + static_cast<std::size_t>(y) * rowBytes;
@@ -303,12 +310,12 @@ std::vector<std::uint8_t> writePng(const std::uint8_t* rows, int width, int heig
       }
       row = bigEndian.data();
     }
-    std::uint8_t* out = filtered.get() + static_cast<std::size_t>(y) * (rowBytes + 1);
+    std::uint8_t* out = filtered.data() + static_cast<std::size_t>(y) * (rowBytes + 1);
     out[0] = 1;  // Sub: each byte less the byte bpp to its left (0 left of the row)
     for (std::size_t x = 0; x < std::min(bpp, rowBytes); ++x) out[1 + x] = row[x];
     for (std::size_t x = bpp; x < rowBytes; ++x) out[1 + x] = static_cast<std::uint8_t>(row[x] - row[x - bpp]);
   }
-  const std::vector<std::uint8_t> idat = zlibRle(filtered.get(), filteredSize);
+  const std::vector<std::uint8_t> idat = zlibRle(filtered.data(), filteredSize);
 
   std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   png.reserve(8 + 25 + idat.size() + 12 + 12);

@@ -172,22 +172,26 @@ void drawView(Renderer& renderer, const Scene& scene, const Job& job, ViewPixels
   p.color = &renderer.render(g);
 }
 
-// The files of one view, encoded.
-std::vector<std::pair<Output, Bytes>> encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays) {
-  std::vector<std::pair<Output, Bytes>> files;
+// The files of one view, encoded into `files` (one per output, in the job's order). The worker keeps `files`
+// from one view to the next: the depth map's megabyte, allocated afresh per view, had its pages faulted in
+// every time.
+void encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays, std::vector<std::pair<Output, Bytes>>& files) {
   const int w = p.color->width, h = p.color->height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  for (const Output o : job.outputs) {
-    Bytes bytes;
+  files.resize(job.outputs.size());
+  for (std::size_t k = 0; k < job.outputs.size(); ++k) {
+    const Output o = job.outputs[k];
+    files[k].first = o;
+    Bytes& bytes = files[k].second;
     switch (o) {
       case Output::Color: bytes = encodePngRgb8(p.color->rgb.data(), w, h); break;
       case Output::Depth:
-        bytes = arrays == ArrayFormat::Npy ? encodeNpy(p.viewDepth.data(), "<f4", w, h, 1)
-                                           : encodePfm(p.viewDepth.data(), w, h, 1);
+        if (arrays == ArrayFormat::Npy) encodeNpy(p.viewDepth.data(), "<f4", w, h, 1, bytes);
+        else encodePfm(p.viewDepth.data(), w, h, 1, bytes);
         break;
       case Output::Normal:
-        bytes = arrays == ArrayFormat::Npy ? encodeNpy(p.normal.data(), "<f4", w, h, 3)
-                                           : encodePfm(&p.normal[0].x, w, h, 3);
+        if (arrays == ArrayFormat::Npy) encodeNpy(p.normal.data(), "<f4", w, h, 3, bytes);
+        else encodePfm(&p.normal[0].x, w, h, 3, bytes);
         break;
       case Output::ObjectId:
       case Output::TriangleId: {
@@ -195,9 +199,10 @@ std::vector<std::pair<Output, Bytes>> encodeView(const Job& job, const ViewPixel
         if (arrays == ArrayFormat::Npy) {
           std::vector<std::int32_t> v(n);  // −1 background, as the Python module's arrays
           for (std::size_t i = 0; i < n; ++i) v[i] = ids[i] == kNoId ? -1 : static_cast<std::int32_t>(ids[i]);
-          bytes = encodeNpy(v.data(), "<i4", w, h, 1);
+          encodeNpy(v.data(), "<i4", w, h, 1, bytes);
         } else if (o == Output::ObjectId) {
-          std::vector<std::uint16_t> v(n);  // 0 background, object k as k + 1
+          thread_local std::vector<std::uint16_t> v;  // 0 background, object k as k + 1; kept (zlibRle's note)
+          v.resize(n);
           for (std::size_t i = 0; i < n; ++i) {
             if (ids[i] != kNoId && ids[i] >= 65535)
               throw Error(ErrorCode::Output, "", "", "more than 65534 objects do not fit a 16-bit PNG (use .npy arrays)");
@@ -207,14 +212,12 @@ std::vector<std::pair<Output, Bytes>> encodeView(const Job& job, const ViewPixel
         } else {
           std::vector<float> v(n);  // −1 background; exact below 2^24 triangles
           for (std::size_t i = 0; i < n; ++i) v[i] = ids[i] == kNoId ? -1.0f : static_cast<float>(ids[i]);
-          bytes = encodePfm(v.data(), w, h, 1);
+          encodePfm(v.data(), w, h, 1, bytes);
         }
         break;
       }
     }
-    files.emplace_back(o, std::move(bytes));
   }
-  return files;
 }
 
 // The cores this process may run on: its affinity mask (what Slurm's task/affinity, taskset and container
@@ -372,6 +375,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
     auto work = [&](Renderer& renderer) {
       Scene viewScene = scene;  // the camera only changes; meshes are shared
       ViewPixels pixels;
+      std::vector<std::pair<Output, Bytes>> encoded;  // kept from view to view (encodeView)
       for (std::size_t k; (k = next.fetch_add(1)) < todo.size();) {
         const int view = todo[k];
         const auto t0 = Clock::now();
@@ -381,7 +385,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
           drawView(renderer, viewScene, job, pixels);
           const auto t1 = Clock::now();
           count.renderNs += std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count();
-          auto encoded = encodeView(job, pixels, options.arrays);
+          encodeView(job, pixels, options.arrays, encoded);
           const auto t2 = Clock::now();
           count.encodeNs += std::chrono::duration_cast<std::chrono::nanoseconds>(t2 - t1).count();
           json files = json::object(), hashes = json::object();
