@@ -336,16 +336,18 @@ Summary run(const JobList& jobs, const RunOptions& options) {
 
     // Load and prepare once; a job that fails here fails each of its views in this shard.
     Scene scene;
+    Bounds bounds;  // the scene's, for the orbits' framing: once per job, not per view (it reads every vertex)
     const auto loadStart = Clock::now();
     try {
       scene = EditableScene(job.source).variant(job.edits);
+      if (job.orbit) bounds = sceneBounds(scene);
       fs::create_directories(out / job.id, ec);
       if (ownsCameras) {
         // One view per line: a file people read as well as load.
         std::string text = "{\"id\": " + json(job.id).dump() + ", \"views\": [\n";
         Scene s = scene;
         for (int v = 0; v < job.viewCount(); ++v) {
-          s.camera = viewCamera(job, v, scene);
+          s.camera = viewCamera(job, v, scene, bounds);
           text += cameraRecord(s.camera, resolveCamera(s), s.image.width, s.image.height).dump();
           text += v + 1 < job.viewCount() ? ",\n" : "\n";
         }
@@ -380,7 +382,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
         const int view = todo[k];
         const auto t0 = Clock::now();
         try {
-          viewScene.camera = viewCamera(job, view, scene);
+          viewScene.camera = viewCamera(job, view, scene, bounds);
           renderer.setCamera(viewScene.camera);
           drawView(renderer, viewScene, job, pixels);
           const auto t1 = Clock::now();

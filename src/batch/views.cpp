@@ -9,6 +9,11 @@ namespace phong::batch {
 
 CameraSettings viewCamera(const Job& job, int view, const Scene& scene) {
   if (!job.orbit) return job.views.empty() ? scene.camera : job.views[static_cast<std::size_t>(view)];
+  return viewCamera(job, view, scene, sceneBounds(scene));
+}
+
+CameraSettings viewCamera(const Job& job, int view, const Scene& scene, const Bounds& bounds) {
+  if (!job.orbit) return job.views.empty() ? scene.camera : job.views[static_cast<std::size_t>(view)];
   const Orbit& o = *job.orbit;
   const double t = o.count > 1 ? static_cast<double>(view) / (o.count - 1) : 0.0;
   const double elevation = glm::radians(o.elevationMin + t * (o.elevationMax - o.elevationMin));
@@ -18,7 +23,7 @@ CameraSettings viewCamera(const Job& job, int view, const Scene& scene) {
                             static_cast<float>(std::sin(elevation)),
                             static_cast<float>(std::cos(elevation) * std::cos(azimuth)));
   const float aspect = static_cast<float>(scene.image.width) / static_cast<float>(scene.image.height);
-  return framingCamera(sceneBounds(scene), direction, o.fovy, aspect, o.distance);
+  return framingCamera(bounds, direction, o.fovy, aspect, o.distance);
 }
 
 nlohmann::json cameraRecord(const CameraSettings& camera, const CameraMatrices& m, int width, int height) {
