@@ -11,7 +11,7 @@
 // compares the images: phong's frame against llvmpipe's (specialised), channel by channel.
 //
 //   phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]
-//   phong_bench --matrix [--frames N] [--threads T] [--json FILE]
+//   phong_bench --matrix [--frames N] [--threads T] [--json FILE] [row name filter ...]
 //   phong_bench --geometry [--frames N] [--threads T] [scene or mesh file ...]
 //
 // --matrix runs the users' scenes of issue 18 (matrixRows below: shininess values, light kinds and counts, the
@@ -464,6 +464,32 @@ std::vector<MatrixRow> matrixRows(const fs::path& scratch) {
     s.render.shading = phong::Shading::Gouraud;
     add(label + ", Gouraud", s, twin);
   };
+  // Textured (issue 19): the spot cow and the african head with their diffuse maps (trilinear), and the cow
+  // multisampled 4× against itself with one sample.
+  for (const auto& [label, file] : {std::pair{"spot cow OBJ, textured (5.9k)", "02_small/spot/spot_triangulated.obj"},
+                                    std::pair{"african head OBJ, textured (2.5k)", "02_small/african_head/african_head.obj"}}) {
+    if (!fs::exists(shared / file)) {
+      std::printf("(matrix: %s skipped: %s absent)\n", label, (shared / file).c_str());
+      continue;
+    }
+    phong::Scene s = phong::loadSceneOrMesh((shared / file).string());
+    s.image.width = 1920;
+    s.image.height = 1080;
+    const int twin = add(std::string(label) + ", Phong", s, -1);
+    s.render.samples = 4;
+    add(std::string(label) + ", Phong, 4 samples", s, twin);
+  }
+  // A textured 100k mesh: the bench's torus with the cow's 1024² texture (repeated, trilinear), and 4×.
+  if (const fs::path texture = shared / "02_small/spot/spot_texture.png"; fs::exists(texture)) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(std::string(PHONG_BENCH_SCENES) + "/torus100k-1light-phong.json"));
+    j["materials"]["m"]["diffuseMap"] = texture.string();
+    const fs::path file = scratch / "torus100k-textured.json";
+    std::ofstream(file) << j.dump();
+    phong::Scene s = phong::loadSceneFile(file.string());
+    const int twin = add("torus100k, textured (primitive)", s, -1);
+    s.render.samples = 4;
+    add("torus100k, textured, 4 samples", s, twin);
+  }
   meshRows("bunny PLY (69k)", shared / "03_medium/bun_zipper/bun_zipper.ply");
   meshRows("bunny OBJ (70k)", shared / "03_medium/stanford-bunny.obj");
   const fs::path dragonGz = shared / "04_large/dragon_vrip.ply.gz", dragon = scratch / "dragon_vrip.ply";
@@ -544,7 +570,7 @@ int main(int argc, char** argv) {
     else if (a == "--matrix") opt.matrix = true;
     else if (a == "--help" || a == "-h") {
       std::printf("phong_bench [--frames N] [--threads T] [--json FILE] [--scaling] [--smoke] [scene.json ...]\n"
-                  "phong_bench --matrix [--frames N] [--threads T] [--json FILE]\n"
+                  "phong_bench --matrix [--frames N] [--threads T] [--json FILE] [row name filter ...]\n"
                   "phong_bench --geometry [--frames N] [--threads T] [scene or mesh file ...]\n");
       return 0;
     } else opt.scenes.push_back(a);
@@ -590,7 +616,7 @@ int main(int argc, char** argv) {
   out["reference"] = gl ? gl->description() : "unavailable: " + why;
   out["frames"] = opt.frames;
   try {
-    for (const std::string& path : opt.scenes) {
+    for (const std::string& path : opt.matrix ? std::vector<std::string>{} : opt.scenes) {
       phong::Scene scene = phong::loadSceneFile(path);
       if (opt.smoke) {  // the smoke run proves the harness, not the speed: small images
         scene.image.width = 320;
@@ -604,6 +630,11 @@ int main(int argc, char** argv) {
       const std::vector<MatrixRow> rows = matrixRows(fs::temp_directory_path() / "phong-bench-matrix");
       std::vector<json> results;
       for (const MatrixRow& row : rows) {
+        // Scene arguments with --matrix filter its rows by name (a row runs when its name contains one).
+        if (!opt.scenes.empty() && std::none_of(opt.scenes.begin(), opt.scenes.end(), [&](const std::string& f) {
+              return row.name.find(f) != std::string::npos;
+            }))
+          continue;
         phong::Scene scene = row.scene;
         phong::Scene twin = row.twin >= 0 ? rows[row.twin].scene : phong::Scene{};
         if (opt.smoke)
