@@ -273,9 +273,25 @@ void setupChunk(const PreparedScene& scene, const FrameParts& parts, const TileG
   for (std::size_t t = chunk.begin; t < chunk.end;) {
     while (t >= parts.start[p + 1]) ++p;
     const std::size_t partEnd = std::min(chunk.end, parts.start[p + 1]);
-    for (; t + 16 <= partEnd; t += 16)
+    const std::uint32_t* indices = scene.parts[p].mesh->indices.data();
+    const pipeline::ClipVertex* vertices = parts.vertices[p].data();
+    const std::size_t vertexCount = parts.vertices[p].size(), first = parts.start[p];
+    for (; t + 16 <= partEnd; t += 16) {
+      // The next block's kept triangles' vertices, asked for now: the setup reads each one's varyings from
+      // the vertex stage's array, in index order, which a dense mesh's cache does not hold.
+      if (t + 32 <= partEnd)
+        for (std::uint32_t keep = ~chunk.dropped[block + 1] & 0xFFFFu; keep; keep &= keep - 1) {
+          const std::uint32_t* v = &indices[3 * (t + 16 + __builtin_ctz(keep) - first)];
+          for (int k = 0; k < 3; ++k)
+            if (v[k] < vertexCount) {
+              const char* a = reinterpret_cast<const char*>(&vertices[v[k]]);
+              __builtin_prefetch(a);
+              __builtin_prefetch(a + sizeof(pipeline::ClipVertex) - 1);
+            }
+        }
       for (std::uint32_t keep = ~chunk.dropped[block++] & 0xFFFFu; keep; keep &= keep - 1)
         setupOneTriangle(setup, p, t + __builtin_ctz(keep), chunk);
+    }
     for (; t < partEnd; ++t) setupOneTriangle(setup, p, t, chunk);
   }
   sortBins(grid.tiles(), chunk);
