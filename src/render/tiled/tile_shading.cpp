@@ -245,10 +245,19 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
   const std::uint32_t g = bins_.group(id);
   const PreparedPart& part = scene_.parts[g / 2];
   const bool phong = part.shading == Shading::Phong && !part.textured();
+  // Flat and untextured: every pixel is the face's colour (constant planes, exactly: makeRecord), so the
+  // first row's bytes are every row's — copied, not shaded again (the flat wall: the packing was half its
+  // frame).
+  const bool sameRows = part.shading == Shading::Flat && !part.textured();
   const ShadeContext& ctx = contextOf(g);
   const TotalFn total = totalOf(g);
   for (int y = 0; y < th; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
+    if (sameRows && y > 0) {
+      if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
+      std::memcpy(row, image.pixel(tx, ty), 3 * static_cast<std::size_t>(tw));
+      continue;
+    }
     // The image's lines are first touched here (no background is written under such a tile): ask for
     // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
     if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
