@@ -74,8 +74,10 @@ inline void writePixelsReference(const SimdColor& color, std::uint32_t lanes, st
   interleaveLanes(r, g, b, lanes, out);
 }
 
-// The same bytes.
-inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+// The same bytes. Inlined (as writePixelsIn): as a call, its colour went through memory and its constants
+// were loaded again per batch — the Gouraud wall 0.88 of the time inlined, on avx512 and avx2 alike
+// (docs/performance.md).
+[[gnu::always_inline]] inline void writePixels(const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
 #if defined(__AVX512F__) && defined(__AVX512VBMI__) && defined(__BMI2__)
   if constexpr (simd::kNativeLanes == 16) {
     // Pack r, g, b of 16 lanes into 48 interleaved bytes with one byte permutation, and store the lanes
@@ -177,7 +179,7 @@ inline void writePixelsSrgb(const SimdColor& color, std::uint32_t lanes, std::ui
 }
 
 // The bytes of the frame's colour space.
-inline void writePixelsIn(ColorSpace space, const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
+[[gnu::always_inline]] inline void writePixelsIn(ColorSpace space, const SimdColor& color, std::uint32_t lanes, std::uint8_t* out) {
   if (space == ColorSpace::Srgb) return writePixelsSrgb(color, lanes, out);
   writePixels(color, lanes, out);
 }
