@@ -33,6 +33,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -308,18 +309,23 @@ void printRow(const json& j) {
   std::fflush(stdout);
 }
 
+// n lights: the scene's, repeated as needed, each repeat a little further along z (not the same light twice).
+void setLightCount(phong::Scene& s, int n) {
+  const std::vector<phong::Light> base = s.lights;
+  s.lights.clear();
+  for (int i = 0; i < n; ++i) {
+    phong::Light l = base[i % base.size()];
+    l.position.z += 0.1f * static_cast<float>(i / base.size());
+    s.lights.push_back(l);
+  }
+}
+
 // Generated scenes for the scaling table: a full-screen plane (resolution, lights) and spheres (triangles).
 phong::Scene planeScene(int width, int height, int lights) {
   phong::Scene s = phong::loadSceneFile(std::string(PHONG_BENCH_SCENES) + "/plane-8lights-phong.json");
   s.image.width = width;
   s.image.height = height;
-  const std::vector<phong::Light> base = s.lights;
-  s.lights.clear();
-  for (int i = 0; i < lights; ++i) {
-    phong::Light l = base[i % base.size()];
-    l.position.z += 0.1f * static_cast<float>(i / base.size());
-    s.lights.push_back(l);
-  }
+  setLightCount(s, lights);
   return s;
 }
 
@@ -365,16 +371,6 @@ void makeLightsOfKind(phong::Scene& s, phong::LightType kind, bool mixed = false
       l.spotCutoff = 60.0f;
       l.spotExponent = 4.0f;
     }
-  }
-}
-
-void setLightCount(phong::Scene& s, int n) {
-  const std::vector<phong::Light> base = s.lights;
-  s.lights.clear();
-  for (int i = 0; i < n; ++i) {
-    phong::Light l = base[i % base.size()];
-    l.position.z += 0.1f * static_cast<float>(i / base.size());  // not the same light twice
-    s.lights.push_back(l);
   }
 }
 
@@ -452,7 +448,10 @@ std::vector<MatrixRow> matrixRows(const fs::path& scratch) {
     add(fs::path(file).stem().string() + " from an OBJ file", s, twin);
   }
   const fs::path shared = fs::path(PHONG_SHARED_DATA) / "meshes";
-  auto meshRows = [&](const std::string& label, const fs::path& path) {
+  // A mesh file framed and lit as `phong render` does it, at 1080p, Phong shaded, and a variant of it whose
+  // twin it is.
+  auto meshRows = [&](const std::string& label, const fs::path& path, const std::string& variant,
+                      const std::function<void(phong::Scene&)>& vary) {
     if (!fs::exists(path)) {
       std::printf("(matrix: %s skipped: %s absent)\n", label.c_str(), path.c_str());
       return;
@@ -461,24 +460,16 @@ std::vector<MatrixRow> matrixRows(const fs::path& scratch) {
     s.image.width = 1920;
     s.image.height = 1080;
     const int twin = add(label + ", Phong", s, -1);
-    s.render.shading = phong::Shading::Gouraud;
-    add(label + ", Gouraud", s, twin);
+    vary(s);
+    add(label + ", " + variant, s, twin);
   };
-  // Textured (issue 19): the spot cow and the african head with their diffuse maps (trilinear), and the cow
+  const auto gouraud = [](phong::Scene& s) { s.render.shading = phong::Shading::Gouraud; };
+  const auto fourSamples = [](phong::Scene& s) { s.render.samples = 4; };
+  // Textured (issue 19): the spot cow and the african head with their diffuse maps (trilinear), each also
   // multisampled 4× against itself with one sample.
-  for (const auto& [label, file] : {std::pair{"spot cow OBJ, textured (5.9k)", "02_small/spot/spot_triangulated.obj"},
-                                    std::pair{"african head OBJ, textured (2.5k)", "02_small/african_head/african_head.obj"}}) {
-    if (!fs::exists(shared / file)) {
-      std::printf("(matrix: %s skipped: %s absent)\n", label, (shared / file).c_str());
-      continue;
-    }
-    phong::Scene s = phong::loadSceneOrMesh((shared / file).string());
-    s.image.width = 1920;
-    s.image.height = 1080;
-    const int twin = add(std::string(label) + ", Phong", s, -1);
-    s.render.samples = 4;
-    add(std::string(label) + ", Phong, 4 samples", s, twin);
-  }
+  meshRows("spot cow OBJ, textured (5.9k)", shared / "02_small/spot/spot_triangulated.obj", "Phong, 4 samples", fourSamples);
+  meshRows("african head OBJ, textured (2.5k)", shared / "02_small/african_head/african_head.obj", "Phong, 4 samples",
+           fourSamples);
   // A textured 100k mesh: the bench's torus with the cow's 1024² texture (repeated, trilinear), and 4×.
   if (const fs::path texture = shared / "02_small/spot/spot_texture.png"; fs::exists(texture)) {
     nlohmann::json j = nlohmann::json::parse(std::ifstream(std::string(PHONG_BENCH_SCENES) + "/torus100k-1light-phong.json"));
@@ -490,15 +481,15 @@ std::vector<MatrixRow> matrixRows(const fs::path& scratch) {
     s.render.samples = 4;
     add("torus100k, textured, 4 samples", s, twin);
   }
-  meshRows("bunny PLY (69k)", shared / "03_medium/bun_zipper/bun_zipper.ply");
-  meshRows("bunny OBJ (70k)", shared / "03_medium/stanford-bunny.obj");
+  meshRows("bunny PLY (69k)", shared / "03_medium/bun_zipper/bun_zipper.ply", "Gouraud", gouraud);
+  meshRows("bunny OBJ (70k)", shared / "03_medium/stanford-bunny.obj", "Gouraud", gouraud);
   const fs::path dragonGz = shared / "04_large/dragon_vrip.ply.gz", dragon = scratch / "dragon_vrip.ply";
   if (fs::exists(dragonGz) && !fs::exists(dragon)) {
     const std::string cmd = "gzip -dc '" + dragonGz.string() + "' > '" + dragon.string() + ".part' && mv '" +
                             dragon.string() + ".part' '" + dragon.string() + "'";
     if (std::system(cmd.c_str()) != 0) fs::remove(dragon.string() + ".part");
   }
-  meshRows("dragon PLY (871k)", dragon);
+  meshRows("dragon PLY (871k)", dragon, "Gouraud", gouraud);
   return rows;
 }
 

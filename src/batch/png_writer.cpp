@@ -5,7 +5,6 @@
 #include <array>
 #include <bit>
 #include <cstring>
-#include <memory>
 
 #include <libdeflate.h>
 
@@ -234,15 +233,14 @@ std::vector<std::uint8_t> zlibRle(const std::uint8_t* data, std::size_t size) {
   int hclen = 19;
   while (hclen > 4 && clLengths[kCodeLengthOrder[hclen - 1]] == 0) --hclen;
 
-  // Room for the worst: every byte a 15-bit literal, the header, the checksum and the writer's 8 bytes; not
-  // zeroed (a rendered view's stream is a tenth of this).
-  // The buffer is the thread's, kept from one image to the next: freshly allocated per image, its pages were
-  // faulted in again every time (the kernel's share of a batch's encoding, docs/batch.md).
+  // Room for the worst: every byte a 15-bit literal, the header, the checksum and the writer's 8 bytes (a
+  // rendered view's stream is a tenth of this). The buffer is the thread's, kept from one image to the next
+  // (zeroed only when it grows): allocated per image, its pages were faulted in again every time (the
+  // kernel's share of a batch's encoding, docs/batch.md).
   const std::size_t capacity = 2 + size * 2 + 512 + 4 + 8;
-  thread_local std::unique_ptr<std::uint8_t[]> buffer;
-  thread_local std::size_t bufferSize = 0;
-  if (bufferSize < capacity) buffer.reset(new std::uint8_t[bufferSize = capacity]);
-  std::uint8_t* const out = buffer.get();
+  thread_local std::vector<std::uint8_t> buffer;
+  if (buffer.size() < capacity) buffer.resize(capacity);
+  std::uint8_t* const out = buffer.data();
   out[0] = 0x78;  // deflate, 32 KiB window
   out[1] = 0x01;  // the fastest level's flag; (0x78·256 + 0x01) is a multiple of 31
   BitWriter bits(out + 2);

@@ -172,12 +172,20 @@ void drawView(Renderer& renderer, const Scene& scene, const Job& job, ViewPixels
   p.color = &renderer.render(g);
 }
 
-// The files of one view, encoded into `files` (one per output, in the job's order). The worker keeps `files`
-// from one view to the next: the depth map's megabyte, allocated afresh per view, had its pages faulted in
-// every time.
-void encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays, std::vector<std::pair<Output, Bytes>>& files) {
+// A view's files, encoded, and the id images converted on the way: a worker keeps one from view to view, so
+// that their buffers are allocated once (the depth map's megabyte, allocated afresh per view, had its pages
+// faulted in every time).
+struct EncodedView {
+  std::vector<std::pair<Output, Bytes>> files;  // one per output, in the job's order
+  std::vector<std::int32_t> ints;               // .npy ids
+  std::vector<std::uint16_t> grey;              // the 16-bit object-id PNG
+  std::vector<float> floats;                    // the triangle-id PFM
+};
+
+void encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays, EncodedView& view) {
   const int w = p.color->width, h = p.color->height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<std::pair<Output, Bytes>>& files = view.files;
   files.resize(job.outputs.size());
   for (std::size_t k = 0; k < job.outputs.size(); ++k) {
     const Output o = job.outputs[k];
@@ -197,11 +205,12 @@ void encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays, std::ve
       case Output::TriangleId: {
         const std::vector<std::uint32_t>& ids = o == Output::ObjectId ? p.objectId : p.triangleId;
         if (arrays == ArrayFormat::Npy) {
-          std::vector<std::int32_t> v(n);  // −1 background, as the Python module's arrays
+          std::vector<std::int32_t>& v = view.ints;  // −1 background, as the Python module's arrays
+          v.resize(n);
           for (std::size_t i = 0; i < n; ++i) v[i] = ids[i] == kNoId ? -1 : static_cast<std::int32_t>(ids[i]);
           encodeNpy(v.data(), "<i4", w, h, 1, bytes);
         } else if (o == Output::ObjectId) {
-          thread_local std::vector<std::uint16_t> v;  // 0 background, object k as k + 1; kept (zlibRle's note)
+          std::vector<std::uint16_t>& v = view.grey;  // 0 background, object k as k + 1
           v.resize(n);
           for (std::size_t i = 0; i < n; ++i) {
             if (ids[i] != kNoId && ids[i] >= 65535)
@@ -210,7 +219,8 @@ void encodeView(const Job& job, const ViewPixels& p, ArrayFormat arrays, std::ve
           }
           bytes = encodePngGrey16(v.data(), w, h);
         } else {
-          std::vector<float> v(n);  // −1 background; exact below 2^24 triangles
+          std::vector<float>& v = view.floats;  // −1 background; exact below 2^24 triangles
+          v.resize(n);
           for (std::size_t i = 0; i < n; ++i) v[i] = ids[i] == kNoId ? -1.0f : static_cast<float>(ids[i]);
           encodePfm(v.data(), w, h, 1, bytes);
         }
@@ -377,7 +387,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
     auto work = [&](Renderer& renderer) {
       Scene viewScene = scene;  // the camera only changes; meshes are shared
       ViewPixels pixels;
-      std::vector<std::pair<Output, Bytes>> encoded;  // kept from view to view (encodeView)
+      EncodedView encoded;  // kept from view to view
       for (std::size_t k; (k = next.fetch_add(1)) < todo.size();) {
         const int view = todo[k];
         const auto t0 = Clock::now();
@@ -391,7 +401,7 @@ Summary run(const JobList& jobs, const RunOptions& options) {
           const auto t2 = Clock::now();
           count.encodeNs += std::chrono::duration_cast<std::chrono::nanoseconds>(t2 - t1).count();
           json files = json::object(), hashes = json::object();
-          for (auto& [o, bytes] : encoded) {
+          for (auto& [o, bytes] : encoded.files) {
             const std::string file = outputFile(job.id, view, o, options.arrays);
             writeFileAtomic((out / file).string(), bytes, false);
             files[outputName(o)] = file;

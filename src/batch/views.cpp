@@ -8,8 +8,7 @@
 namespace phong::batch {
 
 CameraSettings viewCamera(const Job& job, int view, const Scene& scene) {
-  if (!job.orbit) return job.views.empty() ? scene.camera : job.views[static_cast<std::size_t>(view)];
-  return viewCamera(job, view, scene, sceneBounds(scene));
+  return viewCamera(job, view, scene, job.orbit ? sceneBounds(scene) : Bounds{});
 }
 
 CameraSettings viewCamera(const Job& job, int view, const Scene& scene, const Bounds& bounds) {

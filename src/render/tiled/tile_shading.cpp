@@ -253,14 +253,13 @@ void TileShader::shadeCovered(std::uint32_t id, int tx, int ty, int tw, int th, 
   const TotalFn total = totalOf(g);
   for (int y = 0; y < th; ++y) {
     std::uint8_t* row = image.pixel(tx, ty + y);
-    if (sameRows && y > 0) {
-      if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
-      std::memcpy(row, image.pixel(tx, ty), 3 * static_cast<std::size_t>(tw));
-      continue;
-    }
     // The image's lines are first touched here (no background is written under such a tile): ask for
     // the next row's for writing, one row ahead (2 threads: 6% of the 8-light plane).
     if (y + 1 < th) prefetchForWriting(image.pixel(tx, ty + y + 1), 3 * tw);
+    if (sameRows && y > 0) {
+      std::memcpy(row, image.pixel(tx, ty), 3 * static_cast<std::size_t>(tw));
+      continue;
+    }
     if (!phong) {
       for (int x0 = 0; x0 < tw; x0 += kLanes)
         shadeLanes(g, ids, lanesBelow(std::min(kLanes, tw - x0)), RowCentres{tx + x0, ty + y}, row + 3 * x0);
