@@ -115,13 +115,11 @@ TEST(SimdTargets, EveryTargetDrawsTheSameImages) {
       } else {
         EXPECT_LE(g.largest, 1) << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
         // FMA contraction alone (avx2 against sse4 and scalar, measured: at most 9 of 19 200 pixels) moves
-        // few pixels; AVX-512's estimates (1/x to 2^-14) were not measured against the others on this suite
-        // (no AVX-512 processor at hand when this was written): for them only the 1/255 bound is held, and
-        // the count is printed below.
-        if (targets[0] != SimdTarget::Avx512 && targets[i] != SimdTarget::Avx512) {
-          EXPECT_LE(g.differing, images[0].rgb.size() / 3 / 200)
-              << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
-        }
+        // few pixels, at most 0.5%; AVX-512's estimates (1/x and 1/√x to 2^-14) more (measured on Zen 5: at
+        // most 73 of 19 200, 0.38%), at most 1% (expected-differences.md, section 5).
+        const bool estimates = targets[0] == SimdTarget::Avx512 || targets[i] == SimdTarget::Avx512;
+        EXPECT_LE(g.differing, images[0].rgb.size() / 3 / (estimates ? 100 : 200))
+            << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
       }
       // Targets of the same arithmetic among themselves (e.g. sse4 and scalar).
       for (std::size_t j = 1; j < i; ++j) {

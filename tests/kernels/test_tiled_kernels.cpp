@@ -137,6 +137,8 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       x.v.pWorld = glm::vec3(u(rng), u(rng), u(rng)) * 100.0f;
       x.v.nWorld = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 1e-3f));
       x.v.color = glm::vec3(u(rng), u(rng), u(rng)) * 0.5f + 0.5f;
+      x.v.secondary = glm::vec3(u(rng), u(rng), u(rng)) * 0.5f + 0.5f;
+      x.v.uv = glm::vec2(u(rng), u(rng)) * 4.0f;
       x.z = 0.5f + 0.5f * u(rng);
     }
     if (pipeline::signedArea2(v[0], v[1], v[2]) == 0) continue;
@@ -144,16 +146,17 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       const int floats = 3 * Set.components();
       const float sign = i % 2 ? -1.0f : 1.0f;
       const bool perspective = i % 3 != 0;
-      float fast[24], reference[24];
-      std::fill(fast, fast + 24, -7.0f);
-      render::planes<Set>(v[0], v[1], v[2], sign, perspective, fast, &fast[21]);
-      render::planesReference(Set, v[0], v[1], v[2], sign, perspective, reference, &reference[21]);
+      constexpr int kDepth = 27;  // after the largest set's planes (9 components)
+      float fast[kDepth + 3], reference[kDepth + 3];
+      std::fill(fast, fast + kDepth + 3, -7.0f);
+      render::planes<Set>(v[0], v[1], v[2], sign, perspective, fast, &fast[kDepth]);
+      render::planesReference(Set, v[0], v[1], v[2], sign, perspective, reference, &reference[kDepth]);
       // The depth plane as the raster record's own setup computes it.
       raster::tiled::RasterTriangle t;
       raster::tiled::setDepthPlane(v[0], v[1], v[2], t);
       const float raster[3] = {t.z, t.dzdx, t.dzdy};
       for (int j = 0; j < 3; ++j) {
-        const double a = fast[21 + j], b = raster[j], c = reference[21 + j];
+        const double a = fast[kDepth + j], b = raster[j], c = reference[kDepth + j];
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
         ASSERT_LE(std::abs(c - b), 2e-7 * std::max(std::abs(c), std::abs(b)) + 1e-30) << "depth " << j << " triangle " << i;
       }
@@ -161,14 +164,14 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       // AVX2's planes are the reference's bits (the avx2 target's images must not depend on which ran).
       for (int j = 0; j < floats; ++j)
         ASSERT_EQ(fast[j], reference[j]) << "triangle " << i << " set of " << Set.components() << " float " << j;
-      for (int j = 21; j < 24; ++j) ASSERT_EQ(fast[j], reference[j]) << "depth " << j - 21 << " triangle " << i;
+      for (int j = kDepth; j < kDepth + 3; ++j) ASSERT_EQ(fast[j], reference[j]) << "depth " << j - kDepth << " triangle " << i;
 #endif
       for (int j = 0; j < floats; ++j) {
         const double a = fast[j], b = reference[j];
         ASSERT_LE(std::abs(a - b), 2e-7 * std::max(std::abs(a), std::abs(b)) + 1e-30)
             << "triangle " << i << " set of " << Set.components() << " components, float " << j << ": " << a << " vs " << b;
       }
-      if (floats < 21) {
+      if (floats < kDepth) {
         ASSERT_EQ(fast[floats], -7.0f) << "wrote past its planes: " << Set.components() << " components, triangle " << i;
       }
       ++compared;
@@ -177,8 +180,12 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
     if (HasFatalFailure()) return;
     compare.template operator()<render::kColorAttributes>();
     if (HasFatalFailure()) return;
+    compare.template operator()<render::kPhongTexturedAttributes>();
+    if (HasFatalFailure()) return;
+    compare.template operator()<render::kColorTexturedAttributes>();
+    if (HasFatalFailure()) return;
   }
-  EXPECT_GT(compared, 7000);
+  EXPECT_GT(compared, 14000);
 }
 
 // The whole-rectangle decisions (a tile the binning leaves out, a tile shown by one triangle without

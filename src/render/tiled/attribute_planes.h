@@ -6,10 +6,11 @@
 //
 // Written once plainly (planesReference: one component at a time, for any attribute set) and once each for
 // AVX-512 (planes: all of a triangle's components in one register of 8 doubles) and AVX2 (two registers of
-// 4 doubles), for the two sets the renderer has, whose components sit side by side in a ScreenVertex;
-// tests/kernels/test_tiled_kernels.cpp holds that they agree, bit for bit. With them, the plane of window depth for the raster record
-// (raster/tiled/tile_raster.h), in a spare lane. A set planes has no register layout for is set up by the
-// reference.
+// 4 doubles), for the renderer's four sets, whose components but the texture coordinates sit side by side
+// in a ScreenVertex (the coordinates take the reference's plane); tests/kernels/test_tiled_kernels.cpp holds
+// that they agree (AVX2 bit for bit, AVX-512 within 2e-7). With them, the plane of window depth for the
+// raster record (raster/tiled/tile_raster.h), in a spare lane. A set planes has no register layout for is
+// set up by the reference.
 #pragma once
 
 #include "core/fast_path.h"
@@ -51,26 +52,35 @@ template <const AttributeSet& Set>
 inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign, bool perspective,
                    float* out, float* depth) {
 #if defined(__AVX512F__)
-  if constexpr (Set == kPhongAttributes || Set == kColorAttributes) {
-  // A vertex's attributes straight from memory: invW, pWorld and nWorld are 7 consecutive floats
-  // (Gouraud: the colour's 3), lane 0 then replaced by 1 and everything multiplied by w (sign·w for the
-  // normal: n·(sign·w) is the reference's (sign·n)·w exactly, as sign is ±1); the depth in lane 7, as it is.
+  if constexpr (Set == kPhongAttributes || Set == kColorAttributes || Set == kPhongTexturedAttributes ||
+                Set == kColorTexturedAttributes) {
+  // A vertex's attributes straight from memory: 1/w, then consecutive floats — pWorld and nWorld (Phong),
+  // the colour (Gouraud and flat) and with maps the secondary colour after it — lane 0 then replaced by 1
+  // and everything multiplied by w (sign·w for the normal: n·(sign·w) is the reference's (sign·n)·w
+  // exactly, as sign is ±1); the depth in lane 7, as it is. The texture coordinates (textured sets: the
+  // last two components, which do not fit) by the reference's own plane.
   static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
   static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
   static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
+  static_assert(offsetof(pipeline::Varyings, secondary) == offsetof(pipeline::Varyings, color) + 3 * sizeof(float));
   static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
                 kColorAttributes.components() == 4);  // the lanes below
-  constexpr bool phong = Set == kPhongAttributes;
-  const int n = Set.components();
+  static_assert(kPhongTexturedAttributes.first(Attribute::TexCoord) == 7 &&
+                kColorTexturedAttributes.first(Attribute::Secondary) == 4 &&
+                kColorTexturedAttributes.first(Attribute::TexCoord) == 7);
+  constexpr bool phong = Set.first(Attribute::Normal) >= 0;
+  constexpr bool textured = Set.first(Attribute::TexCoord) >= 0;
+  constexpr int n = textured ? Set.components() - 2 : Set.components();  // in the register
+  constexpr __mmask8 kLoaded = static_cast<__mmask8>(((1u << n) - 1) & ~1u);  // lanes 1 .. n − 1
   auto attributes = [&](const ScreenVertex& s) {
     const float w = perspective ? s.invW : 1.0f;
     __m256 a;
     __m256 scale = _mm256_set1_ps(w);
     if (phong) {
-      a = _mm256_maskz_loadu_ps(0x7E, &s.invW);  // lanes 1–6: pWorld, nWorld
+      a = _mm256_maskz_loadu_ps(kLoaded, &s.invW);
       scale = _mm256_mask_mov_ps(scale, 0x70, _mm256_set1_ps(sign * w));
     } else {
-      a = _mm256_maskz_loadu_ps(0x0E, reinterpret_cast<const float*>(&s.v.color) - 1);  // lanes 1–3: colour
+      a = _mm256_maskz_loadu_ps(kLoaded, reinterpret_cast<const float*>(&s.v.color) - 1);
     }
     a = _mm256_mask_mov_ps(a, 0x01, _mm256_set1_ps(1.0f));
     a = _mm256_mask_mov_ps(a, 0x80, _mm256_set1_ps(s.z));
@@ -92,9 +102,14 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   alignas(64) static constexpr int kHi[16] = {13, 21, 6, 14, 22, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
   const __m512 lo = _mm512_permutex2var_ps(valueAndX, _mm512_load_si512(kLo), yy);
   const __m512 hi = _mm512_permutex2var_ps(valueAndX, _mm512_load_si512(kHi), yy);
-  const int floats = 3 * n;
+  constexpr int floats = 3 * n;
   _mm512_mask_storeu_ps(out, static_cast<__mmask16>(floats >= 16 ? 0xFFFF : (1u << floats) - 1), lo);
   if (floats > 16) _mm512_mask_storeu_ps(out + 16, static_cast<__mmask16>((1u << (floats - 16)) - 1), hi);
+  if constexpr (textured)
+    for (int c = 0; c < 2; ++c)
+      p.plane(component(s0, Attribute::TexCoord, c, sign, perspective),
+              component(s1, Attribute::TexCoord, c, sign, perspective),
+              component(s2, Attribute::TexCoord, c, sign, perspective), &out[3 * (n + c)]);
   auto lane7 = [](__m256 v) { return _mm_cvtss_f32(_mm_permute_ps(_mm256_extractf128_ps(v, 1), 0xFF)); };
   depth[0] = s0.z;
   depth[1] = lane7(gx);
@@ -102,10 +117,12 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   return;
   }
 #elif defined(__AVX2__) && defined(__FMA__)
-  if constexpr (Set == kPhongAttributes || Set == kColorAttributes) {
+  if constexpr (Set == kPhongAttributes || Set == kColorAttributes || Set == kPhongTexturedAttributes ||
+                Set == kColorTexturedAttributes) {
   // AVX2: the components of a vertex and its depth in one register of 8 floats (Phong: 1/w, pWorld·w,
-  // nWorld·(sign·w), z; Gouraud: 1/w, colour·w, z), as the AVX-512 path builds them, their differences and
-  // gradients in two registers of 4 doubles. Unlike the AVX-512 path these are the reference's bits, not
+  // nWorld·(sign·w), z; Gouraud: 1/w, colour·w, z; with maps: 1/w, colour·w, secondary·w, z), as the AVX-512
+  // path builds them, their differences and gradients in two registers of 4 doubles; the texture
+  // coordinates by the reference's plane. Unlike the AVX-512 path these are the reference's bits, not
   // within an ulp of them: the products are fused as GCC contracts the reference's `d1·by − d2·ay` (the
   // first product fused, the second rounded; Tiled.AttributePlanesMatchTheReference holds it bit for bit
   // here), since the avx2 target's images must not move.
@@ -113,17 +130,25 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
   static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
   static_assert(offsetof(pipeline::Varyings, color) == offsetof(pipeline::Varyings, nWorld) + 3 * sizeof(float));
+  static_assert(offsetof(pipeline::Varyings, secondary) == offsetof(pipeline::Varyings, color) + 3 * sizeof(float));
   static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
                 kColorAttributes.components() == 4);  // the lanes below
-  constexpr bool phong = Set == kPhongAttributes;
-  constexpr int n = Set.components();
-  constexpr int kDepthLane = phong ? 7 : 4;
+  static_assert(kPhongTexturedAttributes.first(Attribute::TexCoord) == 7 &&
+                kColorTexturedAttributes.first(Attribute::Secondary) == 4 &&
+                kColorTexturedAttributes.first(Attribute::TexCoord) == 7);
+  constexpr bool phong = Set.first(Attribute::Normal) >= 0;
+  constexpr bool textured = Set.first(Attribute::TexCoord) >= 0;
+  constexpr int n = textured ? Set.components() - 2 : Set.components();  // in the register
+  constexpr int kDepthLane = n == 7 ? 7 : 4;
   auto attributes = [&](const ScreenVertex& s) __attribute__((always_inline)) {
     const float w = perspective ? s.invW : 1.0f;
     __m256 a, scale;
     if constexpr (phong) {
       a = _mm256_blend_ps(_mm256_loadu_ps(&s.invW), _mm256_setr_ps(1.0f, 0, 0, 0, 0, 0, 0, s.z), 0x81);
       scale = _mm256_setr_ps(w, w, w, w, sign * w, sign * w, sign * w, 1.0f);
+    } else if constexpr (n == 7) {  // 1, colour, secondary
+      a = _mm256_blend_ps(_mm256_loadu_ps(&s.v.color[0] - 1), _mm256_setr_ps(1.0f, 0, 0, 0, 0, 0, 0, s.z), 0x81);
+      scale = _mm256_setr_ps(w, w, w, w, w, w, w, 1.0f);
     } else {
       const __m128 c = _mm_blend_ps(_mm_loadu_ps(&s.v.color[0] - 1), _mm_set_ss(1.0f), 0x1);  // 1, colour
       a = _mm256_set_m128(_mm_set_ss(s.z), c);
@@ -151,6 +176,11 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
     out[3 * k + 1] = gx[k];
     out[3 * k + 2] = gy[k];
   }
+  if constexpr (textured)
+    for (int c = 0; c < 2; ++c)
+      p.plane(component(s0, Attribute::TexCoord, c, sign, perspective),
+              component(s1, Attribute::TexCoord, c, sign, perspective),
+              component(s2, Attribute::TexCoord, c, sign, perspective), &out[3 * (n + c)]);
   depth[0] = s0.z;
   depth[1] = gx[kDepthLane];
   depth[2] = gy[kDepthLane];

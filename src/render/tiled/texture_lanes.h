@@ -1,9 +1,12 @@
 // The tiled renderer's texture sampler: texture/sampling.h's `sample` on a batch of pixels. The level of
-// detail, the texel coordinates, the wrap and the weights are computed on SIMD lanes; the texels are read
-// lane by lane (a gather). The same rules as the reference — OpenGL's wrap on integer texel indices, the
+// detail, the texel coordinates, the wrap and the weights are computed on SIMD lanes, and the texels gathered
+// (below). The same rules as the reference — OpenGL's wrap on integer texel indices, the
 // bilinear weights of the fractions, λ's levels — with one difference: log2 is simd::log2's polynomial
 // (absolute error about 1e-6) instead of std::log2, so a trilinear blend weight may differ in its last
 // bits. tests/kernels/test_tiled_kernels.cpp holds the two within 1e-5 of each other.
+//
+// The texels: AVX-512 gathers them always (one gather when the lanes share a level, two of eight 64-bit
+// addresses when not); AVX2 when the lanes share a level; the other targets read them lane by lane.
 #pragma once
 
 #include "core/fast_path.h"
@@ -67,7 +70,44 @@ struct LevelLanes {
   Float w, h, inverseW, inverseH;
 };
 
-#if defined(__AVX2__) && !defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
+#if defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
+// AVX-512. A texel word's channels on the lanes: b·(1/255), or the sRGB table's value (by a gather): the
+// reference's values.
+PHONG_SIMD_INLINE lighting::Vec3<Float> channels(__m512i words, ColorSpace space) {
+  Float c[3];
+  for (int k = 0; k < 3; ++k) {
+    const __m512i byte = _mm512_and_si512(_mm512_srli_epi32(words, 8 * k), _mm512_set1_epi32(0xff));
+    c[k].v[0] = simd::NativeFloat(space == ColorSpace::Linear
+                                      ? _mm512_mul_ps(_mm512_cvtepi32_ps(byte), _mm512_set1_ps(kInverse255))
+                                      : _mm512_i32gather_ps(byte, texelValues().value[1].data(), 4));
+  }
+  return {c[0], c[1], c[2]};
+}
+
+PHONG_SIMD_INLINE __m512i texelIndex(const Float& x, const Float& y, __m512i width) {
+  return _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(static_cast<__m512>(y.v[0])), width),
+                          _mm512_cvttps_epi32(static_cast<__m512>(x.v[0])));
+}
+
+// The sixteen texel words by one gather when all lanes read one level, else by two gathers of eight from
+// each lane's own address.
+PHONG_SIMD_INLINE lighting::Vec3<Float> gatherLevel(const LevelLanes& level, const Float& x, const Float& y,
+                                                    ColorSpace space) {
+  if (level.same)
+    return channels(_mm512_i32gather_epi32(texelIndex(x, y, _mm512_set1_epi32(level.width[0])), level.texels[0], 4),
+                    space);
+  static_assert(sizeof(level.texels[0]) == 8 && sizeof(level.width[0]) == 4);
+  const __m512i index = texelIndex(x, y, _mm512_loadu_si512(level.width));
+  auto half = [&](int h) PHONG_SIMD_LAMBDA {
+    const __m512i offset = _mm512_slli_epi64(
+        _mm512_cvtepi32_epi64(h == 0 ? _mm512_castsi512_si256(index) : _mm512_extracti64x4_epi64(index, 1)), 2);
+    const __m512i address = _mm512_add_epi64(_mm512_loadu_si512(&level.texels[8 * h]), offset);
+    return _mm512_i64gather_epi32(address, nullptr, 1);
+  };
+  return channels(_mm512_inserti64x4(_mm512_castsi256_si512(half(0)), half(1), 1), space);
+}
+
+#elif defined(__AVX2__) && !defined(PHONG_SIMD_SCALAR)
 // AVX2, all lanes in one level: the eight texel words by one gather, the channels split on the lanes.
 PHONG_SIMD_INLINE lighting::Vec3<Float> gatherLevel(const LevelLanes& level, const Float& x, const Float& y,
                                                     ColorSpace space) {
@@ -88,9 +128,13 @@ PHONG_SIMD_INLINE lighting::Vec3<Float> gatherLevel(const LevelLanes& level, con
 #endif
 
 PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Float& x, const Float& y, ColorSpace space) {
-#if defined(__AVX2__) && !defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
+#if defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
+  return gatherLevel(level, x, y, space);
+#else
+#if defined(__AVX2__) && !defined(PHONG_SIMD_SCALAR)
   if (level.same) return gatherLevel(level, x, y, space);
 #endif
+  // Lane by lane.
   float c[3][Float::kLanes];
   if (space == ColorSpace::Linear) {
     for (int l = 0; l < Float::kLanes; ++l) {
@@ -107,6 +151,7 @@ PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Flo
     for (int k = 0; k < 3; ++k) c[k][l] = table[(word >> (8 * k)) & 0xffu];
   }
   return {Float::load(c[0]), Float::load(c[1]), Float::load(c[2])};
+#endif
 }
 
 // GL_LINEAR (or GL_NEAREST) on each lane's level (sizes w, h per lane).
