@@ -83,7 +83,8 @@ enum class Drop {
   Kept,
   Degenerate,     // zero snapped area
   Culled,         // by the cull mode
-  NoPixelCentre,  // no pixel centre of the image in its bounding box (counted rasterized, as emitPiece does)
+  NoPixelCentre,  // covers no pixel centre of the image: none in its bounding box, or (render/tiled/
+                  // triangle_cull.cpp) none of the few there (counted rasterized, as emitPiece does)
 };
 
 // The decision by facing (+1 front, −1 back, 0 for zero area): Degenerate, Culled by the cull mode, or Kept.

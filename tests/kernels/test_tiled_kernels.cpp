@@ -643,8 +643,8 @@ TEST(Tiled, KnownFactsComputeTheGeneralModel) {
   }
 }
 
-// The setup's first pass, 16 triangles at a time, against the setup's own decision per triangle: random
-// snapped positions (some collinear, some huge), vertices outside the view volume, indices out of range,
+// The setup's first pass, 16 triangles at a time, against the setup's own decision per triangle (and the
+// rasterizer's, for a triangle dropped though its box holds a pixel centre): random snapped positions (some collinear, some huge), vertices outside the view volume, indices out of range,
 // every cull mode.
 TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   std::mt19937 rng(3);
@@ -674,7 +674,7 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   }
   markOutside();
   std::uniform_int_distribution<std::uint32_t> index(0, kVertices - 1);
-  int dropped = 0, degenerate = 0, noCentre = 0;
+  int dropped = 0, degenerate = 0, noCentre = 0, centresMissed = 0;
   // A small image (the small positions are within ±8 pixels of its corner) and a large one.
   for (const auto& [width, height] : {std::pair{12, 7}, std::pair{1920, 1080}})
   for (CullMode cull : {CullMode::Back, CullMode::Front, CullMode::None}) {
@@ -696,11 +696,21 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
         expectDegenerate += r == Drop::Degenerate;
         expectCulled += r == Drop::Culled;
         expectNoCentre += r == Drop::NoPixelCentre;
-        if (r == Drop::NoPixelCentre) {  // what the raster record says of it (its facing is the snapped area's)
-          ScreenVertex v[3];
+        if (r == Drop::NoPixelCentre) {  // what the raster record says of it (its facing is the snapped area's):
+          ScreenVertex v[3];           // none, or one the rasterizer covers no pixel with
           for (int k = 0; k < 3; ++k) v[k] = fixedAt(screen[indices[3 * l + k]].X, screen[indices[3 * l + k]].Y);
           raster::tiled::RasterTriangle t;
-          EXPECT_FALSE(raster::tiled::setupRasterTriangle(v[0], v[1], v[2], width, height, t));
+          if (raster::tiled::setupRasterTriangle(v[0], v[1], v[2], width, height, t)) {
+            ++centresMissed;
+            EXPECT_TRUE(t.maxX - t.minX <= 1 && t.maxY - t.minY <= 1) << "batch " << batch << " lane " << l;
+            constexpr int kTile = raster::tiled::kTileSize;
+            for (int ty = t.minY / kTile * kTile; ty <= t.maxY; ty += kTile)
+              for (int tx = t.minX / kTile * kTile; tx <= t.maxX; tx += kTile) {
+                raster::tiled::TileBuffers tile;
+                tile.clear();
+                EXPECT_EQ(raster::tiled::rasterizeInTile(t, 7, tx, ty, tile), 0u) << "batch " << batch << " lane " << l;
+              }
+          }
         }
       }
       EXPECT_EQ(d.degenerate, expectDegenerate);
@@ -713,6 +723,7 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   }
   EXPECT_GT(degenerate, 100);  // the cases occur
   EXPECT_GT(noCentre, 500);
+  EXPECT_GT(centresMissed, 50);  // a box with up to 2 × 2 pixel centres that the triangle leaves out
   EXPECT_GT(dropped, 5000);
 }
 

@@ -22,7 +22,24 @@ Drop dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition&
       raster::tiled::centreBounds(std::int64_t{std::min({a.X, b.X, c.X})} - reach, std::int64_t{std::max({a.X, b.X, c.X})} + reach,
                                   std::int64_t{std::min({a.Y, b.Y, c.Y})} - reach, std::int64_t{std::max({a.Y, b.Y, c.Y})} + reach,
                                   width, height);
-  return box.empty() ? Drop::NoPixelCentre : Drop::Kept;
+  if (box.empty()) return Drop::NoPixelCentre;
+  // At most 2 × 2 pixel centres in the box (a dense mesh's subpixel triangles): the only pixels it can
+  // cover, each decided by the raster record's own edge functions and top-left rule (raster::tiled::EdgeRanges
+  // at one point).
+  if (reach == 0 && box.maxX - box.minX <= 1 && box.maxY - box.minY <= 1) {
+    raster::tiled::RasterTriangle t;
+    const pipeline::ScreenPosition* v[3] = {&a, &b, &c};
+    if (std::int64_t{b.X - a.X} * (c.Y - a.Y) - std::int64_t{c.X - a.X} * (b.Y - a.Y) < 0) std::swap(v[1], v[2]);
+    for (int i = 0; i < 3; ++i) {
+      t.X[i] = v[i]->X;
+      t.Y[i] = v[i]->Y;
+    }
+    for (int y = box.minY; y <= box.maxY; ++y)
+      for (int x = box.minX; x <= box.maxX; ++x)
+        if (!raster::tiled::EdgeRanges(t, x, y, x, y).coversNone()) return Drop::Kept;
+    return Drop::NoPixelCentre;
+  }
+  return Drop::Kept;
 }
 
 }  // namespace
@@ -90,7 +107,10 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
   // X − reach is ceil((X − reach − 128)/256) = (X − reach − 128 + 255) >> 8, the last at or before X + reach
   // floor((X + reach − 128)/256) = (X + reach − 128) >> 8 (arithmetic shifts, for either sign), clamped to
   // the image.
-  auto emptyBox = [reach](const __m512i* V, int size) {
+  struct Centres {
+    __m512i first, last;
+  };
+  auto centres = [reach](const __m512i* V, int size) {
     const __m512i lo = _mm512_min_epi64(V[0], _mm512_min_epi64(V[1], V[2]));
     const __m512i hi = _mm512_max_epi64(V[0], _mm512_max_epi64(V[1], V[2]));
     const __m512i first = _mm512_max_epi64(
@@ -99,7 +119,7 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
     const __m512i last = _mm512_min_epi64(
         _mm512_srai_epi64(_mm512_sub_epi64(hi, _mm512_set1_epi64(pipeline::kHalfPixel - reach)), 8),
         _mm512_set1_epi64(size - 1));
-    return _mm512_cmpgt_epi64_mask(first, last);
+    return Centres{first, last};
   };
   const __m512i notProjected = _mm512_set1_epi64(static_cast<std::int64_t>(pipeline::kNotProjected.X));
   for (int half = 0; half < 2; ++half) {
@@ -121,7 +141,43 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
     zero |= static_cast<__mmask16>(_mm512_cmpeq_epi64_mask(area2, _mm512_setzero_si512()) << shift);
     positive |= static_cast<__mmask16>(_mm512_cmpgt_epi64_mask(area2, _mm512_setzero_si512()) << shift);
     negative |= static_cast<__mmask16>(_mm512_cmplt_epi64_mask(area2, _mm512_setzero_si512()) << shift);
-    noCentre |= static_cast<__mmask16>((emptyBox(X, width) | emptyBox(Y, height)) << shift);
+    const Centres cx = centres(X, width), cy = centres(Y, height);
+    __mmask8 none = _mm512_cmpgt_epi64_mask(cx.first, cx.last) | _mm512_cmpgt_epi64_mask(cy.first, cy.last);
+    // At most 2 × 2 centres in the box (dropKind): covered where, at one of them, every edge function (the
+    // vertices ordered to a positive area) exceeds its top-left bias. The four points are the box's corners
+    // (the same point twice in a box one centre wide).
+    const __m512i one = _mm512_set1_epi64(1);
+    const __mmask8 small = _mm512_cmple_epi64_mask(_mm512_sub_epi64(cx.last, cx.first), one) &
+                           _mm512_cmple_epi64_mask(_mm512_sub_epi64(cy.last, cy.first), one) & ~none;
+    if (reach == 0 && small) {
+      const __mmask8 flip = _mm512_cmplt_epi64_mask(area2, _mm512_setzero_si512());
+      const __m512i PX[3] = {X[0], _mm512_mask_blend_epi64(flip, X[1], X[2]), _mm512_mask_blend_epi64(flip, X[2], X[1])};
+      const __m512i PY[3] = {Y[0], _mm512_mask_blend_epi64(flip, Y[1], Y[2]), _mm512_mask_blend_epi64(flip, Y[2], Y[1])};
+      const __m512i half = _mm512_set1_epi64(pipeline::kHalfPixel);
+      const __m512i CX[2] = {_mm512_add_epi64(_mm512_slli_epi64(cx.first, 8), half),
+                             _mm512_add_epi64(_mm512_slli_epi64(cx.last, 8), half)};
+      const __m512i CY[2] = {_mm512_add_epi64(_mm512_slli_epi64(cy.first, 8), half),
+                             _mm512_add_epi64(_mm512_slli_epi64(cy.last, 8), half)};
+      __mmask8 inside[4] = {small, small, small, small};  // per corner: all edges so far
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        const __m512i dX = _mm512_sub_epi64(PX[j], PX[i]), dY = _mm512_sub_epi64(PY[j], PY[i]);
+        // raster::tiled::topLeftBias: −1 where dY < 0 or (dY = 0 and dX > 0), else 0.
+        const __mmask8 topLeft = _mm512_cmplt_epi64_mask(dY, _mm512_setzero_si512()) |
+                                 (_mm512_cmpeq_epi64_mask(dY, _mm512_setzero_si512()) &
+                                  _mm512_cmpgt_epi64_mask(dX, _mm512_setzero_si512()));
+        const __m512i bias = _mm512_maskz_mov_epi64(topLeft, _mm512_set1_epi64(-1));
+        // E = dX·(Y − Y_i) − dY·(X − X_i): the factors fit 32 bits (|dX|, |dY| < 2^30; the centres lie in
+        // the box of the vertices), the products are taken in 64.
+        for (int k = 0; k < 4; ++k) {
+          const __m512i e = _mm512_sub_epi64(_mm512_mul_epi32(dX, _mm512_sub_epi64(CY[k >> 1], PY[i])),
+                                             _mm512_mul_epi32(dY, _mm512_sub_epi64(CX[k & 1], PX[i])));
+          inside[k] &= _mm512_cmpgt_epi64_mask(e, bias);
+        }
+      }
+      none |= small & ~(inside[0] | inside[1] | inside[2] | inside[3]);
+    }
+    noCentre |= static_cast<__mmask16>(none << shift);
   }
   // Raster y is down: a negative area is a front face (+1), a positive one a back face (−1).
   const __mmask16 culledFacing = cull == CullMode::Back ? positive : cull == CullMode::Front ? negative : 0;

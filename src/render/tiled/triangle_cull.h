@@ -1,7 +1,10 @@
 // The tiled renderer's first look at its triangles, 16 at a time: which of them setupTriangle would drop at
 // once, being inside the view volume and of zero snapped area or culled by their facing (half of a closed
-// mesh). The setup then runs only for the others; the decision is setupTriangle's own (the sign of the
-// snapped window-space area, triangle_setup.h), on the same integers, so the result is the same.
+// mesh), and which would reach the rasterizer only to cover no pixel centre (a box between centres, or a
+// box of at most 2 × 2 centres that its edges leave out: most of a dense mesh's subpixel triangles). The
+// setup then runs only for the others; the decisions are setupTriangle's own (the sign of the snapped
+// window-space area, triangle_setup.h) and the raster record's (its box and edge functions,
+// raster/tiled/tile_raster.h), on the same integers, so the image is the same.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +24,7 @@ struct DroppedTriangles {
   int degenerate = 0;      // of them, zero snapped area
   int culled = 0;          // of them, culled by the cull mode
   int noCentre = 0;        // of them, kept but covering no pixel centre of the image (the setup counts them
-                           // rasterized, and its raster record rejects them)
+                           // rasterized, and its raster record rejects them or covers no pixel)
 };
 
 // Triangles l = 0..15 with vertex indices indices[3l..3l+2]. `screen` holds the part's vertices projected
