@@ -672,6 +672,18 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
     screen[3 * k + 2] = {a.X + 2 * (b.X - a.X), a.Y + 2 * (b.Y - a.Y), 0.5f, 1.0f};
     inside[3 * k] = inside[3 * k + 1] = inside[3 * k + 2] = 1;
   }
+  // Small triples: vertices 60 .. 119 in threes less than three pixels apart (a dense mesh's subpixel
+  // triangles, whose few pixel centres the first look tests).
+  std::uniform_int_distribution<int> near(-380, 380);
+  for (std::size_t k = 20; 3 * k + 2 < 120; ++k) {
+    auto centre = [&](int X) { return coin(rng) < 5 ? X - X % 256 + 128 : X; };  // often on a pixel centre
+    const pipeline::ScreenPosition a{centre(small(rng)), centre(small(rng)), 0.5f, 1.0f};
+    screen[3 * k] = a;
+    // Offsets often of whole half pixels: edges through pixel centres, where the top-left rule decides.
+    auto offset = [&] { return coin(rng) < 5 ? near(rng) / 128 * 128 : near(rng); };
+    for (int v = 1; v < 3; ++v) screen[3 * k + v] = {a.X + offset(), a.Y + offset(), 0.5f, 1.0f};
+    inside[3 * k] = inside[3 * k + 1] = inside[3 * k + 2] = 1;
+  }
   markOutside();
   std::uniform_int_distribution<std::uint32_t> index(0, kVertices - 1);
   int dropped = 0, degenerate = 0, noCentre = 0, centresMissed = 0;
@@ -682,8 +694,8 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
       std::uint32_t indices[48];
       for (int l = 0; l < 16; ++l) {
         const int kind = coin(rng);
-        const std::uint32_t k = index(rng) % 20;
-        for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 2 ? 3 * k + (v + l) % 3 : index(rng);
+        const std::uint32_t k = index(rng) % 20 + (kind < 2 ? 0 : 20);  // a collinear or a small triple
+        for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 4 ? 3 * k + (v + l) % 3 : index(rng);
         if (kind == 9) indices[3 * l + coin(rng) % 3] = static_cast<std::uint32_t>(kVertices + coin(rng) * 1000);
       }
       const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull, width, height);

@@ -13,6 +13,11 @@ inline namespace PHONG_SIMD_NAMESPACE {
 
 namespace {
 
+// Three pixels (1/256 pixel): the extent below which a triangle's covered centres are looked for in the first
+// look. With every difference of its coordinates below 2^10, its edge functions at the centres of its box
+// fit 32 bits (the AVX2 path's lanes).
+constexpr std::int32_t kSmallExtent = 3 * static_cast<std::int32_t>(pipeline::kSubpixelScale);
+
 // A projected triangle's fate in the setup.
 Drop dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition& b, const pipeline::ScreenPosition& c,
              CullMode cull, int width, int height, int reach) {
@@ -23,10 +28,12 @@ Drop dropKind(const pipeline::ScreenPosition& a, const pipeline::ScreenPosition&
                                   std::int64_t{std::min({a.Y, b.Y, c.Y})} - reach, std::int64_t{std::max({a.Y, b.Y, c.Y})} + reach,
                                   width, height);
   if (box.empty()) return Drop::NoPixelCentre;
-  // At most 2 × 2 pixel centres in the box (a dense mesh's subpixel triangles): the only pixels it can
-  // cover, each decided by the raster record's own edge functions and top-left rule (raster::tiled::EdgeRanges
-  // at one point).
-  if (reach == 0 && box.maxX - box.minX <= 1 && box.maxY - box.minY <= 1) {
+  // A small triangle (its vertices less than kSmallExtent apart in x and in y: a dense mesh's subpixel
+  // triangles) with at most 2 × 2 pixel centres in its box: the only pixels it can cover, each decided by
+  // the raster record's own edge functions and top-left rule (raster::tiled::EdgeRanges at one point).
+  if (reach == 0 && box.maxX - box.minX <= 1 && box.maxY - box.minY <= 1 &&
+      std::max({a.X, b.X, c.X}) - std::min({a.X, b.X, c.X}) < kSmallExtent &&
+      std::max({a.Y, b.Y, c.Y}) - std::min({a.Y, b.Y, c.Y}) < kSmallExtent) {
     raster::tiled::RasterTriangle t;
     const pipeline::ScreenPosition* v[3] = {&a, &b, &c};
     if (std::int64_t{b.X - a.X} * (c.Y - a.Y) - std::int64_t{c.X - a.X} * (b.Y - a.Y) < 0) std::swap(v[1], v[2]);
@@ -55,7 +62,7 @@ Drop droppedTriangle(const std::uint32_t* indices, std::span<const pipeline::Scr
 namespace {
 
 // One triangle at a time, as the setup decides (dropKind): the reference, and the code of every target
-// without AVX-512.
+// without AVX-512 or AVX2.
 [[maybe_unused]] DroppedTriangles droppedTriangles16Reference(const std::uint32_t* indices,
                                                               std::span<const pipeline::ScreenPosition> screen,
                                                               CullMode cull, int width, int height, int reach) {
@@ -109,6 +116,7 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
   // the image.
   struct Centres {
     __m512i first, last;
+    __mmask8 narrow;  // the vertices less than kSmallExtent apart
   };
   auto centres = [reach](const __m512i* V, int size) {
     const __m512i lo = _mm512_min_epi64(V[0], _mm512_min_epi64(V[1], V[2]));
@@ -119,7 +127,8 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
     const __m512i last = _mm512_min_epi64(
         _mm512_srai_epi64(_mm512_sub_epi64(hi, _mm512_set1_epi64(pipeline::kHalfPixel - reach)), 8),
         _mm512_set1_epi64(size - 1));
-    return Centres{first, last};
+    return Centres{first, last,
+                   _mm512_cmplt_epi64_mask(_mm512_sub_epi64(hi, lo), _mm512_set1_epi64(kSmallExtent))};
   };
   const __m512i notProjected = _mm512_set1_epi64(static_cast<std::int64_t>(pipeline::kNotProjected.X));
   for (int half = 0; half < 2; ++half) {
@@ -143,12 +152,13 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
     negative |= static_cast<__mmask16>(_mm512_cmplt_epi64_mask(area2, _mm512_setzero_si512()) << shift);
     const Centres cx = centres(X, width), cy = centres(Y, height);
     __mmask8 none = _mm512_cmpgt_epi64_mask(cx.first, cx.last) | _mm512_cmpgt_epi64_mask(cy.first, cy.last);
-    // At most 2 × 2 centres in the box (dropKind): covered where, at one of them, every edge function (the
-    // vertices ordered to a positive area) exceeds its top-left bias. The four points are the box's corners
+    // A small triangle with at most 2 × 2 centres in its box (dropKind): covered where, at one of them,
+    // every edge function (the vertices ordered to a positive area) exceeds its top-left bias. The four points are the box's corners
     // (the same point twice in a box one centre wide).
     const __m512i one = _mm512_set1_epi64(1);
     const __mmask8 small = _mm512_cmple_epi64_mask(_mm512_sub_epi64(cx.last, cx.first), one) &
-                           _mm512_cmple_epi64_mask(_mm512_sub_epi64(cy.last, cy.first), one) & ~none;
+                           _mm512_cmple_epi64_mask(_mm512_sub_epi64(cy.last, cy.first), one) & cx.narrow &
+                           cy.narrow & ~none;
     if (reach == 0 && small) {
       const __mmask8 flip = _mm512_cmplt_epi64_mask(area2, _mm512_setzero_si512());
       const __m512i PX[3] = {X[0], _mm512_mask_blend_epi64(flip, X[1], X[2]), _mm512_mask_blend_epi64(flip, X[2], X[1])};
@@ -189,6 +199,126 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
   d.noCentre = __builtin_popcount(empty);
   return d;
 }
+#elif defined(__AVX2__)
+// Sixteen as two halves of eight on AVX2's 32-bit lanes: the bounding boxes' pixel centres in 32 bits
+// (|X|, |Y| < 2^29), the snapped areas' products in 64 (the even and the odd lanes apart), and the edge
+// functions of the small boxes in 32 (their vertices lie within three pixels of each other: every
+// difference is below 2^10, every product below 2^20).
+DroppedTriangles droppedTriangles16Avx2(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
+                                        CullMode cull, int width, int height, int reach) {
+  static_assert(sizeof(pipeline::ScreenPosition) == 16 && offsetof(pipeline::ScreenPosition, X) == 0 &&
+                offsetof(pipeline::ScreenPosition, Y) == 4);
+  // Indices past the end are left to the setup; their lanes read position 0.
+  if (screen.empty()) return droppedTriangles16Reference(indices, screen, cull, width, height, reach);
+  const std::uint32_t limit = static_cast<std::uint32_t>(std::min<std::size_t>(screen.size(), 0xFFFFFFFFu));
+  const __m256i zero32 = _mm256_setzero_si256();
+  const __m256i notProjected = _mm256_set1_epi32(pipeline::kNotProjected.X);
+  std::uint32_t candidate = 0, zero = 0, positive = 0, negative = 0, noCentre = 0;
+  // The sign bits of the four 64-bit lanes of the even (odd) triangles, as triangle bits 0, 2, 4, 6 (1, 3, 5, 7).
+  auto interleave = [](__m256i even, __m256i odd) {
+    return _pdep_u32(static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(even))), 0x55u) |
+           _pdep_u32(static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(odd))), 0xAAu);
+  };
+  auto bits = [](__m256i m) { return static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(m))); };
+  for (int half = 0; half < 2; ++half) {
+    // The positions by scalar loads (AVX2's gathers were slower here than the loads they replace), an index
+    // past the end reading position 0 and marked invalid.
+    const std::uint32_t* triangle = indices + 24 * half;
+    alignas(32) std::int32_t x[3][8], y[3][8], valid[3][8];
+    for (int l = 0; l < 8; ++l)
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t i = triangle[3 * l + k];
+        const bool in = i < limit;
+        const pipeline::ScreenPosition& p = screen[in ? i : 0];
+        x[k][l] = p.X;
+        y[k][l] = p.Y;
+        valid[k][l] = in ? -1 : 0;
+      }
+    __m256i X[3], Y[3], ok = _mm256_set1_epi32(-1);
+    for (int k = 0; k < 3; ++k) {
+      X[k] = _mm256_load_si256(reinterpret_cast<const __m256i*>(x[k]));
+      Y[k] = _mm256_load_si256(reinterpret_cast<const __m256i*>(y[k]));
+      // A vertex outside the view volume has X = kNotProjected.X and leaves the decision to the setup.
+      ok = _mm256_andnot_si256(_mm256_cmpeq_epi32(X[k], notProjected),
+                               _mm256_and_si256(ok, _mm256_load_si256(reinterpret_cast<const __m256i*>(valid[k]))));
+    }
+    const int shift = 8 * half;
+    candidate |= bits(ok) << shift;
+    // Twice the snapped area, (bX − aX)(cY − aY) − (cX − aX)(bY − aY) (pipeline::snappedFacing): the
+    // differences fit 32 bits, the products are taken in 64 on the even lanes, then on the odd ones.
+    const __m256i dX1 = _mm256_sub_epi32(X[1], X[0]), dY2 = _mm256_sub_epi32(Y[2], Y[0]);
+    const __m256i dX2 = _mm256_sub_epi32(X[2], X[0]), dY1 = _mm256_sub_epi32(Y[1], Y[0]);
+    auto area = [&](int odd) {
+      auto lanes = [odd](__m256i v) { return odd ? _mm256_srli_epi64(v, 32) : v; };
+      return _mm256_sub_epi64(_mm256_mul_epi32(lanes(dX1), lanes(dY2)), _mm256_mul_epi32(lanes(dX2), lanes(dY1)));
+    };
+    const __m256i areaEven = area(0), areaOdd = area(1), zero64 = _mm256_setzero_si256();
+    zero |= interleave(_mm256_cmpeq_epi64(areaEven, zero64), _mm256_cmpeq_epi64(areaOdd, zero64)) << shift;
+    positive |= interleave(_mm256_cmpgt_epi64(areaEven, zero64), _mm256_cmpgt_epi64(areaOdd, zero64)) << shift;
+    negative |= interleave(_mm256_cmpgt_epi64(zero64, areaEven), _mm256_cmpgt_epi64(zero64, areaOdd)) << shift;
+    // raster::tiled::centreBounds, as the AVX-512 path computes it, in 32 bits.
+    auto first = [reach](const __m256i* V) {
+      const __m256i lo = _mm256_min_epi32(V[0], _mm256_min_epi32(V[1], V[2]));
+      return _mm256_max_epi32(
+          _mm256_srai_epi32(_mm256_add_epi32(lo, _mm256_set1_epi32(255 - static_cast<int>(pipeline::kHalfPixel) - reach)), 8),
+          _mm256_setzero_si256());
+    };
+    auto last = [reach](const __m256i* V, int size) {
+      const __m256i hi = _mm256_max_epi32(V[0], _mm256_max_epi32(V[1], V[2]));
+      return _mm256_min_epi32(
+          _mm256_srai_epi32(_mm256_sub_epi32(hi, _mm256_set1_epi32(static_cast<int>(pipeline::kHalfPixel) - reach)), 8),
+          _mm256_set1_epi32(size - 1));
+    };
+    const __m256i fx = first(X), lx = last(X, width), fy = first(Y), ly = last(Y, height);
+    auto narrow = [](const __m256i* V) {
+      const __m256i extent = _mm256_sub_epi32(_mm256_max_epi32(V[0], _mm256_max_epi32(V[1], V[2])),
+                                              _mm256_min_epi32(V[0], _mm256_min_epi32(V[1], V[2])));
+      return _mm256_cmpgt_epi32(_mm256_set1_epi32(kSmallExtent), extent);
+    };
+    __m256i none = _mm256_or_si256(_mm256_cmpgt_epi32(fx, lx), _mm256_cmpgt_epi32(fy, ly));
+    // A small triangle with at most 2 × 2 centres in its box (dropKind): covered where, at one of the box's
+    // corners, every edge function (the vertices ordered to a positive area) exceeds its top-left bias.
+    const __m256i small = _mm256_andnot_si256(
+        none, _mm256_and_si256(_mm256_and_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(lx, fx)),
+                                                _mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(ly, fy))),
+                               _mm256_and_si256(narrow(X), narrow(Y))));
+    if (reach == 0 && bits(small)) {
+      const __m256i flip = _mm256_cmpgt_epi32(
+          zero32, _mm256_sub_epi32(_mm256_mullo_epi32(dX1, dY2), _mm256_mullo_epi32(dX2, dY1)));  // exact when small
+      const __m256i PX[3] = {X[0], _mm256_blendv_epi8(X[1], X[2], flip), _mm256_blendv_epi8(X[2], X[1], flip)};
+      const __m256i PY[3] = {Y[0], _mm256_blendv_epi8(Y[1], Y[2], flip), _mm256_blendv_epi8(Y[2], Y[1], flip)};
+      const __m256i half32 = _mm256_set1_epi32(static_cast<int>(pipeline::kHalfPixel));
+      const __m256i CX[2] = {_mm256_add_epi32(_mm256_slli_epi32(fx, 8), half32), _mm256_add_epi32(_mm256_slli_epi32(lx, 8), half32)};
+      const __m256i CY[2] = {_mm256_add_epi32(_mm256_slli_epi32(fy, 8), half32), _mm256_add_epi32(_mm256_slli_epi32(ly, 8), half32)};
+      __m256i inside[4] = {small, small, small, small};
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        const __m256i dX = _mm256_sub_epi32(PX[j], PX[i]), dY = _mm256_sub_epi32(PY[j], PY[i]);
+        // raster::tiled::topLeftBias: −1 where dY < 0 or (dY = 0 and dX > 0), else 0 — the mask itself.
+        const __m256i bias = _mm256_or_si256(_mm256_cmpgt_epi32(zero32, dY),
+                                             _mm256_and_si256(_mm256_cmpeq_epi32(dY, zero32), _mm256_cmpgt_epi32(dX, zero32)));
+        for (int k = 0; k < 4; ++k) {
+          const __m256i e = _mm256_sub_epi32(_mm256_mullo_epi32(dX, _mm256_sub_epi32(CY[k >> 1], PY[i])),
+                                             _mm256_mullo_epi32(dY, _mm256_sub_epi32(CX[k & 1], PX[i])));
+          inside[k] = _mm256_and_si256(inside[k], _mm256_cmpgt_epi32(e, bias));
+        }
+      }
+      const __m256i any = _mm256_or_si256(_mm256_or_si256(inside[0], inside[1]), _mm256_or_si256(inside[2], inside[3]));
+      none = _mm256_or_si256(none, _mm256_andnot_si256(any, small));
+    }
+    noCentre |= bits(none) << shift;
+  }
+  // Raster y is down: a negative area is a front face (+1), a positive one a back face (−1).
+  const std::uint32_t culledFacing = cull == CullMode::Back ? positive : cull == CullMode::Front ? negative : 0;
+  const std::uint32_t degenerate = candidate & zero, culled = candidate & culledFacing;
+  const std::uint32_t empty = candidate & noCentre & ~zero & ~culledFacing;
+  DroppedTriangles d;
+  d.mask = degenerate | culled | empty;
+  d.degenerate = __builtin_popcount(degenerate);
+  d.culled = __builtin_popcount(culled);
+  d.noCentre = __builtin_popcount(empty);
+  return d;
+}
 #endif
 
 }  // namespace
@@ -197,6 +327,8 @@ DroppedTriangles droppedTriangles16(const std::uint32_t* indices, std::span<cons
                                     CullMode cull, int width, int height, int reach) {
 #if defined(__AVX512F__)
   return droppedTriangles16Avx512(indices, screen, cull, width, height, reach);
+#elif defined(__AVX2__)
+  return droppedTriangles16Avx2(indices, screen, cull, width, height, reach);
 #else
   return droppedTriangles16Reference(indices, screen, cull, width, height, reach);
 #endif
