@@ -72,16 +72,25 @@ struct LevelLanes {
 
 #if defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
 // AVX-512. A texel word's channels on the lanes: b·(1/255), or the sRGB table's value (by a gather): the
-// reference's values.
+// reference's values. The three written out: as a loop GCC kept it rolled (a shift by a register, the
+// colour space tested per channel): the textured torus 0.95 of the time unrolled.
 PHONG_SIMD_INLINE lighting::Vec3<Float> channels(__m512i words, ColorSpace space) {
-  Float c[3];
-  for (int k = 0; k < 3; ++k) {
-    const __m512i byte = _mm512_and_si512(_mm512_srli_epi32(words, 8 * k), _mm512_set1_epi32(0xff));
-    c[k].v[0] = simd::NativeFloat(space == ColorSpace::Linear
-                                      ? _mm512_mul_ps(_mm512_cvtepi32_ps(byte), _mm512_set1_ps(kInverse255))
-                                      : _mm512_i32gather_ps(byte, texelValues().value[1].data(), 4));
+  const __m512i low = _mm512_set1_epi32(0xff);
+  const __m512i b[3] = {_mm512_and_si512(words, low), _mm512_and_si512(_mm512_srli_epi32(words, 8), low),
+                        _mm512_and_si512(_mm512_srli_epi32(words, 16), low)};
+  auto lanes = [](__m512 v) PHONG_SIMD_LAMBDA {
+    Float f;
+    f.v[0] = simd::NativeFloat(v);
+    return f;
+  };
+  if (space == ColorSpace::Linear) {
+    const __m512 scale = _mm512_set1_ps(kInverse255);
+    return {lanes(_mm512_mul_ps(_mm512_cvtepi32_ps(b[0]), scale)), lanes(_mm512_mul_ps(_mm512_cvtepi32_ps(b[1]), scale)),
+            lanes(_mm512_mul_ps(_mm512_cvtepi32_ps(b[2]), scale))};
   }
-  return {c[0], c[1], c[2]};
+  const float* table = texelValues().value[1].data();
+  return {lanes(_mm512_i32gather_ps(b[0], table, 4)), lanes(_mm512_i32gather_ps(b[1], table, 4)),
+          lanes(_mm512_i32gather_ps(b[2], table, 4))};
 }
 
 PHONG_SIMD_INLINE __m512i texelIndex(const Float& x, const Float& y, __m512i width) {
@@ -115,15 +124,25 @@ PHONG_SIMD_INLINE lighting::Vec3<Float> gatherLevel(const LevelLanes& level, con
       _mm256_mullo_epi32(_mm256_cvttps_epi32(static_cast<__m256>(y.v[0])), _mm256_set1_epi32(level.width[0])),
       _mm256_cvttps_epi32(static_cast<__m256>(x.v[0])));
   const __m256i words = _mm256_i32gather_epi32(reinterpret_cast<const int*>(level.texels[0]), index, 4);
-  Float c[3];
-  for (int k = 0; k < 3; ++k) {
-    const __m256i byte = _mm256_and_si256(_mm256_srli_epi32(words, 8 * k), _mm256_set1_epi32(0xff));
-    // b·(1/255), or the sRGB table: the reference's values.
-    c[k].v[0] = simd::NativeFloat(space == ColorSpace::Linear
-                                      ? _mm256_mul_ps(_mm256_cvtepi32_ps(byte), _mm256_set1_ps(kInverse255))
-                                      : _mm256_i32gather_ps(texelValues().value[1].data(), byte, 4));
+  // b·(1/255), or the sRGB table: the reference's values. The three channels written out: as a loop GCC
+  // kept it rolled (a shift by a register, the colour space tested per channel; 0.95 of the textured
+  // torus's time unrolled on AVX-512).
+  const __m256i low = _mm256_set1_epi32(0xff);
+  const __m256i b[3] = {_mm256_and_si256(words, low), _mm256_and_si256(_mm256_srli_epi32(words, 8), low),
+                        _mm256_and_si256(_mm256_srli_epi32(words, 16), low)};
+  auto lanes = [](__m256 v) PHONG_SIMD_LAMBDA {
+    Float f;
+    f.v[0] = simd::NativeFloat(v);
+    return f;
+  };
+  if (space == ColorSpace::Linear) {
+    const __m256 scale = _mm256_set1_ps(kInverse255);
+    return {lanes(_mm256_mul_ps(_mm256_cvtepi32_ps(b[0]), scale)), lanes(_mm256_mul_ps(_mm256_cvtepi32_ps(b[1]), scale)),
+            lanes(_mm256_mul_ps(_mm256_cvtepi32_ps(b[2]), scale))};
   }
-  return {c[0], c[1], c[2]};
+  const float* table = texelValues().value[1].data();
+  return {lanes(_mm256_i32gather_ps(table, b[0], 4)), lanes(_mm256_i32gather_ps(table, b[1], 4)),
+          lanes(_mm256_i32gather_ps(table, b[2], 4))};
 }
 #endif
 
