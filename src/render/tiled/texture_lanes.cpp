@@ -4,9 +4,17 @@
 namespace phong::render {
 inline namespace PHONG_SIMD_NAMESPACE {
 
-lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler& s, const UvLanes& uv) {
+namespace {
+
+// sampleLanes for the wrap mode and colour space `wrapMode` and `space`, which the common case's copy has
+// as constants (its switches folded away: the textured torus 0.96 of the time) and the other's reads from
+// the sampler.
+template <bool kCommon>
+[[gnu::noinline]] lighting::Vec3<simd::Float> sampleIn(const texture::Sampler& s, const UvLanes& uv) {
   using simd::Float;
   using namespace texture_lanes;
+  const TextureWrap wrapMode = kCommon ? TextureWrap::Repeat : s.wrap;
+  const ColorSpace space = kCommon ? ColorSpace::Linear : s.space;
   const std::vector<MipLevel>& levels = *s.levels;
   texture_lanes::LevelLanes level;
   // The level of each lane: one for all of them (the common case) by broadcasts, else lane by lane.
@@ -41,7 +49,7 @@ lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler& s, const UvLanes
   };
   if (s.filter != TextureFilter::Trilinear) {
     levelAt(Float(0.0f));
-    return filterLevel(s, level, uv, s.filter == TextureFilter::Nearest);
+    return filterLevel(wrapMode, space, level, uv, s.filter == TextureFilter::Nearest);
   }
   // λ = log2 ρ = ½·log2 ρ² (texture::levelOfDetail); λ <= 0 magnifies, λ >= q reads level q alone.
   const Float w0(static_cast<float>(levels[0].width)), h0(static_cast<float>(levels[0].height));
@@ -54,12 +62,19 @@ lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler& s, const UvLanes
   const Float d1 = simd::floor(clamped);
   const Float f = simd::select(lod > Float(0.0f) && lod < q, clamped - d1, Float(0.0f));
   levelAt(d1);
-  const lighting::Vec3<Float> t1 = filterLevel(s, level, uv, false);
+  const lighting::Vec3<Float> t1 = filterLevel(wrapMode, space, level, uv, false);
   if (simd::all(f == Float(0.0f))) return t1;
   levelAt(simd::min(d1 + Float(1.0f), q));
-  const lighting::Vec3<Float> t2 = filterLevel(s, level, uv, false);
+  const lighting::Vec3<Float> t2 = filterLevel(wrapMode, space, level, uv, false);
   const Float one(1.0f);
   return t1 * (one - f) + t2 * f;
+}
+
+}  // namespace
+
+lighting::Vec3<simd::Float> sampleLanes(const texture::Sampler& s, const UvLanes& uv) {
+  if (s.wrap == TextureWrap::Repeat && s.space == ColorSpace::Linear) return sampleIn<true>(s, uv);
+  return sampleIn<false>(s, uv);
 }
 
 }  // namespace PHONG_SIMD_NAMESPACE

@@ -174,22 +174,23 @@ PHONG_SIMD_INLINE lighting::Vec3<Float> fetch(const LevelLanes& level, const Flo
 }
 
 // GL_LINEAR (or GL_NEAREST) on each lane's level (sizes w, h per lane).
-PHONG_SIMD_INLINE lighting::Vec3<Float> filterLevel(const texture::Sampler& s, const LevelLanes& level, const UvLanes& uv,
-                                                    bool nearest) {
+// The wrap mode and colour space are arguments (a caller may pass constants: texture_lanes.cpp).
+PHONG_SIMD_INLINE lighting::Vec3<Float> filterLevel(TextureWrap wrapMode, ColorSpace space, const LevelLanes& level,
+                                                    const UvLanes& uv, bool nearest) {
   const Float &w = level.w, &h = level.h;
   if (nearest) {
-    const Float x = wrap(floorIndex(uv.u * w), w, level.inverseW, s.wrap);
-    const Float y = wrap(floorIndex(uv.v * h), h, level.inverseH, s.wrap);
-    return fetch(level, x, y, s.space);
+    const Float x = wrap(floorIndex(uv.u * w), w, level.inverseW, wrapMode);
+    const Float y = wrap(floorIndex(uv.v * h), h, level.inverseH, wrapMode);
+    return fetch(level, x, y, space);
   }
   const Float xs = uv.u * w - Float(0.5f), ys = uv.v * h - Float(0.5f);
   const Float xi = floorIndex(xs), yi = floorIndex(ys);
   const Float fa = xs - simd::floor(xs), fb = ys - simd::floor(ys);
   const Float a = simd::select(fa == fa, fa, Float(0.0f)), b = simd::select(fb == fb, fb, Float(0.0f));
-  const Float x0 = wrap(xi, w, level.inverseW, s.wrap), x1 = wrap(xi + Float(1.0f), w, level.inverseW, s.wrap);
-  const Float y0 = wrap(yi, h, level.inverseH, s.wrap), y1 = wrap(yi + Float(1.0f), h, level.inverseH, s.wrap);
-  const lighting::Vec3<Float> t00 = fetch(level, x0, y0, s.space), t10 = fetch(level, x1, y0, s.space);
-  const lighting::Vec3<Float> t01 = fetch(level, x0, y1, s.space), t11 = fetch(level, x1, y1, s.space);
+  const Float x0 = wrap(xi, w, level.inverseW, wrapMode), x1 = wrap(xi + Float(1.0f), w, level.inverseW, wrapMode);
+  const Float y0 = wrap(yi, h, level.inverseH, wrapMode), y1 = wrap(yi + Float(1.0f), h, level.inverseH, wrapMode);
+  const lighting::Vec3<Float> t00 = fetch(level, x0, y0, space), t10 = fetch(level, x1, y0, space);
+  const lighting::Vec3<Float> t01 = fetch(level, x0, y1, space), t11 = fetch(level, x1, y1, space);
   const Float one(1.0f);
   return t00 * ((one - a) * (one - b)) + t10 * (a * (one - b)) + t01 * ((one - a) * b) + t11 * (a * b);
 }
