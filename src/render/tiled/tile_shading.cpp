@@ -53,28 +53,50 @@ template <const RecordLayout& Layout = kPhongRecord, class Field>
 // segment (a few) and blended into its lanes, rather than loading every field lane by lane. Each lane gets
 // exactly the arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle
 // (finite math).
+//
+// A textured set also gives the lanes' (u, v) derivatives from the same 1/w (uv): ∂u/∂x = (∂U/∂x −
+// u·∂W/∂x)/W with U = u/w, W = 1/w (texture/sampling.h), u and v being out's.
 template <const AttributeSet& Set, class At>
 [[gnu::always_inline]] inline void TileShader::interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at,
-                                                            Float* out) const {
+                                                            Float* out, UvLanes* uv) const {
   constexpr int kValues = Set.components() - 1;
   constexpr int kW = RecordLayout::kPlanes;  // the plane of 1/w, then the others'
+  constexpr bool kTextured = Set.first(Attribute::TexCoord) >= 0;
+  constexpr int kU = kTextured ? Set.first(Attribute::TexCoord) - 1 : 0;  // u, v in values
+  constexpr int kUv = RecordLayout::kPlanes + 3 * (kU + 1);               // their planes in the record
   const Float cx = at.x(), cy = at.y();
-  auto evaluate = [&](const float* rec, Float* values) PHONG_SIMD_LAMBDA {
+  // The derivatives in the order of UvLanes' fields: ∂u/∂x, ∂v/∂x, ∂u/∂y, ∂v/∂y.
+  constexpr int kDerivatives = kTextured ? 4 : 0;
+  auto evaluate = [&](const float* rec, Float* values, Float* d) PHONG_SIMD_LAMBDA {
     const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
     auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
     const Float invW = Float(1.0f) / planeAt(kW);
     for (int c = 0; c < kValues; ++c) values[c] = planeAt(kW + 3 * (c + 1)) * invW;
+    if constexpr (kTextured) {
+      if (!uv) return;
+      const Float &u = values[kU], &v = values[kU + 1];
+      d[0] = (Float(rec[kUv + 1]) - u * Float(rec[kW + 1])) * invW;
+      d[1] = (Float(rec[kUv + 4]) - v * Float(rec[kW + 1])) * invW;
+      d[2] = (Float(rec[kUv + 2]) - u * Float(rec[kW + 2])) * invW;
+      d[3] = (Float(rec[kUv + 5]) - v * Float(rec[kW + 2])) * invW;
+    }
   };
+  Float derivatives[kDerivatives > 0 ? kDerivatives : 1];
   const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
-  evaluate(bins_.record(firstId), out);
+  evaluate(bins_.record(firstId), out, derivatives);
   std::uint32_t remaining = lanes & ~sameId(ids, firstId);
   while (remaining) {
     const std::uint32_t id = ids[__builtin_ctz(remaining)];
     const std::uint32_t m = sameId(ids, id) & remaining;
     remaining &= ~m;
-    Float values[kValues];
-    evaluate(bins_.record(id), values);
+    Float values[kValues], d[kDerivatives > 0 ? kDerivatives : 1];
+    evaluate(bins_.record(id), values, d);
     for (int i = 0; i < kValues; ++i) blendLanes(m, values[i], out[i]);
+    if (kTextured && uv)
+      for (int i = 0; i < kDerivatives; ++i) blendLanes(m, d[i], derivatives[i]);
+  }
+  if constexpr (kTextured) {
+    if (uv) *uv = UvLanes{out[kU], out[kU + 1], derivatives[0], derivatives[1], derivatives[2], derivatives[3]};
   }
 }
 
@@ -137,47 +159,9 @@ template <class At>
   E = ctx.viewer == Viewer::Local ? lighting::normalize(V3::from(ctx.eyeWorld) - P) : V3::from(ctx.backwardWorld);
 }
 
-// The lanes' (u, v) and derivatives from their records' planes of u/w, v/w and 1/w:
-// u = U/W and ∂u/∂x = (∂U/∂x − u·∂W/∂x)/W (texture/sampling.h), per distinct triangle of the segment as
-// interpolate does.
-template <const AttributeSet& Set, class At>
-UvLanes TileShader::uvLanes(const std::uint32_t* ids, std::uint32_t lanes, const At& at) const {
-  constexpr int kUv = RecordLayout::kPlanes + 3 * Set.first(Attribute::TexCoord);
-  constexpr int kW = RecordLayout::kPlanes;
-  const Float cx = at.xLoaded(), cy = at.y();
-  auto evaluate = [&](const float* rec) PHONG_SIMD_LAMBDA {
-    const Float dx = cx - Float(rec[RecordLayout::kXRef]), dy = cy - Float(rec[RecordLayout::kYRef]);
-    auto planeAt = [&](int f) PHONG_SIMD_LAMBDA { return Float(rec[f]) + Float(rec[f + 1]) * dx + Float(rec[f + 2]) * dy; };
-    const Float invW = Float(1.0f) / planeAt(kW);
-    UvLanes r;
-    r.u = planeAt(kUv) * invW;
-    r.v = planeAt(kUv + 3) * invW;
-    r.dudx = (Float(rec[kUv + 1]) - r.u * Float(rec[kW + 1])) * invW;
-    r.dudy = (Float(rec[kUv + 2]) - r.u * Float(rec[kW + 2])) * invW;
-    r.dvdx = (Float(rec[kUv + 4]) - r.v * Float(rec[kW + 1])) * invW;
-    r.dvdy = (Float(rec[kUv + 5]) - r.v * Float(rec[kW + 2])) * invW;
-    return r;
-  };
-  const std::uint32_t firstId = ids[__builtin_ctz(lanes)];
-  UvLanes out = evaluate(bins_.record(firstId));
-  std::uint32_t remaining = lanes & ~sameId(ids, firstId);
-  while (remaining) {
-    const std::uint32_t id = ids[__builtin_ctz(remaining)];
-    const std::uint32_t m = sameId(ids, id) & remaining;
-    remaining &= ~m;
-    const UvLanes other = evaluate(bins_.record(id));
-    for (auto f : {&UvLanes::u, &UvLanes::v, &UvLanes::dudx, &UvLanes::dvdx, &UvLanes::dudy, &UvLanes::dvdy})
-      blendLanes(m, other.*f, out.*f);
-  }
-  return out;
-}
-
 // The texels of the lanes: the maps sampled on SIMD lanes (texture_lanes.h); 1 for a map the material
 // lacks, ka the diffuse map's when there is no ambient map.
-template <const AttributeSet& Set, class At>
-void TileShader::sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes,
-                             const At& at, V3 (&k)[4]) const {
-  const UvLanes uv = uvLanes<Set>(ids, lanes, at);
+void TileShader::sampleLanes(const texture::MaterialMaps& maps, const UvLanes& uv, V3 (&k)[4]) const {
   const V3 one(Float(1.0f), Float(1.0f), Float(1.0f));
   k[2] = maps.kd ? render::sampleLanes(maps.kd, uv) : one;
   k[1] = !maps.ka ? one : maps.ka.levels == maps.kd.levels ? k[2] : render::sampleLanes(maps.ka, uv);
@@ -196,16 +180,18 @@ void TileShader::shadeTexturedLanes(std::uint32_t group, const std::uint32_t* id
   const ColorSpace space = scene_.settings.colorSpace;
   V3 k[4];  // ke, ka, kd, ks
   if (part.shading != Shading::Phong) {
-    sampleLanes<kColorTexturedAttributes>(ctx.maps, ids, lanes, at, k);
     Float a[kColorTexturedAttributes.components() - 1];
-    interpolate<kColorTexturedAttributes>(ids, lanes, at, a);
+    UvLanes uv;
+    interpolate<kColorTexturedAttributes>(ids, lanes, at, a, &uv);
+    sampleLanes(ctx.maps, uv, k);
     const V3 P(a[0], a[1], a[2]), S(a[3], a[4], a[5]);
     const V3 I = V3::from(ctx.material.Me) * k[0] + k[2] * P + k[3] * S;
     return writePixelsIn(space, lighting::clampColor(I), lanes, out);
   }
-  sampleLanes<kPhongTexturedAttributes>(ctx.maps, ids, lanes, at, k);
   Float a[kPhongTexturedAttributes.components() - 1];
-  interpolate<kPhongTexturedAttributes>(ids, lanes, at, a);
+  UvLanes uv;
+  interpolate<kPhongTexturedAttributes>(ids, lanes, at, a, &uv);
+  sampleLanes(ctx.maps, uv, k);
   constexpr int kP = kPhongTexturedAttributes.first(Attribute::Position) - 1;
   constexpr int kN = kPhongTexturedAttributes.first(Attribute::Normal) - 1;
   const V3 P(a[kP], a[kP + 1], a[kP + 2]);

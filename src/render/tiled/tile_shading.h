@@ -90,7 +90,8 @@ class TileShader {
  private:
   // At: RowCentres or PackedCentres.
   template <const AttributeSet& Set, class At>
-  void interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at, simd::Float* out) const;
+  void interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at, simd::Float* out,
+                   UvLanes* uv = nullptr) const;
   // queue: Phong shading's batches wait there for the light loop (flush: its pixels are written);
   // without one they are shaded at once.
   template <class At>
@@ -111,11 +112,8 @@ class TileShader {
   template <class At>
   void shadeTexturedLanes(std::uint32_t group, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
                           std::uint8_t* out) const;
-  template <const AttributeSet& Set, class At>
-  UvLanes uvLanes(const std::uint32_t* ids, std::uint32_t lanes, const At& at) const;
-  template <const AttributeSet& Set, class At>
-  void sampleLanes(const texture::MaterialMaps& maps, const std::uint32_t* ids, std::uint32_t lanes, const At& at,
-                   lighting::Vec3<simd::Float> (&k)[4]) const;
+  // The maps' texels at the lanes' (u, v) (interpolate's): ke, ka, kd, ks.
+  void sampleLanes(const texture::MaterialMaps& maps, const UvLanes& uv, lighting::Vec3<simd::Float> (&k)[4]) const;
   template <class At>
   void shadeMixedSegment(const std::uint32_t* ids, int n, const At& at, std::uint8_t* out, PhongQueue* queue) const;
   template <class At>
