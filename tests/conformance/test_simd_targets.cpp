@@ -121,10 +121,19 @@ TEST(SimdTargets, EveryTargetDrawsTheSameImages) {
         EXPECT_LE(g.differing, images[0].rgb.size() / 3 / (estimates ? 100 : 200))
             << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[0]);
       }
-      // Targets of the same arithmetic among themselves (e.g. sse4 and scalar).
+      // The others among themselves (where avx512 runs, targets[0] is it): the same arithmetic (e.g. sse4
+      // and scalar) identical, FMA contraction alone (avx2 against sse4) within the 0.5% above.
       for (std::size_t j = 1; j < i; ++j) {
         if (sameArithmetic(targets[i], targets[j])) {
           EXPECT_EQ(images[i].rgb, images[j].rgb)
+              << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[j]);
+        } else if (targets[i] != SimdTarget::Avx512 && targets[j] != SimdTarget::Avx512) {
+          const Agreement h = agreement(images[j], images[i]);
+          Agreement& wij = worst[{targets[j], targets[i]}];
+          wij.differing = std::max(wij.differing, h.differing);
+          wij.largest = std::max(wij.largest, h.largest);
+          EXPECT_LE(h.largest, 1) << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[j]);
+          EXPECT_LE(h.differing, images[0].rgb.size() / 3 / 200)
               << c.name << ": " << simdTargetName(targets[i]) << " vs " << simdTargetName(targets[j]);
         }
       }

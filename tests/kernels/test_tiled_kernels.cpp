@@ -146,7 +146,7 @@ TEST(Tiled, AttributePlanesMatchTheReference) {
       const int floats = 3 * Set.components();
       const float sign = i % 2 ? -1.0f : 1.0f;
       const bool perspective = i % 3 != 0;
-      constexpr int kDepth = 27;  // after the largest set's planes (9 components)
+      constexpr int kDepth = 30;  // after the largest set's planes (9 components: 27 floats) and a margin
       float fast[kDepth + 3], reference[kDepth + 3];
       std::fill(fast, fast + kDepth + 3, -7.0f);
       render::planes<Set>(v[0], v[1], v[2], sign, perspective, fast, &fast[kDepth]);
@@ -674,7 +674,7 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
   }
   // Small triples: vertices 60 .. 119 in threes less than three pixels apart (a dense mesh's subpixel
   // triangles, whose few pixel centres the first look tests).
-  std::uniform_int_distribution<int> near(-380, 380);
+  std::uniform_int_distribution<int> near(-400, 400);  // extents up to 800: either side of the 768 bound
   for (std::size_t k = 20; 3 * k + 2 < 120; ++k) {
     auto centre = [&](int X) { return coin(rng) < 5 ? X - X % 256 + 128 : X; };  // often on a pixel centre
     const pipeline::ScreenPosition a{centre(small(rng)), centre(small(rng)), 0.5f, 1.0f};
@@ -684,25 +684,36 @@ TEST(Tiled, DroppedTrianglesMatchTheSetupsDecision) {
     for (int v = 1; v < 3; ++v) screen[3 * k + v] = {a.X + offset(), a.Y + offset(), 0.5f, 1.0f};
     inside[3 * k] = inside[3 * k + 1] = inside[3 * k + 2] = 1;
   }
+  // Border triples: vertices 120 .. 149, one far outside the image's top-left corner and two near it, so
+  // that the box, clamped to the image, holds one or a few centres while the edge functions there exceed
+  // 32 bits (a path that tested them in 32 bits would decide garbage).
+  std::uniform_int_distribution<int> far(600000, 900000);
+  for (std::size_t k = 40; 3 * k + 2 < 150; ++k) {
+    screen[3 * k] = {-far(rng), -far(rng), 0.5f, 1.0f};
+    for (int v = 1; v < 3; ++v) screen[3 * k + v] = {near(rng) + 400, near(rng) + 400, 0.5f, 1.0f};
+    inside[3 * k] = inside[3 * k + 1] = inside[3 * k + 2] = 1;
+  }
   markOutside();
   std::uniform_int_distribution<std::uint32_t> index(0, kVertices - 1);
   int dropped = 0, degenerate = 0, noCentre = 0, centresMissed = 0;
   // A small image (the small positions are within ±8 pixels of its corner) and a large one.
   for (const auto& [width, height] : {std::pair{12, 7}, std::pair{1920, 1080}})
+  for (const int reach : {0, raster::sampleReach(4)})  // one sample, and 4× multisampling's boxes
   for (CullMode cull : {CullMode::Back, CullMode::Front, CullMode::None}) {
     for (int batch = 0; batch < 400; ++batch) {
       std::uint32_t indices[48];
       for (int l = 0; l < 16; ++l) {
         const int kind = coin(rng);
-        const std::uint32_t k = index(rng) % 20 + (kind < 2 ? 0 : 20);  // a collinear or a small triple
-        for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 4 ? 3 * k + (v + l) % 3 : index(rng);
+        // A collinear, a small or a border triple, or any three vertices.
+        const std::uint32_t k = kind < 2 ? index(rng) % 20 : kind < 4 ? 20 + index(rng) % 20 : 40 + index(rng) % 10;
+        for (int v = 0; v < 3; ++v) indices[3 * l + v] = kind < 5 ? 3 * k + (v + l) % 3 : index(rng);
         if (kind == 9) indices[3 * l + coin(rng) % 3] = static_cast<std::uint32_t>(kVertices + coin(rng) * 1000);
       }
-      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull, width, height);
+      const render::DroppedTriangles d = render::droppedTriangles16(indices, screen, cull, width, height, reach);
       int expectDegenerate = 0, expectCulled = 0, expectNoCentre = 0;
       for (int l = 0; l < 16; ++l) {
         using render::Drop;
-        const Drop r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull, width, height);
+        const Drop r = render::droppedTriangle(&indices[3 * l], screen, inside.data(), cull, width, height, reach);
         ASSERT_EQ((d.mask >> l) & 1, r != Drop::Kept ? 1u : 0u)
             << "batch " << batch << " lane " << l << " kind " << static_cast<int>(r);
         expectDegenerate += r == Drop::Degenerate;

@@ -46,6 +46,16 @@ inline void planesReference(const AttributeSet& set, const ScreenVertex& s0, con
   p.plane(s0.z, s1.z, s2.z, depth);
 }
 
+// The planes of a textured set's (u, v), its last two components, into out[0 .. 5]: the reference's own,
+// beside the register paths below (the coordinates do not fit their registers).
+inline void texCoordPlanes(const PlaneSetup& p, const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2,
+                           bool perspective, float* out) {
+  for (int c = 0; c < 2; ++c)
+    p.plane(component(s0, Attribute::TexCoord, c, 1.0f, perspective),
+            component(s1, Attribute::TexCoord, c, 1.0f, perspective),
+            component(s2, Attribute::TexCoord, c, 1.0f, perspective), &out[3 * c]);
+}
+
 // The same planes, all attributes and the depth at once where AVX-512 or AVX2 is there: ~35 instructions
 // instead of ~160 per visible triangle (the setup of a dense mesh's small triangles).
 template <const AttributeSet& Set>
@@ -105,11 +115,7 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   constexpr int floats = 3 * n;
   _mm512_mask_storeu_ps(out, static_cast<__mmask16>(floats >= 16 ? 0xFFFF : (1u << floats) - 1), lo);
   if (floats > 16) _mm512_mask_storeu_ps(out + 16, static_cast<__mmask16>((1u << (floats - 16)) - 1), hi);
-  if constexpr (textured)
-    for (int c = 0; c < 2; ++c)
-      p.plane(component(s0, Attribute::TexCoord, c, sign, perspective),
-              component(s1, Attribute::TexCoord, c, sign, perspective),
-              component(s2, Attribute::TexCoord, c, sign, perspective), &out[3 * (n + c)]);
+  if constexpr (textured) texCoordPlanes(p, s0, s1, s2, perspective, &out[3 * n]);
   auto lane7 = [](__m256 v) { return _mm_cvtss_f32(_mm_permute_ps(_mm256_extractf128_ps(v, 1), 0xFF)); };
   depth[0] = s0.z;
   depth[1] = lane7(gx);
@@ -176,11 +182,7 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
     out[3 * k + 1] = gx[k];
     out[3 * k + 2] = gy[k];
   }
-  if constexpr (textured)
-    for (int c = 0; c < 2; ++c)
-      p.plane(component(s0, Attribute::TexCoord, c, sign, perspective),
-              component(s1, Attribute::TexCoord, c, sign, perspective),
-              component(s2, Attribute::TexCoord, c, sign, perspective), &out[3 * (n + c)]);
+  if constexpr (textured) texCoordPlanes(p, s0, s1, s2, perspective, &out[3 * n]);
   depth[0] = s0.z;
   depth[1] = gx[kDepthLane];
   depth[2] = gy[kDepthLane];

@@ -6,9 +6,9 @@ inline namespace PHONG_SIMD_NAMESPACE {
 
 namespace {
 
-// sampleLanes for the wrap mode and colour space `wrapMode` and `space`, which the common case's copy has
-// as constants (its switches folded away: the textured torus 0.96 of the time) and the other's reads from
-// the sampler.
+// sampleLanes with its wrap mode and colour space: kCommon's copy has them as constants (repeat, linear:
+// its switches folded away, the textured torus 0.96 of the time), the other reads them from the sampler.
+// Out of line, each: as one inlined copy the avx2 target lost 2%.
 template <bool kCommon>
 [[gnu::noinline]] lighting::Vec3<simd::Float> sampleIn(const texture::Sampler& s, const UvLanes& uv) {
   using simd::Float;

@@ -48,7 +48,8 @@ template <const RecordLayout& Layout = kPhongRecord, class Field>
 }  // namespace
 
 // A segment's interpolated components of the set but 1/w (Phong: P xyz, the signed n xyz; Gouraud and
-// flat: the colour rgb), into out[0 .. components − 2]. They are evaluated with the record's fields
+// flat: the colour rgb; with maps Gouraud's and flat's secondary colour too, and every textured set's u, v
+// last), into out[0 .. components − 2]. They are evaluated with the record's fields
 // broadcast: once when one triangle covers every lane, otherwise once per distinct triangle of the
 // segment (a few) and blended into its lanes, rather than loading every field lane by lane. Each lane gets
 // exactly the arithmetic it would get alone. Lanes not shaded take the first shaded lane's triangle
@@ -73,7 +74,6 @@ template <const AttributeSet& Set, class At>
     const Float invW = Float(1.0f) / planeAt(kW);
     for (int c = 0; c < kValues; ++c) values[c] = planeAt(kW + 3 * (c + 1)) * invW;
     if constexpr (kTextured) {
-      if (!uv) return;
       const Float &u = values[kU], &v = values[kU + 1];
       d[0] = (Float(rec[kUv + 1]) - u * Float(rec[kW + 1])) * invW;
       d[1] = (Float(rec[kUv + 4]) - v * Float(rec[kW + 1])) * invW;
@@ -92,12 +92,9 @@ template <const AttributeSet& Set, class At>
     Float values[kValues], d[kDerivatives > 0 ? kDerivatives : 1];
     evaluate(bins_.record(id), values, d);
     for (int i = 0; i < kValues; ++i) blendLanes(m, values[i], out[i]);
-    if (kTextured && uv)
-      for (int i = 0; i < kDerivatives; ++i) blendLanes(m, d[i], derivatives[i]);
+    for (int i = 0; i < kDerivatives; ++i) blendLanes(m, d[i], derivatives[i]);
   }
-  if constexpr (kTextured) {
-    if (uv) *uv = UvLanes{out[kU], out[kU + 1], derivatives[0], derivatives[1], derivatives[2], derivatives[3]};
-  }
+  if constexpr (kTextured) *uv = UvLanes{out[kU], out[kU + 1], derivatives[0], derivatives[1], derivatives[2], derivatives[3]};
 }
 
 // Shades the lanes `lanes` (a bit mask) of the segment of pixels (px + l, py), all of one material

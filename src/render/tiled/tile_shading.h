@@ -38,18 +38,12 @@ struct RowCentres {
   [[gnu::always_inline]] simd::Float x() const {
     return simd::Float::generate([&](int l) PHONG_SIMD_LAMBDA { return static_cast<float>(px + l) + 0.5f; });
   }
-  [[gnu::always_inline]] simd::Float xLoaded() const {
-    float centres[kLanes];
-    for (int l = 0; l < kLanes; ++l) centres[l] = static_cast<float>(px + l) + 0.5f;
-    return simd::Float::load(centres);
-  }
   [[gnu::always_inline]] simd::Float y() const { return simd::Float(static_cast<float>(py) + 0.5f); }
 };
 // Any pixels' (multisampling's extra shadings, packed from all over a tile).
 struct PackedCentres {
   simd::Float cx, cy;
   simd::Float x() const { return cx; }
-  simd::Float xLoaded() const { return cx; }
   simd::Float y() const { return cy; }
 };
 
@@ -89,6 +83,7 @@ class TileShader {
 
  private:
   // At: RowCentres or PackedCentres.
+  // uv: for a textured set (required there), the lanes' texture coordinates and their derivatives.
   template <const AttributeSet& Set, class At>
   void interpolate(const std::uint32_t* ids, std::uint32_t lanes, const At& at, simd::Float* out,
                    UvLanes* uv = nullptr) const;

@@ -82,9 +82,9 @@ namespace {
 }
 
 #if defined(__AVX512F__)
-// Sixteen at once: the vertices' positions by 64-bit gathers, the snapped areas and the bounding boxes'
-// pixel centres on 8 lanes of int64 per half. One function: its registers (the gathered positions) are
-// used by every step.
+// Sixteen at once: the vertices' positions by 64-bit gathers, the snapped areas, the bounding boxes' pixel
+// centres and the small triangles' edge functions at those centres on 8 lanes of int64 per half. One
+// function: its registers (the gathered positions) are used by every step.
 DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                                           CullMode cull, int width, int height, int reach) {
   DroppedTriangles d;
@@ -163,11 +163,11 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
       const __mmask8 flip = _mm512_cmplt_epi64_mask(area2, _mm512_setzero_si512());
       const __m512i PX[3] = {X[0], _mm512_mask_blend_epi64(flip, X[1], X[2]), _mm512_mask_blend_epi64(flip, X[2], X[1])};
       const __m512i PY[3] = {Y[0], _mm512_mask_blend_epi64(flip, Y[1], Y[2]), _mm512_mask_blend_epi64(flip, Y[2], Y[1])};
-      const __m512i half = _mm512_set1_epi64(pipeline::kHalfPixel);
-      const __m512i CX[2] = {_mm512_add_epi64(_mm512_slli_epi64(cx.first, 8), half),
-                             _mm512_add_epi64(_mm512_slli_epi64(cx.last, 8), half)};
-      const __m512i CY[2] = {_mm512_add_epi64(_mm512_slli_epi64(cy.first, 8), half),
-                             _mm512_add_epi64(_mm512_slli_epi64(cy.last, 8), half)};
+      const __m512i halfPixel = _mm512_set1_epi64(pipeline::kHalfPixel);
+      const __m512i CX[2] = {_mm512_add_epi64(_mm512_slli_epi64(cx.first, 8), halfPixel),
+                             _mm512_add_epi64(_mm512_slli_epi64(cx.last, 8), halfPixel)};
+      const __m512i CY[2] = {_mm512_add_epi64(_mm512_slli_epi64(cy.first, 8), halfPixel),
+                             _mm512_add_epi64(_mm512_slli_epi64(cy.last, 8), halfPixel)};
       __mmask8 inside[4] = {small, small, small, small};  // per corner: all edges so far
       for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3;
@@ -210,16 +210,15 @@ DroppedTriangles droppedTriangles16Avx2(const std::uint32_t* indices, std::span<
                 offsetof(pipeline::ScreenPosition, Y) == 4);
   // Indices past the end are left to the setup; their lanes read position 0.
   if (screen.empty()) return droppedTriangles16Reference(indices, screen, cull, width, height, reach);
-  const std::uint32_t limit = static_cast<std::uint32_t>(std::min<std::size_t>(screen.size(), 0xFFFFFFFFu));
+  // As the AVX-512 path: indices at or past 2^30 too.
+  const std::uint32_t limit = static_cast<std::uint32_t>(std::min<std::size_t>(screen.size(), 1u << 30));
   const __m256i zero32 = _mm256_setzero_si256();
   const __m256i notProjected = _mm256_set1_epi32(pipeline::kNotProjected.X);
   std::uint32_t candidate = 0, zero = 0, positive = 0, negative = 0, noCentre = 0;
-  // The sign bits of the four 64-bit lanes of the even (odd) triangles, as triangle bits 0, 2, 4, 6 (1, 3, 5, 7).
-  auto interleave = [](__m256i even, __m256i odd) {
-    return _pdep_u32(static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(even))), 0x55u) |
-           _pdep_u32(static_cast<std::uint32_t>(_mm256_movemask_pd(_mm256_castsi256_pd(odd))), 0xAAu);
-  };
   auto bits = [](__m256i m) { return static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(m))); };
+  // 64-bit masks of the even triangles (0, 2, 4, 6: lane k of `even` is triangle 2k) and of the odd ones
+  // as one 32-bit lane mask in triangle order: each triangle's 32-bit lane taken from its own register.
+  auto interleave = [](__m256i even, __m256i odd) { return _mm256_blend_epi32(even, odd, 0xAA); };
   for (int half = 0; half < 2; ++half) {
     // The positions by scalar loads (AVX2's gathers were slower here than the loads they replace), an index
     // past the end reading position 0 and marked invalid.
@@ -253,9 +252,10 @@ DroppedTriangles droppedTriangles16Avx2(const std::uint32_t* indices, std::span<
       return _mm256_sub_epi64(_mm256_mul_epi32(lanes(dX1), lanes(dY2)), _mm256_mul_epi32(lanes(dX2), lanes(dY1)));
     };
     const __m256i areaEven = area(0), areaOdd = area(1), zero64 = _mm256_setzero_si256();
-    zero |= interleave(_mm256_cmpeq_epi64(areaEven, zero64), _mm256_cmpeq_epi64(areaOdd, zero64)) << shift;
-    positive |= interleave(_mm256_cmpgt_epi64(areaEven, zero64), _mm256_cmpgt_epi64(areaOdd, zero64)) << shift;
-    negative |= interleave(_mm256_cmpgt_epi64(zero64, areaEven), _mm256_cmpgt_epi64(zero64, areaOdd)) << shift;
+    const __m256i negativeArea = interleave(_mm256_cmpgt_epi64(zero64, areaEven), _mm256_cmpgt_epi64(zero64, areaOdd));
+    zero |= bits(interleave(_mm256_cmpeq_epi64(areaEven, zero64), _mm256_cmpeq_epi64(areaOdd, zero64))) << shift;
+    positive |= bits(interleave(_mm256_cmpgt_epi64(areaEven, zero64), _mm256_cmpgt_epi64(areaOdd, zero64))) << shift;
+    negative |= bits(negativeArea) << shift;
     // raster::tiled::centreBounds, as the AVX-512 path computes it, in 32 bits.
     auto first = [reach](const __m256i* V) {
       const __m256i lo = _mm256_min_epi32(V[0], _mm256_min_epi32(V[1], V[2]));
@@ -283,13 +283,14 @@ DroppedTriangles droppedTriangles16Avx2(const std::uint32_t* indices, std::span<
                                                 _mm256_cmpgt_epi32(_mm256_set1_epi32(2), _mm256_sub_epi32(ly, fy))),
                                _mm256_and_si256(narrow(X), narrow(Y))));
     if (reach == 0 && bits(small)) {
-      const __m256i flip = _mm256_cmpgt_epi32(
-          zero32, _mm256_sub_epi32(_mm256_mullo_epi32(dX1, dY2), _mm256_mullo_epi32(dX2, dY1)));  // exact when small
+      const __m256i& flip = negativeArea;
       const __m256i PX[3] = {X[0], _mm256_blendv_epi8(X[1], X[2], flip), _mm256_blendv_epi8(X[2], X[1], flip)};
       const __m256i PY[3] = {Y[0], _mm256_blendv_epi8(Y[1], Y[2], flip), _mm256_blendv_epi8(Y[2], Y[1], flip)};
-      const __m256i half32 = _mm256_set1_epi32(static_cast<int>(pipeline::kHalfPixel));
-      const __m256i CX[2] = {_mm256_add_epi32(_mm256_slli_epi32(fx, 8), half32), _mm256_add_epi32(_mm256_slli_epi32(lx, 8), half32)};
-      const __m256i CY[2] = {_mm256_add_epi32(_mm256_slli_epi32(fy, 8), half32), _mm256_add_epi32(_mm256_slli_epi32(ly, 8), half32)};
+      const __m256i halfPixel = _mm256_set1_epi32(static_cast<int>(pipeline::kHalfPixel));
+      const __m256i CX[2] = {_mm256_add_epi32(_mm256_slli_epi32(fx, 8), halfPixel),
+                             _mm256_add_epi32(_mm256_slli_epi32(lx, 8), halfPixel)};
+      const __m256i CY[2] = {_mm256_add_epi32(_mm256_slli_epi32(fy, 8), halfPixel),
+                             _mm256_add_epi32(_mm256_slli_epi32(ly, 8), halfPixel)};
       __m256i inside[4] = {small, small, small, small};
       for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3;
