@@ -62,7 +62,7 @@ std::uint8_t outputByte(float c, ColorSpace space);
 // Whether a normal of squared length len2 can be normalised: not where it vanishes (interpolated normals
 // that cancel, a degenerate face) nor where its square overflows. For float and for a SIMD batch: every
 // renderer decides its fallbacks here. Always inlined: in the shading loops GCC kept it a call per batch
-// (8% of the 1-light wall's frame on AVX-512).
+// (docs/performance.md).
 inline constexpr float kMaxNormalLength2 = 3.0e38f;
 template <class T>
 [[gnu::always_inline]] inline auto normalizable(const T& len2) {

@@ -7,8 +7,8 @@ inline namespace PHONG_SIMD_NAMESPACE {
 namespace {
 
 // sampleLanes with its wrap mode and colour space: kCommon's copy has them as constants (repeat, linear:
-// its switches folded away, the textured torus 0.96 of the time), the other reads them from the sampler.
-// Out of line, each: as one inlined copy the avx2 target lost 2%.
+// its switches folded away), the other reads them from the sampler. Out of line, each: inlined as one
+// copy, the avx2 target was slower (docs/performance.md).
 template <bool kCommon>
 [[gnu::noinline]] lighting::Vec3<simd::Float> sampleIn(const texture::Sampler& s, const UvLanes& uv) {
   using simd::Float;

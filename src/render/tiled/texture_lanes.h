@@ -73,7 +73,7 @@ struct LevelLanes {
 #if defined(__AVX512F__) && !defined(PHONG_SIMD_SCALAR)
 // AVX-512. A texel word's channels on the lanes: b·(1/255), or the sRGB table's value (by a gather): the
 // reference's values. The three written out: as a loop GCC kept it rolled (a shift by a register, the
-// colour space tested per channel): the textured torus 0.95 of the time unrolled.
+// colour space tested per channel).
 PHONG_SIMD_INLINE lighting::Vec3<Float> channels(__m512i words, ColorSpace space) {
   const __m512i low = _mm512_set1_epi32(0xff);
   const __m512i b[3] = {_mm512_and_si512(words, low), _mm512_and_si512(_mm512_srli_epi32(words, 8), low),
@@ -124,9 +124,8 @@ PHONG_SIMD_INLINE lighting::Vec3<Float> gatherLevel(const LevelLanes& level, con
       _mm256_mullo_epi32(_mm256_cvttps_epi32(static_cast<__m256>(y.v[0])), _mm256_set1_epi32(level.width[0])),
       _mm256_cvttps_epi32(static_cast<__m256>(x.v[0])));
   const __m256i words = _mm256_i32gather_epi32(reinterpret_cast<const int*>(level.texels[0]), index, 4);
-  // b·(1/255), or the sRGB table: the reference's values. The three channels written out: as a loop GCC
-  // kept it rolled (a shift by a register, the colour space tested per channel; 0.95 of the textured
-  // torus's time unrolled on AVX-512).
+  // b·(1/255), or the sRGB table: the reference's values. The three channels written out, as in the AVX-512
+  // path above.
   const __m256i low = _mm256_set1_epi32(0xff);
   const __m256i b[3] = {_mm256_and_si256(words, low), _mm256_and_si256(_mm256_srli_epi32(words, 8), low),
                         _mm256_and_si256(_mm256_srli_epi32(words, 16), low)};
