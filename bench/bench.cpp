@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -102,6 +103,45 @@ bool pinTo(int cpu) {
     CPU_SET(cpu, &set);
   }
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
+}
+
+// The round trip of one cache line between the first two processors this process may run on (an atomic
+// counter passed back and forth, each thread pinned), in nanoseconds; 0 with fewer than two. It tells where
+// the two processors sit, which decides how a frame's phases hand their data from thread to thread: tens
+// of nanoseconds on one die, hundreds across dies (docs/performance.md, "Why the 2-thread frames scatter
+// here"). Printed with every run, since a VM's placement changes by itself.
+double processorRoundTripNs() {
+  const int a = allowedProcessor(0), b = allowedProcessor(1);
+  if (a < 0 || b < 0) return 0.0;
+  // At most 100 000 trips or 100 ms (a loaded machine may deschedule either thread); −1 tells the other
+  // thread to stop.
+  constexpr int kTrips = 100000;
+  alignas(64) std::atomic<int> flag{0};
+  std::atomic<bool> pinned{false};
+  std::thread other([&] {
+    pinned = pinTo(b);
+    for (int i = 0; i < kTrips; ++i) {
+      int v;
+      while ((v = flag.load(std::memory_order_acquire)) != 2 * i + 1)
+        if (v < 0) return;
+      flag.store(2 * i + 2, std::memory_order_release);
+    }
+  });
+  const bool here = pinTo(a);
+  int trips = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (; trips < kTrips; ++trips) {
+    if (trips % 256 == 0 && std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(100)) break;
+    flag.store(2 * trips + 1, std::memory_order_release);
+    while (flag.load(std::memory_order_acquire) != 2 * trips + 2) {
+    }
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  flag.store(-1, std::memory_order_release);
+  other.join();
+  pinTo(-1);
+  if (!here || !pinned || trips == 0) return 0.0;
+  return std::chrono::duration<double, std::nano>(t1 - t0).count() / trips;
 }
 
 double nowMs() {
@@ -600,10 +640,13 @@ int main(int argc, char** argv) {
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
   std::string why;
   std::unique_ptr<phong::oracle::GlReference> gl = phong::oracle::GlReference::create(&why);
-  std::printf("phong bench: %d thread(s); reference: %s\n", threads, gl ? gl->description().c_str() : why.c_str());
+  const double roundTrip = processorRoundTripNs();
+  std::printf("phong bench: %d thread(s); reference: %s; processors 0 and 1: a cache-line round trip %.0f ns\n",
+              threads, gl ? gl->description().c_str() : why.c_str(), roundTrip);
 
   json out;
   out["threads"] = threads;
+  out["processor_round_trip_ns"] = roundTrip;
   out["reference"] = gl ? gl->description() : "unavailable: " + why;
   out["frames"] = opt.frames;
   try {
