@@ -56,31 +56,42 @@ inline void texCoordPlanes(const PlaneSetup& p, const ScreenVertex& s0, const Sc
             component(s2, Attribute::TexCoord, c, 1.0f, perspective), &out[3 * c]);
 }
 
+// The sets the register paths below take, and their shape there: 1/w in lane 0, then `n` − 1 consecutive
+// floats of the ScreenVertex after it — pWorld and nWorld (Phong), or the colour and with maps the
+// secondary colour — and the texture coordinates, which do not fit, beside them (texCoordPlanes).
+template <const AttributeSet& Set>
+struct RegisterSet {
+  static constexpr bool kTaken = Set == kPhongAttributes || Set == kColorAttributes || Set == kPhongTexturedAttributes ||
+                                 Set == kColorTexturedAttributes;
+  static constexpr bool phong = Set.first(Attribute::Normal) >= 0;
+  static constexpr bool textured = Set.first(Attribute::TexCoord) >= 0;
+  static constexpr int n = textured ? Set.components() - 2 : Set.components();  // in the register
+};
+static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
+static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
+static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
+static_assert(offsetof(pipeline::Varyings, color) == offsetof(pipeline::Varyings, nWorld) + 3 * sizeof(float));
+static_assert(offsetof(pipeline::Varyings, secondary) == offsetof(pipeline::Varyings, color) + 3 * sizeof(float));
+static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
+              kColorAttributes.components() == 4);
+static_assert(kPhongTexturedAttributes.first(Attribute::TexCoord) == 7 &&
+              kColorTexturedAttributes.first(Attribute::Secondary) == 4 &&
+              kColorTexturedAttributes.first(Attribute::TexCoord) == 7);
+
 // The same planes, all attributes and the depth at once where AVX-512 or AVX2 is there: ~35 instructions
 // instead of ~160 per visible triangle (the setup of a dense mesh's small triangles).
 template <const AttributeSet& Set>
 inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenVertex& s2, float sign, bool perspective,
                    float* out, float* depth) {
 #if defined(__AVX512F__)
-  if constexpr (Set == kPhongAttributes || Set == kColorAttributes || Set == kPhongTexturedAttributes ||
-                Set == kColorTexturedAttributes) {
+  if constexpr (RegisterSet<Set>::kTaken) {
   // A vertex's attributes straight from memory: 1/w, then consecutive floats — pWorld and nWorld (Phong),
   // the colour (Gouraud and flat) and with maps the secondary colour after it — lane 0 then replaced by 1
   // and everything multiplied by w (sign·w for the normal: n·(sign·w) is the reference's (sign·n)·w
   // exactly, as sign is ±1); the depth in lane 7, as it is. The texture coordinates (textured sets: the
   // last two components, which do not fit) by the reference's own plane.
-  static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
-  static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
-  static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
-  static_assert(offsetof(pipeline::Varyings, secondary) == offsetof(pipeline::Varyings, color) + 3 * sizeof(float));
-  static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
-                kColorAttributes.components() == 4);  // the lanes below
-  static_assert(kPhongTexturedAttributes.first(Attribute::TexCoord) == 7 &&
-                kColorTexturedAttributes.first(Attribute::Secondary) == 4 &&
-                kColorTexturedAttributes.first(Attribute::TexCoord) == 7);
-  constexpr bool phong = Set.first(Attribute::Normal) >= 0;
-  constexpr bool textured = Set.first(Attribute::TexCoord) >= 0;
-  constexpr int n = textured ? Set.components() - 2 : Set.components();  // in the register
+  constexpr bool phong = RegisterSet<Set>::phong, textured = RegisterSet<Set>::textured;
+  constexpr int n = RegisterSet<Set>::n;
   constexpr __mmask8 kLoaded = static_cast<__mmask8>(((1u << n) - 1) & ~1u);  // lanes 1 .. n − 1
   auto attributes = [&](const ScreenVertex& s) {
     const float w = perspective ? s.invW : 1.0f;
@@ -123,8 +134,7 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   return;
   }
 #elif defined(__AVX2__) && defined(__FMA__)
-  if constexpr (Set == kPhongAttributes || Set == kColorAttributes || Set == kPhongTexturedAttributes ||
-                Set == kColorTexturedAttributes) {
+  if constexpr (RegisterSet<Set>::kTaken) {
   // AVX2: the components of a vertex and its depth in one register of 8 floats (Phong: 1/w, pWorld·w,
   // nWorld·(sign·w), z; Gouraud: 1/w, colour·w, z; with maps: 1/w, colour·w, secondary·w, z), as the AVX-512
   // path builds them, their differences and gradients in two registers of 4 doubles; the texture
@@ -132,19 +142,8 @@ inline void planes(const ScreenVertex& s0, const ScreenVertex& s1, const ScreenV
   // within an ulp of them: the products are fused as GCC contracts the reference's `d1·by − d2·ay` (the
   // first product fused, the second rounded; Tiled.AttributePlanesMatchTheReference holds it bit for bit
   // here), since the avx2 target's images must not move.
-  static_assert(offsetof(ScreenVertex, v) == offsetof(ScreenVertex, invW) + sizeof(float));
-  static_assert(offsetof(pipeline::Varyings, pWorld) == 0);
-  static_assert(offsetof(pipeline::Varyings, nWorld) == offsetof(pipeline::Varyings, pWorld) + 3 * sizeof(float));
-  static_assert(offsetof(pipeline::Varyings, color) == offsetof(pipeline::Varyings, nWorld) + 3 * sizeof(float));
-  static_assert(offsetof(pipeline::Varyings, secondary) == offsetof(pipeline::Varyings, color) + 3 * sizeof(float));
-  static_assert(kPhongAttributes.components() == 7 && kPhongAttributes.first(Attribute::Normal) == 4 &&
-                kColorAttributes.components() == 4);  // the lanes below
-  static_assert(kPhongTexturedAttributes.first(Attribute::TexCoord) == 7 &&
-                kColorTexturedAttributes.first(Attribute::Secondary) == 4 &&
-                kColorTexturedAttributes.first(Attribute::TexCoord) == 7);
-  constexpr bool phong = Set.first(Attribute::Normal) >= 0;
-  constexpr bool textured = Set.first(Attribute::TexCoord) >= 0;
-  constexpr int n = textured ? Set.components() - 2 : Set.components();  // in the register
+  constexpr bool phong = RegisterSet<Set>::phong, textured = RegisterSet<Set>::textured;
+  constexpr int n = RegisterSet<Set>::n;
   constexpr int kDepthLane = n == 7 ? 7 : 4;
   auto attributes = [&](const ScreenVertex& s) __attribute__((always_inline)) {
     const float w = perspective ? s.invW : 1.0f;

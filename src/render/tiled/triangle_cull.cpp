@@ -81,13 +81,28 @@ namespace {
   return d;
 }
 
+// The vector paths' decision from their masks of 16 triangles (bit l: triangle l): the candidates (every
+// vertex projected and in range), zero, positive and negative snapped area, and no pixel centre covered.
+[[maybe_unused]] DroppedTriangles dropDecision(std::uint32_t candidate, std::uint32_t zero, std::uint32_t positive,
+                                               std::uint32_t negative, std::uint32_t noCentre, CullMode cull) {
+  // Raster y is down: a negative area is a front face (+1), a positive one a back face (−1).
+  const std::uint32_t culledFacing = cull == CullMode::Back ? positive : cull == CullMode::Front ? negative : 0;
+  const std::uint32_t degenerate = candidate & zero, culled = candidate & culledFacing;
+  const std::uint32_t empty = candidate & noCentre & ~zero & ~culledFacing;
+  DroppedTriangles d;
+  d.mask = degenerate | culled | empty;
+  d.degenerate = __builtin_popcount(degenerate);
+  d.culled = __builtin_popcount(culled);
+  d.noCentre = __builtin_popcount(empty);
+  return d;
+}
+
 #if defined(__AVX512F__)
 // Sixteen at once: the vertices' positions by 64-bit gathers, the snapped areas, the bounding boxes' pixel
 // centres and the small triangles' edge functions at those centres on 8 lanes of int64 per half. One
 // function: its registers (the gathered positions) are used by every step.
 DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::span<const pipeline::ScreenPosition> screen,
                                           CullMode cull, int width, int height, int reach) {
-  DroppedTriangles d;
   static_assert(sizeof(pipeline::ScreenPosition) == 16 && offsetof(pipeline::ScreenPosition, X) == 0 &&
                 offsetof(pipeline::ScreenPosition, Y) == 4);
   const __m512i a = _mm512_loadu_si512(indices), b = _mm512_loadu_si512(indices + 16),
@@ -189,15 +204,7 @@ DroppedTriangles droppedTriangles16Avx512(const std::uint32_t* indices, std::spa
     }
     noCentre |= static_cast<__mmask16>(none << shift);
   }
-  // Raster y is down: a negative area is a front face (+1), a positive one a back face (−1).
-  const __mmask16 culledFacing = cull == CullMode::Back ? positive : cull == CullMode::Front ? negative : 0;
-  const __mmask16 degenerate = candidate & zero, culled = candidate & culledFacing;
-  const __mmask16 empty = candidate & noCentre & ~zero & ~culledFacing;
-  d.mask = static_cast<std::uint32_t>(degenerate | culled | empty);
-  d.degenerate = __builtin_popcount(degenerate);
-  d.culled = __builtin_popcount(culled);
-  d.noCentre = __builtin_popcount(empty);
-  return d;
+  return dropDecision(candidate, zero, positive, negative, noCentre, cull);
 }
 #elif defined(__AVX2__)
 // Sixteen as two halves of eight on AVX2's 32-bit lanes: the bounding boxes' pixel centres in 32 bits
@@ -309,16 +316,7 @@ DroppedTriangles droppedTriangles16Avx2(const std::uint32_t* indices, std::span<
     }
     noCentre |= bits(none) << shift;
   }
-  // Raster y is down: a negative area is a front face (+1), a positive one a back face (−1).
-  const std::uint32_t culledFacing = cull == CullMode::Back ? positive : cull == CullMode::Front ? negative : 0;
-  const std::uint32_t degenerate = candidate & zero, culled = candidate & culledFacing;
-  const std::uint32_t empty = candidate & noCentre & ~zero & ~culledFacing;
-  DroppedTriangles d;
-  d.mask = degenerate | culled | empty;
-  d.degenerate = __builtin_popcount(degenerate);
-  d.culled = __builtin_popcount(culled);
-  d.noCentre = __builtin_popcount(empty);
-  return d;
+  return dropDecision(candidate, zero, positive, negative, noCentre, cull);
 }
 #endif
 
